@@ -1,0 +1,52 @@
+"""The Python API: parse text to an AST, check it to a typed model plus diagnostics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from abpl.diagnostics import Diagnostic, DiagnosticSink, SourceFile
+from abpl.sema import check_items, load_program
+from abpl.sema.model import Model
+from abpl.syntax import ast
+from abpl.syntax.parser import parse_program, parse_recipe
+
+
+@dataclass
+class CheckResult:
+    model: Model | None
+    sink: DiagnosticSink = field(repr=False)
+
+    @property
+    def diagnostics(self) -> list[Diagnostic]:
+        return self.sink.sorted()
+
+    @property
+    def ok(self) -> bool:
+        return self.model is not None and not self.sink.has_errors
+
+
+def parse(text: str, filename: str = "<input>") -> tuple[ast.Program | None, DiagnosticSink]:
+    sink = DiagnosticSink()
+    return parse_program(SourceFile(filename, text), sink), sink
+
+
+def parse_recipe_text(text: str, filename: str = "<recipe>") -> tuple[ast.Recipe | None,
+                                                                      DiagnosticSink]:
+    sink = DiagnosticSink()
+    return parse_recipe(SourceFile(filename, text), sink), sink
+
+
+def check_text(text: str, filename: str = "<input>", base_dir: Path | None = None,
+               sink: DiagnosticSink | None = None) -> CheckResult:
+    """Parse and check ABPL source; imports resolve relative to `base_dir`."""
+    sink = sink or DiagnosticSink()
+    items = load_program(SourceFile(filename, text), sink, base_dir)
+    model = check_items(items, sink) if items is not None else None
+    return CheckResult(model if not sink.has_errors else None, sink)
+
+
+def check_file(path: str | Path, sink: DiagnosticSink | None = None) -> CheckResult:
+    path = Path(path)
+    sink = sink or DiagnosticSink()
+    return check_text(path.read_text(encoding="utf-8"), str(path), path.parent, sink)

@@ -1,0 +1,305 @@
+"""Typing action and goal bodies: paths become terms, statements typed conditions/effects.
+
+Inside a body a group index is symbolic: `leg[0]` is any member of `leg`, `leg[1]` any
+other member; the same index denotes the same member throughout the action or goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from abpl.diagnostics import DiagnosticSink, Label
+from abpl.sema.instances import Instantiator, _member_help, _prefix, _suggest
+from abpl.sema.model import (BOOL, ActionInfo, BoolConst, Const, GoalInfo, GroupInfo, Member,
+                             NoneConst, ObjValue, ParamInfo, PropertyInfo, PropValue, Sub,
+                             SubObjectInfo, TAnd, TAssign, TCompare, TCond, TNot, TOr, TValue,
+                             TypeInfo, Var, term_str, type_name)
+from abpl.sema.types import TypeTable
+from abpl.syntax import ast
+
+
+@dataclass(frozen=True)
+class _GroupRef:
+    """A path that stopped at a group: it still needs an index."""
+
+    base: object  # ObjTerm, None for a top-level group, or a ParamInfo for a group parameter
+    name: str
+    type: TypeInfo
+    size: int
+
+
+class BodyChecker:
+    def __init__(self, table: TypeTable, inst: Instantiator, sink: DiagnosticSink) -> None:
+        self.table = table
+        self.inst = inst
+        self.sink = sink
+        self.params: dict[str, ParamInfo] = {}
+
+    # ---- declarations ----
+    def params_of(self, decls: tuple[ast.Param, ...]) -> list[ParamInfo] | None:
+        out: list[ParamInfo] = []
+        seen: dict[str, ast.Param] = {}
+        ok = True
+        for p in decls:
+            if p.name in seen:
+                self.sink.report("E0205", f"parameter `{p.name}` is declared twice", p.span,
+                                 labels=(Label(seen[p.name].span, "first declared here"),))
+                ok = False
+                continue
+            seen[p.name] = p
+            if p.type_name == BOOL:
+                self.sink.report("E0104", "a parameter has an object type, not `bool`", p.type_span)
+                ok = False
+                continue
+            t = self.table.types.get(p.type_name)
+            if t is None:
+                self.sink.report("E0104", f"undefined parameter type `{p.type_name}`",
+                                 p.type_span, help=self.table._suggest(p.type_name))
+                ok = False
+                continue
+            if p.count is not None and p.count < 1:
+                self.sink.report("E0502", f"group parameter `{p.name}` has size {p.count}",
+                                 p.count_span, help="a group parameter has at least one member")
+                ok = False
+                continue
+            out.append(ParamInfo(p.name, t, p.count, p.span))
+        return out if ok else None
+
+    def action(self, decl: ast.ActionDecl) -> ActionInfo | None:
+        params = self.params_of(decl.params)
+        self.params = {p.name: p for p in params or []}
+        if params is None:
+            self.params = {}
+        pre = self.conditions(decl.pre, "pre")
+        post = self.effects(decl.post)
+        if params is None or pre is None or post is None:
+            return None
+        return ActionInfo(decl.name, params, pre, post, decl.span)
+
+    def goal(self, decl: ast.GoalDecl) -> GoalInfo | None:
+        params = self.params_of(decl.params)
+        self.params = {p.name: p for p in params or []}
+        conds = self.conditions(decl.body, "goal")
+        if params is None or conds is None:
+            return None
+        return GoalInfo(decl.name, params, conds, decl.span)
+
+    # ---- statements ----
+    def conditions(self, stmts: tuple[ast.Statement, ...], where: str) -> list[TCond] | None:
+        out, ok = [], True
+        for stmt in stmts:
+            if isinstance(stmt, ast.Assign):
+                self.sink.report("E0402", f"`=` assigns; a `{where}` block holds conditions",
+                                 stmt.span, help=f"compare with `==`: `{stmt.target} == "
+                                 f"{_text(stmt.value)};`")
+                ok = False
+                continue
+            cond = self.cond(stmt.cond)
+            ok = ok and cond is not None
+            if cond is not None:
+                out.append(cond)
+        return out if ok else None
+
+    def effects(self, stmts: tuple[ast.Statement, ...]) -> list[TAssign] | None:
+        out: list[TAssign] = []
+        ok = True
+        seen: dict[PropValue, ast.Assign] = {}
+        for stmt in stmts:
+            if isinstance(stmt, ast.CondStmt):
+                c = stmt.cond
+                hint = f"assign with `=`: `{_text(c.left)} = {_text(c.right)};`" \
+                    if isinstance(c, ast.Compare) and c.op == "==" else \
+                    "a `post` block holds effects of the form `path = value;`"
+                self.sink.report("E0403", "a condition cannot be an effect", stmt.span, help=hint)
+                ok = False
+                continue
+            effect = self.effect(stmt)
+            if effect is None:
+                ok = False
+                continue
+            if effect.target in seen:
+                self.sink.report("E0405", f"`{stmt.target}` is assigned twice in one action",
+                                 stmt.span, labels=(Label(seen[effect.target].span,
+                                                          "first assigned here"),))
+                ok = False
+                continue
+            seen[effect.target] = stmt
+            out.append(effect)
+        return out if ok else None
+
+    def effect(self, stmt: ast.Assign) -> TAssign | None:
+        target = self.value(stmt.target)
+        value = self.value(stmt.value)
+        if target is None or value is None:
+            return None
+        if not isinstance(target, PropValue):
+            kind = "a parameter" if isinstance(target, ObjValue) and isinstance(target.term, Var) \
+                else "a sub-object or group member"
+            self.sink.report("E0401", f"cannot assign to `{stmt.target}`: it is {kind}, and the "
+                             "structure is fixed", stmt.target.span,
+                             help="assign to one of its properties instead")
+            return None
+        if isinstance(value, PropValue):
+            self.sink.report("E0406", f"an effect assigns a constant or an object, not the value "
+                             f"of `{stmt.value}`", stmt.value.span,
+                             help="bind the value with a parameter and a precondition instead")
+            return None
+        if not self._compatible(target, value, stmt.value.span, stmt.target):
+            return None
+        return TAssign(target, value, stmt.span)
+
+    # ---- conditions ----
+    def cond(self, c: ast.Cond) -> TCond | None:
+        if isinstance(c, ast.Compare):
+            left, right = self.value(c.left), self.value(c.right)
+            if left is None or right is None:
+                return None
+            if not self._comparable(left, right, c):
+                return None
+            return TCompare(left, c.op, right, c.span)
+        if isinstance(c, ast.Truth):
+            v = self.value(c.value)
+            if v is None:
+                return None
+            if v.value_type != BOOL:
+                what = "None" if isinstance(v, NoneConst) else f"a `{type_name(v.value_type)}`"
+                self.sink.report("E0301", f"a condition must be a bool, but `{_text(c.value)}` is "
+                                 f"{what}", c.span, help="compare it: `... == None`")
+                return None
+            return TCompare(v, "==", BoolConst(True), c.span)
+        if isinstance(c, ast.Not):
+            inner = self.cond(c.operand)
+            return TNot(inner, c.span) if inner is not None else None
+        parts = [self.cond(o) for o in c.operands]
+        if any(p is None for p in parts):
+            return None
+        return (TAnd if isinstance(c, ast.And) else TOr)(tuple(parts), c.span)
+
+    def _comparable(self, left: TValue, right: TValue, c: ast.Compare) -> bool:
+        lt, rt = left.value_type, right.value_type
+        if lt is None and rt is None:
+            return True
+        if lt is None or rt is None:
+            other, side = (rt, c.right) if lt is None else (lt, c.left)
+            if other == BOOL:
+                self.sink.report("E0303", f"`{_text(side)}` is a bool and is never None", c.span,
+                                 help="compare with `True` or `False`")
+                return False
+            return True
+        if (lt == BOOL) != (rt == BOOL):
+            self.sink.report("E0301", f"cannot compare a `{type_name(lt)}` with a "
+                             f"`{type_name(rt)}`", c.span)
+            return False
+        if lt == BOOL:
+            return True
+        if not (lt.is_subtype_of(rt) or rt.is_subtype_of(lt)):
+            self.sink.report("E0302", f"a `{lt.name}` is never a `{rt.name}`: `{_text(c.left)}` "
+                             f"and `{_text(c.right)}` can never be equal", c.span)
+            return False
+        return True
+
+    def _compatible(self, target: PropValue, value: TValue, span, target_path: ast.Path) -> bool:
+        prop = target.prop
+        if isinstance(value, NoneConst):
+            if prop.is_bool:
+                self.sink.report("E0303", f"`{target_path}` is a bool and cannot be None", span,
+                                 help="use `True` or `False`")
+                return False
+            return True
+        vt = value.value_type
+        if prop.is_bool != (vt == BOOL):
+            self.sink.report("E0301", f"`{target_path}` holds a `{type_name(prop.value_type)}`, "
+                             f"not a `{type_name(vt)}`", span)
+            return False
+        if not prop.is_bool and not vt.is_subtype_of(prop.value_type):
+            self.sink.report("E0302", f"`{target_path}` holds a `{prop.value_type.name}`, not a "
+                             f"`{vt.name}`", span)
+            return False
+        return True
+
+    # ---- paths ----
+    def value(self, v: ast.Value) -> TValue | None:
+        if isinstance(v, ast.BoolLit):
+            return BoolConst(v.value)
+        if isinstance(v, ast.NoneLit):
+            return NoneConst()
+        resolved = self.resolve(v)
+        if resolved is None:
+            return None
+        if isinstance(resolved, _GroupRef):
+            self.sink.report("E0307", f"group `{v}` must be indexed", v.span,
+                             help=f"`{v}[0]` means any member, `{v}[1]` any other member")
+            return None
+        return resolved
+
+    def resolve(self, path: ast.Path):
+        current = self._root(path)
+        if current is None:
+            return None
+        for i, sel in enumerate(path.selectors):
+            if isinstance(current, PropValue):
+                self.sink.report("E0308", f"`{_prefix(path, i + 1)}` is a property; its value has "
+                                 "no members to select", sel.span)
+                return None
+            if isinstance(sel, ast.Index):
+                if not isinstance(current, _GroupRef):
+                    self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is not a group", sel.span)
+                    return None
+                if sel.index >= current.size:
+                    self.sink.report("E0501", f"index {sel.index} is out of range for "
+                                     f"`{_prefix(path, i + 1)}`, a group of {current.size}",
+                                     sel.span, help=f"indices run from 0 to {current.size - 1}")
+                    return None
+                current = self._pick(current, sel.index)
+                continue
+            if isinstance(current, _GroupRef):
+                self.sink.report("E0307", f"group `{_prefix(path, i + 1)}` must be indexed",
+                                 sel.span, help=f"write `{_prefix(path, i + 1)}[0]` for any member")
+                return None
+            term = current.term
+            info = term.type.member(sel.name)
+            if info is None:
+                self.sink.report("E0103", f"`{term.type.name}` has no member `{sel.name}`",
+                                 sel.span, help=_member_help(term.type))
+                return None
+            if isinstance(info, PropertyInfo):
+                current = PropValue(term, info, info.name)
+            elif isinstance(info, SubObjectInfo):
+                sub = Const(term.instance.children[sel.name], f"{term.instance.path}.{sel.name}") \
+                    if isinstance(term, Const) and sel.name in term.instance.children \
+                    else Sub(term, sel.name, info.type)
+                current = ObjValue(sub)
+            else:
+                current = _GroupRef(term, sel.name, info.type, info.size)
+        return current
+
+    def _pick(self, g: _GroupRef, index: int):
+        if isinstance(g.base, ParamInfo):
+            return ObjValue(Var(f"{g.name}[{index}]", g.type))
+        return ObjValue(Member(g.base, g.name, index, g.type, g.size))
+
+    def _root(self, path: ast.Path):
+        p = self.params.get(path.root)
+        if p is not None:
+            if p.count is None:
+                return ObjValue(Var(p.name, p.type))
+            return _GroupRef(p, p.name, p.type, p.count)
+        top = self.inst.top.get(path.root)
+        if top is not None:
+            if isinstance(top.decl, ast.GroupDecl):
+                return _GroupRef(None, path.root, top.type, len(top.instances))
+            return ObjValue(Const(top.instances[0], path.root))
+        if path.root in self.table.types:
+            help_ = f"`{path.root}` is a type; name a parameter or an object"
+        else:
+            help_ = _suggest(path.root, list(self.params) + list(self.inst.top))
+        self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span, help=help_)
+        return None
+
+
+def _text(v: ast.Value) -> str:
+    return str(v)
+
+
+def describe(term) -> str:
+    return term_str(term)

@@ -1,0 +1,60 @@
+"""The semantic analysis entry point: AST items in, checked `Model` plus diagnostics out."""
+
+from __future__ import annotations
+
+from abpl.diagnostics import DiagnosticSink, Label
+from abpl.sema.bodies import BodyChecker
+from abpl.sema.instances import Instantiator
+from abpl.sema.lints import lint
+from abpl.sema.model import Model
+from abpl.sema.types import TypeTable
+from abpl.syntax import ast
+
+
+def check_items(items: list[ast.Item], sink: DiagnosticSink) -> Model | None:
+    """Check a program (imports already expanded). Returns None when there are errors."""
+    table = TypeTable(sink)
+    table.declare([i for i in items if isinstance(i, ast.TypeDecl)])
+    table.link_parents()
+    table.fill_members()
+
+    top_decls = [i for i in items if isinstance(i, (ast.ObjectDecl, ast.GroupDecl))]
+    # a top-level inline type cannot be named, so it cannot close a containment cycle
+    recursive = table.check_containment()
+    inst = Instantiator(table, sink, recursive)
+    inst.declare(top_decls)
+    inst.assign_values()
+
+    bodies = BodyChecker(table, inst, sink)
+    actions, goals = {}, {}
+    first: dict[str, ast.Node] = {}
+    for item in items:
+        if not isinstance(item, (ast.ActionDecl, ast.GoalDecl)):
+            continue
+        is_action = isinstance(item, ast.ActionDecl)
+        key = ("action " if is_action else "goal ") + item.name
+        if key in first:
+            code = "E0204" if is_action else "E0206"
+            sink.report(code, f"{key.split()[0]} `{item.name}` is defined twice", item.span,
+                        labels=(Label(first[key].span, "first defined here"),))
+            continue
+        first[key] = item
+        info = bodies.action(item) if is_action else bodies.goal(item)
+        if info is not None:
+            (actions if is_action else goals)[item.name] = info
+
+    if sink.has_errors:
+        return None
+    model = Model(
+        types={**table.types, **{a.name: a for a, _ in table.anonymous}},
+        object_type=table.object_type,
+        objects={n: t.instances[0] for n, t in inst.top.items() if isinstance(t.decl, ast.ObjectDecl)},
+        groups={n: t.instances for n, t in inst.top.items() if isinstance(t.decl, ast.GroupDecl)},
+        group_infos={},
+        actions=actions,
+        goals=goals,
+        top_order=list(inst.top),
+        by_path=dict(inst.by_path),
+    )
+    lint(model, sink)
+    return model

@@ -1,0 +1,243 @@
+"""Instantiating objects and groups, and giving every property its initial value."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from abpl.diagnostics import DiagnosticSink, Label
+from abpl.sema.model import (GroupInfo, InitialValue, Instance, PropertyInfo,
+                             SubObjectInfo, TypeInfo, type_name)
+from abpl.sema.types import TypeTable
+from abpl.syntax import ast
+
+
+@dataclass
+class TopLevel:
+    """A top-level object or group with the declaration that made it."""
+
+    decl: ast.ObjectDecl | ast.GroupDecl
+    type: TypeInfo
+    instances: list[Instance]
+
+
+class Instantiator:
+    def __init__(self, table: TypeTable, sink: DiagnosticSink, recursive: set[str]) -> None:
+        self.table = table
+        self.sink = sink
+        self.recursive = recursive
+        self.top: dict[str, TopLevel] = {}
+        self.by_path: dict[str, Instance] = {}
+        self._defaults: dict[int, tuple[bool, InitialValue]] = {}
+
+    # ---- structure ----
+    def declare(self, decls: list[ast.ObjectDecl | ast.GroupDecl]) -> None:
+        for decl in decls:
+            if decl.name in self.top:
+                self.sink.report("E0202", f"`{decl.name}` is declared twice", decl.span,
+                                 labels=(Label(self.top[decl.name].decl.span, "first declared here"),))
+                continue
+            if isinstance(decl, ast.GroupDecl):
+                if decl.size < 1:
+                    self.sink.report("E0502", f"group `{decl.name}` has size {decl.size}",
+                                     decl.size_span, help="a group has at least one member")
+                    continue
+                t = self.table.object_type_named(decl.type_name, decl.type_span)
+                if t is None:
+                    continue
+                members = [self._build(t, f"{decl.name}[{i}]", None, decl.name, i)
+                           for i in range(decl.size)]
+                self.top[decl.name] = TopLevel(decl, t, members)
+            else:
+                t = self.table.object_decl_type(decl, decl.name)
+                if t is None:
+                    continue
+                self.top[decl.name] = TopLevel(decl, t, [self._build(t, decl.name, None, None, None)])
+
+    def _build(self, t: TypeInfo, path: str, parent: Instance | None, group: str | None,
+               index: int | None) -> Instance:
+        inst = Instance(path, t, parent, group, index)
+        self.by_path[path] = inst
+        if t.name in self.recursive:
+            return inst
+        for name, info in t.all_members().items():
+            if isinstance(info, SubObjectInfo):
+                inst.children[name] = self._build(info.type, f"{path}.{name}", inst, None, None)
+            elif isinstance(info, GroupInfo):
+                inst.groups[name] = [self._build(info.type, f"{path}.{name}[{i}]", inst, name, i)
+                                     for i in range(info.size)]
+        return inst
+
+    # ---- values ----
+    def assign_values(self) -> None:
+        for top in self.top.values():
+            inits = top.decl.inits
+            for inst in top.instances:
+                self._assign(inst)
+                for init in inits:
+                    self.apply_init(inst, init)
+
+    def _assign(self, inst: Instance) -> None:
+        for name, info in inst.type.all_members().items():
+            if isinstance(info, PropertyInfo):
+                ok, value = self._default(info)
+                inst.values[name] = value
+        for name, child in inst.children.items():
+            self._assign(child)
+            info = inst.type.member(name)
+            for init in info.inits:
+                self.apply_init(child, init)
+        for name, members in inst.groups.items():
+            info = inst.type.member(name)
+            for m in members:
+                self._assign(m)
+                for init in info.inits:
+                    self.apply_init(m, init)
+
+    def _default(self, prop: PropertyInfo) -> tuple[bool, InitialValue]:
+        key = id(prop)
+        if key not in self._defaults:
+            if prop.default_ast is None:
+                self._defaults[key] = (True, False if prop.is_bool else None)
+            else:
+                self._defaults[key] = self.value_for(prop, prop.default_ast)
+        return self._defaults[key]
+
+    def apply_init(self, inst: Instance, init: ast.Init) -> None:
+        target = self.init_target(inst, init.target)
+        if target is None:
+            return
+        owner, prop = target
+        ok, value = self.value_for(prop, init.value)
+        if ok:
+            owner.values[prop.name] = value
+
+    def init_target(self, inst: Instance, path: ast.Path) -> tuple[Instance, PropertyInfo] | None:
+        """Walk `path` from `inst` to a property; concrete indices."""
+        steps = [ast.Field(path.root_span, path.root), *path.selectors]
+        current: Instance | list[Instance] = inst
+        for i, sel in enumerate(steps):
+            last = i == len(steps) - 1
+            if isinstance(sel, ast.Index):
+                if not isinstance(current, list):
+                    self.sink.report("E0306", f"`{_prefix(path, i)}` is not a group", sel.span)
+                    return None
+                if sel.index >= len(current):
+                    self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
+                                     f"{len(current)}", sel.span,
+                                     help=f"indices run from 0 to {len(current) - 1}")
+                    return None
+                current = current[sel.index]
+                if last:
+                    break
+                continue
+            if isinstance(current, list):
+                self.sink.report("E0307", f"group `{_prefix(path, i)}` must be indexed", sel.span,
+                                 help=f"write `{_prefix(path, i)}[0]` for its first member")
+                return None
+            info = current.type.member(sel.name)
+            if info is None:
+                self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
+                                 sel.span, help=_member_help(current.type))
+                return None
+            if isinstance(info, PropertyInfo):
+                if not last:
+                    self.sink.report("E0308", f"`{sel.name}` is a property; its value has no "
+                                     "members to select", steps[i + 1].span)
+                    return None
+                return current, info
+            current = current.children[sel.name] if isinstance(info, SubObjectInfo) \
+                else current.groups[sel.name]
+        kind = "group" if isinstance(current, list) else "sub-object"
+        self.sink.report("E0401", f"cannot assign to {kind} `{path}`: the structure is fixed",
+                         path.span, help="assign to one of its properties instead")
+        return None
+
+    def value_for(self, prop: PropertyInfo, value: ast.Value) -> tuple[bool, InitialValue]:
+        """A constant value (in defaults and inits), type-checked against `prop`."""
+        if isinstance(value, ast.BoolLit):
+            if not prop.is_bool:
+                self.sink.report("E0301", f"`{prop.name}` holds a `{type_name(prop.value_type)}` "
+                                 f"reference, not a bool", value.span)
+                return False, None
+            return True, value.value
+        if isinstance(value, ast.NoneLit):
+            if prop.is_bool:
+                self.sink.report("E0303", f"`{prop.name}` is a bool and cannot be None", value.span,
+                                 help="use `True` or `False`")
+                return False, None
+            return True, None
+        inst = self.resolve_concrete(value, want="object")
+        if inst is None:
+            return False, None
+        if prop.is_bool:
+            self.sink.report("E0301", f"`{prop.name}` is a bool, but `{value}` is an object",
+                             value.span)
+            return False, None
+        if not inst.type.is_subtype_of(prop.value_type):
+            self.sink.report("E0302", f"`{value}` is a `{inst.type.name}`, but `{prop.name}` "
+                             f"holds a `{prop.value_type.name}`", value.span)
+            return False, None
+        return True, inst
+
+    def resolve_concrete(self, path: ast.Path, want: str) -> Instance | list[Instance] | None:
+        """Resolve a global path with concrete indices: to an instance, or to a group when
+        `want` is "object or group"."""
+        top = self.top.get(path.root)
+        if top is None:
+            help_ = f"`{path.root}` is a type; a value names an object" \
+                if path.root in self.table.types else _suggest(path.root, list(self.top))
+            self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span, help=help_)
+            return None
+        current: Instance | list[Instance] = top.instances if isinstance(top.decl, ast.GroupDecl) \
+            else top.instances[0]
+        for i, sel in enumerate(path.selectors):
+            if isinstance(sel, ast.Index):
+                if not isinstance(current, list):
+                    self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is not a group", sel.span)
+                    return None
+                if sel.index >= len(current):
+                    self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
+                                     f"{len(current)}", sel.span,
+                                     help=f"indices run from 0 to {len(current) - 1}")
+                    return None
+                current = current[sel.index]
+                continue
+            if isinstance(current, list):
+                self.sink.report("E0307", f"group `{_prefix(path, i + 1)}` must be indexed",
+                                 sel.span)
+                return None
+            info = current.type.member(sel.name)
+            if info is None:
+                self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
+                                 sel.span, help=_member_help(current.type))
+                return None
+            if isinstance(info, PropertyInfo):
+                self.sink.report("E0305", f"`{_prefix(path, i + 2)}` is a property, not an object",
+                                 sel.span, help="a value names an object, `True`, `False` or `None`")
+                return None
+            current = current.children[sel.name] if isinstance(info, SubObjectInfo) \
+                else current.groups[sel.name]
+        if isinstance(current, list) and want == "object":
+            self.sink.report("E0304", f"`{path}` is a group, not an object", path.span,
+                             help=f"name one member, e.g. `{path}[0]`")
+            return None
+        return current
+
+
+def _prefix(path: ast.Path, n_selectors_plus_root: int) -> str:
+    """The text of `path` up to (not including) step `n` of [root, *selectors]."""
+    sub = ast.Path(path.span, path.root, path.selectors[:max(0, n_selectors_plus_root - 1)])
+    return str(sub)
+
+
+def _member_help(t: TypeInfo) -> str | None:
+    names = sorted(t.all_members())
+    return f"`{t.name}` has: {', '.join(names)}" if names else f"`{t.name}` has no members"
+
+
+def _suggest(name: str, candidates: list[str]) -> str | None:
+    import difflib
+
+    close = difflib.get_close_matches(name, candidates, 1, 0.6)
+    return f"did you mean `{close[0]}`?" if close else None
+

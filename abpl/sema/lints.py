@@ -1,0 +1,63 @@
+"""Warnings: things that compile but probably do not do what the author meant."""
+
+from __future__ import annotations
+
+from abpl.diagnostics import DiagnosticSink
+from abpl.sema.model import ActionInfo, Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
+
+
+def lint(model: Model, sink: DiagnosticSink) -> None:
+    _never_applicable(model, sink)
+    _unused_actions(model, sink)
+    if not model.goals:
+        sink.report("W0003", "the program has no goal: every plan is empty", None,
+                    help="add `goal name() { condition; }`")
+
+
+def _never_applicable(model: Model, sink: DiagnosticSink) -> None:
+    for action in model.actions.values():
+        for p in action.params:
+            if p.count is None:
+                continue
+            available = len(model.instances_of(p.type))
+            if available < p.count:
+                sink.report("W0001", f"action `{action.name}` can never apply: parameter "
+                            f"`{p.name}` needs {p.count} distinct `{p.type.name}` objects, and "
+                            f"there {'is' if available == 1 else 'are'} {available}", p.span,
+                            notes=("the problem may then be unsolvable; the planner decides",))
+
+
+def _unused_actions(model: Model, sink: DiagnosticSink) -> None:
+    read: set[tuple[str, str]] = set()
+    for action in model.actions.values():
+        for c in action.pre:
+            read |= props_read(c)
+    for goal in model.goals.values():
+        for c in goal.conds:
+            read |= props_read(c)
+    for action in model.actions.values():
+        if not any(_prop_key(e.target) in read for e in action.post):
+            why = "it has no effects" if not action.post else \
+                "no goal or precondition reads what it changes"
+            sink.report("W0002", f"action `{action.name}` is never useful: {why}",
+                        action.span)
+
+
+def _prop_key(v: PropValue) -> tuple[str, str]:
+    return (v.prop.owner.name, v.prop.name)
+
+
+def props_read(c: TCond) -> set[tuple[str, str]]:
+    if isinstance(c, TCompare):
+        return {_prop_key(v) for v in (c.left, c.right) if isinstance(v, PropValue)}
+    if isinstance(c, TNot):
+        return props_read(c.operand)
+    if isinstance(c, (TAnd, TOr)):
+        out: set[tuple[str, str]] = set()
+        for o in c.operands:
+            out |= props_read(o)
+        return out
+    return set()
+
+
+__all__ = ["ActionInfo", "lint", "props_read"]

@@ -1,0 +1,185 @@
+"""Declaring types: names, inheritance, members, and containment checks."""
+
+from __future__ import annotations
+
+from abpl.diagnostics import DiagnosticSink, Label
+from abpl.sema.model import (BOOL, GroupInfo, PropertyInfo, SubObjectInfo, TypeInfo)
+from abpl.syntax import ast
+
+BUILTIN_BOOL = BOOL
+OBJECT = "Object"
+
+
+class TypeTable:
+    """All object types of a program, with `Object` at the root."""
+
+    def __init__(self, sink: DiagnosticSink) -> None:
+        self.sink = sink
+        self.object_type = TypeInfo(OBJECT, None, None)
+        self.types: dict[str, TypeInfo] = {OBJECT: self.object_type}
+        self._decls: dict[str, ast.TypeDecl] = {}
+        self.anonymous: list[tuple[TypeInfo, ast.ObjectDecl]] = []
+
+    # ---- pass 1: names ----
+    def declare(self, decls: list[ast.TypeDecl]) -> None:
+        for decl in decls:
+            if decl.name in (OBJECT, BUILTIN_BOOL):
+                self.sink.report("E0201", f"type `{decl.name}` is built in", decl.span)
+                continue
+            if decl.name in self.types:
+                first = self._decls[decl.name]
+                self.sink.report("E0201", f"type `{decl.name}` is defined twice", decl.span,
+                                 labels=(Label(first.span, "first defined here"),))
+                continue
+            self.types[decl.name] = TypeInfo(decl.name, self.object_type, decl.span)
+            self._decls[decl.name] = decl
+
+    # ---- pass 2: parents ----
+    def link_parents(self) -> None:
+        for name, decl in self._decls.items():
+            if decl.parent is None:
+                continue
+            if decl.parent == BUILTIN_BOOL:
+                self.sink.report("E0604", f"type `{name}` cannot extend `bool`", decl.parent_span,
+                                 help="a type extends `Object` or another declared type")
+                continue
+            parent = self.types.get(decl.parent)
+            if parent is None:
+                self.sink.report("E0101", f"undefined type `{decl.parent}`", decl.parent_span,
+                                 help=self._suggest(decl.parent))
+                continue
+            self.types[name].parent = parent
+        self._break_cycles()
+
+    def _break_cycles(self) -> None:
+        reported: set[str] = set()
+        for name in self._decls:
+            chain: list[str] = []
+            t = self.types[name]
+            while t is not None and t.name not in chain:
+                chain.append(t.name)
+                t = t.parent
+            if t is None or t.name in reported:
+                continue
+            cycle = chain[chain.index(t.name):]
+            reported.update(cycle)
+            first = self._decls[cycle[0]]
+            shown = " -> ".join(cycle + [cycle[0]])
+            self.sink.report("E0602", f"inheritance cycle: {shown}", first.parent_span or first.span)
+            for n in cycle:  # cut the cycle so later passes terminate
+                self.types[n].parent = self.object_type
+
+    # ---- pass 3: members ----
+    def fill_members(self) -> None:
+        for name, decl in self._decls.items():
+            self.add_members(self.types[name], decl.members)
+        self._check_inherited()
+
+    def add_members(self, owner: TypeInfo, members: tuple) -> None:
+        seen: dict[str, ast.Node] = {}
+        for m in members:
+            if m.name in seen:
+                self.sink.report("E0203", f"member `{m.name}` is declared twice in `{owner.name}`",
+                                 m.span, labels=(Label(seen[m.name].span, "first declared here"),))
+                continue
+            seen[m.name] = m
+            info = self.member_info(owner, m)
+            if info is not None:
+                owner.members[m.name] = info
+
+    def member_info(self, owner: TypeInfo, m: ast.Node):
+        if isinstance(m, ast.PropertyDecl):
+            vt = self.value_type(m.type_name, m.type_span)
+            return PropertyInfo(m.name, owner, vt, m.span, m.default) if vt is not None else None
+        if isinstance(m, ast.GroupDecl):
+            t = self.object_type_named(m.type_name, m.type_span)
+            if m.size < 1:
+                self.sink.report("E0502", f"group `{m.name}` has size {m.size}", m.size_span,
+                                 help="a group has at least one member")
+                return None
+            return GroupInfo(m.name, owner, t, m.size, m.span, m.inits) if t else None
+        if isinstance(m, ast.ObjectDecl):
+            t = self.object_decl_type(m, f"{owner.name}.{m.name}")
+            return SubObjectInfo(m.name, owner, t, m.span, m.inits) if t else None
+        return None
+
+    def object_decl_type(self, decl: ast.ObjectDecl, anon_name: str) -> TypeInfo | None:
+        if decl.members is None:
+            return self.object_type_named(decl.type_name, decl.type_span)
+        anon = TypeInfo(anon_name, self.object_type, decl.span, anonymous=True)
+        self.add_members(anon, decl.members)
+        self.anonymous.append((anon, decl))
+        return anon
+
+    def _check_inherited(self) -> None:
+        for t in self.types.values():
+            if t.parent is None:
+                continue
+            inherited = t.parent.all_members()
+            for name, info in t.members.items():
+                if name in inherited:
+                    self.sink.report("E0207", f"`{t.name}.{name}` redefines a member inherited "
+                                     f"from `{inherited[name].owner.name}`", info.span,
+                                     labels=(Label(inherited[name].span, "inherited from here"),))
+
+    # ---- lookups ----
+    def value_type(self, name: str, span) -> str | TypeInfo | None:
+        if name == BUILTIN_BOOL:
+            return BOOL
+        t = self.types.get(name)
+        if t is None:
+            self.sink.report("E0101", f"undefined type `{name}`", span, help=self._suggest(name))
+        return t
+
+    def object_type_named(self, name: str, span, code: str = "E0101") -> TypeInfo | None:
+        if name == BUILTIN_BOOL:
+            self.sink.report("E0605", "`bool` is not an object type", span,
+                             help="objects, groups and parameters have an object type")
+            return None
+        t = self.types.get(name)
+        if t is None:
+            self.sink.report(code, f"undefined type `{name}`", span, help=self._suggest(name))
+        return t
+
+    def _suggest(self, name: str) -> str | None:
+        import difflib
+
+        close = difflib.get_close_matches(name, [n for n in self.types] + [BUILTIN_BOOL], 1, 0.6)
+        return f"did you mean `{close[0]}`?" if close else None
+
+    # ---- containment ----
+    def check_containment(self) -> set[str]:
+        """Report types that contain themselves through sub-objects or groups.
+
+        Returns the names of the types on a cycle, which must not be instantiated.
+        """
+        on_cycle: set[str] = set()
+        state: dict[int, int] = {}  # id -> 1 visiting, 2 done
+        all_types = list(self.types.values()) + [a for a, _ in self.anonymous]
+
+        def parts(t: TypeInfo):
+            for info in t.all_members().values():
+                if isinstance(info, (SubObjectInfo, GroupInfo)):
+                    yield info
+
+        def visit(t: TypeInfo, stack: list[tuple[TypeInfo, object]]) -> None:
+            state[id(t)] = 1
+            for info in parts(t):
+                child = info.type
+                if state.get(id(child)) == 1:
+                    names = [s.name for s, _ in stack] + [t.name]
+                    start = next((i for i, n in enumerate(names) if n == child.name), 0)
+                    cycle = names[start:] + [child.name]
+                    if not on_cycle.intersection(cycle):
+                        self.sink.report("E0601", "recursive containment: " + " contains ".join(
+                            f"`{n}`" for n in cycle), info.span,
+                            help="an object cannot contain itself; use a property to refer to it")
+                    on_cycle.update(cycle)
+                elif state.get(id(child)) is None:
+                    visit(child, stack + [(t, info)])
+            state[id(t)] = 2
+
+        for t in all_types:
+            if state.get(id(t)) is None:
+                visit(t, [])
+        return on_cycle

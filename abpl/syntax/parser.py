@@ -1,0 +1,315 @@
+"""Parsing ABPL text into the AST. No lark object escapes this module."""
+
+from __future__ import annotations
+
+from lark import Lark, Token, Transformer, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from abpl.diagnostics import DiagnosticSink, SourceFile, Span
+from abpl.syntax import ast
+from abpl.syntax.grammar_file import grammar_path
+
+MAX_INT = 100_000  # group sizes and indices beyond this are surely mistakes
+
+_TOKEN_NAMES = {
+    "SEMICOLON": "`;`", "LBRACE": "`{`", "RBRACE": "`}`", "LPAR": "`(`", "RPAR": "`)`",
+    "LSQB": "`[`", "RSQB": "`]`", "COMMA": "`,`", "DOT": "`.`", "COLON": "`:`", "EQUAL": "`=`",
+    "EQ": "`==`", "NE": "`!=`", "BANG": "`!`", "NAME": "a name", "INT": "an integer",
+    "STRING": "a string", "TRUE": "`True`", "FALSE": "`False`", "NONE": "`None`",
+    "$END": "end of input", "__ANON_0": "`||`", "__ANON_1": "`&&`",
+}
+
+
+class Parser:
+    """Owns the compiled LALR tables; one per process is enough (see `default_parser`)."""
+
+    def __init__(self) -> None:
+        self._comments: list[Token] = []
+        self._lark = Lark(
+            grammar_path().read_text(encoding="utf-8"),
+            parser="lalr",
+            start=["program", "recipe"],
+            propagate_positions=True,
+            maybe_placeholders=True,
+            cache=False,
+            lexer_callbacks={"LINE_COMMENT": self._comments.append,
+                             "BLOCK_COMMENT": self._comments.append},
+        )
+
+    def parse_program(self, source: SourceFile, sink: DiagnosticSink) -> ast.Program | None:
+        return self._parse(source, sink, "program")
+
+    def parse_recipe(self, source: SourceFile, sink: DiagnosticSink) -> ast.Recipe | None:
+        return self._parse(source, sink, "recipe")
+
+    def _parse(self, source: SourceFile, sink: DiagnosticSink, start: str):
+        sink.add_source(source)
+        self._comments.clear()
+        try:
+            tree = self._lark.parse(source.text, start=start)
+        except UnexpectedInput as err:
+            _report_syntax_error(err, source, sink)
+            return None
+        comments = tuple(ast.Comment(str(t), _token_span(source.name, t)) for t in self._comments)
+        builder = _AstBuilder(source.name, sink)
+        node = builder.transform(tree)
+        if builder.failed:
+            return None
+        return ast.Program(node.span, node.items, comments) if start == "program" else \
+            ast.Recipe(node.span, node.steps, comments)
+
+
+_default: list[Parser] = []
+
+
+def default_parser() -> Parser:
+    """The process-wide parser, built on first use (building the tables costs ~50 ms)."""
+    if not _default:
+        _default.append(Parser())
+    return _default[0]
+
+
+def parse_program(source: SourceFile, sink: DiagnosticSink) -> ast.Program | None:
+    return default_parser().parse_program(source, sink)
+
+
+def parse_recipe(source: SourceFile, sink: DiagnosticSink) -> ast.Recipe | None:
+    return default_parser().parse_recipe(source, sink)
+
+
+# ---- syntax errors ----
+
+
+def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: DiagnosticSink) -> None:
+    text = source.text
+    if isinstance(err, UnexpectedCharacters):
+        line, col = err.line, err.column
+        if text.startswith("/*", err.pos_in_stream):
+            sink.report("E0004", "unterminated block comment", _point(source.name, line, col, 2),
+                        help="close the comment with `*/`")
+            return
+        char = text[err.pos_in_stream] if err.pos_in_stream < len(text) else ""
+        if char == '"':
+            sink.report("E0003", "unterminated string", _point(source.name, line, col, 1),
+                        help='a string ends with `"` on the same line')
+            return
+        sink.report("E0003", f"invalid character {char!r}", _point(source.name, line, col, 1),
+                    help=_expected_help(err.allowed) if err.allowed else None)
+        return
+    if isinstance(err, UnexpectedEOF) or (isinstance(err, UnexpectedToken) and err.token.type == "$END"):
+        line, col = _end_position(text)
+        expected = getattr(err, "expected", None) or getattr(err, "accepts", None) or ()
+        sink.report("E0002", "unexpected end of input", _point(source.name, line, col, 1),
+                    help=_expected_help(expected))
+        return
+    if isinstance(err, UnexpectedToken):
+        tok = err.token
+        expected = err.accepts or err.expected
+        sink.report("E0001", f"unexpected {_describe_token(tok)}",
+                    _token_span(source.name, tok), help=_expected_help(expected))
+        return
+    sink.report("E0001", "syntax error", _point(source.name, err.line, err.column, 1))
+
+
+def _describe_token(tok: Token) -> str:
+    if tok.type == "NAME":
+        return f"name `{tok}`"
+    if tok.type == "INT":
+        return f"integer `{tok}`"
+    return f"`{tok}`"
+
+
+def _expected_help(expected) -> str | None:
+    names = sorted({_TOKEN_NAMES.get(t, f"`{t.lower()}`" if t.isalpha() else t) for t in expected
+                    if not t.startswith("__")} | {_TOKEN_NAMES[t] for t in expected if t in _TOKEN_NAMES})
+    if not names:
+        return None
+    if len(names) > 8:
+        names = names[:8] + ["..."]
+    return "expected " + ", ".join(names)
+
+
+def _end_position(text: str) -> tuple[int, int]:
+    lines = text.splitlines() or [""]
+    if text.endswith("\n"):
+        lines.append("")
+    # point at the last non-blank character, where the reader's eye is
+    for i in range(len(lines) - 1, -1, -1):
+        if lines[i].strip():
+            return i + 1, len(lines[i].rstrip()) + 1
+    return 1, 1
+
+
+def _point(file: str, line: int, col: int, width: int) -> Span:
+    return Span(file, line, col, line, col + width)
+
+
+def _token_span(file: str, tok: Token) -> Span:
+    end_line = tok.end_line or tok.line
+    end_col = tok.end_column or (tok.column + len(tok))
+    return Span(file, tok.line, tok.column, end_line, end_col)
+
+
+# ---- parse tree -> AST ----
+
+
+@v_args(meta=True)
+class _AstBuilder(Transformer):
+    def __init__(self, file: str, sink: DiagnosticSink) -> None:
+        super().__init__()
+        self.file = file
+        self.sink = sink
+        self.failed = False
+
+    def _span(self, meta) -> Span:
+        if getattr(meta, "empty", True):
+            return Span(self.file, 1, 1, 1, 1)
+        return Span(self.file, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _tspan(self, tok: Token) -> Span:
+        return _token_span(self.file, tok)
+
+    def _int(self, tok: Token) -> int:
+        value = int(tok)
+        if value > MAX_INT:
+            self.sink.report("E0005", f"integer {tok} is larger than {MAX_INT}", self._tspan(tok))
+            self.failed = True
+            return MAX_INT
+        return value
+
+    # paths and values
+    def path(self, meta, children):
+        root, *selectors = children
+        return ast.Path(self._span(meta), str(root), tuple(selectors))
+
+    def field(self, meta, children):
+        return ast.Field(self._span(meta), str(children[0]))
+
+    def index(self, meta, children):
+        return ast.Index(self._span(meta), self._int(children[0]))
+
+    def true(self, meta, children):
+        return ast.BoolLit(self._span(meta), True)
+
+    def false(self, meta, children):
+        return ast.BoolLit(self._span(meta), False)
+
+    def none(self, meta, children):
+        return ast.NoneLit(self._span(meta))
+
+    # conditions
+    def compare(self, meta, children):
+        left, op, right = children
+        return ast.Compare(self._span(meta), left, str(op), right)
+
+    def truth(self, meta, children):
+        return ast.Truth(self._span(meta), children[0])
+
+    def not_(self, meta, children):
+        return ast.Not(self._span(meta), children[0])
+
+    def and_(self, meta, children):
+        return children[0] if len(children) == 1 else ast.And(self._span(meta), tuple(children))
+
+    def or_(self, meta, children):
+        return children[0] if len(children) == 1 else ast.Or(self._span(meta), tuple(children))
+
+    # statements
+    def assign_stmt(self, meta, children):
+        return ast.Assign(self._span(meta), children[0], children[1])
+
+    def cond_stmt(self, meta, children):
+        return ast.CondStmt(self._span(meta), children[0])
+
+    def init(self, meta, children):
+        return ast.Init(self._span(meta), children[0], children[1])
+
+    def init_block(self, meta, children):
+        return tuple(children)
+
+    # declarations
+    def import_decl(self, meta, children):
+        tok = children[0]
+        is_file = tok.type == "STRING"
+        target = str(tok)[1:-1] if is_file else str(tok)
+        return ast.ImportDecl(self._span(meta), target, is_file)
+
+    def type_decl(self, meta, children):
+        name, parent, *members = children
+        return ast.TypeDecl(self._span(meta), str(name), str(parent) if parent else None,
+                            self._tspan(parent) if parent else None, tuple(members))
+
+    def property_decl(self, meta, children):
+        type_tok, name, default = children
+        return ast.PropertyDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
+                                default)
+
+    def typed_object(self, meta, children):
+        name, type_tok, inits = children[0], children[1], children[2]
+        return ast.ObjectDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
+                              inits, None)
+
+    def inline_object(self, meta, children):
+        name, *members = [c for c in children if c is not None]
+        return ast.ObjectDecl(self._span(meta), str(name), None, None, (), tuple(members))
+
+    def group_decl(self, meta, children):
+        name, type_tok, size_tok, inits = children[0], children[1], children[2], children[3]
+        return ast.GroupDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
+                             self._int(size_tok), self._tspan(size_tok), inits)
+
+    def param(self, meta, children):
+        name, type_tok, count = children
+        return ast.Param(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
+                         self._int(count) if count is not None else None,
+                         self._tspan(count) if count is not None else None)
+
+    def params(self, meta, children):
+        return tuple(children)
+
+    def pre_block(self, meta, children):
+        return ("pre", self._span(meta), tuple(children))
+
+    def post_block(self, meta, children):
+        return ("post", self._span(meta), tuple(children))
+
+    def action_decl(self, meta, children):
+        name, params, *parts = children
+        pre: tuple = ()
+        post: tuple = ()
+        pre_span = post_span = None
+        for kind, span, stmts in parts:
+            if kind == "pre":
+                if pre_span is not None:
+                    self.sink.report("E0404", "an action has at most one `pre` block", span)
+                pre, pre_span = pre + stmts, pre_span or span
+            else:
+                if post_span is not None:
+                    self.sink.report("E0404", "an action has at most one `post` block", span)
+                post, post_span = post + stmts, post_span or span
+        return ast.ActionDecl(self._span(meta), str(name), params or (), pre, post, pre_span,
+                              post_span, pre_span is not None, post_span is not None)
+
+    def goal_decl(self, meta, children):
+        name, params, *body = children
+        return ast.GoalDecl(self._span(meta), str(name), params or (), tuple(body))
+
+    def program(self, meta, children):
+        return ast.Program(self._span(meta), tuple(children))
+
+    # recipes
+    def args(self, meta, children):
+        return tuple(children)
+
+    def binding(self, meta, children):
+        return ast.Binding(self._span(meta), children[0], children[1])
+
+    def where_clause(self, meta, children):
+        return tuple(children)
+
+    def step(self, meta, children):
+        name, args, bindings = children
+        return ast.Step(self._span(meta), str(name), args or (), bindings or ())
+
+    def recipe(self, meta, children):
+        return ast.Recipe(self._span(meta), tuple(children))
