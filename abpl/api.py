@@ -42,7 +42,7 @@ def check_text(text: str, filename: str = "<input>", base_dir: Path | None = Non
     """Parse and check ABPL source; imports resolve relative to `base_dir`."""
     sink = sink or DiagnosticSink()
     items = load_program(SourceFile(filename, text), sink, base_dir)
-    model = check_items(items, sink) if items is not None else None
+    model = check_items(items, sink, filename) if items is not None else None
     return CheckResult(model if not sink.has_errors else None, sink)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from abpl.diagnostics import DiagnosticSink, Label
+from abpl.diagnostics import DiagnosticSink, Label, Span
 from abpl.sema.bodies import BodyChecker
 from abpl.sema.instances import Instantiator
 from abpl.sema.lints import lint
@@ -11,8 +11,11 @@ from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
 
-def check_items(items: list[ast.Item], sink: DiagnosticSink) -> Model | None:
-    """Check a program (imports already expanded). Returns None when there are errors."""
+def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> Model | None:
+    """Check a program (imports already expanded). Returns None when there are errors.
+
+    `root_file` names the file checked, for diagnostics about the program as a whole.
+    """
     table = TypeTable(sink)
     table.declare([i for i in items if isinstance(i, ast.TypeDecl)])
     table.link_parents()
@@ -56,5 +59,5 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink) -> Model | None:
         top_order=list(inst.top),
         by_path=dict(inst.by_path),
     )
-    lint(model, sink)
+    lint(model, sink, Span(root_file, 1, 1, 1, 2))
     return model

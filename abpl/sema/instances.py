@@ -145,8 +145,9 @@ class Instantiator:
                                      "members to select", steps[i + 1].span)
                     return None
                 return current, info
-            current = current.children[sel.name] if isinstance(info, SubObjectInfo) \
-                else current.groups[sel.name]
+            current = _part(current, sel.name, info)
+            if current is None:  # a type on a containment cycle (E0601) has no parts
+                return None
         kind = "group" if isinstance(current, list) else "sub-object"
         self.sink.report("E0401", f"cannot assign to {kind} `{path}`: the structure is fixed",
                          path.span, help="assign to one of its properties instead")
@@ -215,13 +216,19 @@ class Instantiator:
                 self.sink.report("E0305", f"`{_prefix(path, i + 2)}` is a property, not an object",
                                  sel.span, help="a value names an object, `True`, `False` or `None`")
                 return None
-            current = current.children[sel.name] if isinstance(info, SubObjectInfo) \
-                else current.groups[sel.name]
+            current = _part(current, sel.name, info)
+            if current is None:  # a type on a containment cycle (E0601) has no parts
+                return None
         if isinstance(current, list) and want == "object":
             self.sink.report("E0304", f"`{path}` is a group, not an object", path.span,
                              help=f"name one member, e.g. `{path}[0]`")
             return None
         return current
+
+
+def _part(inst: Instance, name: str, info) -> Instance | list[Instance] | None:
+    parts = inst.children if isinstance(info, SubObjectInfo) else inst.groups
+    return parts.get(name)
 
 
 def _prefix(path: ast.Path, n_selectors_plus_root: int) -> str:

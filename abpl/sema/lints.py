@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from abpl.diagnostics import DiagnosticSink
-from abpl.sema.model import ActionInfo, Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
+from abpl.diagnostics import DiagnosticSink, Span
+from abpl.sema.model import Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
 
 
-def lint(model: Model, sink: DiagnosticSink) -> None:
+def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
     _never_applicable(model, sink)
     _unused_actions(model, sink)
     if not model.goals:
-        sink.report("W0003", "the program has no goal: every plan is empty", None,
+        sink.report("W0003", "the program has no goal: every plan is empty", root,
                     help="add `goal name() { condition; }`")
 
 
@@ -59,5 +59,3 @@ def props_read(c: TCond) -> set[tuple[str, str]]:
         return out
     return set()
 
-
-__all__ = ["ActionInfo", "lint", "props_read"]

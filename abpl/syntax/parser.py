@@ -183,7 +183,7 @@ class _AstBuilder(Transformer):
         return ast.Path(self._span(meta), str(root), tuple(selectors))
 
     def field(self, meta, children):
-        return ast.Field(self._span(meta), str(children[0]))
+        return ast.Field(self._tspan(children[0]), str(children[0]))
 
     def index(self, meta, children):
         return ast.Index(self._span(meta), self._int(children[0]))
@@ -313,3 +313,12 @@ class _AstBuilder(Transformer):
 
     def recipe(self, meta, children):
         return ast.Recipe(self._span(meta), tuple(children))
+
+
+def first_word(text: str) -> str | None:
+    """The first token of `text` after comments, without parsing (recipe or program?)."""
+    import re
+
+    stripped = re.sub(r"//[^\n]*|/\*(.|\n)*?\*/", " ", text)
+    match = re.search(r"[A-Za-z_][A-Za-z0-9_]*", stripped)
+    return match.group(0) if match else None

@@ -1,0 +1,3 @@
+from abpl.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""IkeaBot: automated furniture assembly (ICRA 2013) reimplemented."""
