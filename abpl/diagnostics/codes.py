@@ -80,6 +80,8 @@ CODES: dict[str, Code] = _codes(
     ("E0701", "wrong number of step arguments"),
     ("E0702", "step argument of the wrong kind"),
     ("E0703", "invalid binding"),
+    # lowering
+    ("E0801", "cannot lower"),
     # warnings
     ("W0001", "action can never apply"),
     ("W0002", "unused action"),

@@ -16,10 +16,12 @@ def render_text(diag: Diagnostic, sources: dict[str, SourceFile], colour: bool =
     c = _COLOURS if colour else {k: "" for k in _COLOURS}
     sev = diag.severity.value
     lines = [f"{c[sev]}{sev}[{diag.code}]{c['reset']}{c['bold']}: {diag.message}{c['reset']}"]
+    spans = ([diag.span] if diag.span is not None else []) + [lbl.span for lbl in diag.labels]
+    width = max((len(str(sp.line)) for sp in spans), default=1)
     if diag.span is not None:
-        lines += _snippet(diag.span, sources, c, primary=True)
+        lines += _snippet(diag.span, sources, c, width, primary=True)
     for label in diag.labels:
-        lines += _snippet(label.span, sources, c, primary=False, message=label.message)
+        lines += _snippet(label.span, sources, c, width, primary=False, message=label.message)
     for note in diag.notes:
         lines.append(f"  = note: {note}")
     if diag.help:
@@ -27,9 +29,9 @@ def render_text(diag: Diagnostic, sources: dict[str, SourceFile], colour: bool =
     return "\n".join(lines)
 
 
-def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], *, primary: bool,
-             message: str = "") -> list[str]:
-    gutter = " " * len(str(span.line))
+def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], gutter_width: int,
+             *, primary: bool, message: str = "") -> list[str]:
+    gutter = " " * gutter_width
     out = [f"{gutter}{c['arrow']}-->{c['reset']} {span}"]
     source = sources.get(span.file)
     text = source.line_text(span.line) if source else ""
@@ -39,9 +41,10 @@ def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], *, p
                 len(text) - span.column + 1)
     mark = ("^" if primary else "-") * width
     out.append(f"{gutter} {c['arrow']}|{c['reset']}")
-    out.append(f"{c['arrow']}{span.line} |{c['reset']} {text}")
+    out.append(f"{c['arrow']}{span.line:>{gutter_width}} |{c['reset']} {text}")
     tail = f" {message}" if message else ""
-    out.append(f"{gutter} {c['arrow']}|{c['reset']} {' ' * (span.column - 1)}{mark}{tail}")
+    pad = "".join("\t" if ch == "\t" else " " for ch in text[:span.column - 1])  # tabs align
+    out.append(f"{gutter} {c['arrow']}|{c['reset']} {pad}{mark}{tail}")
     return out
 
 

@@ -128,16 +128,13 @@ class _Formatter:
         if not body and not inner_comments:
             self._line(f"{head}{sep}{{}}", depth, span)
             return
-        self._line(f"{head} {{", depth, span, src_line=_first_line(body, span))
+        self._line(f"{head} {{", depth, span, src_line=span.line)
         for child in body:
             emit(child, depth + 1)
         self._close(depth, span)
 
     def _action(self, a: ast.ActionDecl, depth: int) -> None:
-        parts = [sp for sp in (a.pre_span, a.post_span) if sp is not None]
-        first = min((sp.line for sp in parts), default=a.span.end_line)
-        self._line(f"action {a.name}({_params(a.params)}) {{", depth, a.span,
-                   src_line=min(first, a.span.line) if first == a.span.line else a.span.line)
+        self._line(f"action {a.name}({_params(a.params)}) {{", depth, a.span, src_line=a.span.line)
         for kind, present, stmts, span in (("pre", a.has_pre, a.pre, a.pre_span),
                                            ("post", a.has_post, a.post, a.post_span)):
             if present:
@@ -187,11 +184,6 @@ def cond_text(c: ast.Cond, parent_prec: int = 0) -> str:
     text = op.join(cond_text(o, prec) for o in c.operands)
     # `(a || b) || c` keeps its parentheses so that formatting never changes the tree
     return f"({text})" if prec <= parent_prec else text
-
-
-def _first_line(body, span: Span) -> int:
-    """The source line a block header's trailing comment is on: the header's own line."""
-    return span.line
 
 
 def _blank_lines(text: str) -> set[int]:

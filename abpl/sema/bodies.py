@@ -34,12 +34,14 @@ class BodyChecker:
         self.inst = inst
         self.sink = sink
         self.params: dict[str, ParamInfo] = {}
+        self.broken: set[str] = set()  # parameters already reported: their uses stay quiet
 
     # ---- declarations ----
     def params_of(self, decls: tuple[ast.Param, ...]) -> list[ParamInfo] | None:
         out: list[ParamInfo] = []
         seen: dict[str, ast.Param] = {}
         ok = True
+        self.broken = set()
         for p in decls:
             if p.name in seen:
                 self.sink.report("E0205", f"parameter `{p.name}` is declared twice", p.span,
@@ -50,26 +52,27 @@ class BodyChecker:
             if p.type_name == BOOL:
                 self.sink.report("E0104", "a parameter has an object type, not `bool`", p.type_span)
                 ok = False
+                self.broken.add(p.name)
                 continue
             t = self.table.types.get(p.type_name)
             if t is None:
                 self.sink.report("E0104", f"undefined parameter type `{p.type_name}`",
                                  p.type_span, help=self.table._suggest(p.type_name))
                 ok = False
+                self.broken.add(p.name)
                 continue
             if p.count is not None and p.count < 1:
                 self.sink.report("E0502", f"group parameter `{p.name}` has size {p.count}",
                                  p.count_span, help="a group parameter has at least one member")
                 ok = False
+                self.broken.add(p.name)
                 continue
             out.append(ParamInfo(p.name, t, p.count, p.span))
+        self.params = {p.name: p for p in out}  # the good ones, so their uses still check
         return out if ok else None
 
     def action(self, decl: ast.ActionDecl) -> ActionInfo | None:
         params = self.params_of(decl.params)
-        self.params = {p.name: p for p in params or []}
-        if params is None:
-            self.params = {}
         pre = self.conditions(decl.pre, "pre")
         post = self.effects(decl.post)
         if params is None or pre is None or post is None:
@@ -78,7 +81,6 @@ class BodyChecker:
 
     def goal(self, decl: ast.GoalDecl) -> GoalInfo | None:
         params = self.params_of(decl.params)
-        self.params = {p.name: p for p in params or []}
         conds = self.conditions(decl.body, "goal")
         if params is None or conds is None:
             return None
@@ -237,6 +239,10 @@ class BodyChecker:
         if current is None:
             return None
         for i, sel in enumerate(path.selectors):
+            if isinstance(current, PropValue) and isinstance(sel, ast.Index):
+                self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is a property, not a group",
+                                 sel.span)
+                return None
             if isinstance(current, PropValue):
                 self.sink.report("E0308", f"`{_prefix(path, i + 1)}` is a property; its value has "
                                  "no members to select", sel.span)
@@ -279,6 +285,8 @@ class BodyChecker:
         return ObjValue(Member(g.base, g.name, index, g.type, g.size))
 
     def _root(self, path: ast.Path):
+        if path.root in self.broken and path.root not in self.params:
+            return None
         p = self.params.get(path.root)
         if p is not None:
             if p.count is None:
@@ -289,11 +297,12 @@ class BodyChecker:
             if isinstance(top.decl, ast.GroupDecl):
                 return _GroupRef(None, path.root, top.type, len(top.instances))
             return ObjValue(Const(top.instances[0], path.root))
-        if path.root in self.table.types:
-            help_ = f"`{path.root}` is a type; name a parameter or an object"
-        else:
-            help_ = _suggest(path.root, list(self.params) + list(self.inst.top))
-        self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span, help=help_)
+        if path.root in self.table.types or path.root == BOOL:
+            self.sink.report("E0309", f"`{path.root}` is a type, not a value", path.root_span,
+                             help="name a parameter or an object of that type")
+            return None
+        self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span,
+                         help=_suggest(path.root, list(self.params) + list(self.inst.top)))
         return None
 
 

@@ -141,8 +141,13 @@ class Instantiator:
                 return None
             if isinstance(info, PropertyInfo):
                 if not last:
-                    self.sink.report("E0308", f"`{sel.name}` is a property; its value has no "
-                                     "members to select", steps[i + 1].span)
+                    nxt = steps[i + 1]
+                    if isinstance(nxt, ast.Index):
+                        self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is a property, not "
+                                         "a group", nxt.span)
+                    else:
+                        self.sink.report("E0308", f"`{_prefix(path, i + 1)}` is a property; its "
+                                         "value has no members to select", nxt.span)
                     return None
                 return current, info
             current = _part(current, sel.name, info)
@@ -185,9 +190,13 @@ class Instantiator:
         `want` is "object or group"."""
         top = self.top.get(path.root)
         if top is None:
-            help_ = f"`{path.root}` is a type; a value names an object" \
-                if path.root in self.table.types else _suggest(path.root, list(self.top))
-            self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span, help=help_)
+            if path.root in self.table.types or path.root == "bool":
+                self.sink.report("E0309", f"`{path.root}` is a type, not a value",
+                                 path.root_span, help="a value names an object, `True`, "
+                                 "`False` or `None`")
+                return None
+            self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span,
+                             help=_suggest(path.root, list(self.top)))
             return None
         current: Instance | list[Instance] = top.instances if isinstance(top.decl, ast.GroupDecl) \
             else top.instances[0]

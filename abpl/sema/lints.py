@@ -28,17 +28,30 @@ def _never_applicable(model: Model, sink: DiagnosticSink) -> None:
 
 
 def _unused_actions(model: Model, sink: DiagnosticSink) -> None:
-    read: set[tuple[str, str]] = set()
-    for action in model.actions.values():
-        for c in action.pre:
-            read |= props_read(c)
+    """An action is useful when it changes a property that matters: one a goal reads, or one
+    the precondition of a useful action reads (a fixpoint, working back from the goals)."""
+    if not model.goals:
+        return  # W0003 says it; every action would be flagged otherwise
+    relevant: set[tuple[str, str]] = set()
     for goal in model.goals.values():
         for c in goal.conds:
-            read |= props_read(c)
+            relevant |= props_read(c)
+    useful: set[str] = set()
+    changed = True
+    while changed:
+        changed = False
+        for action in model.actions.values():
+            if action.name in useful or not any(_prop_key(e.target) in relevant
+                                                for e in action.post):
+                continue
+            useful.add(action.name)
+            for c in action.pre:
+                relevant |= props_read(c)
+            changed = True
     for action in model.actions.values():
-        if not any(_prop_key(e.target) in read for e in action.post):
+        if action.name not in useful:
             why = "it has no effects" if not action.post else \
-                "no goal or precondition reads what it changes"
+                "it changes nothing that a goal needs, directly or through other actions"
             sink.report("W0002", f"action `{action.name}` is never useful: {why}",
                         action.span)
 

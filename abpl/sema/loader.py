@@ -21,6 +21,9 @@ def load_program(source: SourceFile, sink: DiagnosticSink, base_dir: Path | None
     if program is None:
         return None
     seen: set[Path] = set()
+    root = Path(source.name)
+    if root.is_file():  # a file importing the file that imports it is not read twice
+        seen.add(root.resolve())
     items: list[ast.Item] = []
     _expand(program, base_dir or Path.cwd(), sink, seen, items)
     return items
@@ -35,9 +38,11 @@ def _expand(program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: se
         path = _resolve(item, base_dir)
         if path is None or not path.is_file():
             where = "the standard library" if not item.is_file else str(base_dir)
-            available = ", ".join(sorted(p.stem for p in stdlib_dir().glob("*.abpl")))
+            lib = _stdlib()
+            available = ", ".join(sorted(p.stem for p in lib.glob("*.abpl"))) if lib else ""
             sink.report("E0603", f"cannot find import `{item.target}` in {where}", item.span,
-                        help=f"standard library modules: {available}" if not item.is_file
+                        help=(f"standard library modules: {available}" if available else
+                              "the standard library is empty") if not item.is_file
                         else "a file import is relative to the importing file")
             continue
         resolved = path.resolve()
@@ -57,6 +62,14 @@ def _expand(program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: se
 def _resolve(item: ast.ImportDecl, base_dir: Path) -> Path | None:
     if item.is_file:
         return base_dir / item.target
-    if not item.target.isidentifier():
+    lib = _stdlib()
+    if lib is None or not item.target.isidentifier():
         return None
-    return stdlib_dir() / f"{item.target}.abpl"
+    return lib / f"{item.target}.abpl"
+
+
+def _stdlib() -> Path | None:
+    try:
+        return stdlib_dir()
+    except FileNotFoundError:  # e.g. a checkout before any module was added
+        return None

@@ -2,6 +2,13 @@
 
 from __future__ import annotations
 
+import hashlib
+import os
+import pickle
+import sys
+from pathlib import Path
+
+import lark
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
@@ -20,21 +27,38 @@ _TOKEN_NAMES = {
 }
 
 
+# Keywords cannot be names. The contextual LALR lexer would accept most of them where a
+# name is expected, so they are rejected after lexing, with a message that says why.
+RESERVED = frozenset({"action", "goal", "group", "import", "object", "post", "pre", "property",
+                      "step", "type", "where", "True", "False", "None"})
+
+
 class Parser:
     """Owns the compiled LALR tables; one per process is enough (see `default_parser`)."""
 
-    def __init__(self) -> None:
+    def __init__(self, cache_dir: Path | None = None) -> None:
         self._comments: list[Token] = []
-        self._lark = Lark(
-            grammar_path().read_text(encoding="utf-8"),
+        self._reserved: list[Token] = []
+        text = grammar_path().read_text(encoding="utf-8")
+        options = dict(
             parser="lalr",
             start=["program", "recipe"],
             propagate_positions=True,
             maybe_placeholders=True,
-            cache=False,
             lexer_callbacks={"LINE_COMMENT": self._comments.append,
-                             "BLOCK_COMMENT": self._comments.append},
+                             "BLOCK_COMMENT": self._comments.append,
+                             "NAME": self._check_name},
         )
+        cache = _cache_file(text, cache_dir)
+        try:
+            self._lark = Lark(text, cache=str(cache) if cache else False, **options)
+        except (OSError, EOFError, pickle.UnpicklingError):  # a damaged cache: build afresh
+            self._lark = Lark(text, cache=False, **options)
+
+    def _check_name(self, tok: Token) -> Token:
+        if tok in RESERVED:
+            self._reserved.append(tok)
+        return tok
 
     def parse_program(self, source: SourceFile, sink: DiagnosticSink) -> ast.Program | None:
         return self._parse(source, sink, "program")
@@ -45,10 +69,16 @@ class Parser:
     def _parse(self, source: SourceFile, sink: DiagnosticSink, start: str):
         sink.add_source(source)
         self._comments.clear()
+        self._reserved.clear()
         try:
             tree = self._lark.parse(source.text, start=start)
         except UnexpectedInput as err:
             _report_syntax_error(err, source, sink)
+            return None
+        if self._reserved:
+            for tok in self._reserved:
+                sink.report("E0001", f"`{tok}` is a reserved word and cannot be a name",
+                            _token_span(source.name, tok), help="choose another name")
             return None
         comments = tuple(ast.Comment(str(t), _token_span(source.name, t)) for t in self._comments)
         builder = _AstBuilder(source.name, sink)
@@ -59,11 +89,31 @@ class Parser:
             ast.Recipe(node.span, node.steps, comments)
 
 
+def _cache_file(grammar_text: str, cache_dir: Path | None) -> Path | None:
+    """Where the compiled tables are kept between runs: a per-user folder
+    (`$ABPL_CACHE_DIR`, else `$XDG_CACHE_HOME/abpl`, else `~/.cache/abpl`). lark checks the
+    grammar's hash stored in the file and rebuilds it when stale. None: no usable folder."""
+    if cache_dir is None:
+        env = os.environ.get("ABPL_CACHE_DIR")
+        if env == "":
+            return None  # ABPL_CACHE_DIR= (empty) turns the cache off
+        base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        cache_dir = Path(env) if env else Path(base) / "abpl"
+    digest = hashlib.sha256(grammar_text.encode("utf-8")).hexdigest()[:16]
+    name = f"grammar-{digest}-lark{lark.__version__}-py{sys.version_info[0]}{sys.version_info[1]}"
+    try:
+        cache_dir.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return cache_dir / f"{name}.pickle" if os.access(cache_dir, os.W_OK) else None
+
+
 _default: list[Parser] = []
 
 
 def default_parser() -> Parser:
-    """The process-wide parser, built on first use (building the tables costs ~50 ms)."""
+    """The process-wide parser, built on first use (~50 ms to build the tables, ~5 ms to
+    load them from the cache)."""
     if not _default:
         _default.append(Parser())
     return _default[0]
@@ -97,7 +147,11 @@ def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: Diagnos
                     help=_expected_help(err.allowed) if err.allowed else None)
         return
     if isinstance(err, UnexpectedEOF) or (isinstance(err, UnexpectedToken) and err.token.type == "$END"):
-        line, col = _end_position(text)
+        tok = getattr(err, "token", None)
+        if tok is not None and tok.end_line:  # `$END` borrows the last token's position
+            line, col = tok.end_line, tok.end_column
+        else:
+            line, col = _end_position(text)
         expected = getattr(err, "expected", None) or getattr(err, "accepts", None) or ()
         sink.report("E0002", "unexpected end of input", _point(source.name, line, col, 1),
                     help=_expected_help(expected))
@@ -125,14 +179,14 @@ def _expected_help(expected) -> str | None:
     if not names:
         return None
     if len(names) > 8:
-        names = names[:8] + ["..."]
-    return "expected " + ", ".join(names)
+        return "expected one of " + ", ".join(names[:8]) + ", ..."
+    if len(names) == 1:
+        return f"expected {names[0]}"
+    return "expected " + ", ".join(names[:-1]) + " or " + names[-1]
 
 
 def _end_position(text: str) -> tuple[int, int]:
-    lines = text.splitlines() or [""]
-    if text.endswith("\n"):
-        lines.append("")
+    lines = text.split("\n")  # as the lexer counts lines
     # point at the last non-blank character, where the reader's eye is
     for i in range(len(lines) - 1, -1, -1):
         if lines[i].strip():

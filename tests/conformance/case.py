@@ -10,7 +10,8 @@ A case is an `.abpl` file. Its front matter is the run of `//! key: value` lines
 
 Every expected diagnostic is marked on the line it must point at by a comment containing
 `error[CODE]` or `warning[CODE]` (several markers may share a line). A diagnostic that has
-no line of its own (W0003, no goal) points at line 1. Files in folders starting with `_`
+no line of its own (W0003, no goal) points at line 1: mark it at the end of the first
+front-matter line, `//! expect: ok // warning[W0003]`. Files in folders starting with `_`
 are helpers (imports), not cases.
 """
 
@@ -23,6 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent
 _FRONT = re.compile(r"^//!\s*([a-z-]+)\s*:\s*(.*?)\s*$")
 _MARKER = re.compile(r"\b(error|warning)\[([EW]\d{4})\]")
+_MARKER_COMMENT = re.compile(r"\s*//\s*(error|warning)\[[EW]\d{4}\].*$")
 KNOWN_KEYS = {"expect", "description", "optimal-length", "unsolvable", "snapshot", "plan-length"}
 
 
@@ -63,14 +65,24 @@ def load_case(path: Path) -> Case:
         if not match:
             break
         key, value = match.groups()
+        # a marker may close a front-matter line: W0003 points at line 1, which is front matter
+        value = _MARKER_COMMENT.sub("", value).strip()
         if key not in KNOWN_KEYS:
             raise ValueError(f"{path}: unknown front-matter key {key!r}")
         meta[key] = value
     if meta.get("expect") not in ("ok", "error"):
         raise ValueError(f"{path}: front matter needs `//! expect: ok` or `//! expect: error`")
     expected = {(code, n) for n, line in enumerate(lines, start=1)
-                for _, code in _MARKER.findall(line) if not line.startswith("//!")}
+                for _, code in _MARKER.findall(_front_marker_part(line))}
     return Case(path, meta, frozenset(expected))
+
+
+def _front_marker_part(line: str) -> str:
+    """The part of a line that may hold markers: on a `//!` line, only a trailing `// ...`."""
+    if not line.startswith("//!"):
+        return line
+    match = _MARKER_COMMENT.search(line[3:])
+    return match.group(0) if match else ""
 
 
 def all_cases(subdir: str | None = None) -> list[Case]:

@@ -1,0 +1,75 @@
+"""A small typed STRIPS IR between the ABPL model and unified-planning.
+
+Lowering builds this first, so that its decisions (which predicates exist, how an action
+splits into variants) are plain data that tests can inspect; `to_up` then builds the
+unified-planning `Problem` from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Atom:
+    """`pred(args)`; an argument is a variable `?x` or an object name."""
+
+    pred: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"({self.pred} {' '.join(self.args)})" if self.args else f"({self.pred})"
+
+
+@dataclass(frozen=True)
+class Eq:
+    left: str
+    right: str
+
+    def __str__(self) -> str:
+        return f"(= {self.left} {self.right})"
+
+
+@dataclass(frozen=True)
+class Lit:
+    atom: Atom | Eq
+    positive: bool = True
+
+    def negate(self) -> Lit:
+        return Lit(self.atom, not self.positive)
+
+    def __str__(self) -> str:
+        return str(self.atom) if self.positive else f"(not {self.atom})"
+
+
+def is_var(arg: str) -> bool:
+    return arg.startswith("?")
+
+
+@dataclass
+class Schema:
+    """One lowered action (an ABPL action may lower to several variants)."""
+
+    name: str
+    source: str  # the ABPL action (or a bookkeeping role such as "goal")
+    params: list[tuple[str, str]]  # (variable, type)
+    pre: list[Lit]
+    add: list[Atom]
+    delete: list[Atom]
+    cost: int = 1
+    symbols: dict[str, str] = field(default_factory=dict)  # ABPL symbol -> variable
+    bookkeeping: bool = False  # not a recipe step (goal check)
+
+
+@dataclass
+class Task:
+    name: str
+    types: dict[str, str | None]  # type -> parent (None: root)
+    objects: dict[str, str]  # object -> type
+    predicates: dict[str, tuple[str, ...]]  # predicate -> argument types
+    init: set[Atom]
+    goal: list[Lit]
+    schemas: list[Schema]
+    static: set[str] = field(default_factory=set)  # predicates no action changes
+    provenance: dict[str, str] = field(default_factory=dict)  # object name -> ABPL path
+    uses_costs: bool = False

@@ -1,0 +1,60 @@
+"""Writing the lowered problem as PDDL through unified-planning's `PDDLWriter`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from abpl.lower.problem import Lowered
+from abpl.lower.to_up import UpProblem, to_up
+
+
+@dataclass
+class PddlText:
+    domain: str
+    problem: str
+    names: dict[str, str]  # PDDL name -> ABPL path (objects) or ABPL action (actions)
+
+
+def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpProblem]:
+    from unified_planning.io.pddl_writer import PDDLWriter
+
+    up = to_up(lowered.task, optimal_metric=optimal)
+    writer = PDDLWriter(up.problem)
+    domain = _sorted_constants(writer.get_domain())
+    problem = writer.get_problem()
+    names = {}
+    for name, obj in up.objects.items():
+        names[writer.get_pddl_name(obj)] = lowered.task.provenance[name]
+    for name, act in up.actions.items():
+        names[writer.get_pddl_name(act)] = lowered.schemas[name].source
+    return PddlText(domain, problem, names), up
+
+
+def save_pddl(text: PddlText, out_dir: Path) -> list[Path]:
+    import json
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [out_dir / "domain.pddl", out_dir / "problem.pddl", out_dir / "names.json"]
+    paths[0].write_text(text.domain, encoding="utf-8")
+    paths[1].write_text(text.problem, encoding="utf-8")
+    paths[2].write_text(json.dumps(text.names, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    return paths
+
+
+def _sorted_constants(domain: str) -> str:
+    """PDDLWriter lists constants from a set; sort them so the output is deterministic."""
+    lines = domain.split("\n")
+    out, inside = [], False
+    for line in lines:
+        stripped = line.strip()
+        if stripped.startswith("(:constants"):
+            inside = True
+        elif inside and stripped == ")":
+            inside = False
+        elif inside and " - " in stripped:
+            names, _, typ = stripped.rpartition(" - ")
+            indent = line[: len(line) - len(line.lstrip())]
+            line = f"{indent}{' '.join(sorted(names.split()))} - {typ}"
+        out.append(line)
+    return "\n".join(out)

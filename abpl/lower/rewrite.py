@@ -1,0 +1,160 @@
+"""Rewrites of typed conditions before lowering: substituting terms, and canonical members.
+
+Both keep the meaning of the action or goal; see `canonical_members` for the argument.
+"""
+
+from __future__ import annotations
+
+from abpl.sema.model import (Const, Member, Model, ObjTerm, ObjValue, PropValue, Sub, TAnd,
+                             TAssign, TCompare, TCond, TNot, TOr, TValue, Var)
+
+
+def sub_term(t: ObjTerm, m: dict[ObjTerm, ObjTerm]) -> ObjTerm:
+    if t in m:
+        return m[t]
+    if isinstance(t, Sub):
+        base = sub_term(t.base, m)
+        if isinstance(base, Const) and t.name in base.instance.children:
+            child = base.instance.children[t.name]
+            return Const(child, child.path)
+        return Sub(base, t.name, t.type)
+    if isinstance(t, Member) and t.base is not None:
+        return Member(sub_term(t.base, m), t.group, t.index, t.type, t.size)
+    return t
+
+
+def sub_value(v: TValue, m: dict) -> TValue:
+    if isinstance(v, ObjValue):
+        return ObjValue(sub_term(v.term, m))
+    if isinstance(v, PropValue):
+        return PropValue(sub_term(v.term, m), v.prop, v.name)
+    return v
+
+
+def sub_cond(c: TCond, m: dict) -> TCond:
+    if isinstance(c, TCompare):
+        return TCompare(sub_value(c.left, m), c.op, sub_value(c.right, m), c.span)
+    if isinstance(c, TNot):
+        return TNot(sub_cond(c.operand, m), c.span)
+    return type(c)(tuple(sub_cond(o, m) for o in c.operands), c.span)
+
+
+def sub_effect(e: TAssign, m: dict) -> TAssign:
+    return TAssign(sub_value(e.target, m), sub_value(e.value, m), e.span)
+
+
+# ---- which terms a condition mentions ----
+
+def terms_of_term(t: ObjTerm) -> set[ObjTerm]:
+    out = {t}
+    if isinstance(t, (Sub, Member)) and t.base is not None:
+        out |= terms_of_term(t.base)
+    return out
+
+
+def terms_of_value(v: TValue) -> set[ObjTerm]:
+    return terms_of_term(v.term) if isinstance(v, (ObjValue, PropValue)) else set()
+
+
+def terms_of_cond(c: TCond) -> set[ObjTerm]:
+    if isinstance(c, TCompare):
+        return terms_of_value(c.left) | terms_of_value(c.right)
+    if isinstance(c, TNot):
+        return terms_of_cond(c.operand)
+    out: set[ObjTerm] = set()
+    for o in c.operands:
+        out |= terms_of_cond(o)
+    return out
+
+
+def terms_of_effect(e: TAssign) -> set[ObjTerm]:
+    return terms_of_value(e.target) | terms_of_value(e.value)
+
+
+def flatten(conds: list[TCond]) -> list[TCond]:
+    out: list[TCond] = []
+    for c in conds:
+        out += flatten(list(c.operands)) if isinstance(c, TAnd) else [c]
+    return out
+
+
+# ---- canonical members of a fully used concrete group ----
+
+def canonical_members(model: Model, conds: list[TCond], effects: list[TAssign]) -> tuple[list[TCond], dict[ObjTerm, ObjTerm]]:
+    """Pin the members of a concrete group to their index when that loses nothing.
+
+    A concrete group (top-level, or of a constant object) of N members whose N indices all
+    appear, each in its own "bundle" of conjuncts, bundles equal up to renaming the index and
+    variables private to the bundle, and none of it in an effect: "N distinct members each
+    satisfying B" is then "every member satisfies B", so `hole[j]` may be member j.
+    Goals and preconditions over k = N members then ground once instead of N! times.
+    Returns the rewritten conditions and the substitution used.
+    """
+    conds = flatten(conds)
+    effect_terms: set[ObjTerm] = set()
+    for e in effects:
+        effect_terms |= terms_of_effect(e)
+    keys: dict[tuple, dict[int, Member]] = {}
+    for c in conds:
+        for t in terms_of_cond(c):
+            if isinstance(t, Member) and (t.base is None or isinstance(t.base, Const)):
+                keys.setdefault(t.group_key(), {})[t.index] = t
+    mapping: dict[ObjTerm, ObjTerm] = {}
+    for key, members in keys.items():
+        size = next(iter(members.values())).size
+        if set(members) != set(range(size)) or any(m in effect_terms for m in members.values()):
+            continue
+        bundles = _bundles(conds, members, effect_terms)
+        if bundles is None:
+            continue
+        concrete = _concrete_members(model, next(iter(members.values())))
+        for i, m in members.items():
+            mapping[m] = Const(concrete[i], concrete[i].path)
+    if not mapping:
+        return conds, {}
+    return [sub_cond(c, mapping) for c in conds], mapping
+
+
+def _bundles(conds, members: dict[int, Member], effect_terms: set[ObjTerm]):
+    """Group the conjuncts by the member they mention; None unless the groups are alike."""
+    by_index: dict[int, list[TCond]] = {i: [] for i in members}
+    outside: set[ObjTerm] = set(effect_terms)
+    seen_in: dict[ObjTerm, set[int]] = {}
+    for c in conds:
+        ts = terms_of_cond(c)
+        hit = [i for i, m in members.items() if m in ts]
+        if len(hit) > 1:
+            return None
+        if not hit:
+            outside |= ts
+            continue
+        by_index[hit[0]].append(c)
+        for t in ts:
+            seen_in.setdefault(t, set()).add(hit[0])
+    # a variable seen in one bundle only is that bundle's own witness; it may differ by name
+    private = {t for t, where in seen_in.items()
+               if len(where) == 1 and t not in outside and isinstance(t, (Var, Member))}
+    shapes = set()
+    for i, cs in by_index.items():
+        ren: dict[ObjTerm, ObjTerm] = {members[i]: Var("<member>", None)}
+        for c in cs:
+            for t in sorted(terms_of_cond(c), key=_term_order):
+                if t in private and t not in ren:
+                    ren[t] = Var(f"<private{len(ren)}>", None)
+        shapes.add(tuple(sub_cond(c, ren) for c in cs))
+    return by_index if len(shapes) == 1 else None
+
+
+def _term_order(t: ObjTerm) -> str:
+    from abpl.sema.model import term_str
+
+    return term_str(t)
+
+
+def _concrete_members(model: Model, m: Member):
+    if m.base is None:
+        return model.groups[m.group]
+    return m.base.instance.groups[m.group]
+
+
+__all__ = ["canonical_members", "sub_cond", "sub_effect", "sub_term"]

@@ -1,0 +1,5 @@
+from __future__ import annotations
+
+
+def break_symmetry(lowered) -> None:
+    return None

@@ -1,0 +1,85 @@
+"""The IR as a unified-planning `Problem` (imports only UP's model, not its engines)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from unified_planning.environment import get_environment
+from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
+from unified_planning.model.metrics import MinimizeActionCosts, MinimizeSequentialPlanLength
+
+from abpl.lower.ir import Atom, Eq, Lit, Task
+
+
+@dataclass
+class UpProblem:
+    problem: Problem
+    actions: dict[str, InstantaneousAction]
+    objects: dict[str, Object]
+
+
+def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
+    env = get_environment()
+    em, tm = env.expression_manager, env.type_manager
+    And, Not, Equals = em.And, em.Not, em.Equals
+    problem = Problem(task.name)
+    types: dict = {}
+
+    def utype(name: str):
+        if name not in types:
+            parent = task.types[name]
+            types[name] = tm.UserType(name, utype(parent) if parent else None)
+        return types[name]
+
+    for name in task.types:
+        utype(name)
+    fluents = {}
+    for pred, arg_types in task.predicates.items():
+        f = Fluent(pred, tm.BoolType(), **{f"x{i}": utype(t) for i, t in enumerate(arg_types)})
+        fluents[pred] = f
+        problem.add_fluent(f, default_initial_value=False)
+    objects = {}
+    for name, t in task.objects.items():
+        objects[name] = Object(name, utype(t))
+    problem.add_objects(list(objects.values()))
+
+    actions = {}
+    for s in task.schemas:
+        act = InstantaneousAction(s.name, **{v[1:]: utype(t) for v, t in s.params})
+        bound = {v: act.parameter(v[1:]) for v, _ in s.params}
+
+        def arg(a: str):
+            return bound[a] if a.startswith("?") else objects[a]
+
+        def expr(lit: Lit):
+            atom = lit.atom
+            e = Equals(arg(atom.left), arg(atom.right)) if isinstance(atom, Eq) else \
+                fluents[atom.pred](*[arg(x) for x in atom.args])
+            return e if lit.positive else Not(e)
+
+        if s.pre:
+            act.add_precondition(And(*[expr(lit) for lit in s.pre]) if len(s.pre) > 1
+                                 else expr(s.pre[0]))
+        for atom in s.delete:
+            act.add_effect(fluents[atom.pred](*[arg(x) for x in atom.args]), False)
+        for atom in s.add:
+            act.add_effect(fluents[atom.pred](*[arg(x) for x in atom.args]), True)
+        problem.add_action(act)
+        actions[s.name] = act
+
+    for atom in sorted(task.init, key=str):
+        problem.set_initial_value(_ground(fluents, objects, atom), True)
+    for lit in task.goal:
+        g = em.Equals(objects[lit.atom.left], objects[lit.atom.right]) if isinstance(lit.atom, Eq) \
+            else _ground(fluents, objects, lit.atom)
+        problem.add_goal(g if lit.positive else em.Not(g))
+    if task.uses_costs:
+        problem.add_quality_metric(MinimizeActionCosts(
+            {actions[s.name]: em.Int(s.cost) for s in task.schemas}, default=em.Int(1)))
+    elif optimal_metric:
+        problem.add_quality_metric(MinimizeSequentialPlanLength())
+    return UpProblem(problem, actions, objects)
+
+
+def _ground(fluents, objects, atom: Atom):
+    return fluents[atom.pred](*[objects[a] for a in atom.args])

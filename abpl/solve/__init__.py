@@ -1,0 +1,1 @@
+"""Solving lowered problems with unified-planning engines."""

@@ -1,0 +1,316 @@
+"""Read a kit file (Listing 1 of the IkeaBot paper) into a checked `Kit`.
+
+The file is YAML, read with a safe loader that also refuses duplicate keys. Every problem is
+reported as a `KitError` naming the file and the field (`table_top.holes[2].direction`).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ikeabot.kit.errors import KitError
+from ikeabot.kit.geometry import load_geometry, resolve_inside
+from ikeabot.kit.model import Fastener, Hole, Kit, PartType
+
+TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters")
+PART_FIELDS = ("file", "center", "holes")
+HOLE_FIELDS = ("diameter", "position", "direction", "pass_through")
+# Names the blueprint itself declares, and ABPL keywords.
+RESERVED_NAMES = frozenset(
+    {"robot", "arm", "hole", "attachment_spot", "type", "object", "group", "property", "action",
+     "pre", "post", "goal", "import", "True", "False", "None", *TOP_FIELDS}
+)
+NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+DIAMETER_TOLERANCE = 1e-4  # meters: two diameters closer than this are the same size
+BOUNDS_SLACK = 0.005  # meters: holes and centres may sit this far outside the part's bounds
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """The safe loader, refusing a key given twice in one mapping."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: set[object] = set()
+        for key_node, _value in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key, (str, int, float, bool)):
+                continue
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key '{key}'", key_node.start_mark
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+def load_kit(path: str | Path) -> Kit:
+    """Load and check the kit file at `path`; raise `KitError` on the first problem."""
+    path = Path(path)
+    file = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise KitError(file, "<file>", "no such file") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise KitError(file, "<file>", f"cannot read: {err}") from None
+    try:
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        where = f"line {mark.line + 1}" if mark is not None else "<yaml>"
+        raise KitError(file, where, f"invalid YAML: {err.problem or err.context}") from None
+    except yaml.YAMLError as err:
+        raise KitError(file, "<yaml>", f"invalid YAML: {err}") from None
+    return _KitReader(path, file).read(data)
+
+
+def _suggest(word: str, choices: list[str]) -> str:
+    close = difflib.get_close_matches(word, choices, n=1)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def _kind(value: object) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"{value!s} (a boolean)"
+    if isinstance(value, str):
+        return f"'{value}'"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value)
+
+
+class _KitReader:
+    """Checks one kit file's data; `file` names it in every error."""
+
+    def __init__(self, path: Path, file: str) -> None:
+        self.path = path
+        self.folder = path.parent
+        self.file = file
+
+    def fail(self, field: str, message: str) -> KitError:
+        return KitError(self.file, field, message)
+
+    # ---- scalars and vectors ----
+
+    def number(self, value: object, field: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(field, f"expected a number, got {_kind(value)}")
+        if not math.isfinite(value):
+            raise self.fail(field, f"must be a finite number, got {value}")
+        return float(value)
+
+    def positive(self, value: object, field: str) -> float:
+        number = self.number(value, field)
+        if number <= 0:
+            raise self.fail(field, f"must be positive, got {number:g}")
+        return number
+
+    def count(self, value: object, field: str, minimum: int) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(field, f"expected a whole number, got {_kind(value)}")
+        if value < minimum:
+            raise self.fail(field, f"must be at least {minimum}, got {value}")
+        return value
+
+    def vector(self, value: object, field: str) -> tuple[float, float, float]:
+        if not isinstance(value, list) or len(value) != 3:
+            raise self.fail(field, f"expected a list of 3 numbers, got {_kind(value)}")
+        x, y, z = (self.number(v, f"{field}[{i}]") for i, v in enumerate(value))
+        return (x, y, z)
+
+    def mapping(self, value: object, field: str) -> dict[Any, Any]:
+        if not isinstance(value, dict):
+            raise self.fail(field, f"expected a mapping, got {_kind(value)}")
+        for key in value:
+            if not isinstance(key, str):
+                raise self.fail(field, f"keys must be names, got {_kind(key)}")
+        return value
+
+    def require(self, block: dict[str, Any], key: str, field: str) -> Any:
+        if key not in block:
+            raise self.fail(f"{field}.{key}" if field else key, "missing field")
+        return block[key]
+
+    def only(self, block: dict[str, Any], allowed: tuple[str, ...], field: str) -> None:
+        for key in block:
+            if key not in allowed:
+                where = f"{field}.{key}" if field else key
+                raise self.fail(where, f"unknown field{_suggest(key, list(allowed))}")
+
+    # ---- the file ----
+
+    def read(self, data: object) -> Kit:
+        if data is None:
+            raise self.fail("<file>", "the kit file is empty")
+        top = self.mapping(data, "<file>")
+        counts = self.part_counts(self.require(top, "parts", ""))
+        fastener_counts = self.fastener_counts(self.require(top, "attach_parts", ""))
+        fasteners = self.fasteners(self.require(top, "attach_diameters", ""), fastener_counts)
+        hole_diameters = self.hole_diameters(top.get("hole_diameters"))
+        for key in top:
+            if key not in TOP_FIELDS and key not in counts:
+                raise self.fail(key, f"unknown field{_suggest(key, [*TOP_FIELDS, *counts])}")
+        parts = tuple(
+            self.part(name, count, top, fasteners, hole_diameters) for name, count in counts.items()
+        )
+        kit = Kit(self.path, parts, fasteners, hole_diameters)
+        self.check_capacity(kit)
+        return kit
+
+    def part_counts(self, value: object) -> dict[str, int]:
+        block = self.mapping(value, "parts")
+        if not block:
+            raise self.fail("parts", "the kit has no parts")
+        counts: dict[str, int] = {}
+        for name, count in block.items():
+            if not NAME.match(name):
+                raise self.fail(f"parts.{name}", "a part name must be a letter or _ followed by letters, digits or _")
+            if name in RESERVED_NAMES:
+                raise self.fail(f"parts.{name}", f"'{name}' is reserved; choose another part name")
+            counts[name] = self.count(count, f"parts.{name}", 1)
+        return counts
+
+    def fastener_counts(self, value: object) -> dict[str, int]:
+        block = self.mapping(value, "attach_parts")
+        return {name: self.count(n, f"attach_parts.{name}", 0) for name, n in block.items()}
+
+    def fasteners(self, value: object, counts: dict[str, int]) -> tuple[Fastener, ...]:
+        block = self.mapping(value, "attach_diameters")
+        for name in block:
+            if name not in counts:
+                raise self.fail(
+                    f"attach_diameters.{name}",
+                    f"fastener '{name}' is not listed in attach_parts{_suggest(name, list(counts))}",
+                )
+        fasteners = []
+        for name, count in counts.items():
+            if name not in block:
+                raise self.fail(f"attach_diameters.{name}", f"no diameter given for fastener '{name}'")
+            fasteners.append(Fastener(name, count, self.positive(block[name], f"attach_diameters.{name}")))
+        return tuple(fasteners)
+
+    def hole_diameters(self, value: object) -> tuple[float, ...]:
+        if value is None:
+            return ()
+        if not isinstance(value, list):
+            raise self.fail("hole_diameters", f"expected a list of numbers, got {_kind(value)}")
+        return tuple(self.positive(v, f"hole_diameters[{i}]") for i, v in enumerate(value))
+
+    def part(
+        self,
+        name: str,
+        count: int,
+        top: dict[str, Any],
+        fasteners: tuple[Fastener, ...],
+        hole_diameters: tuple[float, ...],
+    ) -> PartType:
+        if name not in top:
+            raise self.fail(name, "part type listed in parts has no description (file, center, holes)")
+        block = self.mapping(top[name], name)
+        self.only(block, PART_FIELDS, name)
+        file_field = f"{name}.file"
+        geometry_path = resolve_inside(
+            self.folder, self.require(block, "file", name), self.folder, self.file, file_field
+        )
+        display = str(self.folder / str(block["file"]).strip())
+        shapes = load_geometry(geometry_path, display, self.folder, self.file, file_field)
+        center = self.vector(self.require(block, "center", name), f"{name}.center")
+        holes_value = self.require(block, "holes", name)
+        if not isinstance(holes_value, list):
+            raise self.fail(f"{name}.holes", f"expected a list of holes, got {_kind(holes_value)}")
+        holes = tuple(
+            self.hole(i, h, f"{name}.holes[{i}]", fasteners, hole_diameters)
+            for i, h in enumerate(holes_value)
+        )
+        part = PartType(name, count, geometry_path, center, holes, shapes)
+        self.check_inside(part)
+        return part
+
+    def hole(
+        self,
+        index: int,
+        value: object,
+        field: str,
+        fasteners: tuple[Fastener, ...],
+        hole_diameters: tuple[float, ...],
+    ) -> Hole:
+        block = self.mapping(value, field)
+        self.only(block, HOLE_FIELDS, field)
+        diameter_value = self.require(block, "diameter", field)
+        names = [f.name for f in fasteners]
+        fastener: str | None = None
+        if isinstance(diameter_value, str):
+            if diameter_value not in names:
+                known = ", ".join(names) if names else "none"
+                raise self.fail(
+                    f"{field}.diameter",
+                    f"unknown fastener '{diameter_value}'{_suggest(diameter_value, names)} (the kit has: {known})",
+                )
+            fastener = diameter_value
+            diameter = next(f.diameter for f in fasteners if f.name == fastener)
+            accepts: tuple[str, ...] = (fastener,)
+        else:
+            diameter = self.positive(diameter_value, f"{field}.diameter")
+            if hole_diameters and not any(abs(diameter - d) <= DIAMETER_TOLERANCE for d in hole_diameters):
+                raise self.fail(f"{field}.diameter", f"{diameter:g} m is not listed in hole_diameters")
+            accepts = tuple(sorted(f.name for f in fasteners if abs(f.diameter - diameter) <= DIAMETER_TOLERANCE))
+            if not accepts:
+                raise self.fail(f"{field}.diameter", f"no fastener in attach_diameters fits a {diameter:g} m hole")
+        position = self.vector(self.require(block, "position", field), f"{field}.position")
+        direction = self.vector(self.require(block, "direction", field), f"{field}.direction")
+        length = math.sqrt(sum(c * c for c in direction))
+        if length < 1e-9:
+            raise self.fail(f"{field}.direction", "the direction has zero length")
+        unit = (direction[0] / length, direction[1] / length, direction[2] / length)
+        pass_through = None
+        if "pass_through" in block:
+            pass_through = self.positive(block["pass_through"], f"{field}.pass_through")
+        return Hole(index, position, unit, diameter, fastener, accepts, pass_through)
+
+    # ---- whole-kit checks ----
+
+    def check_inside(self, part: PartType) -> None:
+        """Catch mistyped numbers: a centre or a hole far outside the part cannot be right."""
+        bounds = part.bounds()
+        low, high = bounds[0] - BOUNDS_SLACK, bounds[1] + BOUNDS_SLACK
+
+        def inside(point: tuple[float, float, float]) -> bool:
+            return all(low[i] <= point[i] <= high[i] for i in range(3))
+
+        corners = [", ".join(f"{v:g}" for v in corner) for corner in bounds]
+        box = f"[{corners[0]}] .. [{corners[1]}]"
+        if not inside(part.center):
+            raise self.fail(f"{part.name}.center", f"lies outside the part's geometry {box}")
+        for hole in part.holes:
+            field = f"{part.name}.holes[{hole.index}]"
+            if not inside(hole.position):
+                raise self.fail(f"{field}.position", f"lies outside the part's geometry {box}")
+            if hole.pass_through is not None and not inside(hole.exit_position):
+                raise self.fail(f"{field}.pass_through", f"the exit lies outside the part's geometry {box}")
+
+    def check_capacity(self, kit: Kit) -> None:
+        """Every fastener fills two holes; refuse kits whose holes outnumber what can fill them."""
+        holes = [h for part in kit.parts for h in part.holes for _ in range(part.count)]
+        available = sum(f.count for f in kit.fasteners)
+        if len(holes) > 2 * available:
+            raise self.fail(
+                "attach_parts",
+                f"{len(holes)} holes need at least {(len(holes) + 1) // 2} fasteners, the kit has {available}",
+            )
+        for fastener in kit.fasteners:
+            named = sum(1 for h in holes if h.accepts == (fastener.name,))
+            if named > 2 * fastener.count:
+                raise self.fail(
+                    f"attach_parts.{fastener.name}",
+                    f"{named} holes take only {fastener.name}, which needs at least "
+                    f"{(named + 1) // 2} of them, the kit has {fastener.count}",
+                )

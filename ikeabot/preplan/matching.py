@@ -1,0 +1,279 @@
+"""Hole matching: propose the transforms that join a part to a subassembly (paper, IV-B).
+
+A join starts from one hole of each side: positions coincident and directions antiparallel
+fix five degrees of freedom. The spin about the hole axis comes from a second pair of holes
+(the angle of least error) or, with no second pair, from a few axis-aligned orientations to
+be tested in turn. Iterated closest point then pairs every other hole within a threshold and
+refits the transform to all pairs (trimesh's Procrustes fit, rigid).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikeabot.kit.model import PartType
+from ikeabot.preplan.model import PreplanParams
+from ikeabot.preplan.rigid import align, rotation_about, signed_angle, transform
+
+LEVER = 0.01  # meters: how far along a hole's axis its direction is sampled for a fit
+
+
+@dataclass(frozen=True, eq=False)
+class Ends:
+    """Hole ends as parallel arrays; a pass-through hole has an entry and an exit end.
+
+    `owners` are part instance ids, `kinds` 0 for an entry and 1 for an exit, `masks` bit sets
+    of the fasteners that fit, `directions` point into the part.
+    """
+
+    positions: np.ndarray
+    directions: np.ndarray
+    owners: np.ndarray
+    holes: np.ndarray
+    kinds: np.ndarray
+    masks: np.ndarray
+    radii: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.holes)
+
+    def take(self, index: np.ndarray) -> Ends:
+        return Ends(
+            self.positions[index],
+            self.directions[index],
+            self.owners[index],
+            self.holes[index],
+            self.kinds[index],
+            self.masks[index],
+            self.radii[index],
+        )
+
+    def moved(self, pose: np.ndarray) -> Ends:
+        rotation = pose[:3, :3]
+        return Ends(
+            self.positions @ rotation.T + pose[:3, 3],
+            self.directions @ rotation.T,
+            self.owners,
+            self.holes,
+            self.kinds,
+            self.masks,
+            self.radii,
+        )
+
+    def owned(self, owner: int) -> Ends:
+        return Ends(
+            self.positions,
+            self.directions,
+            np.full(len(self), owner, dtype=np.int64),
+            self.holes,
+            self.kinds,
+            self.masks,
+            self.radii,
+        )
+
+    @staticmethod
+    def concat(parts: list[Ends]) -> Ends:
+        if not parts:
+            return EMPTY_ENDS
+        return Ends(*(np.concatenate([getattr(p, f) for p in parts]) for f in _FIELDS))
+
+
+_FIELDS = ("positions", "directions", "owners", "holes", "kinds", "masks", "radii")
+EMPTY_ENDS = Ends(
+    np.zeros((0, 3)),
+    np.zeros((0, 3)),
+    np.zeros(0, dtype=np.int64),
+    np.zeros(0, dtype=np.int64),
+    np.zeros(0, dtype=np.int64),
+    np.zeros(0, dtype=np.int64),
+    np.zeros(0),
+)
+
+
+def part_ends(part: PartType, fastener_bits: dict[str, int]) -> Ends:
+    """Every hole end of a part type in its own frame (owner -1 until placed)."""
+    rows: list[tuple[tuple[float, ...], tuple[float, ...], int, int, int, float]] = []
+    for hole in part.holes:
+        mask = 0
+        for name in hole.accepts:
+            mask |= fastener_bits[name]
+        rows.append((hole.position, hole.direction, hole.index, 0, mask, hole.diameter / 2))
+        if hole.pass_through is not None:
+            back = tuple(-c for c in hole.direction)
+            rows.append((hole.exit_position, back, hole.index, 1, mask, hole.diameter / 2))
+    if not rows:
+        return EMPTY_ENDS
+    return Ends(
+        np.array([r[0] for r in rows], dtype=float),
+        np.array([r[1] for r in rows], dtype=float),
+        np.full(len(rows), -1, dtype=np.int64),
+        np.array([r[2] for r in rows], dtype=np.int64),
+        np.array([r[3] for r in rows], dtype=np.int64),
+        np.array([r[4] for r in rows], dtype=np.int64),
+        np.array([r[5] for r in rows], dtype=float),
+    )
+
+
+def base_rotation(anchor_direction: np.ndarray, local_direction: np.ndarray) -> np.ndarray:
+    """The smallest rotation making the moving hole's direction antiparallel to the anchor's."""
+    return align(local_direction, -anchor_direction)
+
+
+def pose_for_spin(
+    anchor_point: np.ndarray, axis: np.ndarray, base: np.ndarray, local_point: np.ndarray, angle: float
+) -> np.ndarray:
+    rotation = rotation_about(axis, angle) @ base
+    return transform(rotation, anchor_point - rotation @ local_point)
+
+
+def reference_spin(axis: np.ndarray, base: np.ndarray, local_direction: np.ndarray) -> float:
+    """The spin that lines a main axis of the moving part up with one of the assembly frame."""
+    local_axis = np.eye(3)[int(np.argmin(np.abs(local_direction)))]
+    moved = base @ local_axis
+    moved = moved - np.dot(moved, axis) * axis
+    target = np.eye(3)[int(np.argmin(np.abs(axis)))]
+    target = target - np.dot(target, axis) * axis
+    if np.linalg.norm(moved) < 1e-9 or np.linalg.norm(target) < 1e-9:
+        return 0.0
+    return signed_angle(moved, target, axis)
+
+
+def second_pair_spins(
+    anchor: Ends, a: int, local: Ends, b: int, base: np.ndarray, params: PreplanParams
+) -> list[float]:
+    """Spins that bring a second hole of the moving part onto a second free hole, best first."""
+    axis = -anchor.directions[a]
+    other_a = ~((anchor.owners == anchor.owners[a]) & (anchor.holes == anchor.holes[a]))
+    other_b = local.holes != local.holes[b]
+    if not other_a.any() or not other_b.any():
+        return []
+    r = anchor.positions[other_a] - anchor.positions[a]
+    q = (local.positions[other_b] - local.positions[b]) @ base.T
+    r_axial, q_axial = r @ axis, q @ axis
+    r_perp = r - np.outer(r_axial, axis)
+    q_perp = q - np.outer(q_axial, axis)
+    r_len, q_len = np.linalg.norm(r_perp, axis=1), np.linalg.norm(q_perp, axis=1)
+    tol = params.pair_distance
+    ok = (
+        (np.abs(q_axial[:, None] - r_axial[None, :]) < tol)
+        & (np.abs(q_len[:, None] - r_len[None, :]) < tol)
+        & (q_len[:, None] > tol)
+        & (r_len[None, :] > tol)
+        & ((local.masks[other_b][:, None] & anchor.masks[other_a][None, :]) != 0)
+    )
+    cos_limit = math.cos(math.radians(params.pair_angle_deg))
+    dirs_a = anchor.directions[other_a]
+    dirs_b = local.directions[other_b] @ base.T
+    found: list[tuple[float, float]] = []
+    for j, i in zip(*np.nonzero(ok), strict=True):
+        angle = signed_angle(q_perp[j], r_perp[i], axis)
+        rotation = rotation_about(axis, angle)
+        if float(np.dot(rotation @ dirs_b[j], dirs_a[i])) > -cos_limit:
+            continue
+        error = float(np.linalg.norm(rotation @ q[j] - r[i]))
+        found.append((error, angle))
+    found.sort()
+    return [angle for _error, angle in found]
+
+
+def candidate_spins(
+    anchor: Ends, a: int, local: Ends, b: int, base: np.ndarray, params: PreplanParams
+) -> tuple[list[float], list[float]]:
+    """(spins to try first, fallback spins) for joining end `b` of `local` to end `a`."""
+    axis = -anchor.directions[a]
+    start = reference_spin(axis, base, local.directions[b])
+    quarter = [start + k * math.pi / 2 for k in range(4)]
+    eighth = [start + math.pi / 4 + k * math.pi / 2 for k in range(4)]
+    first = _unique_angles(second_pair_spins(anchor, a, local, b, base, params) + quarter)
+    return first, [x for x in _unique_angles(eighth) if x not in first]
+
+
+def _unique_angles(angles: list[float]) -> list[float]:
+    seen: list[float] = []
+    for angle in angles:
+        wrapped = math.remainder(angle, 2 * math.pi)
+        if all(abs(math.remainder(wrapped - s, 2 * math.pi)) > 1e-7 for s in seen):
+            seen.append(wrapped)
+    return seen
+
+
+@dataclass(frozen=True, eq=False)
+class Pairing:
+    """Which ends pair up under `pose`: (anchor end index, moving end index), with errors."""
+
+    pose: np.ndarray
+    pairs: tuple[tuple[int, int], ...]
+    distances: tuple[float, ...]
+    angles: tuple[float, ...]  # radians off antiparallel
+
+
+def _pairs(anchor: Ends, moved: Ends, params: PreplanParams) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
+    if len(anchor) == 0 or len(moved) == 0:
+        return [], np.zeros((0, 0)), np.zeros((0, 0))
+    gaps = np.linalg.norm(moved.positions[:, None, :] - anchor.positions[None, :, :], axis=2)
+    dots = moved.directions @ anchor.directions.T
+    cos_limit = math.cos(math.radians(params.pair_angle_deg))
+    ok = (gaps < params.pair_distance) & (dots < -cos_limit) & ((moved.masks[:, None] & anchor.masks[None, :]) != 0)
+    js, is_ = np.nonzero(ok)
+    order = np.lexsort((is_, js, gaps[js, is_]))
+    used_a: set[tuple[int, int]] = set()
+    used_b: set[int] = set()
+    pairs: list[tuple[int, int]] = []
+    for k in order:
+        j, i = int(js[k]), int(is_[k])
+        key_a = (int(anchor.owners[i]), int(anchor.holes[i]))
+        key_b = int(moved.holes[j])
+        if key_a in used_a or key_b in used_b:
+            continue
+        used_a.add(key_a)
+        used_b.add(key_b)
+        pairs.append((i, j))
+    pairs.sort()
+    return pairs, gaps, dots
+
+
+def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarray | None:
+    """The rigid transform best fitting all pairs, or None when the pairs leave a spin free."""
+    from trimesh.registration import procrustes  # trimesh is slow to import; only fits need it
+
+    a_idx = [i for i, _ in pairs]
+    b_idx = [j for _, j in pairs]
+    source = np.concatenate(
+        [local.positions[b_idx], local.positions[b_idx] + LEVER * local.directions[b_idx]]
+    )
+    target = np.concatenate(
+        [anchor.positions[a_idx], anchor.positions[a_idx] - LEVER * anchor.directions[a_idx]]
+    )
+    centred = source - source.mean(axis=0)
+    if np.linalg.svd(centred, compute_uv=False)[1] < 1e-6:
+        return None
+    matrix = procrustes(source, target, reflection=False, translation=True, scale=False, return_cost=False)
+    return np.asarray(matrix, dtype=float)
+
+
+def pair_holes(anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams) -> Pairing | None:
+    """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP.
+
+    Returns None unless the hole of anchor end `a` ends up paired.
+    """
+    required = (int(anchor.owners[a]), int(anchor.holes[a]))
+    pairs, gaps, dots = _pairs(anchor, local.moved(pose), params)
+    for _ in range(params.icp_iterations):
+        if len(pairs) < 2:
+            break
+        refit = _refit(anchor, local, pairs)
+        if refit is None:
+            break
+        new_pairs, new_gaps, new_dots = _pairs(anchor, local.moved(refit), params)
+        pose, gaps, dots = refit, new_gaps, new_dots
+        if new_pairs == pairs:
+            break
+        pairs = new_pairs
+    if not any((int(anchor.owners[i]), int(anchor.holes[i])) == required for i, _ in pairs):
+        return None
+    distances = tuple(float(gaps[j, i]) for i, j in pairs)
+    angles = tuple(math.acos(max(-1.0, min(1.0, -float(dots[j, i])))) for i, j in pairs)
+    return Pairing(pose, tuple(pairs), distances, angles)

@@ -1,0 +1,1 @@
+"""The pybullet world, the simulated youBots and their skills."""

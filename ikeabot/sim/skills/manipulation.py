@@ -1,0 +1,283 @@
+"""PickUp, HandOff and Place: the single-part skills of the Lack assembly.
+
+Conventions for a leg-like bar: part x is the long axis, the hole end is x = 0, the bar axis
+runs through ``axis_offset`` (its cross-section centre). A picked bar is carried upright,
+hole end down, the gripper approaching horizontally (the 5-DOF arm's natural grasp).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.geometry import inv, rot4, trans
+from ikeabot.sim.robot import TUCK
+from ikeabot.sim.skills.base import (
+    Fingers,
+    JointMove,
+    PhaseFactory,
+    Release,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    move_to,
+)
+from ikeabot.sim.skills.navigate import BaseMove, _Coarse
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+UP = np.array([0.0, 0.0, 1.0])
+DOWN = -UP
+#: Reach of the TCP ahead of the base centre for a horizontal approach, and its height.
+CARRY_REACH = 0.50
+CARRY_HEIGHT = 0.40
+#: Where the floor grasp is made, ahead of the base centre.
+PICK_REACH = 0.42
+
+
+def nav_phases(robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.3,
+               coarse_speed: float = 0.4, precise_speed: float = 0.08,
+               ignore: tuple[str, ...] = ()) -> list[tuple[str, PhaseFactory]]:
+    """Coarse (planned, global frame) then precise (straight, part frame) navigation."""
+    gx, gy, gyaw = goal
+    stage = (gx - standoff * math.cos(gyaw), gy - standoff * math.sin(gyaw), gyaw)
+
+    def coarse(w: World) -> _Coarse:
+        x, y = robot.q_cmd[0], robot.q_cmd[1]
+        if math.hypot(gx - x, gy - y) < standoff + 0.05:
+            return _Coarse(robot, (float(x), float(y), gyaw), coarse_speed, ignore)
+        return _Coarse(robot, stage, coarse_speed, ignore)
+
+    return [("navigate_coarse", coarse),
+            ("navigate_precise", lambda w: BaseMove(robot, goal, precise_speed, 0.4, tol=0.002, name="precise"))]
+
+
+def base_pose_for(tcp: np.ndarray, approach: np.ndarray, reach: float = CARRY_REACH) -> tuple[float, float, float]:
+    """Base pose that puts a horizontal-approach TCP ``reach`` ahead on the base's x axis."""
+    a = np.array([approach[0], approach[1], 0.0])
+    a /= np.linalg.norm(a)
+    yaw = math.atan2(a[1], a[0])
+    lateral = np.array([-a[1], a[0], 0.0]) * 0.0
+    b = tcp - a * reach + lateral
+    return float(b[0]), float(b[1]), yaw
+
+
+def carry_target(robot: SimRobot, leg_axis_in_tcp: np.ndarray, base: tuple[float, float, float] | None = None,
+                 height: float = CARRY_HEIGHT, reach: float = CARRY_REACH) -> IkTarget:
+    """TCP target holding a bar upright in front of the base (bar x axis pointing up)."""
+    x, y, yaw = base if base is not None else tuple(float(v) for v in robot.q_cmd[:3])
+    fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    pos = np.array([x, y, 0.0]) + fwd * reach + UP * height
+    lx = float(leg_axis_in_tcp[0])
+    return IkTarget(pos, fwd, UP * (1.0 if lx > 0 else -1.0), roll_symmetric=False, roll_weight=1.0)
+
+
+@dataclass(frozen=True)
+class BarGeometry:
+    """A bar part: length, and where its axis runs in the part frame (y, z)."""
+
+    length: float = 0.400
+    axis_offset: tuple[float, float] = (0.025, 0.025)
+    width: float = 0.050
+
+    def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
+        return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]
+
+
+LEG = BarGeometry()
+
+
+class PickUp(Skill):
+    """Drive to a bar lying on the floor, grasp it top-down, lift it upright to carry."""
+
+    name = "pick_up"
+
+    def __init__(self, robot: SimRobot, part: str, bar: BarGeometry = LEG, grasp_at: float = 0.12) -> None:
+        super().__init__([robot])
+        self.robot, self.part, self.bar, self.grasp_at = robot, part, bar, grasp_at
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r, bar = self.robot, self.bar
+        T = world.part_pose(self.part)
+        u = T[:3, 0].copy()
+        u[2] = 0.0
+        u /= np.linalg.norm(u)
+        g = bar.point(T, self.grasp_at)
+        goal_xy = g - u * PICK_REACH
+        goal = (float(goal_xy[0]), float(goal_xy[1]), math.atan2(u[1], u[0]))
+        top = g[2] + bar.width / 2
+        grasp_z = top - bar.width / 2 + 0.008
+        pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
+        at = IkTarget(np.array([g[0], g[1], grasp_z]), DOWN, u)
+        lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
+
+        def carry(w: World) -> TcpMove:
+            assert r.grasp is not None
+            axis_in_tcp = r.grasp.T_tcp_part[:3, 0]
+            return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.15, ang_speed=1.0, name="carry")
+
+        return [
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+            *nav_phases(r, goal),
+            ("open", lambda w: Fingers(r, bar.width + 0.024)),
+            ("pre_grasp", move_to(r, pre, name="pre_grasp")),
+            ("descend", lambda w: TcpMove(r, at, speed=0.08, name="descend")),
+            ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
+            ("lift", lambda w: TcpMove(r, lift, speed=0.12, name="lift")),
+            ("carry", carry),
+        ]
+
+
+class HandOff(Skill):
+    """The giver holds a bar upright; the taker comes face to face, grasps higher, the giver
+    lets go and backs off."""
+
+    name = "hand_off"
+
+    def __init__(self, giver: SimRobot, taker: SimRobot, part: str, bar: BarGeometry = LEG,
+                 rise: float = 0.11) -> None:
+        super().__init__([giver, taker])
+        self.giver, self.taker, self.part, self.bar, self.rise = giver, taker, part, bar, rise
+
+    @staticmethod
+    def taker_base(world: World, giver: SimRobot, reach: float = CARRY_REACH) -> tuple[float, float, float]:
+        x, y, yaw = giver.base_pose()
+        fwd = np.array([math.cos(yaw), math.sin(yaw)])
+        tcp = giver.tcp_pose()[:3, 3]
+        b = tcp[:2] + fwd * reach
+        return float(b[0]), float(b[1]), yaw + math.pi
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        g, t = self.giver, self.taker
+        if g.holding != self.part:
+            raise SkillFailure(f"hand_off: {g.name} does not hold {self.part}")
+        goal = self.taker_base(world, g)
+        T_tcp_g = g.tcp_pose()
+        point = T_tcp_g[:3, 3] + UP * self.rise
+        a = -T_tcp_g[:3, 2]
+        a[2] = 0.0
+        a /= np.linalg.norm(a)
+        pre = IkTarget(point - a * 0.08, a, UP)
+        at = IkTarget(point, a, UP)
+
+        def back(w: World) -> TcpMove:
+            T = g.tcp_pose()
+            return TcpMove(g, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]), speed=0.15, name="back_off")
+
+        return [
+            *nav_phases(t, goal, standoff=0.25),
+            ("open", lambda w: Fingers(t, self.bar.width + 0.024)),
+            ("pre_grasp", move_to(t, pre, name="pre_grasp")),
+            ("approach", lambda w: TcpMove(t, at, speed=0.1, name="approach")),
+            ("close", lambda w: _Swap(t, self.part, self.bar.width - 0.01)),
+            ("giver_release", lambda w: Release(g)),
+            ("giver_back_off", back),
+        ]
+
+
+class _Swap(Fingers):
+    """Close the taker's fingers; the part is still held by the giver (two grasps for a moment)."""
+
+    def __init__(self, robot: SimRobot, part: str, width: float) -> None:
+        super().__init__(robot, width, grasp=part)
+
+
+class Place(Skill):
+    """Bring a carried bar to its hole: its screw tip (``screw_length`` out of the bar end)
+    goes into the hole, within capture tolerance, where the thread takes it (see Screw)."""
+
+    name = "place"
+
+    def __init__(self, robot: SimRobot, part: str, base_part: str, target_in_base: np.ndarray,
+                 approach_hint: np.ndarray | None = None, bar: BarGeometry = LEG,
+                 screw_length: float = 0.010, capture: float = 0.003) -> None:
+        super().__init__([robot])
+        self.robot, self.part, self.base_part, self.bar = robot, part, base_part, bar
+        self.target_in_base = np.asarray(target_in_base, float)
+        self.hint = approach_hint
+        self.screw_length, self.capture = screw_length, capture
+
+    def leg_target(self, world: World) -> np.ndarray:
+        """The bar's world pose with its screw tip just in the hole, rotated about its axis
+        (a square bar is 90-degree symmetric) to suit the grasp and the approach hint."""
+        r = self.robot
+        assert r.grasp is not None
+        T_goal = world.part_pose(self.base_part) @ self.target_in_base
+        c = self.bar.point(T_goal, 0.0)
+        axis = T_goal[:3, 0]
+        T_tp = r.grasp.T_tcp_part
+        best, best_score = None, -np.inf
+        hint = self.hint if self.hint is not None else (c - world.part_pose(self.base_part)[:3, 3]) * -1
+        hint = np.asarray(hint, float)
+        hint[2] = 0.0
+        hint /= np.linalg.norm(hint)
+        for k in range(4):
+            Tk = rot4(axis, k * math.pi / 2, c) @ T_goal
+            Tk = trans(*(axis * (self.screw_length + 0.001))) @ Tk
+            a = (Tk @ inv(T_tp))[:3, 2]
+            score = float(np.dot(a, hint))
+            if score > best_score:
+                best, best_score = Tk, score
+        assert best is not None
+        return best
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        if r.holding != self.part:
+            raise SkillFailure(f"place: {r.name} does not hold {self.part}")
+        T_leg = self.leg_target(world)
+        T_tcp = T_leg @ inv(r.grasp.T_tcp_part)  # type: ignore[union-attr]
+        a = T_tcp[:3, 2]
+        goal = base_pose_for(T_tcp[:3, 3], a)
+        lift = trans(0, 0, 0.05)
+
+        def insert(w: World) -> TcpMove:
+            return TcpMove(r, IkTarget(T_tcp[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),
+                           speed=0.05, name="insert", pos_tol=0.001)
+
+        def insert_fine(w: World) -> TcpMove:
+            # Closed loop: shift the commanded TCP by the measured error of the bar's end.
+            err = self.bar.point(T_leg, 0.0) - self.bar.point(w.part_pose(self.part), 0.0)
+            if np.linalg.norm(err) > 0.03:
+                raise SkillFailure(f"place: bar end {np.linalg.norm(err) * 1000:.0f} mm from the hole")
+            T_cmd = r.fk(r.q_cmd)
+            return TcpMove(r, IkTarget(T_cmd[:3, 3] + err, a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),
+                           speed=0.02, name="insert_fine", pos_tol=0.0005)
+
+        def check(w: World) -> JointMove:
+            T_now = w.part_pose(self.part)
+            err = self.bar.point(T_leg, 0.0) - self.bar.point(T_now, 0.0)
+            lat = np.linalg.norm(err - T_leg[:3, 0] * float(np.dot(err, T_leg[:3, 0])))
+            if lat > self.capture:
+                raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")
+            w.threads[self.part] = ThreadState.engage(w, self.part, self.base_part, self.target_in_base,
+                                                          self.bar)
+            return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
+
+        def back(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]), speed=0.15, name="back_off")
+
+        pre = IkTarget((lift @ T_tcp)[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0)
+        return [
+            *nav_phases(r, goal),
+            ("pre_place", move_to(r, pre, name="pre_place")),
+            ("insert", insert),
+            ("insert_fine", insert_fine),
+            ("insert_fine2", insert_fine),
+            ("engage", check),
+            ("release", lambda w: Release(r)),
+            ("back_off", back),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+        ]
+
+
+from ikeabot.sim.skills.screw import ThreadState  # noqa: E402

@@ -1,0 +1,193 @@
+"""Screw with the Torq tool, and the thread model of a double screw in its hole.
+
+Thread model: once Place has put the screw tip into the hole (within the capture tolerance),
+the screw holds the bar on a helix about the hole axis: a fixed constraint whose relative
+pose is ``target @ S(phi)``, S = advance pitch*phi/2pi along the axis and turn phi about it.
+The thread's phase makes phi = 0 the seated (blueprint) pose. Only the Torq tool, engaged
+around the bar, turns phi down, at its spin rate; when phi reaches 0 the bar is seated and
+the thread is replaced by the final fixed attachment.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.geometry import inv, rot4, trans
+from ikeabot.sim.robot import TOOL_RING_CENTER, TUCK
+from ikeabot.sim.skills.base import (
+    Call,
+    Fingers,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    move_to,
+)
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.skills.manipulation import BarGeometry
+    from ikeabot.sim.world import World
+
+UP = np.array([0.0, 0.0, 1.0])
+DOWN = -UP
+
+
+@dataclass
+class ThreadState:
+    """A screw engaged in a hole: the constraint and the turns left until seated."""
+
+    part: str
+    base_part: str
+    target_in_base: np.ndarray
+    axis_point: np.ndarray
+    pitch: float
+    phi: float
+    cid: int
+    seated: bool = False
+
+    def rel(self, phi: float) -> np.ndarray:
+        """Pose of the part in the base part's frame at thread angle phi (0 = seated)."""
+        a = self.axis_point
+        turn = trans(*a) @ rot4((1, 0, 0), phi) @ trans(*(-a))
+        return self.target_in_base @ trans(self.pitch * phi / (2 * math.pi), 0, 0) @ turn
+
+    @staticmethod
+    def engage(world: World, part: str, base_part: str, target_in_base: np.ndarray, bar: BarGeometry,
+               pitch: float = 0.001) -> ThreadState:
+        T_rel = inv(world.part_pose(base_part)) @ world.part_pose(part)
+        E = inv(target_in_base) @ T_rel
+        h = float(E[0, 3])
+        alpha = math.atan2(E[2, 1], E[1, 1])
+        k = round((2 * math.pi * max(h, 0.0) / pitch - alpha) / (2 * math.pi))
+        phi = alpha + 2 * math.pi * k
+        a = np.array([0.0, bar.axis_offset[0], bar.axis_offset[1]])
+        st = ThreadState(part, base_part, np.asarray(target_in_base, float), a, pitch, max(phi, 0.0), -1)
+        base_pt, part_pt = world.parts[base_part], world.parts[part]
+        world.set_collision(base_pt.body, part_pt.body, False)
+        st.cid = world.create_fixed("thread", (base_pt.body, -1), (part_pt.body, -1),
+                                    st._com_rel(world, st.phi), 50.0, base_part, part)
+        return st
+
+    def _com_rel(self, world: World, phi: float) -> np.ndarray:
+        cb = world.parts[self.base_part].center_in_part
+        cp = world.parts[self.part].center_in_part
+        return trans(*(-cb)) @ self.rel(phi) @ trans(*cp)
+
+    def turn(self, world: World, dphi: float) -> None:
+        self.phi = max(self.phi - dphi, 0.0)
+        world.move_fixed(self.cid, self._com_rel(world, self.phi))
+
+    def seat(self, world: World) -> None:
+        """Replace the thread by the final rigid attachment at the seated pose."""
+        world.remove(self.cid)
+        self.cid = world.create_fixed("attached", (world.parts[self.base_part].body, -1),
+                                      (world.parts[self.part].body, -1), self._com_rel(world, 0.0), 500.0,
+                                      self.base_part, self.part)
+        self.seated = True
+
+
+@dataclass
+class Spin(Phase):
+    """The Torq tool turns the engaged bar until the thread is seated."""
+
+    robot: SimRobot
+    thread: ThreadState
+    rate: float = 4.0 * math.pi
+    name: str = "spin"
+    timeout: float = 120.0
+
+    def update(self, world: World, t: float) -> bool:
+        self.thread.turn(world, self.rate * world.dt)
+        return self.thread.phi <= 0.0
+
+
+class Screw(Skill):
+    """Take the Torq tool from the dock, ring the engaged bar, spin it home, dock the tool."""
+
+    name = "screw"
+
+    def __init__(self, robot: SimRobot, part: str, bar: BarGeometry | None = None,
+                 ring_height: float = 0.15, spin_rate: float = 4.0 * math.pi) -> None:
+        super().__init__([robot])
+        from ikeabot.sim.skills.manipulation import LEG
+
+        self.robot, self.part = robot, part
+        self.bar = bar or LEG
+        self.ring_height, self.spin_rate = ring_height, spin_rate
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        th = world.threads.get(self.part)
+        if not isinstance(th, ThreadState) or th.seated:
+            raise SkillFailure(f"screw: {self.part} is not engaged in a hole")
+        ring_off = float(TOOL_RING_CENTER[2])
+
+        def dock_target(dz: float) -> IkTarget:
+            T = r.dock_pose_world()
+            return IkTarget(T[:3, 3] + UP * dz, DOWN, T[:3, 0])
+
+        def ring_target(back: float) -> IkTarget:
+            T_leg = world.part_pose(self.part)
+            c = self.bar.point(T_leg, self.ring_height)
+            x, y, _ = r.base_pose()
+            a = c - np.array([x, y, c[2]])
+            a[2] = 0.0
+            a /= np.linalg.norm(a)
+            return IkTarget(c - a * (ring_off + back), a, UP)
+
+        def engage_check(w: World) -> Spin:
+            T_leg = w.part_pose(self.part)
+            c0, c1 = self.bar.point(T_leg, 0.0), self.bar.point(T_leg, self.bar.length)
+            u = (c1 - c0) / np.linalg.norm(c1 - c0)
+            d = r.ring_center() - c0
+            off = np.linalg.norm(d - u * float(np.dot(d, u)))
+            if off > 0.006:
+                raise SkillFailure(f"screw: Torq ring {off * 1000:.1f} mm off the bar axis")
+            return Spin(r, th, self.spin_rate)
+
+        def lift_tool(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool")
+
+        def withdraw(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.12, name="withdraw")
+
+        def dock(w: World) -> Phase:
+            if not r.dock_tool(tol=0.012):
+                raise SkillFailure("screw: Torq tool not at its dock")
+            return Fingers(r, 0.076, name="open")
+
+        return [
+            ("tool_pre_grasp", move_to(r, dock_target(0.025), name="tool_pre_grasp")),
+            ("tool_descend", lambda w: TcpMove(r, dock_target(0.0), speed=0.05, name="tool_descend")),
+            ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
+            ("tool_undock", lift_tool),
+            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tool_carry")),
+            ("ring_pre", lambda w: JointMove(r, _ik(r, ring_target(0.08)), arm_mask(), name="ring_pre")),
+            ("ring_in", lambda w: TcpMove(r, ring_target(0.0), speed=0.06, name="ring_in")),
+            ("spin", engage_check),
+            ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
+            ("withdraw", withdraw),
+            ("dock_pre", lambda w: JointMove(r, _ik(r, dock_target(0.02)), arm_mask(), name="dock_pre")),
+            ("dock_descend", lambda w: TcpMove(r, dock_target(0.0), speed=0.04, name="dock_descend")),
+            ("dock", dock),
+            ("dock_lift", lambda w: TcpMove(r, dock_target(0.03), speed=0.05, name="dock_lift")),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+        ]
+
+
+def _ik(robot: SimRobot, target: IkTarget) -> np.ndarray:
+    from ikeabot.sim.skills.base import ik_config
+
+    return ik_config(robot, target)

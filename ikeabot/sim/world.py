@@ -1,0 +1,314 @@
+"""The pybullet world: floor, platform, parts, robots, constraints, trace and frames.
+
+A ``World`` owns its pybullet client (DIRECT unless ``gui``); nothing is global. Robots move
+only through joint motor commands; parts move only through contact or through constraints
+that a skill creates when a gripper really holds them (or a screw really engages).
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as p
+
+from ikeabot.kinematics.model import YoubotModel
+from ikeabot.sim.geometry import pose_to_pq, pq_to_pose
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+
+
+@dataclass(frozen=True)
+class PartSpec:
+    """A box part: world pose of its part frame, half extents, mass.
+
+    ``center_in_part`` is the box centre in the part frame; by default the box spans
+    [0, 2*half] as in the kit files (so the centre is ``half_extents``).
+    """
+
+    name: str
+    kind: str
+    pose: np.ndarray
+    half_extents: tuple[float, float, float]
+    mass: float
+    center_in_part: tuple[float, float, float] | None = None
+    color: tuple[float, float, float, float] = (0.93, 0.93, 0.9, 1.0)
+    friction: float = 0.8
+
+    @property
+    def center(self) -> np.ndarray:
+        c = self.half_extents if self.center_in_part is None else self.center_in_part
+        return np.asarray(c, float)
+
+
+@dataclass(frozen=True)
+class TraceSample:
+    """Poses at one instant: parts as 4x4 part-frame poses, robot bases as (x, y, yaw)."""
+
+    t: float
+    parts: dict[str, np.ndarray]
+    bases: dict[str, tuple[float, float, float]]
+
+
+@dataclass(frozen=True)
+class Camera:
+    target: tuple[float, float, float] = (0.0, 0.0, 0.2)
+    distance: float = 3.2
+    yaw: float = 35.0
+    pitch: float = -40.0
+    width: int = 320
+    height: int = 240
+    fov: float = 55.0
+
+
+@dataclass
+class _Part:
+    spec: PartSpec
+    body: int
+    center_in_part: np.ndarray
+
+
+@dataclass
+class Attachment:
+    """A constraint the skills created, with what it means (grasp, screw, hinge, dock...)."""
+
+    cid: int
+    kind: str
+    parent: str
+    child: str
+
+
+@dataclass
+class World:
+    """One pybullet simulation. Use as a context manager or call ``close()``."""
+
+    gui: bool = False
+    timestep: float = 1.0 / 240.0
+    substeps: int = 4
+    trace_hz: float = 20.0
+    frame_period: float | None = None
+    camera: Camera = field(default_factory=Camera)
+    client: int = field(init=False, default=-1)
+    time: float = field(init=False, default=0.0)
+    trace: list[TraceSample] = field(init=False, default_factory=list)
+    frames: list[np.ndarray] = field(init=False, default_factory=list)
+    parts: dict[str, _Part] = field(init=False, default_factory=dict)
+    robots: dict[str, object] = field(init=False, default_factory=dict)
+    attachments: dict[int, Attachment] = field(init=False, default_factory=dict)
+    statics: dict[str, int] = field(init=False, default_factory=dict)
+    #: Screws engaged in holes, by part name (state owned by the Screw skill's thread model).
+    threads: dict[str, object] = field(init=False, default_factory=dict)
+    kinematics: YoubotModel = field(init=False)
+    _tmpdir: tempfile.TemporaryDirectory | None = field(init=False, default=None)
+    _next_trace: float = field(init=False, default=0.0)
+    _next_frame: float = field(init=False, default=0.0)
+    _steps: int = field(init=False, default=0)
+
+    def __post_init__(self) -> None:
+        self.client = p.connect(p.GUI if self.gui else p.DIRECT)
+        p.setGravity(0, 0, -9.81, physicsClientId=self.client)
+        p.setTimeStep(self.timestep, physicsClientId=self.client)
+        p.setPhysicsEngineParameter(numSolverIterations=80, physicsClientId=self.client)
+        self.kinematics = YoubotModel.build()
+        self._tmpdir = tempfile.TemporaryDirectory(prefix="ikeabot_")
+        self._urdf_path = Path(self._tmpdir.name) / "youbot.urdf"
+        self._urdf_path.write_text(self.kinematics.urdf)
+
+    # -- lifetime -------------------------------------------------------------------------
+    def close(self) -> None:
+        if self.client >= 0:
+            p.disconnect(physicsClientId=self.client)
+            self.client = -1
+        if self._tmpdir is not None:
+            self._tmpdir.cleanup()
+            self._tmpdir = None
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def dt(self) -> float:
+        """Control period: one ``step()``."""
+        return self.timestep * self.substeps
+
+    # -- building -------------------------------------------------------------------------
+    def add_floor(self, friction: float = 0.8) -> int:
+        cs = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=self.client)
+        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=[5, 5, 0.001], rgbaColor=[0.55, 0.6, 0.65, 1],
+                                 physicsClientId=self.client)
+        body = p.createMultiBody(0, cs, vs, [0, 0, 0], physicsClientId=self.client)
+        p.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self.client)
+        self.statics["floor"] = body
+        return body
+
+    def add_static_box(self, name: str, center: tuple[float, float, float],
+                       half_extents: tuple[float, float, float],
+                       color: tuple[float, float, float, float] = (0.45, 0.3, 0.2, 1.0)) -> int:
+        """A fixed box (e.g. the platform the paper flips the table on)."""
+        cs = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents, physicsClientId=self.client)
+        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=color, physicsClientId=self.client)
+        body = p.createMultiBody(0, cs, vs, center, physicsClientId=self.client)
+        p.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=self.client)
+        self.statics[name] = body
+        return body
+
+    def add_parts(self, parts: Mapping[str, PartSpec | tuple]) -> None:
+        """Add parts from ``{name: PartSpec}`` or ``{name: (kind, pose4x4, half_extents, mass)}``."""
+        for name, v in parts.items():
+            spec = v if isinstance(v, PartSpec) else PartSpec(name, v[0], np.asarray(v[1], float),
+                                                               tuple(v[2]), float(v[3]))
+            self.add_part(spec)
+
+    def add_part(self, spec: PartSpec) -> int:
+        he = [float(h) for h in spec.half_extents]
+        cs = p.createCollisionShape(p.GEOM_BOX, halfExtents=he, physicsClientId=self.client)
+        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client)
+        Tc = np.asarray(spec.pose, float) @ _translation(spec.center)
+        pos, quat = pose_to_pq(Tc)
+        body = p.createMultiBody(spec.mass, cs, vs, pos, quat, physicsClientId=self.client)
+        p.changeDynamics(body, -1, lateralFriction=spec.friction, spinningFriction=0.001,
+                         rollingFriction=0.0, physicsClientId=self.client)
+        self.parts[spec.name] = _Part(spec, body, spec.center)
+        for r in self.robots.values():
+            p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
+        return body
+
+    def add_robot(self, name: str, base: tuple[float, float, float]) -> SimRobot:
+        """A youBot with its base at (x, y, yaw) and its Torq tool in the dock."""
+        from ikeabot.sim.robot import SimRobot
+
+        body = p.loadURDF(str(self._urdf_path), [0, 0, 0], useFixedBase=True,
+                          flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client)
+        robot = SimRobot(self, name, body, base)
+        self.robots[name] = robot
+        return robot
+
+    # -- queries --------------------------------------------------------------------------
+    def part_body(self, name: str) -> int:
+        return self.parts[name].body
+
+    def part_name(self, body: int) -> str | None:
+        for n, pt in self.parts.items():
+            if pt.body == body:
+                return n
+        return None
+
+    def body_com_pose(self, body: int) -> np.ndarray:
+        pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=self.client)
+        return pq_to_pose(pos, quat)
+
+    def part_pose(self, name: str) -> np.ndarray:
+        """World pose (4x4) of a part's own frame (not its centre of mass)."""
+        pt = self.parts[name]
+        return self.body_com_pose(pt.body) @ _translation(-pt.center_in_part)
+
+    def part_velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        v, w = p.getBaseVelocity(self.parts[name].body, physicsClientId=self.client)
+        return np.asarray(v), np.asarray(w)
+
+    def robot(self, name: str) -> SimRobot:
+        return self.robots[name]  # type: ignore[return-value]
+
+    # -- constraints ----------------------------------------------------------------------
+    def create_fixed(self, kind: str, parent: tuple[int, int], child: tuple[int, int],
+                     T_parent_child: np.ndarray, max_force: float = 500.0,
+                     parent_name: str = "", child_name: str = "") -> int:
+        """Fixed constraint holding ``child``'s COM frame at ``T_parent_child`` in the parent's
+        COM frame (pybullet constraint frames are inertial frames; ours coincide with links).
+        The relative pose can be changed later with ``move_fixed`` (a screw's thread)."""
+        pos, quat = pose_to_pq(_inv(T_parent_child))
+        cid = p.createConstraint(parent[0], parent[1], child[0], child[1], p.JOINT_FIXED, [0, 0, 0],
+                                 parentFramePosition=[0, 0, 0], childFramePosition=pos,
+                                 parentFrameOrientation=[0, 0, 0, 1], childFrameOrientation=quat,
+                                 physicsClientId=self.client)
+        p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
+        self.attachments[cid] = Attachment(cid, kind, parent_name, child_name)
+        return cid
+
+    def move_fixed(self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None) -> None:
+        pos, quat = pose_to_pq(_inv(T_parent_child))
+        kw = {} if max_force is None else {"maxForce": max_force}
+        p.changeConstraint(cid, jointChildPivot=pos, jointChildFrameOrientation=quat,
+                           physicsClientId=self.client, **kw)
+
+    def create_point(self, kind: str, body: int, point_in_com: np.ndarray, world_point: np.ndarray,
+                     max_force: float = 500.0, name: str = "") -> int:
+        """Point-to-point constraint pinning a body point to a world point (hinge pins)."""
+        cid = p.createConstraint(body, -1, -1, -1, p.JOINT_POINT2POINT, [0, 0, 0],
+                                 parentFramePosition=list(point_in_com), childFramePosition=list(world_point),
+                                 physicsClientId=self.client)
+        p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
+        self.attachments[cid] = Attachment(cid, kind, name, "world")
+        return cid
+
+    def remove(self, cid: int) -> None:
+        p.removeConstraint(cid, physicsClientId=self.client)
+        self.attachments.pop(cid, None)
+
+    def set_collision(self, body_a: int, body_b: int, enable: bool, link_a: int = -1, link_b: int = -1) -> None:
+        p.setCollisionFilterPair(body_a, body_b, link_a, link_b, int(enable), physicsClientId=self.client)
+
+    def contacts(self, body_a: int, body_b: int, link_a: int | None = None) -> list:
+        kw = {} if link_a is None else {"linkIndexA": link_a}
+        return list(p.getContactPoints(bodyA=body_a, bodyB=body_b, physicsClientId=self.client, **kw))
+
+    # -- stepping -------------------------------------------------------------------------
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` control periods: robots send motor commands, physics runs."""
+        for _ in range(n):
+            for r in self.robots.values():
+                r.apply()  # type: ignore[attr-defined]
+            for _ in range(self.substeps):
+                p.stepSimulation(physicsClientId=self.client)
+                self._steps += 1
+            self.time = self._steps * self.timestep
+            if self.time + 1e-9 >= self._next_trace:
+                self.record()
+                self._next_trace += 1.0 / self.trace_hz
+            if self.frame_period is not None and self.time + 1e-9 >= self._next_frame:
+                self.frames.append(self.capture_frame())
+                self._next_frame += self.frame_period
+
+    def record(self) -> TraceSample:
+        s = TraceSample(self.time, {n: self.part_pose(n) for n in self.parts},
+                        {n: r.base_pose() for n, r in self.robots.items()})  # type: ignore[attr-defined]
+        self.trace.append(s)
+        return s
+
+    def capture_frame(self, camera: Camera | None = None) -> np.ndarray:
+        """An RGB frame (H x W x 3 uint8) from the TinyRenderer (no GPU, no display)."""
+        c = camera or self.camera
+        view = p.computeViewMatrixFromYawPitchRoll(c.target, c.distance, c.yaw, c.pitch, 0, 2,
+                                                   physicsClientId=self.client)
+        proj = p.computeProjectionMatrixFOV(c.fov, c.width / c.height, 0.05, 20.0, physicsClientId=self.client)
+        img = p.getCameraImage(c.width, c.height, view, proj, renderer=p.ER_TINY_RENDERER,
+                               physicsClientId=self.client)
+        rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (c.height, c.width, 4))
+        return rgba[:, :, :3].copy()
+
+
+def _inv(T: np.ndarray) -> np.ndarray:
+    Ti = np.eye(4)
+    Ti[:3, :3] = T[:3, :3].T
+    Ti[:3, 3] = -T[:3, :3].T @ T[:3, 3]
+    return Ti
+
+
+def _translation(t: np.ndarray | tuple[float, ...]) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, 3] = t
+    return T
+
+
+def yaw_of(T: np.ndarray) -> float:
+    return math.atan2(T[1, 0], T[0, 0])
+
