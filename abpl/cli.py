@@ -115,7 +115,7 @@ def cmd_check(args) -> int:
         display, text, base = loaded
         result = check_text(text, display, base, sink)
         if args.recipe and result.model is not None:
-            from abpl.lift.recipe_check import check_recipe_file
+            from abpl.lift.reading import check_recipe_file
 
             check_recipe_file(result.model, args.recipe, sink)
     print_diagnostics(sink, args.format)

@@ -67,6 +67,7 @@ CODES: dict[str, Code] = _codes(
     ("E0404", "duplicate pre or post block"),
     ("E0405", "conflicting effects"),
     ("E0406", "effect value must be a constant or an object"),
+    ("E0407", "initial value given twice"),
     # groups
     ("E0501", "group index out of range"),
     ("E0502", "group size must be at least 1"),
@@ -80,6 +81,8 @@ CODES: dict[str, Code] = _codes(
     ("E0701", "wrong number of step arguments"),
     ("E0702", "step argument of the wrong kind"),
     ("E0703", "invalid binding"),
+    ("E0704", "step does not apply"),
+    ("E0705", "recipe does not reach the goals"),
     # lowering
     ("E0801", "cannot lower"),
     # warnings

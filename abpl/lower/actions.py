@@ -51,7 +51,8 @@ class ActionLowering:
                     name=self.action.name, source=self.action.name,
                     params=[(v, self.scope.vars[v]) for v in params],
                     pre=_dedup(static + full_pre), add=_dedup(add), delete=_dedup(delete),
-                    symbols={s: v for s, v in self.scope.symbols.items() if v in params}))
+                    symbols={s: v for s, v in self.scope.symbols.items() if v in params},
+                    kinds=dict(self.scope.kinds)))
         if len(out) > 1:
             for i, s in enumerate(out):
                 s.name = f"{self.action.name}__{i}"

@@ -48,6 +48,7 @@ def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
             name="reach_goal" if len(alts) == 1 else f"reach_goal__{i}", source="goal",
             params=[(v, scope.vars[v]) for v in params], pre=static + alt, add=[], delete=[],
             cost=0, symbols={s: v for s, v in scope.symbols.items() if v in params},
+            kinds=dict(scope.kinds),
             bookkeeping=True))
     return [], schemas, scope
 

@@ -58,7 +58,9 @@ class Schema:
     delete: list[Atom]
     cost: int = 1
     symbols: dict[str, str] = field(default_factory=dict)  # ABPL symbol -> variable
+    kinds: dict[str, str] = field(default_factory=dict)  # symbol -> param / member / part
     bookkeeping: bool = False  # not a recipe step (goal check)
+    completes: bool = True  # False for the leading parts of a split action
 
 
 @dataclass

@@ -21,15 +21,17 @@ class Scope:
         self.vars: dict[str, str] = {}  # variable -> PDDL type
         self.order: list[str] = []
         self.symbols: dict[str, str] = {}  # ABPL symbol (`leg[2]`, `table_top.hole[0]`) -> var
+        self.kinds: dict[str, str] = {}  # symbol -> "param", "member" (a choice) or "part"
         self.constraints: dict[str, list[Lit]] = {}  # var -> static literals tying it down
         self._terms: dict[ObjTerm, str] = {}
         self._groups: dict[tuple, list[str]] = {}  # group key -> member vars
         self._fresh = 0
         self._declared_params: set[str] = set()
 
-    def declare(self, symbol: str, t: TypeInfo) -> str:
+    def declare(self, symbol: str, t: TypeInfo, kind: str = "param") -> str:
         var = self._new_var(symbol, t)
         self.symbols[symbol] = var
+        self.kinds[symbol] = kind
         return var
 
     def temp(self, hint: str, t: TypeInfo) -> str:
@@ -61,7 +63,7 @@ class Scope:
                 inst = self._instance(base)
                 return self.vocab.obj(inst.children[term.name])
             owner = term.base.type.member(term.name).owner
-            var = self.declare(term_str(term), term.type)
+            var = self.declare(term_str(term), term.type, "part")
             pred = self.vocab.part(owner, term.name, term.type)
             self.constraints[var].append(Lit(Atom(pred, (base, var))))
         else:
@@ -70,7 +72,7 @@ class Scope:
         return var
 
     def _member(self, term: Member) -> str:
-        var = self.declare(term_str(term), term.type)
+        var = self.declare(term_str(term), term.type, "member")
         if term.base is None:
             members = self.vocab.model.groups[term.group]
             if len(members) != len(self.vocab.model.instances_of(term.type)) or \

@@ -264,6 +264,8 @@ class BodyChecker:
                 return None
             term = current.term
             info = term.type.member(sel.name)
+            if info is None and self.table.is_broken(term.type, sel.name):
+                return None
             if info is None:
                 self.sink.report("E0103", f"`{term.type.name}` has no member `{sel.name}`",
                                  sel.span, help=_member_help(term.type))
@@ -297,6 +299,8 @@ class BodyChecker:
             if isinstance(top.decl, ast.GroupDecl):
                 return _GroupRef(None, path.root, top.type, len(top.instances))
             return ObjValue(Const(top.instances[0], path.root))
+        if path.root in self.inst.broken:
+            return None
         if path.root in self.table.types or path.root == BOOL:
             self.sink.report("E0309", f"`{path.root}` is a type, not a value", path.root_span,
                              help="name a parameter or an object of that type")

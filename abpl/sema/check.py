@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Label, Span
 from abpl.sema.bodies import BodyChecker
-from abpl.sema.instances import Instantiator
+from abpl.sema.instances import Instantiator, check_init_blocks
 from abpl.sema.lints import lint
 from abpl.sema.model import Model
 from abpl.sema.types import TypeTable
@@ -26,6 +26,7 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     recursive = table.check_containment()
     inst = Instantiator(table, sink, recursive)
     inst.declare(top_decls)
+    check_init_blocks(items, sink)
     inst.assign_values()
 
     bodies = BodyChecker(table, inst, sink)

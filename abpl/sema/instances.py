@@ -27,6 +27,7 @@ class Instantiator:
         self.recursive = recursive
         self.top: dict[str, TopLevel] = {}
         self.by_path: dict[str, Instance] = {}
+        self.broken: set[str] = set()  # top-level names whose declaration had an error
         self._defaults: dict[int, tuple[bool, InitialValue]] = {}
 
     # ---- structure ----
@@ -40,9 +41,11 @@ class Instantiator:
                 if decl.size < 1:
                     self.sink.report("E0502", f"group `{decl.name}` has size {decl.size}",
                                      decl.size_span, help="a group has at least one member")
+                    self.broken.add(decl.name)
                     continue
                 t = self.table.object_type_named(decl.type_name, decl.type_span)
                 if t is None:
+                    self.broken.add(decl.name)
                     continue
                 members = [self._build(t, f"{decl.name}[{i}]", None, decl.name, i)
                            for i in range(decl.size)]
@@ -50,6 +53,7 @@ class Instantiator:
             else:
                 t = self.table.object_decl_type(decl, decl.name)
                 if t is None:
+                    self.broken.add(decl.name)
                     continue
                 self.top[decl.name] = TopLevel(decl, t, [self._build(t, decl.name, None, None, None)])
 
@@ -135,6 +139,8 @@ class Instantiator:
                                  help=f"write `{_prefix(path, i)}[0]` for its first member")
                 return None
             info = current.type.member(sel.name)
+            if info is None and self.table.is_broken(current.type, sel.name):
+                return None
             if info is None:
                 self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
                                  sel.span, help=_member_help(current.type))
@@ -189,6 +195,8 @@ class Instantiator:
         """Resolve a global path with concrete indices: to an instance, or to a group when
         `want` is "object or group"."""
         top = self.top.get(path.root)
+        if top is None and path.root in self.broken:
+            return None
         if top is None:
             if path.root in self.table.types or path.root == "bool":
                 self.sink.report("E0309", f"`{path.root}` is a type, not a value",
@@ -217,6 +225,8 @@ class Instantiator:
                                  sel.span)
                 return None
             info = current.type.member(sel.name)
+            if info is None and self.table.is_broken(current.type, sel.name):
+                return None
             if info is None:
                 self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
                                  sel.span, help=_member_help(current.type))
@@ -233,6 +243,34 @@ class Instantiator:
                              help=f"name one member, e.g. `{path}[0]`")
             return None
         return current
+
+
+def check_init_blocks(items: list[ast.Item], sink: DiagnosticSink) -> None:
+    """Report a property given two initial values in one `{ ... }` block (E0407)."""
+
+    def block(decl: ast.ObjectDecl | ast.GroupDecl) -> None:
+        seen: dict[str, ast.Init] = {}
+        for init in decl.inits:
+            key = str(init.target)
+            if key in seen:
+                sink.report("E0407", f"`{key}` is given an initial value twice", init.span,
+                            labels=(Label(seen[key].span, "first given here"),),
+                            help="keep one of the two")
+            else:
+                seen[key] = init
+        for m in getattr(decl, "members", None) or ():
+            member(m)
+
+    def member(m) -> None:
+        if isinstance(m, (ast.ObjectDecl, ast.GroupDecl)):
+            block(m)
+
+    for item in items:
+        if isinstance(item, ast.TypeDecl):
+            for m in item.members:
+                member(m)
+        else:
+            member(item)
 
 
 def _part(inst: Instance, name: str, info) -> Instance | list[Instance] | None:

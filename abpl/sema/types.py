@@ -19,6 +19,7 @@ class TypeTable:
         self.types: dict[str, TypeInfo] = {OBJECT: self.object_type}
         self._decls: dict[str, ast.TypeDecl] = {}
         self.anonymous: list[tuple[TypeInfo, ast.ObjectDecl]] = []
+        self._broken: set[tuple[int, str]] = set()  # (id of owner, member) already reported
 
     # ---- pass 1: names ----
     def declare(self, decls: list[ast.TypeDecl]) -> None:
@@ -86,6 +87,8 @@ class TypeTable:
             info = self.member_info(owner, m)
             if info is not None:
                 owner.members[m.name] = info
+            else:
+                self._broken.add((id(owner), m.name))
 
     def member_info(self, owner: TypeInfo, m: ast.Node):
         if isinstance(m, ast.PropertyDecl):
@@ -123,6 +126,16 @@ class TypeTable:
                                      labels=(Label(inherited[name].span, "inherited from here"),))
 
     # ---- lookups ----
+    def is_broken(self, t: TypeInfo, name: str) -> bool:
+        """Whether `t` (or an ancestor) declares member `name` with an error already reported:
+        its uses are then not reported again as undefined."""
+        seen: TypeInfo | None = t
+        while seen is not None:
+            if (id(seen), name) in self._broken:
+                return True
+            seen = seen.parent
+        return False
+
     def value_type(self, name: str, span) -> str | TypeInfo | None:
         if name == BUILTIN_BOOL:
             return BOOL

@@ -80,7 +80,8 @@ class Parser:
                 sink.report("E0001", f"`{tok}` is a reserved word and cannot be a name",
                             _token_span(source.name, tok), help="choose another name")
             return None
-        comments = tuple(ast.Comment(str(t), _token_span(source.name, t)) for t in self._comments)
+        comments = tuple(ast.Comment(str(t).replace("\r\n", "\n"), _token_span(source.name, t))
+                         for t in self._comments)
         builder = _AstBuilder(source.name, sink)
         node = builder.transform(tree)
         if builder.failed:

@@ -105,9 +105,12 @@ class Skill:
 
     def start(self, world: World) -> None:
         self._t0 = world.time
-        self._plan = self.plan(world)
-        self._i = -1
-        self._next(world)
+        try:
+            self._plan = self.plan(world)
+            self._i = -1
+            self._next(world)
+        except SkillFailure as e:
+            self._finish(world, False, str(e))
 
     def _next(self, world: World) -> None:
         if self._phase is not None:
@@ -434,6 +437,10 @@ def arm_seeds(robot: SimRobot, q: np.ndarray, position: np.ndarray) -> list[np.n
         s2 = s.copy()
         s2[7] = 2.9234 + (math.pi / 2 if s[7] < 2.9 else -math.pi / 2)
         out.append(robot.model.clip(s2))
+    for arm in ((2.94, 0.82, -3.8, 0.2, 1.33), (2.94, 0.82, -3.8, 0.2, 4.47)):  # over the top, down
+        s3 = q.copy()
+        s3[ARM_SLICE] = arm
+        out.append(s3)
     return out
 
 

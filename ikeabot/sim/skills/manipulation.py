@@ -41,10 +41,12 @@ CARRY_REACH = 0.50
 CARRY_HEIGHT = 0.40
 #: Where the floor grasp is made, ahead of the base centre.
 PICK_REACH = 0.42
+#: Reach for placing (the TCP is high there, so closer in).
+PLACE_REACH = 0.42
 
 
-def nav_phases(robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.3,
-               coarse_speed: float = 0.4, precise_speed: float = 0.08,
+def nav_phases(robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.2,
+               coarse_speed: float = 0.4, precise_speed: float = 0.12,
                ignore: tuple[str, ...] = ()) -> list[tuple[str, PhaseFactory]]:
     """Coarse (planned, global frame) then precise (straight, part frame) navigation."""
     gx, gy, gyaw = goal
@@ -236,8 +238,8 @@ class Place(Skill):
         T_leg = self.leg_target(world)
         T_tcp = T_leg @ inv(r.grasp.T_tcp_part)  # type: ignore[union-attr]
         a = T_tcp[:3, 2]
-        goal = base_pose_for(T_tcp[:3, 3], a)
-        lift = trans(0, 0, 0.05)
+        goal = base_pose_for(T_tcp[:3, 3], a, PLACE_REACH)
+        lift = trans(0, 0, 0.03)
 
         def insert(w: World) -> TcpMove:
             return TcpMove(r, IkTarget(T_tcp[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),

@@ -95,7 +95,9 @@ def astar(grid: Grid, start: np.ndarray, goal: np.ndarray) -> list[np.ndarray]:
     """8-connected A*; the start cell may be occupied (the robot is leaving it)."""
     s, g = grid.cell(start), grid.cell(goal)
     occ = grid.occ.copy()
-    occ[s] = False
+    # The robot may start inside an inflated obstacle (it is leaving it): free its cell area.
+    k = int(math.ceil(0.2 / grid.res))
+    occ[max(s[0] - k, 0):s[0] + k + 1, max(s[1] - k, 0):s[1] + k + 1] = False
     if occ[g]:
         raise SkillFailure("navigate: goal is inside an obstacle")
     openq: list[tuple[float, tuple[int, int]]] = [(0.0, s)]
@@ -175,8 +177,8 @@ class Navigate(Skill):
 
     name = "navigate"
 
-    def __init__(self, robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.35,
-                 coarse_speed: float = 0.4, precise_speed: float = 0.06, tuck: bool = False,
+    def __init__(self, robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.2,
+                 coarse_speed: float = 0.4, precise_speed: float = 0.12, tuck: bool = False,
                  ignore: tuple[str, ...] = ()) -> None:
         super().__init__([robot])
         self.robot = robot

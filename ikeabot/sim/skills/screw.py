@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.geometry import inv, rot4, trans
+from ikeabot.sim.geometry import frame_from_axes, inv, rot4, trans
 from ikeabot.sim.robot import TOOL_RING_CENTER, TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -143,7 +143,12 @@ class Screw(Skill):
             a = c - np.array([x, y, c[2]])
             a[2] = 0.0
             a /= np.linalg.norm(a)
-            return IkTarget(c - a * (ring_off + back), a, UP)
+            R = frame_from_axes(UP, a)
+            # Where the ring really sits in the TCP frame (as grasped), when holding the tool.
+            ring = TOOL_RING_CENTER.copy()
+            if r.tool_held and r.grasp is not None:
+                ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+            return IkTarget(c - R @ ring - a * back, a, UP, roll_symmetric=False, roll_weight=1.0)
 
         def engage_check(w: World) -> Spin:
             T_leg = w.part_pose(self.part)
@@ -168,14 +173,25 @@ class Screw(Skill):
                 raise SkillFailure("screw: Torq tool not at its dock")
             return Fingers(r, 0.076, name="open")
 
+        def base_goal() -> tuple[float, float, float]:
+            t = ring_target(0.0)
+            from ikeabot.sim.skills.manipulation import base_pose_for
+
+            return base_pose_for(t.position, t.approach, 0.48)  # type: ignore[arg-type]
+
+        from ikeabot.sim.skills.navigate import BaseMove
+
         return [
-            ("tool_pre_grasp", move_to(r, dock_target(0.025), name="tool_pre_grasp")),
+            ("reposition", lambda w: BaseMove(r, base_goal(), 0.12, 0.4, tol=0.002, name="reposition")),
+            ("tool_pre_grasp", move_to(r, dock_target(0.02), name="tool_pre_grasp")),
             ("tool_descend", lambda w: TcpMove(r, dock_target(0.0), speed=0.05, name="tool_descend")),
             ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
             ("tool_undock", lift_tool),
             ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tool_carry")),
             ("ring_pre", lambda w: JointMove(r, _ik(r, ring_target(0.08)), arm_mask(), name="ring_pre")),
             ("ring_in", lambda w: TcpMove(r, ring_target(0.0), speed=0.06, name="ring_in")),
+            ("ring_fine", lambda w: TcpMove(r, _ring_fine(r, ring_target(0.0), self, w), speed=0.02,
+                                            name="ring_fine", pos_tol=0.001)),
             ("spin", engage_check),
             ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
             ("withdraw", withdraw),
@@ -185,6 +201,14 @@ class Screw(Skill):
             ("dock_lift", lambda w: TcpMove(r, dock_target(0.03), speed=0.05, name="dock_lift")),
             ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
         ]
+
+
+def _ring_fine(r: SimRobot, tgt: IkTarget, sk: Screw, w: World) -> IkTarget:
+    """Closed loop: move by the measured offset of the ring centre from the bar axis."""
+    T_leg = w.part_pose(sk.part)
+    c = sk.bar.point(T_leg, sk.ring_height)
+    err = c - r.ring_center()
+    return IkTarget(r.fk(r.q_cmd)[:3, 3] + err, tgt.approach, tgt.roll, roll_symmetric=False, roll_weight=1.0)
 
 
 def _ik(robot: SimRobot, target: IkTarget) -> np.ndarray:

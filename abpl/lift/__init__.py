@@ -1,0 +1,1 @@
+"""Lifting plans back to ABPL recipes, and reading recipes."""

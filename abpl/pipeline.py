@@ -1,0 +1,74 @@
+"""The compile-and-solve pipeline as one API call: check -> lower -> solve -> lift -> replay."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from abpl.api import CheckResult, check_file, check_text
+from abpl.diagnostics import DiagnosticSink
+from abpl.lift.recipe import RecipeStep
+from abpl.lower import Lowered, LowerOptions, lower_model
+
+
+@dataclass
+class Solution:
+    status: str  # solved / solved-optimally / unsolvable / no-answer / errors
+    steps: list[RecipeStep] = field(default_factory=list)
+    planner: str = ""
+    time_s: float = 0.0
+    expanded_states: int | None = None
+    detail: str = ""
+    replayed: bool = False  # the ABPL interpreter confirmed the recipe
+    lowered: Lowered | None = None
+    sink: DiagnosticSink | None = None
+
+    def as_json(self) -> dict:
+        return {"status": self.status, "steps": [s.as_json() for s in self.steps],
+                "plan_length": len(self.steps), "planner": self.planner,
+                "time_s": round(self.time_s, 4), "expanded_states": self.expanded_states,
+                "optimal": self.status == "solved-optimally", "replayed": self.replayed,
+                "detail": self.detail}
+
+
+class ReplayMismatch(Exception):
+    """The interpreter rejected a recipe the planner produced: a bug in the lowering."""
+
+
+def compile_checked(checked: CheckResult, options: LowerOptions = LowerOptions()) -> Lowered | None:
+    if checked.model is None:
+        return None
+    return lower_model(checked.model, checked.sink, options)
+
+
+def solve_checked(checked: CheckResult, *, planner: str | None = None, optimal: bool = False,
+                  timeout: float | None = None, options: LowerOptions = LowerOptions()
+                  ) -> Solution:
+    from abpl.interp import Interpreter
+    from abpl.lift.lifting import lift_plan
+    from abpl.solve.engine import solve
+
+    lowered = compile_checked(checked, options)
+    if lowered is None or checked.sink.has_errors:
+        return Solution("errors", sink=checked.sink)
+    result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
+    sol = Solution(result.status, [], result.planner, result.time_s, result.expanded_states,
+                   result.detail, False, lowered, checked.sink)
+    if result.solved:
+        sol.steps = lift_plan(lowered, result.plan)
+        replay = Interpreter(checked.model).replay(sol.steps)
+        if not replay.ok:
+            failure = replay.failures[0]
+            raise ReplayMismatch(f"the planner's plan does not replay in the ABPL interpreter "
+                                 f"(step {failure.step}: {failure.message})")
+        sol.replayed = True
+    return sol
+
+
+def solve_file(path: str | Path, **kwargs) -> Solution:
+    return solve_checked(check_file(path), **kwargs)
+
+
+def solve_text(text: str, filename: str = "<input>", base_dir: Path | None = None,
+               **kwargs) -> Solution:
+    return solve_checked(check_text(text, filename, base_dir), **kwargs)

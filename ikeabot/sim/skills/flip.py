@@ -1,0 +1,288 @@
+"""Flip: two robots turn a body 90 degrees at a time about a virtual hinge (paper, VIII).
+
+The hinge is two point-to-point constraints pinning the body's edge to the world. Each robot
+grasps the body, then its gripper tracks the arc about the hinge in Cartesian space: the
+desired twist of the TCP is turned into joint (and base) velocities with the Pinocchio frame
+Jacobian (damped least squares, whole body). The common hinge angle advances only as fast as
+the worse-tracking robot allows (pace keeping). After each 90 degrees the robots let go, the
+hinge moves to the next edge, and they regrasp for the next quarter turn.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from ikeabot.kinematics.ik import IkTarget, twist_to_qdot
+from ikeabot.kinematics.model import TCP_FRAME, frame_jacobian
+from ikeabot.sim.geometry import inv, rot4
+from ikeabot.sim.robot import TUCK
+from ikeabot.sim.skills.base import (
+    Call,
+    Fingers,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Release,
+    SeqPhase,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    move_to,
+)
+from ikeabot.sim.skills.manipulation import base_pose_for
+from ikeabot.sim.skills.navigate import BaseMove
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+
+@dataclass(frozen=True)
+class FlipGrasp:
+    """Where one robot grasps for one quarter turn: a part, the TCP pose in that part's frame."""
+
+    part: str
+    T_part_tcp: np.ndarray
+    width: float = 0.05
+
+
+@dataclass(frozen=True)
+class QuarterTurn:
+    """One 90-degree turn: hinge line (two points, in ``body``'s part frame), the axis sign
+    (right-handed turn about p0 -> p1), and a grasp per robot."""
+
+    p0: np.ndarray
+    p1: np.ndarray
+    grasps: tuple[FlipGrasp, ...]
+    angle: float = math.pi / 2
+
+
+class _Hinge:
+    def __init__(self, world: World, body: str, turn: QuarterTurn) -> None:
+        self.world, self.body, self.turn = world, body, turn
+        T = world.part_pose(body)
+        self.c0 = (T @ np.append(turn.p0, 1))[:3]
+        self.c1 = (T @ np.append(turn.p1, 1))[:3]
+        self.axis = (self.c1 - self.c0) / np.linalg.norm(self.c1 - self.c0)
+        self.R_start = T[:3, :3].copy()
+        pt = world.parts[body]
+        com = pt.center_in_part
+        self.cids = [world.create_point("hinge", pt.body, np.asarray(turn.p0) - com, self.c0, 2000.0, body),
+                     world.create_point("hinge", pt.body, np.asarray(turn.p1) - com, self.c1, 2000.0, body)]
+
+    def angle(self) -> float:
+        """Rotation of the body about the hinge axis since the hinge was made."""
+        R = self.world.part_pose(self.body)[:3, :3] @ self.R_start.T
+        w = pin.log3(R)
+        return float(np.dot(w, self.axis))
+
+    def remove(self) -> None:
+        for c in self.cids:
+            self.world.remove(c)
+
+
+@dataclass
+class ArcTrack(Phase):
+    """Both grippers follow the arc about the hinge; joint velocities from the Jacobian."""
+
+    robots: tuple[SimRobot, ...]
+    hinge: _Hinge
+    rate: float = 0.12
+    err_limit: float = 0.02
+    gain: float = 2.0
+    name: str = "arc"
+    timeout: float = 60.0
+
+    def enter(self, world: World) -> None:
+        self.T0 = [r.fk(r.q_cmd) for r in self.robots]
+        self.theta = 0.0
+        self.q_nom = [r.q_cmd.copy() for r in self.robots]
+        self.done_at: float | None = None
+
+    def _desired(self, i: int, theta: float) -> np.ndarray:
+        return rot4(self.hinge.axis, theta, self.hinge.c0) @ self.T0[i]
+
+    def update(self, world: World, t: float) -> bool:
+        h = self.hinge
+        # Pace keeping: the slower robot (larger tracking error) sets the common speed.
+        errs = [float(np.linalg.norm(r.tcp_pose()[:3, 3] - self._desired(i, self.theta)[:3, 3]))
+                for i, r in enumerate(self.robots)]
+        pace = float(np.clip(1.0 - max(errs) / self.err_limit, 0.0, 1.0))
+        target = h.turn.angle
+        dtheta = min(self.rate * pace * world.dt, target - self.theta)
+        omega = dtheta / world.dt
+        self.theta += dtheta
+        for i, r in enumerate(self.robots):
+            T_des = self._desired(i, self.theta)
+            T_cmd = r.fk(r.q_cmd)
+            v = np.cross(h.axis * omega, T_des[:3, 3] - h.c0)
+            e_p = T_des[:3, 3] - T_cmd[:3, 3]
+            e_r = T_cmd[:3, :3] @ pin.log3(T_cmd[:3, :3].T @ T_des[:3, :3])
+            twist = np.concatenate([v + self.gain * e_p, h.axis * omega + self.gain * e_r])
+            dofs = list(range(8))
+            J = frame_jacobian(r.model, r.data, r.q_cmd, TCP_FRAME)[:, dofs]
+            qdot = np.zeros(10)
+            qdot[dofs] = twist_to_qdot(J, twist, damping=1e-3, posture=(self.q_nom[i] - r.q_cmd)[dofs] * 0.5,
+                                       posture_weight=1e-3)
+            q = r.q_cmd + qdot * world.dt
+            q[8:] = r.q_cmd[8:]
+            qdot[8:] = 0.0
+            lo, hi = r.model.lower, r.model.upper
+            if np.any(q[3:8] <= lo[3:8] + 1e-4) or np.any(q[3:8] >= hi[3:8] - 1e-4):
+                raise SkillFailure(f"flip: {r.name} reached a joint limit at {math.degrees(self.theta):.0f} deg")
+            r.command(q, qdot)
+        if self.theta >= target - 1e-9:
+            if self.done_at is None:
+                self.done_at = t
+            return h.angle() >= target - math.radians(2.0) or t - self.done_at > 2.0
+        return False
+
+
+class Flip(Skill):
+    """Two robots flip ``body`` through a sequence of quarter turns about moving hinges."""
+
+    name = "flip"
+
+    def __init__(self, robots: tuple[SimRobot, SimRobot], body: str, turns: tuple[QuarterTurn, ...],
+                 rate: float = 0.15) -> None:
+        super().__init__(robots)
+        self.body, self.turns, self.rate = body, turns, rate
+        self._hinge: _Hinge | None = None
+
+    def _grasp_world(self, world: World, g: FlipGrasp) -> np.ndarray:
+        return world.part_pose(g.part) @ g.T_part_tcp
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        steps: list[tuple[str, PhaseFactory]] = []
+        for k, turn in enumerate(self.turns):
+            steps += self._turn_steps(k, turn)
+        steps.append(("tuck", lambda w: _Both([JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")
+                                               for r in self.robots])))
+        return steps
+
+    def _turn_steps(self, k: int, turn: QuarterTurn) -> list[tuple[str, PhaseFactory]]:
+        rs = self.robots
+
+        def approach(i: int) -> PhaseFactory:
+            r, g = rs[i], turn.grasps[i]
+
+            def make(w: World) -> Phase:
+                T = self._grasp_world(w, g)
+                a = T[:3, 2]
+                pre = IkTarget(T[:3, 3] - a * 0.07, a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
+                at = IkTarget(T[:3, 3], a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
+                goal = base_pose_for(T[:3, 3], a, 0.55)
+                return SeqPhase([
+                    lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
+                    lambda w2: _nav(r, goal),
+                    lambda w2: Fingers(r, g.width + 0.024),
+                    move_to(r, pre, name="pre_grasp"),
+                    lambda w2: TcpMove(r, at, speed=0.06, name="approach"),
+                    lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
+                ], name="approach", timeout=90.0)
+
+            return make
+
+        def hinge(w: World) -> Phase:
+            self._hinge = _Hinge(w, self.body, turn)
+            return Call(lambda w2: None)
+
+        def arc(w: World) -> Phase:
+            assert self._hinge is not None
+            return ArcTrack(rs, self._hinge, rate=self.rate)
+
+        def release(w: World) -> Phase:
+            assert self._hinge is not None
+            self._hinge.remove()
+            self._hinge = None
+            return _Both([Release(r) for r in rs])
+
+        def back(w: World) -> Phase:
+            moves = []
+            for r in rs:
+                T = r.tcp_pose()
+                moves.append(TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                                     speed=0.12, whole_body=True, name="back_off"))
+            return _Both(moves)
+
+        return [
+            (f"turn{k}_approach", lambda w: _Both([approach(0)(w), approach(1)(w)])),
+            (f"turn{k}_hinge", hinge),
+            (f"turn{k}_arc", arc),
+            (f"turn{k}_release", release),
+            (f"turn{k}_back_off", back),
+        ]
+
+
+def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
+    from ikeabot.sim.skills.navigate import _Coarse
+
+    x, y = float(r.q_cmd[0]), float(r.q_cmd[1])
+    if math.hypot(goal[0] - x, goal[1] - y) < 0.6:
+        return BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise")
+    return SeqPhase([lambda w: _Coarse(r, (goal[0] - 0.2 * math.cos(goal[2]), goal[1] - 0.2 * math.sin(goal[2]),
+                                           goal[2]), 0.4),
+                     lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise")], name="navigate")
+
+
+@dataclass
+class _Both(Phase):
+    """Run one phase per robot side by side; done when all are."""
+
+    phases: list[Phase]
+    name: str = "both"
+    timeout: float = 120.0
+
+    def enter(self, world: World) -> None:
+        for p in self.phases:
+            p.enter(world)
+        self.done = [False] * len(self.phases)
+
+    def update(self, world: World, t: float) -> bool:
+        for i, p in enumerate(self.phases):
+            if not self.done[i]:
+                self.done[i] = p.update(world, t)
+        return all(self.done)
+
+
+def lack_flip_turns(top: str, near_legs: tuple[str, str], top_size: float = 0.551, top_thick: float = 0.05,
+                    leg_len: float = 0.40, rim_at: float = 0.15, leg_at: float = 0.20,
+                    inset: float = 0.008) -> tuple[QuarterTurn, ...]:
+    """The two quarter turns that right an inverted Lack table lying with part x along world x.
+
+    Turn 1: hinge on the top's bottom edge x = 0; the robots pinch the side rims (which
+    overhang the platform) at ``rim_at`` from the hinge. Turn 2: hinge on the near legs'
+    tips; the robots pinch those legs ``leg_at`` from their tips.
+    Robot 0 works from the part's y = 0 side, robot 1 from the y = top_size side.
+    """
+    from ikeabot.sim.geometry import frame_from_axes
+
+    def tcp(pos: tuple[float, float, float], approach: tuple[float, float, float],
+            x: tuple[float, float, float]) -> np.ndarray:
+        T = np.eye(4)
+        T[:3, :3] = frame_from_axes(np.array(x, float), np.array(approach, float))
+        T[:3, 3] = pos
+        return T
+
+    z_mid = top_thick / 2
+    g0 = FlipGrasp(top, tcp((rim_at, inset, z_mid), (0, 1, 0), (1, 0, 0)), top_thick)
+    g1 = FlipGrasp(top, tcp((rim_at, top_size - inset, z_mid), (0, -1, 0), (1, 0, 0)), top_thick)
+    # Near legs in their own frame: x along the leg from the hole end, axis at (0.025, 0.025).
+    # Pinch across the leg's faces that were part x (now vertical), at leg_at from the tip.
+    s = leg_len - leg_at
+    h0 = FlipGrasp(near_legs[0], tcp((s, 0.025, 0.025), (0, 0, 1), (1, 0, 0)), 0.05)
+    h1 = FlipGrasp(near_legs[1], tcp((s, 0.025, 0.025), (0, 0, -1), (1, 0, 0)), 0.05)
+    t1 = QuarterTurn(np.array([0.0, top_size, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
+    tip = top_thick + leg_len
+    t2 = QuarterTurn(np.array([0.001, top_size, tip]), np.array([0.001, 0.0, tip]), (h0, h1))
+    return (t1, t2)
+
+
+__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "lack_flip_turns", "inv"]
