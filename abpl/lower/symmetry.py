@@ -1,5 +1,185 @@
+"""Breaking the symmetry of interchangeable group members.
+
+Members of a group are interchangeable when their parts carry the same initial values (up
+to renaming the member itself) and nothing outside refers to them: ABPL bodies can only
+pick members symbolically, so permuting such members maps plans to plans of the same
+length. We therefore may require that they are *first used in index order*: a schema that
+binds a fresh member `c_k` needs `c_{k-1}` used already. Any plan can be renamed to meet
+that, so solvability and the optimal plan length are kept.
+
+Encoding (STRIPS, positive preconditions): `fresh_C(x)` / `used_C(x)` (dynamic) and
+`first_C(x)`, `prev_C(x, y)`, `outside_C(x)` (static). A schema with a variable `v` that can
+bind a member of class C becomes up to four variants: v outside C; v used; v fresh and
+first; v fresh with a used predecessor. Classes that some schema could bind twice, or whose
+members' parts a schema could bind without binding the member, are left alone (sound,
+just not reduced).
+"""
+
 from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from abpl.lower.ir import Atom, Lit, Schema
+from abpl.sema.model import Instance, TypeInfo
+
+
+@dataclass
+class MemberClass:
+    group: str  # `ball`, `robby.gripper`
+    members: list[Instance]
+
+
+def interchangeable_classes(model) -> list[MemberClass]:
+    referenced = _referenced_from_outside(model)
+    groups: list[tuple[str, list[Instance]]] = list(model.groups.items())
+    for inst in model.all_instances():
+        groups += [(f"{inst.path}.{g}", ms) for g, ms in inst.groups.items()]
+    out: list[MemberClass] = []
+    for name, members in groups:
+        by_sig: dict[tuple, list[Instance]] = {}
+        for m in members:
+            if id(m) in referenced:
+                continue
+            by_sig.setdefault(_signature(m), []).append(m)
+        out += [MemberClass(name, ms) for ms in by_sig.values() if len(ms) > 1]
+    return out
+
+
+def _subtree(inst: Instance) -> list[Instance]:
+    out = [inst]
+    for c in inst.children.values():
+        out += _subtree(c)
+    for ms in inst.groups.values():
+        for m in ms:
+            out += _subtree(m)
+    return out
+
+
+def _signature(m: Instance) -> tuple:
+    inside = {id(i): i.path[len(m.path):] for i in _subtree(m)}
+    sig = []
+    for i in _subtree(m):
+        rel = i.path[len(m.path):]
+        for prop, value in sorted(i.values.items()):
+            if isinstance(value, Instance):
+                value = ("self", inside[id(value)]) if id(value) in inside else value.path
+            sig.append((rel, i.type.name, prop, value))
+    return tuple(sig)
+
+
+def _referenced_from_outside(model) -> set[int]:
+    """Group members (by id) that some object outside their own subtree refers to."""
+    owner: dict[int, Instance] = {}
+    for inst in model.all_instances():
+        if inst.group is not None:
+            for part in _subtree(inst):
+                owner[id(part)] = inst
+    out: set[int] = set()
+    for inst in model.all_instances():
+        for value in inst.values.values():
+            if isinstance(value, Instance) and id(value) in owner:
+                m = owner[id(value)]
+                if not any(p is inst for p in _subtree(m)):
+                    out.add(id(m))
+    return out
 
 
 def break_symmetry(lowered) -> None:
-    return None
+    vocab, task = lowered.vocab, lowered.task
+    by_name: dict[str, TypeInfo] = {vocab.type_names[id(t)]: t for t in lowered.model.types.values()}
+    applied = []
+    for cls in interchangeable_classes(lowered.model):
+        members = {vocab.obj(m) for m in cls.members}
+        parts = {vocab.obj(p) for m in cls.members for p in _subtree(m)[1:]}
+        binders = {s.name: [v for v, t in s.params if _can_bind(by_name[t], cls.members)]
+                   for s in task.schemas}
+        if any(len(vs) > 1 for vs in binders.values()):
+            continue
+        if not all(_parts_tied(s, by_name, parts, lowered) for s in task.schemas):
+            continue
+        _apply(lowered, cls, members, binders, by_name)
+        applied.append(f"{cls.group}: {len(cls.members)} interchangeable members "
+                       f"({cls.members[0].path} ... {cls.members[-1].path})")
+    if applied:
+        lowered.notes.append("symmetry broken (first use in index order) for " + "; ".join(applied))
+
+
+def _can_bind(var_type: TypeInfo, members: list[Instance]) -> bool:
+    return any(m.type.is_subtype_of(var_type) for m in members)
+
+
+def _parts_tied(schema: Schema, by_name, parts: set[str], lowered) -> bool:
+    """Every variable that could bind a part of a member is tied to its owner by a static
+    part/member literal, so the owner is bound too."""
+    part_types = {lowered.task.objects[p] for p in parts}
+    for v, t in schema.params:
+        vt = by_name[t]
+        if not any(by_name[pt].is_subtype_of(vt) for pt in part_types):
+            continue
+        tied = any(lit.positive and isinstance(lit.atom, Atom) and len(lit.atom.args) == 2 and
+                   lit.atom.args[1] == v and lit.atom.pred in lowered.vocab.structure.values()
+                   for lit in schema.pre)
+        if not tied:
+            return False
+    return True
+
+
+def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> None:
+    vocab, task = lowered.vocab, lowered.task
+    tname = vocab.tname(_common_type(cls.members))
+    tag = cls.group.replace(".", "_")
+    fresh = vocab.extra(f"fresh_{tag}", (tname,))
+    used = vocab.extra(f"used_{tag}", (tname,))
+    first = vocab.extra(f"first_{tag}", (tname,))
+    prev = vocab.extra(f"prev_{tag}", (tname, tname))
+    names = [vocab.obj(m) for m in cls.members]
+    task.init |= {Atom(fresh, (n,)) for n in names} | {Atom(first, (names[0],))}
+    task.init |= {Atom(prev, (a, b)) for a, b in zip(names, names[1:])}
+    outside = None
+    out: list[Schema] = []
+    for s in task.schemas:
+        vs = binders[s.name]
+        if not vs:
+            out.append(s)
+            continue
+        v = vs[0]
+        vtype = dict(s.params)[v]
+        if any(o not in members for o in _objects_of(task, by_name, vtype)):
+            if outside is None:
+                outside = vocab.extra(f"outside_{tag}", (vocab.tname(lowered.model.object_type),))
+                task.init |= {Atom(outside, (o,)) for o in task.objects if o not in members}
+            out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
+        out.append(_variant(s, "u", [Lit(Atom(used, (v,)))]))
+        take = ([Atom(used, (v,))], [Atom(fresh, (v,))])
+        out.append(_variant(s, "f", [Lit(Atom(fresh, (v,))), Lit(Atom(first, (v,)))], *take))
+        p = _fresh_var(s, "?prev")
+        out.append(_variant(s, "n", [Lit(Atom(fresh, (v,))), Lit(Atom(prev, (p, v))),
+                                     Lit(Atom(used, (p,)))], *take, extra=[(p, tname)]))
+    task.schemas[:] = out
+
+
+def _objects_of(task, by_name, type_name: str) -> list[str]:
+    t = by_name[type_name]
+    return [o for o, ot in task.objects.items() if by_name[ot].is_subtype_of(t)]
+
+
+def _common_type(members: list[Instance]) -> TypeInfo:
+    t = members[0].type
+    while not all(m.type.is_subtype_of(t) for m in members):
+        t = t.parent
+    return t
+
+
+def _fresh_var(s: Schema, base: str) -> str:
+    taken = {v for v, _ in s.params}
+    var, n = base, 0
+    while var in taken:
+        n += 1
+        var = f"{base}{n}"
+    return var
+
+
+def _variant(s: Schema, tag: str, pre: list[Lit], add=(), delete=(), extra=()) -> Schema:
+    return replace(s, name=f"{s.name}__{tag}", params=list(s.params) + list(extra),
+                   pre=list(s.pre) + pre, add=list(s.add) + list(add),
+                   delete=list(s.delete) + list(delete))

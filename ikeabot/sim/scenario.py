@@ -156,7 +156,7 @@ def run_lack_scenario(world: World, legs: tuple[int, ...] = (1, 3, 2, 0), flip: 
     if ok and flip:
         # Near legs: the ones on the hinge side (hole x small), robot 0 at the y = 0 side.
         near = ("leg0", "leg2")
-        robots = (r1, r0) if r1.base_pose()[1] < r0.base_pose()[1] else (r0, r1)
+        robots = (r1, r0) if r1.base_pose()[1] < 0.0 else (r0, r1)
         ok = go(Flip(robots, "table_top", lack_flip_turns("table_top", near)))
     world.step(60)
     rep.pose_errors = pose_errors(world, lay)

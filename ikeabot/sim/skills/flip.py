@@ -178,7 +178,7 @@ class Flip(Skill):
                 a = T[:3, 2]
                 pre = IkTarget(T[:3, 3] - a * 0.07, a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
                 at = IkTarget(T[:3, 3], a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
-                goal = base_pose_for(T[:3, 3], a, 0.55)
+                goal = base_pose_for(T[:3, 3], a, 0.6)
                 return SeqPhase([
                     lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
                     lambda w2: _nav(r, goal),
