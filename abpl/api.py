@@ -49,4 +49,4 @@ def check_text(text: str, filename: str = "<input>", base_dir: Path | None = Non
 def check_file(path: str | Path, sink: DiagnosticSink | None = None) -> CheckResult:
     path = Path(path)
     sink = sink or DiagnosticSink()
-    return check_text(path.read_text(encoding="utf-8"), str(path), path.parent, sink)
+    return check_text(path.read_text(encoding="utf-8-sig"), str(path), path.parent, sink)

@@ -73,10 +73,10 @@ def _dispatch(args) -> int:
 def read_input(name: str) -> tuple[str, str, Path] | None:
     """(display name, text, base dir for imports), or None after printing why not."""
     if name == "-":
-        return "<stdin>", sys.stdin.read(), Path.cwd()
+        return "<stdin>", sys.stdin.read().removeprefix("\ufeff"), Path.cwd()
     path = Path(name)
     try:
-        return name, path.read_text(encoding="utf-8"), path.parent
+        return name, path.read_text(encoding="utf-8-sig"), path.parent
     except FileNotFoundError:
         print(f"error: {name}: no such file", file=sys.stderr)
     except IsADirectoryError:

@@ -36,6 +36,7 @@ CODES: dict[str, Code] = _codes(
     ("E0003", "syntax error: invalid character"),
     ("E0004", "unterminated block comment"),
     ("E0005", "integer literal out of range"),
+    ("E0006", "nesting too deep"),
     # names
     ("E0101", "undefined type"),
     ("E0102", "undefined name"),
@@ -55,7 +56,7 @@ CODES: dict[str, Code] = _codes(
     ("E0302", "reference of the wrong type"),
     ("E0303", "None is not a bool"),
     ("E0304", "a group is not a value"),
-    ("E0305", "path does not name a property"),
+    ("E0305", "a property is not a value"),
     ("E0306", "cannot index something that is not a group"),
     ("E0307", "a group must be indexed"),
     ("E0308", "cannot select a member of a property value"),
@@ -76,7 +77,7 @@ CODES: dict[str, Code] = _codes(
     ("E0602", "inheritance cycle"),
     ("E0603", "unknown import"),
     ("E0604", "invalid parent type"),
-    ("E0605", "invalid property type"),
+    ("E0605", "bool is not an object type"),
     # recipes
     ("E0701", "wrong number of step arguments"),
     ("E0702", "step argument of the wrong kind"),

@@ -8,6 +8,7 @@ from collections.abc import Iterable
 from abpl.diagnostics.diagnostic import Diagnostic
 from abpl.diagnostics.span import SourceFile, Span
 
+_MAX_SHOWN = 120  # longer source lines are shown in part
 _COLOURS = {"error": "\x1b[1;31m", "warning": "\x1b[1;33m", "help": "\x1b[1;36m",
             "arrow": "\x1b[1;34m", "bold": "\x1b[1m", "reset": "\x1b[0m"}
 
@@ -39,11 +40,19 @@ def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], gutt
         return out
     width = max(1, (span.end_column - span.column) if span.end_line == span.line else
                 len(text) - span.column + 1)
-    mark = ("^" if primary else "-") * width
+    column = span.column
+    if len(text) > _MAX_SHOWN:  # a window around the offending column, marked with `...`
+        first = max(0, column - 1 - _MAX_SHOWN // 3)
+        shown = text[first:first + _MAX_SHOWN]
+        lead = "..." if first else ""
+        text = lead + shown + ("..." if first + _MAX_SHOWN < len(text) else "")
+        column = column - first + len(lead)
+        width = min(width, len(shown) - (column - len(lead)) + 1)
+    mark = ("^" if primary else "-") * max(1, width)
     out.append(f"{gutter} {c['arrow']}|{c['reset']}")
     out.append(f"{c['arrow']}{span.line:>{gutter_width}} |{c['reset']} {text}")
     tail = f" {message}" if message else ""
-    pad = "".join("\t" if ch == "\t" else " " for ch in text[:span.column - 1])  # tabs align
+    pad = "".join("\t" if ch == "\t" else " " for ch in text[:column - 1])  # tabs align
     out.append(f"{gutter} {c['arrow']}|{c['reset']} {pad}{mark}{tail}")
     return out
 

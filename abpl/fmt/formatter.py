@@ -64,14 +64,26 @@ class _Formatter:
         self.lines.append(INDENT * depth + "}")
         self.last_line = span.end_line
 
+    def _flush_trailing(self, before: Span) -> None:
+        """Attach the comments that end the last emitted source line (and come before
+        `before`) to its output line."""
+        while self.next_comment < len(self.comments) and self.lines:
+            c = self.comments[self.next_comment]
+            if c.span.line != self.last_line or "\n" in c.text or \
+                    (c.span.line, c.span.column) >= (before.line, before.column):
+                break
+            self.lines[-1] += " " + c.text.rstrip()
+            self.next_comment += 1
+
     def _blank(self, span: Span) -> None:
+        self._flush_trailing(span)
         if self.lines and self.lines[-1] != "" and self._blank_precedes(span):
             self.lines.append("")
 
     def _blank_precedes(self, span: Span) -> bool:
         first = span.line
         pending = [c for c in self.comments[self.next_comment:]
-                   if c.span.line < span.line]
+                   if c.span.line < span.line and c.span.line != self.last_line]  # not trailing
         if pending:
             first = pending[0].span.line
         return first in self.blank_before
@@ -134,6 +146,9 @@ class _Formatter:
         self._close(depth, span)
 
     def _action(self, a: ast.ActionDecl, depth: int) -> None:
+        if not (a.has_pre or a.has_post):
+            self._block(f"action {a.name}({_params(a.params)})", (), depth, a.span, None)
+            return
         self._line(f"action {a.name}({_params(a.params)}) {{", depth, a.span, src_line=a.span.line)
         for kind, present, stmts, span in (("pre", a.has_pre, a.pre, a.pre_span),
                                            ("post", a.has_post, a.post, a.post_span)):

@@ -7,12 +7,14 @@ length. We therefore may require that they are *first used in index order*: a sc
 binds a fresh member `c_k` needs `c_{k-1}` used already. Any plan can be renamed to meet
 that, so solvability and the optimal plan length are kept.
 
-Encoding (STRIPS, positive preconditions): `fresh_C(x)` / `used_C(x)` (dynamic) and
-`first_C(x)`, `prev_C(x, y)`, `outside_C(x)` (static). A schema with a variable `v` that can
-bind a member of class C becomes up to four variants: v outside C; v used; v fresh and
-first; v fresh with a used predecessor. Classes that some schema could bind twice, or whose
-members' parts a schema could bind without binding the member, are left alone (sound,
-just not reduced).
+Encoding (STRIPS, positive preconditions): `ready_C(x)` (dynamic; initially the first
+member only) and `succ_C(x, y)`, `last_C(x)`, `outside_C(x)` (static). Binding a member
+needs it ready and makes its successor ready, so member k can be bound only after member
+k-1 was. A schema with a variable `v` that can bind a member of class C becomes up to three
+variants: v outside C; v ready with a successor; v ready and last. Each binding of the
+original schema grounds exactly one variant, so the task grows by no more than the
+successor facts. Classes that some schema could bind twice, or whose members' parts a
+schema could bind without binding the member, are left alone (sound, just not reduced).
 """
 
 from __future__ import annotations
@@ -128,13 +130,12 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
     vocab, task = lowered.vocab, lowered.task
     tname = vocab.tname(_common_type(cls.members))
     tag = cls.group.replace(".", "_")
-    fresh = vocab.extra(f"fresh_{tag}", (tname,))
-    used = vocab.extra(f"used_{tag}", (tname,))
-    first = vocab.extra(f"first_{tag}", (tname,))
-    prev = vocab.extra(f"prev_{tag}", (tname, tname))
+    ready = vocab.extra(f"ready_{tag}", (tname,))
+    succ = vocab.extra(f"succ_{tag}", (tname, tname))
+    last = vocab.extra(f"last_{tag}", (tname,))
     names = [vocab.obj(m) for m in cls.members]
-    task.init |= {Atom(fresh, (n,)) for n in names} | {Atom(first, (names[0],))}
-    task.init |= {Atom(prev, (a, b)) for a, b in zip(names, names[1:])}
+    task.init |= {Atom(ready, (names[0],)), Atom(last, (names[-1],))}
+    task.init |= {Atom(succ, (a, b)) for a, b in zip(names, names[1:])}
     outside = None
     out: list[Schema] = []
     for s in task.schemas:
@@ -143,18 +144,15 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
             out.append(s)
             continue
         v = vs[0]
-        vtype = dict(s.params)[v]
-        if any(o not in members for o in _objects_of(task, by_name, vtype)):
+        if any(o not in members for o in _objects_of(task, by_name, dict(s.params)[v])):
             if outside is None:
                 outside = vocab.extra(f"outside_{tag}", (vocab.tname(lowered.model.object_type),))
                 task.init |= {Atom(outside, (o,)) for o in task.objects if o not in members}
             out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
-        out.append(_variant(s, "u", [Lit(Atom(used, (v,)))]))
-        take = ([Atom(used, (v,))], [Atom(fresh, (v,))])
-        out.append(_variant(s, "f", [Lit(Atom(fresh, (v,))), Lit(Atom(first, (v,)))], *take))
-        p = _fresh_var(s, "?prev")
-        out.append(_variant(s, "n", [Lit(Atom(fresh, (v,))), Lit(Atom(prev, (p, v))),
-                                     Lit(Atom(used, (p,)))], *take, extra=[(p, tname)]))
+        nxt = _fresh_var(s, "?next")
+        out.append(_variant(s, "r", [Lit(Atom(ready, (v,))), Lit(Atom(succ, (v, nxt)))],
+                            add=[Atom(ready, (nxt,))], extra=[(nxt, tname)]))
+        out.append(_variant(s, "l", [Lit(Atom(ready, (v,))), Lit(Atom(last, (v,)))]))
     task.schemas[:] = out
 
 

@@ -6,7 +6,7 @@ from abpl.diagnostics import DiagnosticSink, Label, Span
 from abpl.sema.bodies import BodyChecker
 from abpl.sema.instances import Instantiator, check_init_blocks
 from abpl.sema.lints import lint
-from abpl.sema.model import Model
+from abpl.sema.model import GroupInfo, Model
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -54,7 +54,8 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         object_type=table.object_type,
         objects={n: t.instances[0] for n, t in inst.top.items() if isinstance(t.decl, ast.ObjectDecl)},
         groups={n: t.instances for n, t in inst.top.items() if isinstance(t.decl, ast.GroupDecl)},
-        group_infos={},
+        group_infos={n: GroupInfo(n, None, t.type, len(t.instances), t.decl.span, t.decl.inits)
+                     for n, t in inst.top.items() if isinstance(t.decl, ast.GroupDecl)},
         actions=actions,
         goals=goals,
         top_order=list(inst.top),

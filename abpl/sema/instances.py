@@ -28,6 +28,7 @@ class Instantiator:
         self.top: dict[str, TopLevel] = {}
         self.by_path: dict[str, Instance] = {}
         self.broken: set[str] = set()  # top-level names whose declaration had an error
+        self._instantiated: set[int] = set()  # ids of the types some object has
         self._defaults: dict[int, tuple[bool, InitialValue]] = {}
 
     # ---- structure ----
@@ -58,21 +59,29 @@ class Instantiator:
                 self.top[decl.name] = TopLevel(decl, t, [self._build(t, decl.name, None, None, None)])
 
     def _build(self, t: TypeInfo, path: str, parent: Instance | None, group: str | None,
-               index: int | None) -> Instance:
+               index: int | None, register: bool = True) -> Instance:
         inst = Instance(path, t, parent, group, index)
-        self.by_path[path] = inst
+        if register:
+            self.by_path[path] = inst
+            self._instantiated.add(id(t))
         if t.name in self.recursive:
             return inst
         for name, info in t.all_members().items():
             if isinstance(info, SubObjectInfo):
-                inst.children[name] = self._build(info.type, f"{path}.{name}", inst, None, None)
+                inst.children[name] = self._build(info.type, f"{path}.{name}", inst, None, None,
+                                                  register)
             elif isinstance(info, GroupInfo):
-                inst.groups[name] = [self._build(info.type, f"{path}.{name}[{i}]", inst, name, i)
-                                     for i in range(info.size)]
+                inst.groups[name] = [self._build(info.type, f"{path}.{name}[{i}]", inst, name, i,
+                                                 register) for i in range(info.size)]
         return inst
 
     # ---- values ----
     def assign_values(self) -> None:
+        # types no object has are checked too: their defaults and inits, on a prototype
+        # object that is not part of the world
+        for t in list(self.table.types.values()) + [a for a, _ in self.table.anonymous]:
+            if id(t) not in self._instantiated and t.name not in self.recursive:
+                self._assign(self._build(t, f"<{t.name}>", None, None, None, register=False))
         for top in self.top.values():
             inits = top.decl.inits
             for inst in top.instances:

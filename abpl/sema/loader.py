@@ -50,7 +50,7 @@ def _expand(program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: se
             continue
         seen.add(resolved)
         try:
-            text = resolved.read_text(encoding="utf-8")
+            text = resolved.read_text(encoding="utf-8-sig")
         except (OSError, UnicodeDecodeError) as err:
             sink.report("E0603", f"cannot read import `{item.target}`: {err}", item.span)
             continue

@@ -24,8 +24,11 @@ class TypeInfo:
     anonymous: bool = False
 
     def all_members(self) -> dict[str, MemberInfo]:
-        inherited = self.parent.all_members() if self.parent else {}
-        return {**inherited, **self.members}
+        """Own and inherited members, the root's first (iterative: chains may be long)."""
+        out: dict[str, MemberInfo] = {}
+        for t in reversed([self, *self.ancestors()]):
+            out.update(t.members)
+        return out
 
     def member(self, name: str) -> MemberInfo | None:
         t: TypeInfo | None = self

@@ -8,6 +8,7 @@ from abpl.syntax import ast
 
 BUILTIN_BOOL = BOOL
 OBJECT = "Object"
+MAX_NESTING = 64  # levels of sub-objects and groups inside one another
 
 
 class TypeTable:
@@ -162,37 +163,55 @@ class TypeTable:
 
     # ---- containment ----
     def check_containment(self) -> set[str]:
-        """Report types that contain themselves through sub-objects or groups.
+        """Report types that contain themselves through sub-objects or groups (E0601), and
+        containment nested deeper than MAX_NESTING (E0006).
 
-        Returns the names of the types on a cycle, which must not be instantiated.
+        Returns the names of the types on a cycle or too deep, which must not be
+        instantiated. Iterative, so that long chains of types cannot exhaust the stack.
         """
         on_cycle: set[str] = set()
         state: dict[int, int] = {}  # id -> 1 visiting, 2 done
+        height: dict[int, int] = {}  # id -> levels of objects below and including it
         all_types = list(self.types.values()) + [a for a, _ in self.anonymous]
 
-        def parts(t: TypeInfo):
-            for info in t.all_members().values():
-                if isinstance(info, (SubObjectInfo, GroupInfo)):
-                    yield info
+        def parts(t: TypeInfo) -> list:
+            return [info for info in t.all_members().values()
+                    if isinstance(info, (SubObjectInfo, GroupInfo))]
 
-        def visit(t: TypeInfo, stack: list[tuple[TypeInfo, object]]) -> None:
-            state[id(t)] = 1
-            for info in parts(t):
+        for root in all_types:
+            if id(root) in state:
+                continue
+            state[id(root)] = 1
+            stack: list[tuple[TypeInfo, list, int]] = [(root, parts(root), 0)]
+            while stack:
+                t, todo, i = stack[-1]
+                if i == len(todo):
+                    stack.pop()
+                    state[id(t)] = 2
+                    height[id(t)] = 1 + max((height.get(id(info.type), 0) for info in todo),
+                                            default=0)
+                    continue
+                stack[-1] = (t, todo, i + 1)
+                info = todo[i]
                 child = info.type
                 if state.get(id(child)) == 1:
-                    names = [s.name for s, _ in stack] + [t.name]
-                    start = next((i for i, n in enumerate(names) if n == child.name), 0)
+                    names = [s.name for s, _, _ in stack]
+                    start = next((k for k, n in enumerate(names) if n == child.name), 0)
                     cycle = names[start:] + [child.name]
                     if not on_cycle.intersection(cycle):
                         self.sink.report("E0601", "recursive containment: " + " contains ".join(
                             f"`{n}`" for n in cycle), info.span,
                             help="an object cannot contain itself; use a property to refer to it")
                     on_cycle.update(cycle)
-                elif state.get(id(child)) is None:
-                    visit(child, stack + [(t, info)])
-            state[id(t)] = 2
-
-        for t in all_types:
-            if state.get(id(t)) is None:
-                visit(t, [])
-        return on_cycle
+                elif id(child) not in state:
+                    state[id(child)] = 1
+                    stack.append((child, parts(child), 0))
+        too_deep = [t for t in all_types if height.get(id(t), 0) > MAX_NESTING
+                    and t.name not in on_cycle]
+        if too_deep:
+            first = next((t for t in too_deep if t.span is not None), too_deep[0])
+            span = first.span or next(iter(self._decls.values())).span
+            self.sink.report("E0006", f"objects of `{first.name}` are nested more than "
+                             f"{MAX_NESTING} levels deep through sub-objects and groups", span,
+                             help="flatten the structure: refer with properties instead")
+        return on_cycle | {t.name for t in too_deep}

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 import lark
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from abpl.diagnostics import DiagnosticSink, SourceFile, Span
@@ -17,6 +17,9 @@ from abpl.syntax import ast
 from abpl.syntax.grammar_file import grammar_path
 
 MAX_INT = 100_000  # group sizes and indices beyond this are surely mistakes
+# Parse trees deeper than this are refused (E0006), so that no later phase, all of which
+# walk conditions recursively, runs out of stack. About 60 nested parentheses.
+MAX_DEPTH = 128
 
 _TOKEN_NAMES = {
     "SEMICOLON": "`;`", "LBRACE": "`{`", "RBRACE": "`}`", "LPAR": "`(`", "RPAR": "`)`",
@@ -73,7 +76,13 @@ class Parser:
         try:
             tree = self._lark.parse(source.text, start=start)
         except UnexpectedInput as err:
-            _report_syntax_error(err, source, sink)
+            _report_syntax_error(err, source, sink, start)
+            return None
+        too_deep = _too_deep(tree)
+        if too_deep is not None:
+            sink.report("E0006", f"nested more than {MAX_DEPTH} levels deep",
+                        _point(source.name, too_deep.line, too_deep.column, 1),
+                        help="split the condition or declaration into simpler ones")
             return None
         if self._reserved:
             for tok in self._reserved:
@@ -131,7 +140,8 @@ def parse_recipe(source: SourceFile, sink: DiagnosticSink) -> ast.Recipe | None:
 # ---- syntax errors ----
 
 
-def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: DiagnosticSink) -> None:
+def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: DiagnosticSink,
+                        start: str = "program") -> None:
     text = source.text
     if isinstance(err, UnexpectedCharacters):
         line, col = err.line, err.column
@@ -160,10 +170,25 @@ def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: Diagnos
     if isinstance(err, UnexpectedToken):
         tok = err.token
         expected = err.accepts or err.expected
+        help_ = _expected_help(expected)
+        if start == "program" and str(tok) == "step" and "TYPE" in expected:
+            help_ = ("a recipe is not a blueprint; check it against one with "
+                     "`abpl check BLUEPRINT --recipe RECIPE`")
         sink.report("E0001", f"unexpected {_describe_token(tok)}",
-                    _token_span(source.name, tok), help=_expected_help(expected))
+                    _token_span(source.name, tok), help=help_)
         return
     sink.report("E0001", "syntax error", _point(source.name, err.line, err.column, 1))
+
+
+def _too_deep(tree: Tree):
+    """The position (lark meta) of the first node deeper than MAX_DEPTH, or None."""
+    stack = [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            return node.meta
+        stack.extend((c, depth + 1) for c in node.children if isinstance(c, Tree))
+    return None
 
 
 def _describe_token(tok: Token) -> str:

@@ -132,7 +132,9 @@ def _member(member: Member, depth: int) -> list[str]:
 
 
 def _params(params: tuple[Param, ...]) -> str:
-    return ", ".join(f"{p.name}({p.type})" + (f"[{p.count}]" if p.count is not None else "") for p in params)
+    return ", ".join(
+        f"{p.name}({p.type})" + (f"[{p.count}]" if p.count is not None else "") for p in params
+    )
 
 
 def _action(action: Action) -> list[str]:

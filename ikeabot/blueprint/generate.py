@@ -10,6 +10,7 @@ The search's placement order is a plan: `witness_recipe` writes it out (Listing 
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 
 from ikeabot.blueprint.abpl_ir import (
@@ -49,7 +50,9 @@ class RecipeStep:
     bindings: tuple[tuple[str, str], ...] = ()
 
     def text(self) -> str:
-        where = " where " + ", ".join(f"{s} = {o}" for s, o in self.bindings) if self.bindings else ""
+        where = (
+            " where " + ", ".join(f"{s} = {o}" for s, o in self.bindings) if self.bindings else ""
+        )
         return f"step {self.action}({', '.join(self.args)}){where};"
 
 
@@ -92,7 +95,9 @@ class _Builder:
         decls = []
         for sym in self.symbols.values():
             members: list[Property | ObjectDecl | GroupDecl] = [
-                GroupDecl(slot.member, SPOT, len(slot.holes)) if slot.grouped else ObjectDecl(slot.member, SPOT)
+                GroupDecl(slot.member, SPOT, len(slot.holes))
+                if slot.grouped
+                else ObjectDecl(slot.member, SPOT)
                 for slot in sym.slots
             ]
             if sym.part == self.root_type:
@@ -102,7 +107,9 @@ class _Builder:
 
     def objects(self) -> tuple[ObjectDecl | GroupDecl, ...]:
         objects: list[ObjectDecl | GroupDecl] = [
-            ObjectDecl(sym.part, sym.type_name) if sym.count == 1 else GroupDecl(sym.part, sym.type_name, sym.count)
+            ObjectDecl(sym.part, sym.type_name)
+            if sym.count == 1
+            else GroupDecl(sym.part, sym.type_name, sym.count)
             for sym in self.symbols.values()
         ]
         objects.append(GroupDecl("robot", ROBOT, self.robots))
@@ -110,13 +117,13 @@ class _Builder:
 
     # ---- actions ----
 
-    def name(self, base: str, detail: str) -> str:
-        name = base if base not in self.action_names else f"{base}_at_{detail}"
-        suffix = 2
-        while name in self.action_names:
-            name, suffix = f"{base}_{suffix}", suffix + 1
-        self.action_names.add(name)
-        return name
+    def unique(self, name: str) -> str:
+        """`name`, or `name_2`, `name_3`, ... if an action already has it."""
+        candidate, suffix = name, 2
+        while candidate in self.action_names:
+            candidate, suffix = f"{name}_{suffix}", suffix + 1
+        self.action_names.add(candidate)
+        return candidate
 
     def pick_up(self, part_type: str) -> Action:
         sym = self.symbols[part_type]
@@ -125,7 +132,7 @@ class _Builder:
             for rank in range(len(slot.holes)):
                 pre.append(Condition(f"{sym.part}.{slot.ref(rank)}.attached_to", "None"))
         return Action(
-            self.name(f"pick_up_{sym.part}", "x"),
+            self.unique(f"pick_up_{sym.part}"),
             (Param("robot", ROBOT), Param(sym.part, sym.type_name)),
             tuple(pre),
             (Assignment("robot.arm.holding", sym.part),),
@@ -166,24 +173,36 @@ class _Builder:
             ranks[key] = rank + 1
             symbol = self.hole_ref(scope.refs[part], part, hole, rank)
             if slot.grouped:
-                bindings.append((symbol, self.hole_ref(self.global_ref(part), part, hole, own_rank)))
+                bindings.append(
+                    (symbol, self.hole_ref(self.global_ref(part), part, hole, own_rank))
+                )
             return symbol
 
         pairs = [(ref(j.a.part, j.a.hole), ref(j.b.part, j.b.hole)) for j in joins]
         pre = [Condition("robot.arm.holding", scope.refs[moved])]
         pre.extend(Condition(f"{base}.attached_to", "None") for base, _ in pairs)
+        # Implied by the pick-up, but stating it tells the compiler every old value.
+        pre.extend(Condition(f"{own}.attached_to", "None") for _, own in pairs)
         post = [Assignment("robot.arm.holding", "None")]
         for base, own in pairs:
             post.append(Assignment(f"{base}.attached_to", own))
             post.append(Assignment(f"{own}.attached_to", base))
         partner_types = list(dict.fromkeys(self.type_of[p] for p in partners))
         name = f"attach_{self.type_of[moved]}_to_{'_and_'.join(partner_types)}"
-        detail = "_".join(base.split(".", 1)[1].replace("[", "").replace("]", "") for base, _ in pairs)
-        members = [(symbol, self.global_ref(part)) for part, symbol in scope.refs.items() if symbol.endswith("]")]
+        detail = "_".join(
+            base.split(".", 1)[1].replace("[", "").replace("]", "") for base, _ in pairs
+        )
+        members = [
+            (symbol, self.global_ref(part))
+            for part, symbol in scope.refs.items()
+            if symbol.endswith("]")
+        ]
         args = ["robot[0]"]
         for param in scope.params[1:]:
             if param.count is None:
-                args.append(next(self.global_ref(p) for p, s in scope.refs.items() if s == param.name))
+                args.append(
+                    next(self.global_ref(p) for p, s in scope.refs.items() if s == param.name)
+                )
             else:
                 args.append(param.name)
         step = (tuple(args), tuple(members + bindings))
@@ -197,21 +216,28 @@ class _Builder:
         for sym in self.symbols.values():
             params.append(Param(sym.part, sym.type_name, sym.count if sym.count > 1 else None))
         pre = []
-        bindings: list[tuple[str, str]] = [(f"robot[{k}]", f"robot[{k}]") for k in range(self.robots)]
+        bindings: list[tuple[str, str]] = [
+            (f"robot[{k}]", f"robot[{k}]") for k in range(self.robots)
+        ]
         for sym in self.symbols.values():
             if sym.count > 1:
-                bindings.extend((sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count))
+                bindings.extend(
+                    (sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count)
+                )
         for join in self.assembly.joins:
             own = self.hole_ref(self.global_ref(join.b.part), join.b.part, join.b.hole)
             base = self.hole_ref(self.global_ref(join.a.part), join.a.part, join.a.hole)
             pre.append(Condition(f"{own}.attached_to", base))
-            for part, hole, text in ((join.b.part, join.b.hole, own), (join.a.part, join.a.hole, base)):
+            for part, hole, text in (
+                (join.b.part, join.b.hole, own),
+                (join.a.part, join.a.hole, base),
+            ):
                 if self.sym(part).slot_of(hole)[0].grouped:
                     bindings.append((text, text))
         root = self.global_ref(self.root)
         pre.append(Condition(f"{root}.upside_down", "True"))
         action = Action(
-            self.name(f"flip_{self.root_type}", "all"),
+            self.unique(f"flip_{self.root_type}"),
             tuple(params),
             tuple(pre),
             (Assignment(f"{root}.upside_down", "False"),),
@@ -225,7 +251,8 @@ class _Builder:
         for slot in sym.slots:
             if slot.grouped:
                 bindings.extend(
-                    (f"{sym.part}.{slot.ref(r)}", f"{self.global_ref(part)}.{slot.ref(r)}") for r in range(len(slot.holes))
+                    (f"{sym.part}.{slot.ref(r)}", f"{self.global_ref(part)}.{slot.ref(r)}")
+                    for r in range(len(slot.holes))
                 )
         return RecipeStep(action.name, ("robot[0]", self.global_ref(part)), tuple(bindings))
 
@@ -234,17 +261,28 @@ class _Builder:
         placed_types = [self.type_of[m.part] for m in self.assembly.matings[1:]]
         pick_ups = {t: self.pick_up(t) for t in self.symbols if t in placed_types}
         actions = list(pick_ups.values())
-        named: dict[tuple[object, ...], Action] = {}
-        steps: list[RecipeStep] = []
         joins = self.assembly.joins
-        for mating in self.assembly.matings[1:]:
-            attach = self.attach(mating.part, [joins[k] for k in mating.joins])
+        attaches = [
+            (m.part, self.attach(m.part, [joins[k] for k in m.joins]))
+            for m in self.assembly.matings[1:]
+        ]
+        kinds: dict[tuple[object, ...], _Attach] = {}
+        for _part, attach in attaches:
+            kinds.setdefault((attach.action.params, attach.action.pre, attach.action.post), attach)
+        # Kinds of mating that share a name are told apart by the spots they fill.
+        base_names = Counter(attach.action.name for attach in kinds.values())
+        named: dict[tuple[object, ...], Action] = {}
+        for key, attach in kinds.items():
             action = attach.action
-            key = (action.params, action.pre, action.post)
-            if key not in named:
-                named[key] = Action(self.name(action.name, attach.detail), action.params, action.pre, action.post)
-                actions.append(named[key])
-            steps.append(self.pick_up_step(pick_ups[self.type_of[mating.part]], mating.part))
+            name = (
+                action.name if base_names[action.name] == 1 else f"{action.name}_at_{attach.detail}"
+            )
+            named[key] = Action(self.unique(name), action.params, action.pre, action.post)
+            actions.append(named[key])
+        steps: list[RecipeStep] = []
+        for part, attach in attaches:
+            key = (attach.action.params, attach.action.pre, attach.action.post)
+            steps.append(self.pick_up_step(pick_ups[self.type_of[part]], part))
             steps.append(RecipeStep(named[key].name, *attach.step))
         team, team_step = self.team()
         actions.append(team)
@@ -253,10 +291,16 @@ class _Builder:
 
     def goal(self) -> Goal:
         sym = self.symbols[self.root_type]
-        return Goal("assembly", (Param(sym.part, sym.type_name),), (Condition(f"{sym.part}.upside_down", "False"),))
+        return Goal(
+            "assembly",
+            (Param(sym.part, sym.type_name),),
+            (Condition(f"{sym.part}.upside_down", "False"),),
+        )
 
 
-def build_blueprint(assembly: Assembly, *, robots: int = 2, import_assembly: bool = False) -> Blueprint:
+def build_blueprint(
+    assembly: Assembly, *, robots: int = 2, import_assembly: bool = False
+) -> Blueprint:
     """The blueprint of `assembly` as a model; `import_assembly` takes the prelude from the stdlib."""
     builder = _Builder(assembly, robots)
     actions, _steps = builder.build()
@@ -276,7 +320,9 @@ def build_blueprint(assembly: Assembly, *, robots: int = 2, import_assembly: boo
 
 def generate_abpl(assembly: Assembly, *, robots: int = 2, import_assembly: bool = False) -> str:
     """ABPL text of the blueprint of `assembly`."""
-    return format_blueprint(build_blueprint(assembly, robots=robots, import_assembly=import_assembly))
+    return format_blueprint(
+        build_blueprint(assembly, robots=robots, import_assembly=import_assembly)
+    )
 
 
 def witness_recipe(assembly: Assembly, *, robots: int = 2) -> str:

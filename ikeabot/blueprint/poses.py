@@ -31,7 +31,12 @@ def poses_document(assembly: Assembly) -> dict[str, object]:
             for placed in assembly.parts
         },
         "joins": [
-            {"a": _hole(join.a), "b": _hole(join.b), "fastener": join.fastener, "error": _number(join.error)}
+            {
+                "a": _hole(join.a),
+                "b": _hole(join.b),
+                "fastener": join.fastener,
+                "error": _number(join.error),
+            }
             for join in assembly.joins
         ],
         "order": [mating.part for mating in assembly.matings],

@@ -7,6 +7,7 @@ pybullet client is opened and closed here; nothing global survives a call.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import math
 import os
 import sys
@@ -29,22 +30,24 @@ PALETTE = (
     (0.40, 0.70, 0.72),
     (0.60, 0.60, 0.60),
 )
-VIEW_DIRECTION = np.array([1.0, -1.5, 1.1])
+VIEW_DIRECTION = np.array([1.0, -0.6, 0.8])
 FIELD_OF_VIEW = 40.0  # degrees
 
 
 def _pybullet() -> ModuleType:
-    """Import pybullet without its start-up banner on standard output."""
+    """Import pybullet without the build banner it prints on standard error."""
     if "pybullet" in sys.modules:
         return sys.modules["pybullet"]
-    sys.stdout.flush()
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = os.dup(2)
     try:
         with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), 1)
+            os.dup2(devnull.fileno(), 2)
             import pybullet
+
+            ctypes.CDLL(None).fflush(None)
     finally:
-        os.dup2(saved, 1)
+        os.dup2(saved, 2)
         os.close(saved)
     return pybullet
 
@@ -61,13 +64,24 @@ def _client() -> Iterator[tuple[ModuleType, int]]:
 
 def _visual(pb: ModuleType, client: int, shape, rgba: list[float]) -> int:  # noqa: ANN001
     if shape.kind == "box":
-        return pb.createVisualShape(pb.GEOM_BOX, halfExtents=list(shape.half_extents), rgbaColor=rgba, physicsClientId=client)
+        return pb.createVisualShape(
+            pb.GEOM_BOX,
+            halfExtents=list(shape.half_extents),
+            rgbaColor=rgba,
+            physicsClientId=client,
+        )
     if shape.kind == "cylinder":
         return pb.createVisualShape(
-            pb.GEOM_CYLINDER, radius=shape.radius, length=shape.height, rgbaColor=rgba, physicsClientId=client
+            pb.GEOM_CYLINDER,
+            radius=shape.radius,
+            length=shape.height,
+            rgbaColor=rgba,
+            physicsClientId=client,
         )
     if shape.kind == "sphere":
-        return pb.createVisualShape(pb.GEOM_SPHERE, radius=shape.radius, rgbaColor=rgba, physicsClientId=client)
+        return pb.createVisualShape(
+            pb.GEOM_SPHERE, radius=shape.radius, rgbaColor=rgba, physicsClientId=client
+        )
     return pb.createVisualShape(
         pb.GEOM_MESH,
         vertices=np.asarray(shape.vertices).tolist(),
@@ -99,14 +113,18 @@ def render_assembly(assembly: Assembly, path: Path, width: int = 800, height: in
                     physicsClientId=client,
                 )
             bounds = part.bounds()
-            box = np.array([[x, y, z] for x in bounds[:, 0] for y in bounds[:, 1] for z in bounds[:, 2]])
+            box = np.array(
+                [[x, y, z] for x in bounds[:, 0] for y in bounds[:, 1] for z in bounds[:, 2]]
+            )
             corners.append(box @ placed.transform[:3, :3].T + placed.transform[:3, 3])
         points = np.concatenate(corners)
         center = (points.min(axis=0) + points.max(axis=0)) / 2
         radius = max(float(np.linalg.norm(points - center, axis=1).max()), 1e-3)
-        distance = 1.15 * radius / math.sin(math.radians(FIELD_OF_VIEW / 2))
+        distance = 1.0 * radius / math.sin(math.radians(FIELD_OF_VIEW / 2))
         eye = center + VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION) * distance
-        view = pb.computeViewMatrix(eye.tolist(), center.tolist(), [0, 0, 1], physicsClientId=client)
+        view = pb.computeViewMatrix(
+            eye.tolist(), center.tolist(), [0, 0, 1], physicsClientId=client
+        )
         projection = pb.computeProjectionMatrixFOV(
             FIELD_OF_VIEW, width / height, distance / 100, distance * 3, physicsClientId=client
         )

@@ -120,8 +120,13 @@ def task_error(T: np.ndarray, target: IkTarget) -> tuple[np.ndarray, np.ndarray,
     return np.concatenate(rows_err), np.vstack(rows_map), float(np.linalg.norm(ep)), axis_err
 
 
-def solve_ik(ym: YoubotModel, q0: np.ndarray, target: IkTarget, opts: IkOptions = IkOptions(),
-             q_posture: np.ndarray | None = None) -> IkResult:
+def solve_ik(
+    ym: YoubotModel,
+    q0: np.ndarray,
+    target: IkTarget,
+    opts: IkOptions = IkOptions(),
+    q_posture: np.ndarray | None = None,
+) -> IkResult:
     """Damped least squares from q0 over the joints in ``opts.dofs``; limits clipped each step."""
     model = ym.model
     data = model.createData()
@@ -144,7 +149,9 @@ def solve_ik(ym: YoubotModel, q0: np.ndarray, target: IkTarget, opts: IkOptions 
         dq = Jp @ err * opts.step
         if opts.posture_weight > 0.0:
             # Posture in the (approximate) null space: does not bias the task at convergence.
-            dq += (np.eye(len(dofs)) - Jp @ J) @ (opts.posture_weight * (qp[dofs] - q[dofs]))
+            # It fades out near the goal, where the damped projector leaks into the task.
+            fade = min(1.0, float(np.linalg.norm(err)) / 0.05)
+            dq += (np.eye(len(dofs)) - Jp @ J) @ (opts.posture_weight * fade * (qp[dofs] - q[dofs]))
         n = np.max(np.abs(dq))
         if n > opts.max_step:
             dq *= opts.max_step / n
@@ -157,36 +164,58 @@ def solve_ik(ym: YoubotModel, q0: np.ndarray, target: IkTarget, opts: IkOptions 
     return IkResult(q, bool(pe < opts.pos_tol and ae < opts.axis_tol), pe, ae, it)
 
 
-def solve_ik_multi(ym: YoubotModel, seeds: list[np.ndarray], target: IkTarget,
-                   opts: IkOptions = IkOptions()) -> IkResult:
+def solve_ik_multi(
+    ym: YoubotModel, seeds: list[np.ndarray], target: IkTarget, opts: IkOptions = IkOptions()
+) -> IkResult:
     """Best of several seeds (first converged one, else the smallest error)."""
     best: IkResult | None = None
     for s in seeds:
         r = solve_ik(ym, s, target, opts)
         if r.converged:
             return r
-        if best is None or r.position_error + 0.1 * r.axis_error < best.position_error + 0.1 * best.axis_error:
+        if (
+            best is None
+            or r.position_error + 0.1 * r.axis_error < best.position_error + 0.1 * best.axis_error
+        ):
             best = r
     assert best is not None
     return best
 
 
-def whole_body_ik(ym: YoubotModel, q0: np.ndarray, target: IkTarget, opts: IkOptions = IkOptions(),
-                  base_cost: float = 3.0) -> IkResult:
+def whole_body_ik(
+    ym: YoubotModel,
+    q0: np.ndarray,
+    target: IkTarget,
+    opts: IkOptions = IkOptions(),
+    base_cost: float = 1.5,
+) -> IkResult:
     """Arm-only IK first; if it cannot reach, move the base too (base joints cost more)."""
     r = solve_ik(ym, q0, target, opts)
     if r.converged:
         return r
-    wb = IkOptions(dofs=WHOLE_BODY_DOFS, max_iter=max(opts.max_iter, 300), damping=opts.damping,
-                   step=opts.step, max_step=opts.max_step, pos_tol=opts.pos_tol, axis_tol=opts.axis_tol,
-                   posture_weight=max(opts.posture_weight, 0.05), joint_cost={0: base_cost, 1: base_cost, 2: base_cost},
-                   frame=opts.frame)
+    wb = IkOptions(
+        dofs=WHOLE_BODY_DOFS,
+        max_iter=max(opts.max_iter, 600),
+        damping=opts.damping,
+        step=opts.step,
+        max_step=opts.max_step,
+        pos_tol=opts.pos_tol,
+        axis_tol=opts.axis_tol,
+        posture_weight=max(opts.posture_weight, 0.05),
+        joint_cost={0: base_cost, 1: base_cost, 2: base_cost},
+        frame=opts.frame,
+    )
     return solve_ik(ym, q0, target, wb, q_posture=ym.neutral(tuple(q0[BASE_SLICE])))
 
 
-def twist_to_qdot(J: np.ndarray, twist: np.ndarray, damping: float = 1e-3,
-                  cost: np.ndarray | None = None, posture: np.ndarray | None = None,
-                  posture_weight: float = 0.0) -> np.ndarray:
+def twist_to_qdot(
+    J: np.ndarray,
+    twist: np.ndarray,
+    damping: float = 1e-3,
+    cost: np.ndarray | None = None,
+    posture: np.ndarray | None = None,
+    posture_weight: float = 0.0,
+) -> np.ndarray:
     """Damped least-squares joint velocities for a world twist (v, w) of a frame."""
     n = J.shape[1]
     c = np.ones(n) if cost is None else cost

@@ -31,7 +31,8 @@ class YoubotModel:
     dims: YoubotDims
 
     @staticmethod
-    def build(dims: YoubotDims = YoubotDims()) -> YoubotModel:
+    def build(dims: YoubotDims | None = None) -> YoubotModel:
+        dims = dims or YoubotDims()
         urdf = youbot_urdf(dims)
         model = pin.buildModelFromXML(urdf)
         names = tuple(model.names[i] for i in range(1, model.njoints))
@@ -76,7 +77,9 @@ def joint_index(name: str) -> int:
     return ALL_JOINTS.index(name)
 
 
-def frame_pose(ym: YoubotModel, data: pin.Data, q: np.ndarray, frame: str | int = TCP_FRAME) -> np.ndarray:
+def frame_pose(
+    ym: YoubotModel, data: pin.Data, q: np.ndarray, frame: str | int = TCP_FRAME
+) -> np.ndarray:
     """World pose (4x4) of a frame; runs forward kinematics for q."""
     fid = frame if isinstance(frame, int) else ym.frame_id(frame)
     pin.forwardKinematics(ym.model, data, q)
@@ -93,7 +96,9 @@ def all_frame_poses(ym: YoubotModel, data: pin.Data, q: np.ndarray) -> dict[str,
     return out
 
 
-def frame_jacobian(ym: YoubotModel, data: pin.Data, q: np.ndarray, frame: str | int = TCP_FRAME) -> np.ndarray:
+def frame_jacobian(
+    ym: YoubotModel, data: pin.Data, q: np.ndarray, frame: str | int = TCP_FRAME
+) -> np.ndarray:
     """6 x nv Jacobian of a frame, LOCAL_WORLD_ALIGNED (linear rows first)."""
     fid = frame if isinstance(frame, int) else ym.frame_id(frame)
     return pin.computeFrameJacobian(ym.model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)

@@ -23,15 +23,15 @@ from ikeabot.kit.model import Shape, frozen_array
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".glb", ".gltf", ".off")
 
 
-def resolve_inside(
-    base: Path, name: object, kit_folder: Path, file: str, field: str
-) -> Path:
+def resolve_inside(base: Path, name: object, kit_folder: Path, file: str, field: str) -> Path:
     """The file `name` relative to `base`, refusing anything that leaves `kit_folder`."""
     if not isinstance(name, str) or not name.strip():
         raise KitError(file, field, f"expected a file name, got {_show(name)}")
     relative = Path(name.strip())
     if relative.is_absolute():
-        raise KitError(file, field, f"'{name}' is an absolute path; name a file inside the kit folder")
+        raise KitError(
+            file, field, f"'{name}' is an absolute path; name a file inside the kit folder"
+        )
     resolved = (base / relative).resolve()
     if not resolved.is_relative_to(kit_folder.resolve()):
         raise KitError(file, field, f"'{name}' lies outside the kit folder")
@@ -40,7 +40,9 @@ def resolve_inside(
     return resolved
 
 
-def load_geometry(path: Path, display: str, kit_folder: Path, file: str, field: str) -> tuple[Shape, ...]:
+def load_geometry(
+    path: Path, display: str, kit_folder: Path, file: str, field: str
+) -> tuple[Shape, ...]:
     """Shapes of one part from `path`; `display` names the file in messages."""
     suffix = path.suffix.lower()
     if suffix == ".xml":
@@ -48,7 +50,9 @@ def load_geometry(path: Path, display: str, kit_folder: Path, file: str, field: 
     if suffix in MESH_SUFFIXES:
         return _load_mesh(path, display, np.eye(4), np.ones(3))
     raise KitError(
-        file, field, f"unsupported geometry format '{path.suffix}' (use KinBody .xml or {', '.join(MESH_SUFFIXES)})"
+        file,
+        field,
+        f"unsupported geometry format '{path.suffix}' (use KinBody .xml or {', '.join(MESH_SUFFIXES)})",
     )
 
 
@@ -74,7 +78,9 @@ def _load_kinbody(path: Path, display: str, kit_folder: Path) -> tuple[Shape, ..
     if _tag(root) != "kinbody":
         raise KitError(display, root.tag, "the root element must be <KinBody>")
     if "file" in {key.lower() for key in root.attrib}:
-        raise KitError(display, "KinBody", "KinBody file= includes are not supported; inline the bodies")
+        raise KitError(
+            display, "KinBody", "KinBody file= includes are not supported; inline the bodies"
+        )
     bodies = [child for child in root if _tag(child) == "body"]
     if not bodies:
         raise KitError(display, "KinBody", "no <Body> element")
@@ -85,7 +91,9 @@ def _load_kinbody(path: Path, display: str, kit_folder: Path) -> tuple[Shape, ..
         geoms = [child for child in body if _tag(child) == "geom"]
         for g, geom in enumerate(geoms):
             geom_field = f"{body_field}/Geom[{g}]"
-            shapes.extend(_geom_shapes(geom, body_pose, display, geom_field, path.parent, kit_folder))
+            shapes.extend(
+                _geom_shapes(geom, body_pose, display, geom_field, path.parent, kit_folder)
+            )
     if not shapes:
         raise KitError(display, "KinBody", "no <Geom> with geometry in any <Body>")
     return tuple(shapes)
@@ -99,7 +107,9 @@ def _numbers(element: Element, count: tuple[int, ...], display: str, field: str)
     try:
         values = [float(word) for word in words]
     except ValueError:
-        raise KitError(display, field, f"expected numbers, got '{(element.text or '').strip()}'") from None
+        raise KitError(
+            display, field, f"expected numbers, got '{(element.text or '').strip()}'"
+        ) from None
     if not all(math.isfinite(v) for v in values):
         raise KitError(display, field, "numbers must be finite")
     return values
@@ -128,7 +138,10 @@ def _pose_of(element: Element, display: str, field: str) -> np.ndarray:
             rotation = _axis_angle(np.array([x, y, z]), math.radians(degrees)) @ rotation
         elif tag == "rotationmat":
             matrix = np.array(_numbers(child, (9,), display, child_field)).reshape(3, 3)
-            if not np.allclose(matrix @ matrix.T, np.eye(3), atol=1e-6) or np.linalg.det(matrix) < 0:
+            if (
+                not np.allclose(matrix @ matrix.T, np.eye(3), atol=1e-6)
+                or np.linalg.det(matrix) < 0
+            ):
                 raise KitError(display, child_field, "not a rotation matrix")
             rotation = matrix @ rotation
         elif tag == "quat":
@@ -146,7 +159,11 @@ def _pose_of(element: Element, display: str, field: str) -> np.ndarray:
             )
             rotation = matrix @ rotation
         elif tag == "offsetfrom":
-            raise KitError(display, child_field, "<offsetfrom> is not supported; give poses in the KinBody frame")
+            raise KitError(
+                display,
+                child_field,
+                "<offsetfrom> is not supported; give poses in the KinBody frame",
+            )
     pose = np.eye(4)
     pose[:3, :3] = rotation
     pose[:3, 3] = translation
@@ -160,7 +177,9 @@ def _child(element: Element, name: str) -> Element | None:
     return None
 
 
-def _positive(element: Element | None, name: str, count: int, display: str, field: str) -> list[float]:
+def _positive(
+    element: Element | None, name: str, count: int, display: str, field: str
+) -> list[float]:
     if element is None:
         raise KitError(display, f"{field}/{name}", f"missing <{name}>")
     values = _numbers(element, (count,), display, f"{field}/{name}")
@@ -204,7 +223,11 @@ def _geom_shapes(
             scale = np.array(values * 3 if len(values) == 1 else values)
         mesh_path = resolve_inside(folder, words[0], kit_folder, display, source_field)
         return list(_load_mesh(mesh_path, display, pose, scale))
-    raise KitError(display, f"{field}", f"unsupported Geom type '{geom.get('type', '')}' (box, cylinder, sphere, trimesh)")
+    raise KitError(
+        display,
+        f"{field}",
+        f"unsupported Geom type '{geom.get('type', '')}' (box, cylinder, sphere, trimesh)",
+    )
 
 
 # ---- meshes --------------------------------------------------------------------------------
@@ -228,7 +251,9 @@ def _load_mesh(path: Path, display: str, pose: np.ndarray, scale: np.ndarray) ->
                 raise KitError(display, "<mesh>", "mesh vertices must be finite")
             faces = np.array(piece.faces, dtype=np.int64)
             faces.setflags(write=False)
-            shapes.append(Shape("mesh", frozen_array(pose), vertices=frozen_array(vertices), faces=faces))
+            shapes.append(
+                Shape("mesh", frozen_array(pose), vertices=frozen_array(vertices), faces=faces)
+            )
     if not shapes:
         raise KitError(display, "<mesh>", "the file holds no triangles")
     return tuple(shapes)

@@ -23,8 +23,25 @@ PART_FIELDS = ("file", "center", "holes")
 HOLE_FIELDS = ("diameter", "position", "direction", "pass_through")
 # Names the blueprint itself declares, and ABPL keywords.
 RESERVED_NAMES = frozenset(
-    {"robot", "arm", "hole", "attachment_spot", "type", "object", "group", "property", "action",
-     "pre", "post", "goal", "import", "True", "False", "None", *TOP_FIELDS}
+    {
+        "robot",
+        "arm",
+        "hole",
+        "attachment_spot",
+        "type",
+        "object",
+        "group",
+        "property",
+        "action",
+        "pre",
+        "post",
+        "goal",
+        "import",
+        "True",
+        "False",
+        "None",
+        *TOP_FIELDS,
+    }
 )
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 DIAMETER_TOLERANCE = 1e-4  # meters: two diameters closer than this are the same size
@@ -152,13 +169,16 @@ class _KitReader:
         if data is None:
             raise self.fail("<file>", "the kit file is empty")
         top = self.mapping(data, "<file>")
+        # A misspelt key is the likelier cause of a missing field: report it first.
+        listed = top.get("parts")
+        names = [k for k in listed if isinstance(k, str)] if isinstance(listed, dict) else []
+        for key in top:
+            if key not in TOP_FIELDS and key not in names:
+                raise self.fail(key, f"unknown field{_suggest(key, [*TOP_FIELDS, *names])}")
         counts = self.part_counts(self.require(top, "parts", ""))
         fastener_counts = self.fastener_counts(self.require(top, "attach_parts", ""))
         fasteners = self.fasteners(self.require(top, "attach_diameters", ""), fastener_counts)
         hole_diameters = self.hole_diameters(top.get("hole_diameters"))
-        for key in top:
-            if key not in TOP_FIELDS and key not in counts:
-                raise self.fail(key, f"unknown field{_suggest(key, [*TOP_FIELDS, *counts])}")
         parts = tuple(
             self.part(name, count, top, fasteners, hole_diameters) for name, count in counts.items()
         )
@@ -173,7 +193,10 @@ class _KitReader:
         counts: dict[str, int] = {}
         for name, count in block.items():
             if not NAME.match(name):
-                raise self.fail(f"parts.{name}", "a part name must be a letter or _ followed by letters, digits or _")
+                raise self.fail(
+                    f"parts.{name}",
+                    "a part name must be a letter or _ followed by letters, digits or _",
+                )
             if name in RESERVED_NAMES:
                 raise self.fail(f"parts.{name}", f"'{name}' is reserved; choose another part name")
             counts[name] = self.count(count, f"parts.{name}", 1)
@@ -194,8 +217,12 @@ class _KitReader:
         fasteners = []
         for name, count in counts.items():
             if name not in block:
-                raise self.fail(f"attach_diameters.{name}", f"no diameter given for fastener '{name}'")
-            fasteners.append(Fastener(name, count, self.positive(block[name], f"attach_diameters.{name}")))
+                raise self.fail(
+                    f"attach_diameters.{name}", f"no diameter given for fastener '{name}'"
+                )
+            fasteners.append(
+                Fastener(name, count, self.positive(block[name], f"attach_diameters.{name}"))
+            )
         return tuple(fasteners)
 
     def hole_diameters(self, value: object) -> tuple[float, ...]:
@@ -214,7 +241,9 @@ class _KitReader:
         hole_diameters: tuple[float, ...],
     ) -> PartType:
         if name not in top:
-            raise self.fail(name, "part type listed in parts has no description (file, center, holes)")
+            raise self.fail(
+                name, "part type listed in parts has no description (file, center, holes)"
+            )
         block = self.mapping(top[name], name)
         self.only(block, PART_FIELDS, name)
         file_field = f"{name}.file"
@@ -260,11 +289,22 @@ class _KitReader:
             accepts: tuple[str, ...] = (fastener,)
         else:
             diameter = self.positive(diameter_value, f"{field}.diameter")
-            if hole_diameters and not any(abs(diameter - d) <= DIAMETER_TOLERANCE for d in hole_diameters):
-                raise self.fail(f"{field}.diameter", f"{diameter:g} m is not listed in hole_diameters")
-            accepts = tuple(sorted(f.name for f in fasteners if abs(f.diameter - diameter) <= DIAMETER_TOLERANCE))
+            if hole_diameters and not any(
+                abs(diameter - d) <= DIAMETER_TOLERANCE for d in hole_diameters
+            ):
+                raise self.fail(
+                    f"{field}.diameter", f"{diameter:g} m is not listed in hole_diameters"
+                )
+            accepts = tuple(
+                sorted(
+                    f.name for f in fasteners if abs(f.diameter - diameter) <= DIAMETER_TOLERANCE
+                )
+            )
             if not accepts:
-                raise self.fail(f"{field}.diameter", f"no fastener in attach_diameters fits a {diameter:g} m hole")
+                raise self.fail(
+                    f"{field}.diameter",
+                    f"no fastener in attach_diameters fits a {diameter:g} m hole",
+                )
         position = self.vector(self.require(block, "position", field), f"{field}.position")
         direction = self.vector(self.require(block, "direction", field), f"{field}.direction")
         length = math.sqrt(sum(c * c for c in direction))
@@ -295,7 +335,9 @@ class _KitReader:
             if not inside(hole.position):
                 raise self.fail(f"{field}.position", f"lies outside the part's geometry {box}")
             if hole.pass_through is not None and not inside(hole.exit_position):
-                raise self.fail(f"{field}.pass_through", f"the exit lies outside the part's geometry {box}")
+                raise self.fail(
+                    f"{field}.pass_through", f"the exit lies outside the part's geometry {box}"
+                )
 
     def check_capacity(self, kit: Kit) -> None:
         """Every fastener fills two holes; refuse kits whose holes outnumber what can fill them."""

@@ -43,7 +43,9 @@ class _PartGeometry:
 
 
 def _transform3s(matrix: np.ndarray) -> coal.Transform3s:
-    return coal.Transform3s(np.ascontiguousarray(matrix[:3, :3]), np.ascontiguousarray(matrix[:3, 3]))
+    return coal.Transform3s(
+        np.ascontiguousarray(matrix[:3, :3]), np.ascontiguousarray(matrix[:3, 3])
+    )
 
 
 class Collider:
@@ -60,7 +62,14 @@ class Collider:
     @staticmethod
     def _build(part: PartType) -> _PartGeometry:
         low, high = part.bounds()
-        corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])])
+        corners = np.array(
+            [
+                [x, y, z]
+                for x in (low[0], high[0])
+                for y in (low[1], high[1])
+                for z in (low[2], high[2])
+            ]
+        )
         return _PartGeometry(
             tuple(_coal_geometry(shape) for shape in part.shapes),
             tuple(np.asarray(shape.transform) for shape in part.shapes),
@@ -72,7 +81,9 @@ class Collider:
         corners = self._parts[part].corners @ pose[:3, :3].T + pose[:3, 3]
         return np.array([corners.min(axis=0), corners.max(axis=0)])
 
-    def penetration(self, part_a: str, pose_a: np.ndarray, part_b: str, pose_b: np.ndarray) -> float:
+    def penetration(
+        self, part_a: str, pose_a: np.ndarray, part_b: str, pose_b: np.ndarray
+    ) -> float:
         """How deep two placed parts overlap (0 when apart or merely touching)."""
         a, b = self._parts[part_a], self._parts[part_b]
         deepest = 0.0
@@ -80,7 +91,14 @@ class Collider:
             tf_a = _transform3s(pose_a @ local_a)
             for geom_b, local_b in zip(b.geometries, b.poses, strict=True):
                 result = coal.CollisionResult()
-                if coal.collide(geom_a, tf_a, geom_b, _transform3s(pose_b @ local_b), self._collide_request, result):
+                if coal.collide(
+                    geom_a,
+                    tf_a,
+                    geom_b,
+                    _transform3s(pose_b @ local_b),
+                    self._collide_request,
+                    result,
+                ):
                     contacts = result.getContacts()
                     depth = -contacts[0].penetration_depth if contacts else 0.0
                     deepest = max(deepest, depth, 1e-9)
@@ -94,6 +112,8 @@ class Collider:
         nearest = np.inf
         for geom, local in zip(geometry.geometries, geometry.poses, strict=True):
             result = coal.DistanceResult()
-            distance = coal.distance(probe, probe_tf, geom, _transform3s(pose @ local), self._distance_request, result)
+            distance = coal.distance(
+                probe, probe_tf, geom, _transform3s(pose @ local), self._distance_request, result
+            )
             nearest = min(nearest, float(distance))
         return nearest

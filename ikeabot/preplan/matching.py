@@ -123,7 +123,11 @@ def base_rotation(anchor_direction: np.ndarray, local_direction: np.ndarray) -> 
 
 
 def pose_for_spin(
-    anchor_point: np.ndarray, axis: np.ndarray, base: np.ndarray, local_point: np.ndarray, angle: float
+    anchor_point: np.ndarray,
+    axis: np.ndarray,
+    base: np.ndarray,
+    local_point: np.ndarray,
+    angle: float,
 ) -> np.ndarray:
     rotation = rotation_about(axis, angle) @ base
     return transform(rotation, anchor_point - rotation @ local_point)
@@ -164,31 +168,39 @@ def second_pair_spins(
         & (r_len[None, :] > tol)
         & ((local.masks[other_b][:, None] & anchor.masks[other_a][None, :]) != 0)
     )
-    cos_limit = math.cos(math.radians(params.pair_angle_deg))
-    dirs_a = anchor.directions[other_a]
-    dirs_b = local.directions[other_b] @ base.T
-    found: list[tuple[float, float]] = []
-    for j, i in zip(*np.nonzero(ok), strict=True):
-        angle = signed_angle(q_perp[j], r_perp[i], axis)
-        rotation = rotation_about(axis, angle)
-        if float(np.dot(rotation @ dirs_b[j], dirs_a[i])) > -cos_limit:
-            continue
-        error = float(np.linalg.norm(rotation @ q[j] - r[i]))
-        found.append((error, angle))
-    found.sort()
-    return [angle for _error, angle in found]
+    js, is_ = np.nonzero(ok)
+    if len(js) == 0:
+        return []
+    q_perp, r_perp = q_perp[js], r_perp[is_]
+    angles = np.arctan2(np.cross(q_perp, r_perp) @ axis, np.einsum("ij,ij->i", q_perp, r_perp))
+    cosines, sines = np.cos(angles)[:, None], np.sin(angles)[:, None]
+
+    def turn(v: np.ndarray) -> np.ndarray:  # Rodrigues' formula, one angle per row
+        return v * cosines + np.cross(axis, v) * sines + np.outer(v @ axis, axis) * (1 - cosines)
+
+    dirs_b = local.directions[other_b][js] @ base.T
+    facing = np.einsum("ij,ij->i", turn(dirs_b), anchor.directions[other_a][is_])
+    errors = np.linalg.norm(turn(q[js]) - r[is_], axis=1)
+    keep = facing < -math.cos(math.radians(params.pair_angle_deg))
+    order = np.lexsort((angles[keep], errors[keep]))
+    return [float(a) for a in angles[keep][order]]
 
 
 def candidate_spins(
     anchor: Ends, a: int, local: Ends, b: int, base: np.ndarray, params: PreplanParams
 ) -> tuple[list[float], list[float]]:
-    """(spins to try first, fallback spins) for joining end `b` of `local` to end `a`."""
+    """(spins to try, spins to try if none of those validates) for joining end `b` to end `a`.
+
+    As in the paper: the spins that line up a second pair of holes, least error first;
+    without such a pair, the four spins that line the part up with the frame's axes.
+    """
     axis = -anchor.directions[a]
     start = reference_spin(axis, base, local.directions[b])
     quarter = [start + k * math.pi / 2 for k in range(4)]
     eighth = [start + math.pi / 4 + k * math.pi / 2 for k in range(4)]
-    first = _unique_angles(second_pair_spins(anchor, a, local, b, base, params) + quarter)
-    return first, [x for x in _unique_angles(eighth) if x not in first]
+    aligned = _unique_angles(second_pair_spins(anchor, a, local, b, base, params))
+    first = aligned or _unique_angles(quarter)
+    return first, [x for x in _unique_angles(quarter + eighth) if x not in first]
 
 
 def _unique_angles(angles: list[float]) -> list[float]:
@@ -210,13 +222,19 @@ class Pairing:
     angles: tuple[float, ...]  # radians off antiparallel
 
 
-def _pairs(anchor: Ends, moved: Ends, params: PreplanParams) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
+def _pairs(
+    anchor: Ends, moved: Ends, params: PreplanParams
+) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
     if len(anchor) == 0 or len(moved) == 0:
         return [], np.zeros((0, 0)), np.zeros((0, 0))
     gaps = np.linalg.norm(moved.positions[:, None, :] - anchor.positions[None, :, :], axis=2)
     dots = moved.directions @ anchor.directions.T
     cos_limit = math.cos(math.radians(params.pair_angle_deg))
-    ok = (gaps < params.pair_distance) & (dots < -cos_limit) & ((moved.masks[:, None] & anchor.masks[None, :]) != 0)
+    ok = (
+        (gaps < params.pair_distance)
+        & (dots < -cos_limit)
+        & ((moved.masks[:, None] & anchor.masks[None, :]) != 0)
+    )
     js, is_ = np.nonzero(ok)
     order = np.lexsort((is_, js, gaps[js, is_]))
     used_a: set[tuple[int, int]] = set()
@@ -250,11 +268,15 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
     centred = source - source.mean(axis=0)
     if np.linalg.svd(centred, compute_uv=False)[1] < 1e-6:
         return None
-    matrix = procrustes(source, target, reflection=False, translation=True, scale=False, return_cost=False)
+    matrix = procrustes(
+        source, target, reflection=False, translation=True, scale=False, return_cost=False
+    )
     return np.asarray(matrix, dtype=float)
 
 
-def pair_holes(anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams) -> Pairing | None:
+def pair_holes(
+    anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams
+) -> Pairing | None:
     """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP.
 
     Returns None unless the hole of anchor end `a` ends up paired.

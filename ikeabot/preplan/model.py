@@ -24,7 +24,7 @@ class PreplanParams:
     near_distance: float = 0.01  # a free hole this close to another part is a penalty
     probe_gap: float = 5e-4  # the probe for a covered hole floats this far off the surface
     icp_iterations: int = 5
-    max_matings: int = 200_000  # budget of candidate matings the search may evaluate
+    max_matings: int = 50_000  # budget of candidate matings the search may evaluate
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
     weight_penetration: float = 1.0  # per colliding pair of parts, times (depth / max_penetration)
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)

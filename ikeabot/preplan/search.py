@@ -67,7 +67,9 @@ class _Join:
 
 @dataclass(frozen=True, eq=False)
 class _State:
-    placed: tuple[tuple[int, np.ndarray, np.ndarray], ...]  # (instance, pose, world bounds)
+    instances: tuple[int, ...]  # placed part instances, in placement order
+    poses: tuple[np.ndarray, ...]  # their poses
+    bounds: np.ndarray  # their world bounding boxes, (n, 2, 3)
     next_index: tuple[int, ...]  # per part type: the first instance not yet placed
     open_ends: Ends  # ends of holes still free, in placement and hole order
     access_ends: Ends  # the far ends of pass-through holes in use: must stay uncovered
@@ -86,7 +88,12 @@ class _Candidate:
     open_ends: Ends
     access_ends: Ends
     penalty: float
+    orphans: int  # free holes of the new part in the plane of a hole it joined: a partial fit
     signature: tuple[object, ...]
+
+    def order(self) -> tuple[float, int, int]:
+        """Search order: lower penalty first, then whole hole patterns, then more joins."""
+        return (round(self.penalty, 9), self.orphans, -len(self.joins))
 
 
 class _Stop(Exception):
@@ -121,8 +128,9 @@ def assign_fasteners(masks: list[int], counts: list[int]) -> list[int] | None:
     return choice
 
 
-def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
-    return bool(np.all(a[0] - margin <= b[1]) and np.all(b[0] - margin <= a[1]))
+def _keys(ends: Ends) -> np.ndarray:
+    """One integer per (owner, hole): the identity of a hole, whichever end."""
+    return ends.owners * 100_000 + ends.holes
 
 
 class _Search:
@@ -155,8 +163,8 @@ class _Search:
         pose = np.eye(4)
         ends = self.local[0].owned(root)
         next_index = tuple(1 if t == 0 else 0 for t in range(len(self.kit.parts)))
-        bounds = self.collider.bounds(self.kit.parts[0].name, pose)
-        state = _State(((root, pose, bounds),), next_index, ends, EMPTY_ENDS, (), (), 0.0)
+        bounds = self.collider.bounds(self.kit.parts[0].name, pose)[None]
+        state = _State((root,), (pose,), bounds, next_index, ends, EMPTY_ENDS, (), (), 0.0)
         try:
             self.expand(state)
         except _Stop:
@@ -165,7 +173,7 @@ class _Search:
     def expand(self, state: _State) -> None:
         self.nodes += 1
         self.note_closest(state)
-        all_placed = len(state.placed) == len(self.instances)
+        all_placed = len(state.instances) == len(self.instances)
         if len(state.open_ends) == 0:
             if all_placed:
                 self.solutions += 1
@@ -183,14 +191,18 @@ class _Search:
         if self.closest is None:
             self.closest = state
             return
-        key = (len(state.placed), -len(state.open_ends))
-        if key > (len(self.closest.placed), -len(self.closest.open_ends)):
+        key = (len(state.instances), -len(state.open_ends))
+        if key > (len(self.closest.instances), -len(self.closest.open_ends)):
             self.closest = state
 
     def candidates(self, state: _State) -> list[_Candidate]:
         ends = state.open_ends
+        # The first free hole, in placement order: any choice is complete (every hole must be
+        # filled in the end), and filling the oldest parts first closes cycles in one mating.
         owner, hole = int(ends.owners[0]), int(ends.holes[0])
         targets = [i for i in range(len(ends)) if ends.owners[i] == owner and ends.holes[i] == hole]
+        # A pass-through fastener is driven in along the hole's direction: try the exit first.
+        targets.sort(key=lambda i: -int(ends.kinds[i]))
         found: dict[tuple[object, ...], _Candidate] = {}
         for type_index, part in enumerate(self.kit.parts):
             if state.next_index[type_index] >= part.count:
@@ -205,9 +217,11 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        return sorted(found.values(), key=lambda c: c.penalty)
+        return sorted(found.values(), key=_Candidate.order)
 
-    def join_candidates(self, state: _State, a: int, type_index: int, instance: int, b: int) -> list[_Candidate]:
+    def join_candidates(
+        self, state: _State, a: int, type_index: int, instance: int, b: int
+    ) -> list[_Candidate]:
         ends, local = state.open_ends, self.local[type_index]
         base = base_rotation(ends.directions[a], local.directions[b])
         axis = -ends.directions[a]
@@ -225,49 +239,59 @@ class _Search:
 
     # ---- validation ----
 
-    def evaluate(self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray) -> _Candidate | None:
+    def evaluate(
+        self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray
+    ) -> _Candidate | None:
+        """Fit, validate and score one proposed pose of `instance`; None when it is rejected."""
         self.evaluated += 1
         if self.evaluated > self.params.max_matings:
             raise _Stop
         p = self.params
+        name = self.kit.parts[type_index].name
+        # Fitting moves a part by at most about the pairing tolerance, so a pose that is
+        # already deep in another part is hopeless: reject it before fitting.
+        slack = 2 * p.pair_distance
+        if self.collision_penalty(state, name, pose, p.max_penetration + slack) is None:
+            return None
         ends, local = state.open_ends, self.local[type_index]
         pairing = pair_holes(ends, local, pose, a, p)
         if pairing is None:
             return None
-        pose = pairing.pose
         joins = self.new_joins(ends, local, instance, pairing)
         if assign_fasteners([j.mask for j in state.joins + joins], self.counts) is None:
             return None
-        name = self.kit.parts[type_index].name
-        bounds = self.collider.bounds(name, pose)
-        penalty = self.alignment_penalty(pairing)
-        for other, other_pose, other_bounds in state.placed:
-            if not _overlap(bounds, other_bounds, 0.0):
-                continue
-            depth = self.collider.penetration(name, pose, self.type_name(other), other_pose)
-            if depth > p.max_penetration:
-                return None
-            if depth > p.flush_margin:
-                penalty += p.weight_penetration * depth / p.max_penetration
-        used_a = {(int(ends.owners[i]), int(ends.holes[i])) for i, _ in pairing.pairs}
-        used_b = {int(local.holes[j]) for _, j in pairing.pairs}
-        keep_a = np.array([(int(o), int(h)) not in used_a for o, h in zip(ends.owners, ends.holes, strict=True)], dtype=bool)
-        moved = local.moved(pose).owned(instance)
-        keep_b = np.array([int(h) not in used_b for h in moved.holes], dtype=bool)
-        access_a = [i for i in range(len(ends)) if not keep_a[i] and i not in {x for x, _ in pairing.pairs}]
-        access_b = [j for j in range(len(moved)) if not keep_b[j] and j not in {y for _, y in pairing.pairs}]
-        open_a, open_b = ends.take(keep_a), moved.take(keep_b)
-        new_access = Ends.concat([ends.take(np.array(access_a, dtype=np.int64)), moved.take(np.array(access_b, dtype=np.int64))])
-        # Holes of the subassembly (and open pass-through ends) against the new part ...
-        near = self.probe(Ends.concat([open_a, state.access_ends, ends.take(np.array(access_a, dtype=np.int64))]), [(instance, pose, bounds)])
-        if near is None:
+        pose = pairing.pose
+        collision = self.collision_penalty(state, name, pose, p.max_penetration)
+        if collision is None:
             return None
-        # ... and the new part's holes against the subassembly.
-        near_b = self.probe(Ends.concat([open_b, moved.take(np.array(access_b, dtype=np.int64))]), list(state.placed))
+        bounds = self.collider.bounds(name, pose)
+        moved = local.moved(pose).owned(instance)
+        paired_a = np.array([i for i, _ in pairing.pairs], dtype=np.int64)
+        paired_b = np.array([j for _, j in pairing.pairs], dtype=np.int64)
+        used_a = np.isin(_keys(ends), _keys(ends.take(paired_a)))
+        used_b = np.isin(moved.holes, moved.holes[paired_b])
+        # The far end of a pass-through hole just used stays open to drive the fastener in.
+        access_a = used_a.copy()
+        access_a[paired_a] = False
+        access_b = used_b.copy()
+        access_b[paired_b] = False
+        open_a, open_b = ends.take(~used_a), moved.take(~used_b)
+        new_access = Ends.concat([ends.take(access_a), moved.take(access_b)])
+        # Free holes of the subassembly against the new part, and the new part's against it.
+        near_a = self.probe(
+            Ends.concat([open_a, state.access_ends, ends.take(access_a)]),
+            (instance,),
+            (pose,),
+            bounds[None],
+        )
+        if near_a is None:
+            return None
+        near_b = self.probe(
+            Ends.concat([open_b, moved.take(access_b)]), state.instances, state.poses, state.bounds
+        )
         if near_b is None:
             return None
-        penalty += near + near_b
-        signature = self.signature(type_index, used_a, open_b, bounds)
+        used = sorted({(int(ends.owners[i]), int(ends.holes[i])) for i in paired_a})
         return _Candidate(
             instance,
             type_index,
@@ -276,14 +300,36 @@ class _Search:
             joins,
             Ends.concat([open_a, open_b]),
             Ends.concat([state.access_ends, new_access]),
-            penalty,
-            signature,
+            self.alignment_penalty(pairing) + collision + near_a + near_b,
+            _orphans(open_b, moved.take(paired_b), p),
+            self.signature(type_index, used, open_b, bounds),
         )
+
+    def collision_penalty(
+        self, state: _State, name: str, pose: np.ndarray, limit: float
+    ) -> float | None:
+        """Penalty for overlapping the placed parts, or None when an overlap exceeds `limit`."""
+        p = self.params
+        bounds = self.collider.bounds(name, pose)
+        near = np.all(bounds[0] <= state.bounds[:, 1], axis=1) & np.all(
+            state.bounds[:, 0] <= bounds[1], axis=1
+        )
+        penalty = 0.0
+        for k in np.flatnonzero(near):
+            other = state.instances[k]
+            depth = self.collider.penetration(name, pose, self.type_name(other), state.poses[k])
+            if depth > limit:
+                return None
+            if depth > p.flush_margin:
+                penalty += p.weight_penetration * depth / p.max_penetration
+        return penalty
 
     def type_name(self, instance: int) -> str:
         return self.kit.parts[self.type_of[instance]].name
 
-    def new_joins(self, ends: Ends, local: Ends, instance: int, pairing: Pairing) -> tuple[_Join, ...]:
+    def new_joins(
+        self, ends: Ends, local: Ends, instance: int, pairing: Pairing
+    ) -> tuple[_Join, ...]:
         joins = []
         for (i, j), distance in zip(pairing.pairs, pairing.distances, strict=True):
             joins.append(
@@ -303,34 +349,53 @@ class _Search:
     def alignment_penalty(self, pairing: Pairing) -> float:
         p = self.params
         limit = math.radians(p.pair_angle_deg)
-        total = sum(d / p.pair_distance + a / limit for d, a in zip(pairing.distances, pairing.angles, strict=True))
+        total = sum(
+            d / p.pair_distance + a / limit
+            for d, a in zip(pairing.distances, pairing.angles, strict=True)
+        )
         return p.weight_alignment * total if total > 1e-6 else 0.0
 
-    def probe(self, ends: Ends, parts: list[tuple[int, np.ndarray, np.ndarray]]) -> float | None:
-        """Penalty for free hole ends near `parts`, or None when a part covers one."""
+    def probe(
+        self,
+        ends: Ends,
+        instances: tuple[int, ...],
+        poses: tuple[np.ndarray, ...],
+        bounds: np.ndarray,
+    ) -> float | None:
+        """Penalty for free hole ends near the given parts, or None when a part covers one.
+
+        The probe is a ball of the hole's radius floating just off the surface over the hole.
+        """
         p = self.params
+        if len(ends) == 0 or len(instances) == 0:
+            return 0.0
+        centers = ends.positions - ends.directions * (ends.radii + p.probe_gap)[:, None]
+        reach = (ends.radii + p.near_distance)[:, None]
+        low, high = centers - reach, centers + reach
+        near = np.all(low[:, None, :] <= bounds[None, :, 1], axis=2) & np.all(
+            bounds[None, :, 0] <= high[:, None, :], axis=2
+        )
+        near &= ends.owners[:, None] != np.asarray(instances)[None, :]
         penalty = 0.0
-        for k in range(len(ends)):
-            radius = float(ends.radii[k])
-            center = ends.positions[k] - ends.directions[k] * (radius + p.probe_gap)
-            reach = radius + p.near_distance
-            box = np.array([center - reach, center + reach])
-            for other, other_pose, other_bounds in parts:
-                if other == int(ends.owners[k]) or not _overlap(box, other_bounds, 0.0):
-                    continue
-                clearance = self.collider.clearance(self.type_name(other), other_pose, center, radius)
-                if clearance <= 0.0:
-                    return None
-                if clearance < p.near_distance:
-                    penalty += p.weight_near * (1.0 - clearance / p.near_distance)
+        for k, m in zip(*np.nonzero(near), strict=True):
+            other = instances[m]
+            clearance = self.collider.clearance(
+                self.type_name(other), poses[m], centers[k], float(ends.radii[k])
+            )
+            if clearance <= 0.0:
+                return None
+            if clearance < p.near_distance:
+                penalty += p.weight_near * (1.0 - clearance / p.near_distance)
         return penalty
 
     @staticmethod
-    def signature(type_index: int, used_a: set[tuple[int, int]], open_b: Ends, bounds: np.ndarray) -> tuple[object, ...]:
+    def signature(
+        type_index: int, used_a: list[tuple[int, int]], open_b: Ends, bounds: np.ndarray
+    ) -> tuple[object, ...]:
         rows = np.round(np.hstack([open_b.positions, open_b.directions]), 4) + 0.0
         holes = tuple(sorted(tuple(float(v) for v in row) for row in rows))
         box = tuple(float(v) for v in (np.round(bounds, 4) + 0.0).ravel())
-        return (type_index, tuple(sorted(used_a)), holes, box)
+        return (type_index, tuple(used_a), holes, box)
 
     def apply(self, state: _State, candidate: _Candidate) -> _State:
         next_index = list(state.next_index)
@@ -338,7 +403,9 @@ class _Search:
         first_join = len(state.joins)
         join_ids = tuple(range(first_join, first_join + len(candidate.joins)))
         return _State(
-            state.placed + ((candidate.instance, candidate.pose, candidate.bounds),),
+            state.instances + (candidate.instance,),
+            state.poses + (candidate.pose,),
+            np.concatenate([state.bounds, candidate.bounds[None]]),
             tuple(next_index),
             candidate.open_ends,
             candidate.access_ends,
@@ -354,7 +421,7 @@ class _Search:
 
     def assembly(self, state: _State) -> Assembly:
         names = [inst.name for inst in self.instances]
-        poses = {inst: pose for inst, pose, _ in state.placed}
+        poses = dict(zip(state.instances, state.poses, strict=True))
         parts = tuple(
             PlacedPart(inst.name, inst.type.name, inst.index, clean(poses[k]))
             for k, inst in enumerate(self.instances)
@@ -371,7 +438,7 @@ class _Search:
             )
             for j, f in zip(state.joins, choice, strict=True)
         )
-        root = state.placed[0][0]
+        root = state.instances[0]
         matings = (Mating(names[root], (), 0.0),) + tuple(
             Mating(names[inst], ids, round(penalty, 9)) for inst, ids, penalty in state.matings
         )
@@ -386,10 +453,15 @@ class _Search:
         state = self.closest
         if state is None:
             return head
-        placed = {inst for inst, _, _ in state.placed}
+        placed = set(state.instances)
         left = [inst.name for k, inst in enumerate(self.instances) if k not in placed]
         names = [inst.name for inst in self.instances]
-        free = sorted({(int(o), int(h)) for o, h in zip(state.open_ends.owners, state.open_ends.holes, strict=True)})
+        free = sorted(
+            {
+                (int(o), int(h))
+                for o, h in zip(state.open_ends.owners, state.open_ends.holes, strict=True)
+            }
+        )
         holes = [f"{names[o]} hole {h}" for o, h in free]
         parts = f"{len(placed)} of {len(self.instances)} parts attached"
         detail = f"; the closest subassembly has {parts}"
@@ -398,6 +470,17 @@ class _Search:
         if holes:
             detail += f" and {len(holes)} holes unfilled ({', '.join(holes[:4])}{', ...' if len(holes) > 4 else ''})"
         return head + detail
+
+
+def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:
+    """Free ends facing the same way as, and in the plane of, an end just joined."""
+    if len(free) == 0:
+        return 0
+    cos_limit = math.cos(math.radians(params.pair_angle_deg))
+    same_way = free.directions @ paired.directions.T > cos_limit
+    offsets = free.positions[:, None, :] - paired.positions[None, :, :]
+    in_plane = np.abs(np.einsum("ijk,jk->ij", offsets, paired.directions)) < params.pair_distance
+    return int(np.count_nonzero((same_way & in_plane).any(axis=1)))
 
 
 def _static_failure(kit: Kit) -> str | None:

@@ -55,16 +55,61 @@ class YoubotDims:
 
     arm_mount_xyz: tuple[float, float, float] = (0.143, 0.0, 0.046)
     arm_joints: tuple[ArmJoint, ...] = (
-        ArmJoint("arm_joint_1", "arm_link_0", "arm_link_1", (0.024, 0, 0.096), (0, 0, 170 * DEG),
-                 (0, 0, -1), 0.0, 5.8992, 9.5),
-        ArmJoint("arm_joint_2", "arm_link_1", "arm_link_2", (0.033, 0, 0.019), (0, -65 * DEG, 0),
-                 (0, 1, 0), 0.0, 2.7053, 9.5),
-        ArmJoint("arm_joint_3", "arm_link_2", "arm_link_3", (0, 0, 0.155), (0, 146 * DEG, 0),
-                 (0, 1, 0), -5.1836, 0.0, 6.0),
-        ArmJoint("arm_joint_4", "arm_link_3", "arm_link_4", (0, 0, 0.135), (0, -102.5 * DEG, 0),
-                 (0, 1, 0), 0.0, 3.5779, 2.0),
-        ArmJoint("arm_joint_5", "arm_link_4", "arm_link_5", (-0.002, 0, 0.130), (0, 0, 167.5 * DEG),
-                 (0, 0, -1), 0.0, 5.8469, 1.0),
+        ArmJoint(
+            "arm_joint_1",
+            "arm_link_0",
+            "arm_link_1",
+            (0.024, 0, 0.096),
+            (0, 0, 170 * DEG),
+            (0, 0, -1),
+            0.0,
+            5.8992,
+            9.5,
+        ),
+        ArmJoint(
+            "arm_joint_2",
+            "arm_link_1",
+            "arm_link_2",
+            (0.033, 0, 0.019),
+            (0, -65 * DEG, 0),
+            (0, 1, 0),
+            0.0,
+            2.7053,
+            9.5,
+        ),
+        ArmJoint(
+            "arm_joint_3",
+            "arm_link_2",
+            "arm_link_3",
+            (0, 0, 0.155),
+            (0, 146 * DEG, 0),
+            (0, 1, 0),
+            -5.1836,
+            0.0,
+            6.0,
+        ),
+        ArmJoint(
+            "arm_joint_4",
+            "arm_link_3",
+            "arm_link_4",
+            (0, 0, 0.135),
+            (0, -102.5 * DEG, 0),
+            (0, 1, 0),
+            0.0,
+            3.5779,
+            2.0,
+        ),
+        ArmJoint(
+            "arm_joint_5",
+            "arm_link_4",
+            "arm_link_5",
+            (-0.002, 0, 0.130),
+            (0, 0, 167.5 * DEG),
+            (0, 0, -1),
+            0.0,
+            5.8469,
+            1.0,
+        ),
     )
     arm_velocity: float = math.pi / 2
     arm_bodies: tuple[LinkBody, ...] = (
@@ -101,18 +146,28 @@ def _v(t: tuple[float, ...]) -> str:
     return " ".join(f"{c:.6g}" for c in t)
 
 
-def _inertial(m: float, size: tuple[float, float, float], center: tuple[float, float, float]) -> str:
+def _inertial(
+    m: float, size: tuple[float, float, float], center: tuple[float, float, float]
+) -> str:
     ixx, iyy, izz = _box_inertia(m, size)
-    return (f'    <inertial><origin xyz="{_v(center)}" rpy="0 0 0"/><mass value="{m:.6g}"/>'
-            f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>'
-            "</inertial>\n")
+    return (
+        f'    <inertial><origin xyz="{_v(center)}" rpy="0 0 0"/><mass value="{m:.6g}"/>'
+        f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>'
+        "</inertial>\n"
+    )
 
 
-def _box(size: tuple[float, float, float], center: tuple[float, float, float], color: str,
-         collide: bool = True) -> str:
+def _box(
+    size: tuple[float, float, float],
+    center: tuple[float, float, float],
+    color: str,
+    collide: bool = True,
+) -> str:
     geo = f'<geometry><box size="{_v(size)}"/></geometry>'
-    out = (f'    <visual><origin xyz="{_v(center)}" rpy="0 0 0"/>{geo}'
-           f'<material name="c"><color rgba="{color}"/></material></visual>\n')
+    out = (
+        f'    <visual><origin xyz="{_v(center)}" rpy="0 0 0"/>{geo}'
+        f'<material name="c"><color rgba="{color}"/></material></visual>\n'
+    )
     if collide:
         out += f'    <collision><origin xyz="{_v(center)}" rpy="0 0 0"/>{geo}</collision>\n'
     return out
@@ -127,11 +182,20 @@ def _tiny(name: str) -> str:
     return _link(name, _inertial(0.001, (0.01, 0.01, 0.01), (0, 0, 0)))
 
 
-def _joint(name: str, kind: str, parent: str, child: str, xyz: tuple[float, ...],
-           rpy: tuple[float, ...] = (0, 0, 0), axis: tuple[float, ...] | None = None,
-           limit: tuple[float, float, float, float] | None = None) -> str:
-    out = (f'  <joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
-           f'<origin xyz="{_v(xyz)}" rpy="{_v(rpy)}"/>')
+def _joint(
+    name: str,
+    kind: str,
+    parent: str,
+    child: str,
+    xyz: tuple[float, ...],
+    rpy: tuple[float, ...] = (0, 0, 0),
+    axis: tuple[float, ...] | None = None,
+    limit: tuple[float, float, float, float] | None = None,
+) -> str:
+    out = (
+        f'  <joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+        f'<origin xyz="{_v(xyz)}" rpy="{_v(rpy)}"/>'
+    )
     if axis is not None:
         out += f'<axis xyz="{_v(axis)}"/>'
     if limit is not None:
@@ -140,52 +204,124 @@ def _joint(name: str, kind: str, parent: str, child: str, xyz: tuple[float, ...]
     return out + "</joint>\n"
 
 
-def youbot_urdf(dims: YoubotDims = YoubotDims(), name: str = "youbot") -> str:
+def youbot_urdf(dims: YoubotDims | None = None, name: str = "youbot") -> str:
     """URDF text of one youBot: planar base chain, 5-DOF arm, two fingers, TCP, tool dock."""
-    d = dims
+    d = dims or YoubotDims()
     parts: list[str] = [f'<?xml version="1.0"?>\n<robot name="{name}">\n']
     parts.append(_tiny("world_anchor"))
     parts.append(_link("base_x_link", _inertial(0.1, (0.05, 0.05, 0.05), (0, 0, 0))))
     parts.append(_link("base_y_link", _inertial(0.1, (0.05, 0.05, 0.05), (0, 0, 0))))
     big = 50.0
-    parts.append(_joint("base_x_joint", "prismatic", "world_anchor", "base_x_link", (0, 0, BASE_HEIGHT),
-                        axis=(1, 0, 0), limit=(-big, big, d.base_effort, d.base_velocity)))
-    parts.append(_joint("base_y_joint", "prismatic", "base_x_link", "base_y_link", (0, 0, 0),
-                        axis=(0, 1, 0), limit=(-big, big, d.base_effort, d.base_velocity)))
-    parts.append(_joint("base_yaw_joint", "revolute", "base_y_link", "base_link", (0, 0, 0),
-                        axis=(0, 0, 1), limit=(-1000.0, 1000.0, d.base_effort, d.base_yaw_velocity)))
+    parts.append(
+        _joint(
+            "base_x_joint",
+            "prismatic",
+            "world_anchor",
+            "base_x_link",
+            (0, 0, BASE_HEIGHT),
+            axis=(1, 0, 0),
+            limit=(-big, big, d.base_effort, d.base_velocity),
+        )
+    )
+    parts.append(
+        _joint(
+            "base_y_joint",
+            "prismatic",
+            "base_x_link",
+            "base_y_link",
+            (0, 0, 0),
+            axis=(0, 1, 0),
+            limit=(-big, big, d.base_effort, d.base_velocity),
+        )
+    )
+    parts.append(
+        _joint(
+            "base_yaw_joint",
+            "revolute",
+            "base_y_link",
+            "base_link",
+            (0, 0, 0),
+            axis=(0, 0, 1),
+            limit=(-1000.0, 1000.0, d.base_effort, d.base_yaw_velocity),
+        )
+    )
     body = _inertial(d.base_mass, d.base_size, (0, 0, 0))
     body += _box(d.base_size, (0, 0, 0), "0.15 0.15 0.15 1")
     wx, wy, wz = d.wheel_xyz
     for sx in (1, -1):
         for sy in (1, -1):
-            body += (f'    <visual><origin xyz="{_v((sx * wx, sy * wy, wz))}" rpy="1.5708 0 0"/>'
-                     f'<geometry><cylinder radius="{d.wheel_radius}" length="0.05"/></geometry>'
-                     '<material name="w"><color rgba="0.05 0.05 0.05 1"/></material></visual>\n')
+            body += (
+                f'    <visual><origin xyz="{_v((sx * wx, sy * wy, wz))}" rpy="1.5708 0 0"/>'
+                f'<geometry><cylinder radius="{d.wheel_radius}" length="0.05"/></geometry>'
+                '<material name="w"><color rgba="0.05 0.05 0.05 1"/></material></visual>\n'
+            )
     parts.append(_link("base_link", body))
     plate = LinkBody(0.5, (0.20, 0.30, 0.01), (0, 0, 0.005), "0.6 0.6 0.6 1")
-    parts.append(_link("plate_link", _inertial(plate.mass, plate.size, plate.center)
-                       + _box(plate.size, plate.center, plate.color)))
+    parts.append(
+        _link(
+            "plate_link",
+            _inertial(plate.mass, plate.size, plate.center)
+            + _box(plate.size, plate.center, plate.color),
+        )
+    )
     parts.append(_joint("plate_joint", "fixed", "base_link", "plate_link", d.plate_xyz))
     parts.append(_tiny("tool_dock_link"))
     parts.append(_joint("tool_dock_joint", "fixed", "base_link", "tool_dock_link", TOOL_DOCK_XYZ))
     for i, b in enumerate(d.arm_bodies):
-        parts.append(_link(f"arm_link_{i}", _inertial(b.mass, b.size, b.center) + _box(b.size, b.center, b.color)))
+        parts.append(
+            _link(
+                f"arm_link_{i}",
+                _inertial(b.mass, b.size, b.center) + _box(b.size, b.center, b.color),
+            )
+        )
     parts.append(_joint("arm_joint_0", "fixed", "base_link", "arm_link_0", d.arm_mount_xyz))
     for j in d.arm_joints:
-        parts.append(_joint(j.name, "revolute", j.parent, j.child, j.xyz, j.rpy, j.axis,
-                            (j.lower, j.upper, j.effort, d.arm_velocity)))
+        parts.append(
+            _joint(
+                j.name,
+                "revolute",
+                j.parent,
+                j.child,
+                j.xyz,
+                j.rpy,
+                j.axis,
+                (j.lower, j.upper, j.effort, d.arm_velocity),
+            )
+        )
     p = d.palm
-    parts.append(_link("gripper_palm_link", _inertial(p.mass, p.size, p.center) + _box(p.size, p.center, p.color)))
-    parts.append(_joint("gripper_palm_joint", "fixed", "arm_link_5", "gripper_palm_link", (0, 0, 0)))
+    parts.append(
+        _link(
+            "gripper_palm_link",
+            _inertial(p.mass, p.size, p.center) + _box(p.size, p.center, p.color),
+        )
+    )
+    parts.append(
+        _joint("gripper_palm_joint", "fixed", "arm_link_5", "gripper_palm_link", (0, 0, 0))
+    )
     # Pad box on the outward side of the finger frame: inner face on the joint origin.
     fc = (0.0, -FINGER_SIZE[1] / 2, FINGER_SIZE[2] / 2)
-    for side, xyz, rpy in (("l", d.finger_l_xyz, (0, 0, math.pi)), ("r", d.finger_r_xyz, (0, 0, 0))):
-        parts.append(_link(f"gripper_finger_link_{side}", _inertial(d.finger_mass, FINGER_SIZE, fc)
-                           + _box(FINGER_SIZE, fc, "0.3 0.3 0.3 1")))
-        parts.append(_joint(f"gripper_finger_joint_{side}", "prismatic", "gripper_palm_link",
-                            f"gripper_finger_link_{side}", xyz, rpy, (0, -1, 0),
-                            (0.0, FINGER_TRAVEL, d.finger_effort, d.finger_velocity)))
+    for side, xyz, rpy in (
+        ("l", d.finger_l_xyz, (0, 0, math.pi)),
+        ("r", d.finger_r_xyz, (0, 0, 0)),
+    ):
+        parts.append(
+            _link(
+                f"gripper_finger_link_{side}",
+                _inertial(d.finger_mass, FINGER_SIZE, fc) + _box(FINGER_SIZE, fc, "0.3 0.3 0.3 1"),
+            )
+        )
+        parts.append(
+            _joint(
+                f"gripper_finger_joint_{side}",
+                "prismatic",
+                "gripper_palm_link",
+                f"gripper_finger_link_{side}",
+                xyz,
+                rpy,
+                (0, -1, 0),
+                (0.0, FINGER_TRAVEL, d.finger_effort, d.finger_velocity),
+            )
+        )
     parts.append(_tiny("tcp_link"))
     parts.append(_joint("tcp_joint", "fixed", "gripper_palm_link", "tcp_link", TCP_IN_PALM))
     parts.append("</robot>\n")

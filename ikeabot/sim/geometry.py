@@ -8,7 +8,9 @@ import numpy as np
 import pybullet as p
 
 
-def pq_to_pose(pos: tuple[float, ...] | np.ndarray, quat: tuple[float, ...] | np.ndarray) -> np.ndarray:
+def pq_to_pose(
+    pos: tuple[float, ...] | np.ndarray, quat: tuple[float, ...] | np.ndarray
+) -> np.ndarray:
     """4x4 from a position and an (x, y, z, w) quaternion."""
     T = np.eye(4)
     T[:3, :3] = np.reshape(p.getMatrixFromQuaternion(list(quat)), (3, 3))
@@ -22,16 +24,36 @@ def rot_to_quat(R: np.ndarray) -> list[float]:
     tr = m[0, 0] + m[1, 1] + m[2, 2]
     if tr > 0:
         s = math.sqrt(tr + 1.0) * 2
-        w, x, y, z = 0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
+        w, x, y, z = (
+            0.25 * s,
+            (m[2, 1] - m[1, 2]) / s,
+            (m[0, 2] - m[2, 0]) / s,
+            (m[1, 0] - m[0, 1]) / s,
+        )
     elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
         s = math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2]) * 2
-        w, x, y, z = (m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s
+        w, x, y, z = (
+            (m[2, 1] - m[1, 2]) / s,
+            0.25 * s,
+            (m[0, 1] + m[1, 0]) / s,
+            (m[0, 2] + m[2, 0]) / s,
+        )
     elif m[1, 1] > m[2, 2]:
         s = math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2]) * 2
-        w, x, y, z = (m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s
+        w, x, y, z = (
+            (m[0, 2] - m[2, 0]) / s,
+            (m[0, 1] + m[1, 0]) / s,
+            0.25 * s,
+            (m[1, 2] + m[2, 1]) / s,
+        )
     else:
         s = math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1]) * 2
-        w, x, y, z = (m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s
+        w, x, y, z = (
+            (m[1, 0] - m[0, 1]) / s,
+            (m[0, 2] + m[2, 0]) / s,
+            (m[1, 2] + m[2, 1]) / s,
+            0.25 * s,
+        )
     q = np.array([x, y, z, w])
     return list(q / np.linalg.norm(q))
 
@@ -61,7 +83,9 @@ def rot_axis(axis: np.ndarray | tuple[float, float, float], angle: float) -> np.
     return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
 
 
-def rot4(axis: np.ndarray | tuple[float, float, float], angle: float, about: np.ndarray | None = None) -> np.ndarray:
+def rot4(
+    axis: np.ndarray | tuple[float, float, float], angle: float, about: np.ndarray | None = None
+) -> np.ndarray:
     """4x4 rotation about an axis through point ``about`` (origin by default)."""
     T = np.eye(4)
     T[:3, :3] = rot_axis(axis, angle)

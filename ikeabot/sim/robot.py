@@ -41,8 +41,14 @@ class GraspInfo:
 class SimRobot:
     """A youBot body in a world; skills drive it by setting ``q_cmd``."""
 
-    def __init__(self, world: World, name: str, body: int, base: tuple[float, float, float],
-                 effort_scale: float = 1.0) -> None:
+    def __init__(
+        self,
+        world: World,
+        name: str,
+        body: int,
+        base: tuple[float, float, float],
+        effort_scale: float = 1.0,
+    ) -> None:
         self.world = world
         self.name = name
         self.body = body
@@ -57,13 +63,23 @@ class SimRobot:
             self.link_index[info[12].decode()] = j
         self.joints = [self.joint_index[n] for n in ALL_JOINTS]
         self.tcp_link = self.link_index["tcp_link"]
-        self.finger_links = (self.link_index["gripper_finger_link_l"], self.link_index["gripper_finger_link_r"])
+        self.finger_links = (
+            self.link_index["gripper_finger_link_l"],
+            self.link_index["gripper_finger_link_r"],
+        )
         self.dock_link = self.link_index["tool_dock_link"]
         d = self.model.dims
-        efforts = [d.base_effort] * 3 + [j.effort * effort_scale for j in d.arm_joints] + [d.finger_effort] * 2
+        efforts = (
+            [d.base_effort] * 3
+            + [j.effort * effort_scale for j in d.arm_joints]
+            + [d.finger_effort] * 2
+        )
         self.forces = np.array(efforts, float)
-        self.vmax = np.array([d.base_velocity, d.base_velocity, d.base_yaw_velocity]
-                             + [d.arm_velocity] * 5 + [d.finger_velocity] * 2)
+        self.vmax = np.array(
+            [d.base_velocity, d.base_velocity, d.base_yaw_velocity]
+            + [d.arm_velocity] * 5
+            + [d.finger_velocity] * 2
+        )
         q0 = self.model.neutral(base)
         q0[ARM_SLICE] = TUCK
         q0[FINGER_SLICE] = FINGER_TRAVEL
@@ -93,7 +109,9 @@ class SimRobot:
     def link_pose(self, link: str | int) -> np.ndarray:
         """Measured world pose of a link frame (pybullet forward kinematics)."""
         li = link if isinstance(link, int) else self.link_index[link]
-        st = p.getLinkState(self.body, li, computeForwardKinematics=True, physicsClientId=self.world.client)
+        st = p.getLinkState(
+            self.body, li, computeForwardKinematics=True, physicsClientId=self.world.client
+        )
         return pq_to_pose(st[4], st[5])
 
     def tcp_pose(self) -> np.ndarray:
@@ -127,16 +145,27 @@ class SimRobot:
     def apply(self) -> None:
         """Send this period's motor commands (called by ``World.step``)."""
         kp = [0.4] * 3 + [0.3] * 5 + [0.2] * 2
-        p.setJointMotorControlArray(self.body, self.joints, p.POSITION_CONTROL,
-                                    targetPositions=list(self.q_cmd), targetVelocities=list(self.qd_cmd),
-                                    forces=list(self.forces), positionGains=kp, velocityGains=[1.0] * 10,
-                                    physicsClientId=self.world.client)
+        p.setJointMotorControlArray(
+            self.body,
+            self.joints,
+            p.POSITION_CONTROL,
+            targetPositions=list(self.q_cmd),
+            targetVelocities=list(self.qd_cmd),
+            forces=list(self.forces),
+            positionGains=kp,
+            velocityGains=[1.0] * 10,
+            physicsClientId=self.world.client,
+        )
 
     # -- grasping -------------------------------------------------------------------------
     def finger_contacts(self, body: int) -> tuple[bool, bool]:
         w = self.world
-        left = bool(p.getContactPoints(self.body, body, self.finger_links[0], -1, physicsClientId=w.client))
-        right = bool(p.getContactPoints(self.body, body, self.finger_links[1], -1, physicsClientId=w.client))
+        left = bool(
+            p.getContactPoints(self.body, body, self.finger_links[0], -1, physicsClientId=w.client)
+        )
+        right = bool(
+            p.getContactPoints(self.body, body, self.finger_links[1], -1, physicsClientId=w.client)
+        )
         return left, right
 
     def try_grasp(self, part: str, max_force: float = 300.0) -> bool:
@@ -149,8 +178,9 @@ class SimRobot:
         T_tcp = self.tcp_pose()
         T_com = self.world.body_com_pose(body)
         rel = inv(T_tcp) @ T_com
-        cid = self.world.create_fixed("grasp", (self.body, self.tcp_link), (body, -1), rel, max_force,
-                                      self.name, part)
+        cid = self.world.create_fixed(
+            "grasp", (self.body, self.tcp_link), (body, -1), rel, max_force, self.name, part
+        )
         T_tcp_part = inv(T_tcp) @ self.world.part_pose(part)
         self.grasp = GraspInfo(part, cid, T_tcp_part)
         return True
@@ -176,11 +206,13 @@ class SimRobot:
         vs = p.createVisualShapeArray(
             shapeTypes=[p.GEOM_BOX, p.GEOM_CYLINDER, p.GEOM_BOX],
             halfExtents=[TOOL_HANDLE_HALF, [0, 0, 0], [0.008, 0.008, 0.025]],
-            radii=[0, TOOL_RING_RADIUS, 0], lengths=[0, 0.02, 0],
+            radii=[0, TOOL_RING_RADIUS, 0],
+            lengths=[0, 0.02, 0],
             rgbaColors=[[0.8, 0.6, 0.2, 1], [0.85, 0.7, 0.3, 0.6], [0.8, 0.6, 0.2, 1]],
             visualFramePositions=[[0, 0, 0], list(TOOL_RING_CENTER), [0, 0, 0.025]],
             visualFrameOrientations=[[0, 0, 0, 1], list(ring_q), [0, 0, 0, 1]],
-            physicsClientId=c)
+            physicsClientId=c,
+        )
         T_dock = self.link_pose(self.dock_link)
         T_dock_tool = np.eye(4)
         T_dock_tool[:3, :3] = rot_axis((1, 0, 0), math.pi)
@@ -197,8 +229,15 @@ class SimRobot:
             p.setCollisionFilterPair(pt.body, tool, -1, -1, 0, physicsClientId=c)
         for s in w.statics.values():
             p.setCollisionFilterPair(s, tool, -1, -1, 0, physicsClientId=c)
-        cid = w.create_fixed("dock", (self.body, self.dock_link), (tool, -1), T_dock_tool, 200.0,
-                             self.name, f"{self.name}.torq")
+        cid = w.create_fixed(
+            "dock",
+            (self.body, self.dock_link),
+            (tool, -1),
+            T_dock_tool,
+            200.0,
+            self.name,
+            f"{self.name}.torq",
+        )
         return tool, cid
 
     def tool_pose(self) -> np.ndarray:
@@ -213,8 +252,15 @@ class SimRobot:
         if not all(self.finger_contacts(self.tool_body)):
             return False
         rel = inv(self.tcp_pose()) @ self.tool_pose()
-        cid = self.world.create_fixed("grasp", (self.body, self.tcp_link), (self.tool_body, -1), rel, 200.0,
-                                      self.name, f"{self.name}.torq")
+        cid = self.world.create_fixed(
+            "grasp",
+            (self.body, self.tcp_link),
+            (self.tool_body, -1),
+            rel,
+            200.0,
+            self.name,
+            f"{self.name}.torq",
+        )
         self.world.remove(self.tool_dock_cid)
         self.tool_dock_cid = -1
         self.grasp = GraspInfo(f"{self.name}.torq", cid, rel)
@@ -231,8 +277,15 @@ class SimRobot:
             return False
         T_dock_tool = np.eye(4)
         T_dock_tool[:3, :3] = rot_axis((1, 0, 0), math.pi)
-        self.tool_dock_cid = self.world.create_fixed("dock", (self.body, self.dock_link), (self.tool_body, -1),
-                                                     T_dock_tool, 200.0, self.name, f"{self.name}.torq")
+        self.tool_dock_cid = self.world.create_fixed(
+            "dock",
+            (self.body, self.dock_link),
+            (self.tool_body, -1),
+            T_dock_tool,
+            200.0,
+            self.name,
+            f"{self.name}.torq",
+        )
         self.world.remove(self.grasp.cid)
         self.grasp = None
         self.tool_held = False

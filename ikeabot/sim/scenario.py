@@ -47,25 +47,30 @@ class LackLayout:
     top_pose: np.ndarray
     leg_poses: tuple[np.ndarray, ...]
     leg_targets: tuple[np.ndarray, ...]
-    r0_start: tuple[float, float, float] = (1.6, -1.2, math.pi / 2)
+    r0_start: tuple[float, float, float] = (0.9, -1.6, 0.0)
     r1_start: tuple[float, float, float] = (0.2, -1.0, math.pi / 2)
-    handoff_base: tuple[float, float, float] = (1.25, -0.75, math.pi)
+    handoff_base: tuple[float, float, float] = (1.75, -1.0, math.pi)
 
 
 def lack_layout() -> LackLayout:
     top = trans(0.0, -TOP_SIZE / 2, PLATFORM_HEIGHT)
-    legs = tuple(trans(1.45, -1.75 - 0.12 * i, 0.0) for i in range(4))
+    legs = tuple(trans(1.5, -1.9 - 0.6 * i, 0.0) for i in range(4))
     return LackLayout(top, legs, tuple(leg_in_top(h) for h in HOLES))
 
 
-def build_lack_world(world: World, mass_scale: float = 0.1, preassembled: bool = False) -> LackLayout:
+def build_lack_world(
+    world: World, mass_scale: float = 0.1, preassembled: bool = False
+) -> LackLayout:
     """Floor, platform, the five parts (top inverted) and two robots."""
     lay = lack_layout()
     world.add_floor()
     margin = 0.04
     x0, x1 = -1.05, TOP_SIZE + 0.02
-    world.add_static_box("platform", ((x0 + x1) / 2, 0.0, PLATFORM_HEIGHT / 2),
-                         ((x1 - x0) / 2, TOP_SIZE / 2 - margin, PLATFORM_HEIGHT / 2))
+    world.add_static_box(
+        "platform",
+        ((x0 + x1) / 2, 0.0, PLATFORM_HEIGHT / 2),
+        ((x1 - x0) / 2, TOP_SIZE / 2 - margin, PLATFORM_HEIGHT / 2),
+    )
     half_top = (TOP_SIZE / 2, TOP_SIZE / 2, TOP_THICK / 2)
     world.add_part(PartSpec("table_top", "TableTop", lay.top_pose, half_top, TOP_MASS * mass_scale))
     for i in range(4):
@@ -73,12 +78,25 @@ def build_lack_world(world: World, mass_scale: float = 0.1, preassembled: bool =
         world.add_part(PartSpec(f"leg{i}", "Leg", pose, LEG_HALF, LEG_MASS * mass_scale))
     if preassembled:
         for i in range(4):
-            st = ThreadState("leg%d" % i, "table_top", lay.leg_targets[i], np.array([0, 0.025, 0.025]), 0.001,
-                             0.0, -1)
+            st = ThreadState(
+                f"leg{i}",
+                "table_top",
+                lay.leg_targets[i],
+                np.array([0, 0.025, 0.025]),
+                0.001,
+                0.0,
+                -1,
+            )
             world.set_collision(world.part_body("table_top"), world.part_body(f"leg{i}"), False)
-            st.cid = world.create_fixed("attached", (world.part_body("table_top"), -1),
-                                        (world.part_body(f"leg{i}"), -1), st._com_rel(world, 0.0), 500.0,
-                                        "table_top", f"leg{i}")
+            st.cid = world.create_fixed(
+                "attached",
+                (world.part_body("table_top"), -1),
+                (world.part_body(f"leg{i}"), -1),
+                st._com_rel(world, 0.0),
+                500.0,
+                "table_top",
+                f"leg{i}",
+            )
             st.seated = True
             world.threads[f"leg{i}"] = st
     world.add_robot("r0", lay.r0_start)
@@ -103,8 +121,11 @@ class ScenarioReport:
 
     @property
     def ok(self) -> bool:
-        return all(r.ok for r in self.results) and self.upright and all(
-            pe <= 0.005 and re <= 3.0 for pe, re in self.pose_errors.values())
+        return (
+            all(r.ok for r in self.results)
+            and self.upright
+            and all(pe <= 0.005 and re <= 3.0 for pe, re in self.pose_errors.values())
+        )
 
 
 def pose_errors(world: World, lay: LackLayout) -> dict[str, tuple[float, float]]:
@@ -114,14 +135,22 @@ def pose_errors(world: World, lay: LackLayout) -> dict[str, tuple[float, float]]
     for i in range(4):
         T = inv(T_top) @ world.part_pose(f"leg{i}")
         tgt = lay.leg_targets[i]
-        out[f"leg{i}"] = (float(np.linalg.norm(T[:3, 3] - tgt[:3, 3])),
-                          math.degrees(angle_between(T[:3, :3], tgt[:3, :3])))
+        out[f"leg{i}"] = (
+            float(np.linalg.norm(T[:3, 3] - tgt[:3, 3])),
+            math.degrees(angle_between(T[:3, :3], tgt[:3, :3])),
+        )
     return out
 
 
-def run_lack_scenario(world: World, legs: tuple[int, ...] = (1, 3, 2, 0), flip: bool = True,
-                      mass_scale: float = 0.1, preassembled: bool = False, max_time: float = 900.0,
-                      log: bool = False) -> ScenarioReport:
+def run_lack_scenario(
+    world: World,
+    legs: tuple[int, ...] = (1, 3, 2, 0),
+    flip: bool = True,
+    mass_scale: float = 0.1,
+    preassembled: bool = False,
+    max_time: float = 900.0,
+    log: bool = False,
+) -> ScenarioReport:
     """Build the Lack world and run pick -> hand off -> place -> screw per leg, then the flip."""
     t_wall = time.perf_counter()
     lay = build_lack_world(world, mass_scale, preassembled)
@@ -133,7 +162,9 @@ def run_lack_scenario(world: World, legs: tuple[int, ...] = (1, 3, 2, 0), flip: 
         rep.results.extend(res)
         if log:
             for r in res:
-                print(f"{world.time:7.1f}s {r.skill:9s} {'ok' if r.ok else 'FAILED'} {r.duration:6.1f}s {r.message}")
+                print(
+                    f"{world.time:7.1f}s {r.skill:9s} {'ok' if r.ok else 'FAILED'} {r.duration:6.1f}s {r.message}"
+                )
         return all(r.ok for r in res)
 
     ok = True

@@ -143,19 +143,31 @@ class World:
     # -- building -------------------------------------------------------------------------
     def add_floor(self, friction: float = 0.8) -> int:
         cs = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=self.client)
-        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=[5, 5, 0.001], rgbaColor=[0.55, 0.6, 0.65, 1],
-                                 physicsClientId=self.client)
+        vs = p.createVisualShape(
+            p.GEOM_BOX,
+            halfExtents=[5, 5, 0.001],
+            rgbaColor=[0.55, 0.6, 0.65, 1],
+            physicsClientId=self.client,
+        )
         body = p.createMultiBody(0, cs, vs, [0, 0, 0], physicsClientId=self.client)
         p.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self.client)
         self.statics["floor"] = body
         return body
 
-    def add_static_box(self, name: str, center: tuple[float, float, float],
-                       half_extents: tuple[float, float, float],
-                       color: tuple[float, float, float, float] = (0.45, 0.3, 0.2, 1.0)) -> int:
+    def add_static_box(
+        self,
+        name: str,
+        center: tuple[float, float, float],
+        half_extents: tuple[float, float, float],
+        color: tuple[float, float, float, float] = (0.45, 0.3, 0.2, 1.0),
+    ) -> int:
         """A fixed box (e.g. the platform the paper flips the table on)."""
-        cs = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents, physicsClientId=self.client)
-        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=color, physicsClientId=self.client)
+        cs = p.createCollisionShape(
+            p.GEOM_BOX, halfExtents=half_extents, physicsClientId=self.client
+        )
+        vs = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=half_extents, rgbaColor=color, physicsClientId=self.client
+        )
         body = p.createMultiBody(0, cs, vs, center, physicsClientId=self.client)
         p.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=self.client)
         self.statics[name] = body
@@ -164,19 +176,30 @@ class World:
     def add_parts(self, parts: Mapping[str, PartSpec | tuple]) -> None:
         """Add parts from ``{name: PartSpec}`` or ``{name: (kind, pose4x4, half_extents, mass)}``."""
         for name, v in parts.items():
-            spec = v if isinstance(v, PartSpec) else PartSpec(name, v[0], np.asarray(v[1], float),
-                                                               tuple(v[2]), float(v[3]))
+            spec = (
+                v
+                if isinstance(v, PartSpec)
+                else PartSpec(name, v[0], np.asarray(v[1], float), tuple(v[2]), float(v[3]))
+            )
             self.add_part(spec)
 
     def add_part(self, spec: PartSpec) -> int:
         he = [float(h) for h in spec.half_extents]
         cs = p.createCollisionShape(p.GEOM_BOX, halfExtents=he, physicsClientId=self.client)
-        vs = p.createVisualShape(p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client)
+        vs = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client
+        )
         Tc = np.asarray(spec.pose, float) @ _translation(spec.center)
         pos, quat = pose_to_pq(Tc)
         body = p.createMultiBody(spec.mass, cs, vs, pos, quat, physicsClientId=self.client)
-        p.changeDynamics(body, -1, lateralFriction=spec.friction, spinningFriction=0.001,
-                         rollingFriction=0.0, physicsClientId=self.client)
+        p.changeDynamics(
+            body,
+            -1,
+            lateralFriction=spec.friction,
+            spinningFriction=0.001,
+            rollingFriction=0.0,
+            physicsClientId=self.client,
+        )
         self.parts[spec.name] = _Part(spec, body, spec.center)
         for r in self.robots.values():
             p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
@@ -186,8 +209,13 @@ class World:
         """A youBot with its base at (x, y, yaw) and its Torq tool in the dock."""
         from ikeabot.sim.robot import SimRobot
 
-        body = p.loadURDF(str(self._urdf_path), [0, 0, 0], useFixedBase=True,
-                          flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client)
+        body = p.loadURDF(
+            str(self._urdf_path),
+            [0, 0, 0],
+            useFixedBase=True,
+            flags=p.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=self.client,
+        )
         robot = SimRobot(self, name, body, base)
         self.robots[name] = robot
         return robot
@@ -219,33 +247,71 @@ class World:
         return self.robots[name]  # type: ignore[return-value]
 
     # -- constraints ----------------------------------------------------------------------
-    def create_fixed(self, kind: str, parent: tuple[int, int], child: tuple[int, int],
-                     T_parent_child: np.ndarray, max_force: float = 500.0,
-                     parent_name: str = "", child_name: str = "") -> int:
+    def create_fixed(
+        self,
+        kind: str,
+        parent: tuple[int, int],
+        child: tuple[int, int],
+        T_parent_child: np.ndarray,
+        max_force: float = 500.0,
+        parent_name: str = "",
+        child_name: str = "",
+    ) -> int:
         """Fixed constraint holding ``child``'s COM frame at ``T_parent_child`` in the parent's
         COM frame (pybullet constraint frames are inertial frames; ours coincide with links).
         The relative pose can be changed later with ``move_fixed`` (a screw's thread)."""
         pos, quat = pose_to_pq(_inv(T_parent_child))
-        cid = p.createConstraint(parent[0], parent[1], child[0], child[1], p.JOINT_FIXED, [0, 0, 0],
-                                 parentFramePosition=[0, 0, 0], childFramePosition=pos,
-                                 parentFrameOrientation=[0, 0, 0, 1], childFrameOrientation=quat,
-                                 physicsClientId=self.client)
+        cid = p.createConstraint(
+            parent[0],
+            parent[1],
+            child[0],
+            child[1],
+            p.JOINT_FIXED,
+            [0, 0, 0],
+            parentFramePosition=[0, 0, 0],
+            childFramePosition=pos,
+            parentFrameOrientation=[0, 0, 0, 1],
+            childFrameOrientation=quat,
+            physicsClientId=self.client,
+        )
         p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
         self.attachments[cid] = Attachment(cid, kind, parent_name, child_name)
         return cid
 
-    def move_fixed(self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None) -> None:
+    def move_fixed(
+        self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None
+    ) -> None:
         pos, quat = pose_to_pq(_inv(T_parent_child))
         kw = {} if max_force is None else {"maxForce": max_force}
-        p.changeConstraint(cid, jointChildPivot=pos, jointChildFrameOrientation=quat,
-                           physicsClientId=self.client, **kw)
+        p.changeConstraint(
+            cid,
+            jointChildPivot=pos,
+            jointChildFrameOrientation=quat,
+            physicsClientId=self.client,
+            **kw,
+        )
 
-    def create_point(self, kind: str, body: int, point_in_com: np.ndarray, world_point: np.ndarray,
-                     max_force: float = 500.0, name: str = "") -> int:
+    def create_point(
+        self,
+        kind: str,
+        body: int,
+        point_in_com: np.ndarray,
+        world_point: np.ndarray,
+        max_force: float = 500.0,
+        name: str = "",
+    ) -> int:
         """Point-to-point constraint pinning a body point to a world point (hinge pins)."""
-        cid = p.createConstraint(body, -1, -1, -1, p.JOINT_POINT2POINT, [0, 0, 0],
-                                 parentFramePosition=list(point_in_com), childFramePosition=list(world_point),
-                                 physicsClientId=self.client)
+        cid = p.createConstraint(
+            body,
+            -1,
+            -1,
+            -1,
+            p.JOINT_POINT2POINT,
+            [0, 0, 0],
+            parentFramePosition=list(point_in_com),
+            childFramePosition=list(world_point),
+            physicsClientId=self.client,
+        )
         p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
         self.attachments[cid] = Attachment(cid, kind, name, "world")
         return cid
@@ -254,12 +320,18 @@ class World:
         p.removeConstraint(cid, physicsClientId=self.client)
         self.attachments.pop(cid, None)
 
-    def set_collision(self, body_a: int, body_b: int, enable: bool, link_a: int = -1, link_b: int = -1) -> None:
-        p.setCollisionFilterPair(body_a, body_b, link_a, link_b, int(enable), physicsClientId=self.client)
+    def set_collision(
+        self, body_a: int, body_b: int, enable: bool, link_a: int = -1, link_b: int = -1
+    ) -> None:
+        p.setCollisionFilterPair(
+            body_a, body_b, link_a, link_b, int(enable), physicsClientId=self.client
+        )
 
     def contacts(self, body_a: int, body_b: int, link_a: int | None = None) -> list:
         kw = {} if link_a is None else {"linkIndexA": link_a}
-        return list(p.getContactPoints(bodyA=body_a, bodyB=body_b, physicsClientId=self.client, **kw))
+        return list(
+            p.getContactPoints(bodyA=body_a, bodyB=body_b, physicsClientId=self.client, **kw)
+        )
 
     # -- stepping -------------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
@@ -279,19 +351,26 @@ class World:
                 self._next_frame += self.frame_period
 
     def record(self) -> TraceSample:
-        s = TraceSample(self.time, {n: self.part_pose(n) for n in self.parts},
-                        {n: r.base_pose() for n, r in self.robots.items()})  # type: ignore[attr-defined]
+        s = TraceSample(
+            self.time,
+            {n: self.part_pose(n) for n in self.parts},
+            {n: r.base_pose() for n, r in self.robots.items()},
+        )  # type: ignore[attr-defined]
         self.trace.append(s)
         return s
 
     def capture_frame(self, camera: Camera | None = None) -> np.ndarray:
         """An RGB frame (H x W x 3 uint8) from the TinyRenderer (no GPU, no display)."""
         c = camera or self.camera
-        view = p.computeViewMatrixFromYawPitchRoll(c.target, c.distance, c.yaw, c.pitch, 0, 2,
-                                                   physicsClientId=self.client)
-        proj = p.computeProjectionMatrixFOV(c.fov, c.width / c.height, 0.05, 20.0, physicsClientId=self.client)
-        img = p.getCameraImage(c.width, c.height, view, proj, renderer=p.ER_TINY_RENDERER,
-                               physicsClientId=self.client)
+        view = p.computeViewMatrixFromYawPitchRoll(
+            c.target, c.distance, c.yaw, c.pitch, 0, 2, physicsClientId=self.client
+        )
+        proj = p.computeProjectionMatrixFOV(
+            c.fov, c.width / c.height, 0.05, 20.0, physicsClientId=self.client
+        )
+        img = p.getCameraImage(
+            c.width, c.height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=self.client
+        )
         rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (c.height, c.width, 4))
         return rgba[:, :, :3].copy()
 
@@ -311,4 +390,3 @@ def _translation(t: np.ndarray | tuple[float, ...]) -> np.ndarray:
 
 def yaw_of(T: np.ndarray) -> float:
     return math.atan2(T[1, 0], T[0, 0])
-

@@ -101,7 +101,11 @@ class Skill:
 
     @property
     def state(self) -> str:
-        return self._plan[self._i][0] if 0 <= self._i < len(self._plan) else ("done" if self.result else "idle")
+        return (
+            self._plan[self._i][0]
+            if 0 <= self._i < len(self._plan)
+            else ("done" if self.result else "idle")
+        )
 
     def start(self, world: World) -> None:
         self._t0 = world.time
@@ -114,7 +118,9 @@ class Skill:
 
     def _next(self, world: World) -> None:
         if self._phase is not None:
-            self._records.append(PhaseRecord(self._plan[self._i][0], self._phase_t0, world.time - self._phase_t0))
+            self._records.append(
+                PhaseRecord(self._plan[self._i][0], self._phase_t0, world.time - self._phase_t0)
+            )
         self._i += 1
         self._phase = None
         if self._i >= len(self._plan):
@@ -126,8 +132,15 @@ class Skill:
 
     def _finish(self, world: World, ok: bool, msg: str) -> None:
         self.status = SkillStatus.SUCCEEDED if ok else SkillStatus.FAILED
-        self.result = SkillResult(self.name, tuple(r.name for r in self.robots), ok, self._t0,
-                                  world.time - self._t0, tuple(self._records), msg)
+        self.result = SkillResult(
+            self.name,
+            tuple(r.name for r in self.robots),
+            ok,
+            self._t0,
+            world.time - self._t0,
+            tuple(self._records),
+            msg,
+        )
         self._phase = None
 
     def tick(self, world: World) -> SkillStatus:
@@ -148,7 +161,9 @@ class Skill:
                 self._next(world)
         except SkillFailure as e:
             if self._phase is not None:
-                self._records.append(PhaseRecord(self.state, self._phase_t0, world.time - self._phase_t0))
+                self._records.append(
+                    PhaseRecord(self.state, self._phase_t0, world.time - self._phase_t0)
+                )
             self._finish(world, False, str(e))
         return self.status
 
@@ -214,7 +229,9 @@ class JointMove(Phase):
         m[8:] = False
         self.m = m
         self.q1 = self.q0.copy()
-        self.q1[m] = np.asarray(self.target, float)[m] if len(self.target) == len(self.q0) else self.target
+        self.q1[m] = (
+            np.asarray(self.target, float)[m] if len(self.target) == len(self.q0) else self.target
+        )
         self.q1 = r.model.clip(self.q1)
         dq = np.abs(self.q1 - self.q0)
         self.T = max(1.875 * float(np.max(dq / (r.vmax * self.speed))), 0.05)
@@ -285,8 +302,9 @@ class TcpMove(Phase):
         dofs = WHOLE_BODY_DOFS if self.whole_body else ARM_DOFS
         self.opts = IkOptions(dofs=dofs, max_iter=25, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
         # Solve the end point first so that an unreachable goal fails before moving.
-        self.q_end = self._solve(r.q_cmd, 1.0, IkOptions(dofs=dofs, max_iter=300,
-                                                             joint_cost={0: 3.0, 1: 3.0, 2: 3.0}))
+        self.q_end = self._solve(
+            r.q_cmd, 1.0, IkOptions(dofs=dofs, max_iter=300, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
+        )
         self.q_prev = r.q_cmd.copy()
 
     def _target_at(self, s: float) -> IkTarget:
@@ -300,7 +318,9 @@ class TcpMove(Phase):
     def _solve(self, q: np.ndarray, s: float, opts: IkOptions) -> np.ndarray:
         res = solve_ik(self.robot.model, q, self._target_at(s), opts)
         if s >= 1.0 and (res.position_error > 0.01 or res.axis_error > 0.05):
-            raise SkillFailure(f"{self.name}: target out of reach (err {res.position_error * 1000:.0f} mm)")
+            raise SkillFailure(
+                f"{self.name}: target out of reach (err {res.position_error * 1000:.0f} mm)"
+            )
         return res.q
 
     def update(self, world: World, t: float) -> bool:
@@ -350,7 +370,9 @@ class Fingers(Phase):
                 self.held_since = t
                 r.command_fingers(max(r.finger_q() - self.squeeze, 0.0))
             elif s >= 1.0 and t > self.T + 0.5:
-                raise SkillFailure(f"{self.name}: fingers closed without holding {self.grasp or 'the tool'}")
+                raise SkillFailure(
+                    f"{self.name}: fingers closed without holding {self.grasp or 'the tool'}"
+                )
             return False
         return t - self.held_since > 0.3
 
@@ -425,14 +447,23 @@ def arm_seeds(robot: SimRobot, q: np.ndarray, position: np.ndarray) -> list[np.n
     out = [q.copy()]
     bx, by, byaw = q[0], q[1], q[2]
     d = np.asarray(position[:2], float) - np.array([bx, by])
-    local = np.array([math.cos(byaw) * d[0] + math.sin(byaw) * d[1], -math.sin(byaw) * d[0] + math.cos(byaw) * d[1]])
+    local = np.array(
+        [
+            math.cos(byaw) * d[0] + math.sin(byaw) * d[1],
+            -math.sin(byaw) * d[0] + math.cos(byaw) * d[1],
+        ]
+    )
     az = math.atan2(local[1], local[0] - 0.167)
     for over in (False, True):
         s = q.copy()
         a = az + math.pi if over else az
         a = (a + math.pi) % (2 * math.pi) - math.pi
         s[3] = 2.9496 - a
-        s[4:8] = (1.1345 - 0.6, -2.5482 - 0.6, 1.789, 2.9234) if over else (1.7345, -1.7482, 1.789, 2.9234)
+        s[4:8] = (
+            (1.1345 - 0.6, -2.5482 - 0.6, 1.789, 2.9234)
+            if over
+            else (1.7345, -1.7482, 1.789, 2.9234)
+        )
         out.append(robot.model.clip(s))
         s2 = s.copy()
         s2[7] = 2.9234 + (math.pi / 2 if s[7] < 2.9 else -math.pi / 2)
@@ -444,22 +475,33 @@ def arm_seeds(robot: SimRobot, q: np.ndarray, position: np.ndarray) -> list[np.n
     return out
 
 
-def ik_config(robot: SimRobot, target: IkTarget, q: np.ndarray | None = None,
-              whole_body: bool = False) -> np.ndarray:
+def ik_config(
+    robot: SimRobot, target: IkTarget, q: np.ndarray | None = None, whole_body: bool = False
+) -> np.ndarray:
     """A configuration reaching ``target`` (several seeds); SkillFailure if none does."""
     from ikeabot.kinematics.ik import solve_ik_multi
 
     q0 = robot.q_cmd.copy() if q is None else q
-    opts = IkOptions(dofs=WHOLE_BODY_DOFS if whole_body else ARM_DOFS, max_iter=300,
-                     joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
+    opts = IkOptions(
+        dofs=WHOLE_BODY_DOFS if whole_body else ARM_DOFS,
+        max_iter=300,
+        joint_cost={0: 3.0, 1: 3.0, 2: 3.0},
+    )
     res = solve_ik_multi(robot.model, arm_seeds(robot, q0, target.position), target, opts)
     if res.position_error > 0.003 or res.axis_error > 0.02:
-        raise SkillFailure(f"no IK solution (err {res.position_error * 1000:.0f} mm, {res.axis_error:.2f} rad)")
+        raise SkillFailure(
+            f"no IK solution (err {res.position_error * 1000:.0f} mm, {res.axis_error:.2f} rad)"
+        )
     return res.q
 
 
-def move_to(robot: SimRobot, target: IkTarget, speed: float = 0.6, name: str = "move_to",
-            whole_body: bool = False) -> PhaseFactory:
+def move_to(
+    robot: SimRobot,
+    target: IkTarget,
+    speed: float = 0.6,
+    name: str = "move_to",
+    whole_body: bool = False,
+) -> PhaseFactory:
     """Joint-space move to an IK solution for ``target`` (solved when the state starts)."""
 
     def make(world: World) -> Phase:

@@ -34,7 +34,8 @@ from ikeabot.sim.skills.base import (
     TcpMove,
     arm_mask,
     arm_target,
-    move_to,
+    base_mask,
+    ik_config,
 )
 from ikeabot.sim.skills.manipulation import base_pose_for
 from ikeabot.sim.skills.navigate import BaseMove
@@ -74,8 +75,10 @@ class _Hinge:
         self.R_start = T[:3, :3].copy()
         pt = world.parts[body]
         com = pt.center_in_part
-        self.cids = [world.create_point("hinge", pt.body, np.asarray(turn.p0) - com, self.c0, 2000.0, body),
-                     world.create_point("hinge", pt.body, np.asarray(turn.p1) - com, self.c1, 2000.0, body)]
+        self.cids = [
+            world.create_point("hinge", pt.body, np.asarray(turn.p0) - com, self.c0, 2000.0, body),
+            world.create_point("hinge", pt.body, np.asarray(turn.p1) - com, self.c1, 2000.0, body),
+        ]
 
     def angle(self) -> float:
         """Rotation of the body about the hinge axis since the hinge was made."""
@@ -112,8 +115,10 @@ class ArcTrack(Phase):
     def update(self, world: World, t: float) -> bool:
         h = self.hinge
         # Pace keeping: the slower robot (larger tracking error) sets the common speed.
-        errs = [float(np.linalg.norm(r.tcp_pose()[:3, 3] - self._desired(i, self.theta)[:3, 3]))
-                for i, r in enumerate(self.robots)]
+        errs = [
+            float(np.linalg.norm(r.tcp_pose()[:3, 3] - self._desired(i, self.theta)[:3, 3]))
+            for i, r in enumerate(self.robots)
+        ]
         pace = float(np.clip(1.0 - max(errs) / self.err_limit, 0.0, 1.0))
         target = h.turn.angle
         dtheta = min(self.rate * pace * world.dt, target - self.theta)
@@ -129,14 +134,21 @@ class ArcTrack(Phase):
             dofs = list(range(8))
             J = frame_jacobian(r.model, r.data, r.q_cmd, TCP_FRAME)[:, dofs]
             qdot = np.zeros(10)
-            qdot[dofs] = twist_to_qdot(J, twist, damping=1e-3, posture=(self.q_nom[i] - r.q_cmd)[dofs] * 0.5,
-                                       posture_weight=1e-3)
+            qdot[dofs] = twist_to_qdot(
+                J,
+                twist,
+                damping=1e-3,
+                posture=(self.q_nom[i] - r.q_cmd)[dofs] * 0.5,
+                posture_weight=1e-3,
+            )
             q = r.q_cmd + qdot * world.dt
             q[8:] = r.q_cmd[8:]
             qdot[8:] = 0.0
             lo, hi = r.model.lower, r.model.upper
             if np.any(q[3:8] <= lo[3:8] + 1e-4) or np.any(q[3:8] >= hi[3:8] - 1e-4):
-                raise SkillFailure(f"flip: {r.name} reached a joint limit at {math.degrees(self.theta):.0f} deg")
+                raise SkillFailure(
+                    f"flip: {r.name} reached a joint limit at {math.degrees(self.theta):.0f} deg"
+                )
             r.command(q, qdot)
         if self.theta >= target - 1e-9:
             if self.done_at is None:
@@ -150,11 +162,17 @@ class Flip(Skill):
 
     name = "flip"
 
-    def __init__(self, robots: tuple[SimRobot, SimRobot], body: str, turns: tuple[QuarterTurn, ...],
-                 rate: float = 0.15) -> None:
+    def __init__(
+        self,
+        robots: tuple[SimRobot, SimRobot],
+        body: str,
+        turns: tuple[QuarterTurn, ...],
+        rate: float = 0.15,
+    ) -> None:
         super().__init__(robots)
         self.body, self.turns, self.rate = body, turns, rate
         self._hinge: _Hinge | None = None
+        self._roll = [1.0, 1.0]
 
     def _grasp_world(self, world: World, g: FlipGrasp) -> np.ndarray:
         return world.part_pose(g.part) @ g.T_part_tcp
@@ -163,8 +181,17 @@ class Flip(Skill):
         steps: list[tuple[str, PhaseFactory]] = []
         for k, turn in enumerate(self.turns):
             steps += self._turn_steps(k, turn)
-        steps.append(("tuck", lambda w: _Both([JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")
-                                               for r in self.robots])))
+        steps.append(
+            (
+                "tuck",
+                lambda w: _Both(
+                    [
+                        JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")
+                        for r in self.robots
+                    ]
+                ),
+            )
+        )
         return steps
 
     def _turn_steps(self, k: int, turn: QuarterTurn) -> list[tuple[str, PhaseFactory]]:
@@ -176,17 +203,57 @@ class Flip(Skill):
             def make(w: World) -> Phase:
                 T = self._grasp_world(w, g)
                 a = T[:3, 2]
-                pre = IkTarget(T[:3, 3] - a * 0.07, a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
-                at = IkTarget(T[:3, 3], a, T[:3, 0], roll_symmetric=False, roll_weight=1.0)
                 goal = base_pose_for(T[:3, 3], a, 0.6)
-                return SeqPhase([
-                    lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
-                    lambda w2: _nav(r, goal),
-                    lambda w2: Fingers(r, g.width + 0.024),
-                    move_to(r, pre, name="pre_grasp"),
-                    lambda w2: TcpMove(r, at, speed=0.06, name="approach"),
-                    lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
-                ], name="approach", timeout=90.0)
+                # The arc rolls the gripper about its approach axis, which only joint 5 can do:
+                # pick the (symmetric) roll that leaves joint 5 room for the whole turn.
+                Tb = w.part_pose(self.body)
+                axis = Tb[:3, :3] @ (turn.p1 - turn.p0)
+                axis /= np.linalg.norm(axis)
+                d5 = -turn.angle * float(np.dot(axis, a))
+                x_roll = T[:3, 0]
+
+                def pre_q(w2: World) -> Phase:
+                    q_base = r.q_cmd.copy()
+                    best = None
+                    for sgn in (1.0, -1.0):
+                        tgt = IkTarget(
+                            T[:3, 3] - a * 0.07,
+                            a,
+                            sgn * x_roll,
+                            roll_symmetric=False,
+                            roll_weight=1.0,
+                        )
+                        try:
+                            q = ik_config(r, tgt, q_base, whole_body=True)
+                        except SkillFailure:
+                            continue
+                        room = min(q[7] + d5 - 0.05, 5.8 - (q[7] + d5))
+                        if best is None or room > best[0]:
+                            best = (room, q, sgn)
+                    if best is None:
+                        raise SkillFailure("flip: pre-grasp out of reach")
+                    self._roll[i] = best[2]
+                    m = arm_mask() | base_mask()
+                    return JointMove(r, best[1], m, name="pre_grasp")
+
+                def at(w2: World) -> Phase:
+                    tgt = IkTarget(
+                        T[:3, 3], a, self._roll[i] * x_roll, roll_symmetric=False, roll_weight=1.0
+                    )
+                    return TcpMove(r, tgt, speed=0.06, whole_body=True, name="approach")
+
+                return SeqPhase(
+                    [
+                        lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
+                        lambda w2: _nav(r, goal),
+                        lambda w2: Fingers(r, g.width + 0.024),
+                        pre_q,
+                        at,
+                        lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
+                    ],
+                    name="approach",
+                    timeout=90.0,
+                )
 
             return make
 
@@ -208,8 +275,15 @@ class Flip(Skill):
             moves = []
             for r in rs:
                 T = r.tcp_pose()
-                moves.append(TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                                     speed=0.12, whole_body=True, name="back_off"))
+                moves.append(
+                    TcpMove(
+                        r,
+                        IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                        speed=0.12,
+                        whole_body=True,
+                        name="back_off",
+                    )
+                )
             return _Both(moves)
 
         return [
@@ -227,9 +301,17 @@ def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
     x, y = float(r.q_cmd[0]), float(r.q_cmd[1])
     if math.hypot(goal[0] - x, goal[1] - y) < 0.6:
         return BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise")
-    return SeqPhase([lambda w: _Coarse(r, (goal[0] - 0.2 * math.cos(goal[2]), goal[1] - 0.2 * math.sin(goal[2]),
-                                           goal[2]), 0.4),
-                     lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise")], name="navigate")
+    return SeqPhase(
+        [
+            lambda w: _Coarse(
+                r,
+                (goal[0] - 0.2 * math.cos(goal[2]), goal[1] - 0.2 * math.sin(goal[2]), goal[2]),
+                0.4,
+            ),
+            lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise"),
+        ],
+        name="navigate",
+    )
 
 
 @dataclass
@@ -252,9 +334,16 @@ class _Both(Phase):
         return all(self.done)
 
 
-def lack_flip_turns(top: str, near_legs: tuple[str, str], top_size: float = 0.551, top_thick: float = 0.05,
-                    leg_len: float = 0.40, rim_at: float = 0.15, leg_at: float = 0.20,
-                    inset: float = 0.008) -> tuple[QuarterTurn, ...]:
+def lack_flip_turns(
+    top: str,
+    near_legs: tuple[str, str],
+    top_size: float = 0.551,
+    top_thick: float = 0.05,
+    leg_len: float = 0.40,
+    rim_at: float = 0.15,
+    leg_at: float = 0.20,
+    inset: float = 0.008,
+) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an inverted Lack table lying with part x along world x.
 
     Turn 1: hinge on the top's bottom edge x = 0; the robots pinch the side rims (which
@@ -264,8 +353,11 @@ def lack_flip_turns(top: str, near_legs: tuple[str, str], top_size: float = 0.55
     """
     from ikeabot.sim.geometry import frame_from_axes
 
-    def tcp(pos: tuple[float, float, float], approach: tuple[float, float, float],
-            x: tuple[float, float, float]) -> np.ndarray:
+    def tcp(
+        pos: tuple[float, float, float],
+        approach: tuple[float, float, float],
+        x: tuple[float, float, float],
+    ) -> np.ndarray:
         T = np.eye(4)
         T[:3, :3] = frame_from_axes(np.array(x, float), np.array(approach, float))
         T[:3, 3] = pos
@@ -277,8 +369,10 @@ def lack_flip_turns(top: str, near_legs: tuple[str, str], top_size: float = 0.55
     # Near legs in their own frame: x along the leg from the hole end, axis at (0.025, 0.025).
     # Pinch across the leg's faces that were part x (now vertical), at leg_at from the tip.
     s = leg_len - leg_at
-    h0 = FlipGrasp(near_legs[0], tcp((s, 0.025, 0.025), (0, 0, 1), (1, 0, 0)), 0.05)
-    h1 = FlipGrasp(near_legs[1], tcp((s, 0.025, 0.025), (0, 0, -1), (1, 0, 0)), 0.05)
+    # Only the outer part of a near leg overhangs the platform: grasp there (pads clear it).
+    li = inset + 0.001
+    h0 = FlipGrasp(near_legs[0], tcp((s, 0.025, li), (0, 0, 1), (1, 0, 0)), 0.05)
+    h1 = FlipGrasp(near_legs[1], tcp((s, 0.025, 0.05 - li), (0, 0, -1), (1, 0, 0)), 0.05)
     t1 = QuarterTurn(np.array([0.0, top_size, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
     tip = top_thick + leg_len
     t2 = QuarterTurn(np.array([0.001, top_size, tip]), np.array([0.001, 0.0, tip]), (h0, h1))

@@ -45,9 +45,14 @@ PICK_REACH = 0.42
 PLACE_REACH = 0.42
 
 
-def nav_phases(robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.2,
-               coarse_speed: float = 0.4, precise_speed: float = 0.12,
-               ignore: tuple[str, ...] = ()) -> list[tuple[str, PhaseFactory]]:
+def nav_phases(
+    robot: SimRobot,
+    goal: tuple[float, float, float],
+    standoff: float = 0.2,
+    coarse_speed: float = 0.4,
+    precise_speed: float = 0.12,
+    ignore: tuple[str, ...] = (),
+) -> list[tuple[str, PhaseFactory]]:
     """Coarse (planned, global frame) then precise (straight, part frame) navigation."""
     gx, gy, gyaw = goal
     stage = (gx - standoff * math.cos(gyaw), gy - standoff * math.sin(gyaw), gyaw)
@@ -58,11 +63,18 @@ def nav_phases(robot: SimRobot, goal: tuple[float, float, float], standoff: floa
             return _Coarse(robot, (float(x), float(y), gyaw), coarse_speed, ignore)
         return _Coarse(robot, stage, coarse_speed, ignore)
 
-    return [("navigate_coarse", coarse),
-            ("navigate_precise", lambda w: BaseMove(robot, goal, precise_speed, 0.4, tol=0.002, name="precise"))]
+    return [
+        ("navigate_coarse", coarse),
+        (
+            "navigate_precise",
+            lambda w: BaseMove(robot, goal, precise_speed, 0.4, tol=0.002, name="precise"),
+        ),
+    ]
 
 
-def base_pose_for(tcp: np.ndarray, approach: np.ndarray, reach: float = CARRY_REACH) -> tuple[float, float, float]:
+def base_pose_for(
+    tcp: np.ndarray, approach: np.ndarray, reach: float = CARRY_REACH
+) -> tuple[float, float, float]:
     """Base pose that puts a horizontal-approach TCP ``reach`` ahead on the base's x axis."""
     a = np.array([approach[0], approach[1], 0.0])
     a /= np.linalg.norm(a)
@@ -72,8 +84,13 @@ def base_pose_for(tcp: np.ndarray, approach: np.ndarray, reach: float = CARRY_RE
     return float(b[0]), float(b[1]), yaw
 
 
-def carry_target(robot: SimRobot, leg_axis_in_tcp: np.ndarray, base: tuple[float, float, float] | None = None,
-                 height: float = CARRY_HEIGHT, reach: float = CARRY_REACH) -> IkTarget:
+def carry_target(
+    robot: SimRobot,
+    leg_axis_in_tcp: np.ndarray,
+    base: tuple[float, float, float] | None = None,
+    height: float = CARRY_HEIGHT,
+    reach: float = CARRY_REACH,
+) -> IkTarget:
     """TCP target holding a bar upright in front of the base (bar x axis pointing up)."""
     x, y, yaw = base if base is not None else tuple(float(v) for v in robot.q_cmd[:3])
     fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
@@ -102,7 +119,9 @@ class PickUp(Skill):
 
     name = "pick_up"
 
-    def __init__(self, robot: SimRobot, part: str, bar: BarGeometry = LEG, grasp_at: float = 0.12) -> None:
+    def __init__(
+        self, robot: SimRobot, part: str, bar: BarGeometry = LEG, grasp_at: float = 0.12
+    ) -> None:
         super().__init__([robot])
         self.robot, self.part, self.bar, self.grasp_at = robot, part, bar, grasp_at
 
@@ -144,13 +163,21 @@ class HandOff(Skill):
 
     name = "hand_off"
 
-    def __init__(self, giver: SimRobot, taker: SimRobot, part: str, bar: BarGeometry = LEG,
-                 rise: float = 0.11) -> None:
+    def __init__(
+        self,
+        giver: SimRobot,
+        taker: SimRobot,
+        part: str,
+        bar: BarGeometry = LEG,
+        rise: float = 0.11,
+    ) -> None:
         super().__init__([giver, taker])
         self.giver, self.taker, self.part, self.bar, self.rise = giver, taker, part, bar, rise
 
     @staticmethod
-    def taker_base(world: World, giver: SimRobot, reach: float = CARRY_REACH) -> tuple[float, float, float]:
+    def taker_base(
+        world: World, giver: SimRobot, reach: float = CARRY_REACH
+    ) -> tuple[float, float, float]:
         x, y, yaw = giver.base_pose()
         fwd = np.array([math.cos(yaw), math.sin(yaw)])
         tcp = giver.tcp_pose()[:3, 3]
@@ -172,7 +199,12 @@ class HandOff(Skill):
 
         def back(w: World) -> TcpMove:
             T = g.tcp_pose()
-            return TcpMove(g, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]), speed=0.15, name="back_off")
+            return TcpMove(
+                g,
+                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                speed=0.15,
+                name="back_off",
+            )
 
         return [
             *nav_phases(t, goal, standoff=0.25),
@@ -198,9 +230,17 @@ class Place(Skill):
 
     name = "place"
 
-    def __init__(self, robot: SimRobot, part: str, base_part: str, target_in_base: np.ndarray,
-                 approach_hint: np.ndarray | None = None, bar: BarGeometry = LEG,
-                 screw_length: float = 0.010, capture: float = 0.003) -> None:
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        approach_hint: np.ndarray | None = None,
+        bar: BarGeometry = LEG,
+        screw_length: float = 0.010,
+        capture: float = 0.003,
+    ) -> None:
         super().__init__([robot])
         self.robot, self.part, self.base_part, self.bar = robot, part, base_part, bar
         self.target_in_base = np.asarray(target_in_base, float)
@@ -217,7 +257,11 @@ class Place(Skill):
         axis = T_goal[:3, 0]
         T_tp = r.grasp.T_tcp_part
         best, best_score = None, -np.inf
-        hint = self.hint if self.hint is not None else (c - world.part_pose(self.base_part)[:3, 3]) * -1
+        hint = (
+            self.hint
+            if self.hint is not None
+            else (c - world.part_pose(self.base_part)[:3, 3]) * -1
+        )
         hint = np.asarray(hint, float)
         hint[2] = 0.0
         hint /= np.linalg.norm(hint)
@@ -242,17 +286,31 @@ class Place(Skill):
         lift = trans(0, 0, 0.03)
 
         def insert(w: World) -> TcpMove:
-            return TcpMove(r, IkTarget(T_tcp[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),
-                           speed=0.05, name="insert", pos_tol=0.001)
+            return TcpMove(
+                r,
+                IkTarget(T_tcp[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),
+                speed=0.05,
+                name="insert",
+                pos_tol=0.001,
+            )
 
         def insert_fine(w: World) -> TcpMove:
             # Closed loop: shift the commanded TCP by the measured error of the bar's end.
             err = self.bar.point(T_leg, 0.0) - self.bar.point(w.part_pose(self.part), 0.0)
             if np.linalg.norm(err) > 0.03:
-                raise SkillFailure(f"place: bar end {np.linalg.norm(err) * 1000:.0f} mm from the hole")
+                raise SkillFailure(
+                    f"place: bar end {np.linalg.norm(err) * 1000:.0f} mm from the hole"
+                )
             T_cmd = r.fk(r.q_cmd)
-            return TcpMove(r, IkTarget(T_cmd[:3, 3] + err, a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0),
-                           speed=0.02, name="insert_fine", pos_tol=0.0005)
+            return TcpMove(
+                r,
+                IkTarget(
+                    T_cmd[:3, 3] + err, a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0
+                ),
+                speed=0.02,
+                name="insert_fine",
+                pos_tol=0.0005,
+            )
 
         def check(w: World) -> JointMove:
             T_now = w.part_pose(self.part)
@@ -260,15 +318,23 @@ class Place(Skill):
             lat = np.linalg.norm(err - T_leg[:3, 0] * float(np.dot(err, T_leg[:3, 0])))
             if lat > self.capture:
                 raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")
-            w.threads[self.part] = ThreadState.engage(w, self.part, self.base_part, self.target_in_base,
-                                                          self.bar)
+            w.threads[self.part] = ThreadState.engage(
+                w, self.part, self.base_part, self.target_in_base, self.bar
+            )
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
 
         def back(w: World) -> TcpMove:
             T = r.tcp_pose()
-            return TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]), speed=0.15, name="back_off")
+            return TcpMove(
+                r,
+                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                speed=0.15,
+                name="back_off",
+            )
 
-        pre = IkTarget((lift @ T_tcp)[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0)
+        pre = IkTarget(
+            (lift @ T_tcp)[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0
+        )
         return [
             *nav_phases(r, goal),
             ("pre_place", move_to(r, pre, name="pre_place")),

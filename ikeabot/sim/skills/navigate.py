@@ -16,7 +16,15 @@ import numpy as np
 import pybullet as p
 
 from ikeabot.sim.geometry import wrap
-from ikeabot.sim.skills.base import JointMove, Phase, PhaseFactory, Skill, SkillFailure, arm_target, base_mask
+from ikeabot.sim.skills.base import (
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Skill,
+    SkillFailure,
+    arm_target,
+    base_mask,
+)
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -45,14 +53,21 @@ class Grid:
 
     def cell(self, xy: np.ndarray) -> tuple[int, int]:
         ij = np.floor((np.asarray(xy) - self.origin) / self.res).astype(int)
-        return int(np.clip(ij[0], 0, self.occ.shape[0] - 1)), int(np.clip(ij[1], 0, self.occ.shape[1] - 1))
+        return int(np.clip(ij[0], 0, self.occ.shape[0] - 1)), int(
+            np.clip(ij[1], 0, self.occ.shape[1] - 1)
+        )
 
     def center(self, ij: tuple[int, int]) -> np.ndarray:
         return self.origin + (np.array(ij) + 0.5) * self.res
 
 
-def occupancy(world: World, robot: SimRobot, margin: float = 0.05, res: float = 0.05,
-              ignore: tuple[str, ...] = ()) -> Grid:
+def occupancy(
+    world: World,
+    robot: SimRobot,
+    margin: float = 0.05,
+    res: float = 0.05,
+    ignore: tuple[str, ...] = (),
+) -> Grid:
     """Obstacle grid around everything in the world, inflated by this robot's radius."""
     rad = _footprint_radius(world, robot) + margin
     boxes: list[tuple[np.ndarray, np.ndarray]] = []
@@ -74,7 +89,9 @@ def occupancy(world: World, robot: SimRobot, margin: float = 0.05, res: float = 
         ox, oy, _ = other.base_pose()  # type: ignore[attr-defined]
         others.append((np.array([ox, oy]), _footprint_radius(world, other)))  # type: ignore[arg-type]
     x, y, _ = robot.base_pose()
-    allpts = [np.array([x, y])] + [b[0] for b in boxes] + [b[1] for b in boxes] + [o[0] for o in others]
+    allpts = (
+        [np.array([x, y])] + [b[0] for b in boxes] + [b[1] for b in boxes] + [o[0] for o in others]
+    )
     lo = np.min(allpts, axis=0) - 2.0
     hi = np.max(allpts, axis=0) + 2.0
     n = np.ceil((hi - lo) / res).astype(int)
@@ -97,7 +114,7 @@ def astar(grid: Grid, start: np.ndarray, goal: np.ndarray) -> list[np.ndarray]:
     occ = grid.occ.copy()
     # The robot may start inside an inflated obstacle (it is leaving it): free its cell area.
     k = int(math.ceil(0.2 / grid.res))
-    occ[max(s[0] - k, 0):s[0] + k + 1, max(s[1] - k, 0):s[1] + k + 1] = False
+    occ[max(s[0] - k, 0) : s[0] + k + 1, max(s[1] - k, 0) : s[1] + k + 1] = False
     if occ[g]:
         raise SkillFailure("navigate: goal is inside an obstacle")
     openq: list[tuple[float, tuple[int, int]]] = [(0.0, s)]
@@ -164,7 +181,9 @@ class BaseMove(Phase):
         g[2] = q[2] + wrap(g[2] - q[2])
         d = float(np.hypot(*(g[:2] - q[:2])))
         dyaw = abs(g[2] - q[2])
-        self.inner = JointMove(self.robot, np.concatenate([g, np.zeros(7)]), base_mask(), tol=self.tol)
+        self.inner = JointMove(
+            self.robot, np.concatenate([g, np.zeros(7)]), base_mask(), tol=self.tol
+        )
         self.inner.enter(world)
         self.inner.T = max(1.875 * max(d / self.speed, dyaw / self.yaw_speed), 0.1)
 
@@ -177,9 +196,16 @@ class Navigate(Skill):
 
     name = "navigate"
 
-    def __init__(self, robot: SimRobot, goal: tuple[float, float, float], standoff: float = 0.2,
-                 coarse_speed: float = 0.4, precise_speed: float = 0.12, tuck: bool = False,
-                 ignore: tuple[str, ...] = ()) -> None:
+    def __init__(
+        self,
+        robot: SimRobot,
+        goal: tuple[float, float, float],
+        standoff: float = 0.2,
+        coarse_speed: float = 0.4,
+        precise_speed: float = 0.12,
+        tuck: bool = False,
+        ignore: tuple[str, ...] = (),
+    ) -> None:
         super().__init__([robot])
         self.robot = robot
         self.goal = goal
@@ -199,8 +225,14 @@ class Navigate(Skill):
 
             steps.append(("tuck", lambda w: JointMove(r, arm_target(r, TUCK), name="tuck")))
         steps.append(("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore)))
-        steps.append(("precise", lambda w: BaseMove(r, self.goal, self.precise_speed, 0.3, tol=0.002,
-                                                    name="precise")))
+        steps.append(
+            (
+                "precise",
+                lambda w: BaseMove(
+                    r, self.goal, self.precise_speed, 0.3, tol=0.002, name="precise"
+                ),
+            )
+        )
         return steps
 
 
@@ -220,17 +252,34 @@ class _Coarse(Phase):
             path = [np.array([x, y]), np.array(self.goal[:2])]
         else:
             grid = occupancy(world, r, ignore=self.ignore)
-            path = astar(grid, np.array([x, y]), np.array(self.goal[:2]))
+            # A stand-off inside an inflated obstacle backs off along the heading until free;
+            # the precise stage then covers the rest in a straight line.
+            g = np.array(self.goal[:2], float)
+            back = np.array([math.cos(self.goal[2]), math.sin(self.goal[2])])
+            for _ in range(30):
+                if not grid.occ[grid.cell(g)]:
+                    break
+                g = g - back * 0.05
+            self.goal = (float(g[0]), float(g[1]), self.goal[2])
+            path = astar(grid, np.array([x, y]), g)
         # Yaw turns on the way, reaching the goal yaw at the last waypoint.
         self.legs: list[BaseMove] = []
-        total = sum(float(np.linalg.norm(path[i + 1] - path[i])) for i in range(len(path) - 1)) or 1.0
+        total = (
+            sum(float(np.linalg.norm(path[i + 1] - path[i])) for i in range(len(path) - 1)) or 1.0
+        )
         acc = 0.0
         yaw0 = float(r.q_cmd[2])
         dyaw = wrap(self.goal[2] - yaw0)
         for i in range(1, len(path)):
             acc += float(np.linalg.norm(path[i] - path[i - 1]))
-            self.legs.append(BaseMove(r, (float(path[i][0]), float(path[i][1]), yaw0 + dyaw * acc / total),
-                                      self.speed, tol=0.02 if i < len(path) - 1 else 0.005))
+            self.legs.append(
+                BaseMove(
+                    r,
+                    (float(path[i][0]), float(path[i][1]), yaw0 + dyaw * acc / total),
+                    self.speed,
+                    tol=0.02 if i < len(path) - 1 else 0.005,
+                )
+            )
         self.k = 0
         self.t0 = 0.0
         self.legs[0].enter(world)

@@ -62,8 +62,14 @@ class ThreadState:
         return self.target_in_base @ trans(self.pitch * phi / (2 * math.pi), 0, 0) @ turn
 
     @staticmethod
-    def engage(world: World, part: str, base_part: str, target_in_base: np.ndarray, bar: BarGeometry,
-               pitch: float = 0.001) -> ThreadState:
+    def engage(
+        world: World,
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        bar: BarGeometry,
+        pitch: float = 0.001,
+    ) -> ThreadState:
         T_rel = inv(world.part_pose(base_part)) @ world.part_pose(part)
         E = inv(target_in_base) @ T_rel
         h = float(E[0, 3])
@@ -71,11 +77,20 @@ class ThreadState:
         k = round((2 * math.pi * max(h, 0.0) / pitch - alpha) / (2 * math.pi))
         phi = alpha + 2 * math.pi * k
         a = np.array([0.0, bar.axis_offset[0], bar.axis_offset[1]])
-        st = ThreadState(part, base_part, np.asarray(target_in_base, float), a, pitch, max(phi, 0.0), -1)
+        st = ThreadState(
+            part, base_part, np.asarray(target_in_base, float), a, pitch, max(phi, 0.0), -1
+        )
         base_pt, part_pt = world.parts[base_part], world.parts[part]
         world.set_collision(base_pt.body, part_pt.body, False)
-        st.cid = world.create_fixed("thread", (base_pt.body, -1), (part_pt.body, -1),
-                                    st._com_rel(world, st.phi), 50.0, base_part, part)
+        st.cid = world.create_fixed(
+            "thread",
+            (base_pt.body, -1),
+            (part_pt.body, -1),
+            st._com_rel(world, st.phi),
+            50.0,
+            base_part,
+            part,
+        )
         return st
 
     def _com_rel(self, world: World, phi: float) -> np.ndarray:
@@ -90,9 +105,15 @@ class ThreadState:
     def seat(self, world: World) -> None:
         """Replace the thread by the final rigid attachment at the seated pose."""
         world.remove(self.cid)
-        self.cid = world.create_fixed("attached", (world.parts[self.base_part].body, -1),
-                                      (world.parts[self.part].body, -1), self._com_rel(world, 0.0), 500.0,
-                                      self.base_part, self.part)
+        self.cid = world.create_fixed(
+            "attached",
+            (world.parts[self.base_part].body, -1),
+            (world.parts[self.part].body, -1),
+            self._com_rel(world, 0.0),
+            500.0,
+            self.base_part,
+            self.part,
+        )
         self.seated = True
 
 
@@ -116,8 +137,14 @@ class Screw(Skill):
 
     name = "screw"
 
-    def __init__(self, robot: SimRobot, part: str, bar: BarGeometry | None = None,
-                 ring_height: float = 0.15, spin_rate: float = 4.0 * math.pi) -> None:
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        bar: BarGeometry | None = None,
+        ring_height: float = 0.15,
+        spin_rate: float = 4.0 * math.pi,
+    ) -> None:
         super().__init__([robot])
         from ikeabot.sim.skills.manipulation import LEG
 
@@ -130,7 +157,6 @@ class Screw(Skill):
         th = world.threads.get(self.part)
         if not isinstance(th, ThreadState) or th.seated:
             raise SkillFailure(f"screw: {self.part} is not engaged in a hole")
-        ring_off = float(TOOL_RING_CENTER[2])
 
         def dock_target(dz: float) -> IkTarget:
             T = r.dock_pose_world()
@@ -162,11 +188,15 @@ class Screw(Skill):
 
         def lift_tool(w: World) -> TcpMove:
             T = r.tcp_pose()
-            return TcpMove(r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool")
+            return TcpMove(
+                r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool"
+            )
 
         def withdraw(w: World) -> TcpMove:
             T = r.tcp_pose()
-            return TcpMove(r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.12, name="withdraw")
+            return TcpMove(
+                r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.12, name="withdraw"
+            )
 
         def dock(w: World) -> Phase:
             if not r.dock_tool(tol=0.012):
@@ -182,21 +212,47 @@ class Screw(Skill):
         from ikeabot.sim.skills.navigate import BaseMove
 
         return [
-            ("reposition", lambda w: BaseMove(r, base_goal(), 0.12, 0.4, tol=0.002, name="reposition")),
+            (
+                "reposition",
+                lambda w: BaseMove(r, base_goal(), 0.12, 0.4, tol=0.002, name="reposition"),
+            ),
             ("tool_pre_grasp", move_to(r, dock_target(0.02), name="tool_pre_grasp")),
-            ("tool_descend", lambda w: TcpMove(r, dock_target(0.0), speed=0.05, name="tool_descend")),
+            (
+                "tool_descend",
+                lambda w: TcpMove(r, dock_target(0.0), speed=0.05, name="tool_descend"),
+            ),
             ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
             ("tool_undock", lift_tool),
-            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tool_carry")),
-            ("ring_pre", lambda w: JointMove(r, _ik(r, ring_target(0.08)), arm_mask(), name="ring_pre")),
+            (
+                "tool_carry",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tool_carry"),
+            ),
+            (
+                "ring_pre",
+                lambda w: JointMove(r, _ik(r, ring_target(0.08)), arm_mask(), name="ring_pre"),
+            ),
             ("ring_in", lambda w: TcpMove(r, ring_target(0.0), speed=0.06, name="ring_in")),
-            ("ring_fine", lambda w: TcpMove(r, _ring_fine(r, ring_target(0.0), self, w), speed=0.02,
-                                            name="ring_fine", pos_tol=0.001)),
+            (
+                "ring_fine",
+                lambda w: TcpMove(
+                    r,
+                    _ring_fine(r, ring_target(0.0), self, w),
+                    speed=0.02,
+                    name="ring_fine",
+                    pos_tol=0.001,
+                ),
+            ),
             ("spin", engage_check),
             ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
             ("withdraw", withdraw),
-            ("dock_pre", lambda w: JointMove(r, _ik(r, dock_target(0.02)), arm_mask(), name="dock_pre")),
-            ("dock_descend", lambda w: TcpMove(r, dock_target(0.0), speed=0.04, name="dock_descend")),
+            (
+                "dock_pre",
+                lambda w: JointMove(r, _ik(r, dock_target(0.02)), arm_mask(), name="dock_pre"),
+            ),
+            (
+                "dock_descend",
+                lambda w: TcpMove(r, dock_target(0.0), speed=0.04, name="dock_descend"),
+            ),
             ("dock", dock),
             ("dock_lift", lambda w: TcpMove(r, dock_target(0.03), speed=0.05, name="dock_lift")),
             ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
@@ -208,7 +264,9 @@ def _ring_fine(r: SimRobot, tgt: IkTarget, sk: Screw, w: World) -> IkTarget:
     T_leg = w.part_pose(sk.part)
     c = sk.bar.point(T_leg, sk.ring_height)
     err = c - r.ring_center()
-    return IkTarget(r.fk(r.q_cmd)[:3, 3] + err, tgt.approach, tgt.roll, roll_symmetric=False, roll_weight=1.0)
+    return IkTarget(
+        r.fk(r.q_cmd)[:3, 3] + err, tgt.approach, tgt.roll, roll_symmetric=False, roll_weight=1.0
+    )
 
 
 def _ik(robot: SimRobot, target: IkTarget) -> np.ndarray:

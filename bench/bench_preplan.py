@@ -1,0 +1,152 @@
+"""Geometric preplanner timings: the Lack kit, the example kits, and runtime against size.
+
+Run: .venv/bin/python bench/bench_preplan.py [--max-parts N]
+
+Scaling kits are generated into a temporary folder: bookshelves with more and more
+shelves (two side panels, dowels, a cycle through every shelf) and tables with more and
+more legs under a long top. Times are wall clock for one preplan call after a warm-up,
+so the one-off import costs (trimesh, coal) are left out; the paper reports "a few seconds".
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from ikeabot.kit import load_kit  # noqa: E402
+from ikeabot.preplan import preplan  # noqa: E402
+
+LACK = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+EXAMPLES = sorted((ROOT / "examples" / "kits").glob("*/*.yaml"))
+
+BOX = """<KinBody name="{name}">
+  <Body name="{name}" type="dynamic">
+    <Geom type="box">
+      <Extents>{hx} {hy} {hz}</Extents>
+      <Translation>{hx} {hy} {hz}</Translation>
+    </Geom>
+  </Body>
+</KinBody>
+"""
+
+
+def _box(folder: Path, name: str, x: float, y: float, z: float) -> None:
+    (folder / f"{name}.xml").write_text(BOX.format(name=name, hx=x / 2, hy=y / 2, hz=z / 2))
+
+
+def _hole(position: tuple[float, ...], direction: tuple[int, ...], diameter: str = "dowel") -> str:
+    return (
+        f"    {{ diameter: {diameter}, position: {list(position)}, direction: {list(direction)} }}"
+    )
+
+
+def bookshelf(folder: Path, shelves: int) -> Path:
+    """Two side panels and `shelves` shelves, two dowels at each shelf end: shelves + 2 parts."""
+    pitch, height = 0.3, 0.3 * shelves + 0.1
+    _box(folder, "side_panel", 0.018, 0.28, height)
+    _box(folder, "shelf", 0.564, 0.28, 0.018)
+    side = [
+        _hole((0.018, y, round(0.059 + pitch * k, 4)), (-1, 0, 0))
+        for k in range(shelves)
+        for y in (0.06, 0.22)
+    ]
+    shelf = [_hole((0.0, y, 0.009), (1, 0, 0)) for y in (0.06, 0.22)]
+    shelf += [_hole((0.564, y, 0.009), (-1, 0, 0)) for y in (0.06, 0.22)]
+    kit = folder / "bookshelf.yaml"
+    kit.write_text(
+        f"parts: {{side_panel: 2, shelf: {shelves}}}\n"
+        f"attach_parts: {{dowel: {4 * shelves}}}\n"
+        "attach_diameters: {dowel: 0.008}\n"
+        f"side_panel: {{ file: side_panel.xml, center: [0.009, 0.14, {height / 2}], holes: [\n"
+        + ",\n".join(side)
+        + "\n]}\n"
+        "shelf: { file: shelf.xml, center: [0.282, 0.14, 0.009], holes: [\n"
+        + ",\n".join(shelf)
+        + "\n]}\n"
+    )
+    return kit
+
+
+def long_table(folder: Path, legs: int) -> Path:
+    """A long top with `legs` legs in two rows (Lack legs): legs + 1 parts."""
+    per_row = (legs + 1) // 2
+    length = 0.5 * per_row + 0.05
+    _box(folder, "top", length, 0.6, 0.05)
+    _box(folder, "leg", 0.4, 0.05, 0.05)
+    spots = [(round(0.026 + 0.5 * k, 4), y) for k in range(per_row) for y in (0.026, 0.574)][:legs]
+    top = [_hole((x, y, 0.05), (0, 0, -1), "double_screw") for x, y in spots]
+    kit = folder / "long_table.yaml"
+    kit.write_text(
+        f"parts: {{top: 1, leg: {legs}}}\n"
+        f"attach_parts: {{double_screw: {legs}}}\n"
+        "attach_diameters: {double_screw: 0.006}\n"
+        f"top: {{ file: top.xml, center: [{length / 2}, 0.3, 0.025], holes: [\n"
+        + ",\n".join(top)
+        + "\n]}\n"
+        "leg: { file: leg.xml, center: [0.2, 0.025, 0.025], holes: [\n"
+        + _hole((0.0, 0.025, 0.025), (1, 0, 0), "double_screw")
+        + "\n]}\n"
+    )
+    return kit
+
+
+def measure(kit_path: Path, repeats: int) -> tuple[float, int, int, int, int]:
+    """(median seconds of load + preplan, parts, holes, matings evaluated, search nodes)."""
+    times = []
+    result = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        kit = load_kit(kit_path)
+        result = preplan(kit)
+        times.append(time.perf_counter() - start)
+    assert result is not None and result.assembly is not None, (
+        f"{kit_path}: {result and result.failure}"
+    )
+    parts = sum(p.count for p in kit.parts)
+    holes = sum(p.count * len(p.holes) for p in kit.parts)
+    return (
+        statistics.median(times),
+        parts,
+        holes,
+        result.stats.matings_evaluated,
+        result.stats.nodes,
+    )
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--max-parts", type=int, default=24)
+    args = parser.parse_args()
+    measure(LACK, 1)  # warm-up: imports and first-call costs
+    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [
+        ("lack (shared kit)", measure(LACK, 7))
+    ]
+    rows += [(f"{path.parent.name} (example)", measure(path, 3)) for path in EXAMPLES]
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in range(1, args.max_parts - 1):
+            if (n + 2) % 2 and n + 2 != args.max_parts:
+                continue
+            folder = Path(tmp) / f"bookshelf{n}"
+            folder.mkdir()
+            rows.append((f"bookshelf, {n} shelves", measure(bookshelf(folder, n), 1)))
+        for legs in range(3, args.max_parts, 4):
+            folder = Path(tmp) / f"table{legs}"
+            folder.mkdir()
+            rows.append((f"long table, {legs} legs", measure(long_table(folder, legs), 1)))
+    print(f"{'kit':<28} {'parts':>5} {'holes':>5} {'matings':>8} {'nodes':>6} {'seconds':>8}")
+    for name, (seconds, parts, holes, matings, nodes) in rows:
+        print(f"{name:<28} {parts:>5} {holes:>5} {matings:>8} {nodes:>6} {seconds:>8.3f}")
+    lack = rows[0][1][0]
+    print(f"\nLack kit: {lack:.3f} s (target under 0.5 s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,73 @@
+"""`ikeabot blueprint KIT.yaml -o DIR`: kit in; poses.json, blueprint.abpl, blueprint.png out.
+
+Exit status: 0 written, 1 bad input, 2 usage, 3 no plausible assembly, 70 internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ikeabot.blueprint.generate import generate_abpl
+from ikeabot.blueprint.poses import poses_json
+from ikeabot.kit import KitError, load_kit
+from ikeabot.preplan import preplan
+
+EXIT_OK, EXIT_BAD_INPUT, EXIT_USAGE, EXIT_NO_ASSEMBLY, EXIT_BUG = 0, 1, 2, 3, 70
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="ikeabot blueprint",
+        description="Deduce how a kit's parts fit together and write its blueprint.",
+    )
+    parser.add_argument("kit", metavar="KIT.yaml", help="kit file (Listing 1 of the IkeaBot paper)")
+    parser.add_argument(
+        "-o", "--output", required=True, metavar="DIR", help="directory to write into"
+    )
+    return parser
+
+
+def cli_main(argv: list[str]) -> int:
+    """Run the command with arguments `argv` (without the program name); return the exit status."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as stop:  # --help, or a usage error argparse already explained
+        return stop.code if isinstance(stop.code, int) else EXIT_USAGE
+    try:
+        return _run(Path(args.kit), Path(args.output))
+    except KitError as err:
+        print(err.render(), file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except Exception as err:  # noqa: BLE001 - the last line of defence: a bug, reported as such
+        print(f"internal error (bug): {type(err).__name__}: {err}", file=sys.stderr)
+        return EXIT_BUG
+
+
+def _run(kit_path: Path, output: Path) -> int:
+    from ikeabot.blueprint.render import render_assembly  # pybullet only when there is a picture
+
+    kit = load_kit(kit_path)
+    result = preplan(kit)
+    if result.assembly is None:
+        print(f"error: {kit_path}: {result.failure}", file=sys.stderr)
+        return EXIT_NO_ASSEMBLY
+    assembly = result.assembly
+    try:
+        output.mkdir(parents=True, exist_ok=True)
+        (output / "poses.json").write_text(poses_json(assembly), encoding="utf-8")
+        (output / "blueprint.abpl").write_text(generate_abpl(assembly), encoding="utf-8")
+        render_assembly(assembly, output / "blueprint.png")
+    except OSError as err:
+        raise KitError(
+            str(output), "-o", f"cannot write the blueprint: {err.strerror or err}"
+        ) from None
+    print(
+        f"{kit_path}: {len(assembly.parts)} parts, {len(assembly.joins)} joins, score {assembly.score:g}; "
+        f"wrote {output / 'poses.json'}, {output / 'blueprint.abpl'}, {output / 'blueprint.png'}"
+    )
+    return EXIT_OK
