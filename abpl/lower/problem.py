@@ -113,6 +113,8 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
 
 def _finish(lowered: Lowered) -> None:
     task = lowered.task
+    for s in task.schemas:  # action names share the namespace of types, predicates, objects
+        s.name = lowered.vocab.names.fresh(s.name)
     task.uses_costs = any(s.cost != 1 for s in task.schemas)
     changed = {a.pred for s in task.schemas for a in s.add + s.delete}
     task.static = set(task.predicates) - changed

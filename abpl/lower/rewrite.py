@@ -116,30 +116,48 @@ def canonical_members(model: Model, conds: list[TCond], effects: list[TAssign]) 
 
 
 def _bundles(conds, members: dict[int, Member], effect_terms: set[ObjTerm]):
-    """Group the conjuncts by the member they mention; None unless the groups are alike."""
-    by_index: dict[int, list[TCond]] = {i: [] for i in members}
-    outside: set[ObjTerm] = set(effect_terms)
-    seen_in: dict[ObjTerm, set[int]] = {}
-    for c in conds:
-        ts = terms_of_cond(c)
-        hit = [i for i, m in members.items() if m in ts]
+    """Group the conjuncts into bundles, one per member; None unless the bundles are alike.
+
+    Conjuncts are linked through the variables they share (parameters and symbolic members,
+    not constants and not what the effects mention); a bundle is a linked set holding
+    exactly one of the members.
+    """
+    linkable = [{t for t in terms_of_cond(c) if isinstance(t, (Var, Member))
+                 and t not in effect_terms} for c in conds]
+    parent = list(range(len(conds)))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[ObjTerm, int] = {}
+    for i, ts in enumerate(linkable):
+        for t in ts:
+            if t in owner:
+                parent[find(i)] = find(owner[t])
+            else:
+                owner[t] = i
+    components: dict[int, list[int]] = {}
+    for i in range(len(conds)):
+        components.setdefault(find(i), []).append(i)
+    by_index: dict[int, list[TCond]] = {}
+    for idxs in components.values():
+        terms = set().union(*(linkable[i] for i in idxs))
+        hit = [k for k, m in members.items() if m in terms]
         if len(hit) > 1:
             return None
-        if not hit:
-            outside |= ts
-            continue
-        by_index[hit[0]].append(c)
-        for t in ts:
-            seen_in.setdefault(t, set()).add(hit[0])
-    # a variable seen in one bundle only is that bundle's own witness; it may differ by name
-    private = {t for t, where in seen_in.items()
-               if len(where) == 1 and t not in outside and isinstance(t, (Var, Member))}
+        if hit:
+            by_index[hit[0]] = [conds[i] for i in idxs]
+    if set(by_index) != set(members):
+        return None
     shapes = set()
-    for i, cs in by_index.items():
-        ren: dict[ObjTerm, ObjTerm] = {members[i]: Var("<member>", None)}
+    for k, cs in by_index.items():
+        ren: dict[ObjTerm, ObjTerm] = {members[k]: Var("<member>", None)}
         for c in cs:
             for t in sorted(terms_of_cond(c), key=_term_order):
-                if t in private and t not in ren:
+                if isinstance(t, (Var, Member)) and t not in effect_terms and t not in ren:
                     ren[t] = Var(f"<private{len(ren)}>", None)
         shapes.add(tuple(sub_cond(c, ren) for c in cs))
     return by_index if len(shapes) == 1 else None

@@ -18,6 +18,7 @@ from types import ModuleType
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ikeabot.kit.model import Shape
 from ikeabot.preplan.model import Assembly
 
 PALETTE = (
@@ -30,7 +31,7 @@ PALETTE = (
     (0.40, 0.70, 0.72),
     (0.60, 0.60, 0.60),
 )
-VIEW_DIRECTION = np.array([1.0, -0.6, 0.8])
+VIEW_DIRECTION = (1.0, -0.6, 0.8)
 FIELD_OF_VIEW = 40.0  # degrees
 
 
@@ -62,7 +63,7 @@ def _client() -> Iterator[tuple[ModuleType, int]]:
         pb.disconnect(client)
 
 
-def _visual(pb: ModuleType, client: int, shape, rgba: list[float]) -> int:  # noqa: ANN001
+def _visual(pb: ModuleType, client: int, shape: Shape, rgba: list[float]) -> int:
     if shape.kind == "box":
         return pb.createVisualShape(
             pb.GEOM_BOX,
@@ -121,7 +122,8 @@ def render_assembly(assembly: Assembly, path: Path, width: int = 800, height: in
         center = (points.min(axis=0) + points.max(axis=0)) / 2
         radius = max(float(np.linalg.norm(points - center, axis=1).max()), 1e-3)
         distance = 1.0 * radius / math.sin(math.radians(FIELD_OF_VIEW / 2))
-        eye = center + VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION) * distance
+        direction = np.asarray(VIEW_DIRECTION)
+        eye = center + direction / np.linalg.norm(direction) * distance
         view = pb.computeViewMatrix(
             eye.tolist(), center.tolist(), [0, 0, 1], physicsClientId=client
         )

@@ -22,6 +22,9 @@ def frozen_array(values: object) -> np.ndarray:
     return array
 
 
+_CORNERS = frozen_array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+
+
 @dataclass(frozen=True, eq=False)
 class Shape:
     """One solid of a part, in its own frame placed by `transform` (4x4, part frame).
@@ -41,15 +44,11 @@ class Shape:
     def local_points(self) -> np.ndarray:
         """Points whose convex hull encloses the shape, in the shape's own frame."""
         if self.kind == "box":
-            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-            return signs * np.asarray(self.half_extents)
+            return _CORNERS * np.asarray(self.half_extents)
         if self.kind == "cylinder":
-            r, h = self.radius, self.height / 2.0
-            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-            return signs * np.array([r, r, h])
+            return _CORNERS * np.array([self.radius, self.radius, self.height / 2.0])
         if self.kind == "sphere":
-            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-            return signs * self.radius
+            return _CORNERS * self.radius
         return np.asarray(self.vertices)
 
     def bounds(self) -> np.ndarray:

@@ -82,14 +82,22 @@ class Ends:
 
 
 _FIELDS = ("positions", "directions", "owners", "holes", "kinds", "masks", "radii")
+
+
+def _empty(shape: tuple[int, ...], dtype: type) -> np.ndarray:
+    array = np.zeros(shape, dtype=dtype)
+    array.setflags(write=False)
+    return array
+
+
 EMPTY_ENDS = Ends(
-    np.zeros((0, 3)),
-    np.zeros((0, 3)),
-    np.zeros(0, dtype=np.int64),
-    np.zeros(0, dtype=np.int64),
-    np.zeros(0, dtype=np.int64),
-    np.zeros(0, dtype=np.int64),
-    np.zeros(0),
+    _empty((0, 3), float),
+    _empty((0, 3), float),
+    _empty((0,), np.int64),
+    _empty((0,), np.int64),
+    _empty((0,), np.int64),
+    _empty((0,), np.int64),
+    _empty((0,), float),
 )
 
 
