@@ -15,6 +15,8 @@ def add_solve_commands(sub) -> None:
     comp.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
     comp.add_argument("--optimal", action="store_true",
                       help="add a plan-length metric, as optimal planners need")
+    comp.add_argument("--strips", action="store_true",
+                      help="positive STRIPS: compile negative preconditions away")
     comp.set_defaults(handler=cmd_compile)
 
     solve = sub.add_parser("solve", help="compile, plan, and print the recipe")
@@ -48,7 +50,8 @@ def cmd_compile(args) -> int:
     checked = _check(args)
     if checked is None:
         return EXIT_ERRORS
-    lowered = compile_checked(checked, LowerOptions(symmetry=not args.no_symmetry))
+    lowered = compile_checked(checked, LowerOptions(symmetry=not args.no_symmetry,
+                                                    positive=args.strips))
     print_diagnostics(checked.sink)
     if lowered is None or checked.sink.has_errors:
         return EXIT_ERRORS

@@ -144,7 +144,10 @@ def main() -> int:
     for name, (seconds, parts, holes, matings, nodes) in rows:
         print(f"{name:<28} {parts:>5} {holes:>5} {matings:>8} {nodes:>6} {seconds:>8.3f}")
     lack = rows[0][1][0]
-    print(f"\nLack kit: {lack:.3f} s (target under 0.5 s)")
+    print(f"\nLack kit: {lack:.3f} s, {0.5 / lack:.0f}x under the 0.5 s target")
+    for name, (seconds, parts, *_rest) in rows:
+        if parts == 20:
+            print(f"{name}, 20 parts: {seconds:.3f} s, {10 / seconds:.1f}x under the 10 s target")
     return 0
 
 

@@ -20,6 +20,7 @@ from abpl.sema.model import ActionInfo, Const, Model, PropertyInfo
 class LowerOptions:
     symmetry: bool = True  # break the symmetry of interchangeable group members
     split: bool = True  # split actions with many independent witnesses (Areces et al. 2014)
+    positive: bool = False  # no negative preconditions at all (`abpl compile --strips`)
 
 
 @dataclass
@@ -107,6 +108,10 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
         from abpl.lower.symmetry import break_symmetry
 
         break_symmetry(lowered)
+    if options.positive:
+        from abpl.lower.positive import make_positive
+
+        make_positive(lowered)
     _finish(lowered)
     return lowered
 

@@ -1,0 +1,83 @@
+"""Compiling negative preconditions away, for readers that take positive STRIPS only
+(pyperplan, many classical planners): `abpl compile --strips`.
+
+A negated fluent `(not (p x))` becomes `(not_p x)`, kept true exactly when `p` is false; a
+negated equality `(not (= a b))` becomes the static `(different a b)`.
+"""
+
+from __future__ import annotations
+
+from itertools import product
+
+from abpl.lower.ir import Atom, Eq, Lit, Schema
+
+
+def make_positive(lowered) -> None:
+    task, vocab = lowered.task, lowered.vocab
+    complements: dict[str, str] = {}
+    different = None
+    pairs: set[tuple[str, str]] = set()
+
+    def complement(pred: str) -> str:
+        if pred not in complements:
+            complements[pred] = vocab.extra(f"not_{pred}", vocab.predicates[pred])
+        return complements[pred]
+
+    def rewrite(lits: list[Lit], params: dict[str, str]) -> list[Lit]:
+        nonlocal different
+        out = []
+        for lit in lits:
+            a = lit.atom
+            if lit.positive:
+                out.append(lit)
+            elif isinstance(a, Atom):
+                out.append(Lit(Atom(complement(a.pred), a.args)))
+            else:
+                if different is None:
+                    root = vocab.tname(lowered.model.object_type)
+                    different = vocab.extra("different", (root, root))
+                pairs.add((_type_of(a.left, params, task), _type_of(a.right, params, task)))
+                out.append(Lit(Atom(different, (a.left, a.right))))
+        return out
+
+    for s in task.schemas:
+        s.pre = rewrite(s.pre, dict(s.params))
+    task.goal = rewrite(task.goal, {})
+    for s in task.schemas:
+        _maintain(s, complements)
+    for pred, comp in complements.items():
+        for args in _tuples(task, vocab.predicates[pred]):
+            if Atom(pred, args) not in task.init:
+                task.init.add(Atom(comp, args))
+    for ta, tb in pairs:
+        for x, y in product(_objects(task, ta), _objects(task, tb)):
+            if x != y:
+                task.init.add(Atom(different, (x, y)))
+    if complements or different:
+        lowered.notes.append("negative preconditions compiled to complement predicates")
+
+
+def _maintain(s: Schema, complements: dict[str, str]) -> None:
+    adds = [Atom(complements[a.pred], a.args) for a in s.delete if a.pred in complements]
+    dels = [Atom(complements[a.pred], a.args) for a in s.add if a.pred in complements]
+    s.add = s.add + adds
+    s.delete = s.delete + dels
+
+
+def _type_of(arg: str, params: dict[str, str], task) -> str:
+    return params[arg] if arg.startswith("?") else task.objects[arg]
+
+
+def _objects(task, type_name: str) -> list[str]:
+    def below(t):
+        while t is not None:
+            if t == type_name:
+                return True
+            t = task.types.get(t)
+        return False
+
+    return sorted(o for o, t in task.objects.items() if below(t))
+
+
+def _tuples(task, arg_types: tuple[str, ...]):
+    return product(*[_objects(task, t) for t in arg_types])
