@@ -14,8 +14,8 @@ from abpl import __version__
 from abpl.cli import main
 
 ROOT = Path(__file__).resolve().parents[3]
-LISTING2 = ROOT / "tests" / "unit" / "data" / "listing2-lack-blueprint.abpl"
-LISTING3 = ROOT / "tests" / "unit" / "data" / "listing3-lack-recipe.abpl"
+LISTING2 = ROOT.parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
+LISTING3 = ROOT.parent / "shared" / "paper" / "listing3-lack-recipe.abpl"
 BROKEN = "type Robot {\n  property(Room) at;\n}\n"
 
 

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[3]
-LISTING2 = ROOT / "tests" / "unit" / "data" / "listing2-lack-blueprint.abpl"
+LISTING2 = ROOT.parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
 
 PROBE = """
 import json, sys

@@ -22,7 +22,7 @@ from abpl.sema.model import (
     term_str,
 )
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
 LISTING2 = DATA / "listing2-lack-blueprint.abpl"
 
 

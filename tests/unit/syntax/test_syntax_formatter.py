@@ -11,7 +11,7 @@ from abpl.api import parse, parse_recipe_text
 from abpl.fmt import cond_text, format_program, format_recipe
 from abpl.syntax import ast
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
 LISTING2 = (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
 LISTING3 = (DATA / "listing3-lack-recipe.abpl").read_text(encoding="utf-8")
 CASES = sorted((Path(__file__).resolve().parents[2] / "conformance" / "frontend").glob("*.abpl"))

@@ -22,7 +22,7 @@ from abpl.api import check_text, parse
 from abpl.fmt import format_program
 
 ROOT = Path(__file__).resolve().parents[3]
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
 FRONTEND = ROOT / "tests" / "conformance" / "frontend"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)

@@ -11,7 +11,7 @@ from abpl.diagnostics import DiagnosticSink, SourceFile
 from abpl.syntax import ast
 from abpl.syntax.parser import RESERVED, Parser, first_word
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
 LISTING2 = (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
 LISTING3 = (DATA / "listing3-lack-recipe.abpl").read_text(encoding="utf-8")
 

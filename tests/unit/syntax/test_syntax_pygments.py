@@ -12,7 +12,7 @@ from pygments.token import Comment, Error, Keyword, Name, Number, Operator
 from abpl.pygments_lexer import ABPLLexer
 
 ROOT = Path(__file__).resolve().parents[3]
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
 
 
 def tokens(text: str) -> list[tuple]:
