@@ -140,13 +140,21 @@ def _specialise(model: Model, action: ActionInfo, notes: list[str]):
     post = [sub_effect(e, subst) for e in action.post]
     pre, members = canonical_members(model, pre, post)
     if members:
+        names = sorted((_term_text(m) for m in members), key=_natural)
+        shown = ", ".join(names[:3]) + (f", ... ({len(names)} in all)" if len(names) > 3 else "")
         notes.append(f"action `{action.name}`: members of fully used groups pinned to their "
-                     "index (" + ", ".join(sorted(_term_text(m) for m in members)) + ")")
+                     f"index ({shown})")
         for m, c in members.items():
             pinned[_term_text(m)] = c
     if not subst and not members:
         return action, pinned
     return ActionInfo(action.name, action.params, pre, post, action.span), pinned
+
+
+def _natural(text: str) -> tuple:
+    import re
+
+    return tuple(int(t) if t.isdigit() else t for t in re.split(r"(\d+)", text))
 
 
 def _term_text(t) -> str:

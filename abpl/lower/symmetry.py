@@ -13,8 +13,13 @@ needs it ready and makes its successor ready, so member k can be bound only afte
 k-1 was. A schema with a variable `v` that can bind a member of class C becomes up to three
 variants: v outside C; v ready with a successor; v ready and last. Each binding of the
 original schema grounds exactly one variant, so the task grows by no more than the
-successor facts. Classes that some schema could bind twice, or whose members' parts a
-schema could bind without binding the member, are left alone (sound, just not reduced).
+successor facts.
+
+Tracking is optional per schema: let "use" mean a binding by a tracked schema, and rename
+the members of any plan by their first *tracked* use; the renamed plan is valid and meets
+every constraint. So a schema that binds two members of a class at once (a team action
+over `robot(Robot)[2]`), or only a part of a member, or is one link of a split action,
+is simply left untracked.
 """
 
 from __future__ import annotations
@@ -92,12 +97,10 @@ def break_symmetry(lowered) -> None:
     applied = []
     for cls in interchangeable_classes(lowered.model):
         members = {vocab.obj(m) for m in cls.members}
-        parts = {vocab.obj(p) for m in cls.members for p in _subtree(m)[1:]}
         binders = {s.name: [v for v, t in s.params if _can_bind(by_name[t], cls.members)]
                    for s in task.schemas}
-        if any(len(vs) > 1 for vs in binders.values()):
-            continue
-        if not all(_parts_tied(s, by_name, parts, lowered) for s in task.schemas):
+        if not any(len(vs) == 1 and _trackable(s) for s, vs in
+                   zip(task.schemas, binders.values())):
             continue
         _apply(lowered, cls, members, binders, by_name)
         applied.append(f"{cls.group}: {len(cls.members)} interchangeable members "
@@ -110,20 +113,9 @@ def _can_bind(var_type: TypeInfo, members: list[Instance]) -> bool:
     return any(m.type.is_subtype_of(var_type) for m in members)
 
 
-def _parts_tied(schema: Schema, by_name, parts: set[str], lowered) -> bool:
-    """Every variable that could bind a part of a member is tied to its owner by a static
-    part/member literal, so the owner is bound too."""
-    part_types = {lowered.task.objects[p] for p in parts}
-    for v, t in schema.params:
-        vt = by_name[t]
-        if not any(by_name[pt].is_subtype_of(vt) for pt in part_types):
-            continue
-        tied = any(lit.positive and isinstance(lit.atom, Atom) and len(lit.atom.args) == 2 and
-                   lit.atom.args[1] == v and lit.atom.pred in lowered.vocab.structure.values()
-                   for lit in schema.pre)
-        if not tied:
-            return False
-    return True
+def _trackable(s: Schema) -> bool:
+    # the parts of a split action only look for witnesses: not worth a variant each
+    return s.completes and not s.bookkeeping
 
 
 def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> None:
@@ -140,8 +132,8 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
     out: list[Schema] = []
     for s in task.schemas:
         vs = binders[s.name]
-        if not vs:
-            out.append(s)
+        if len(vs) != 1 or not _trackable(s):
+            out.append(s)  # untracked: see the module docstring
             continue
         v = vs[0]
         if any(o not in members for o in _objects_of(task, by_name, dict(s.params)[v])):
