@@ -1,0 +1,124 @@
+"""Benchmarks of the compiler back end (issue 3). Prints figures; asserts nothing.
+
+    .venv/bin/python bench/bench_solve.py [--quick]
+
+1. cold `abpl solve` of Listing 2 (a fresh process; target < 2 s);
+2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved (target: N = 64
+   in < 10 s);
+3. IPC gripper prob06 (14 balls): Fast Downward astar(lmcut()) on the original PDDL against
+   the same planner on our lowering of examples/abpl/gripper.abpl, with and without
+   symmetry breaking (targets: >= 100x fewer expanded states, <= 1/10 of the time, length 41).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SHARED = ROOT.parent / "shared"
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
+
+from lack_like import lack_like  # noqa: E402
+
+
+def cold_solve(runs: int) -> None:
+    listing2 = SHARED / "paper" / "listing2-lack-blueprint.abpl"
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "abpl", "solve", str(listing2)], cwd=ROOT,
+                       check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    med = statistics.median(times)
+    print(f"cold `abpl solve` Listing 2: median {med:.2f} s over {runs} runs "
+          f"(target 2.0 s: {'met' if med < 2 else 'MISSED'})")
+
+
+def lack_scaling(sizes: list[int]) -> None:
+    from abpl.api import check_text
+    from abpl.lower import lower_model
+    from abpl.solve.engine import solve
+
+    print("\nLack-like table with N legs (check + lower + Fast Downward lama-first):")
+    print(f"{'N':>4} {'steps':>6} {'ops(PDDL)':>9} {'check s':>8} {'lower s':>8} {'solve s':>8}"
+          f" {'total s':>8} {'expanded':>9}")
+    for n in sizes:
+        t0 = time.perf_counter()
+        checked = check_text(lack_like(n), f"lack{n}.abpl")
+        t1 = time.perf_counter()
+        lowered = lower_model(checked.model, checked.sink)
+        t2 = time.perf_counter()
+        result = solve(lowered)
+        t3 = time.perf_counter()
+        from abpl.lift.lifting import lift_plan
+
+        steps = lift_plan(lowered, result.plan)
+        ops = re.findall(r"Translator operators: (\d+)", result.log)
+        print(f"{n:>4} {len(steps):>6} {ops[-1] if ops else '?':>9} {t1 - t0:>8.2f} "
+              f"{t2 - t1:>8.2f} {t3 - t2:>8.2f} {t3 - t0:>8.2f} {result.expanded_states or 0:>9}")
+    print("target: N = 64 in < 10 s")
+
+
+def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, int | None]:
+    import up_fast_downward
+
+    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
+    start = time.perf_counter()
+    out = subprocess.run([sys.executable, str(driver), "--plan-file", "/dev/null", str(domain),
+                          str(problem), "--search", search], capture_output=True, text=True,
+                         cwd="/tmp")
+    elapsed = time.perf_counter() - start
+    expanded = re.findall(r"Expanded (\d+) state", out.stdout)
+    length = re.findall(r"Plan length: (\d+) step", out.stdout)
+    return elapsed, int(expanded[-1]) if expanded else None, int(length[-1]) if length else None
+
+
+def gripper(include_original: bool) -> None:
+    import tempfile
+
+    from abpl.api import check_file
+    from abpl.lower import LowerOptions, lower_model
+    from abpl.lower.pddl import save_pddl, write_pddl
+
+    print("\nIPC gripper prob06 (14 balls), Fast Downward astar(lmcut()), measured in this run:")
+    rows = []
+    if include_original:
+        ipc = SHARED / "ipc" / "gripper"
+        rows.append(("original PDDL", *_fd(ipc / "domain.pddl", ipc / "prob06.pddl",
+                                           "astar(lmcut())")))
+    checked = check_file(ROOT / "examples" / "abpl" / "gripper.abpl")
+    for label, symmetry in (("ABPL, no symmetry", False), ("ABPL, symmetry", True)):
+        lowered = lower_model(checked.model, checked.sink, LowerOptions(symmetry=symmetry))
+        text, _ = write_pddl(lowered, optimal=True)
+        with tempfile.TemporaryDirectory() as tmp:
+            save_pddl(text, Path(tmp))
+            rows.append((label, *_fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl",
+                                     "astar(lmcut())")))
+    print(f"{'':20} {'time s':>8} {'expanded':>10} {'length':>7}")
+    for label, t, exp, length in rows:
+        print(f"{label:20} {t:>8.2f} {exp or 0:>10} {length or 0:>7}")
+    if include_original:
+        base, ours = rows[0], rows[-1]
+        print(f"ratio original / ABPL with symmetry: expanded {base[2] / ours[2]:.0f}x "
+              f"(target >= 100x), time {base[1] / ours[1]:.1f}x (target >= 10x)")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="smaller sizes and no original gripper run (about 30 s)")
+    args = parser.parse_args()
+    cold_solve(3 if args.quick else 5)
+    lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])
+    gripper(include_original=not args.quick)
+
+
+if __name__ == "__main__":
+    main()
