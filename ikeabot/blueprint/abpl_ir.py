@@ -1,12 +1,14 @@
-"""A small model of the ABPL a blueprint needs, and its text in the layout of Listing 2.
+"""A small model of the ABPL a blueprint needs, and its text in `abpl fmt`'s layout.
 
-Only what the generator emits is modelled: types with properties, sub-objects and groups;
-objects and groups; actions with `==` preconditions and `=` effects; goals.
+Only what the generator emits is modelled: imports; types (with a parent) holding properties,
+sub-objects and groups; objects and groups; actions with comparisons and bare-bool
+preconditions and `=` effects; goals. The layout is that of examples/abpl/lack_assembly.abpl.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 INDENT = "  "
 
@@ -41,6 +43,7 @@ Member = Property | ObjectDecl | GroupDecl
 class TypeDecl:
     name: str
     members: tuple[Member, ...]
+    parent: str | None = None
 
 
 @dataclass(frozen=True)
@@ -54,8 +57,14 @@ class Param:
 
 @dataclass(frozen=True)
 class Condition:
+    """`left == right;`, `left != right;`, or a bare bool `left;` (op "")."""
+
     left: str
-    right: str
+    right: str = ""
+    op: Literal["==", "!=", ""] = "=="
+
+    def text(self) -> str:
+        return f"{self.left};" if not self.op else f"{self.left} {self.op} {self.right};"
 
 
 @dataclass(frozen=True)
@@ -88,23 +97,25 @@ class Blueprint:
     actions: tuple[Action, ...]
     goals: tuple[Goal, ...]
 
+    def action(self, name: str) -> Action:
+        return next(action for action in self.actions if action.name == name)
+
 
 def format_blueprint(blueprint: Blueprint) -> str:
-    """ABPL text: two-space indent, empty bodies as `{}`, a blank line between sections."""
+    """ABPL text: two-space indent, empty bodies as `{}`; a blank line after the imports, the
+    types and the objects, and between actions; the goals follow the last action."""
     lines = [f"// {line}" if line else "//" for line in blueprint.header]
-    sections: list[list[str]] = []
-    if blueprint.imports:
-        sections.append([f"import {name};" for name in blueprint.imports])
-    declarations: list[str] = []
-    for decl in blueprint.types:
-        declarations.extend(_type(decl))
-    for obj in blueprint.objects:
-        declarations.extend(_member(obj, 0))
-    sections.append(declarations)
-    for action in blueprint.actions:
-        sections.append(_action(action))
-    for goal in blueprint.goals:
-        sections.append(_goal(goal))
+    sections: list[list[str]] = [
+        [f"import {name};" for name in blueprint.imports],
+        [line for decl in blueprint.types for line in _type(decl)],
+        [line for obj in blueprint.objects for line in _member(obj, 0)],
+    ]
+    sections.extend(_action(action) for action in blueprint.actions)
+    goals = [line for goal in blueprint.goals for line in _goal(goal)]
+    if sections[-1] and len(sections) > 3:
+        sections[-1].extend(goals)
+    else:
+        sections.append(goals)
     for k, section in enumerate(s for s in sections if s):
         if k:
             lines.append("")
@@ -113,10 +124,11 @@ def format_blueprint(blueprint: Blueprint) -> str:
 
 
 def _type(decl: TypeDecl) -> list[str]:
+    head = f"type {decl.name}" + (f" : {decl.parent}" if decl.parent else "")
     body = [line for member in decl.members for line in _member(member, 1)]
     if not body:
-        return [f"type {decl.name} {{}}"]
-    return [f"type {decl.name} {{", *body, "}"]
+        return [f"{head} {{}}"]
+    return [f"{head} {{", *body, "}"]
 
 
 def _member(member: Member, depth: int) -> list[str]:
@@ -139,7 +151,7 @@ def _params(params: tuple[Param, ...]) -> str:
 
 def _action(action: Action) -> list[str]:
     lines = [f"action {action.name}({_params(action.params)}) {{", f"{INDENT}pre {{"]
-    lines.extend(f"{INDENT * 2}{c.left} == {c.right};" for c in action.pre)
+    lines.extend(f"{INDENT * 2}{c.text()}" for c in action.pre)
     lines.extend([f"{INDENT}}}", f"{INDENT}post {{"])
     lines.extend(f"{INDENT * 2}{a.target} = {a.value};" for a in action.post)
     lines.extend([f"{INDENT}}}", "}"])
@@ -148,6 +160,6 @@ def _action(action: Action) -> list[str]:
 
 def _goal(goal: Goal) -> list[str]:
     lines = [f"goal {goal.name}({_params(goal.params)}) {{"]
-    lines.extend(f"{INDENT}{c.left} == {c.right};" for c in goal.conditions)
+    lines.extend(f"{INDENT}{c.text()}" for c in goal.conditions)
     lines.append("}")
     return lines

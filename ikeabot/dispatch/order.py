@@ -135,7 +135,7 @@ def deorder(steps: Sequence[BoundStep], keep: Callable[[Fluent], bool] | None = 
             readers.setdefault(f, []).append(j)
         for f in writes:
             last_writer[f] = j
-            readers[f] = [r for r in ([j] if f in reads else [])]
+            readers[f] = []  # the write-write edge orders later writers after j
     for (i, j), why in (extra or {}).items():
         po.add(Edge(i, j, why))
     return po
