@@ -11,8 +11,7 @@ from dataclasses import dataclass, field
 from abpl.interp.state import Env, State, Unbound, eval_term, eval_value, holds, members_of
 from abpl.lift.recipe import RecipeStep
 from abpl.lower.rewrite import canonical_members, terms_of_cond, terms_of_effect
-from abpl.sema.model import (ActionInfo, GoalInfo, Instance, Member, Model, ParamInfo, Var,
-                             term_str)
+from abpl.sema.model import ActionInfo, GoalInfo, Instance, Member, Model, ParamInfo, Var, term_str
 
 
 class StepError(Exception):

@@ -4,9 +4,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from abpl.sema.model import (BoolConst, Const, Instance, InitialValue, Member, Model, NoneConst,
-                             ObjTerm, ObjValue, PropValue, Sub, TAnd, TCompare, TCond, TNot, TOr,
-                             TValue, Var, term_str)
+from abpl.sema.model import (
+    BoolConst,
+    Const,
+    InitialValue,
+    Instance,
+    Member,
+    Model,
+    NoneConst,
+    ObjTerm,
+    ObjValue,
+    PropValue,
+    Sub,
+    TAnd,
+    TCompare,
+    TCond,
+    TNot,
+    TOr,
+    TValue,
+    Var,
+    term_str,
+)
 
 Env = dict[str, Instance]  # parameter names (`robot`, `leg[2]`) and member symbols -> objects
 

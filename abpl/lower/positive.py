@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from itertools import product
 
-from abpl.lower.ir import Atom, Eq, Lit, Schema
+from abpl.lower.ir import Atom, Lit, Schema
 
 
 def make_positive(lowered) -> None:

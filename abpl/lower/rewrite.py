@@ -5,8 +5,22 @@ Both keep the meaning of the action or goal; see `canonical_members` for the arg
 
 from __future__ import annotations
 
-from abpl.sema.model import (Const, Member, Model, ObjTerm, ObjValue, PropValue, Sub, TAnd,
-                             TAssign, TCompare, TCond, TNot, TOr, TValue, Var)
+from abpl.sema.model import (
+    Const,
+    Member,
+    Model,
+    ObjTerm,
+    ObjValue,
+    PropValue,
+    Sub,
+    TAnd,
+    TAssign,
+    TCompare,
+    TCond,
+    TNot,
+    TValue,
+    Var,
+)
 
 
 def sub_term(t: ObjTerm, m: dict[ObjTerm, ObjTerm]) -> ObjTerm:
@@ -100,7 +114,7 @@ def canonical_members(model: Model, conds: list[TCond], effects: list[TAssign]) 
             if isinstance(t, Member) and (t.base is None or isinstance(t.base, Const)):
                 keys.setdefault(t.group_key(), {})[t.index] = t
     mapping: dict[ObjTerm, ObjTerm] = {}
-    for key, members in keys.items():
+    for members in keys.values():
         size = next(iter(members.values())).size
         if set(members) != set(range(size)) or any(m in effect_terms for m in members.values()):
             continue

@@ -48,7 +48,7 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
         act = InstantaneousAction(s.name, **{v[1:]: utype(t) for v, t in s.params})
         bound = {v: act.parameter(v[1:]) for v, _ in s.params}
 
-        def arg(a: str):
+        def arg(a: str, bound=bound):
             return bound[a] if a.startswith("?") else objects[a]
 
         def expr(lit: Lit):

@@ -10,10 +10,32 @@ from dataclasses import dataclass
 
 from abpl.diagnostics import DiagnosticSink, Label
 from abpl.sema.instances import Instantiator, _member_help, _prefix, _suggest
-from abpl.sema.model import (BOOL, ActionInfo, BoolConst, Const, GoalInfo, Member,
-                             NoneConst, ObjValue, ParamInfo, PropertyInfo, PropValue, Sub,
-                             SubObjectInfo, TAnd, TAssign, TCompare, TCond, TNot, TOr, TValue,
-                             TypeInfo, Var, term_str, type_name)
+from abpl.sema.model import (
+    BOOL,
+    ActionInfo,
+    BoolConst,
+    Const,
+    GoalInfo,
+    Member,
+    NoneConst,
+    ObjValue,
+    ParamInfo,
+    PropertyInfo,
+    PropValue,
+    Sub,
+    SubObjectInfo,
+    TAnd,
+    TAssign,
+    TCompare,
+    TCond,
+    TNot,
+    TOr,
+    TValue,
+    TypeInfo,
+    Var,
+    term_str,
+    type_name,
+)
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 

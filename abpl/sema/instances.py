@@ -5,8 +5,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from abpl.diagnostics import DiagnosticSink, Label
-from abpl.sema.model import (GroupInfo, InitialValue, Instance, PropertyInfo,
-                             SubObjectInfo, TypeInfo, type_name)
+from abpl.sema.model import (
+    GroupInfo,
+    InitialValue,
+    Instance,
+    PropertyInfo,
+    SubObjectInfo,
+    TypeInfo,
+    type_name,
+)
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 

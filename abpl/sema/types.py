@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Label
-from abpl.sema.model import (BOOL, GroupInfo, PropertyInfo, SubObjectInfo, TypeInfo)
+from abpl.sema.model import BOOL, GroupInfo, PropertyInfo, SubObjectInfo, TypeInfo
 from abpl.syntax import ast
 
 BUILTIN_BOOL = BOOL

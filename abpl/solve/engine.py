@@ -50,7 +50,8 @@ def available_planners() -> list[str]:
 
 def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
           timeout: float | None = None) -> SolveResult:
-    from unified_planning.engines import OptimalityGuarantee, PlanGenerationResultStatus as S
+    from unified_planning.engines import OptimalityGuarantee
+    from unified_planning.engines import PlanGenerationResultStatus as S
     from unified_planning.environment import get_environment
     from unified_planning.shortcuts import OneshotPlanner
 

@@ -112,7 +112,7 @@ def format_blueprint(blueprint: Blueprint) -> str:
     ]
     sections.extend(_action(action) for action in blueprint.actions)
     goals = [line for goal in blueprint.goals for line in _goal(goal)]
-    if sections[-1] and len(sections) > 3:
+    if blueprint.actions:
         sections[-1].extend(goals)
     else:
         sections.append(goals)

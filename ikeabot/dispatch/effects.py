@@ -12,8 +12,19 @@ from dataclasses import dataclass
 from abpl.interp import Interpreter, State, StepError
 from abpl.interp.state import Env, eval_term
 from abpl.lift.recipe import RecipeStep
-from abpl.sema.model import (ActionInfo, Instance, Model, PropValue, TAnd, TAssign, TCompare,
-                             TCond, TNot, TOr, TValue)
+from abpl.sema.model import (
+    ActionInfo,
+    Instance,
+    Model,
+    PropValue,
+    TAnd,
+    TAssign,
+    TCompare,
+    TCond,
+    TNot,
+    TOr,
+    TValue,
+)
 
 Fluent = tuple[str, str]  # (object path, property)
 
@@ -88,11 +99,15 @@ def explicit_step(step: RecipeStep, action: ActionInfo, env: Env) -> RecipeStep:
     return RecipeStep(step.action, step.args, tuple(ordered))
 
 
-def bind_recipe(model: Model, steps: list[RecipeStep]) -> tuple[list[BoundStep], State]:
-    """Replay the recipe, binding every step; DispatchError if a step does not apply."""
+def bind_recipe(model: Model, steps: list[RecipeStep]) -> tuple[list[BoundStep], list[State]]:
+    """Replay the recipe, binding every step; DispatchError if a step does not apply.
+
+    Returns the bound steps and the states along the way (`states[j]` is the state before
+    step j; the last one is the final state)."""
     interp = Interpreter(model)
     state = State.initial(model)
     out: list[BoundStep] = []
+    states = [state]
     for n, step in enumerate(steps):
         try:
             action, env = interp.bind(step)
@@ -108,4 +123,5 @@ def bind_recipe(model: Model, steps: list[RecipeStep]) -> tuple[list[BoundStep],
         reads, writes = read_write_sets(action, env)
         out.append(BoundStep(n, explicit_step(step, action, env), action, env, reads, writes))
         state = interp.apply(state, action, env)
-    return out, state
+        states.append(state)
+    return out, states
