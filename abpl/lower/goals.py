@@ -14,7 +14,8 @@ from abpl.sema.model import Const, GoalInfo
 
 
 def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
-    """Returns (goal literals, schemas, symbols per goal) where schemas is [] for a direct goal."""
+    """Returns (goal literals, schemas, scope) where schemas is [] for a direct goal. The goal
+    literals are None when the goals are false in every state ([] means always true)."""
     scope = Scope(vocab)
     group_params: list[list[str]] = []
     alts = TRUE
@@ -38,6 +39,8 @@ def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
                 group_params.append([scope.symbols[f"{goal.name}.{v.name}"] for v in p.vars()
                                      if f"{goal.name}.{v.name}" in scope.symbols])
         alts = product(alts, LiteralLowering(vocab, scope).tree(nnf_all(conds)))
+    if not alts:
+        return None, [], scope
     closed = [scope.closure(alt, [], group_params) for alt in alts]
     if len(closed) == 1 and not closed[0][0]:
         _, static = closed[0]

@@ -79,7 +79,7 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
         schemas += made
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))
-    if model.goals and not goal_lits and not goal_schemas:
+    if goal_lits is None:  # no disjunct can hold (an empty goal, in contrast, always holds)
         goal_lits = [Lit(Atom(vocab.extra("goal_impossible", ()), ()))]
         notes.append("the goal is false in every state: the problem is unsolvable")
     if goal_schemas:

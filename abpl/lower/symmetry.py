@@ -121,10 +121,13 @@ def _trackable(s: Schema) -> bool:
 def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> None:
     vocab, task = lowered.vocab, lowered.task
     tname = vocab.tname(_common_type(cls.members))
+    # the binding variable may have a supertype of the members' (`part(Insert)` binding a
+    # `Leg`), so the predicates it appears in take any object
+    root = vocab.tname(lowered.model.object_type)
     tag = cls.group.replace(".", "_")
-    ready = vocab.extra(f"ready_{tag}", (tname,))
-    succ = vocab.extra(f"succ_{tag}", (tname, tname))
-    last = vocab.extra(f"last_{tag}", (tname,))
+    ready = vocab.extra(f"ready_{tag}", (root,))
+    succ = vocab.extra(f"succ_{tag}", (root, tname))
+    last = vocab.extra(f"last_{tag}", (root,))
     names = [vocab.obj(m) for m in cls.members]
     task.init |= {Atom(ready, (names[0],)), Atom(last, (names[-1],))}
     task.init |= {Atom(succ, (a, b)) for a, b in zip(names, names[1:])}

@@ -138,28 +138,14 @@ class Instantiator:
         for i, sel in enumerate(steps):
             last = i == len(steps) - 1
             if isinstance(sel, ast.Index):
-                if not isinstance(current, list):
-                    self.sink.report("E0306", f"`{_prefix(path, i)}` is not a group", sel.span)
+                current = self._index(current, sel, _prefix(path, i))
+                if current is None:
                     return None
-                if sel.index >= len(current):
-                    self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
-                                     f"{len(current)}", sel.span,
-                                     help=f"indices run from 0 to {len(current) - 1}")
-                    return None
-                current = current[sel.index]
                 if last:
                     break
                 continue
-            if isinstance(current, list):
-                self.sink.report("E0307", f"group `{_prefix(path, i)}` must be indexed", sel.span,
-                                 help=f"write `{_prefix(path, i)}[0]` for its first member")
-                return None
-            info = current.type.member(sel.name)
-            if info is None and self.table.is_broken(current.type, sel.name):
-                return None
+            info = self._member(current, sel, _prefix(path, i))
             if info is None:
-                self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
-                                 sel.span, help=_member_help(current.type))
                 return None
             if isinstance(info, PropertyInfo):
                 if not last:
@@ -179,6 +165,30 @@ class Instantiator:
         self.sink.report("E0401", f"cannot assign to {kind} `{path}`: the structure is fixed",
                          path.span, help="assign to one of its properties instead")
         return None
+
+    def _index(self, current, sel: ast.Index, prefix: str) -> Instance | None:
+        """Member `sel.index` of the group `current` (concrete), or None after reporting."""
+        if not isinstance(current, list):
+            self.sink.report("E0306", f"`{prefix}` is not a group", sel.span)
+            return None
+        if sel.index >= len(current):
+            self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
+                             f"{len(current)}", sel.span,
+                             help=f"indices run from 0 to {len(current) - 1}")
+            return None
+        return current[sel.index]
+
+    def _member(self, current, sel: ast.Field, prefix: str):
+        """The member `sel.name` of the object `current`, or None after reporting."""
+        if isinstance(current, list):
+            self.sink.report("E0307", f"group `{prefix}` must be indexed", sel.span,
+                             help=f"write `{prefix}[0]` for its first member")
+            return None
+        info = current.type.member(sel.name)
+        if info is None and not self.table.is_broken(current.type, sel.name):
+            self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
+                             sel.span, help=_member_help(current.type))
+        return info
 
     def value_for(self, prop: PropertyInfo, value: ast.Value) -> tuple[bool, InitialValue]:
         """A constant value (in defaults and inits), type-checked against `prop`."""
@@ -226,26 +236,12 @@ class Instantiator:
             else top.instances[0]
         for i, sel in enumerate(path.selectors):
             if isinstance(sel, ast.Index):
-                if not isinstance(current, list):
-                    self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is not a group", sel.span)
+                current = self._index(current, sel, _prefix(path, i + 1))
+                if current is None:
                     return None
-                if sel.index >= len(current):
-                    self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
-                                     f"{len(current)}", sel.span,
-                                     help=f"indices run from 0 to {len(current) - 1}")
-                    return None
-                current = current[sel.index]
                 continue
-            if isinstance(current, list):
-                self.sink.report("E0307", f"group `{_prefix(path, i + 1)}` must be indexed",
-                                 sel.span)
-                return None
-            info = current.type.member(sel.name)
-            if info is None and self.table.is_broken(current.type, sel.name):
-                return None
+            info = self._member(current, sel, _prefix(path, i + 1))
             if info is None:
-                self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
-                                 sel.span, help=_member_help(current.type))
                 return None
             if isinstance(info, PropertyInfo):
                 self.sink.report("E0305", f"`{_prefix(path, i + 2)}` is a property, not an object",
