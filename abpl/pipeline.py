@@ -44,14 +44,23 @@ def compile_checked(checked: CheckResult, options: LowerOptions = LowerOptions()
 def solve_checked(checked: CheckResult, *, planner: str | None = None, optimal: bool = False,
                   timeout: float | None = None, options: LowerOptions = LowerOptions()
                   ) -> Solution:
+    from dataclasses import replace
+
     from abpl.interp import Interpreter
     from abpl.lift.lifting import lift_plan
-    from abpl.solve.engine import solve
+    from abpl.solve.engine import PlannerUnavailable, solve
 
     lowered = compile_checked(checked, options)
     if lowered is None or checked.sink.has_errors:
         return Solution("errors", sink=checked.sink)
-    result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
+    try:
+        result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
+    except PlannerUnavailable as err:
+        if options.positive or not err.features & {"negative_conditions", "equalities"}:
+            raise
+        # a positive-STRIPS planner (pyperplan): compile the negations away and retry
+        lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
+        result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
     sol = Solution(result.status, [], result.planner, result.time_s, result.expanded_states,
                    result.detail, False, lowered, checked.sink)
     if result.solved:

@@ -41,11 +41,17 @@ class SolveResult:
 class PlannerUnavailable(Exception):
     """The requested engine is not installed or cannot take this problem."""
 
+    def __init__(self, message: str, features: frozenset[str] = frozenset()) -> None:
+        super().__init__(message)
+        self.features = features  # the problem's features, when the engine rejected them
+
 
 def available_planners() -> list[str]:
+    """Installed unified-planning engines that produce plans."""
     from unified_planning.environment import get_environment
 
-    return sorted(get_environment().factory.engines)
+    engines = get_environment().factory.engines
+    return sorted(n for n, cls in engines.items() if cls.is_oneshot_planner())
 
 
 def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
@@ -67,8 +73,9 @@ def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
     if optimal and not engine_cls.satisfies(OptimalityGuarantee.SOLVED_OPTIMALLY):
         raise PlannerUnavailable(f"planner `{name}` gives no optimality guarantee")
     if not engine_cls.supports(up.problem.kind):
+        features = frozenset(_kind_features(up.problem.kind))
         raise PlannerUnavailable(f"planner `{name}` does not support this problem "
-                                 f"({', '.join(sorted(_kind_features(up.problem.kind)))})")
+                                 f"({', '.join(sorted(features))})", features)
     start = time.perf_counter()
     with OneshotPlanner(name=name) as engine:
         result = engine.solve(up.problem, timeout=timeout)

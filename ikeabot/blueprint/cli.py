@@ -1,4 +1,5 @@
-"""`ikeabot blueprint KIT.yaml -o DIR`: kit in; poses.json, blueprint.abpl, blueprint.png out.
+"""`ikeabot blueprint KIT.yaml -o DIR [--robots ...]`: kit in; poses.json, blueprint.abpl,
+blueprint.png out.
 
 Exit status: 0 written, 1 bad input, 2 usage, 3 no plausible assembly, 70 internal error.
 """
@@ -11,6 +12,7 @@ from pathlib import Path
 
 from ikeabot.blueprint.generate import generate_abpl
 from ikeabot.blueprint.poses import poses_json
+from ikeabot.blueprint.robots import DEFAULT_ROBOTS, RobotDecl, parse_robots, robot_problem
 from ikeabot.kit import KitError, load_kit
 from ikeabot.preplan import preplan
 
@@ -26,7 +28,27 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "-o", "--output", required=True, metavar="DIR", help="directory to write into"
     )
+    parser.add_argument(
+        "--robots",
+        type=_robots,
+        default=DEFAULT_ROBOTS,
+        metavar="NAME[:TYPE],...",
+        help="the robots of the blueprint (default: deliverer,assembler); a name starting with "
+        "'deliver' is a DeliveryRobot, one starting with 'assembl' an AssemblyRobot, any "
+        "other needs :DeliveryRobot or :AssemblyRobot",
+    )
     return parser
+
+
+def _robots(text: str) -> tuple[RobotDecl, ...]:
+    try:
+        robots = parse_robots(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+    problem = robot_problem(robots, ())
+    if problem is not None:
+        raise argparse.ArgumentTypeError(problem)
+    return robots
 
 
 def cli_main(argv: list[str]) -> int:
@@ -36,7 +58,7 @@ def cli_main(argv: list[str]) -> int:
     except SystemExit as stop:  # --help, or a usage error argparse already explained
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     try:
-        return _run(Path(args.kit), Path(args.output))
+        return _run(Path(args.kit), Path(args.output), args.robots)
     except KitError as err:
         print(err.render(), file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -48,10 +70,14 @@ def cli_main(argv: list[str]) -> int:
         return EXIT_BUG
 
 
-def _run(kit_path: Path, output: Path) -> int:
+def _run(kit_path: Path, output: Path, robots: tuple[RobotDecl, ...]) -> int:
     from ikeabot.blueprint.render import render_assembly  # pybullet only when there is a picture
 
     kit = load_kit(kit_path)
+    problem = robot_problem(robots, (part.name for part in kit.parts))
+    if problem is not None:
+        print(f"error: --robots: {problem}", file=sys.stderr)
+        return EXIT_USAGE
     result = preplan(kit)
     if result.assembly is None:
         print(f"error: {kit_path}: {result.failure}", file=sys.stderr)
@@ -60,7 +86,7 @@ def _run(kit_path: Path, output: Path) -> int:
     try:
         output.mkdir(parents=True, exist_ok=True)
         (output / "poses.json").write_text(poses_json(assembly), encoding="utf-8")
-        (output / "blueprint.abpl").write_text(generate_abpl(assembly), encoding="utf-8")
+        (output / "blueprint.abpl").write_text(generate_abpl(assembly, robots=robots), encoding="utf-8")
         render_assembly(assembly, output / "blueprint.png")
     except OSError as err:
         raise KitError(

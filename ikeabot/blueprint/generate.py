@@ -1,16 +1,21 @@
-"""The ABPL blueprint of an assembly, in the form of Listing 2 of the paper.
+"""The ABPL blueprint of an assembly, on the standard library's assembly model.
 
-The blueprint declares robots and attachment spots (the prelude, which `import assembly;`
-will provide once the standard library has it), a type per part type with its hole spots,
-the parts and robots, a `pick_up_<part>` action per part type that gets placed, an
-`attach_<part>_to_<partners>` action per kind of mating the preplanner found, and a team
-action `flip_<root>` whose preconditions are all the joins found; its effect is the goal.
+The blueprint imports `assembly` (stdlib/assembly.abpl) and declares, from the joins found:
+a type per part type (`type TableTop : Base { group hole(Hole)[4]{} }`, `type Leg : Insert {}`;
+see `structure`), the parts and the robots (`object deliverer(DeliveryRobot){}`, ...), and the
+team action `flip_<first part>` (`flip_table` for a `table_top`) whose preconditions are every
+join found, every placed part fastened and two robots' arms empty; its effect is the goal.
+Inserts are fetched, handed over, placed and screwed by the library's actions. Parts placed
+through several joins at once get the same four actions from the blueprint, in the library's
+style: `pick_up_<part>`, `hand_off_<part>`, `place_<part>_on_<partners>` (one per kind of
+mating found) and `screw_<part>`.
 The search's placement order is a plan: `witness_recipe` writes it out (Listing 3's form).
 """
 
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ikeabot.blueprint.abpl_ir import (
@@ -26,19 +31,23 @@ from ikeabot.blueprint.abpl_ir import (
     TypeDecl,
     format_blueprint,
 )
-from ikeabot.blueprint.structure import PartSymbols, part_symbols
-from ikeabot.preplan.model import Assembly, Join
+from ikeabot.blueprint.robots import (
+    ASSEMBLY,
+    DEFAULT_ROBOTS,
+    DELIVERY,
+    RobotDecl,
+    robot_problem,
+)
+from ikeabot.blueprint.structure import (
+    END,
+    STDLIB_ACTIONS,
+    PartSymbols,
+    part_symbols,
+)
+from ikeabot.preplan.model import Assembly, HoleRef, Join
 
-ROBOT, SPOT = "Robot", "AttachmentSpot"
-
-
-def prelude_types() -> tuple[TypeDecl, ...]:
-    """Robots with an arm that holds one thing, and spots that record what they attach to."""
-    arm = ObjectDecl("arm", None, (Property("Object", "holding", "None"),))
-    return (
-        TypeDecl(ROBOT, (arm,)),
-        TypeDecl(SPOT, (Property("Object", "attached_to", "None"),)),
-    )
+HOLE, ROBOT = "Hole", "Robot"
+TEAM_ROBOTS = 2  # the flip takes two robots
 
 
 @dataclass(frozen=True)
@@ -57,10 +66,17 @@ class RecipeStep:
 
 
 @dataclass(frozen=True)
-class _Attach:
+class _Place:
+    """A place action for one mating, the spots it fills, and the step that performs it."""
+
     action: Action
     detail: str
-    step: tuple[tuple[str, ...], tuple[tuple[str, str], ...]]
+    args: tuple[str, ...]
+    bindings: tuple[tuple[str, str], ...]
+
+    @property
+    def key(self) -> tuple[object, ...]:
+        return (self.action.params, self.action.pre, self.action.post)
 
 
 @dataclass(frozen=True)
@@ -71,51 +87,37 @@ class _Scope:
     params: tuple[Param, ...]
 
 
+def team_action_name(root_part: str) -> str:
+    """`flip_<root>`, a trailing `_top` dropped: the Lack's `table_top` gives `flip_table`."""
+    stem = root_part[: -len("_top")] if root_part.endswith("_top") else root_part
+    return f"flip_{stem}"
+
+
 class _Builder:
-    def __init__(self, assembly: Assembly, robots: int) -> None:
+    def __init__(self, assembly: Assembly, robots: Sequence[RobotDecl]) -> None:
+        problem = robot_problem(robots, (part.name for part in assembly.kit.parts))
+        if problem is not None:
+            raise ValueError(problem)
         self.assembly = assembly
-        self.robots = robots
+        self.robots = tuple(robots)
+        self.deliverer = next(r.name for r in robots if r.type == DELIVERY)
+        self.assembler = next(r.name for r in robots if r.type == ASSEMBLY)
         self.symbols = part_symbols(assembly)
         self.type_of = {p.name: p.type for p in assembly.parts}
         self.index_of = {p.name: p.index for p in assembly.parts}
         self.root = assembly.frame
         self.root_type = self.type_of[self.root]
-        self.action_names: set[str] = set()
+        self.action_names: set[str] = set(STDLIB_ACTIONS)
 
     def sym(self, part: str) -> PartSymbols:
         return self.symbols[self.type_of[part]]
 
-    def hole_ref(self, part_ref: str, part: str, hole: int, rank: int | None = None) -> str:
-        slot, own_rank = self.sym(part).slot_of(hole)
-        return f"{part_ref}.{slot.ref(own_rank if rank is None else rank)}"
+    def global_ref(self, part: str) -> str:
+        return self.sym(part).instance_ref(self.index_of[part])
 
-    # ---- declarations ----
-
-    def types(self) -> tuple[TypeDecl, ...]:
-        decls = []
-        for sym in self.symbols.values():
-            members: list[Property | ObjectDecl | GroupDecl] = [
-                GroupDecl(slot.member, SPOT, len(slot.holes))
-                if slot.grouped
-                else ObjectDecl(slot.member, SPOT)
-                for slot in sym.slots
-            ]
-            if sym.part == self.root_type:
-                members.append(Property("bool", "upside_down", "True"))
-            decls.append(TypeDecl(sym.type_name, tuple(members)))
-        return tuple(decls)
-
-    def objects(self) -> tuple[ObjectDecl | GroupDecl, ...]:
-        objects: list[ObjectDecl | GroupDecl] = [
-            ObjectDecl(sym.part, sym.type_name)
-            if sym.count == 1
-            else GroupDecl(sym.part, sym.type_name, sym.count)
-            for sym in self.symbols.values()
-        ]
-        objects.append(GroupDecl("robot", ROBOT, self.robots))
-        return tuple(objects)
-
-    # ---- actions ----
+    def spot(self, ref: HoleRef) -> str:
+        """The global path of a join end's spot."""
+        return f"{self.global_ref(ref.part)}.{self.sym(ref.part).spot(ref.hole)}"
 
     def unique(self, name: str) -> str:
         """`name`, or `name_2`, `name_3`, ... if an action already has it."""
@@ -125,17 +127,83 @@ class _Builder:
         self.action_names.add(candidate)
         return candidate
 
-    def pick_up(self, part_type: str) -> Action:
-        sym = self.symbols[part_type]
-        pre = [Condition("robot.arm.holding", "None")]
-        for slot in sym.slots:
-            for rank in range(len(slot.holes)):
-                pre.append(Condition(f"{sym.part}.{slot.ref(rank)}.attached_to", "None"))
+    # ---- declarations ----
+
+    def types(self) -> tuple[TypeDecl, ...]:
+        decls = []
+        for sym in self.symbols.values():
+            members: list[Property | ObjectDecl | GroupDecl] = [
+                GroupDecl(slot.member, HOLE, len(slot.holes))
+                if slot.grouped
+                else ObjectDecl(slot.member, HOLE)
+                for slot in sym.slots
+            ]
+            if sym.own_actions:  # as the library's Insert has, and its Screw end
+                members.append(Property("bool", "held", "False"))
+                members.append(Property("bool", "fastened", "False"))
+            decls.append(TypeDecl(sym.type_name, tuple(members), sym.parent))
+        return tuple(decls)
+
+    def objects(self) -> tuple[ObjectDecl | GroupDecl, ...]:
+        objects: list[ObjectDecl | GroupDecl] = [
+            ObjectDecl(sym.part, sym.type_name)
+            if sym.count == 1
+            else GroupDecl(sym.part, sym.type_name, sym.count)
+            for sym in self.symbols.values()
+        ]
+        objects.extend(ObjectDecl(robot.name, robot.type) for robot in self.robots)
+        return tuple(objects)
+
+    # ---- the actions of parts placed through several joins ----
+
+    def end_spots(self, sym: PartSymbols, part_ref: str, instance: str) -> list[tuple[str, str]]:
+        """(symbolic spot in an action on `part_ref`, the spot of `instance`) per end of `sym`."""
+        ranks: Counter[str] = Counter()
+        spots = []
+        for hole in sym.ends:
+            slot, own_rank = sym.slot_of(hole)
+            rank = ranks[slot.member]
+            ranks[slot.member] += 1
+            spots.append((f"{part_ref}.{slot.ref(rank)}", f"{instance}.{slot.ref(own_rank)}"))
+        return spots
+
+    def grouped(self, spots: list[tuple[str, str]]) -> tuple[tuple[str, str], ...]:
+        """The recipe bindings of symbolic spots (those in a group)."""
+        return tuple((symbolic, actual) for symbolic, actual in spots if symbolic.endswith("]"))
+
+    def pick_up(self, sym: PartSymbols) -> Action:
+        pre = [Condition("robot.arm.holding", "None"), Condition("part.held", "False")]
+        pre.extend(
+            Condition(f"{spot}.attached_to", "None")
+            for spot, _ in self.end_spots(sym, "part", "part")
+        )
         return Action(
             self.unique(f"pick_up_{sym.part}"),
-            (Param("robot", ROBOT), Param(sym.part, sym.type_name)),
+            (Param("robot", DELIVERY), Param("part", sym.type_name)),
             tuple(pre),
-            (Assignment("robot.arm.holding", sym.part),),
+            (Assignment("robot.arm.holding", "part"), Assignment("part.held", "True")),
+        )
+
+    def hand_off(self, sym: PartSymbols) -> Action:
+        return Action(
+            self.unique(f"hand_off_{sym.part}"),
+            (Param("giver", DELIVERY), Param("taker", ASSEMBLY), Param("part", sym.type_name)),
+            (Condition("giver.arm.holding", "part"), Condition("taker.arm.holding", "None")),
+            (Assignment("giver.arm.holding", "None"), Assignment("taker.arm.holding", "part")),
+        )
+
+    def screw(self, sym: PartSymbols) -> Action:
+        pre = [Condition("robot.arm.holding", "robot.torq")]
+        pre.extend(
+            Condition(f"{spot}.attached_to", "None", "!=")
+            for spot, _ in self.end_spots(sym, "part", "part")
+        )
+        pre.append(Condition("part.fastened", "False"))
+        return Action(
+            self.unique(f"screw_{sym.part}"),
+            (Param("robot", ASSEMBLY), Param("part", sym.type_name)),
+            tuple(pre),
+            (Assignment("part.fastened", "True"),),
         )
 
     def scope(self, parts: list[str]) -> _Scope:
@@ -144,7 +212,7 @@ class _Builder:
         for part in parts:
             by_type.setdefault(self.type_of[part], []).append(part)
         refs: dict[str, str] = {}
-        params: list[Param] = [Param("robot", ROBOT)]
+        params: list[Param] = [Param("robot", ASSEMBLY)]
         for part_type, members in by_type.items():
             sym = self.symbols[part_type]
             if len(members) == 1:
@@ -155,40 +223,38 @@ class _Builder:
                 params.append(Param(sym.part, sym.type_name, len(members)))
         return _Scope(refs, tuple(params))
 
-    def attach(self, moved: str, joins: list[Join]) -> _Attach:
-        """The attach action for one mating, with the step that performs it."""
+    def place(self, moved: str, joins: list[Join]) -> _Place:
+        """The place action for one mating (holding the part, every spot to join free, then
+        both spots of every join point at each other), with the step that performs it."""
         joins = sorted(joins, key=lambda j: (j.b.hole, j.b.end))
         partners: list[str] = []
         for join in joins:
             if join.a.part not in partners:
                 partners.append(join.a.part)
         scope = self.scope([moved, *partners])
-        ranks: dict[tuple[str, str], int] = {}
+        ranks: Counter[tuple[str, str]] = Counter()
         bindings: list[tuple[str, str]] = []
 
-        def ref(part: str, hole: int) -> str:
-            slot, own_rank = self.sym(part).slot_of(hole)
-            key = (scope.refs[part], slot.member)
-            rank = ranks.get(key, 0)
-            ranks[key] = rank + 1
-            symbol = self.hole_ref(scope.refs[part], part, hole, rank)
+        def ref(end: HoleRef) -> str:
+            sym = self.sym(end.part)
+            slot, _own_rank = sym.slot_of(end.hole)
+            key = (scope.refs[end.part], slot.member)
+            symbol = f"{scope.refs[end.part]}.{slot.ref(ranks[key])}"
+            ranks[key] += 1
             if slot.grouped:
-                bindings.append(
-                    (symbol, self.hole_ref(self.global_ref(part), part, hole, own_rank))
-                )
+                bindings.append((symbol, self.spot(end)))
             return symbol
 
-        pairs = [(ref(j.a.part, j.a.hole), ref(j.b.part, j.b.hole)) for j in joins]
+        pairs = [(ref(j.a), ref(j.b)) for j in joins]
         pre = [Condition("robot.arm.holding", scope.refs[moved])]
         pre.extend(Condition(f"{base}.attached_to", "None") for base, _ in pairs)
-        # Implied by the pick-up, but stating it tells the compiler every old value.
         pre.extend(Condition(f"{own}.attached_to", "None") for _, own in pairs)
         post = [Assignment("robot.arm.holding", "None")]
         for base, own in pairs:
             post.append(Assignment(f"{base}.attached_to", own))
             post.append(Assignment(f"{own}.attached_to", base))
-        partner_types = list(dict.fromkeys(self.type_of[p] for p in partners))
-        name = f"attach_{self.type_of[moved]}_to_{'_and_'.join(partner_types)}"
+        partner_names = list(dict.fromkeys(self.type_of[p] for p in partners))
+        name = f"place_{self.type_of[moved]}_on_{'_and_'.join(partner_names)}"
         detail = "_".join(
             base.split(".", 1)[1].replace("[", "").replace("]", "") for base, _ in pairs
         )
@@ -197,7 +263,7 @@ class _Builder:
             for part, symbol in scope.refs.items()
             if symbol.endswith("]")
         ]
-        args = ["robot[0]"]
+        args = [self.assembler]
         for param in scope.params[1:]:
             if param.count is None:
                 args.append(
@@ -205,103 +271,127 @@ class _Builder:
                 )
             else:
                 args.append(param.name)
-        step = (tuple(args), tuple(members + bindings))
-        return _Attach(Action(name, scope.params, tuple(pre), tuple(post)), detail, step)
+        action = Action(name, scope.params, tuple(pre), tuple(post))
+        return _Place(action, detail, tuple(args), tuple(members + bindings))
 
-    def global_ref(self, part: str) -> str:
-        return self.sym(part).instance_ref(self.index_of[part])
+    # ---- the team action and the goal ----
 
     def team(self) -> tuple[Action, RecipeStep]:
-        params: list[Param] = [Param("robot", ROBOT, self.robots)]
-        for sym in self.symbols.values():
-            params.append(Param(sym.part, sym.type_name, sym.count if sym.count > 1 else None))
-        pre = []
-        bindings: list[tuple[str, str]] = [
-            (f"robot[{k}]", f"robot[{k}]") for k in range(self.robots)
-        ]
-        for sym in self.symbols.values():
+        root_sym = self.symbols[self.root_type]
+        ordered = [s for s in self.symbols.values() if s is not root_sym] + [root_sym]
+        params: list[Param] = [Param("robot", ROBOT, TEAM_ROBOTS)]
+        params.extend(
+            Param(sym.part, sym.type_name, sym.count if sym.count > 1 else None) for sym in ordered
+        )
+        team = (self.deliverer, self.assembler)
+        bindings: list[tuple[str, str]] = [(f"robot[{k}]", team[k]) for k in range(TEAM_ROBOTS)]
+        for sym in ordered:
             if sym.count > 1:
-                bindings.extend(
-                    (sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count)
-                )
+                bindings.extend((sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count))
+        pre = []
         for join in self.assembly.joins:
-            own = self.hole_ref(self.global_ref(join.b.part), join.b.part, join.b.hole)
-            base = self.hole_ref(self.global_ref(join.a.part), join.a.part, join.a.hole)
+            own, base = self.spot(join.b), self.spot(join.a)
             pre.append(Condition(f"{own}.attached_to", base))
-            for part, hole, text in (
-                (join.b.part, join.b.hole, own),
-                (join.a.part, join.a.hole, base),
-            ):
-                if self.sym(part).slot_of(hole)[0].grouped:
+            for end, text in ((join.b, own), (join.a, base)):
+                sym = self.sym(end.part)
+                if end.hole != sym.end and sym.slot_of(end.hole)[0].grouped:
                     bindings.append((text, text))
+        for mating in self.assembly.matings[1:]:
+            ref = self.global_ref(mating.part)
+            insert = self.sym(mating.part).kind == "insert"
+            pre.append(Condition(f"{ref}.{END}.fastened" if insert else f"{ref}.fastened", op=""))
+        pre.extend(Condition(f"robot[{k}].arm.holding", "None") for k in range(TEAM_ROBOTS))
         root = self.global_ref(self.root)
-        pre.append(Condition(f"{root}.upside_down", "True"))
+        pre.append(Condition(f"{root}.upside_down", op=""))
         action = Action(
-            self.unique(f"flip_{self.root_type}"),
+            self.unique(team_action_name(root_sym.part)),
             tuple(params),
             tuple(pre),
             (Assignment(f"{root}.upside_down", "False"),),
         )
-        args = ["robot", *(sym.part for sym in self.symbols.values())]
-        return action, RecipeStep(action.name, tuple(args), tuple(bindings))
+        args = ("robot", *(sym.part for sym in ordered))
+        return action, RecipeStep(action.name, args, tuple(bindings))
 
-    def pick_up_step(self, action: Action, part: str) -> RecipeStep:
-        sym = self.sym(part)
-        bindings = []
-        for slot in sym.slots:
-            if slot.grouped:
-                bindings.extend(
-                    (f"{sym.part}.{slot.ref(r)}", f"{self.global_ref(part)}.{slot.ref(r)}")
-                    for r in range(len(slot.holes))
-                )
-        return RecipeStep(action.name, ("robot[0]", self.global_ref(part)), tuple(bindings))
+    def goal(self) -> Goal:
+        sym = self.symbols[self.root_type]
+        return Goal(
+            "assembled",
+            (Param(sym.part, sym.type_name),),
+            (Condition(f"{sym.part}.upside_down", "False"),),
+        )
+
+    # ---- everything ----
 
     def build(self) -> tuple[tuple[Action, ...], tuple[RecipeStep, ...]]:
-        """Every action of the blueprint, and a recipe reaching the goal with them."""
-        placed_types = [self.type_of[m.part] for m in self.assembly.matings[1:]]
-        pick_ups = {t: self.pick_up(t) for t in self.symbols if t in placed_types}
-        actions = list(pick_ups.values())
+        """Every action the blueprint declares, and a recipe reaching the goal with all of
+        the blueprint's and the library's actions: the parts in placement order."""
         joins = self.assembly.joins
-        attaches = [
-            (m.part, self.attach(m.part, [joins[k] for k in m.joins]))
+        moved = [m.part for m in self.assembly.matings[1:]]
+        places = {
+            m.part: self.place(m.part, [joins[k] for k in m.joins])
             for m in self.assembly.matings[1:]
-        ]
-        kinds: dict[tuple[object, ...], _Attach] = {}
-        for _part, attach in attaches:
-            kinds.setdefault((attach.action.params, attach.action.pre, attach.action.post), attach)
+            if self.sym(m.part).kind != "insert"
+        }
         # Kinds of mating that share a name are told apart by the spots they fill.
-        base_names = Counter(attach.action.name for attach in kinds.values())
+        kinds: dict[tuple[object, ...], tuple[str, _Place]] = {}
+        for part, place in places.items():
+            kinds.setdefault(place.key, (self.type_of[part], place))
+        base_names = Counter(place.action.name for _type, place in kinds.values())
+        actions: list[Action] = []
+        own: dict[str, dict[str, Action]] = {}
         named: dict[tuple[object, ...], Action] = {}
-        for key, attach in kinds.items():
-            action = attach.action
-            name = (
-                action.name if base_names[action.name] == 1 else f"{action.name}_at_{attach.detail}"
-            )
-            named[key] = Action(self.unique(name), action.params, action.pre, action.post)
-            actions.append(named[key])
+        for sym in self.symbols.values():
+            if not sym.own_actions:
+                continue
+            own[sym.part] = {"pick_up": self.pick_up(sym), "hand_off": self.hand_off(sym)}
+            actions.extend(own[sym.part].values())
+            for key, (part_type, place) in kinds.items():
+                if part_type != sym.part:
+                    continue
+                name = place.action.name
+                if base_names[name] > 1:
+                    name = f"{name}_at_{place.detail}"
+                named[key] = Action(
+                    self.unique(name), place.action.params, place.action.pre, place.action.post
+                )
+                actions.append(named[key])
+            own[sym.part]["screw"] = self.screw(sym)
+            actions.append(own[sym.part]["screw"])
         steps: list[RecipeStep] = []
-        for part, attach in attaches:
-            key = (attach.action.params, attach.action.pre, attach.action.post)
-            steps.append(self.pick_up_step(pick_ups[self.type_of[part]], part))
-            steps.append(RecipeStep(named[key].name, *attach.step))
+        deliver, assemble = self.deliverer, self.assembler
+        for mating in self.assembly.matings[1:]:
+            part = mating.part
+            ref, sym = self.global_ref(part), self.sym(part)
+            if sym.kind == "insert":
+                (join,) = (joins[k] for k in mating.joins)
+                steps.append(RecipeStep("pick_up", (deliver, ref)))
+                steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
+                steps.append(RecipeStep("place", (assemble, ref, self.spot(join.a))))
+                continue
+            ends = self.grouped(self.end_spots(sym, "part", ref))
+            steps.append(RecipeStep(own[sym.part]["pick_up"].name, (deliver, ref), ends))
+            steps.append(RecipeStep(own[sym.part]["hand_off"].name, (deliver, assemble, ref)))
+            place = places[part]
+            steps.append(RecipeStep(named[place.key].name, place.args, place.bindings))
+        steps.append(RecipeStep("take_tool", (assemble,)))
+        for part in moved:
+            ref, sym = self.global_ref(part), self.sym(part)
+            if sym.kind == "insert":
+                steps.append(RecipeStep("screw", (assemble, ref)))
+            else:
+                ends = self.grouped(self.end_spots(sym, "part", ref))
+                steps.append(RecipeStep(own[sym.part]["screw"].name, (assemble, ref), ends))
+        steps.append(RecipeStep("dock_tool", (assemble,)))
         team, team_step = self.team()
         actions.append(team)
         steps.append(team_step)
         return tuple(actions), tuple(steps)
 
-    def goal(self) -> Goal:
-        sym = self.symbols[self.root_type]
-        return Goal(
-            "assembly",
-            (Param(sym.part, sym.type_name),),
-            (Condition(f"{sym.part}.upside_down", "False"),),
-        )
-
 
 def build_blueprint(
-    assembly: Assembly, *, robots: int = 2, import_assembly: bool = False
+    assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
 ) -> Blueprint:
-    """The blueprint of `assembly` as a model; `import_assembly` takes the prelude from the stdlib."""
+    """The blueprint of `assembly` as a model; ValueError when `robots` cannot staff it."""
     builder = _Builder(assembly, robots)
     actions, _steps = builder.build()
     header = (
@@ -310,22 +400,22 @@ def build_blueprint(
     )
     return Blueprint(
         header,
-        ("assembly",) if import_assembly else (),
-        (() if import_assembly else prelude_types()) + builder.types(),
+        ("assembly",),
+        builder.types(),
         builder.objects(),
         actions,
         (builder.goal(),),
     )
 
 
-def generate_abpl(assembly: Assembly, *, robots: int = 2, import_assembly: bool = False) -> str:
+def generate_abpl(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS) -> str:
     """ABPL text of the blueprint of `assembly`."""
-    return format_blueprint(
-        build_blueprint(assembly, robots=robots, import_assembly=import_assembly)
-    )
+    return format_blueprint(build_blueprint(assembly, robots=robots))
 
 
-def witness_recipe(assembly: Assembly, *, robots: int = 2) -> str:
-    """A recipe for the blueprint: parts picked up and attached in the order they were placed."""
+def witness_recipe(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS) -> str:
+    """A recipe for the blueprint: the first delivery robot fetches and hands over each part
+    in the order the search placed them, the first assembly robot places it, then screws
+    every part in that order; both flip the assembly."""
     _actions, steps = _Builder(assembly, robots).build()
     return "".join(step.text() + "\n" for step in steps)

@@ -1,9 +1,16 @@
-"""poses.json: every part's pose in the assembly frame, every join, the score."""
+"""poses.json: every part's pose in the assembly frame, every join, the score.
+
+Part names are the blueprint's ABPL object names (`table_top`, `leg[0]`), and each end of a
+join names the ABPL spot it is (`table_top.hole[2]`, `leg[0].end`): a step
+`place(assembler, leg[3], table_top.hole[2])` puts leg[3] where the join at that hole puts
+`b.part`, since parts of one type are interchangeable.
+"""
 
 from __future__ import annotations
 
 import json
 
+from ikeabot.blueprint.structure import PartSymbols, part_symbols, spot_path
 from ikeabot.preplan.model import Assembly, HoleRef
 
 DIGITS = 6
@@ -14,12 +21,20 @@ def _number(value: float) -> float:
     return 0.0 if rounded == 0 else rounded
 
 
-def _hole(ref: HoleRef) -> dict[str, object]:
-    return {"part": ref.part, "hole": ref.hole, "end": ref.end}
+def _hole(
+    symbols: dict[str, PartSymbols], assembly: Assembly, ref: HoleRef
+) -> dict[str, object]:
+    return {
+        "part": ref.part,
+        "hole": ref.hole,
+        "end": ref.end,
+        "spot": spot_path(symbols, assembly, ref),
+    }
 
 
 def poses_document(assembly: Assembly) -> dict[str, object]:
     """The JSON-ready content of poses.json (transforms row-major 4x4, meters)."""
+    symbols = part_symbols(assembly)
     return {
         "kit": assembly.kit.path.name,
         "frame": assembly.frame,
@@ -32,8 +47,8 @@ def poses_document(assembly: Assembly) -> dict[str, object]:
         },
         "joins": [
             {
-                "a": _hole(join.a),
-                "b": _hole(join.b),
+                "a": _hole(symbols, assembly, join.a),
+                "b": _hole(symbols, assembly, join.b),
                 "fastener": join.fastener,
                 "error": _number(join.error),
             }
