@@ -3,6 +3,11 @@
 
 A negated fluent `(not (p x))` becomes `(not_p x)`, kept true exactly when `p` is false; a
 negated equality `(not (= a b))` becomes the static `(different a b)`.
+
+Plain STRIPS has no action costs either (pyperplan rejects `:functions`), so the zero-cost
+bookkeeping steps (the final goal check, the leading parts of a split action) cost 1 here
+like every action: the goal check adds exactly one step to every plan, and each use of a
+split action counts as its number of parts.
 """
 
 from __future__ import annotations
@@ -55,6 +60,11 @@ def make_positive(lowered) -> None:
                 task.init.add(Atom(different, (x, y)))
     if complements or different:
         lowered.notes.append("negative preconditions compiled to complement predicates")
+    if any(s.cost != 1 for s in task.schemas):
+        for s in task.schemas:
+            s.cost = 1
+        lowered.notes.append("positive STRIPS has no action costs: goal checks and the parts of "
+                             "split actions count as plan steps")
 
 
 def _maintain(s: Schema, complements: dict[str, str]) -> None:

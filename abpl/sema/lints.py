@@ -8,7 +8,7 @@ from abpl.sema.model import Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
 
 def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
     _never_applicable(model, sink)
-    _unused_actions(model, sink)
+    _unused_actions(model, sink, root.file)
     if not model.goals:
         sink.report("W0003", "the program has no goal: every plan is empty", root,
                     help="add `goal name() { condition; }`")
@@ -27,9 +27,11 @@ def _never_applicable(model: Model, sink: DiagnosticSink) -> None:
                             notes=("the problem may then be unsolvable; the planner decides",))
 
 
-def _unused_actions(model: Model, sink: DiagnosticSink) -> None:
+def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
     """An action is useful when it changes a property that matters: one a goal reads, or one
-    the precondition of a useful action reads (a fixpoint, working back from the goals)."""
+    the precondition of a useful action reads (a fixpoint, working back from the goals).
+    Only the checked file's own actions are reported: a library offers more than one
+    program uses."""
     if not model.goals:
         return  # W0003 says it; every action would be flagged otherwise
     relevant: set[tuple[str, str]] = set()
@@ -49,7 +51,7 @@ def _unused_actions(model: Model, sink: DiagnosticSink) -> None:
                 relevant |= props_read(c)
             changed = True
     for action in model.actions.values():
-        if action.name not in useful:
+        if action.name not in useful and action.span.file == root_file:
             why = "it has no effects" if not action.post else \
                 "it changes nothing that a goal needs, directly or through other actions"
             sink.report("W0002", f"action `{action.name}` is never useful: {why}",

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import re
+import tempfile
 import time
 from dataclasses import dataclass, field
 
@@ -77,8 +79,11 @@ def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
         raise PlannerUnavailable(f"planner `{name}` does not support this problem "
                                  f"({', '.join(sorted(features))})", features)
     start = time.perf_counter()
-    with OneshotPlanner(name=name) as engine:
-        result = engine.solve(up.problem, timeout=timeout)
+    # Fast Downward's driver writes its translation to `output.sas` in the working
+    # directory: two solves sharing one (parallel tests, two shells) read each other's task
+    with tempfile.TemporaryDirectory(prefix="abpl-solve-") as scratch, contextlib.chdir(scratch):
+        with OneshotPlanner(name=name) as engine:
+            result = engine.solve(up.problem, timeout=timeout)
     elapsed = time.perf_counter() - start
     log = "\n".join(m.message for m in (result.log_messages or []))
     expanded = _expanded(log)

@@ -5,12 +5,16 @@ from __future__ import annotations
 from ikeabot.blueprint.cli import cli_main
 from ikeabot.blueprint.generate import build_blueprint, generate_abpl, witness_recipe
 from ikeabot.blueprint.poses import poses_document, poses_json
+from ikeabot.blueprint.robots import DEFAULT_ROBOTS, RobotDecl, parse_robots
 
 __all__ = [
+    "DEFAULT_ROBOTS",
+    "RobotDecl",
     "build_blueprint",
     "cli_main",
     "generate_abpl",
     "poses_document",
+    "parse_robots",
     "poses_json",
     "witness_recipe",
 ]

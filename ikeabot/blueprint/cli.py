@@ -86,7 +86,9 @@ def _run(kit_path: Path, output: Path, robots: tuple[RobotDecl, ...]) -> int:
     try:
         output.mkdir(parents=True, exist_ok=True)
         (output / "poses.json").write_text(poses_json(assembly), encoding="utf-8")
-        (output / "blueprint.abpl").write_text(generate_abpl(assembly, robots=robots), encoding="utf-8")
+        (output / "blueprint.abpl").write_text(
+            generate_abpl(assembly, robots=robots), encoding="utf-8"
+        )
         render_assembly(assembly, output / "blueprint.png")
     except OSError as err:
         raise KitError(

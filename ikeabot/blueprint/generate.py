@@ -287,7 +287,9 @@ class _Builder:
         bindings: list[tuple[str, str]] = [(f"robot[{k}]", team[k]) for k in range(TEAM_ROBOTS)]
         for sym in ordered:
             if sym.count > 1:
-                bindings.extend((sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count))
+                bindings.extend(
+                    (sym.instance_ref(k), sym.instance_ref(k)) for k in range(sym.count)
+                )
         pre = []
         for join in self.assembly.joins:
             own, base = self.spot(join.b), self.spot(join.a)

@@ -21,9 +21,7 @@ def _number(value: float) -> float:
     return 0.0 if rounded == 0 else rounded
 
 
-def _hole(
-    symbols: dict[str, PartSymbols], assembly: Assembly, ref: HoleRef
-) -> dict[str, object]:
+def _hole(symbols: dict[str, PartSymbols], assembly: Assembly, ref: HoleRef) -> dict[str, object]:
     return {
         "part": ref.part,
         "hole": ref.hole,

@@ -83,5 +83,7 @@ def robot_problem(robots: Sequence[RobotDecl], part_names: Iterable[str]) -> str
         seen.add(robot.name)
     kinds = [robot.type for robot in robots]
     if DELIVERY not in kinds or ASSEMBLY not in kinds:
-        return "the robots need a DeliveryRobot (to fetch parts) and an AssemblyRobot (to place them)"
+        return (
+            "the robots need a DeliveryRobot (to fetch parts) and an AssemblyRobot (to place them)"
+        )
     return None

@@ -84,7 +84,7 @@ class PartialOrder:
         if self.n == 0:
             return 0.0, []
         es = self.earliest_starts(durations)
-        end = max(range(self.n), key=lambda j: (es[j] + durations[j], -j))
+        end = max(range(self.n), key=lambda j: (es[j] + durations[j], j))
         chain = [end]
         while True:
             j = chain[-1]

@@ -2,23 +2,27 @@
 
 from __future__ import annotations
 
-from ikeabot.sim.skills.base import Skill, SkillFailure, SkillResult, SkillStatus, run_skills
+from ikeabot.sim.skills.base import Chain, Skill, SkillFailure, SkillResult, SkillStatus, run_skills
 from ikeabot.sim.skills.manipulation import LEG, BarGeometry, HandOff, PickUp, Place
 from ikeabot.sim.skills.navigate import Navigate
-from ikeabot.sim.skills.screw import Screw, ThreadState
+from ikeabot.sim.skills.screw import DockTool, Screw, ScrewIn, TakeTool, ThreadState
 
 __all__ = [
     "LEG",
     "BarGeometry",
+    "Chain",
+    "DockTool",
     "HandOff",
     "Navigate",
     "PickUp",
     "Place",
     "Screw",
+    "ScrewIn",
     "Skill",
     "SkillFailure",
     "SkillResult",
     "SkillStatus",
+    "TakeTool",
     "ThreadState",
     "run_skills",
 ]

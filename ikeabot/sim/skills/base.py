@@ -168,6 +168,54 @@ class Skill:
         return self.status
 
 
+class Chain(Skill):
+    """Skills one after the other as one skill (each plans when it starts); stops at a failure."""
+
+    def __init__(self, name: str, skills: Sequence[Skill]) -> None:
+        robots: list[SimRobot] = []
+        for sk in skills:
+            robots += [r for r in sk.robots if r not in robots]
+        super().__init__(robots)
+        self.name = name
+        self.skills = list(skills)
+        self._k = 0
+
+    @property
+    def state(self) -> str:
+        if self.result is not None or self._k >= len(self.skills):
+            return "done" if self.result else "idle"
+        return f"{self.skills[self._k].name}.{self.skills[self._k].state}"
+
+    def start(self, world: World) -> None:
+        self._t0 = world.time
+        self._k = 0
+        self.skills[0].start(world)
+        self._advance(world)
+
+    def _advance(self, world: World) -> None:
+        while self._k < len(self.skills):
+            sk = self.skills[self._k]
+            if sk.status is SkillStatus.RUNNING:
+                return
+            assert sk.result is not None
+            self._records += [PhaseRecord(f"{sk.name}.{p.name}", p.start, p.duration)
+                              for p in sk.result.phases]
+            if not sk.result.ok:
+                self._finish(world, False, sk.result.message)
+                return
+            self._k += 1
+            if self._k < len(self.skills):
+                self.skills[self._k].start(world)
+        self._finish(world, True, "")
+
+    def tick(self, world: World) -> SkillStatus:
+        if self.status is not SkillStatus.RUNNING:
+            return self.status
+        self.skills[self._k].tick(world)
+        self._advance(world)
+        return self.status
+
+
 def run_skills(world: World, skills: Sequence[Skill], max_time: float = 600.0) -> list[SkillResult]:
     """Start the skills together and step the world until every one has finished."""
     for s in skills:

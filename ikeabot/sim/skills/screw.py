@@ -132,8 +132,204 @@ class Spin(Phase):
         return self.thread.phi <= 0.0
 
 
+def _dock_target(r: SimRobot, dz: float) -> IkTarget:
+    T = r.dock_pose_world()
+    return IkTarget(T[:3, 3] + UP * dz, DOWN, T[:3, 0])
+
+
+def tool_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
+    """Take the Torq tool off the robot's own dock and carry it folded over the base."""
+
+    def lift_tool(w: World) -> TcpMove:
+        T = r.tcp_pose()
+        return TcpMove(
+            r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool"
+        )
+
+    def check(w: World) -> Phase:
+        if r.tool_held or r.grasp is not None:
+            raise SkillFailure(f"take_tool: {r.name}'s gripper is not free")
+        return Call(lambda w2: None, name="check")
+
+    return [
+        ("tool_check", check),
+        ("tool_pre_grasp", lambda w: JointMove(r, _ik(r, _dock_target(r, 0.02)), arm_mask(),
+                                               speed=0.8, name="tool_pre_grasp")),
+        ("tool_descend", lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.05,
+                                           name="tool_descend")),
+        ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
+        ("tool_undock", lift_tool),
+        ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8,
+                                           name="tool_carry")),
+    ]
+
+
+def dock_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
+    """Put the Torq tool back on the robot's dock (its magnets take it) and tuck."""
+
+    def dock(w: World) -> Phase:
+        if not r.dock_tool(tol=0.012):
+            raise SkillFailure("dock_tool: Torq tool not at its dock")
+        return Fingers(r, 0.076, name="open")
+
+    def check(w: World) -> Phase:
+        if not r.tool_held:
+            raise SkillFailure(f"dock_tool: {r.name} does not hold its tool")
+        return Call(lambda w2: None, name="check")
+
+    return [
+        ("dock_check", check),
+        ("dock_pre", lambda w: JointMove(r, _ik(r, _dock_target(r, 0.02)), arm_mask(),
+                                         speed=0.8, name="dock_pre")),
+        ("dock_descend", lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.04,
+                                           name="dock_descend")),
+        ("dock", dock),
+        ("dock_lift", lambda w: TcpMove(r, _dock_target(r, 0.03), speed=0.05, name="dock_lift")),
+        ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+    ]
+
+
+class TakeTool(Skill):
+    """Take the Torq tool from the dock on the robot's own base."""
+
+    name = "take_tool"
+
+    def __init__(self, robot: SimRobot) -> None:
+        super().__init__([robot])
+        self.robot = robot
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        return tool_phases(self.robot)
+
+
+class DockTool(Skill):
+    """Return the Torq tool to its dock."""
+
+    name = "dock_tool"
+
+    def __init__(self, robot: SimRobot) -> None:
+        super().__init__([robot])
+        self.robot = robot
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        return dock_phases(self.robot)
+
+
+class ScrewIn(Skill):
+    """With the Torq tool in hand: drive to the engaged bar, ring it, spin it home.
+
+    ``approach`` (world, horizontal) is the direction the tool comes in along; by default
+    the one from where the robot stands. Without ``navigate`` the base only repositions in a
+    straight line (the robot is already next to the bar)."""
+
+    name = "screw"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        bar: BarGeometry | None = None,
+        ring_height: float = 0.15,
+        spin_rate: float = 4.0 * math.pi,
+        approach: np.ndarray | None = None,
+        navigate: bool = True,
+    ) -> None:
+        super().__init__([robot])
+        from ikeabot.sim.skills.manipulation import LEG
+
+        self.robot, self.part = robot, part
+        self.bar = bar or LEG
+        self.ring_height, self.spin_rate = ring_height, spin_rate
+        self.approach = None if approach is None else np.asarray(approach, float)
+        self.navigate = navigate
+
+    def _axis_point(self, world: World) -> np.ndarray:
+        return self.bar.point(world.part_pose(self.part), self.ring_height)
+
+    def ring_target(self, world: World, back: float, a: np.ndarray | None = None) -> IkTarget:
+        r = self.robot
+        c = self._axis_point(world)
+        if a is None:
+            x, y, _ = r.base_pose()
+            a = c - np.array([x, y, c[2]])
+        a = np.array([a[0], a[1], 0.0])
+        a /= np.linalg.norm(a)
+        R = frame_from_axes(UP, a)
+        # Where the ring really sits in the TCP frame (as grasped), when holding the tool.
+        ring = TOOL_RING_CENTER.copy()
+        if r.tool_held and r.grasp is not None:
+            ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+        return IkTarget(c - R @ ring - a * back, a, UP, roll_symmetric=False, roll_weight=1.0)
+
+    def base_goal(self, world: World) -> tuple[float, float, float]:
+        from ikeabot.sim.skills.manipulation import base_pose_for
+
+        t = self.ring_target(world, 0.0, self.approach)
+        return base_pose_for(t.position, t.approach, 0.48)  # type: ignore[arg-type]
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        th = world.threads.get(self.part)
+        if not isinstance(th, ThreadState) or th.seated:
+            raise SkillFailure(f"screw: {self.part} is not engaged in a hole")
+
+        def tool_check(w: World) -> Phase:
+            if not r.tool_held:
+                raise SkillFailure(f"screw: {r.name} does not hold its Torq tool")
+            return Call(lambda w2: None, name="tool_check")
+
+        def engage_check(w: World) -> Spin:
+            T_leg = w.part_pose(self.part)
+            c0, c1 = self.bar.point(T_leg, 0.0), self.bar.point(T_leg, self.bar.length)
+            u = (c1 - c0) / np.linalg.norm(c1 - c0)
+            d = r.ring_center() - c0
+            off = np.linalg.norm(d - u * float(np.dot(d, u)))
+            if off > 0.006:
+                raise SkillFailure(f"screw: Torq ring {off * 1000:.1f} mm off the bar axis")
+            return Spin(r, th, self.spin_rate)
+
+        def withdraw(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(
+                r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.15, name="withdraw"
+            )
+
+        from ikeabot.sim.skills.manipulation import nav_phases
+        from ikeabot.sim.skills.navigate import BaseMove
+
+        goal = self.base_goal(world)
+        if self.navigate:
+            move = nav_phases(r, goal, ignore=(self.part,))
+        else:
+            move = [("reposition",
+                     lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="reposition"))]
+        return [
+            ("tool_check", tool_check),
+            *move,
+            ("ring_pre", lambda w: JointMove(r, _ik(r, self.ring_target(w, 0.08)), arm_mask(),
+                                             speed=0.8, name="ring_pre")),
+            ("ring_in", lambda w: TcpMove(r, self.ring_target(w, 0.0), speed=0.08,
+                                          name="ring_in")),
+            (
+                "ring_fine",
+                lambda w: TcpMove(
+                    r,
+                    _ring_fine(r, self.ring_target(w, 0.0), self, w),
+                    speed=0.02,
+                    name="ring_fine",
+                    pos_tol=0.001,
+                ),
+            ),
+            ("spin", engage_check),
+            ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
+            ("withdraw", withdraw),
+            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8,
+                                               name="tool_carry")),
+        ]
+
+
 class Screw(Skill):
-    """Take the Torq tool from the dock, ring the engaged bar, spin it home, dock the tool."""
+    """Take the Torq tool, ring the engaged bar, spin it home, dock the tool (all in one)."""
 
     name = "screw"
 
@@ -146,120 +342,24 @@ class Screw(Skill):
         spin_rate: float = 4.0 * math.pi,
     ) -> None:
         super().__init__([robot])
-        from ikeabot.sim.skills.manipulation import LEG
-
         self.robot, self.part = robot, part
-        self.bar = bar or LEG
-        self.ring_height, self.spin_rate = ring_height, spin_rate
+        self.inner = ScrewIn(robot, part, bar, ring_height, spin_rate, navigate=False)
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
         th = world.threads.get(self.part)
         if not isinstance(th, ThreadState) or th.seated:
             raise SkillFailure(f"screw: {self.part} is not engaged in a hole")
-
-        def dock_target(dz: float) -> IkTarget:
-            T = r.dock_pose_world()
-            return IkTarget(T[:3, 3] + UP * dz, DOWN, T[:3, 0])
-
-        def ring_target(back: float) -> IkTarget:
-            T_leg = world.part_pose(self.part)
-            c = self.bar.point(T_leg, self.ring_height)
-            x, y, _ = r.base_pose()
-            a = c - np.array([x, y, c[2]])
-            a[2] = 0.0
-            a /= np.linalg.norm(a)
-            R = frame_from_axes(UP, a)
-            # Where the ring really sits in the TCP frame (as grasped), when holding the tool.
-            ring = TOOL_RING_CENTER.copy()
-            if r.tool_held and r.grasp is not None:
-                ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
-            return IkTarget(c - R @ ring - a * back, a, UP, roll_symmetric=False, roll_weight=1.0)
-
-        def engage_check(w: World) -> Spin:
-            T_leg = w.part_pose(self.part)
-            c0, c1 = self.bar.point(T_leg, 0.0), self.bar.point(T_leg, self.bar.length)
-            u = (c1 - c0) / np.linalg.norm(c1 - c0)
-            d = r.ring_center() - c0
-            off = np.linalg.norm(d - u * float(np.dot(d, u)))
-            if off > 0.006:
-                raise SkillFailure(f"screw: Torq ring {off * 1000:.1f} mm off the bar axis")
-            return Spin(r, th, self.spin_rate)
-
-        def lift_tool(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool"
-            )
-
-        def withdraw(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.12, name="withdraw"
-            )
-
-        def dock(w: World) -> Phase:
-            if not r.dock_tool(tol=0.012):
-                raise SkillFailure("screw: Torq tool not at its dock")
-            return Fingers(r, 0.076, name="open")
-
-        def base_goal() -> tuple[float, float, float]:
-            t = ring_target(0.0)
-            from ikeabot.sim.skills.manipulation import base_pose_for
-
-            return base_pose_for(t.position, t.approach, 0.48)  # type: ignore[arg-type]
-
         from ikeabot.sim.skills.navigate import BaseMove
 
-        return [
-            (
-                "reposition",
-                lambda w: BaseMove(r, base_goal(), 0.12, 0.4, tol=0.002, name="reposition"),
-            ),
-            ("tool_pre_grasp", move_to(r, dock_target(0.02), name="tool_pre_grasp")),
-            (
-                "tool_descend",
-                lambda w: TcpMove(r, dock_target(0.0), speed=0.05, name="tool_descend"),
-            ),
-            ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
-            ("tool_undock", lift_tool),
-            (
-                "tool_carry",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tool_carry"),
-            ),
-            (
-                "ring_pre",
-                lambda w: JointMove(r, _ik(r, ring_target(0.08)), arm_mask(), name="ring_pre"),
-            ),
-            ("ring_in", lambda w: TcpMove(r, ring_target(0.0), speed=0.06, name="ring_in")),
-            (
-                "ring_fine",
-                lambda w: TcpMove(
-                    r,
-                    _ring_fine(r, ring_target(0.0), self, w),
-                    speed=0.02,
-                    name="ring_fine",
-                    pos_tol=0.001,
-                ),
-            ),
-            ("spin", engage_check),
-            ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
-            ("withdraw", withdraw),
-            (
-                "dock_pre",
-                lambda w: JointMove(r, _ik(r, dock_target(0.02)), arm_mask(), name="dock_pre"),
-            ),
-            (
-                "dock_descend",
-                lambda w: TcpMove(r, dock_target(0.0), speed=0.04, name="dock_descend"),
-            ),
-            ("dock", dock),
-            ("dock_lift", lambda w: TcpMove(r, dock_target(0.03), speed=0.05, name="dock_lift")),
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
-        ]
+        goal = self.inner.base_goal(world)
+        reposition = ("reposition", lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002,
+                                                       name="reposition"))
+        screw = [ph for ph in self.inner.plan(world) if ph[0] != "reposition"]
+        return [reposition, *tool_phases(r)[1:], *screw, *dock_phases(r)[1:]]
 
 
-def _ring_fine(r: SimRobot, tgt: IkTarget, sk: Screw, w: World) -> IkTarget:
+def _ring_fine(r: SimRobot, tgt: IkTarget, sk: ScrewIn, w: World) -> IkTarget:
     """Closed loop: move by the measured offset of the ring centre from the bar axis."""
     T_leg = w.part_pose(sk.part)
     c = sk.bar.point(T_leg, sk.ring_height)

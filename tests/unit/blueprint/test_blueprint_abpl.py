@@ -1,105 +1,96 @@
-"""The ABPL blueprint: Listing 2 for the Lack kit, checked by `abpl`, solved by its witness."""
+"""The ABPL blueprint on the standard library: the Lack kit gives examples/abpl/lack_assembly.abpl,
+every kit's blueprint passes `abpl check`, replays its witness recipe and solves."""
 
 from __future__ import annotations
 
-import importlib.util
-import re
+import os
 import subprocess
 import sys
+from functools import cache
 from pathlib import Path
 
 import pytest
 
-from ikeabot.blueprint import build_blueprint, generate_abpl, witness_recipe
-from ikeabot.blueprint.structure import part_symbols
+from abpl.api import CheckResult, check_text
+from abpl.diagnostics import DiagnosticSink, SourceFile
+from abpl.fmt import format_program
+from abpl.lift.reading import check_recipe
+from abpl.pipeline import solve_text
+from abpl.syntax.parser import parse_program
+from ikeabot.blueprint import build_blueprint, generate_abpl, poses_document, witness_recipe
+from ikeabot.blueprint.robots import RobotDecl
+from ikeabot.blueprint.structure import STDLIB_ACTIONS, STDLIB_TYPES, part_symbols
 from ikeabot.kit import load_kit
 from ikeabot.preplan import Assembly, preplan
 
 ROOT = Path(__file__).resolve().parents[3]
 LACK = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
 EXAMPLES = ROOT / "examples" / "kits"
+STOOL = EXAMPLES / "stool" / "stool.yaml"
 KITS = [LACK, *sorted(EXAMPLES.glob("*/*.yaml"))]
-HAS_ABPL = importlib.util.find_spec("abpl") is not None
-HAS_RECIPES = HAS_ABPL and importlib.util.find_spec("abpl.interp") is not None
-HAS_SOLVE = HAS_ABPL and importlib.util.find_spec("abpl.solve") is not None
+REFERENCE = ROOT / "examples" / "abpl" / "lack_assembly.abpl"
+LIBRARY = ROOT / "stdlib" / "assembly.abpl"
 
 
+@cache
 def assemble(path: Path) -> Assembly:
     assembly = preplan(load_kit(path)).assembly
     assert assembly is not None
     return assembly
 
 
-def block(text: str, header: str) -> list[str]:
-    """The lines inside the `{ ... }` block that starts with `header`."""
-    lines = text.splitlines()
-    start = next(k for k, line in enumerate(lines) if line.startswith(header))
-    end = next(k for k in range(start, len(lines)) if lines[k] == "}")
-    return [line.strip() for line in lines[start + 1 : end]]
+def code_lines(text: str) -> list[str]:
+    """The lines of an ABPL text, comments left out."""
+    return [line for line in text.splitlines() if not line.startswith("//")]
 
 
-def test_lack_blueprint_is_listing_2() -> None:
+def checked(text: str, name: str = "blueprint.abpl") -> CheckResult:
+    return check_text(text, name, ROOT)
+
+
+def test_lack_blueprint_is_the_reference_blueprint() -> None:
+    """examples/abpl/lack_assembly.abpl, which the demo runs, line for line."""
     text = generate_abpl(assemble(LACK))
-    assert block(text, "type Robot {") == ["object arm {", "property(Object) holding = None;", "}"]
-    assert block(text, "type AttachmentSpot {") == ["property(Object) attached_to = None;"]
-    assert block(text, "type TableTop {") == [
-        "group hole(AttachmentSpot)[4]{}",
-        "property(bool) upside_down = True;",
-    ]
-    assert block(text, "type Leg {") == ["object hole(AttachmentSpot){}"]
-    for line in ("object table_top(TableTop){}", "group leg(Leg)[4]{}", "group robot(Robot)[2]{}"):
-        assert line in text.splitlines()
-    assert block(text, "action pick_up_leg(robot(Robot), leg(Leg)) {") == [
-        "pre {",
-        "robot.arm.holding == None;",
-        "leg.hole.attached_to == None;",
-        "}",
-        "post {",
-        "robot.arm.holding = leg;",
-        "}",
-    ]
-    assert block(
-        text, "action attach_leg_to_table_top(robot(Robot), leg(Leg), table_top(TableTop)) {"
-    ) == [
-        "pre {",
-        "robot.arm.holding == leg;",
-        "table_top.hole[0].attached_to == None;",
-        "leg.hole.attached_to == None;",  # implied by the pick-up; tells the compiler
-        "}",
-        "post {",
-        "robot.arm.holding = None;",
-        "table_top.hole[0].attached_to = leg.hole;",
-        "leg.hole.attached_to = table_top.hole[0];",
-        "}",
-    ]
-    flip = block(text, "action flip_table_top(robot(Robot)[2], table_top(TableTop), leg(Leg)[4]) {")
-    joins = [
-        re.fullmatch(r"leg\[(\d)\]\.hole\.attached_to == table_top\.hole\[(\d)\];", line)
-        for line in flip
-    ]
-    pairs = [(m.group(1), m.group(2)) for m in joins if m]
-    # Four distinct legs on four distinct holes, as Listing 2's flip_table requires.
-    assert len(pairs) == 4 and len({a for a, _ in pairs}) == 4 and len({b for _, b in pairs}) == 4
-    assert "table_top.upside_down == True;" in flip and "table_top.upside_down = False;" in flip
-    assert block(text, "goal assembly(table_top(TableTop)) {") == [
-        "table_top.upside_down == False;"
-    ]
+    assert text.startswith("// Blueprint of lack.yaml")
+    assert code_lines(text) == code_lines(REFERENCE.read_text())
 
 
-def test_lack_witness_recipe_is_nine_steps_ending_with_the_flip() -> None:
-    steps = witness_recipe(assemble(LACK)).splitlines()
-    assert len(steps) == 9
-    assert [s.split("(")[0] for s in steps[:2]] == [
-        "step pick_up_leg",
-        "step attach_leg_to_table_top",
+def test_lack_witness_recipe_replays_in_19_steps_ending_with_the_flip() -> None:
+    assembly = assemble(LACK)
+    steps = witness_recipe(assembly).splitlines()
+    assert len(steps) == 19
+    assert steps[:3] == [
+        "step pick_up(deliverer, leg[0]);",
+        "step hand_off(deliverer, assembler, leg[0]);",
+        "step place(assembler, leg[0], table_top.hole[0]);",
     ]
-    assert steps[-1].startswith("step flip_table_top(robot, table_top, leg)")
+    assert steps[12:14] == ["step take_tool(assembler);", "step screw(assembler, leg[0]);"]
+    assert steps[-2] == "step dock_tool(assembler);"
+    assert steps[-1].startswith("step flip_table(robot, leg, table_top) where robot[0] = deliverer")
 
 
-def test_hole_groups_only_where_members_are_interchangeable() -> None:
-    """The lower top's leg holes take pendant legs and form a group; its dowel holes, each
-    under a particular upper leg, and the top's holes, each on a particular leg, do not."""
-    symbols = part_symbols(assemble(EXAMPLES / "stool" / "stool.yaml"))
+def test_the_library_names_are_those_of_stdlib() -> None:
+    """The names the generator avoids and relies on are those stdlib/assembly.abpl declares."""
+    result = checked("import assembly;\n")
+    assert result.ok, result.diagnostics
+    assert set(result.model.actions) == set(STDLIB_ACTIONS)
+    named = {name for name, info in result.model.types.items() if not info.anonymous}
+    assert named - {"Object", "bool"} == set(STDLIB_TYPES)
+
+
+def test_part_kinds_and_spots_of_the_stool() -> None:
+    """Legs placed by one join are Inserts (the upper legs keep a hole for the lower top's
+    dowels); the lower top, placed on four legs at once, is a plain Part. Its leg holes take
+    pendant legs and form a group; its dowel holes and the top's holes, each on a particular
+    leg, do not."""
+    symbols = part_symbols(assemble(STOOL))
+    kinds = {name: (sym.type_name, sym.parent, sym.end) for name, sym in symbols.items()}
+    assert kinds == {
+        "table_top": ("TableTop", "Base", None),
+        "lower_top": ("LowerTop", "Part", None),
+        "upper_leg": ("UpperLeg", "Insert", 0),
+        "lower_leg": ("LowerLeg", "Insert", 0),
+    }
     slots = {
         name: [(s.member, s.holes, s.grouped) for s in sym.slots] for name, sym in symbols.items()
     }
@@ -111,22 +102,47 @@ def test_hole_groups_only_where_members_are_interchangeable() -> None:
         ("lower_leg_hole", (4, 5, 6, 7), True),
     ]
     assert slots["table_top"] == [(f"hole_{k}", (k,), False) for k in range(4)]
-    assert slots["upper_leg"] == [("hole_0", (0,), False), ("hole_1", (1,), False)]
-    assert slots["lower_leg"] == [("hole", (0,), False)]
-    assert symbols["upper_leg"].type_name == "UpperLeg"
+    assert slots["upper_leg"] == [("hole", (1,), False)]
+    assert slots["lower_leg"] == []
+    assert symbols["lower_top"].ends == (0, 1, 2, 3)
 
 
-def test_prelude_can_come_from_the_standard_library() -> None:
-    assembly = assemble(LACK)
-    own = build_blueprint(assembly)
-    imported = build_blueprint(assembly, import_assembly=True)
-    assert [t.name for t in own.types][:2] == ["Robot", "AttachmentSpot"]
-    assert imported.imports == ("assembly",) and [t.name for t in imported.types] == [
-        "TableTop",
-        "Leg",
+def test_a_part_on_several_joins_gets_its_own_actions() -> None:
+    blueprint = build_blueprint(assemble(STOOL))
+    names = [action.name for action in blueprint.actions]
+    assert names == [
+        "pick_up_lower_top",
+        "hand_off_lower_top",
+        "place_lower_top_on_upper_leg",
+        "screw_lower_top",
+        "flip_table",
     ]
-    assert imported.actions == own.actions
-    assert generate_abpl(assembly, import_assembly=True).splitlines()[2] == "import assembly;"
+    place = blueprint.action("place_lower_top_on_upper_leg")
+    assert [(p.name, p.type, p.count) for p in place.params] == [
+        ("robot", "AssemblyRobot", None),
+        ("lower_top", "LowerTop", None),
+        ("upper_leg", "UpperLeg", 4),
+    ]
+    flip = [c.text() for c in blueprint.action("flip_table").pre]
+    assert "upper_leg[0].end.attached_to == table_top.hole_0;" in flip
+    assert "lower_leg[3].end.attached_to == lower_top.lower_leg_hole[3];" in flip
+    assert "lower_top.fastened;" in flip and "table_top.upside_down;" in flip
+
+
+def test_robots_are_a_parameter() -> None:
+    robots = (
+        RobotDecl("deliverer", "DeliveryRobot"),
+        RobotDecl("assembler", "AssemblyRobot"),
+        RobotDecl("assembler_2", "AssemblyRobot"),
+    )
+    lines = generate_abpl(assemble(LACK), robots=robots).splitlines()
+    assert lines.index("object assembler(AssemblyRobot){}") + 1 == lines.index(
+        "object assembler_2(AssemblyRobot){}"
+    )
+    with pytest.raises(ValueError, match="also a part of the kit"):
+        build_blueprint(assemble(LACK), robots=(*robots, RobotDecl("leg", "DeliveryRobot")))
+    with pytest.raises(ValueError, match="need a DeliveryRobot"):
+        build_blueprint(assemble(LACK), robots=robots[1:])
 
 
 @pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)
@@ -134,58 +150,92 @@ def test_blueprint_is_deterministic(kit: Path) -> None:
     assert generate_abpl(assemble(kit)) == generate_abpl(assemble(kit))
 
 
-def abpl(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "abpl", *args], capture_output=True, text=True, cwd=ROOT, timeout=120
-    )
-
-
-@pytest.mark.skipif(not HAS_ABPL, reason="the abpl package is not available")
 @pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)
-def test_blueprint_passes_abpl_check(tmp_path: Path, kit: Path) -> None:
-    blueprint = tmp_path / "blueprint.abpl"
+def test_blueprint_checks_formats_and_replays_its_witness(kit: Path) -> None:
     assembly = assemble(kit)
-    blueprint.write_text(generate_abpl(assembly))
-    args = ["check", str(blueprint)]
-    if HAS_RECIPES:  # the witness recipe must replay to the goal
-        recipe = tmp_path / "witness.abpl"
-        recipe.write_text(witness_recipe(assembly))
-        args += ["--recipe", str(recipe)]
-    result = abpl(*args)
-    assert result.returncode == 0, result.stderr
-    assert abpl("fmt", "--check", str(blueprint)).returncode == 0
+    text = generate_abpl(assembly)
+    assert text.splitlines()[2] == "import assembly;"
+    result = checked(text)
+    assert result.ok, result.diagnostics
+    # Only the library may warn: its `screw` is useless to a kit without Inserts.
+    for diagnostic in result.diagnostics:
+        assert diagnostic.code == "W0002" and diagnostic.span.file.endswith("assembly.abpl")
+    sink = DiagnosticSink()
+    tree = parse_program(SourceFile("blueprint.abpl", text), sink)
+    assert tree is not None and format_program(tree, text) == text
+    assert check_recipe(result.model, witness_recipe(assembly), "witness", sink), [
+        d.message for d in sink.diagnostics
+    ]
 
 
-@pytest.mark.skipif(not HAS_RECIPES, reason="abpl cannot replay recipes yet")
-def test_a_wrong_recipe_is_refused(tmp_path: Path) -> None:
-    """Guard for the test above: the replay does check preconditions and the goal."""
-    blueprint = tmp_path / "blueprint.abpl"
+def test_a_wrong_recipe_is_refused() -> None:
+    """Guard for the test above: the replay does check the goal (the flip is left out)."""
     assembly = assemble(LACK)
-    blueprint.write_text(generate_abpl(assembly))
-    recipe = tmp_path / "witness.abpl"
-    recipe.write_text("".join(line + "\n" for line in witness_recipe(assembly).splitlines()[:-1]))
-    result = abpl("check", str(blueprint), "--recipe", str(recipe))
-    assert result.returncode == 1 and "without reaching the goals" in result.stderr
+    result = checked(generate_abpl(assembly))
+    recipe = "".join(line + "\n" for line in witness_recipe(assembly).splitlines()[:-1])
+    sink = DiagnosticSink()
+    assert not check_recipe(result.model, recipe, "witness", sink)
+    assert any("without reaching the goals" in d.message for d in sink.diagnostics)
 
 
-@pytest.mark.skipif(not HAS_SOLVE, reason="abpl cannot solve yet")
-@pytest.mark.parametrize(
-    ("kit", "length", "last"),
-    [(LACK, 9, "flip_table_top"), (EXAMPLES / "stool" / "stool.yaml", 19, "flip_table_top")],
-    ids=["lack", "stool"],
-)
-def test_blueprint_solves(tmp_path: Path, kit: Path, length: int, last: str) -> None:
-    import json
-
-    blueprint = tmp_path / "blueprint.abpl"
-    blueprint.write_text(generate_abpl(assemble(kit)))
-    result = abpl("solve", str(blueprint), "--json", "--timeout", "60")
-    if result.returncode != 0 and "invalid choice: 'solve'" in result.stderr:
-        pytest.skip("abpl has no solve command yet")
+def test_abpl_check_accepts_the_lack_blueprint(tmp_path: Path) -> None:
+    """The command line, as a user runs it, with the witness recipe."""
+    assembly = assemble(LACK)
+    (tmp_path / "blueprint.abpl").write_text(generate_abpl(assembly))
+    (tmp_path / "witness.abpl").write_text(witness_recipe(assembly))
+    result = subprocess.run(
+        [sys.executable, "-m", "abpl", "check", "blueprint.abpl", "--recipe", "witness.abpl"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        timeout=120,
+    )
     assert result.returncode == 0, result.stderr
-    answer = json.loads(result.stdout)
-    # Each part picked up and attached once, then the flip: the shortest plan. (The Lack's is
-    # Listing 3's 9 steps; a satisficing planner may take detours on bigger kits.)
-    assert answer["status"] == "solved" and answer["plan_length"] >= length
-    assert kit != LACK or answer["plan_length"] == length
-    assert answer["steps"][-1]["action"] == last
+
+
+def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
+    solution = solve_text(generate_abpl(assemble(LACK)), "blueprint.abpl", ROOT, optimal=True)
+    assert solution.status == "solved-optimally" and solution.replayed
+    actions = [step.action for step in solution.steps]
+    assert len(actions) == 19 and actions[-1] == "flip_table"
+    assert sorted(set(actions)) == sorted([*STDLIB_ACTIONS, "flip_table"])
+
+
+# Satisficing: a plan is validated (replayed) but may take detours, so only a lower bound on
+# its length: each moved part fetched, handed over, placed and screwed, the tool taken and
+# docked, the flip. (The stool's optimal 39 steps take seconds to prove; these take <1 s.)
+@pytest.mark.parametrize(
+    ("kit", "moved", "last"),
+    [
+        (EXAMPLES / "three_leg_stool" / "three_leg_stool.yaml", 3, "flip_seat"),
+        (STOOL, 9, "flip_table"),
+        (EXAMPLES / "bench" / "bench.yaml", 3, "flip_seat"),
+        (EXAMPLES / "bookshelf" / "bookshelf.yaml", 4, "flip_side_panel"),
+        (EXAMPLES / "cube_shelf" / "cube_shelf.yaml", 3, "flip_side"),
+    ],
+    ids=lambda v: v.stem if isinstance(v, Path) else str(v),
+)
+def test_blueprint_solves(kit: Path, moved: int, last: str) -> None:
+    solution = solve_text(generate_abpl(assemble(kit)), "blueprint.abpl", ROOT, timeout=60)
+    assert solution.status in ("solved", "solved-optimally") and solution.replayed
+    assert len(solution.steps) >= 4 * moved + 3
+    assert solution.steps[-1].action == last
+
+
+@pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)
+def test_poses_name_the_blueprint_objects_and_spots(kit: Path) -> None:
+    """poses.json's parts are ABPL objects; each join end names its ABPL spot, a Hole on the
+    part placed earlier and the Insert's end (or a Hole) on the part it placed."""
+    assembly = assemble(kit)
+    model = checked(generate_abpl(assembly)).model
+    types = {inst.path: inst.type for inst in model.all_instances()}
+    poses = poses_document(assembly)
+    assert set(poses["parts"]) <= set(types)
+    spots = []
+    for join in poses["joins"]:
+        a, b = join["a"], join["b"]
+        assert types[a["spot"]].name == "Hole" and a["spot"].startswith(f"{a['part']}.")
+        assert types[b["spot"]].name in ("Hole", "Screw") and b["spot"].startswith(f"{b['part']}.")
+        spots += [a["spot"], b["spot"]]
+    assert len(spots) == len(set(spots))

@@ -42,15 +42,40 @@ def test_writes_poses_blueprint_and_picture(
     assert leg.shape == (4, 4) and leg[2, 0] == 1.0  # the leg's axis stands on the top
     assert poses["score"] == 4.0 and poses["frame"] == "table_top"
     assert poses["joins"][0] == {
-        "a": {"part": "table_top", "hole": 0, "end": "entry"},
-        "b": {"part": "leg[0]", "hole": 0, "end": "entry"},
+        "a": {"part": "table_top", "hole": 0, "end": "entry", "spot": "table_top.hole[0]"},
+        "b": {"part": "leg[0]", "hole": 0, "end": "entry", "spot": "leg[0].end"},
         "error": 0.0,
         "fastener": "double_screw",
     }
-    assert (out / "blueprint.abpl").read_text().startswith("// Blueprint of lack.yaml")
+    assert [join["a"]["spot"] for join in poses["joins"]] == [
+        f"table_top.hole[{k}]" for k in range(4)
+    ]
+    blueprint = (out / "blueprint.abpl").read_text()
+    assert blueprint.startswith("// Blueprint of lack.yaml")
+    assert "object deliverer(DeliveryRobot){}\nobject assembler(AssemblyRobot){}\n" in blueprint
     image = iio.imread(out / "blueprint.png")
     assert image.shape == (600, 800, 3)
     assert (image < 200).any() and (image == 255).any()  # parts drawn on a white background
+
+
+def test_robots_option(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "out"
+    argv = [str(LACK), "-o", str(out), "--robots", "deliverer,assembler,helper:AssemblyRobot"]
+    assert cli_main(argv) == 0
+    assert "object helper(AssemblyRobot){}" in (out / "blueprint.abpl").read_text()
+    capsys.readouterr()
+    assert cli_main([str(LACK), "-o", str(out), "--robots", "assembler,wheely"]) == 2
+    assert "wheely:DeliveryRobot" in capsys.readouterr().err
+    assert cli_main([str(LACK), "-o", str(out), "--robots", "assembler,a:AssemblyRobot"]) == 2
+    assert "need a DeliveryRobot" in capsys.readouterr().err
+    assert (
+        cli_main([str(LACK), "-o", str(tmp_path / "x"), "--robots", "leg:DeliveryRobot,assembler"])
+        == 2
+    )
+    assert capsys.readouterr().err == (
+        "error: --robots: robot name 'leg' is also a part of the kit; choose another name\n"
+    )
+    assert not (tmp_path / "x").exists()
 
 
 def test_outputs_are_byte_for_byte_deterministic(tmp_path: Path) -> None:

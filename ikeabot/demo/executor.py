@@ -1,0 +1,146 @@
+"""Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
+
+The standard library's actions map to skills: pick_up -> PickUp then carry to the hand-off
+station, hand_off -> HandOff, place -> Place, take_tool -> TakeTool, screw -> ScrewIn,
+dock_tool -> DockTool, and the blueprint's flip action -> Flip. `observe` reads the
+world back as fluents (who holds what, which screw is in which hole and seated, whether the
+top is upside down), so the dispatcher checks every step against the world.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikeabot.demo.blueprint import DemoError
+from ikeabot.demo.cell import Cell
+from ikeabot.dispatch import Outcome, StepRun
+from ikeabot.dispatch.effects import Fluent
+from ikeabot.sim.skills import (Chain, DockTool, HandOff, Navigate, PickUp, Place, ScrewIn, Skill,
+                                SkillResult, SkillStatus, TakeTool)
+from ikeabot.sim.skills.flip import Flip, lack_flip_turns
+from ikeabot.sim.skills.screw import ThreadState
+
+KNOWN = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool")
+
+
+@dataclass
+class _Active:
+    run: StepRun
+    skill: Skill
+
+
+class SimExecutor:
+    """Starts a skill per step; `tick` drives every running skill for one control period."""
+
+    def __init__(self, cell: Cell, flip_action: str | None) -> None:
+        self.cell = cell
+        self.world = cell.world
+        self.flip_action = flip_action
+        self.active: dict[int, _Active] = {}
+        self.results: list[tuple[StepRun, SkillResult]] = []
+        self._next = 0
+
+    def skill_for(self, run: StepRun) -> Skill:
+        c, a = self.cell, run.args
+        r = c.robots
+        if run.action == "pick_up":
+            robot = r[a["robot"]]
+            return Chain("pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]),
+                                     Navigate(robot, c.station)])
+        if run.action == "hand_off":
+            return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
+        if run.action == "place":
+            spot = a["hole"]
+            return Place(r[a["robot"]], a["part"], c.root, c.target_in_root(spot),
+                         c.approach(spot), c.bars[a["part"]])
+        if run.action == "take_tool":
+            return TakeTool(r[a["robot"]])
+        if run.action == "screw":
+            spot = self._spot_of(a["part"])
+            return ScrewIn(r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot))
+        if run.action == self.flip_action:
+            robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
+            return Flip((robots[0], robots[1]), c.root,
+                        lack_flip_turns(c.root, c.near_hinge(), top_size=c.top_size[0],
+                                        top_thick=c.top_size[2]))
+        raise DemoError(f"no skill executes `{run.action}`", 70)
+
+    def _spot_of(self, part: str) -> str:
+        th = self.world.threads.get(part)
+        if isinstance(th, ThreadState):
+            for spot, p in self.cell.blueprint.spots.items():
+                if np.allclose(self.cell.target_in_root(spot), th.target_in_base):
+                    return spot
+        raise DemoError(f"`{part}` is in no hole", 70)
+
+    # ---- the Executor protocol ----
+    def start(self, run: StepRun, now: float) -> int:
+        h = self._next
+        self._next += 1
+        skill = self.skill_for(run)
+        skill.start(self.world)
+        self.active[h] = _Active(run, skill)
+        return h
+
+    def tick(self) -> None:
+        for act in self.active.values():
+            act.skill.tick(self.world)
+
+    def poll(self, handle: object, now: float) -> Outcome | None:
+        act = self.active[handle]  # type: ignore[index]
+        if act.skill.status is SkillStatus.RUNNING:
+            return None
+        del self.active[handle]  # type: ignore[arg-type]
+        res = act.skill.result
+        assert res is not None
+        self.results.append((act.run, res))
+        return Outcome(res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes))
+
+    def running(self) -> list[tuple[StepRun, str]]:
+        return [(a.run, a.skill.state) for a in self.active.values()]
+
+
+def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
+    """What the simulated world shows for these fluents (those it can see)."""
+    w = cell.world
+    out: dict[Fluent, object] = {}
+    holders = {rb.holding: name for name, rb in cell.robots.items() if rb.holding}
+    for path, prop in fluents:
+        value: object = _UNSEEN
+        owner = path.split(".")[0]
+        if prop == "holding" and path.endswith(".arm") and owner in cell.robots:
+            rb = cell.robots[owner]
+            value = None if rb.holding is None else (
+                f"{owner}.torq" if rb.tool_held else rb.holding)
+        elif prop == "tool_docked" and path in cell.robots:
+            value = not cell.robots[path].tool_held
+        elif prop == "held" and path in w.parts:
+            value = path in holders
+        elif prop == "attached_to" and path.endswith(".end") and path[:-4] in w.parts:
+            th = w.threads.get(path[:-4])
+            value = None if th is None else _hole_of(cell, th)
+        elif prop == "attached_to" and path in cell.blueprint.spots:
+            part = next((p for p, th in w.threads.items()
+                         if isinstance(th, ThreadState) and _hole_of(cell, th) == path), None)
+            value = None if part is None else f"{part}.end"
+        elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
+            th = w.threads.get(path[:-4])
+            value = bool(isinstance(th, ThreadState) and th.seated)
+        elif prop == "upside_down" and path == cell.root:
+            value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
+        if value is not _UNSEEN:
+            out[(path, prop)] = value
+    return out
+
+
+def _hole_of(cell: Cell, th: ThreadState) -> str | None:
+    for spot in cell.blueprint.spots:
+        if np.allclose(cell.target_in_root(spot), th.target_in_base):
+            return spot
+    return None
+
+
+_UNSEEN = object()

@@ -1,0 +1,269 @@
+"""`ikeabot demo lack`: kit -> preplanner -> blueprint.abpl -> abpl solve -> dispatcher -> sim.
+
+Every phase takes the previous one's output: the preplanner writes the blueprint, the ABPL
+compiler solves it into a recipe, the dispatcher derives the partial order and runs one
+agent per robot, and their steps run as skills in the pybullet world. The run ends with
+report.json, trace.csv, gantt.png and assembly.gif in the output directory.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ikeabot.demo.blueprint import Blueprint, DemoError, load_or_make_blueprint
+from ikeabot.demo.cell import Cell, build_cell
+from ikeabot.demo.executor import KNOWN, SimExecutor
+from ikeabot.sim.geometry import angle_between, inv
+
+PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
+DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
+POSITION_TOL, ROTATION_TOL_DEG = 0.005, 3.0
+
+
+@dataclass
+class DemoOptions:
+    kit: Path
+    out: Path
+    seed: int = 0
+    gui: bool = False
+    robots: Sequence[str] = DEFAULT_ROBOTS
+    max_time: float = 900.0
+    frame_period: float = 1.0  # simulated seconds between GIF frames
+    gif_fps: float = 12.0
+    progress: bool = True
+
+
+@dataclass
+class DemoResult:
+    success: bool
+    report: dict
+    out: Path
+    messages: list[str] = field(default_factory=list)
+
+
+def solve_blueprint(bp: Blueprint):
+    """The ABPL phase: check, lower, plan, lift and replay the blueprint."""
+    from abpl.pipeline import solve_file
+
+    sol = solve_file(bp.abpl_path)
+    if sol.status == "errors":
+        diags = sol.sink.sorted() if sol.sink is not None else []
+        first = diags[0].message if diags else "errors"
+        raise DemoError(f"{bp.abpl_path}: the blueprint does not compile: {first}")
+    if sol.status not in ("solved", "solved-optimally"):
+        raise DemoError(f"{bp.abpl_path}: no recipe ({sol.status}) {sol.detail}".strip(), 3)
+    return sol
+
+
+def flip_action_of(model) -> str | None:
+    """The blueprint's own team action (the one the standard library does not define)."""
+    team = [a.name for a in model.actions.values() if a.name not in KNOWN
+            and any(p.count is not None for p in a.params)]
+    return team[0] if len(team) == 1 else None
+
+
+def pose_errors(cell: Cell) -> dict[str, dict]:
+    """Every part against its blueprint pose, in the top's frame (the part placed at a spot
+    is compared with the pose the blueprint gives that spot)."""
+    from ikeabot.sim.skills.screw import ThreadState
+
+    w = cell.world
+    T_top = w.part_pose(cell.root)
+    out = {cell.root: {"position_m": 0.0, "rotation_deg": 0.0, "spot": None}}
+    for spot, planned in sorted(cell.blueprint.spots.items()):
+        target = cell.target_in_root(spot)
+        part = next((p for p, th in w.threads.items() if isinstance(th, ThreadState)
+                     and np.allclose(th.target_in_base, target)), planned)
+        T = inv(T_top) @ w.part_pose(part)
+        out[part] = {"position_m": float(np.linalg.norm(T[:3, 3] - target[:3, 3])),
+                     "rotation_deg": math.degrees(angle_between(T[:3, :3], target[:3, :3])),
+                     "spot": spot}
+    return out
+
+
+def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResult:
+    from abpl.lift.recipe import recipe_text
+
+    from ikeabot.dispatch import Crew, DispatchPlan, makespan_bound, message_json
+    from ikeabot.kit import load_kit
+    from ikeabot.sim.world import Camera, World
+
+    t_wall = time.perf_counter()
+    out = opts.out
+    out.mkdir(parents=True, exist_ok=True)
+    wall: dict[str, float] = {}
+
+    t = time.perf_counter()
+    bp = load_or_make_blueprint(opts.kit, out / "blueprint", opts.robots)
+    kit = load_kit(opts.kit)
+    wall["preplan_s"] = time.perf_counter() - t
+    log(f"preplanner: {len(bp.parts)} parts, {len(bp.spots)} joins -> {bp.abpl_path}")
+
+    t = time.perf_counter()
+    sol = solve_blueprint(bp)
+    model = sol.lowered.model
+    (out / "recipe.abpl").write_text(recipe_text(sol.steps), encoding="utf-8")
+    wall["solve_s"] = time.perf_counter() - t
+    log(f"abpl solve: {len(sol.steps)} steps ({sol.planner}, {sol.time_s:.2f} s)")
+
+    flip = flip_action_of(model)
+    unknown = sorted({s.action for s in sol.steps} - set(KNOWN) - {flip})
+    if unknown:
+        raise DemoError(f"the recipe uses actions no skill executes: {', '.join(unknown)}")
+    plan = DispatchPlan.build(model, sol.steps)
+    log(f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
+        f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}")
+
+    cam = Camera(target=(0.55, -0.85, 0.15), distance=3.6, yaw=30.0, pitch=-42.0)
+    world = World(gui=opts.gui, frame_period=None if opts.frame_period <= 0 else
+                  opts.frame_period, camera=cam)
+    try:
+        cell = build_cell(world, bp, kit, {r: i.type.name for r, i in plan.robots.items()},
+                          opts.seed)
+        world.step(10)  # let the parts settle on the floor and the platform
+        ex = SimExecutor(cell, flip)
+        crew = Crew(plan, ex)
+        t = time.perf_counter()
+        sim_t0 = world.time
+        _loop(world, crew, ex, opts, len(plan.steps))
+        wall["simulate_s"] = time.perf_counter() - t
+        board = crew.observer
+        makespan = max((e.end for e in board.events), default=world.time) - sim_t0
+        world.step(int(round(1.0 / world.dt)))  # one second to settle before measuring
+        errors = pose_errors(cell)
+        upright = bool(world.part_pose(cell.root)[2, 2] < -0.99)
+        ok_steps = {e.index: e for e in board.events if e.ok}
+        durations = [ok_steps[j].end - ok_steps[j].start if j in ok_steps else 0.0
+                     for j in range(len(plan.steps))]
+        bound = makespan_bound(plan, durations)
+        within = all(v["position_m"] <= POSITION_TOL and v["rotation_deg"] <= ROTATION_TOL_DEG
+                     for v in errors.values())
+        success = bool(board.finished and board.goals_hold() and upright and within)
+        t = time.perf_counter()
+        from ikeabot.demo.outputs import write_gantt, write_gif, write_trace
+
+        n_trace = write_trace(out / "trace.csv", world.trace)
+        write_gantt(out / "gantt.png", board.events, list(plan.robots),
+                    {r: i.role for r, i in plan.robots.items()}, makespan, bound.value,
+                    flip or "")
+        n_frames = write_gif(out / "assembly.gif", world.frames, opts.gif_fps)
+        (out / "messages.jsonl").write_text(
+            "".join(json.dumps(message_json(m)) + "\n" for m in crew.bus.log), encoding="utf-8")
+        wall["outputs_s"] = time.perf_counter() - t
+        results = {run.index: res for run, res in ex.results if res.ok}
+        report = {
+            "success": success,
+            "makespan_s": round(makespan, 3),
+            "lower_bound_s": round(bound.value, 3),
+            "ratio": round(makespan / bound.value, 4) if bound.value else None,
+            "bound": bound.as_json(),
+            "upright": upright,
+            "goals_hold": board.goals_hold(),
+            "aborted": board.aborted,
+            "seed": opts.seed,
+            "kit": str(opts.kit),
+            "robots": {r: i.role for r, i in plan.robots.items()},
+            "steps": [
+                {"step": e.index + 1, "action": e.action, "text": e.text,
+                 "robots": list(e.robots), "start": round(e.start - sim_t0, 3),
+                 "end": round(e.end - sim_t0, 3), "duration": round(e.end - e.start, 3),
+                 "ok": e.ok, "attempt": e.attempt, "message": e.message,
+                 "phases": {p.name: round(p.duration, 2) for p in results[e.index].phases}
+                 if e.ok and e.index in results else {}}
+                for e in board.events],
+            "final_pose_error": {p: {k: (round(v, 6) if isinstance(v, float) else v)
+                                     for k, v in d.items()} for p, d in errors.items()},
+            "tolerance": {"position_m": POSITION_TOL, "rotation_deg": ROTATION_TOL_DEG},
+            "durations_by_action": _by_action(board.events, flip),
+            "partial_order": plan.order.reduced().as_json(),
+            "episodes": [{"robot": e.robot, "steps": [j + 1 for j in e.steps], "group": e.group}
+                         for e in plan.episodes],
+            "recipe": [s.text() for s in sol.steps],
+            "trace": {"file": "trace.csv", "samples": n_trace, "hz": world.trace_hz},
+            "gif": {"file": "assembly.gif", "frames": n_frames},
+            "sim_time_s": round(world.time, 3),
+            "wall_s": {k: round(v, 2) for k, v in
+                       {**wall, "total_s": time.perf_counter() - t_wall}.items()},
+            "mismatches": board.mismatches,
+        }
+        (out / "report.json").write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+        return DemoResult(success, report, out)
+    finally:
+        world.close()
+
+
+def _by_action(events, flip: str | None) -> dict:
+    groups: dict[str, list[float]] = {}
+    for e in events:
+        if e.ok:
+            groups.setdefault(e.action, []).append(e.end - e.start)
+    out = {}
+    for a, d in sorted(groups.items()):
+        paper = PAPER_SECONDS.get("flip" if a == flip else a)
+        out[a] = {"n": len(d), "mean_s": round(sum(d) / len(d), 2), "min_s": round(min(d), 2),
+                  "max_s": round(max(d), 2), "paper_s": paper}
+    return out
+
+
+def _loop(world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int) -> None:
+    """Tick the agents, drive the skills, step the world, until done, aborted or out of time."""
+    t_end = world.time + opts.max_time
+    progress = _Progress(n_steps, opts.progress)
+    try:
+        while not crew.over and world.time < t_end:
+            crew.tick(world.time)
+            if crew.over:
+                break
+            ex.tick()
+            world.step()
+            if not ex.active and crew.check_stuck(world.time):
+                break
+            progress.update(world.time, crew, ex)
+        if not crew.over:
+            from ikeabot.dispatch import Abort
+
+            crew.bus.publish(Abort("demo", world.time, f"out of time ({opts.max_time:.0f} s)"))
+            crew.tick(world.time)
+    finally:
+        progress.close(crew)
+
+
+class _Progress:
+    """A rich progress bar over recipe steps (simulated time and running steps beside it)."""
+
+    def __init__(self, total: int, enabled: bool) -> None:
+        self.bar = None
+        self.last = 0.0
+        if not enabled:
+            return
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+        self.bar = Progress(TextColumn("[bold]assembling"), BarColumn(), MofNCompleteColumn(),
+                            TextColumn("{task.description}"), console=Console(stderr=True),
+                            transient=False)
+        self.task = self.bar.add_task("", total=total)
+        self.bar.start()
+
+    def update(self, now: float, crew, ex: SimExecutor) -> None:
+        if self.bar is None or time.perf_counter() - self.last < 0.25:
+            return
+        self.last = time.perf_counter()
+        done = sum(1 for s in crew.observer.status if s == "done")
+        running = ", ".join(f"{r.action}({'+'.join(r.robots)})" for r, _ in ex.running())
+        self.bar.update(self.task, completed=done,
+                        description=f"sim {now:6.1f} s  {running}")
+
+    def close(self, crew) -> None:
+        if self.bar is None:
+            return
+        done = sum(1 for s in crew.observer.status if s == "done")
+        self.bar.update(self.task, completed=done)
+        self.bar.stop()

@@ -1,0 +1,71 @@
+"""A lower bound on the makespan from step durations, the partial order and the crew.
+
+- Critical path: the longest duration-weighted chain of the dispatch order.
+- Robot work: a class C of robots (those of one type, and the whole crew) must fill every
+  slot that only C's robots can fill, and of a step's k slots at least k - (eligible robots
+  outside C) (a two-robot flip in a crew of two needs both). None of that work starts before the earliest start
+  ES_C of those steps or ends after makespan - T_C (T_C: the shortest tail after them),
+  so makespan >= ES_C + W_C / |C| + T_C; this holds for every subset of that work too, and
+  the subsets {ES >= h, tail >= t} are tried.
+The bound is the largest of these; `parts` says which one it was.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ikeabot.dispatch.plan import DispatchPlan
+
+
+@dataclass(frozen=True)
+class Bound:
+    value: float
+    critical_path: float
+    chain: tuple[int, ...]
+    parts: dict[str, float]  # "critical_path" and "work:<class>" -> bound
+
+    def as_json(self) -> dict:
+        return {"lower_bound_s": round(self.value, 3),
+                "critical_path_s": round(self.critical_path, 3),
+                "critical_chain": [j + 1 for j in self.chain],
+                "parts": {k: round(v, 3) for k, v in self.parts.items()}}
+
+
+def eligible(plan: DispatchPlan, j: int, planned: str) -> frozenset[str]:
+    ep = plan.episode_of(j, planned)
+    return frozenset(r for r in plan.robots if plan.type_fits(ep, r))
+
+
+def forced_slots(plan: DispatchPlan, j: int, members: frozenset[str]) -> int:
+    """How many of step j's slots robots of `members` must fill, whoever fills the rest."""
+    only = sum(1 for sl in plan.slots[j] if eligible(plan, j, sl.robot) <= members)
+    outside = set().union(*(eligible(plan, j, sl.robot) for sl in plan.slots[j])) - members
+    return max(only, len(plan.slots[j]) - len(outside))
+
+
+def makespan_bound(plan: DispatchPlan, durations: Sequence[float]) -> Bound:
+    order = plan.order
+    cp, chain = order.critical_path(durations)
+    es = order.earliest_starts(durations)
+    tail = order.tails(durations)
+    classes: dict[str, frozenset[str]] = {}
+    for r, info in plan.robots.items():
+        classes.setdefault(info.type.name, frozenset())
+        classes[info.type.name] |= {r}
+    classes["crew"] = frozenset(plan.robots)
+    parts = {"critical_path": cp}
+    for name, members in classes.items():
+        work = {j: forced_slots(plan, j, members) * durations[j] for j in range(len(plan.steps))}
+        work = {j: w for j, w in work.items() if w > 0}
+        best = 0.0
+        # Every subset {ES >= h, tail >= t} of the class's work fits between h and
+        # makespan - t; the best such window is the bound (one-machine relaxation).
+        for h in {es[j] for j in work}:
+            for t in {tail[j] for j in work}:
+                w = sum(v for j, v in work.items() if es[j] >= h - 1e-9 and tail[j] >= t - 1e-9)
+                if w > 0:
+                    best = max(best, h + w / len(members) + t)
+        if best > 0:
+            parts[f"work:{name}"] = best
+    return Bound(max(parts.values()), cp, tuple(chain), parts)

@@ -1,0 +1,13 @@
+(define (problem abpl_problem-problem)
+ (:domain abpl_problem-domain)
+ (:objects
+ )
+ (:init
+              (locked door_1)
+              (not_open door_1)
+ )
+ (:goal (and 
+           (open door_1)
+        )
+ )
+)
