@@ -56,9 +56,10 @@ def solve_checked(checked: CheckResult, *, planner: str | None = None, optimal: 
     try:
         result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
     except PlannerUnavailable as err:
-        if options.positive or not err.features & {"negative_conditions", "equalities"}:
+        if options.positive or not err.features & {"negative_conditions", "equalities",
+                                                   "actions_cost"}:
             raise
-        # a positive-STRIPS planner (pyperplan): compile the negations away and retry
+        # a positive-STRIPS planner (pyperplan): compile negations and costs away and retry
         lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
         result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
     sol = Solution(result.status, [], result.planner, result.time_s, result.expanded_states,

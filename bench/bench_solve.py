@@ -67,14 +67,20 @@ def lack_scaling(sizes: list[int]) -> None:
 
 
 def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, int | None]:
+    """The bundled Fast Downward driver, in a scratch folder of its own (it writes
+    output.sas and the plan file there, and deletes an existing plan file first)."""
+    import tempfile
+
     import up_fast_downward
 
     driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
-    start = time.perf_counter()
-    out = subprocess.run([sys.executable, str(driver), "--plan-file", "/dev/null", str(domain),
-                          str(problem), "--search", search], capture_output=True, text=True,
-                         cwd="/tmp")
-    elapsed = time.perf_counter() - start
+    with tempfile.TemporaryDirectory(prefix="abpl-bench-") as scratch:
+        start = time.perf_counter()
+        out = subprocess.run([sys.executable, str(driver), "--plan-file",
+                              str(Path(scratch) / "plan"), str(domain.resolve()),
+                              str(problem.resolve()), "--search", search],
+                             capture_output=True, text=True, cwd=scratch)
+        elapsed = time.perf_counter() - start
     expanded = re.findall(r"Expanded (\d+) state", out.stdout)
     length = re.findall(r"Plan length: (\d+) step", out.stdout)
     return elapsed, int(expanded[-1]) if expanded else None, int(length[-1]) if length else None

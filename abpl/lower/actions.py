@@ -10,7 +10,7 @@ conditional effect for every candidate value.
 
 from __future__ import annotations
 
-from abpl.lower.ir import Atom, Lit, Schema
+from abpl.lower.ir import Atom, Lit, Schema, consistent
 from abpl.lower.literals import LiteralLowering, TooComplex
 from abpl.lower.nnf import nnf_all
 from abpl.lower.scope import Scope
@@ -45,6 +45,8 @@ class ActionLowering:
         out: list[Schema] = []
         for pre in variants:
             for full_pre, add, delete, extra in self._effects(pre, list(self.action.post)):
+                if not consistent(full_pre):
+                    continue  # a variant that can never apply
                 args = [a for e in add + delete for a in e.args] + extra
                 params, static = self.scope.closure(full_pre, args, self.group_params)
                 out.append(Schema(

@@ -4,7 +4,7 @@ become one bookkeeping action `reach_goal` (cost 0) that must come last."""
 
 from __future__ import annotations
 
-from abpl.lower.ir import Atom, Lit, Schema, is_var
+from abpl.lower.ir import Atom, Lit, Schema, consistent, is_var
 from abpl.lower.literals import TRUE, LiteralLowering, product
 from abpl.lower.nnf import nnf_all
 from abpl.lower.rewrite import canonical_members, sub_cond
@@ -39,6 +39,7 @@ def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
                 group_params.append([scope.symbols[f"{goal.name}.{v.name}"] for v in p.vars()
                                      if f"{goal.name}.{v.name}" in scope.symbols])
         alts = product(alts, LiteralLowering(vocab, scope).tree(nnf_all(conds)))
+    alts = [alt for alt in alts if consistent(alt)]
     if not alts:
         return None, [], scope
     closed = [scope.closure(alt, [], group_params) for alt in alts]

@@ -46,6 +46,17 @@ def is_var(arg: str) -> bool:
     return arg.startswith("?")
 
 
+def consistent(lits: list[Lit]) -> bool:
+    """False when the conjunction holds a literal and its negation (it can never hold).
+
+    Such variants arise from splitting on an old value (`x.p != None` ... `x.p = v` gives a
+    variant that needs `x.p == None`); they must not reach the writer, which drops actions
+    whose precondition simplifies to false and then cannot name them.
+    """
+    seen = set(lits)
+    return not any(lit.negate() in seen for lit in lits)
+
+
 @dataclass
 class Schema:
     """One lowered action (an ABPL action may lower to several variants)."""

@@ -21,7 +21,7 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
 
     up = to_up(lowered.task, optimal_metric=optimal)
     writer = PDDLWriter(up.problem)
-    domain = _sorted_constants(writer.get_domain())
+    domain = _explicit_preconditions(_sorted_constants(writer.get_domain()))
     problem = writer.get_problem()
     names = {}
     for name, obj in up.objects.items():
@@ -57,4 +57,18 @@ def _sorted_constants(domain: str) -> str:
             indent = line[: len(line) - len(line.lstrip())]
             line = f"{indent}{' '.join(sorted(names.split()))} - {typ}"
         out.append(line)
+    return "\n".join(out)
+
+
+def _explicit_preconditions(domain: str) -> str:
+    """PDDLWriter leaves out an empty precondition; the `pddl` parser and pyperplan require
+    the field, so write `:precondition (and )`."""
+    lines = domain.split("\n")
+    out = []
+    for i, line in enumerate(lines):
+        out.append(line)
+        following = lines[i + 1].strip() if i + 1 < len(lines) else ""
+        if line.strip().startswith(":parameters") and not following.startswith(":precondition"):
+            indent = line[: len(line) - len(line.lstrip())]
+            out.append(f"{indent}:precondition (and )")
     return "\n".join(out)

@@ -2,7 +2,9 @@
 (pyperplan, many classical planners): `abpl compile --strips`.
 
 A negated fluent `(not (p x))` becomes `(not_p x)`, kept true exactly when `p` is false; a
-negated equality `(not (= a b))` becomes the static `(different a b)`.
+negated equality `(not (= a b))` becomes the static `(different a b)`, and an equality
+`(= a b)` (`r == target`, `a == b || ...`) the static `(same a b)`: STRIPS readers such as
+pyperplan know no `=` either.
 
 Plain STRIPS has no action costs either (pyperplan rejects `:functions`), so the zero-cost
 bookkeeping steps (the final goal check, the leading parts of a split action) cost 1 here
@@ -20,8 +22,9 @@ from abpl.lower.ir import Atom, Lit, Schema
 def make_positive(lowered) -> None:
     task, vocab = lowered.task, lowered.vocab
     complements: dict[str, str] = {}
-    different = None
+    different = same = None  # static (in)equality, for `(not (= a b))` and `(= a b)`
     pairs: set[tuple[str, str]] = set()
+    same_pairs: set[tuple[str, str]] = set()
 
     def complement(pred: str) -> str:
         if pred not in complements:
@@ -29,19 +32,22 @@ def make_positive(lowered) -> None:
         return complements[pred]
 
     def rewrite(lits: list[Lit], params: dict[str, str]) -> list[Lit]:
-        nonlocal different
+        nonlocal different, same
         out = []
         for lit in lits:
             a = lit.atom
+            if isinstance(a, Atom):
+                out.append(lit if lit.positive else Lit(Atom(complement(a.pred), a.args)))
+                continue
+            pair = (_type_of(a.left, params, task), _type_of(a.right, params, task))
+            root = vocab.tname(lowered.model.object_type)
             if lit.positive:
-                out.append(lit)
-            elif isinstance(a, Atom):
-                out.append(Lit(Atom(complement(a.pred), a.args)))
+                same = same or vocab.extra("same", (root, root))
+                same_pairs.add(pair)
+                out.append(Lit(Atom(same, (a.left, a.right))))
             else:
-                if different is None:
-                    root = vocab.tname(lowered.model.object_type)
-                    different = vocab.extra("different", (root, root))
-                pairs.add((_type_of(a.left, params, task), _type_of(a.right, params, task)))
+                different = different or vocab.extra("different", (root, root))
+                pairs.add(pair)
                 out.append(Lit(Atom(different, (a.left, a.right))))
         return out
 
@@ -58,8 +64,11 @@ def make_positive(lowered) -> None:
         for x, y in product(_objects(task, ta), _objects(task, tb)):
             if x != y:
                 task.init.add(Atom(different, (x, y)))
-    if complements or different:
-        lowered.notes.append("negative preconditions compiled to complement predicates")
+    for ta, tb in same_pairs:
+        for x in set(_objects(task, ta)) & set(_objects(task, tb)):
+            task.init.add(Atom(same, (x, x)))
+    if complements or different or same:
+        lowered.notes.append("negative preconditions and equality compiled to predicates")
     if any(s.cost != 1 for s in task.schemas):
         for s in task.schemas:
             s.cost = 1

@@ -76,7 +76,11 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
             continue
         if not made:
             notes.append(f"action `{action.name}` can never apply (its precondition is false)")
-        schemas += made
+        elif not any(v.add or v.delete for v in made):
+            notes.append(f"action `{action.name}` changes nothing: left out of the PDDL")
+        # a variant without effects is a no-op, never needed in a plan (and PDDL readers such
+        # as Fast Downward's want an `:effect`)
+        schemas += [v for v in made if v.add or v.delete]
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))
     if goal_lits is None:  # no disjunct can hold (an empty goal, in contrast, always holds)

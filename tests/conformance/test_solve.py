@@ -1,7 +1,7 @@
 """The solve cases: every case with `optimal-length: N` is solved optimally in N steps with
-and without symmetry breaking, its recipe replays in the ABPL interpreter and its lowered
-plan passes unified-planning's validator; every `unsolvable: true` case is proven
-unsolvable both ways; `snapshot: true` cases emit exactly the stored PDDL
+and without symmetry breaking (and in the positive STRIPS profile), its recipe replays in
+the ABPL interpreter and its lowered plan passes unified-planning's validator; every
+`unsolvable: true` case is proven unsolvable in each of these; `snapshot: true` cases emit exactly the stored PDDL
 (`pytest --bless` rewrites it). Listing 2 of the paper is read in place."""
 
 from __future__ import annotations
@@ -25,7 +25,10 @@ CASES = all_cases("solve")
 OPTIMAL = [c for c in CASES if c.optimal_length is not None]
 UNSOLVABLE = [c for c in CASES if c.unsolvable]
 SNAPSHOTS = [c for c in CASES if c.snapshot]
-MODES = {"symmetry": LowerOptions(), "no-symmetry": LowerOptions(symmetry=False)}
+# `strips` (no negative preconditions, no equality, unit costs) must keep the optimal
+# length too: its only extra steps are bookkeeping that every plan has equally often
+MODES = {"symmetry": LowerOptions(), "no-symmetry": LowerOptions(symmetry=False),
+         "strips": LowerOptions(positive=True)}
 TIMEOUT = 120  # seconds per planner call; no case here needs more than a few
 LISTING2 = Path(__file__).resolve().parents[2].parent / "shared" / "paper" / \
     "listing2-lack-blueprint.abpl"  # read in place
@@ -100,8 +103,8 @@ def test_recipe_replays(case: Case, mode: str) -> None:
 @pytest.mark.parametrize("case", OPTIMAL, ids=_ids(OPTIMAL))
 def test_lowered_plan_validates(case: Case, mode: str) -> None:
     from unified_planning.engines import ValidationResultStatus
-    from unified_planning.shortcuts import PlanValidator
     from unified_planning.plans import ActionInstance, SequentialPlan
+    from unified_planning.shortcuts import PlanValidator
 
     from abpl.lower.to_up import to_up
 

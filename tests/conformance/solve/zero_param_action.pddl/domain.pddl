@@ -12,5 +12,6 @@
  )
  (:action press
   :parameters ()
+  :precondition (and )
   :effect (and (pressed button_1)))
 )
