@@ -1,10 +1,11 @@
 """The work cell of the Lack demo: where the parts and robots start, where hand-offs happen.
 
 The table top lies inverted on a platform narrower than it (its rims overhang, as in the
-paper's flip); the legs lie on the floor in a row beside it; the delivery robot hands legs
-over at a station between the row and the table. Holes near the platform's end are worked
+paper's flip); the legs lie on the floor in a row beside it, their screw ends facing the lane the delivery
+robot drives along (it picks and hands over facing the table, never turning round); it
+hands legs over at a station at the head of the row. Holes near the platform's end are worked
 from the table's sides, the others from its free end, so that one robot can place a leg
-while another screws the previous one. `seed` moves the legs and robots a little.
+while another screws the previous one; robots with nothing to do drive back to their start. `seed` moves the legs and robots a little.
 """
 
 from __future__ import annotations
@@ -17,17 +18,21 @@ import numpy as np
 from ikeabot.demo.blueprint import Blueprint, DemoError
 from ikeabot.sim.geometry import rot4, trans
 from ikeabot.sim.robot import SimRobot
-from ikeabot.sim.scenario import LEG_MASS, PLATFORM_HEIGHT, TOP_MASS
-from ikeabot.sim.skills.manipulation import BarGeometry
+from ikeabot.sim.scenario import LEG_MASS, PLATFORM_HEIGHT, TOP_MASS, add_platform
+from ikeabot.sim.skills.manipulation import CARRY_REACH, BarGeometry
 from ikeabot.sim.world import PartSpec, World
 
 #: Robot starts by role, in order of declaration (x, y, yaw).
-STARTS = {
-    "DeliveryRobot": [(1.05, -1.35, 0.0), (1.05, 1.35, 0.0)],
-    "AssemblyRobot": [(0.25, -1.25, math.pi / 2), (-0.75, -1.05, 0.0), (0.25, 1.25, -math.pi / 2)],
-}
 #: Where the delivery robot stands to hand a leg over (it faces -x; the taker faces it).
-STATION = (1.85, -0.95, math.pi)
+STATION = (2.2, -1.1, math.pi)
+#: Robot starts by role, in order of declaration (x, y, yaw): the first delivery robot at the
+#: station, the first assembly robot facing it (where legs are handed over).
+STARTS = {
+    "DeliveryRobot": [STATION, (2.2, 1.1, math.pi)],
+    "AssemblyRobot": [(1.2, -1.1, 0.0), (-0.75, 1.05, 0.0), (-0.3, 1.6, 0.0)],
+}
+#: Where assembly robots wait when they are not the one at the hand-off spot (off the lanes).
+HOMES = [(-0.75, -1.05, 0.0), (-0.75, 1.05, 0.0), (-0.3, 1.6, 0.0)]
 
 
 @dataclass
@@ -41,6 +46,23 @@ class Cell:
     roles: dict[str, str]
     station: tuple[float, float, float] = STATION
     start_poses: dict[str, np.ndarray] = field(default_factory=dict)
+    homes: dict[str, tuple[float, float, float]] = field(default_factory=dict)
+
+    def taker_spot(self) -> tuple[float, float, float]:
+        """Where an assembly robot stands to take a leg at the station (face to face)."""
+        x, y, yaw = self.station
+        d = 2 * CARRY_REACH
+        return (x + d * math.cos(yaw), y + d * math.sin(yaw), yaw + math.pi)
+
+    def park_spot(self, robot: str, at_rest: list[str]) -> tuple[float, float, float]:
+        """Where a robot with nothing to do waits: the first assembly robot at rest (empty
+        handed) at the hand-off spot, where the next leg comes; every other robot at its home
+        (where it started, or for the first assembly robot a spot off the lanes)."""
+        taker = next((r for r, t in self.roles.items() if t == "AssemblyRobot" and r in at_rest),
+                     None)
+        if robot == taker:
+            return self.taker_spot()
+        return self.homes[robot]
 
     def target_in_root(self, spot: str) -> np.ndarray:
         return self.blueprint.target(spot)
@@ -52,12 +74,16 @@ class Cell:
         T = self.blueprint.parts[part][1]
         return (T @ np.array([0.0, bar.axis_offset[0], bar.axis_offset[1], 1.0]))[:3]
 
-    def approach(self, spot: str) -> np.ndarray:
-        """World direction a gripper or the Torq tool comes in along to work at `spot`."""
+    def approach(self, spot: str, tool: bool = False) -> np.ndarray:
+        """World direction a gripper (or with `tool` the Torq tool) comes in along at `spot`.
+
+        Legs are placed from the nearer side of the table, or from its free end (away from
+        the platform) for the holes there; they are screwed from the sides, so the robot
+        that screws one leg is never where the next one is being placed."""
         sx, sy, _ = self.top_size
         h = self.hole_in_root(spot)
         R = self.world.part_pose(self.root)[:3, :3]
-        if h[0] > sx / 2:  # the free end of the table, away from the platform
+        if h[0] > sx / 2 and not tool:
             a = np.array([-1.0, 0.0, 0.0])
         else:
             a = np.array([0.0, 1.0 if h[1] < sy / 2 else -1.0, 0.0])
@@ -106,10 +132,7 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
     top_half, top_centre = _box(blueprint, kit, root)
     size = tuple(2 * h for h in top_half)
     world.add_floor()
-    margin = 0.04
-    x0, x1 = -1.05, size[0] + 0.02
-    world.add_static_box("platform", ((x0 + x1) / 2, 0.0, PLATFORM_HEIGHT / 2),
-                         ((x1 - x0) / 2, size[1] / 2 - margin, PLATFORM_HEIGHT / 2))
+    add_platform(world, size[0])
     jitter = seed != 0
     top_pose = trans(0.0, -size[1] / 2, PLATFORM_HEIGHT)
     if jitter:
@@ -125,7 +148,8 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
         bar = bar_geometry(blueprint, kit, name)
         bars[name] = bar
         half, centre = _box(blueprint, kit, name)
-        pose = trans(1.45, -1.75 - 0.6 * i, 0.0)
+        # Hole end towards +x: the delivery robot picks facing -x, as it hands over.
+        pose = trans(1.85, -1.75 - 0.45 * i, 0.0) @ rot4((0, 0, 1), math.pi)
         if jitter:
             dx, dy = rng.uniform(-0.015, 0.015, 2)
             pose = trans(dx, dy, 0.0) @ rot4((0, 0, 1), rng.uniform(-0.035, 0.035),
@@ -144,5 +168,9 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
         if jitter:
             x, y = x + rng.uniform(-0.03, 0.03), y + rng.uniform(-0.03, 0.03)
         robots[name] = world.add_robot(name, (x, y, yaw))
+    homes = {n: rb.base_pose() for n, rb in robots.items()}
+    assemblers = [n for n, t in robot_types.items() if t == "AssemblyRobot"]
+    for k, n in enumerate(assemblers):
+        homes[n] = HOMES[k]
     return Cell(world, blueprint, root, size, bars, robots, dict(robot_types),
-                start_poses=starts)
+                start_poses=starts, homes=homes)

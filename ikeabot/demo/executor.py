@@ -9,6 +9,7 @@ top is upside down), so the dispatcher checks every step against the world.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -18,8 +19,19 @@ from ikeabot.demo.blueprint import DemoError
 from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.dispatch.effects import Fluent
-from ikeabot.sim.skills import (Chain, DockTool, HandOff, Navigate, PickUp, Place, ScrewIn, Skill,
-                                SkillResult, SkillStatus, TakeTool)
+from ikeabot.sim.skills import (
+    Chain,
+    DockTool,
+    HandOff,
+    Navigate,
+    PickUp,
+    Place,
+    ScrewIn,
+    Skill,
+    SkillResult,
+    SkillStatus,
+    TakeTool,
+)
 from ikeabot.sim.skills.flip import Flip, lack_flip_turns
 from ikeabot.sim.skills.screw import ThreadState
 
@@ -41,6 +53,7 @@ class SimExecutor:
         self.flip_action = flip_action
         self.active: dict[int, _Active] = {}
         self.results: list[tuple[StepRun, SkillResult]] = []
+        self.parking: dict[str, Skill] = {}
         self._next = 0
 
     def skill_for(self, run: StepRun) -> Skill:
@@ -58,9 +71,11 @@ class SimExecutor:
                          c.approach(spot), c.bars[a["part"]])
         if run.action == "take_tool":
             return TakeTool(r[a["robot"]])
+        if run.action == "dock_tool":
+            return DockTool(r[a["robot"]])
         if run.action == "screw":
             spot = self._spot_of(a["part"])
-            return ScrewIn(r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot))
+            return ScrewIn(r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True))
         if run.action == self.flip_action:
             robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
             return Flip((robots[0], robots[1]), c.root,
@@ -70,14 +85,31 @@ class SimExecutor:
 
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)
-        if isinstance(th, ThreadState):
-            for spot, p in self.cell.blueprint.spots.items():
-                if np.allclose(self.cell.target_in_root(spot), th.target_in_base):
-                    return spot
-        raise DemoError(f"`{part}` is in no hole", 70)
+        spot = _hole_of(self.cell, th) if isinstance(th, ThreadState) else None
+        if spot is None:
+            raise DemoError(f"`{part}` is in no hole", 70)
+        return spot
 
     # ---- the Executor protocol ----
+    def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
+        """Send robots that have nothing to do to their waiting spots (out of the way)."""
+        for name in idle:
+            rb = self.cell.robots[name]
+            x, y, _ = rb.base_pose()
+            spot = self.cell.park_spot(name, at_rest)
+            if name in self.parking or math.hypot(x - spot[0], y - spot[1]) < 0.15:
+                continue
+            sk = Navigate(rb, spot, tuck=rb.grasp is None)
+            sk.start(self.world)
+            self.parking[name] = sk
+
+    def _unpark(self, names: Iterable[str]) -> None:
+        for name in names:
+            if self.parking.pop(name, None) is not None:
+                self.cell.robots[name].hold_current()
+
     def start(self, run: StepRun, now: float) -> int:
+        self._unpark(run.robots)
         h = self._next
         self._next += 1
         skill = self.skill_for(run)
@@ -88,6 +120,9 @@ class SimExecutor:
     def tick(self) -> None:
         for act in self.active.values():
             act.skill.tick(self.world)
+        for name, sk in list(self.parking.items()):
+            if sk.tick(self.world) is not SkillStatus.RUNNING:
+                del self.parking[name]
 
     def poll(self, handle: object, now: float) -> Outcome | None:
         act = self.active[handle]  # type: ignore[index]

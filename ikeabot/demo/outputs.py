@@ -18,8 +18,9 @@ ACTION_COLOURS = {
 }
 
 
-def write_trace(path: Path, trace: Sequence[TraceSample]) -> int:
-    """CSV: time, every part's pose (position, quaternion x y z w), every robot base (x y yaw)."""
+def write_trace(path: Path, trace: Sequence[TraceSample], t0: float = 0.0) -> int:
+    """CSV: time (from `t0`), every part's pose (position, quaternion x y z w), every robot
+    base (x y yaw)."""
     if not trace:
         path.write_text("t\n", encoding="utf-8")
         return 0
@@ -34,7 +35,7 @@ def write_trace(path: Path, trace: Sequence[TraceSample]) -> int:
         out = csv.writer(f)
         out.writerow(header)
         for s in trace:
-            row = [f"{s.t:.4f}"]
+            row = [f"{s.t - t0:.4f}"]
             for p in parts:
                 T = s.parts[p]
                 row += [f"{v:.5f}" for v in (*T[:3, 3], *rot_to_quat(T[:3, :3]))]
@@ -65,7 +66,8 @@ def write_gantt(path: Path, events: Sequence[StepEvent], robots: Sequence[str],
                 ax.text((e.start + e.end) / 2, rows[r], str(e.index + 1), ha="center",
                         va="center", fontsize=7)
     ax.axvline(bound, color="grey", linestyle="--", linewidth=1)
-    ax.text(bound, len(robots) - 0.45, f" bound {bound:.0f} s", color="grey", fontsize=8)
+    ax.text(bound, -0.55, f"bound {bound:.0f} s ", color="grey", fontsize=8, ha="right")
+    ax.set_ylim(-0.7, len(robots) - 0.4)
     ax.set_yticks(list(rows.values()))
     ax.set_yticklabels([f"{r}\n({roles.get(r, '')})" for r in rows], fontsize=8)
     ax.set_xlabel("simulated time (s)")

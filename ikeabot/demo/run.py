@@ -23,7 +23,7 @@ from ikeabot.demo.executor import KNOWN, SimExecutor
 from ikeabot.sim.geometry import angle_between, inv
 
 PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
-DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
+DEFAULT_ROBOTS = ("deliverer", "assembler")
 POSITION_TOL, ROTATION_TOL_DEG = 0.005, 3.0
 
 
@@ -90,7 +90,6 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
 
 def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResult:
     from abpl.lift.recipe import recipe_text
-
     from ikeabot.dispatch import Crew, DispatchPlan, makespan_bound, message_json
     from ikeabot.kit import load_kit
     from ikeabot.sim.world import Camera, World
@@ -121,7 +120,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     log(f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
         f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}")
 
-    cam = Camera(target=(0.55, -0.85, 0.15), distance=3.6, yaw=30.0, pitch=-42.0)
+    cam = Camera(target=(0.55, -1.2, 0.1), distance=3.1, yaw=-30.0, pitch=-42.0)
     world = World(gui=opts.gui, frame_period=None if opts.frame_period <= 0 else
                   opts.frame_period, camera=cam)
     try:
@@ -149,15 +148,18 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         t = time.perf_counter()
         from ikeabot.demo.outputs import write_gantt, write_gif, write_trace
 
-        n_trace = write_trace(out / "trace.csv", world.trace)
+        n_trace = write_trace(out / "trace.csv", world.trace, sim_t0)
         write_gantt(out / "gantt.png", board.events, list(plan.robots),
                     {r: i.role for r, i in plan.robots.items()}, makespan, bound.value,
                     flip or "")
         n_frames = write_gif(out / "assembly.gif", world.frames, opts.gif_fps)
         (out / "messages.jsonl").write_text(
-            "".join(json.dumps(message_json(m)) + "\n" for m in crew.bus.log), encoding="utf-8")
+            "".join(json.dumps(message_json(m, sim_t0)) + "\n" for m in crew.bus.log),
+            encoding="utf-8")
         wall["outputs_s"] = time.perf_counter() - t
-        results = {run.index: res for run, res in ex.results if res.ok}
+        results = {}
+        for run, res in ex.results:  # one per attempt, in the order the events were recorded
+            results.setdefault(run.index, []).append(res)
         report = {
             "success": success,
             "makespan_s": round(makespan, 3),
@@ -175,8 +177,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                  "robots": list(e.robots), "start": round(e.start - sim_t0, 3),
                  "end": round(e.end - sim_t0, 3), "duration": round(e.end - e.start, 3),
                  "ok": e.ok, "attempt": e.attempt, "message": e.message,
-                 "phases": {p.name: round(p.duration, 2) for p in results[e.index].phases}
-                 if e.ok and e.index in results else {}}
+                 "phases": _phases(results, e)}
                 for e in board.events],
             "final_pose_error": {p: {k: (round(v, 6) if isinstance(v, float) else v)
                                      for k, v in d.items()} for p, d in errors.items()},
@@ -192,11 +193,32 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             "wall_s": {k: round(v, 2) for k, v in
                        {**wall, "total_s": time.perf_counter() - t_wall}.items()},
             "mismatches": board.mismatches,
+            "robot_contacts_s": _contact_spans(world.robot_contacts, 1.0 / world.trace_hz),
         }
         (out / "report.json").write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
         return DemoResult(success, report, out)
     finally:
         world.close()
+
+
+def _phases(results: dict, e) -> dict[str, float]:
+    tries = results.get(e.index, [])
+    if len(tries) < e.attempt:
+        return {}
+    return {p.name: round(p.duration, 2) for p in tries[e.attempt - 1].phases}
+
+
+def _contact_spans(contacts, period: float) -> list[dict]:
+    """Robot-robot contacts as time spans (they should not happen)."""
+    spans: dict[tuple[str, str], list[list[float]]] = {}
+    for t, a, b in contacts:
+        s = spans.setdefault((a, b), [])
+        if s and t - s[-1][1] <= period * 1.5:
+            s[-1][1] = t
+        else:
+            s.append([t, t])
+    return [{"robots": [a, b], "from": round(s0, 2), "to": round(s1, 2)}
+            for (a, b), ss in sorted(spans.items()) for s0, s1 in ss]
 
 
 def _by_action(events, flip: str | None) -> dict:
@@ -221,6 +243,9 @@ def _loop(world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int) -> None
             crew.tick(world.time)
             if crew.over:
                 break
+            b = crew.observer
+            idle = [r for r in b.plan.robots if b.idle(r) and r not in b.robot_claim]
+            ex.park_idle(idle, [r for r in idle if not b.robot_eps[r]])
             ex.tick()
             world.step()
             if not ex.active and crew.check_stuck(world.time):

@@ -25,9 +25,8 @@ from abpl.interp import State, StepError
 from abpl.interp.state import Env
 from abpl.lift.recipe import RecipeStep
 from abpl.sema.model import ActionInfo, Instance
-
 from ikeabot.dispatch.bus import Abort, Claim, Done, Message, Start, Value
-from ikeabot.dispatch.effects import Fluent, read_write_sets
+from ikeabot.dispatch.effects import Fluent, effect_writes, read_write_sets
 from ikeabot.dispatch.plan import DispatchPlan, Episode, owned_state
 
 PENDING, CLAIMED, RUNNING, DONE, FAILED = "pending", "claimed", "running", "done", "failed"
@@ -299,7 +298,7 @@ class Board:
             predicted = self.interp.apply(self.state, action, env)
             wrong = [f"{'.'.join(k)} is {_show(v)}, expected {_show(predicted.values.get(k))}"
                      for k, v in observed.items()
-                     if k in {_key(e, env) for e in action.post}
+                     if k in {effect_writes(e, env) for e in action.post}
                      and not _same(v, predicted.values.get(k))]
             if wrong:
                 ok, message = False, "the world disagrees: " + "; ".join(wrong)
@@ -358,12 +357,6 @@ class Board:
 
     def goals_hold(self) -> bool:
         return self.interp.goals_hold(self.state)
-
-
-def _key(e, env: Env) -> Fluent:
-    from ikeabot.dispatch.effects import effect_writes
-
-    return effect_writes(e, env)
 
 
 def _same(a, b) -> bool:

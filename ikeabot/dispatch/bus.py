@@ -82,9 +82,13 @@ class Mailbox:
         return out
 
 
-def message_json(msg: Message) -> dict:
+def message_json(msg: Message, t0: float = 0.0) -> dict:
+    """A message as JSON: steps numbered from 1 as in the recipe, times from `t0`."""
     d = asdict(msg)
     d["kind"] = type(msg).__name__
+    d["t"] = round(msg.t - t0, 4)
+    if "step" in d:
+        d["step"] += 1
     if isinstance(msg, Done):
         d["observed"] = {".".join(k): v for k, v in msg.observed}
     if isinstance(msg, Claim):

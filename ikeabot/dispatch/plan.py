@@ -25,8 +25,7 @@ from dataclasses import dataclass, field
 from abpl.interp import Interpreter, State
 from abpl.lift.recipe import RecipeStep
 from abpl.sema.model import Instance, Model, TypeInfo
-
-from ikeabot.dispatch.effects import BoundStep, DispatchError, Fluent, bind_recipe
+from ikeabot.dispatch.effects import BoundStep, DispatchError, bind_recipe
 from ikeabot.dispatch.order import Edge, PartialOrder, deorder
 
 ROBOT_TYPE = "Robot"

@@ -58,19 +58,29 @@ def lack_layout() -> LackLayout:
     return LackLayout(top, legs, tuple(leg_in_top(h) for h in HOLES))
 
 
+def add_platform(world: World, top_size: float, margin: float = 0.04) -> None:
+    """The flip platform: narrower than the top under it (rims and near legs overhang for
+    the grippers), wider than it where the table ends up standing on its legs."""
+    x0, xm, x1 = -1.05, -0.44, top_size + 0.02
+    world.add_static_box(
+        "platform",
+        ((xm + x1) / 2, 0.0, PLATFORM_HEIGHT / 2),
+        ((x1 - xm) / 2, top_size / 2 - margin, PLATFORM_HEIGHT / 2),
+    )
+    world.add_static_box(
+        "platform_end",
+        ((x0 + xm) / 2, 0.0, PLATFORM_HEIGHT / 2),
+        ((xm - x0) / 2, top_size / 2 + 0.03, PLATFORM_HEIGHT / 2),
+    )
+
+
 def build_lack_world(
     world: World, mass_scale: float = 0.1, preassembled: bool = False
 ) -> LackLayout:
     """Floor, platform, the five parts (top inverted) and two robots."""
     lay = lack_layout()
     world.add_floor()
-    margin = 0.04
-    x0, x1 = -1.05, TOP_SIZE + 0.02
-    world.add_static_box(
-        "platform",
-        ((x0 + x1) / 2, 0.0, PLATFORM_HEIGHT / 2),
-        ((x1 - x0) / 2, TOP_SIZE / 2 - margin, PLATFORM_HEIGHT / 2),
-    )
+    add_platform(world, TOP_SIZE)
     half_top = (TOP_SIZE / 2, TOP_SIZE / 2, TOP_THICK / 2)
     world.add_part(PartSpec("table_top", "TableTop", lay.top_pose, half_top, TOP_MASS * mass_scale))
     for i in range(4):

@@ -104,6 +104,11 @@ class World:
     statics: dict[str, int] = field(init=False, default_factory=dict)
     #: Screws engaged in holes, by part name (state owned by the Screw skill's thread model).
     threads: dict[str, object] = field(init=False, default_factory=dict)
+    #: Robot-robot contacts seen at trace times: (time, robot, robot).
+    robot_contacts: list[tuple[float, str, str]] = field(init=False, default_factory=list)
+    #: Called before every physics substep with its length; a hook returning False is dropped
+    #: (a screw turning in its thread moves in small steps this way).
+    substep_hooks: list = field(init=False, default_factory=list)
     kinematics: YoubotModel = field(init=False)
     _tmpdir: tempfile.TemporaryDirectory | None = field(init=False, default=None)
     _next_trace: float = field(init=False, default=0.0)
@@ -340,6 +345,8 @@ class World:
             for r in self.robots.values():
                 r.apply()  # type: ignore[attr-defined]
             for _ in range(self.substeps):
+                if self.substep_hooks:
+                    self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]
                 p.stepSimulation(physicsClientId=self.client)
                 self._steps += 1
             self.time = self._steps * self.timestep
@@ -351,6 +358,13 @@ class World:
                 self._next_frame += self.frame_period
 
     def record(self) -> TraceSample:
+        names = list(self.robots)
+        for i, a in enumerate(names):
+            for b in names[i + 1 :]:
+                if p.getContactPoints(
+                    self.robots[a].body, self.robots[b].body, physicsClientId=self.client
+                ):
+                    self.robot_contacts.append((self.time, a, b))
         s = TraceSample(
             self.time,
             {n: self.part_pose(n) for n in self.parts},

@@ -94,6 +94,11 @@ class Skill:
         self._records: list[PhaseRecord] = []
         self.status = SkillStatus.RUNNING
         self.result: SkillResult | None = None
+        self._at_end: list[Callable[[World], None]] = []
+
+    def at_end(self, fn: Callable[[World], None]) -> None:
+        """Run `fn` when the skill ends, however it ends (undo a temporary change)."""
+        self._at_end.append(fn)
 
     # Subclasses fill the plan.
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
@@ -131,6 +136,9 @@ class Skill:
         self._phase.enter(world)
 
     def _finish(self, world: World, ok: bool, msg: str) -> None:
+        for fn in self._at_end:
+            fn(world)
+        self._at_end.clear()
         self.status = SkillStatus.SUCCEEDED if ok else SkillStatus.FAILED
         self.result = SkillResult(
             self.name,

@@ -296,7 +296,7 @@ class Flip(Skill):
 
 
 def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
-    from ikeabot.sim.skills.navigate import _Coarse
+    from ikeabot.sim.skills.navigate import _Coarse, precise
 
     x, y = float(r.q_cmd[0]), float(r.q_cmd[1])
     if math.hypot(goal[0] - x, goal[1] - y) < 0.6:
@@ -307,8 +307,9 @@ def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
                 r,
                 (goal[0] - 0.2 * math.cos(goal[2]), goal[1] - 0.2 * math.sin(goal[2]), goal[2]),
                 0.4,
+                final=(goal[0], goal[1]),
             ),
-            lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="precise"),
+            lambda w: precise(r, goal, 0.12, 0.4),
         ],
         name="navigate",
     )
@@ -342,7 +343,7 @@ def lack_flip_turns(
     leg_len: float = 0.40,
     rim_at: float = 0.15,
     leg_at: float = 0.20,
-    inset: float = 0.008,
+    inset: float = -0.004,
 ) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an inverted Lack table lying with part x along world x.
 
@@ -350,6 +351,9 @@ def lack_flip_turns(
     overhang the platform) at ``rim_at`` from the hinge. Turn 2: hinge on the near legs'
     tips; the robots pinch those legs ``leg_at`` from their tips.
     Robot 0 works from the part's y = 0 side, robot 1 from the y = top_size side.
+    ``inset`` is how deep the TCP (the pads' centre) goes past the rim or leg face: the
+    50 mm pads then cover 25 mm + inset of it and stay 15 mm or more clear of the platform
+    edge, even with the table a few millimetres off its place.
     """
     from ikeabot.sim.geometry import frame_from_axes
 

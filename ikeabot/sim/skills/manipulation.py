@@ -28,7 +28,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
-from ikeabot.sim.skills.navigate import BaseMove, _Coarse
+from ikeabot.sim.skills.navigate import _Coarse, precise
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -48,9 +48,9 @@ PLACE_REACH = 0.42
 def nav_phases(
     robot: SimRobot,
     goal: tuple[float, float, float],
-    standoff: float = 0.2,
-    coarse_speed: float = 0.4,
-    precise_speed: float = 0.12,
+    standoff: float = 0.15,
+    coarse_speed: float = 0.7,
+    precise_speed: float = 0.15,
     ignore: tuple[str, ...] = (),
 ) -> list[tuple[str, PhaseFactory]]:
     """Coarse (planned, global frame) then precise (straight, part frame) navigation."""
@@ -61,13 +61,13 @@ def nav_phases(
         x, y = robot.q_cmd[0], robot.q_cmd[1]
         if math.hypot(gx - x, gy - y) < standoff + 0.05:
             return _Coarse(robot, (float(x), float(y), gyaw), coarse_speed, ignore)
-        return _Coarse(robot, stage, coarse_speed, ignore)
+        return _Coarse(robot, stage, coarse_speed, ignore, final=(gx, gy))
 
     return [
         ("navigate_coarse", coarse),
         (
             "navigate_precise",
-            lambda w: BaseMove(robot, goal, precise_speed, 0.4, tol=0.002, name="precise"),
+            lambda w: precise(robot, goal, precise_speed, 0.4, standoff),
         ),
     ]
 
@@ -110,6 +110,13 @@ class BarGeometry:
     def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
         return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]
 
+    def axis_point(self, T_part: np.ndarray, near: np.ndarray, end_margin: float = 0.03) -> np.ndarray:
+        """The point of the bar's axis closest to `near` (kept off its very ends)."""
+        c0 = self.point(T_part, 0.0)
+        u = T_part[:3, 0]
+        s = float(np.clip(np.dot(np.asarray(near) - c0, u), end_margin, self.length - end_margin))
+        return c0 + u * s
+
 
 LEG = BarGeometry()
 
@@ -143,16 +150,17 @@ class PickUp(Skill):
         def carry(w: World) -> TcpMove:
             assert r.grasp is not None
             axis_in_tcp = r.grasp.T_tcp_part[:3, 0]
-            return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.15, ang_speed=1.0, name="carry")
+            return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.2, ang_speed=1.5, name="carry")
 
         return [
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9,
+                                         name="tuck")),
             *nav_phases(r, goal),
             ("open", lambda w: Fingers(r, bar.width + 0.024)),
-            ("pre_grasp", move_to(r, pre, name="pre_grasp")),
-            ("descend", lambda w: TcpMove(r, at, speed=0.08, name="descend")),
+            ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+            ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
             ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-            ("lift", lambda w: TcpMove(r, lift, speed=0.12, name="lift")),
+            ("lift", lambda w: TcpMove(r, lift, speed=0.2, name="lift")),
             ("carry", carry),
         ]
 
@@ -190,12 +198,22 @@ class HandOff(Skill):
             raise SkillFailure(f"hand_off: {g.name} does not hold {self.part}")
         goal = self.taker_base(world, g)
         T_tcp_g = g.tcp_pose()
-        point = T_tcp_g[:3, 3] + UP * self.rise
         a = -T_tcp_g[:3, 2]
         a[2] = 0.0
         a /= np.linalg.norm(a)
+        # The taker's pads go round the bar's axis (measured), `rise` above the giver's.
+        point = self.bar.axis_point(world.part_pose(self.part), T_tcp_g[:3, 3] + UP * self.rise)
         pre = IkTarget(point - a * 0.08, a, UP)
         at = IkTarget(point, a, UP)
+
+        def fine(w: World) -> TcpMove:
+            # Closed loop: shift the TCP by the measured offset of the bar's axis.
+            c = self.bar.axis_point(w.part_pose(self.part), t.tcp_pose()[:3, 3])
+            err = c - t.tcp_pose()[:3, 3]
+            if np.linalg.norm(err) > 0.03:
+                raise SkillFailure(f"hand_off: bar {np.linalg.norm(err) * 1000:.0f} mm off")
+            return TcpMove(t, IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP), speed=0.03,
+                           pos_tol=0.001, name="approach_fine")
 
         def back(w: World) -> TcpMove:
             T = g.tcp_pose()
@@ -209,9 +227,10 @@ class HandOff(Skill):
         return [
             *nav_phases(t, goal, standoff=0.25),
             ("open", lambda w: Fingers(t, self.bar.width + 0.024)),
-            ("pre_grasp", move_to(t, pre, name="pre_grasp")),
-            ("approach", lambda w: TcpMove(t, at, speed=0.1, name="approach")),
-            ("close", lambda w: _Swap(t, self.part, self.bar.width - 0.01)),
+            ("pre_grasp", move_to(t, pre, speed=0.9, name="pre_grasp")),
+            ("approach", lambda w: TcpMove(t, at, speed=0.15, name="approach")),
+            ("approach_fine", fine),
+            ("close", lambda w: _Swap(t, self.part, self.bar.width - 0.03)),
             ("giver_release", lambda w: Release(g)),
             ("giver_back_off", back),
         ]
@@ -337,14 +356,15 @@ class Place(Skill):
         )
         return [
             *nav_phases(r, goal),
-            ("pre_place", move_to(r, pre, name="pre_place")),
+            ("pre_place", move_to(r, pre, speed=0.9, name="pre_place")),
             ("insert", insert),
             ("insert_fine", insert_fine),
             ("insert_fine2", insert_fine),
             ("engage", check),
             ("release", lambda w: Release(r)),
             ("back_off", back),
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9,
+                                         name="tuck")),
         ]
 
 

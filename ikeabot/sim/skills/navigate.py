@@ -45,11 +45,87 @@ def _footprint_radius(world: World, robot: SimRobot) -> float:
     return r
 
 
+def footprint(world: World, robot: SimRobot) -> np.ndarray:
+    """The robot's outline seen from above, in its base frame: the base, its hand and what
+    it holds (their convex hull, counter-clockwise, n x 2)."""
+    x, y, yaw = robot.base_pose()
+    c, s = math.cos(yaw), math.sin(yaw)
+    pts = [np.array([sx * BASE_HALF[0], sy * BASE_HALF[1]]) for sx in (-1, 1) for sy in (-1, 1)]
+    world_pts = []
+    tcp = robot.tcp_pose()[:3, 3]
+    world_pts += [tcp[:2] + d for d in ((0.05, 0.05), (0.05, -0.05), (-0.05, 0.05), (-0.05, -0.05))]
+    if robot.holding is not None and robot.holding in world.parts:
+        lo, hi = p.getAABB(world.part_body(robot.holding), physicsClientId=world.client)
+        world_pts += [np.array([a, b]) for a in (lo[0], hi[0]) for b in (lo[1], hi[1])]
+    for q in world_pts:
+        d = np.asarray(q, float) - (x, y)
+        pts.append(np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]]))
+    return _hull(np.array(pts))
+
+
+def _hull(pts: np.ndarray) -> np.ndarray:
+    """Convex hull (monotone chain), counter-clockwise."""
+    P = sorted(map(tuple, np.round(pts, 6)))
+    if len(P) <= 2:
+        return np.array(P)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list = []
+    for q in P:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    upper: list = []
+    for q in reversed(P):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def place_outline(outline: np.ndarray, pose: tuple[float, float, float]) -> np.ndarray:
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    R = np.array([[c, -s], [s, c]])
+    return outline @ R.T + np.array(pose[:2])
+
+
+def outlines_clear(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
+    """Two convex outlines are at least `margin` apart along some edge normal (SAT)."""
+    for poly in (a, b):
+        for i in range(len(poly)):
+            e = poly[(i + 1) % len(poly)] - poly[i]
+            n = np.array([e[1], -e[0]])
+            norm = np.linalg.norm(n)
+            if norm < 1e-12:
+                continue
+            n /= norm
+            pa, pb = a @ n, b @ n
+            if pa.min() > pb.max() + margin or pb.min() > pa.max() + margin:
+                return True
+    return False
+
+
+def robots_in_the_way(world: World, robot: SimRobot, poses, margin: float = 0.04) -> list[str]:
+    """Other robots whose outline comes within `margin` of this robot's at any of `poses`."""
+    mine = footprint(world, robot)
+    out = []
+    for name, other in world.robots.items():
+        if other is robot:
+            continue
+        theirs = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
+        if any(not outlines_clear(place_outline(mine, q), theirs, margin) for q in poses):
+            out.append(name)
+    return out
+
+
 @dataclass(frozen=True)
 class Grid:
     origin: np.ndarray
     res: float
     occ: np.ndarray
+    robots: np.ndarray | None = None  # the cells blocked by other robots (part of occ)
 
     def cell(self, xy: np.ndarray) -> tuple[int, int]:
         ij = np.floor((np.asarray(xy) - self.origin) / self.res).astype(int)
@@ -82,12 +158,15 @@ def occupancy(
             continue
         lo, hi = p.getAABB(body, physicsClientId=world.client)
         boxes.append((np.array(lo[:2]), np.array(hi[:2])))
-    others = []
+    others: list[tuple[np.ndarray, float]] = []
     for other in world.robots.values():
         if other is robot:
             continue
-        ox, oy, _ = other.base_pose()  # type: ignore[attr-defined]
-        others.append((np.array([ox, oy]), _footprint_radius(world, other)))  # type: ignore[arg-type]
+        ox, oy, oyaw = other.base_pose()  # type: ignore[attr-defined]
+        others.append((np.array([ox, oy]), oyaw))
+        # What the other robot holds, and its hand, are obstacles too.
+        tcp = other.tcp_pose()[:3, 3]  # type: ignore[attr-defined]
+        boxes.append((tcp[:2] - 0.04, tcp[:2] + 0.04))
     x, y, _ = robot.base_pose()
     allpts = (
         [np.array([x, y])] + [b[0] for b in boxes] + [b[1] for b in boxes] + [o[0] for o in others]
@@ -103,9 +182,113 @@ def occupancy(
         dx = np.maximum(np.maximum(blo[0] - X, X - bhi[0]), 0.0)
         dy = np.maximum(np.maximum(blo[1] - Y, Y - bhi[1]), 0.0)
         occ |= dx * dx + dy * dy < rad * rad
-    for c, r in others:
-        occ |= (X - c[0]) ** 2 + (Y - c[1]) ** 2 < (rad + r - 0.05) ** 2
-    return Grid(lo, res, occ)
+    rob = np.zeros(n, bool)
+    rad_base = math.hypot(*BASE_HALF) + margin  # the arm and load pass above other bases
+    for c, yaw in others:
+        # The other base as its oriented rectangle, inflated by this robot's radius.
+        u = (X - c[0]) * math.cos(yaw) + (Y - c[1]) * math.sin(yaw)
+        v = -(X - c[0]) * math.sin(yaw) + (Y - c[1]) * math.cos(yaw)
+        du = np.maximum(np.abs(u) - BASE_HALF[0], 0.0)
+        dv = np.maximum(np.abs(v) - BASE_HALF[1], 0.0)
+        rob |= du * du + dv * dv < rad_base * rad_base
+    occ |= rob
+    return Grid(lo, res, occ, rob)
+
+
+#: Obstacles lower than this pass under a carried part or a hand (parts on the floor).
+LOW = 0.25
+
+
+def _outlines(world: World, robot: SimRobot) -> tuple[np.ndarray, np.ndarray | None]:
+    """The base rectangle, and the outline of the hand and what it holds (base frame)."""
+    x, y, yaw = robot.base_pose()
+    c, s = math.cos(yaw), math.sin(yaw)
+    base = np.array([[sx * BASE_HALF[0], sy * BASE_HALF[1]] for sx, sy in
+                     ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+    pts = []
+    tcp = robot.tcp_pose()[:3, 3]
+    pts += [tcp[:2] + d for d in ((0.05, 0.05), (0.05, -0.05), (-0.05, 0.05), (-0.05, -0.05))]
+    if robot.holding is not None and robot.holding in world.parts:
+        lo, hi = p.getAABB(world.part_body(robot.holding), physicsClientId=world.client)
+        pts += [np.array([a, b]) for a in (lo[0], hi[0]) for b in (lo[1], hi[1])]
+    local = []
+    for q in pts:
+        d = np.asarray(q, float) - (x, y)
+        local.append([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+    upper = _hull(np.array(local)) if local else None
+    return base, upper
+
+
+def _inside(poly: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Grid points inside a convex counter-clockwise polygon."""
+    out = np.ones(X.shape, bool)
+    for i in range(len(poly)):
+        a, b = poly[i], poly[(i + 1) % len(poly)]
+        out &= (b[0] - a[0]) * (Y - a[1]) - (b[1] - a[1]) * (X - a[0]) >= 0.0
+    return out
+
+
+def _minkowski(obstacle: np.ndarray, shape: np.ndarray, margin: float) -> np.ndarray:
+    """Where the shape's origin may not be: obstacle (+) -shape, grown by `margin`."""
+    grow = np.array([[-margin, -margin], [margin, -margin], [margin, margin], [-margin, margin]])
+    pts = (obstacle[:, None, :] - shape[None, :, :]).reshape(-1, 2)
+    pts = (pts[:, None, :] + grow[None, :, :]).reshape(-1, 2)
+    return _hull(pts)
+
+
+def oriented_occupancy(
+    world: World,
+    robot: SimRobot,
+    yaw: float,
+    margin: float = 0.04,
+    res: float = 0.05,
+    ignore: tuple[str, ...] = (),
+) -> Grid:
+    """Obstacle grid for driving at a constant heading `yaw`: the robot's own outline at that
+    heading (base, and above the low obstacles its hand and load) against every obstacle's
+    outline. Exact for straight, unturning motion, where a disc would block narrow lanes."""
+    base, upper = _outlines(world, robot)
+    c, s = math.cos(yaw), math.sin(yaw)
+    R = np.array([[c, -s], [s, c]])
+    base_w = base @ R.T
+    upper_w = None if upper is None else upper @ R.T
+    obstacles: list[tuple[np.ndarray, float, bool]] = []  # outline, top height, is a robot
+    skip = set(ignore) | ({robot.holding} if robot.holding else set())
+    for name, pt in world.parts.items():
+        if name in skip:
+            continue
+        lo, hi = p.getAABB(pt.body, physicsClientId=world.client)
+        box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+        obstacles.append((box, hi[2], False))
+    for name, body in world.statics.items():
+        if name == "floor":
+            continue
+        lo, hi = p.getAABB(body, physicsClientId=world.client)
+        box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+        obstacles.append((box, hi[2], False))
+    for other in world.robots.values():
+        if other is robot:
+            continue
+        outline = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
+        obstacles.append((outline, 1.0, True))
+    x, y, _ = robot.base_pose()
+    allpts = np.vstack([[x, y]] + [o[0] for o in obstacles])
+    lo = allpts.min(axis=0) - 2.0
+    hi = allpts.max(axis=0) + 2.0
+    n = np.ceil((hi - lo) / res).astype(int)
+    cx = lo[0] + (np.arange(n[0]) + 0.5) * res
+    cy = lo[1] + (np.arange(n[1]) + 0.5) * res
+    X, Y = np.meshgrid(cx, cy, indexing="ij")
+    occ = np.zeros(n, bool)
+    rob = np.zeros(n, bool)
+    for outline, top, is_robot in obstacles:
+        hit = _inside(_minkowski(outline, base_w, margin), X, Y)
+        if upper_w is not None and top > LOW:
+            hit |= _inside(_minkowski(outline, upper_w, margin), X, Y)
+        occ |= hit
+        if is_robot:
+            rob |= hit
+    return Grid(lo, res, occ, rob)
 
 
 def astar(grid: Grid, start: np.ndarray, goal: np.ndarray) -> list[np.ndarray]:
@@ -170,7 +353,7 @@ class BaseMove(Phase):
     robot: SimRobot
     goal: tuple[float, float, float]
     speed: float = 0.4
-    yaw_speed: float = 0.8
+    yaw_speed: float = 1.2
     tol: float = 0.003
     name: str = "base_move"
     timeout: float = 60.0
@@ -191,6 +374,96 @@ class BaseMove(Phase):
         return self.inner.update(world, t)
 
 
+def precise(
+    robot: SimRobot,
+    goal: tuple[float, float, float],
+    speed: float = 0.12,
+    yaw_speed: float = 0.4,
+    standoff: float = 0.2,
+    name: str = "precise",
+) -> BaseMove:
+    """The straight final approach. Slow over the last stand-off; when the coarse stage had
+    to stop further out (its stand-off was blocked), the extra distance goes faster."""
+    x, y = float(robot.q_cmd[0]), float(robot.q_cmd[1])
+    d = math.hypot(goal[0] - x, goal[1] - y)
+    v = speed if d <= 1.5 * standoff else d / (standoff / speed + (d - standoff) / 0.3)
+    return BaseMove(robot, goal, v, yaw_speed, tol=0.002, name=name)
+
+
+@dataclass
+class PathMove(Phase):
+    """Drive the base along a polyline in one smooth motion (min-jerk in arc length), the
+    yaw turning to `yaw` on the way; corners are cut by at most `corner` metres."""
+
+    robot: SimRobot
+    path: list[np.ndarray]
+    yaw: float
+    speed: float = 0.4
+    yaw_speed: float = 1.2
+    corner: float = 0.1
+    tol: float = 0.005
+    settle: float = 2.0
+    name: str = "path"
+    timeout: float = 120.0
+
+    def enter(self, world: World) -> None:
+        pts = _round_corners(self.path, self.corner)
+        self.pts = np.array(pts)
+        seg = np.linalg.norm(np.diff(self.pts, axis=0), axis=1)
+        self.cum = np.concatenate([[0.0], np.cumsum(seg)])
+        self.L = float(self.cum[-1])
+        self.q0 = self.robot.q_cmd.copy()
+        self.yaw0 = float(self.q0[2])
+        self.dyaw = wrap(self.yaw - self.yaw0)
+        self.T = max(1.875 * max(self.L / self.speed, abs(self.dyaw) / self.yaw_speed), 0.1)
+
+    def _at(self, d: float) -> np.ndarray:
+        d = min(max(d, 0.0), self.L)
+        k = int(np.searchsorted(self.cum, d, side="right") - 1)
+        k = min(k, len(self.pts) - 2)
+        seg = self.cum[k + 1] - self.cum[k]
+        u = 0.0 if seg < 1e-12 else (d - self.cum[k]) / seg
+        return self.pts[k] + u * (self.pts[k + 1] - self.pts[k])
+
+    def update(self, world: World, t: float) -> bool:
+        from ikeabot.sim.skills.base import min_jerk
+
+        r = self.robot
+        s, sd = min_jerk(t / self.T)
+        d = s * self.L
+        xy = self._at(d)
+        ahead = self._at(d + 1e-3)
+        direction = (ahead - xy) / max(np.linalg.norm(ahead - xy), 1e-9)
+        v = direction * sd / self.T * self.L if t < self.T else np.zeros(2)
+        q = r.q_cmd.copy()
+        qd = np.zeros_like(q)
+        q[0], q[1] = xy
+        q[2] = self.yaw0 + s * self.dyaw
+        qd[0], qd[1] = v
+        qd[2] = sd / self.T * self.dyaw if t < self.T else 0.0
+        qd[3:] = 0.0
+        r.command(q, qd)
+        if t < self.T:
+            return False
+        err = np.abs(r.q()[:3] - q[:3])
+        return bool(np.all(err < self.tol)) or t > self.T + self.settle
+
+
+def _round_corners(path: list[np.ndarray], cut: float) -> list[np.ndarray]:
+    """Replace each inner corner by a short chamfer (a gentler turn for the base)."""
+    if len(path) <= 2:
+        return [np.asarray(q, float) for q in path]
+    out = [np.asarray(path[0], float)]
+    for i in range(1, len(path) - 1):
+        a, b, c = (np.asarray(path[j], float) for j in (i - 1, i, i + 1))
+        la, lc = np.linalg.norm(b - a), np.linalg.norm(c - b)
+        ka, kc = min(cut, la / 2), min(cut, lc / 2)
+        out.append(b + (a - b) / max(la, 1e-9) * ka)
+        out.append(b + (c - b) / max(lc, 1e-9) * kc)
+    out.append(np.asarray(path[-1], float))
+    return out
+
+
 class Navigate(Skill):
     """Coarse path to a stand-off pose, turn, then a precise straight approach to ``goal``."""
 
@@ -200,9 +473,9 @@ class Navigate(Skill):
         self,
         robot: SimRobot,
         goal: tuple[float, float, float],
-        standoff: float = 0.2,
-        coarse_speed: float = 0.4,
-        precise_speed: float = 0.12,
+        standoff: float = 0.15,
+        coarse_speed: float = 0.7,
+        precise_speed: float = 0.15,
         tuck: bool = False,
         ignore: tuple[str, ...] = (),
     ) -> None:
@@ -224,13 +497,14 @@ class Navigate(Skill):
             from ikeabot.sim.robot import TUCK
 
             steps.append(("tuck", lambda w: JointMove(r, arm_target(r, TUCK), name="tuck")))
-        steps.append(("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore)))
+        steps.append(
+            ("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore,
+                                         final=(gx, gy)))
+        )
         steps.append(
             (
                 "precise",
-                lambda w: BaseMove(
-                    r, self.goal, self.precise_speed, 0.3, tol=0.002, name="precise"
-                ),
+                lambda w: precise(r, self.goal, self.precise_speed, 0.3, self.standoff),
             )
         )
         return steps
@@ -245,46 +519,69 @@ class _Coarse(Phase):
     name: str = "coarse"
     timeout: float = 120.0
 
+    #: How long to wait for another robot that blocks the way before giving up.
+    patience: float = 40.0
+    #: The straight segment the precise stage will drive after this one (checked for robots).
+    final: tuple[float, float] | None = None
+
     def enter(self, world: World) -> None:
+        self.legs: list[BaseMove] = []
+        self.k = 0
+        self.t0 = 0.0
+        self.blocked = ""
+        self._tried = 0.0
+        self._goal0 = self.goal
+        self._plan(world)
+
+    def _plan(self, world: World) -> bool:
+        """Plan the path; False (and `blocked` says why) while another robot is in the way."""
         r = self.robot
-        x, y, yaw = (float(v) for v in r.q_cmd[:3])
-        if math.hypot(self.goal[0] - x, self.goal[1] - y) < 0.05:
-            path = [np.array([x, y]), np.array(self.goal[:2])]
+        x, y, _ = (float(v) for v in r.q_cmd[:3])
+        goal = self._goal0
+        if math.hypot(goal[0] - x, goal[1] - y) < 0.05:
+            path = [np.array([x, y]), np.array(goal[:2])]
         else:
-            grid = occupancy(world, r, ignore=self.ignore)
+            if abs(wrap(goal[2] - float(r.q_cmd[2]))) < 0.3:
+                grid = oriented_occupancy(world, r, goal[2], ignore=self.ignore)
+            else:
+                grid = occupancy(world, r, ignore=self.ignore)
             # A stand-off inside an inflated obstacle backs off along the heading until free;
-            # the precise stage then covers the rest in a straight line.
-            g = np.array(self.goal[:2], float)
-            back = np.array([math.cos(self.goal[2]), math.sin(self.goal[2])])
+            # the precise stage then covers the rest in a straight line. It never backs off
+            # into (or through) another robot: then it waits for that robot to move.
+            g = np.array(goal[:2], float)
+            back = np.array([math.cos(goal[2]), math.sin(goal[2])])
             for _ in range(30):
                 if not grid.occ[grid.cell(g)]:
                     break
                 g = g - back * 0.05
-            self.goal = (float(g[0]), float(g[1]), self.goal[2])
-            path = astar(grid, np.array([x, y]), g)
-        # Yaw turns on the way, reaching the goal yaw at the last waypoint.
-        self.legs: list[BaseMove] = []
-        total = (
-            sum(float(np.linalg.norm(path[i + 1] - path[i])) for i in range(len(path) - 1)) or 1.0
-        )
-        acc = 0.0
-        yaw0 = float(r.q_cmd[2])
-        dyaw = wrap(self.goal[2] - yaw0)
-        for i in range(1, len(path)):
-            acc += float(np.linalg.norm(path[i] - path[i - 1]))
-            self.legs.append(
-                BaseMove(
-                    r,
-                    (float(path[i][0]), float(path[i][1]), yaw0 + dyaw * acc / total),
-                    self.speed,
-                    tol=0.02 if i < len(path) - 1 else 0.005,
-                )
-            )
-        self.k = 0
-        self.t0 = 0.0
+            end = np.array(goal[:2]) if self.final is None else np.array(self.final)
+            poses = [(*(g + s * (end - g)), goal[2]) for s in np.linspace(0.0, 1.0, 8)]
+            who = robots_in_the_way(world, r, poses)
+            if who:
+                self.blocked = f"{', '.join(who)} in the way of the final approach"
+                return False
+            try:
+                path = astar(grid, np.array([x, y]), g)
+            except SkillFailure as err:
+                self.blocked = str(err)
+                return False
+            goal = (float(g[0]), float(g[1]), goal[2])
+        self.goal = goal
+        self.legs.append(PathMove(r, [np.asarray(q, float) for q in path], goal[2], self.speed))
         self.legs[0].enter(world)
+        self.blocked = ""
+        return True
 
     def update(self, world: World, t: float) -> bool:
+        if not self.legs:
+            if t - self._tried < 1.0:
+                return False
+            self._tried = t
+            if not self._plan(world):
+                if t > self.patience:
+                    raise SkillFailure(f"navigate: {self.blocked} (waited {t:.0f} s)")
+                return False
+            self.t0 = t
         leg = self.legs[self.k]
         if not leg.update(world, t - self.t0):
             return False

@@ -30,7 +30,6 @@ from ikeabot.sim.skills.base import (
     TcpMove,
     arm_mask,
     arm_target,
-    move_to,
 )
 
 if TYPE_CHECKING:
@@ -102,6 +101,18 @@ class ThreadState:
         self.phi = max(self.phi - dphi, 0.0)
         world.move_fixed(self.cid, self._com_rel(world, self.phi))
 
+    def quasi_static(self, world: World) -> None:
+        """Give the bar the base part's rigid motion: it turns by the thread, not by momentum
+        (a spinning bar's momentum would otherwise drag the light top round)."""
+        import pybullet as pb
+
+        base, part = world.parts[self.base_part].body, world.parts[self.part].body
+        v, om = pb.getBaseVelocity(base, physicsClientId=world.client)
+        cb = world.body_com_pose(base)[:3, 3]
+        cp = world.body_com_pose(part)[:3, 3]
+        vp = np.asarray(v) + np.cross(np.asarray(om), cp - cb)
+        pb.resetBaseVelocity(part, list(vp), list(om), physicsClientId=world.client)
+
     def seat(self, world: World) -> None:
         """Replace the thread by the final rigid attachment at the seated pose."""
         world.remove(self.cid)
@@ -119,7 +130,10 @@ class ThreadState:
 
 @dataclass
 class Spin(Phase):
-    """The Torq tool turns the engaged bar until the thread is seated."""
+    """The Torq tool turns the engaged bar until the thread is seated.
+
+    The thread advances every physics substep: a jump of more than about 0.1 rad at once
+    makes the constraint drag the (light) table top round with the bar."""
 
     robot: SimRobot
     thread: ThreadState
@@ -127,8 +141,20 @@ class Spin(Phase):
     name: str = "spin"
     timeout: float = 120.0
 
+    def enter(self, world: World) -> None:
+        self._seen = world.time
+
+        def turn(dt: float) -> bool:
+            if self.thread.phi <= 0.0 or world.time - self._seen > 3 * world.dt:
+                return False  # seated, or the skill stopped driving the tool
+            self.thread.turn(world, self.rate * dt)
+            self.thread.quasi_static(world)
+            return True
+
+        world.substep_hooks.append(turn)
+
     def update(self, world: World, t: float) -> bool:
-        self.thread.turn(world, self.rate * world.dt)
+        self._seen = world.time
         return self.thread.phi <= 0.0
 
 
@@ -294,6 +320,12 @@ class ScrewIn(Skill):
                 r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.15, name="withdraw"
             )
 
+        def ring_in(w: World) -> TcpMove:
+            body = w.part_body(self.part)
+            r.hand_collides(body, False)
+            self.at_end(lambda w2: r.hand_collides(body, True))
+            return TcpMove(r, self.ring_target(w, 0.0), speed=0.12, name="ring_in")
+
         from ikeabot.sim.skills.manipulation import nav_phases
         from ikeabot.sim.skills.navigate import BaseMove
 
@@ -307,9 +339,8 @@ class ScrewIn(Skill):
             ("tool_check", tool_check),
             *move,
             ("ring_pre", lambda w: JointMove(r, _ik(r, self.ring_target(w, 0.08)), arm_mask(),
-                                             speed=0.8, name="ring_pre")),
-            ("ring_in", lambda w: TcpMove(r, self.ring_target(w, 0.0), speed=0.08,
-                                          name="ring_in")),
+                                             speed=1.0, name="ring_pre")),
+            ("ring_in", ring_in),
             (
                 "ring_fine",
                 lambda w: TcpMove(
@@ -323,7 +354,9 @@ class ScrewIn(Skill):
             ("spin", engage_check),
             ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
             ("withdraw", withdraw),
-            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8,
+            ("hand_back", lambda w: Call(lambda w2: r.hand_collides(w2.part_body(self.part),
+                                                                     True), name="hand_back")),
+            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=1.0,
                                                name="tool_carry")),
         ]
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from abpl.api import check_file, check_text
+from abpl.api import check_text
 from abpl.diagnostics import DiagnosticSink
 from abpl.lift.reading import read_recipe
 

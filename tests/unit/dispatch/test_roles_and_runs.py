@@ -3,13 +3,19 @@
 from __future__ import annotations
 
 import pytest
+from dispatch_fixtures import LACK_RECIPE, PAPER, model_of, steps
 
 from abpl.interp import Interpreter
-from ikeabot.dispatch import (Bus, Claim, DispatchError, DispatchPlan, makespan_bound, robots_of,
-                              run_timed)
+from ikeabot.dispatch import (
+    Bus,
+    Claim,
+    DispatchError,
+    DispatchPlan,
+    makespan_bound,
+    robots_of,
+    run_timed,
+)
 from ikeabot.dispatch.board import Board
-
-from dispatch_fixtures import LACK_RECIPE, PAPER, model_of, steps
 
 
 def _run(plan, table=PAPER, **kw):

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from abpl.api import check_text
 from dispatch_fixtures import steps
 
+from abpl.api import check_text
 from ikeabot.dispatch import DispatchPlan, makespan_bound, run_timed
 
 CELL = """

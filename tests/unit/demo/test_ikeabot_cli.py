@@ -1,0 +1,52 @@
+"""`ikeabot`: usage errors, bad input and internal errors end with a message and a status."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from ikeabot.cli import main
+
+ROOT = Path(__file__).resolve().parents[3]
+KIT = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+
+
+def test_usage_errors_exit_2(capsys) -> None:
+    assert main(["demo"]) == 2
+    assert "required" in capsys.readouterr().err
+    assert main(["demo", "stool", "--out", "x"]) == 2
+
+
+def test_a_missing_kit_is_reported(tmp_path: Path, capsys) -> None:
+    assert main(["demo", "lack", "--out", str(tmp_path), "--kit", str(tmp_path / "no.yaml"),
+                 "--no-progress"]) == 1
+    err = capsys.readouterr().err
+    assert "no such kit file" in err and "Traceback" not in err
+
+
+def test_an_internal_error_is_reported_as_a_bug(tmp_path: Path, capsys, monkeypatch) -> None:
+    import ikeabot.demo.run as run
+
+    def broken(*a, **k):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(run, "run_demo", broken)
+    assert main(["demo", "lack", "--out", str(tmp_path), "--kit", str(tmp_path / "k.yaml")]) == 70
+    err = capsys.readouterr().err
+    assert "internal error: RuntimeError: boom" in err and "bug" in err
+    assert "Traceback" not in err
+
+
+def test_blueprint_is_delegated_to_the_preplanner(tmp_path: Path, capsys) -> None:
+    if not KIT.is_file():
+        pytest.skip("the shared Lack kit is not here")
+    assert main(["blueprint", str(KIT), "-o", str(tmp_path)]) == 0
+    assert (tmp_path / "poses.json").is_file() and (tmp_path / "blueprint.abpl").is_file()
+
+
+def test_blueprint_without_the_preplanner_says_so(tmp_path: Path, capsys, monkeypatch) -> None:
+    monkeypatch.setitem(sys.modules, "ikeabot.blueprint", None)
+    assert main(["blueprint", "kit.yaml", "-o", str(tmp_path)]) == 70
+    assert "preplanner (ikeabot.blueprint) cannot be loaded" in capsys.readouterr().err
