@@ -33,7 +33,8 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--kit", dest="kit_file", metavar="KIT.yaml",
                       help="the kit file (default: the project's Lack kit)")
     demo.add_argument("--robots", default=None, metavar="NAME,...",
-                      help="the robots of the blueprint (default: deliverer,assembler)")
+                      help="the robots of the blueprint (default: deliverer,assembler,"
+                      "assembler_2; the paper had deliverer,assembler)")
     demo.add_argument("--no-gif", action="store_true", help="skip the animation (faster)")
     demo.add_argument("--no-progress", action="store_true", help="no progress bar")
     blueprint = sub.add_parser("blueprint", add_help=False,

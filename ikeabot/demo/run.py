@@ -23,7 +23,7 @@ from ikeabot.demo.executor import KNOWN, SimExecutor
 from ikeabot.sim.geometry import angle_between, inv
 
 PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
-DEFAULT_ROBOTS = ("deliverer", "assembler")
+DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
 POSITION_TOL, ROTATION_TOL_DEG = 0.005, 3.0
 
 
@@ -120,7 +120,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     log(f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
         f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}")
 
-    cam = Camera(target=(0.55, -1.2, 0.1), distance=3.1, yaw=-30.0, pitch=-42.0)
+    cam = Camera(target=(0.7, -1.35, 0.1), distance=3.3, yaw=-30.0, pitch=-42.0)
     world = World(gui=opts.gui, frame_period=None if opts.frame_period <= 0 else
                   opts.frame_period, camera=cam)
     try:

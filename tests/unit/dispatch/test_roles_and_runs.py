@@ -66,7 +66,7 @@ def test_one_of_each_runs_every_step_by_role(lack_model, lack_steps) -> None:
     makespan = max(end.values())
     bound = makespan_bound(plan, [PAPER[s.step.action] for s in plan.steps])
     assert bound.value <= makespan + 1e-9
-    assert makespan <= 1.15 * bound.value
+    assert makespan <= 1.01 * bound.value  # the lone assembler: its tool episode after placing
 
 
 def test_a_second_assembly_robot_screws_while_the_first_places(lack_steps) -> None:
@@ -150,3 +150,16 @@ goal g() { b.open == True; }
 
 def test_recipe_text_helper_matches_the_fixture() -> None:
     assert LACK_RECIPE.count("step ") == 19
+
+
+def test_the_lone_robot_bound_orders_its_episodes(lack_model, lack_steps) -> None:
+    from ikeabot.dispatch.bound import bound_order
+
+    plan = DispatchPlan.build(lack_model, lack_steps)
+    order = bound_order(plan)
+    added = {(e.before, e.after) for e in order.edges.values() if e.reason == "lone robot"}
+    assert (11, 12) in added  # the last place before take_tool (the assembler is alone)
+    assert (17, 18) in added  # docking the tool before the flip
+    two = DispatchPlan.build(model_of(extra="object helper(AssemblyRobot){}"), lack_steps)
+    assert not any(e.reason == "lone robot" and e.after == 12
+                   for e in bound_order(two).edges.values())
