@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import enum
 import math
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -63,7 +64,7 @@ def min_jerk(tau: float) -> tuple[float, float]:
     return 10 * t**3 - 15 * t**4 + 6 * t**5, 30 * t**2 - 60 * t**3 + 30 * t**4
 
 
-class Phase:
+class Phase(ABC):
     """One state of a skill. ``update`` returns True when done; it may raise SkillFailure."""
 
     name: str = "phase"
@@ -72,14 +73,15 @@ class Phase:
     def enter(self, world: World) -> None:  # noqa: B027 - optional hook
         pass
 
+    @abstractmethod
     def update(self, world: World, t: float) -> bool:
-        raise NotImplementedError
+        """Advance one control period; True when the phase is done."""
 
 
 PhaseFactory = Callable[["World"], Phase]
 
 
-class Skill:
+class Skill(ABC):
     """Runs a list of (state name, phase factory) in order; factories see the world then."""
 
     name = "skill"
@@ -100,9 +102,9 @@ class Skill:
         """Run `fn` when the skill ends, however it ends (undo a temporary change)."""
         self._at_end.append(fn)
 
-    # Subclasses fill the plan.
+    @abstractmethod
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        raise NotImplementedError
+        """The (state name, phase factory) list this skill runs, made when it starts."""
 
     @property
     def state(self) -> str:
@@ -187,6 +189,9 @@ class Chain(Skill):
         self.name = name
         self.skills = list(skills)
         self._k = 0
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        return []  # no phases of its own: each chained skill plans when it starts
 
     @property
     def state(self) -> str:
