@@ -31,14 +31,19 @@ def parse(text: str, filename: str = "<input>") -> tuple[ast.Program | None, Dia
     return parse_program(SourceFile(filename, text), sink), sink
 
 
-def parse_recipe_text(text: str, filename: str = "<recipe>") -> tuple[ast.Recipe | None,
-                                                                      DiagnosticSink]:
+def parse_recipe_text(
+    text: str, filename: str = "<recipe>"
+) -> tuple[ast.Recipe | None, DiagnosticSink]:
     sink = DiagnosticSink()
     return parse_recipe(SourceFile(filename, text), sink), sink
 
 
-def check_text(text: str, filename: str = "<input>", base_dir: Path | None = None,
-               sink: DiagnosticSink | None = None) -> CheckResult:
+def check_text(
+    text: str,
+    filename: str = "<input>",
+    base_dir: Path | None = None,
+    sink: DiagnosticSink | None = None,
+) -> CheckResult:
     """Parse and check ABPL source; imports resolve relative to `base_dir`."""
     sink = sink or DiagnosticSink()
     items = load_program(SourceFile(filename, text), sink, base_dir)

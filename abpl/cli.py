@@ -18,7 +18,9 @@ EXIT_OK, EXIT_ERRORS, EXIT_USAGE, EXIT_UNSOLVABLE, EXIT_NO_ANSWER, EXIT_BUG = 0,
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="abpl", description="The ABPL planning-language compiler.")
+    parser = argparse.ArgumentParser(
+        prog="abpl", description="The ABPL planning-language compiler."
+    )
     parser.add_argument("--version", action="version", version=f"abpl {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -55,8 +57,10 @@ def main(argv: list[str] | None = None) -> int:
 
 def report_bug(err: BaseException) -> int:
     print(f"error[E9999]: internal compiler error: {type(err).__name__}: {err}", file=sys.stderr)
-    print("  = note: this is a bug in abpl, not in your program; please report it with the input",
-          file=sys.stderr)
+    print(
+        "  = note: this is a bug in abpl, not in your program; please report it with the input",
+        file=sys.stderr,
+    )
     if os.environ.get("ABPL_BACKTRACE"):
         traceback.print_exc()
     else:
@@ -144,8 +148,10 @@ def cmd_fmt(args) -> int:
         return EXIT_ERRORS
     if args.check:
         if out != text:
-            print(f"{display}: not in canonical layout (run `abpl fmt --write {display}`)",
-                  file=sys.stderr)
+            print(
+                f"{display}: not in canonical layout (run `abpl fmt --write {display}`)",
+                file=sys.stderr,
+            )
             return EXIT_ERRORS
         return EXIT_OK
     if args.write and args.file != "-":

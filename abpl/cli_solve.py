@@ -10,13 +10,20 @@ from pathlib import Path
 def add_solve_commands(sub) -> None:
     comp = sub.add_parser("compile", help="lower an ABPL file to PDDL")
     comp.add_argument("file", metavar="FILE")
-    comp.add_argument("-o", "--out", required=True, metavar="DIR",
-                      help="folder for domain.pddl, problem.pddl and names.json")
+    comp.add_argument(
+        "-o",
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="folder for domain.pddl, problem.pddl and names.json",
+    )
     comp.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
-    comp.add_argument("--optimal", action="store_true",
-                      help="add a plan-length metric, as optimal planners need")
-    comp.add_argument("--strips", action="store_true",
-                      help="positive STRIPS: compile negative preconditions away")
+    comp.add_argument(
+        "--optimal", action="store_true", help="add a plan-length metric, as optimal planners need"
+    )
+    comp.add_argument(
+        "--strips", action="store_true", help="positive STRIPS: compile negative preconditions away"
+    )
     comp.set_defaults(handler=cmd_compile)
 
     solve = sub.add_parser("solve", help="compile, plan, and print the recipe")
@@ -50,8 +57,9 @@ def cmd_compile(args) -> int:
     checked = _check(args)
     if checked is None:
         return EXIT_ERRORS
-    lowered = compile_checked(checked, LowerOptions(symmetry=not args.no_symmetry,
-                                                    positive=args.strips))
+    lowered = compile_checked(
+        checked, LowerOptions(symmetry=not args.no_symmetry, positive=args.strips)
+    )
     print_diagnostics(checked.sink)
     if lowered is None or checked.sink.has_errors:
         return EXIT_ERRORS
@@ -75,31 +83,51 @@ def cmd_solve(args) -> int:
         print("error: --timeout must be positive", file=sys.stderr)
         return EXIT_ERRORS
     try:
-        sol = solve_checked(checked, planner=args.planner, optimal=args.optimal,
-                            timeout=args.timeout,
-                            options=LowerOptions(symmetry=not args.no_symmetry))
+        sol = solve_checked(
+            checked,
+            planner=args.planner,
+            optimal=args.optimal,
+            timeout=args.timeout,
+            options=LowerOptions(symmetry=not args.no_symmetry),
+        )
     except PlannerUnavailable as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_NO_ANSWER
     print_diagnostics(checked.sink)
     if sol.status == "errors":
         if args.json:
-            print(json.dumps({"status": "errors", "steps": [], "planner": args.planner or "",
-                              "time_s": 0.0, "expanded_states": None}))
+            print(
+                json.dumps(
+                    {
+                        "status": "errors",
+                        "steps": [],
+                        "planner": args.planner or "",
+                        "time_s": 0.0,
+                        "expanded_states": None,
+                    }
+                )
+            )
         return EXIT_ERRORS
     if args.json:
         print(json.dumps(sol.as_json(), indent=2))
     elif sol.status in ("solved", "solved-optimally"):
         sys.stdout.write(recipe_text(sol.steps))
         kind = "optimal" if sol.status == "solved-optimally" else "plan"
-        print(f"// {kind}: {len(sol.steps)} steps, {sol.planner}, {sol.time_s:.2f} s"
-              + (f", {sol.expanded_states} states expanded" if sol.expanded_states is not None
-                 else ""), file=sys.stderr)
+        print(
+            f"// {kind}: {len(sol.steps)} steps, {sol.planner}, {sol.time_s:.2f} s"
+            + (
+                f", {sol.expanded_states} states expanded"
+                if sol.expanded_states is not None
+                else ""
+            ),
+            file=sys.stderr,
+        )
     elif sol.status == "unsolvable":
         print(f"unsolvable: {sol.planner} proved that no plan reaches the goals", file=sys.stderr)
     else:
         print(f"no answer: {sol.detail}", file=sys.stderr)
     if args.out and sol.steps:
         Path(args.out).write_text(recipe_text(sol.steps), encoding="utf-8")
-    return {"solved": EXIT_OK, "solved-optimally": EXIT_OK,
-            "unsolvable": EXIT_UNSOLVABLE}.get(sol.status, EXIT_NO_ANSWER)
+    return {"solved": EXIT_OK, "solved-optimally": EXIT_OK, "unsolvable": EXIT_UNSOLVABLE}.get(
+        sol.status, EXIT_NO_ANSWER
+    )

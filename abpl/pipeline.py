@@ -24,11 +24,17 @@ class Solution:
     sink: DiagnosticSink | None = None
 
     def as_json(self) -> dict:
-        return {"status": self.status, "steps": [s.as_json() for s in self.steps],
-                "plan_length": len(self.steps), "planner": self.planner,
-                "time_s": round(self.time_s, 4), "expanded_states": self.expanded_states,
-                "optimal": self.status == "solved-optimally", "replayed": self.replayed,
-                "detail": self.detail}
+        return {
+            "status": self.status,
+            "steps": [s.as_json() for s in self.steps],
+            "plan_length": len(self.steps),
+            "planner": self.planner,
+            "time_s": round(self.time_s, 4),
+            "expanded_states": self.expanded_states,
+            "optimal": self.status == "solved-optimally",
+            "replayed": self.replayed,
+            "detail": self.detail,
+        }
 
 
 class ReplayMismatch(Exception):
@@ -41,9 +47,14 @@ def compile_checked(checked: CheckResult, options: LowerOptions = LowerOptions()
     return lower_model(checked.model, checked.sink, options)
 
 
-def solve_checked(checked: CheckResult, *, planner: str | None = None, optimal: bool = False,
-                  timeout: float | None = None, options: LowerOptions = LowerOptions()
-                  ) -> Solution:
+def solve_checked(
+    checked: CheckResult,
+    *,
+    planner: str | None = None,
+    optimal: bool = False,
+    timeout: float | None = None,
+    options: LowerOptions = LowerOptions(),
+) -> Solution:
     from dataclasses import replace
 
     from abpl.interp import Interpreter
@@ -56,21 +67,35 @@ def solve_checked(checked: CheckResult, *, planner: str | None = None, optimal: 
     try:
         result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
     except PlannerUnavailable as err:
-        if options.positive or not err.features & {"negative_conditions", "equalities",
-                                                   "actions_cost"}:
+        if options.positive or not err.features & {
+            "negative_conditions",
+            "equalities",
+            "actions_cost",
+        }:
             raise
         # a positive-STRIPS planner (pyperplan): compile negations and costs away and retry
         lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
         result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
-    sol = Solution(result.status, [], result.planner, result.time_s, result.expanded_states,
-                   result.detail, False, lowered, checked.sink)
+    sol = Solution(
+        result.status,
+        [],
+        result.planner,
+        result.time_s,
+        result.expanded_states,
+        result.detail,
+        False,
+        lowered,
+        checked.sink,
+    )
     if result.solved:
         sol.steps = lift_plan(lowered, result.plan)
         replay = Interpreter(checked.model).replay(sol.steps)
         if not replay.ok:
             failure = replay.failures[0]
-            raise ReplayMismatch(f"the planner's plan does not replay in the ABPL interpreter "
-                                 f"(step {failure.step}: {failure.message})")
+            raise ReplayMismatch(
+                f"the planner's plan does not replay in the ABPL interpreter "
+                f"(step {failure.step}: {failure.message})"
+            )
         sol.replayed = True
     return sol
 
@@ -79,6 +104,7 @@ def solve_file(path: str | Path, **kwargs) -> Solution:
     return solve_checked(check_file(path), **kwargs)
 
 
-def solve_text(text: str, filename: str = "<input>", base_dir: Path | None = None,
-               **kwargs) -> Solution:
+def solve_text(
+    text: str, filename: str = "<input>", base_dir: Path | None = None, **kwargs
+) -> Solution:
     return solve_checked(check_text(text, filename, base_dir), **kwargs)

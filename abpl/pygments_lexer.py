@@ -11,8 +11,19 @@ from pygments.token import Comment, Keyword, Name, Number, Operator, Punctuation
 
 __all__ = ["ABPLLexer"]
 
-KEYWORDS = ("action", "goal", "group", "import", "object", "post", "pre", "property", "step",
-            "type", "where")
+KEYWORDS = (
+    "action",
+    "goal",
+    "group",
+    "import",
+    "object",
+    "post",
+    "pre",
+    "property",
+    "step",
+    "type",
+    "where",
+)
 DECLARATIONS = ("type", "object", "group", "action", "goal")
 
 
@@ -31,10 +42,14 @@ class ABPLLexer(RegexLexer):
             (r"/\*", Comment.Multiline, "comment"),
             (r'"[^"\n]*"', String),
             # the name a declaration introduces
-            (r"(type)(\s+)([A-Za-z_]\w*)", bygroups(Keyword.Declaration, Text.Whitespace,
-                                                     Name.Class)),
-            (r"(action|goal)(\s+)([A-Za-z_]\w*)", bygroups(Keyword.Declaration, Text.Whitespace,
-                                                            Name.Function)),
+            (
+                r"(type)(\s+)([A-Za-z_]\w*)",
+                bygroups(Keyword.Declaration, Text.Whitespace, Name.Class),
+            ),
+            (
+                r"(action|goal)(\s+)([A-Za-z_]\w*)",
+                bygroups(Keyword.Declaration, Text.Whitespace, Name.Function),
+            ),
             (r"(step)(\s+)([A-Za-z_]\w*)", bygroups(Keyword, Text.Whitespace, Name.Function)),
             (words(DECLARATIONS, suffix=r"\b"), Keyword.Declaration),
             (words(("import",), suffix=r"\b"), Keyword.Namespace),

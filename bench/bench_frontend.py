@@ -48,8 +48,13 @@ def probe_runs(env: dict[str, str], runs: int, fresh_cache: bool = False) -> lis
         if fresh_cache:
             run_env["ABPL_CACHE_DIR"] = tempfile.mkdtemp(prefix="abpl-bench-cache-")
         start = time.perf_counter()
-        proc = subprocess.run([sys.executable, "-c", PROBE, str(LISTING2)], env=run_env,
-                              cwd=ROOT, capture_output=True, text=True)
+        proc = subprocess.run(
+            [sys.executable, "-c", PROBE, str(LISTING2)],
+            env=run_env,
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
         elapsed = time.perf_counter() - start
         if proc.returncode != 0 or not proc.stdout.strip().endswith(" 0"):
             raise SystemExit(f"the probe failed ({proc.returncode}):\n{proc.stderr}")
@@ -82,15 +87,21 @@ def cold_check(runs: int) -> None:
         first = [statistics.median(col) for col in zip(*fresh, strict=True)]
     verdict = "meets" if total < TARGET else "MISSES"
     print(f"cold `abpl check` of Listing 2 (a new process each run, median of {runs})")
-    print(f"  total                    {total * 1000:7.1f} ms   {verdict} the "
-          f"{TARGET * 1000:.0f} ms target ({total / TARGET:.2f} of it)")
-    print(f"  interpreter start+exit   {(warm[0] - sum(warm[1:])) * 1000:7.1f} ms   "
-          f"(`python -c pass`: {bare * 1000:.1f} ms)")
+    print(
+        f"  total                    {total * 1000:7.1f} ms   {verdict} the "
+        f"{TARGET * 1000:.0f} ms target ({total / TARGET:.2f} of it)"
+    )
+    print(
+        f"  interpreter start+exit   {(warm[0] - sum(warm[1:])) * 1000:7.1f} ms   "
+        f"(`python -c pass`: {bare * 1000:.1f} ms)"
+    )
     print(f"  imports (abpl, lark)     {warm[1] * 1000:7.1f} ms")
     print(f"  LALR tables from cache   {warm[2] * 1000:7.1f} ms")
     print(f"  parse + check + report   {warm[3] * 1000:7.1f} ms")
-    print(f"  first run (no cache)     {first[0] * 1000:7.1f} ms   (building the tables: "
-          f"{first[2] * 1000:.1f} ms)")
+    print(
+        f"  first run (no cache)     {first[0] * 1000:7.1f} ms   (building the tables: "
+        f"{first[2] * 1000:.1f} ms)"
+    )
 
 
 def generate(lines: int) -> str:
@@ -144,8 +155,10 @@ def throughput(lines: int, repeats: int = 3) -> None:
     n = text.count("\n")
     result = check_text(text, "generated.abpl")
     if not result.ok or result.diagnostics:
-        raise SystemExit(f"the generated program does not check clean: "
-                         f"{[d.message for d in result.diagnostics[:3]]}")
+        raise SystemExit(
+            f"the generated program does not check clean: "
+            f"{[d.message for d in result.diagnostics[:3]]}"
+        )
     parse_times, check_times = [], []
     for _ in range(repeats):
         start = time.perf_counter()

@@ -33,12 +33,18 @@ def cold_solve(runs: int) -> None:
     times = []
     for _ in range(runs):
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "abpl", "solve", str(listing2)], cwd=ROOT,
-                       check=True, capture_output=True)
+        subprocess.run(
+            [sys.executable, "-m", "abpl", "solve", str(listing2)],
+            cwd=ROOT,
+            check=True,
+            capture_output=True,
+        )
         times.append(time.perf_counter() - start)
     med = statistics.median(times)
-    print(f"cold `abpl solve` Listing 2: median {med:.2f} s over {runs} runs "
-          f"(target 2.0 s: {'met' if med < 2 else 'MISSED'})")
+    print(
+        f"cold `abpl solve` Listing 2: median {med:.2f} s over {runs} runs "
+        f"(target 2.0 s: {'met' if med < 2 else 'MISSED'})"
+    )
 
 
 def lack_scaling(sizes: list[int]) -> None:
@@ -47,8 +53,10 @@ def lack_scaling(sizes: list[int]) -> None:
     from abpl.solve.engine import solve
 
     print("\nLack-like table with N legs (check + lower + Fast Downward lama-first):")
-    print(f"{'N':>4} {'steps':>6} {'ops(PDDL)':>9} {'check s':>8} {'lower s':>8} {'solve s':>8}"
-          f" {'total s':>8} {'expanded':>9}")
+    print(
+        f"{'N':>4} {'steps':>6} {'ops(PDDL)':>9} {'check s':>8} {'lower s':>8} {'solve s':>8}"
+        f" {'total s':>8} {'expanded':>9}"
+    )
     for n in sizes:
         t0 = time.perf_counter()
         checked = check_text(lack_like(n), f"lack{n}.abpl")
@@ -61,8 +69,10 @@ def lack_scaling(sizes: list[int]) -> None:
 
         steps = lift_plan(lowered, result.plan)
         ops = re.findall(r"Translator operators: (\d+)", result.log)
-        print(f"{n:>4} {len(steps):>6} {ops[-1] if ops else '?':>9} {t1 - t0:>8.2f} "
-              f"{t2 - t1:>8.2f} {t3 - t2:>8.2f} {t3 - t0:>8.2f} {result.expanded_states or 0:>9}")
+        print(
+            f"{n:>4} {len(steps):>6} {ops[-1] if ops else '?':>9} {t1 - t0:>8.2f} "
+            f"{t2 - t1:>8.2f} {t3 - t2:>8.2f} {t3 - t0:>8.2f} {result.expanded_states or 0:>9}"
+        )
     print("target: N = 64 in < 10 s")
 
 
@@ -76,10 +86,21 @@ def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, in
     driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
     with tempfile.TemporaryDirectory(prefix="abpl-bench-") as scratch:
         start = time.perf_counter()
-        out = subprocess.run([sys.executable, str(driver), "--plan-file",
-                              str(Path(scratch) / "plan"), str(domain.resolve()),
-                              str(problem.resolve()), "--search", search],
-                             capture_output=True, text=True, cwd=scratch)
+        out = subprocess.run(
+            [
+                sys.executable,
+                str(driver),
+                "--plan-file",
+                str(Path(scratch) / "plan"),
+                str(domain.resolve()),
+                str(problem.resolve()),
+                "--search",
+                search,
+            ],
+            capture_output=True,
+            text=True,
+            cwd=scratch,
+        )
         elapsed = time.perf_counter() - start
     expanded = re.findall(r"Expanded (\d+) state", out.stdout)
     length = re.findall(r"Plan length: (\d+) step", out.stdout)
@@ -97,29 +118,39 @@ def gripper(include_original: bool) -> None:
     rows = []
     if include_original:
         ipc = SHARED / "ipc" / "gripper"
-        rows.append(("original PDDL", *_fd(ipc / "domain.pddl", ipc / "prob06.pddl",
-                                           "astar(lmcut())")))
+        rows.append(
+            ("original PDDL", *_fd(ipc / "domain.pddl", ipc / "prob06.pddl", "astar(lmcut())"))
+        )
     checked = check_file(ROOT / "examples" / "abpl" / "gripper.abpl")
     for label, symmetry in (("ABPL, no symmetry", False), ("ABPL, symmetry", True)):
         lowered = lower_model(checked.model, checked.sink, LowerOptions(symmetry=symmetry))
         text, _ = write_pddl(lowered, optimal=True)
         with tempfile.TemporaryDirectory() as tmp:
             save_pddl(text, Path(tmp))
-            rows.append((label, *_fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl",
-                                     "astar(lmcut())")))
+            rows.append(
+                (
+                    label,
+                    *_fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl", "astar(lmcut())"),
+                )
+            )
     print(f"{'':20} {'time s':>8} {'expanded':>10} {'length':>7}")
     for label, t, exp, length in rows:
         print(f"{label:20} {t:>8.2f} {exp or 0:>10} {length or 0:>7}")
     if include_original:
         base, ours = rows[0], rows[-1]
-        print(f"ratio original / ABPL with symmetry: expanded {base[2] / ours[2]:.0f}x "
-              f"(target >= 100x), time {base[1] / ours[1]:.1f}x (target >= 10x)")
+        print(
+            f"ratio original / ABPL with symmetry: expanded {base[2] / ours[2]:.0f}x "
+            f"(target >= 100x), time {base[1] / ours[1]:.1f}x (target >= 10x)"
+        )
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true",
-                        help="smaller sizes and no original gripper run (about 30 s)")
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help="smaller sizes and no original gripper run (about 30 s)",
+    )
     args = parser.parse_args()
     cold_solve(3 if args.quick else 5)
     lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])

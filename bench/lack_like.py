@@ -4,8 +4,10 @@ from __future__ import annotations
 
 
 def lack_like(n_legs: int, n_robots: int = 2) -> str:
-    pairs = "\n".join(f"    leg[{i}].hole.attached_to == table_top.hole[{(i + 1) % n_legs}];"
-                      for i in range(n_legs))
+    pairs = "\n".join(
+        f"    leg[{i}].hole.attached_to == table_top.hole[{(i + 1) % n_legs}];"
+        for i in range(n_legs)
+    )
     return f"""// Lack-like table with {n_legs} legs (generated)
 type Robot {{
   object arm {{

@@ -21,24 +21,40 @@ KITS = {"lack": ("examples/kits/lack/lack.yaml", "../shared/kits/lack/lack.yaml"
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="ikeabot", description="IkeaBot: furniture assembly "
-                                     "from part geometry to robots in simulation.")
+    parser = argparse.ArgumentParser(
+        prog="ikeabot",
+        description="IkeaBot: furniture assembly from part geometry to robots in simulation.",
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     demo = sub.add_parser("demo", help="run the whole chain in simulation and report on it")
     demo.add_argument("kit", choices=sorted(KITS), help="which furniture (lack)")
     demo.add_argument("--out", required=True, metavar="DIR", help="directory to write into")
-    demo.add_argument("--seed", type=int, default=0, metavar="N",
-                      help="moves the parts and robots a little (0: the nominal cell)")
+    demo.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        metavar="N",
+        help="moves the parts and robots a little (0: the nominal cell)",
+    )
     demo.add_argument("--gui", action="store_true", help="show the pybullet window")
-    demo.add_argument("--kit", dest="kit_file", metavar="KIT.yaml",
-                      help="the kit file (default: the project's Lack kit)")
-    demo.add_argument("--robots", default=None, metavar="NAME,...",
-                      help="the robots of the blueprint (default: deliverer,assembler,"
-                      "assembler_2; the paper had deliverer,assembler)")
+    demo.add_argument(
+        "--kit",
+        dest="kit_file",
+        metavar="KIT.yaml",
+        help="the kit file (default: the project's Lack kit)",
+    )
+    demo.add_argument(
+        "--robots",
+        default=None,
+        metavar="NAME,...",
+        help="the robots of the blueprint (default: deliverer,assembler,"
+        "assembler_2; the paper had deliverer,assembler)",
+    )
     demo.add_argument("--no-gif", action="store_true", help="skip the animation (faster)")
     demo.add_argument("--no-progress", action="store_true", help="no progress bar")
-    blueprint = sub.add_parser("blueprint", add_help=False,
-                               help="the geometric preplanner: KIT.yaml -o DIR")
+    blueprint = sub.add_parser(
+        "blueprint", add_help=False, help="the geometric preplanner: KIT.yaml -o DIR"
+    )
     blueprint.add_argument("args", nargs=argparse.REMAINDER)
     return parser
 
@@ -63,8 +79,10 @@ def main(argv: list[str] | None = None) -> int:
 
 def report_bug(err: BaseException) -> int:
     print(f"error: internal error: {type(err).__name__}: {err}", file=sys.stderr)
-    print("  = note: this is a bug in ikeabot; please report it with the command line",
-          file=sys.stderr)
+    print(
+        "  = note: this is a bug in ikeabot; please report it with the command line",
+        file=sys.stderr,
+    )
     if os.environ.get("IKEABOT_BACKTRACE"):
         traceback.print_exc()
     else:
@@ -76,8 +94,10 @@ def cmd_blueprint(argv: list[str]) -> int:
     try:
         from ikeabot.blueprint import cli_main
     except ImportError as err:
-        print(f"error: the geometric preplanner (ikeabot.blueprint) cannot be loaded: {err}",
-              file=sys.stderr)
+        print(
+            f"error: the geometric preplanner (ikeabot.blueprint) cannot be loaded: {err}",
+            file=sys.stderr,
+        )
         return EXIT_BUG
     try:
         return cli_main(argv)
@@ -98,19 +118,29 @@ def cmd_demo(args) -> int:
 
     kit = Path(args.kit_file) if args.kit_file else default_kit(args.kit)
     if kit is None:
-        print(f"error: no {args.kit} kit found (looked for {', '.join(KITS[args.kit])} in "
-              f"{ROOT}); give one with --kit", file=sys.stderr)
+        print(
+            f"error: no {args.kit} kit found (looked for {', '.join(KITS[args.kit])} in "
+            f"{ROOT}); give one with --kit",
+            file=sys.stderr,
+        )
         return EXIT_FAILED
     try:
         from ikeabot.demo.run import DEFAULT_ROBOTS, DemoOptions, run_demo
     except ImportError as err:
-        print(f"error: the demo needs the robot extras (pybullet, pin, ...): {err}",
-              file=sys.stderr)
+        print(
+            f"error: the demo needs the robot extras (pybullet, pin, ...): {err}", file=sys.stderr
+        )
         return EXIT_FAILED
     robots = tuple(r.strip() for r in args.robots.split(",")) if args.robots else DEFAULT_ROBOTS
-    opts = DemoOptions(kit=kit, out=Path(args.out), seed=args.seed, gui=args.gui, robots=robots,
-                       frame_period=0.0 if args.no_gif else 1.0,
-                       progress=not args.no_progress)
+    opts = DemoOptions(
+        kit=kit,
+        out=Path(args.out),
+        seed=args.seed,
+        gui=args.gui,
+        robots=robots,
+        frame_period=0.0 if args.no_gif else 1.0,
+        progress=not args.no_progress,
+    )
     try:
         result = run_demo(opts, log=lambda s: print(s, file=sys.stderr))
     except DemoError as err:
@@ -121,10 +151,12 @@ def cmd_demo(args) -> int:
         return EXIT_FAILED
     r = result.report
     worst = max(r["final_pose_error"].values(), key=lambda e: e["position_m"])
-    print(f"{'assembled' if r['success'] else 'FAILED'}: makespan {r['makespan_s']:.1f} s "
-          f"(lower bound {r['lower_bound_s']:.1f} s, ratio {r['ratio']}), worst part "
-          f"{worst['position_m'] * 1000:.2f} mm, table {'upright' if r['upright'] else 'not upright'}"
-          f"; wall {r['wall_s']['total_s']:.1f} s; wrote {result.out / 'report.json'}")
+    print(
+        f"{'assembled' if r['success'] else 'FAILED'}: makespan {r['makespan_s']:.1f} s "
+        f"(lower bound {r['lower_bound_s']:.1f} s, ratio {r['ratio']}), worst part "
+        f"{worst['position_m'] * 1000:.2f} mm, table {'upright' if r['upright'] else 'not upright'}"
+        f"; wall {r['wall_s']['total_s']:.1f} s; wrote {result.out / 'report.json'}"
+    )
     if not r["success"] and r.get("aborted"):
         print(f"  = note: {r['aborted']}", file=sys.stderr)
     return EXIT_OK if r["success"] else EXIT_FAILED

@@ -48,8 +48,16 @@ class DiagnosticSink:
     def add_source(self, source: SourceFile) -> None:
         self.sources[source.name] = source
 
-    def report(self, code: str, message: str, span: Span | None, *, help: str | None = None,
-               notes: tuple[str, ...] = (), labels: tuple[Label, ...] = ()) -> Diagnostic:
+    def report(
+        self,
+        code: str,
+        message: str,
+        span: Span | None,
+        *,
+        help: str | None = None,
+        notes: tuple[str, ...] = (),
+        labels: tuple[Label, ...] = (),
+    ) -> Diagnostic:
         if code not in CODES:
             raise KeyError(f"unregistered diagnostic code {code}")
         diag = Diagnostic(code, message, span, help, tuple(notes), tuple(labels))

@@ -9,8 +9,14 @@ from abpl.diagnostics.diagnostic import Diagnostic
 from abpl.diagnostics.span import SourceFile, Span
 
 _MAX_SHOWN = 120  # longer source lines are shown in part
-_COLOURS = {"error": "\x1b[1;31m", "warning": "\x1b[1;33m", "help": "\x1b[1;36m",
-            "arrow": "\x1b[1;34m", "bold": "\x1b[1m", "reset": "\x1b[0m"}
+_COLOURS = {
+    "error": "\x1b[1;31m",
+    "warning": "\x1b[1;33m",
+    "help": "\x1b[1;36m",
+    "arrow": "\x1b[1;34m",
+    "bold": "\x1b[1m",
+    "reset": "\x1b[0m",
+}
 
 
 def render_text(diag: Diagnostic, sources: dict[str, SourceFile], colour: bool = False) -> str:
@@ -30,20 +36,31 @@ def render_text(diag: Diagnostic, sources: dict[str, SourceFile], colour: bool =
     return "\n".join(lines)
 
 
-def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], gutter_width: int,
-             *, primary: bool, message: str = "") -> list[str]:
+def _snippet(
+    span: Span,
+    sources: dict[str, SourceFile],
+    c: dict[str, str],
+    gutter_width: int,
+    *,
+    primary: bool,
+    message: str = "",
+) -> list[str]:
     gutter = " " * gutter_width
     out = [f"{gutter}{c['arrow']}-->{c['reset']} {span}"]
     source = sources.get(span.file)
     text = source.line_text(span.line) if source else ""
     if not text:
         return out
-    width = max(1, (span.end_column - span.column) if span.end_line == span.line else
-                len(text) - span.column + 1)
+    width = max(
+        1,
+        (span.end_column - span.column)
+        if span.end_line == span.line
+        else len(text) - span.column + 1,
+    )
     column = span.column
     if len(text) > _MAX_SHOWN:  # a window around the offending column, marked with `...`
         first = max(0, column - 1 - _MAX_SHOWN // 3)
-        shown = text[first:first + _MAX_SHOWN]
+        shown = text[first : first + _MAX_SHOWN]
         lead = "..." if first else ""
         text = lead + shown + ("..." if first + _MAX_SHOWN < len(text) else "")
         column = column - first + len(lead)
@@ -52,13 +69,14 @@ def _snippet(span: Span, sources: dict[str, SourceFile], c: dict[str, str], gutt
     out.append(f"{gutter} {c['arrow']}|{c['reset']}")
     out.append(f"{c['arrow']}{span.line:>{gutter_width}} |{c['reset']} {text}")
     tail = f" {message}" if message else ""
-    pad = "".join("\t" if ch == "\t" else " " for ch in text[:column - 1])  # tabs align
+    pad = "".join("\t" if ch == "\t" else " " for ch in text[: column - 1])  # tabs align
     out.append(f"{gutter} {c['arrow']}|{c['reset']} {pad}{mark}{tail}")
     return out
 
 
-def render_all_text(diags: Iterable[Diagnostic], sources: dict[str, SourceFile],
-                    colour: bool = False) -> str:
+def render_all_text(
+    diags: Iterable[Diagnostic], sources: dict[str, SourceFile], colour: bool = False
+) -> str:
     parts = [render_text(d, sources, colour) for d in diags]
     return "\n\n".join(parts)
 
@@ -67,8 +85,13 @@ def to_json_obj(diag: Diagnostic) -> dict:
     def span_obj(span: Span | None) -> dict | None:
         if span is None:
             return None
-        return {"file": span.file, "line": span.line, "column": span.column,
-                "end_line": span.end_line, "end_column": span.end_column}
+        return {
+            "file": span.file,
+            "line": span.line,
+            "column": span.column,
+            "end_line": span.end_line,
+            "end_column": span.end_column,
+        }
 
     return {
         "code": diag.code,

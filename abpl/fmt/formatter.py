@@ -69,8 +69,11 @@ class _Formatter:
         `before`) to its output line."""
         while self.next_comment < len(self.comments) and self.lines:
             c = self.comments[self.next_comment]
-            if c.span.line != self.last_line or "\n" in c.text or \
-                    (c.span.line, c.span.column) >= (before.line, before.column):
+            if (
+                c.span.line != self.last_line
+                or "\n" in c.text
+                or (c.span.line, c.span.column) >= (before.line, before.column)
+            ):
                 break
             self.lines[-1] += " " + c.text.rstrip()
             self.next_comment += 1
@@ -82,8 +85,11 @@ class _Formatter:
 
     def _blank_precedes(self, span: Span) -> bool:
         first = span.line
-        pending = [c for c in self.comments[self.next_comment:]
-                   if c.span.line < span.line and c.span.line != self.last_line]  # not trailing
+        pending = [
+            c
+            for c in self.comments[self.next_comment :]
+            if c.span.line < span.line and c.span.line != self.last_line
+        ]  # not trailing
         if pending:
             first = pending[0].span.line
         return first in self.blank_before
@@ -126,8 +132,9 @@ class _Formatter:
         elif m.members is not None:
             self._block(f"object {m.name}", m.members, depth, m.span, self._member)
         else:
-            self._block(f"object {m.name}({m.type_name})", m.inits, depth, m.span, self._init,
-                        space=False)
+            self._block(
+                f"object {m.name}({m.type_name})", m.inits, depth, m.span, self._init, space=False
+            )
 
     def _init(self, init: ast.Init, depth: int) -> None:
         self._line(f"{init.target} = {init.value};", depth, init.span)
@@ -135,8 +142,9 @@ class _Formatter:
     def _block(self, head: str, body, depth: int, span: Span, emit, space: bool = True) -> None:
         sep = " " if space else ""
         start, end = (span.line, span.column), (span.end_line, span.end_column)
-        inner_comments = any(start < (c.span.line, c.span.column) < end
-                             for c in self.comments[self.next_comment:])
+        inner_comments = any(
+            start < (c.span.line, c.span.column) < end for c in self.comments[self.next_comment :]
+        )
         if not body and not inner_comments:
             self._line(f"{head}{sep}{{}}", depth, span)
             return
@@ -150,8 +158,10 @@ class _Formatter:
             self._block(f"action {a.name}({_params(a.params)})", (), depth, a.span, None)
             return
         self._line(f"action {a.name}({_params(a.params)}) {{", depth, a.span, src_line=a.span.line)
-        for kind, present, stmts, span in (("pre", a.has_pre, a.pre, a.pre_span),
-                                           ("post", a.has_post, a.post, a.post_span)):
+        for kind, present, stmts, span in (
+            ("pre", a.has_pre, a.pre, a.pre_span),
+            ("post", a.has_post, a.post, a.post_span),
+        ):
             if present:
                 self._block(kind, stmts, depth + 1, span, self._statement)
         self._close(depth, a.span)
@@ -179,8 +189,9 @@ def step_text(step: ast.Step) -> str:
 
 
 def _params(params: tuple[ast.Param, ...]) -> str:
-    return ", ".join(f"{p.name}({p.type_name})" + (f"[{p.count}]" if p.count is not None else "")
-                     for p in params)
+    return ", ".join(
+        f"{p.name}({p.type_name})" + (f"[{p.count}]" if p.count is not None else "") for p in params
+    )
 
 
 def cond_text(c: ast.Cond, parent_prec: int = 0) -> str:

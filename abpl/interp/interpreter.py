@@ -45,8 +45,10 @@ class Interpreter:
         if action is None:
             raise StepError(f"no action `{step.action}`", "E0105")
         if len(step.args) != len(action.params):
-            raise StepError(f"`{action.name}` takes {len(action.params)} arguments, "
-                            f"got {len(step.args)}", "E0701")
+            raise StepError(
+                f"`{action.name}` takes {len(action.params)} arguments, got {len(step.args)}",
+                "E0701",
+            )
         bound = dict(step.bindings)
         env: Env = {}
         for p, arg in zip(action.params, step.args):
@@ -63,8 +65,11 @@ class Interpreter:
         if p.count is None:
             inst = self._object(arg, "E0702")
             if not inst.type.is_subtype_of(p.type):
-                raise StepError(f"`{arg}` is a `{inst.type.name}`, parameter `{p.name}` takes "
-                                f"a `{p.type.name}`", "E0702")
+                raise StepError(
+                    f"`{arg}` is a `{inst.type.name}`, parameter `{p.name}` takes "
+                    f"a `{p.type.name}`",
+                    "E0702",
+                )
             return {p.name: inst}
         group = self.model.groups.get(arg)
         out: Env = {}
@@ -74,8 +79,11 @@ class Interpreter:
             elif group is not None and i < len(group):
                 out[v.name] = group[i]
             else:
-                raise StepError(f"`{arg}` is not a group of {p.count} for `{p.name}`; name the "
-                                f"members with `where {v.name} = ...`", "E0702")
+                raise StepError(
+                    f"`{arg}` is not a group of {p.count} for `{p.name}`; name the "
+                    f"members with `where {v.name} = ...`",
+                    "E0702",
+                )
             if not out[v.name].type.is_subtype_of(p.type):
                 raise StepError(f"`{out[v.name].path}` is not a `{p.type.name}`", "E0702")
         if len({id(i) for i in out.values()}) != len(out):
@@ -114,8 +122,10 @@ class Interpreter:
             terms |= terms_of_cond(c)
         for e in action.post:
             terms |= terms_of_effect(e)
-        return sorted((t for t in terms if isinstance(t, Member) and term_str(t) not in env),
-                      key=lambda t: (term_str(t).count("."), term_str(t)))
+        return sorted(
+            (t for t in terms if isinstance(t, Member) and term_str(t) not in env),
+            key=lambda t: (term_str(t).count("."), term_str(t)),
+        )
 
     def complete(self, state: State, action: ActionInfo, env: Env) -> Env | None:
         """Choose the members a step left open (in index order), so that it applies."""
@@ -146,8 +156,10 @@ class Interpreter:
     def goal_holds(self, state: State, goal: GoalInfo, budget: int = 200_000) -> bool:
         conds, pinned = canonical_members(self.model, list(goal.conds), [])
         variables: list = [v for p in goal.params for v in p.vars()]
-        members = sorted({t for c in conds for t in terms_of_cond(c) if isinstance(t, Member)},
-                         key=lambda t: (term_str(t).count("."), term_str(t)))
+        members = sorted(
+            {t for c in conds for t in terms_of_cond(c) if isinstance(t, Member)},
+            key=lambda t: (term_str(t).count("."), term_str(t)),
+        )
         distinct = [[v.name for v in p.vars()] for p in goal.params if p.count is not None]
         search = _Search(self.model, state, conds, variables + members, distinct, budget)
         return search.run()
@@ -162,13 +174,25 @@ class Interpreter:
                 return ReplayResult(False, state, [Failure(n, str(err))])
             env = self.complete(state, action, env) or env
             if self.open_members(action, env):
-                return ReplayResult(False, state, [Failure(n, f"`{step.text()}`: no choice of "
-                                                              "members makes it apply")])
+                return ReplayResult(
+                    False,
+                    state,
+                    [Failure(n, f"`{step.text()}`: no choice of members makes it apply")],
+                )
             failing = self.failing_preconditions(state, action, env)
             if failing:
-                return ReplayResult(False, state, [Failure(n, f"`{step.text()}`: precondition "
-                                                              f"does not hold (line "
-                                                              f"{failing[0].span.line})")])
+                return ReplayResult(
+                    False,
+                    state,
+                    [
+                        Failure(
+                            n,
+                            f"`{step.text()}`: precondition "
+                            f"does not hold (line "
+                            f"{failing[0].span.line})",
+                        )
+                    ],
+                )
             state = self.apply(state, action, env)
         if not self.goals_hold(state):
             return ReplayResult(False, state, [Failure(0, "the goals do not hold at the end")])
@@ -219,8 +243,11 @@ class _Search:
     def _candidates(self, v, env: Env) -> list[Instance]:
         if isinstance(v, Var):
             return self.model.instances_of(v.type)
-        used = {id(env[term_str(o)]) for o in self.variables[:self.variables.index(v)]
-                if isinstance(o, Member) and o.group_key() == v.group_key()}
+        used = {
+            id(env[term_str(o)])
+            for o in self.variables[: self.variables.index(v)]
+            if isinstance(o, Member) and o.group_key() == v.group_key()
+        }
         used |= {id(i) for k, i in self._fixed.items() if _same_group(k, v)}
         return [m for m in members_of(v, env, self.model) if id(m) not in used]
 

@@ -48,8 +48,9 @@ class State:
         return self.values[(inst.path, prop)]
 
     def key(self) -> frozenset:
-        return frozenset((k, v.path if isinstance(v, Instance) else v)
-                         for k, v in self.values.items())
+        return frozenset(
+            (k, v.path if isinstance(v, Instance) else v) for k, v in self.values.items()
+        )
 
 
 def eval_term(t: ObjTerm, env: Env) -> Instance:
@@ -82,8 +83,11 @@ def eval_value(v: TValue, state: State, env: Env):
 def holds(c: TCond, state: State, env: Env) -> bool:
     if isinstance(c, TCompare):
         left, right = eval_value(c.left, state, env), eval_value(c.right, state, env)
-        same = left is right if isinstance(left, Instance) or isinstance(right, Instance) \
+        same = (
+            left is right
+            if isinstance(left, Instance) or isinstance(right, Instance)
             else left == right
+        )
         return same if c.op == "==" else not same
     if isinstance(c, TNot):
         return not holds(c.operand, state, env)

@@ -36,8 +36,7 @@ def lift_plan(lowered: Lowered, plan: list[PlanStep]) -> list[RecipeStep]:
 def _step(lowered: Lowered, action: ActionInfo, schema, chosen: dict[str, str]) -> RecipeStep:
     fixed = {s: lowered.object_path(o) for s, o in lowered.fixed[action.name].items()}
     values = {**chosen, **fixed}
-    kinds = {**schema.kinds, **{s: ("member" if "[" in s or "." in s else "param")
-                                 for s in fixed}}
+    kinds = {**schema.kinds, **{s: ("member" if "[" in s or "." in s else "param") for s in fixed}}
     args: list[str] = []
     bindings: list[tuple[str, str]] = []
     for p in action.params:

@@ -12,9 +12,14 @@ from abpl.syntax.parser import parse_recipe
 
 
 def steps_of(recipe: ast.Recipe) -> list[RecipeStep]:
-    return [RecipeStep(s.action, tuple(str(a) for a in s.args),
-                       tuple((str(b.symbol), str(b.member)) for b in s.bindings))
-            for s in recipe.steps]
+    return [
+        RecipeStep(
+            s.action,
+            tuple(str(a) for a in s.args),
+            tuple((str(b.symbol), str(b.member)) for b in s.bindings),
+        )
+        for s in recipe.steps
+    ]
 
 
 def read_recipe(text: str, filename: str, sink: DiagnosticSink) -> list[RecipeStep] | None:
@@ -43,15 +48,23 @@ def check_recipe(model: Model, text: str, filename: str, sink: DiagnosticSink) -
             continue  # a step after a broken one cannot be replayed meaningfully
         env = interp.complete(state, action, env) or env
         if interp.open_members(action, env):
-            sink.report("E0704", f"step {step.action} does not apply here: no choice of the "
-                        "members it leaves open makes its precondition true", node.span)
+            sink.report(
+                "E0704",
+                f"step {step.action} does not apply here: no choice of the "
+                "members it leaves open makes its precondition true",
+                node.span,
+            )
             ok = False
             continue
         failing = interp.failing_preconditions(state, action, env)
         if failing:
-            sink.report("E0704", f"step {step.action} does not apply here: a precondition is "
-                        "false", node.span, labels=(), notes=tuple(
-                            f"false: {f.span} ({_line(sink, f.span)})" for f in failing[:3]))
+            sink.report(
+                "E0704",
+                f"step {step.action} does not apply here: a precondition is false",
+                node.span,
+                labels=(),
+                notes=tuple(f"false: {f.span} ({_line(sink, f.span)})" for f in failing[:3]),
+            )
             ok = False
             continue
         state = interp.apply(state, action, env)

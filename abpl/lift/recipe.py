@@ -28,8 +28,12 @@ class RecipeStep:
         return f"step {self.action}({', '.join(self.args)}){where};"
 
     def as_json(self) -> dict:
-        return {"action": self.action, "args": list(self.args), "bindings": dict(self.bindings),
-                "text": self.text()}
+        return {
+            "action": self.action,
+            "args": list(self.args),
+            "bindings": dict(self.bindings),
+            "text": self.text(),
+        }
 
 
 def recipe_text(steps: list[RecipeStep]) -> str:

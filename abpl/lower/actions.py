@@ -19,8 +19,9 @@ from abpl.sema.model import ActionInfo, BoolConst, NoneConst, TAssign
 
 
 class ActionLowering:
-    def __init__(self, vocab: Vocabulary, action: ActionInfo, pinned: set[str] = frozenset()
-                 ) -> None:
+    def __init__(
+        self, vocab: Vocabulary, action: ActionInfo, pinned: set[str] = frozenset()
+    ) -> None:
         self.vocab = vocab
         self.action = action
         self.scope = Scope(vocab)
@@ -49,12 +50,18 @@ class ActionLowering:
                     continue  # a variant that can never apply
                 args = [a for e in add + delete for a in e.args] + extra
                 params, static = self.scope.closure(full_pre, args, self.group_params)
-                out.append(Schema(
-                    name=self.action.name, source=self.action.name,
-                    params=[(v, self.scope.vars[v]) for v in params],
-                    pre=_dedup(static + full_pre), add=_dedup(add), delete=_dedup(delete),
-                    symbols={s: v for s, v in self.scope.symbols.items() if v in params},
-                    kinds=dict(self.scope.kinds)))
+                out.append(
+                    Schema(
+                        name=self.action.name,
+                        source=self.action.name,
+                        params=[(v, self.scope.vars[v]) for v in params],
+                        pre=_dedup(static + full_pre),
+                        add=_dedup(add),
+                        delete=_dedup(delete),
+                        symbols={s: v for s, v in self.scope.symbols.items() if v in params},
+                        kinds=dict(self.scope.kinds),
+                    )
+                )
         if len(out) > 1:
             for i, s in enumerate(out):
                 s.name = f"{self.action.name}__{i}"
@@ -80,8 +87,11 @@ class ActionLowering:
             add, delete = ([value], [comp]) if truth else ([comp], [value])
             yield pre, [a for a in add if a], [d for d in delete if d]
             return
-        new = Atom(preds.none, (x,)) if isinstance(e.value, NoneConst) else \
-            Atom(preds.value, (x, self.scope.arg(e.value.term)))
+        new = (
+            Atom(preds.none, (x,))
+            if isinstance(e.value, NoneConst)
+            else Atom(preds.value, (x, self.scope.arg(e.value.term)))
+        )
         old = _known_value(pre, preds, x)
         if old is not None:
             yield pre, ([] if old == new else [new]), ([] if old == new else [old])

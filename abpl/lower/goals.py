@@ -31,13 +31,22 @@ def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
         conds = [sub_cond(c, subst) for c in goal.conds]
         conds, _ = canonical_members(vocab.model, conds, [])
         # parameters not substituted are scoped by goal name to keep goals apart
-        renamed = {v: v.__class__(f"{goal.name}.{v.name}", v.type) for p in goal.params
-                   for v in p.vars() if v not in subst}
+        renamed = {
+            v: v.__class__(f"{goal.name}.{v.name}", v.type)
+            for p in goal.params
+            for v in p.vars()
+            if v not in subst
+        }
         conds = [sub_cond(c, renamed) for c in conds]
         for p in goal.params:
             if p.count is not None:
-                group_params.append([scope.symbols[f"{goal.name}.{v.name}"] for v in p.vars()
-                                     if f"{goal.name}.{v.name}" in scope.symbols])
+                group_params.append(
+                    [
+                        scope.symbols[f"{goal.name}.{v.name}"]
+                        for v in p.vars()
+                        if f"{goal.name}.{v.name}" in scope.symbols
+                    ]
+                )
         alts = product(alts, LiteralLowering(vocab, scope).tree(nnf_all(conds)))
     alts = [alt for alt in alts if consistent(alt)]
     if not alts:
@@ -48,16 +57,28 @@ def lower_goals(vocab: Vocabulary, goals: list[GoalInfo]):
         return [lit for lit in static + alts[0] if not _is_static_true(vocab, lit)], [], scope
     schemas = []
     for i, ((params, static), alt) in enumerate(zip(closed, alts)):
-        schemas.append(Schema(
-            name="reach_goal" if len(alts) == 1 else f"reach_goal__{i}", source="goal",
-            params=[(v, scope.vars[v]) for v in params], pre=static + alt, add=[], delete=[],
-            cost=0, symbols={s: v for s, v in scope.symbols.items() if v in params},
-            kinds=dict(scope.kinds),
-            bookkeeping=True))
+        schemas.append(
+            Schema(
+                name="reach_goal" if len(alts) == 1 else f"reach_goal__{i}",
+                source="goal",
+                params=[(v, scope.vars[v]) for v in params],
+                pre=static + alt,
+                add=[],
+                delete=[],
+                cost=0,
+                symbols={s: v for s, v in scope.symbols.items() if v in params},
+                kinds=dict(scope.kinds),
+                bookkeeping=True,
+            )
+        )
     return [], schemas, scope
 
 
 def _is_static_true(vocab: Vocabulary, lit: Lit) -> bool:
     a = lit.atom
-    return lit.positive and isinstance(a, Atom) and not any(is_var(x) for x in a.args) and \
-        a in vocab.static_facts
+    return (
+        lit.positive
+        and isinstance(a, Atom)
+        and not any(is_var(x) for x in a.args)
+        and a in vocab.static_facts
+    )

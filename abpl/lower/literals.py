@@ -69,10 +69,14 @@ class LiteralLowering:
             return [[self.bool_lit(left, x, right.value == equal, negated=not equal)]]
         y = self.scope.arg(right.term)
         if equal:
-            return [[self.bool_lit(left, x, True), self.bool_lit(right, y, True)],
-                    [self.bool_lit(left, x, False), self.bool_lit(right, y, False)]]
-        return [[self.bool_lit(left, x, True), self.bool_lit(right, y, False, negated=True)],
-                [self.bool_lit(left, x, False, negated=True), self.bool_lit(right, y, True)]]
+            return [
+                [self.bool_lit(left, x, True), self.bool_lit(right, y, True)],
+                [self.bool_lit(left, x, False), self.bool_lit(right, y, False)],
+            ]
+        return [
+            [self.bool_lit(left, x, True), self.bool_lit(right, y, False, negated=True)],
+            [self.bool_lit(left, x, False, negated=True), self.bool_lit(right, y, True)],
+        ]
 
     def bool_lit(self, pv: PropValue, x: str, truth: bool, negated: bool = False) -> Lit:
         preds = self.vocab.of(pv.prop)
@@ -102,8 +106,10 @@ class LiteralLowering:
             if equal and other.none is not None:
                 alts.append([Lit(Atom(preds.none, (x,))), Lit(Atom(other.none, (y,)))])
             elif not equal:
-                alts.append([Lit(Atom(preds.none, (x,)))] +
-                            ([Lit(Atom(other.none, (y,)), False)] if other.none else []))
+                alts.append(
+                    [Lit(Atom(preds.none, (x,)))]
+                    + ([Lit(Atom(other.none, (y,)), False)] if other.none else [])
+                )
         alts.append([Lit(Atom(preds.value, (x, v))), Lit(Atom(other.value, (y, v)), equal)])
         return alts
 

@@ -9,9 +9,33 @@ from __future__ import annotations
 import re
 
 # words PDDL readers treat specially; a name equal to one gets a trailing `_`
-_RESERVED = {"object", "either", "and", "or", "not", "imply", "exists", "forall", "when",
-             "define", "domain", "problem", "at", "over", "start", "end", "all", "number",
-             "total-cost", "increase", "decrease", "assign", "minimize", "maximize", "preference"}
+_RESERVED = {
+    "object",
+    "either",
+    "and",
+    "or",
+    "not",
+    "imply",
+    "exists",
+    "forall",
+    "when",
+    "define",
+    "domain",
+    "problem",
+    "at",
+    "over",
+    "start",
+    "end",
+    "all",
+    "number",
+    "total-cost",
+    "increase",
+    "decrease",
+    "assign",
+    "minimize",
+    "maximize",
+    "preference",
+}
 
 
 def mangle(text: str) -> str:

@@ -72,8 +72,10 @@ def make_positive(lowered) -> None:
     if any(s.cost != 1 for s in task.schemas):
         for s in task.schemas:
             s.cost = 1
-        lowered.notes.append("positive STRIPS has no action costs: goal checks and the parts of "
-                             "split actions count as plan steps")
+        lowered.notes.append(
+            "positive STRIPS has no action costs: goal checks and the parts of "
+            "split actions count as plan steps"
+        )
 
 
 def _maintain(s: Schema, complements: dict[str, str]) -> None:

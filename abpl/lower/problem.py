@@ -36,8 +36,9 @@ class Lowered:
         return self.task.provenance[name]
 
 
-def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = LowerOptions()
-                ) -> Lowered | None:
+def lower_model(
+    model: Model, sink: DiagnosticSink, options: LowerOptions = LowerOptions()
+) -> Lowered | None:
     names = NameTable()
     type_names: dict[int, str] = {}
     types: dict[str, str | None] = {}
@@ -57,8 +58,12 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
     use = analyse(model)
     counts = Counter(p.name for p in use.props.values())
     for prop in use.props.values():
-        vocab.declare_property(prop, id(prop) in use.nullable, id(prop) in use.complement,
-                               qualified=counts[prop.name] > 1)
+        vocab.declare_property(
+            prop,
+            id(prop) in use.nullable,
+            id(prop) in use.complement,
+            qualified=counts[prop.name] > 1,
+        )
     init = _initial_state(model, vocab)
 
     notes: list[str] = []
@@ -70,9 +75,13 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
         try:
             made = ActionLowering(vocab, specialised, set(pinned)).schemas()
         except TooComplex as err:
-            sink.report("E0801", f"cannot lower action `{action.name}`: its precondition has "
-                        f"more than {err.args[0]} disjuncts", action.span,
-                        help="split the action into several actions")
+            sink.report(
+                "E0801",
+                f"cannot lower action `{action.name}`: its precondition has "
+                f"more than {err.args[0]} disjuncts",
+                action.span,
+                help="split the action into several actions",
+            )
             continue
         if not made:
             notes.append(f"action `{action.name}` can never apply (its precondition is false)")
@@ -100,9 +109,16 @@ def lower_model(model: Model, sink: DiagnosticSink, options: LowerOptions = Lowe
         schemas += goal_schemas
         notes.append("goals with free variables: checked by a final `reach_goal` action")
 
-    task = Task(name=names.fresh("abpl_problem"), types=types, objects=objects,
-                predicates=vocab.predicates, init=init | vocab.static_facts, goal=goal_lits,
-                schemas=schemas, provenance=provenance)
+    task = Task(
+        name=names.fresh("abpl_problem"),
+        types=types,
+        objects=objects,
+        predicates=vocab.predicates,
+        init=init | vocab.static_facts,
+        goal=goal_lits,
+        schemas=schemas,
+        provenance=provenance,
+    )
     lowered = Lowered(model, task, vocab, {}, fixed, notes)
     if options.split:
         from abpl.lower.split import split_schemas
@@ -146,8 +162,9 @@ def _specialise(model: Model, action: ActionInfo, notes: list[str]):
     if members:
         names = sorted((_term_text(m) for m in members), key=_natural)
         shown = ", ".join(names[:3]) + (f", ... ({len(names)} in all)" if len(names) > 3 else "")
-        notes.append(f"action `{action.name}`: members of fully used groups pinned to their "
-                     f"index ({shown})")
+        notes.append(
+            f"action `{action.name}`: members of fully used groups pinned to their index ({shown})"
+        )
         for m, c in members.items():
             pinned[_term_text(m)] = c
     if not subst and not members:

@@ -59,6 +59,7 @@ def sub_effect(e: TAssign, m: dict) -> TAssign:
 
 # ---- which terms a condition mentions ----
 
+
 def terms_of_term(t: ObjTerm) -> set[ObjTerm]:
     out = {t}
     if isinstance(t, (Sub, Member)) and t.base is not None:
@@ -94,7 +95,10 @@ def flatten(conds: list[TCond]) -> list[TCond]:
 
 # ---- canonical members of a fully used concrete group ----
 
-def canonical_members(model: Model, conds: list[TCond], effects: list[TAssign]) -> tuple[list[TCond], dict[ObjTerm, ObjTerm]]:
+
+def canonical_members(
+    model: Model, conds: list[TCond], effects: list[TAssign]
+) -> tuple[list[TCond], dict[ObjTerm, ObjTerm]]:
     """Pin the members of a concrete group to their index when that loses nothing.
 
     A concrete group (top-level, or of a constant object) of N members whose N indices all
@@ -136,8 +140,10 @@ def _bundles(conds, members: dict[int, Member], effect_terms: set[ObjTerm]):
     not constants and not what the effects mention); a bundle is a linked set holding
     exactly one of the members.
     """
-    linkable = [{t for t in terms_of_cond(c) if isinstance(t, (Var, Member))
-                 and t not in effect_terms} for c in conds]
+    linkable = [
+        {t for t in terms_of_cond(c) if isinstance(t, (Var, Member)) and t not in effect_terms}
+        for c in conds
+    ]
     parent = list(range(len(conds)))
 
     def find(i: int) -> int:

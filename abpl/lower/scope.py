@@ -75,8 +75,9 @@ class Scope:
         var = self.declare(term_str(term), term.type, "member")
         if term.base is None:
             members = self.vocab.model.groups[term.group]
-            if len(members) != len(self.vocab.model.instances_of(term.type)) or \
-                    any(m.type is not term.type for m in members):
+            if len(members) != len(self.vocab.model.instances_of(term.type)) or any(
+                m.type is not term.type for m in members
+            ):
                 pred = self.vocab.in_group(term.group, term.type)
                 self.constraints[var].append(Lit(Atom(pred, (var,))))
             else:
@@ -97,11 +98,13 @@ class Scope:
         raise KeyError(obj_name)
 
     def distinct_groups(self, group_params: list[list[str]]) -> list[list[str]]:
-        return [vs for vs in self._groups.values() if len(vs) > 1] + \
-            [vs for vs in group_params if len(vs) > 1]
+        return [vs for vs in self._groups.values() if len(vs) > 1] + [
+            vs for vs in group_params if len(vs) > 1
+        ]
 
-    def closure(self, lits: list[Lit], extra_args: list[str],
-                group_params: list[list[str]]) -> tuple[list[str], list[Lit]]:
+    def closure(
+        self, lits: list[Lit], extra_args: list[str], group_params: list[list[str]]
+    ) -> tuple[list[str], list[Lit]]:
         """The variables a variant needs, and the static and distinctness literals for them."""
         needed: list[str] = []
 

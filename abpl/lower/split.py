@@ -36,7 +36,10 @@ def split_schemas(lowered) -> None:
             continue
         pre = _drop_implied_distinctness(s.pre, functional, structural)
         core, witnesses = _components(s, pre)
-        if len(witnesses) < 2 or _groundings(task, s, witnesses, pre, structural) <= GROUNDING_LIMIT:
+        if (
+            len(witnesses) < 2
+            or _groundings(task, s, witnesses, pre, structural) <= GROUNDING_LIMIT
+        ):
             out.append(s)
             continue
         if idle is None:
@@ -44,8 +47,10 @@ def split_schemas(lowered) -> None:
         parts = _chain(vocab, s, pre, core, witnesses, idle)
         chained.update(id(p) for p in parts)
         out += parts
-        lowered.notes.append(f"action `{s.source}` split into {len(parts)} parts "
-                             f"({len(witnesses)} independent witness groups)")
+        lowered.notes.append(
+            f"action `{s.source}` split into {len(parts)} parts "
+            f"({len(witnesses)} independent witness groups)"
+        )
     if idle is None:
         return
     task.init.add(Atom(idle, ()))
@@ -63,8 +68,9 @@ def _vars(lit: Lit) -> list[str]:
     return [x for x in args if is_var(x)]
 
 
-def _drop_implied_distinctness(pre: list[Lit], functional: set[str], structural: set[str]
-                               ) -> list[Lit]:
+def _drop_implied_distinctness(
+    pre: list[Lit], functional: set[str], structural: set[str]
+) -> list[Lit]:
     owner_of: dict[str, str] = {}  # part variable -> the variable it is a part of
     for lit in pre:
         a = lit.atom
@@ -73,8 +79,13 @@ def _drop_implied_distinctness(pre: list[Lit], functional: set[str], structural:
     values: dict[str, set[tuple[str, str]]] = {}  # var -> {(pred, constant)} of it or its parts
     for lit in pre:
         a = lit.atom
-        if lit.positive and isinstance(a, Atom) and a.pred in functional and \
-                len(a.args) == 2 and not is_var(a.args[1]):
+        if (
+            lit.positive
+            and isinstance(a, Atom)
+            and a.pred in functional
+            and len(a.args) == 2
+            and not is_var(a.args[1])
+        ):
             x = a.args[0]
             while x is not None:
                 values.setdefault(x, set()).add((a.pred, a.args[1], a.args[0]))
@@ -99,7 +110,7 @@ def _differ(values, x: str, y: str) -> bool:
 
 def _same_path(px: str, x: str, py: str, y: str) -> bool:
     # parts named after their owner (`?leg_0_hole` of `?leg_0`) correspond when suffixes match
-    return px[len(x):] == py[len(y):]
+    return px[len(x) :] == py[len(y) :]
 
 
 def _components(s: Schema, pre: list[Lit]) -> tuple[set[str], list[set[str]]]:
@@ -134,11 +145,18 @@ def _order(s: Schema, v: str) -> int:
     return [p for p, _ in s.params].index(v)
 
 
-def _groundings(task, s: Schema, witnesses: list[set[str]], pre: list[Lit],
-                structural: set[str]) -> int:
+def _groundings(
+    task, s: Schema, witnesses: list[set[str]], pre: list[Lit], structural: set[str]
+) -> int:
     """A rough count of the bindings of all witnesses together (parts follow their owner)."""
-    determined = {lit.atom.args[1] for lit in pre if lit.positive and isinstance(lit.atom, Atom)
-                  and lit.atom.pred in structural and len(lit.atom.args) == 2}
+    determined = {
+        lit.atom.args[1]
+        for lit in pre
+        if lit.positive
+        and isinstance(lit.atom, Atom)
+        and lit.atom.pred in structural
+        and len(lit.atom.args) == 2
+    }
     types = dict(s.params)
     total = 1
     for g in witnesses:
@@ -159,22 +177,40 @@ def _objects_of_type(task, type_name: str) -> int:
     return sum(1 for t in task.objects.values() if below(t))
 
 
-def _chain(vocab, s: Schema, pre: list[Lit], core: set[str], witnesses: list[set[str]],
-           idle: str) -> list[Schema]:
+def _chain(
+    vocab, s: Schema, pre: list[Lit], core: set[str], witnesses: list[set[str]], idle: str
+) -> list[Schema]:
     stages = [vocab.extra(f"{s.name}_stage_{i}", ()) for i in range(len(witnesses))]
     parts: list[Schema] = []
     for i, group in enumerate(witnesses):
         lits = [lit for lit in pre if _vars(lit) and set(_vars(lit)) <= group]
         before = Atom(idle, ()) if i == 0 else Atom(stages[i - 1], ())
-        parts.append(replace(
-            s, name=f"{s.name}__w{i}", params=[(v, t) for v, t in s.params if v in group],
-            pre=[Lit(before)] + lits, add=[Atom(stages[i], ())], delete=[before], cost=0,
-            symbols={k: v for k, v in s.symbols.items() if v in group}, completes=False))
+        parts.append(
+            replace(
+                s,
+                name=f"{s.name}__w{i}",
+                params=[(v, t) for v, t in s.params if v in group],
+                pre=[Lit(before)] + lits,
+                add=[Atom(stages[i], ())],
+                delete=[before],
+                cost=0,
+                symbols={k: v for k, v in s.symbols.items() if v in group},
+                completes=False,
+            )
+        )
     core_lits = [lit for lit in pre if not _vars(lit) or set(_vars(lit)) <= core]
     last = Atom(stages[-1], ())
-    parts.append(replace(
-        s, name=f"{s.name}__do", params=[(v, t) for v, t in s.params if v in core],
-        pre=[Lit(last)] + core_lits, add=list(s.add) + [Atom(idle, ())],
-        delete=list(s.delete) + [last], cost=s.cost,
-        symbols={k: v for k, v in s.symbols.items() if v in core}, completes=True))
+    parts.append(
+        replace(
+            s,
+            name=f"{s.name}__do",
+            params=[(v, t) for v, t in s.params if v in core],
+            pre=[Lit(last)] + core_lits,
+            add=list(s.add) + [Atom(idle, ())],
+            delete=list(s.delete) + [last],
+            cost=s.cost,
+            symbols={k: v for k, v in s.symbols.items() if v in core},
+            completes=True,
+        )
+    )
     return parts

@@ -63,10 +63,10 @@ def _subtree(inst: Instance) -> list[Instance]:
 
 
 def _signature(m: Instance) -> tuple:
-    inside = {id(i): i.path[len(m.path):] for i in _subtree(m)}
+    inside = {id(i): i.path[len(m.path) :] for i in _subtree(m)}
     sig = []
     for i in _subtree(m):
-        rel = i.path[len(m.path):]
+        rel = i.path[len(m.path) :]
         for prop, value in sorted(i.values.items()):
             if isinstance(value, Instance):
                 value = ("self", inside[id(value)]) if id(value) in inside else value.path
@@ -93,18 +93,23 @@ def _referenced_from_outside(model) -> set[int]:
 
 def break_symmetry(lowered) -> None:
     vocab, task = lowered.vocab, lowered.task
-    by_name: dict[str, TypeInfo] = {vocab.type_names[id(t)]: t for t in lowered.model.types.values()}
+    by_name: dict[str, TypeInfo] = {
+        vocab.type_names[id(t)]: t for t in lowered.model.types.values()
+    }
     applied = []
     for cls in interchangeable_classes(lowered.model):
         members = {vocab.obj(m) for m in cls.members}
-        binders = {s.name: [v for v, t in s.params if _can_bind(by_name[t], cls.members)]
-                   for s in task.schemas}
-        if not any(len(vs) == 1 and _trackable(s) for s, vs in
-                   zip(task.schemas, binders.values())):
+        binders = {
+            s.name: [v for v, t in s.params if _can_bind(by_name[t], cls.members)]
+            for s in task.schemas
+        }
+        if not any(len(vs) == 1 and _trackable(s) for s, vs in zip(task.schemas, binders.values())):
             continue
         _apply(lowered, cls, members, binders, by_name)
-        applied.append(f"{cls.group}: {len(cls.members)} interchangeable members "
-                       f"({cls.members[0].path} ... {cls.members[-1].path})")
+        applied.append(
+            f"{cls.group}: {len(cls.members)} interchangeable members "
+            f"({cls.members[0].path} ... {cls.members[-1].path})"
+        )
     if applied:
         lowered.notes.append("symmetry broken (first use in index order) for " + "; ".join(applied))
 
@@ -145,8 +150,15 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
                 task.init |= {Atom(outside, (o,)) for o in task.objects if o not in members}
             out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
         nxt = _fresh_var(s, "?next")
-        out.append(_variant(s, "r", [Lit(Atom(ready, (v,))), Lit(Atom(succ, (v, nxt)))],
-                            add=[Atom(ready, (nxt,))], extra=[(nxt, tname)]))
+        out.append(
+            _variant(
+                s,
+                "r",
+                [Lit(Atom(ready, (v,))), Lit(Atom(succ, (v, nxt)))],
+                add=[Atom(ready, (nxt,))],
+                extra=[(nxt, tname)],
+            )
+        )
         out.append(_variant(s, "l", [Lit(Atom(ready, (v,))), Lit(Atom(last, (v,)))]))
     task.schemas[:] = out
 
@@ -173,6 +185,11 @@ def _fresh_var(s: Schema, base: str) -> str:
 
 
 def _variant(s: Schema, tag: str, pre: list[Lit], add=(), delete=(), extra=()) -> Schema:
-    return replace(s, name=f"{s.name}__{tag}", params=list(s.params) + list(extra),
-                   pre=list(s.pre) + pre, add=list(s.add) + list(add),
-                   delete=list(s.delete) + list(delete))
+    return replace(
+        s,
+        name=f"{s.name}__{tag}",
+        params=list(s.params) + list(extra),
+        pre=list(s.pre) + pre,
+        add=list(s.add) + list(add),
+        delete=list(s.delete) + list(delete),
+    )

@@ -53,13 +53,17 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
 
         def expr(lit: Lit):
             atom = lit.atom
-            e = Equals(arg(atom.left), arg(atom.right)) if isinstance(atom, Eq) else \
-                fluents[atom.pred](*[arg(x) for x in atom.args])
+            e = (
+                Equals(arg(atom.left), arg(atom.right))
+                if isinstance(atom, Eq)
+                else fluents[atom.pred](*[arg(x) for x in atom.args])
+            )
             return e if lit.positive else Not(e)
 
         if s.pre:
-            act.add_precondition(And(*[expr(lit) for lit in s.pre]) if len(s.pre) > 1
-                                 else expr(s.pre[0]))
+            act.add_precondition(
+                And(*[expr(lit) for lit in s.pre]) if len(s.pre) > 1 else expr(s.pre[0])
+            )
         for atom in s.delete:
             act.add_effect(fluents[atom.pred](*[arg(x) for x in atom.args]), False)
         for atom in s.add:
@@ -70,12 +74,18 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     for atom in sorted(task.init, key=str):
         problem.set_initial_value(_ground(fluents, objects, atom), True)
     for lit in task.goal:
-        g = em.Equals(objects[lit.atom.left], objects[lit.atom.right]) if isinstance(lit.atom, Eq) \
+        g = (
+            em.Equals(objects[lit.atom.left], objects[lit.atom.right])
+            if isinstance(lit.atom, Eq)
             else _ground(fluents, objects, lit.atom)
+        )
         problem.add_goal(g if lit.positive else em.Not(g))
     if task.uses_costs:
-        problem.add_quality_metric(MinimizeActionCosts(
-            {actions[s.name]: em.Int(s.cost) for s in task.schemas}, default=em.Int(1)))
+        problem.add_quality_metric(
+            MinimizeActionCosts(
+                {actions[s.name]: em.Int(s.cost) for s in task.schemas}, default=em.Int(1)
+            )
+        )
     elif optimal_metric:
         problem.add_quality_metric(MinimizeSequentialPlanLength())
     return UpProblem(problem, actions, objects)

@@ -41,8 +41,9 @@ class Vocabulary:
     def obj(self, inst: Instance) -> str:
         return self.object_names[id(inst)]
 
-    def declare_property(self, prop: PropertyInfo, nullable: bool, complement: bool,
-                         qualified: bool) -> None:
+    def declare_property(
+        self, prop: PropertyInfo, nullable: bool, complement: bool, qualified: bool
+    ) -> None:
         base = f"{prop.owner.name}_{prop.name}" if qualified else prop.name
         owner = self.tname(prop.owner)
         if prop.value_type == BOOL:
@@ -65,14 +66,17 @@ class Vocabulary:
             self.structure[key] = pred
             for inst in self.model.instances_of(owner):
                 if name in inst.children:
-                    self.static_facts.add(Atom(pred, (self.obj(inst), self.obj(inst.children[name]))))
+                    self.static_facts.add(
+                        Atom(pred, (self.obj(inst), self.obj(inst.children[name])))
+                    )
         return self.structure[key]
 
     def member(self, owner: TypeInfo, group: str, member_type: TypeInfo) -> str:
         key = ("member", id(owner), group)
         if key not in self.structure:
-            pred = self._new(f"member_{owner.name}_{group}",
-                             (self.tname(owner), self.tname(member_type)))
+            pred = self._new(
+                f"member_{owner.name}_{group}", (self.tname(owner), self.tname(member_type))
+            )
             self.structure[key] = pred
             for inst in self.model.instances_of(owner):
                 for m in inst.groups.get(group, []):

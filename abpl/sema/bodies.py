@@ -66,8 +66,12 @@ class BodyChecker:
         self.broken = set()
         for p in decls:
             if p.name in seen:
-                self.sink.report("E0205", f"parameter `{p.name}` is declared twice", p.span,
-                                 labels=(Label(seen[p.name].span, "first declared here"),))
+                self.sink.report(
+                    "E0205",
+                    f"parameter `{p.name}` is declared twice",
+                    p.span,
+                    labels=(Label(seen[p.name].span, "first declared here"),),
+                )
                 ok = False
                 continue
             seen[p.name] = p
@@ -78,14 +82,22 @@ class BodyChecker:
                 continue
             t = self.table.types.get(p.type_name)
             if t is None:
-                self.sink.report("E0104", f"undefined parameter type `{p.type_name}`",
-                                 p.type_span, help=self.table._suggest(p.type_name))
+                self.sink.report(
+                    "E0104",
+                    f"undefined parameter type `{p.type_name}`",
+                    p.type_span,
+                    help=self.table._suggest(p.type_name),
+                )
                 ok = False
                 self.broken.add(p.name)
                 continue
             if p.count is not None and p.count < 1:
-                self.sink.report("E0502", f"group parameter `{p.name}` has size {p.count}",
-                                 p.count_span, help="a group parameter has at least one member")
+                self.sink.report(
+                    "E0502",
+                    f"group parameter `{p.name}` has size {p.count}",
+                    p.count_span,
+                    help="a group parameter has at least one member",
+                )
                 ok = False
                 self.broken.add(p.name)
                 continue
@@ -113,9 +125,12 @@ class BodyChecker:
         out, ok = [], True
         for stmt in stmts:
             if isinstance(stmt, ast.Assign):
-                self.sink.report("E0402", f"`=` assigns; a `{where}` block holds conditions",
-                                 stmt.span, help=f"compare with `==`: `{stmt.target} == "
-                                 f"{_text(stmt.value)};`")
+                self.sink.report(
+                    "E0402",
+                    f"`=` assigns; a `{where}` block holds conditions",
+                    stmt.span,
+                    help=f"compare with `==`: `{stmt.target} == {_text(stmt.value)};`",
+                )
                 ok = False
                 continue
             cond = self.cond(stmt.cond)
@@ -131,9 +146,11 @@ class BodyChecker:
         for stmt in stmts:
             if isinstance(stmt, ast.CondStmt):
                 c = stmt.cond
-                hint = f"assign with `=`: `{_text(c.left)} = {_text(c.right)};`" \
-                    if isinstance(c, ast.Compare) and c.op == "==" else \
-                    "a `post` block holds effects of the form `path = value;`"
+                hint = (
+                    f"assign with `=`: `{_text(c.left)} = {_text(c.right)};`"
+                    if isinstance(c, ast.Compare) and c.op == "=="
+                    else "a `post` block holds effects of the form `path = value;`"
+                )
                 self.sink.report("E0403", "a condition cannot be an effect", stmt.span, help=hint)
                 ok = False
                 continue
@@ -142,9 +159,12 @@ class BodyChecker:
                 ok = False
                 continue
             if effect.target in seen:
-                self.sink.report("E0405", f"`{stmt.target}` is assigned twice in one action",
-                                 stmt.span, labels=(Label(seen[effect.target].span,
-                                                          "first assigned here"),))
+                self.sink.report(
+                    "E0405",
+                    f"`{stmt.target}` is assigned twice in one action",
+                    stmt.span,
+                    labels=(Label(seen[effect.target].span, "first assigned here"),),
+                )
                 ok = False
                 continue
             seen[effect.target] = stmt
@@ -157,16 +177,25 @@ class BodyChecker:
         if target is None or value is None:
             return None
         if not isinstance(target, PropValue):
-            kind = "a parameter" if isinstance(target, ObjValue) and isinstance(target.term, Var) \
+            kind = (
+                "a parameter"
+                if isinstance(target, ObjValue) and isinstance(target.term, Var)
                 else "a sub-object or group member"
-            self.sink.report("E0401", f"cannot assign to `{stmt.target}`: it is {kind}, and the "
-                             "structure is fixed", stmt.target.span,
-                             help="assign to one of its properties instead")
+            )
+            self.sink.report(
+                "E0401",
+                f"cannot assign to `{stmt.target}`: it is {kind}, and the structure is fixed",
+                stmt.target.span,
+                help="assign to one of its properties instead",
+            )
             return None
         if isinstance(value, PropValue):
-            self.sink.report("E0406", f"an effect assigns a constant or an object, not the value "
-                             f"of `{stmt.value}`", stmt.value.span,
-                             help="bind the value with a parameter and a precondition instead")
+            self.sink.report(
+                "E0406",
+                f"an effect assigns a constant or an object, not the value of `{stmt.value}`",
+                stmt.value.span,
+                help="bind the value with a parameter and a precondition instead",
+            )
             return None
         if not self._compatible(target, value, stmt.value.span, stmt.target):
             return None
@@ -187,8 +216,12 @@ class BodyChecker:
                 return None
             if v.value_type != BOOL:
                 what = "None" if isinstance(v, NoneConst) else f"a `{type_name(v.value_type)}`"
-                self.sink.report("E0301", f"a condition must be a bool, but `{_text(c.value)}` is "
-                                 f"{what}", c.span, help="compare it: `... == None`")
+                self.sink.report(
+                    "E0301",
+                    f"a condition must be a bool, but `{_text(c.value)}` is {what}",
+                    c.span,
+                    help="compare it: `... == None`",
+                )
                 return None
             return TCompare(v, "==", BoolConst(True), c.span)
         if isinstance(c, ast.Not):
@@ -206,19 +239,28 @@ class BodyChecker:
         if lt is None or rt is None:
             other, side = (rt, c.right) if lt is None else (lt, c.left)
             if other == BOOL:
-                self.sink.report("E0303", f"`{_text(side)}` is a bool and is never None", c.span,
-                                 help="compare with `True` or `False`")
+                self.sink.report(
+                    "E0303",
+                    f"`{_text(side)}` is a bool and is never None",
+                    c.span,
+                    help="compare with `True` or `False`",
+                )
                 return False
             return True
         if (lt == BOOL) != (rt == BOOL):
-            self.sink.report("E0301", f"cannot compare a `{type_name(lt)}` with a "
-                             f"`{type_name(rt)}`", c.span)
+            self.sink.report(
+                "E0301", f"cannot compare a `{type_name(lt)}` with a `{type_name(rt)}`", c.span
+            )
             return False
         if lt == BOOL:
             return True
         if not (lt.is_subtype_of(rt) or rt.is_subtype_of(lt)):
-            self.sink.report("E0302", f"a `{lt.name}` is never a `{rt.name}`: `{_text(c.left)}` "
-                             f"and `{_text(c.right)}` can never be equal", c.span)
+            self.sink.report(
+                "E0302",
+                f"a `{lt.name}` is never a `{rt.name}`: `{_text(c.left)}` "
+                f"and `{_text(c.right)}` can never be equal",
+                c.span,
+            )
             return False
         return True
 
@@ -226,18 +268,28 @@ class BodyChecker:
         prop = target.prop
         if isinstance(value, NoneConst):
             if prop.is_bool:
-                self.sink.report("E0303", f"`{target_path}` is a bool and cannot be None", span,
-                                 help="use `True` or `False`")
+                self.sink.report(
+                    "E0303",
+                    f"`{target_path}` is a bool and cannot be None",
+                    span,
+                    help="use `True` or `False`",
+                )
                 return False
             return True
         vt = value.value_type
         if prop.is_bool != (vt == BOOL):
-            self.sink.report("E0301", f"`{target_path}` holds a `{type_name(prop.value_type)}`, "
-                             f"not a `{type_name(vt)}`", span)
+            self.sink.report(
+                "E0301",
+                f"`{target_path}` holds a `{type_name(prop.value_type)}`, not a `{type_name(vt)}`",
+                span,
+            )
             return False
         if not prop.is_bool and not vt.is_subtype_of(prop.value_type):
-            self.sink.report("E0302", f"`{target_path}` holds a `{prop.value_type.name}`, not a "
-                             f"`{vt.name}`", span)
+            self.sink.report(
+                "E0302",
+                f"`{target_path}` holds a `{prop.value_type.name}`, not a `{vt.name}`",
+                span,
+            )
             return False
         return True
 
@@ -251,8 +303,12 @@ class BodyChecker:
         if resolved is None:
             return None
         if isinstance(resolved, _GroupRef):
-            self.sink.report("E0307", f"group `{v}` must be indexed", v.span,
-                             help=f"`{v}[0]` means any member, `{v}[1]` any other member")
+            self.sink.report(
+                "E0307",
+                f"group `{v}` must be indexed",
+                v.span,
+                help=f"`{v}[0]` means any member, `{v}[1]` any other member",
+            )
             return None
         return resolved
 
@@ -262,42 +318,60 @@ class BodyChecker:
             return None
         for i, sel in enumerate(path.selectors):
             if isinstance(current, PropValue) and isinstance(sel, ast.Index):
-                self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is a property, not a group",
-                                 sel.span)
+                self.sink.report(
+                    "E0306", f"`{_prefix(path, i + 1)}` is a property, not a group", sel.span
+                )
                 return None
             if isinstance(current, PropValue):
-                self.sink.report("E0308", f"`{_prefix(path, i + 1)}` is a property; its value has "
-                                 "no members to select", sel.span)
+                self.sink.report(
+                    "E0308",
+                    f"`{_prefix(path, i + 1)}` is a property; its value has no members to select",
+                    sel.span,
+                )
                 return None
             if isinstance(sel, ast.Index):
                 if not isinstance(current, _GroupRef):
                     self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is not a group", sel.span)
                     return None
                 if sel.index >= current.size:
-                    self.sink.report("E0501", f"index {sel.index} is out of range for "
-                                     f"`{_prefix(path, i + 1)}`, a group of {current.size}",
-                                     sel.span, help=f"indices run from 0 to {current.size - 1}")
+                    self.sink.report(
+                        "E0501",
+                        f"index {sel.index} is out of range for "
+                        f"`{_prefix(path, i + 1)}`, a group of {current.size}",
+                        sel.span,
+                        help=f"indices run from 0 to {current.size - 1}",
+                    )
                     return None
                 current = self._pick(current, sel.index)
                 continue
             if isinstance(current, _GroupRef):
-                self.sink.report("E0307", f"group `{_prefix(path, i + 1)}` must be indexed",
-                                 sel.span, help=f"write `{_prefix(path, i + 1)}[0]` for any member")
+                self.sink.report(
+                    "E0307",
+                    f"group `{_prefix(path, i + 1)}` must be indexed",
+                    sel.span,
+                    help=f"write `{_prefix(path, i + 1)}[0]` for any member",
+                )
                 return None
             term = current.term
             info = term.type.member(sel.name)
             if info is None and self.table.is_broken(term.type, sel.name):
                 return None
             if info is None:
-                self.sink.report("E0103", f"`{term.type.name}` has no member `{sel.name}`",
-                                 sel.span, help=_member_help(term.type))
+                self.sink.report(
+                    "E0103",
+                    f"`{term.type.name}` has no member `{sel.name}`",
+                    sel.span,
+                    help=_member_help(term.type),
+                )
                 return None
             if isinstance(info, PropertyInfo):
                 current = PropValue(term, info, info.name)
             elif isinstance(info, SubObjectInfo):
-                sub = Const(term.instance.children[sel.name], f"{term.instance.path}.{sel.name}") \
-                    if isinstance(term, Const) and sel.name in term.instance.children \
+                sub = (
+                    Const(term.instance.children[sel.name], f"{term.instance.path}.{sel.name}")
+                    if isinstance(term, Const) and sel.name in term.instance.children
                     else Sub(term, sel.name, info.type)
+                )
                 current = ObjValue(sub)
             else:
                 current = _GroupRef(term, sel.name, info.type, info.size)
@@ -324,11 +398,19 @@ class BodyChecker:
         if path.root in self.inst.broken:
             return None
         if path.root in self.table.types or path.root == BOOL:
-            self.sink.report("E0309", f"`{path.root}` is a type, not a value", path.root_span,
-                             help="name a parameter or an object of that type")
+            self.sink.report(
+                "E0309",
+                f"`{path.root}` is a type, not a value",
+                path.root_span,
+                help="name a parameter or an object of that type",
+            )
             return None
-        self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span,
-                         help=_suggest(path.root, list(self.params) + list(self.inst.top)))
+        self.sink.report(
+            "E0102",
+            f"undefined name `{path.root}`",
+            path.root_span,
+            help=_suggest(path.root, list(self.params) + list(self.inst.top)),
+        )
         return None
 
 

@@ -39,8 +39,12 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         key = ("action " if is_action else "goal ") + item.name
         if key in first:
             code = "E0204" if is_action else "E0206"
-            sink.report(code, f"{key.split()[0]} `{item.name}` is defined twice", item.span,
-                        labels=(Label(first[key].span, "first defined here"),))
+            sink.report(
+                code,
+                f"{key.split()[0]} `{item.name}` is defined twice",
+                item.span,
+                labels=(Label(first[key].span, "first defined here"),),
+            )
             continue
         first[key] = item
         info = bodies.action(item) if is_action else bodies.goal(item)
@@ -52,10 +56,15 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     model = Model(
         types={**table.types, **{a.name: a for a, _ in table.anonymous}},
         object_type=table.object_type,
-        objects={n: t.instances[0] for n, t in inst.top.items() if isinstance(t.decl, ast.ObjectDecl)},
+        objects={
+            n: t.instances[0] for n, t in inst.top.items() if isinstance(t.decl, ast.ObjectDecl)
+        },
         groups={n: t.instances for n, t in inst.top.items() if isinstance(t.decl, ast.GroupDecl)},
-        group_infos={n: GroupInfo(n, None, t.type, len(t.instances), t.decl.span, t.decl.inits)
-                     for n, t in inst.top.items() if isinstance(t.decl, ast.GroupDecl)},
+        group_infos={
+            n: GroupInfo(n, None, t.type, len(t.instances), t.decl.span, t.decl.inits)
+            for n, t in inst.top.items()
+            if isinstance(t.decl, ast.GroupDecl)
+        },
         actions=actions,
         goals=goals,
         top_order=list(inst.top),

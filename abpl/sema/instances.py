@@ -42,31 +42,50 @@ class Instantiator:
     def declare(self, decls: list[ast.ObjectDecl | ast.GroupDecl]) -> None:
         for decl in decls:
             if decl.name in self.top:
-                self.sink.report("E0202", f"`{decl.name}` is declared twice", decl.span,
-                                 labels=(Label(self.top[decl.name].decl.span, "first declared here"),))
+                self.sink.report(
+                    "E0202",
+                    f"`{decl.name}` is declared twice",
+                    decl.span,
+                    labels=(Label(self.top[decl.name].decl.span, "first declared here"),),
+                )
                 continue
             if isinstance(decl, ast.GroupDecl):
                 if decl.size < 1:
-                    self.sink.report("E0502", f"group `{decl.name}` has size {decl.size}",
-                                     decl.size_span, help="a group has at least one member")
+                    self.sink.report(
+                        "E0502",
+                        f"group `{decl.name}` has size {decl.size}",
+                        decl.size_span,
+                        help="a group has at least one member",
+                    )
                     self.broken.add(decl.name)
                     continue
                 t = self.table.object_type_named(decl.type_name, decl.type_span)
                 if t is None:
                     self.broken.add(decl.name)
                     continue
-                members = [self._build(t, f"{decl.name}[{i}]", None, decl.name, i)
-                           for i in range(decl.size)]
+                members = [
+                    self._build(t, f"{decl.name}[{i}]", None, decl.name, i)
+                    for i in range(decl.size)
+                ]
                 self.top[decl.name] = TopLevel(decl, t, members)
             else:
                 t = self.table.object_decl_type(decl, decl.name)
                 if t is None:
                     self.broken.add(decl.name)
                     continue
-                self.top[decl.name] = TopLevel(decl, t, [self._build(t, decl.name, None, None, None)])
+                self.top[decl.name] = TopLevel(
+                    decl, t, [self._build(t, decl.name, None, None, None)]
+                )
 
-    def _build(self, t: TypeInfo, path: str, parent: Instance | None, group: str | None,
-               index: int | None, register: bool = True) -> Instance:
+    def _build(
+        self,
+        t: TypeInfo,
+        path: str,
+        parent: Instance | None,
+        group: str | None,
+        index: int | None,
+        register: bool = True,
+    ) -> Instance:
         inst = Instance(path, t, parent, group, index)
         if register:
             self.by_path[path] = inst
@@ -75,11 +94,14 @@ class Instantiator:
             return inst
         for name, info in t.all_members().items():
             if isinstance(info, SubObjectInfo):
-                inst.children[name] = self._build(info.type, f"{path}.{name}", inst, None, None,
-                                                  register)
+                inst.children[name] = self._build(
+                    info.type, f"{path}.{name}", inst, None, None, register
+                )
             elif isinstance(info, GroupInfo):
-                inst.groups[name] = [self._build(info.type, f"{path}.{name}[{i}]", inst, name, i,
-                                                 register) for i in range(info.size)]
+                inst.groups[name] = [
+                    self._build(info.type, f"{path}.{name}[{i}]", inst, name, i, register)
+                    for i in range(info.size)
+                ]
         return inst
 
     # ---- values ----
@@ -151,19 +173,30 @@ class Instantiator:
                 if not last:
                     nxt = steps[i + 1]
                     if isinstance(nxt, ast.Index):
-                        self.sink.report("E0306", f"`{_prefix(path, i + 1)}` is a property, not "
-                                         "a group", nxt.span)
+                        self.sink.report(
+                            "E0306",
+                            f"`{_prefix(path, i + 1)}` is a property, not a group",
+                            nxt.span,
+                        )
                     else:
-                        self.sink.report("E0308", f"`{_prefix(path, i + 1)}` is a property; its "
-                                         "value has no members to select", nxt.span)
+                        self.sink.report(
+                            "E0308",
+                            f"`{_prefix(path, i + 1)}` is a property; its "
+                            "value has no members to select",
+                            nxt.span,
+                        )
                     return None
                 return current, info
             current = _part(current, sel.name, info)
             if current is None:  # a type on a containment cycle (E0601) has no parts
                 return None
         kind = "group" if isinstance(current, list) else "sub-object"
-        self.sink.report("E0401", f"cannot assign to {kind} `{path}`: the structure is fixed",
-                         path.span, help="assign to one of its properties instead")
+        self.sink.report(
+            "E0401",
+            f"cannot assign to {kind} `{path}`: the structure is fixed",
+            path.span,
+            help="assign to one of its properties instead",
+        )
         return None
 
     def _index(self, current, sel: ast.Index, prefix: str) -> Instance | None:
@@ -172,48 +205,71 @@ class Instantiator:
             self.sink.report("E0306", f"`{prefix}` is not a group", sel.span)
             return None
         if sel.index >= len(current):
-            self.sink.report("E0501", f"index {sel.index} is out of range for a group of "
-                             f"{len(current)}", sel.span,
-                             help=f"indices run from 0 to {len(current) - 1}")
+            self.sink.report(
+                "E0501",
+                f"index {sel.index} is out of range for a group of {len(current)}",
+                sel.span,
+                help=f"indices run from 0 to {len(current) - 1}",
+            )
             return None
         return current[sel.index]
 
     def _member(self, current, sel: ast.Field, prefix: str):
         """The member `sel.name` of the object `current`, or None after reporting."""
         if isinstance(current, list):
-            self.sink.report("E0307", f"group `{prefix}` must be indexed", sel.span,
-                             help=f"write `{prefix}[0]` for its first member")
+            self.sink.report(
+                "E0307",
+                f"group `{prefix}` must be indexed",
+                sel.span,
+                help=f"write `{prefix}[0]` for its first member",
+            )
             return None
         info = current.type.member(sel.name)
         if info is None and not self.table.is_broken(current.type, sel.name):
-            self.sink.report("E0103", f"`{current.type.name}` has no member `{sel.name}`",
-                             sel.span, help=_member_help(current.type))
+            self.sink.report(
+                "E0103",
+                f"`{current.type.name}` has no member `{sel.name}`",
+                sel.span,
+                help=_member_help(current.type),
+            )
         return info
 
     def value_for(self, prop: PropertyInfo, value: ast.Value) -> tuple[bool, InitialValue]:
         """A constant value (in defaults and inits), type-checked against `prop`."""
         if isinstance(value, ast.BoolLit):
             if not prop.is_bool:
-                self.sink.report("E0301", f"`{prop.name}` holds a `{type_name(prop.value_type)}` "
-                                 f"reference, not a bool", value.span)
+                self.sink.report(
+                    "E0301",
+                    f"`{prop.name}` holds a `{type_name(prop.value_type)}` reference, not a bool",
+                    value.span,
+                )
                 return False, None
             return True, value.value
         if isinstance(value, ast.NoneLit):
             if prop.is_bool:
-                self.sink.report("E0303", f"`{prop.name}` is a bool and cannot be None", value.span,
-                                 help="use `True` or `False`")
+                self.sink.report(
+                    "E0303",
+                    f"`{prop.name}` is a bool and cannot be None",
+                    value.span,
+                    help="use `True` or `False`",
+                )
                 return False, None
             return True, None
         inst = self.resolve_concrete(value, want="object")
         if inst is None:
             return False, None
         if prop.is_bool:
-            self.sink.report("E0301", f"`{prop.name}` is a bool, but `{value}` is an object",
-                             value.span)
+            self.sink.report(
+                "E0301", f"`{prop.name}` is a bool, but `{value}` is an object", value.span
+            )
             return False, None
         if not inst.type.is_subtype_of(prop.value_type):
-            self.sink.report("E0302", f"`{value}` is a `{inst.type.name}`, but `{prop.name}` "
-                             f"holds a `{prop.value_type.name}`", value.span)
+            self.sink.report(
+                "E0302",
+                f"`{value}` is a `{inst.type.name}`, but `{prop.name}` "
+                f"holds a `{prop.value_type.name}`",
+                value.span,
+            )
             return False, None
         return True, inst
 
@@ -225,15 +281,23 @@ class Instantiator:
             return None
         if top is None:
             if path.root in self.table.types or path.root == "bool":
-                self.sink.report("E0309", f"`{path.root}` is a type, not a value",
-                                 path.root_span, help="a value names an object, `True`, "
-                                 "`False` or `None`")
+                self.sink.report(
+                    "E0309",
+                    f"`{path.root}` is a type, not a value",
+                    path.root_span,
+                    help="a value names an object, `True`, `False` or `None`",
+                )
                 return None
-            self.sink.report("E0102", f"undefined name `{path.root}`", path.root_span,
-                             help=_suggest(path.root, list(self.top)))
+            self.sink.report(
+                "E0102",
+                f"undefined name `{path.root}`",
+                path.root_span,
+                help=_suggest(path.root, list(self.top)),
+            )
             return None
-        current: Instance | list[Instance] = top.instances if isinstance(top.decl, ast.GroupDecl) \
-            else top.instances[0]
+        current: Instance | list[Instance] = (
+            top.instances if isinstance(top.decl, ast.GroupDecl) else top.instances[0]
+        )
         for i, sel in enumerate(path.selectors):
             if isinstance(sel, ast.Index):
                 current = self._index(current, sel, _prefix(path, i + 1))
@@ -244,15 +308,23 @@ class Instantiator:
             if info is None:
                 return None
             if isinstance(info, PropertyInfo):
-                self.sink.report("E0305", f"`{_prefix(path, i + 2)}` is a property, not an object",
-                                 sel.span, help="a value names an object, `True`, `False` or `None`")
+                self.sink.report(
+                    "E0305",
+                    f"`{_prefix(path, i + 2)}` is a property, not an object",
+                    sel.span,
+                    help="a value names an object, `True`, `False` or `None`",
+                )
                 return None
             current = _part(current, sel.name, info)
             if current is None:  # a type on a containment cycle (E0601) has no parts
                 return None
         if isinstance(current, list) and want == "object":
-            self.sink.report("E0304", f"`{path}` is a group, not an object", path.span,
-                             help=f"name one member, e.g. `{path}[0]`")
+            self.sink.report(
+                "E0304",
+                f"`{path}` is a group, not an object",
+                path.span,
+                help=f"name one member, e.g. `{path}[0]`",
+            )
             return None
         return current
 
@@ -265,9 +337,13 @@ def check_init_blocks(items: list[ast.Item], sink: DiagnosticSink) -> None:
         for init in decl.inits:
             key = str(init.target)
             if key in seen:
-                sink.report("E0407", f"`{key}` is given an initial value twice", init.span,
-                            labels=(Label(seen[key].span, "first given here"),),
-                            help="keep one of the two")
+                sink.report(
+                    "E0407",
+                    f"`{key}` is given an initial value twice",
+                    init.span,
+                    labels=(Label(seen[key].span, "first given here"),),
+                    help="keep one of the two",
+                )
             else:
                 seen[key] = init
         for m in getattr(decl, "members", None) or ():
@@ -292,7 +368,7 @@ def _part(inst: Instance, name: str, info) -> Instance | list[Instance] | None:
 
 def _prefix(path: ast.Path, n_selectors_plus_root: int) -> str:
     """The text of `path` up to (not including) step `n` of [root, *selectors]."""
-    sub = ast.Path(path.span, path.root, path.selectors[:max(0, n_selectors_plus_root - 1)])
+    sub = ast.Path(path.span, path.root, path.selectors[: max(0, n_selectors_plus_root - 1)])
     return str(sub)
 
 
@@ -306,4 +382,3 @@ def _suggest(name: str, candidates: list[str]) -> str | None:
 
     close = difflib.get_close_matches(name, candidates, 1, 0.6)
     return f"did you mean `{close[0]}`?" if close else None
-

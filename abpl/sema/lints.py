@@ -10,8 +10,12 @@ def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
     _never_applicable(model, sink)
     _unused_actions(model, sink, root.file)
     if not model.goals:
-        sink.report("W0003", "the program has no goal: every plan is empty", root,
-                    help="add `goal name() { condition; }`")
+        sink.report(
+            "W0003",
+            "the program has no goal: every plan is empty",
+            root,
+            help="add `goal name() { condition; }`",
+        )
 
 
 def _never_applicable(model: Model, sink: DiagnosticSink) -> None:
@@ -21,10 +25,14 @@ def _never_applicable(model: Model, sink: DiagnosticSink) -> None:
                 continue
             available = len(model.instances_of(p.type))
             if available < p.count:
-                sink.report("W0001", f"action `{action.name}` can never apply: parameter "
-                            f"`{p.name}` needs {p.count} distinct `{p.type.name}` objects, and "
-                            f"there {'is' if available == 1 else 'are'} {available}", p.span,
-                            notes=("the problem may then be unsolvable; the planner decides",))
+                sink.report(
+                    "W0001",
+                    f"action `{action.name}` can never apply: parameter "
+                    f"`{p.name}` needs {p.count} distinct `{p.type.name}` objects, and "
+                    f"there {'is' if available == 1 else 'are'} {available}",
+                    p.span,
+                    notes=("the problem may then be unsolvable; the planner decides",),
+                )
 
 
 def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
@@ -43,8 +51,9 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
     while changed:
         changed = False
         for action in model.actions.values():
-            if action.name in useful or not any(_prop_key(e.target) in relevant
-                                                for e in action.post):
+            if action.name in useful or not any(
+                _prop_key(e.target) in relevant for e in action.post
+            ):
                 continue
             useful.add(action.name)
             for c in action.pre:
@@ -52,10 +61,12 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
             changed = True
     for action in model.actions.values():
         if action.name not in useful and action.span.file == root_file:
-            why = "it has no effects" if not action.post else \
-                "it changes nothing that a goal needs, directly or through other actions"
-            sink.report("W0002", f"action `{action.name}` is never useful: {why}",
-                        action.span)
+            why = (
+                "it has no effects"
+                if not action.post
+                else "it changes nothing that a goal needs, directly or through other actions"
+            )
+            sink.report("W0002", f"action `{action.name}` is never useful: {why}", action.span)
 
 
 def _prop_key(v: PropValue) -> tuple[str, str]:
@@ -73,4 +84,3 @@ def props_read(c: TCond) -> set[tuple[str, str]]:
             out |= props_read(o)
         return out
     return set()
-

@@ -11,8 +11,9 @@ from abpl.syntax.grammar_file import stdlib_dir
 from abpl.syntax.parser import parse_program
 
 
-def load_program(source: SourceFile, sink: DiagnosticSink, base_dir: Path | None = None
-                 ) -> list[ast.Item] | None:
+def load_program(
+    source: SourceFile, sink: DiagnosticSink, base_dir: Path | None = None
+) -> list[ast.Item] | None:
     """Parse `source` and everything it imports; items of imports come first.
 
     Returns None when the root file itself does not parse.
@@ -29,8 +30,9 @@ def load_program(source: SourceFile, sink: DiagnosticSink, base_dir: Path | None
     return items
 
 
-def _expand(program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: set[Path],
-            out: list[ast.Item]) -> None:
+def _expand(
+    program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: set[Path], out: list[ast.Item]
+) -> None:
     for item in program.items:
         if not isinstance(item, ast.ImportDecl):
             out.append(item)
@@ -40,10 +42,18 @@ def _expand(program: ast.Program, base_dir: Path, sink: DiagnosticSink, seen: se
             where = "the standard library" if not item.is_file else str(base_dir)
             lib = _stdlib()
             available = ", ".join(sorted(p.stem for p in lib.glob("*.abpl"))) if lib else ""
-            sink.report("E0603", f"cannot find import `{item.target}` in {where}", item.span,
-                        help=(f"standard library modules: {available}" if available else
-                              "the standard library is empty") if not item.is_file
-                        else "a file import is relative to the importing file")
+            sink.report(
+                "E0603",
+                f"cannot find import `{item.target}` in {where}",
+                item.span,
+                help=(
+                    f"standard library modules: {available}"
+                    if available
+                    else "the standard library is empty"
+                )
+                if not item.is_file
+                else "a file import is relative to the importing file",
+            )
             continue
         resolved = path.resolve()
         if resolved in seen:

@@ -30,8 +30,12 @@ class TypeTable:
                 continue
             if decl.name in self.types:
                 first = self._decls[decl.name]
-                self.sink.report("E0201", f"type `{decl.name}` is defined twice", decl.span,
-                                 labels=(Label(first.span, "first defined here"),))
+                self.sink.report(
+                    "E0201",
+                    f"type `{decl.name}` is defined twice",
+                    decl.span,
+                    labels=(Label(first.span, "first defined here"),),
+                )
                 continue
             self.types[decl.name] = TypeInfo(decl.name, self.object_type, decl.span)
             self._decls[decl.name] = decl
@@ -42,13 +46,21 @@ class TypeTable:
             if decl.parent is None:
                 continue
             if decl.parent == BUILTIN_BOOL:
-                self.sink.report("E0604", f"type `{name}` cannot extend `bool`", decl.parent_span,
-                                 help="a type extends `Object` or another declared type")
+                self.sink.report(
+                    "E0604",
+                    f"type `{name}` cannot extend `bool`",
+                    decl.parent_span,
+                    help="a type extends `Object` or another declared type",
+                )
                 continue
             parent = self.types.get(decl.parent)
             if parent is None:
-                self.sink.report("E0101", f"undefined type `{decl.parent}`", decl.parent_span,
-                                 help=self._suggest(decl.parent))
+                self.sink.report(
+                    "E0101",
+                    f"undefined type `{decl.parent}`",
+                    decl.parent_span,
+                    help=self._suggest(decl.parent),
+                )
                 continue
             self.types[name].parent = parent
         self._break_cycles()
@@ -63,11 +75,13 @@ class TypeTable:
                 t = t.parent
             if t is None or t.name in reported:
                 continue
-            cycle = chain[chain.index(t.name):]
+            cycle = chain[chain.index(t.name) :]
             reported.update(cycle)
             first = self._decls[cycle[0]]
             shown = " -> ".join(cycle + [cycle[0]])
-            self.sink.report("E0602", f"inheritance cycle: {shown}", first.parent_span or first.span)
+            self.sink.report(
+                "E0602", f"inheritance cycle: {shown}", first.parent_span or first.span
+            )
             for n in cycle:  # cut the cycle so later passes terminate
                 self.types[n].parent = self.object_type
 
@@ -81,8 +95,12 @@ class TypeTable:
         seen: dict[str, ast.Node] = {}
         for m in members:
             if m.name in seen:
-                self.sink.report("E0203", f"member `{m.name}` is declared twice in `{owner.name}`",
-                                 m.span, labels=(Label(seen[m.name].span, "first declared here"),))
+                self.sink.report(
+                    "E0203",
+                    f"member `{m.name}` is declared twice in `{owner.name}`",
+                    m.span,
+                    labels=(Label(seen[m.name].span, "first declared here"),),
+                )
                 continue
             seen[m.name] = m
             info = self.member_info(owner, m)
@@ -98,8 +116,12 @@ class TypeTable:
         if isinstance(m, ast.GroupDecl):
             t = self.object_type_named(m.type_name, m.type_span)
             if m.size < 1:
-                self.sink.report("E0502", f"group `{m.name}` has size {m.size}", m.size_span,
-                                 help="a group has at least one member")
+                self.sink.report(
+                    "E0502",
+                    f"group `{m.name}` has size {m.size}",
+                    m.size_span,
+                    help="a group has at least one member",
+                )
                 return None
             return GroupInfo(m.name, owner, t, m.size, m.span, m.inits) if t else None
         if isinstance(m, ast.ObjectDecl):
@@ -122,9 +144,13 @@ class TypeTable:
             inherited = t.parent.all_members()
             for name, info in t.members.items():
                 if name in inherited:
-                    self.sink.report("E0207", f"`{t.name}.{name}` redefines a member inherited "
-                                     f"from `{inherited[name].owner.name}`", info.span,
-                                     labels=(Label(inherited[name].span, "inherited from here"),))
+                    self.sink.report(
+                        "E0207",
+                        f"`{t.name}.{name}` redefines a member inherited "
+                        f"from `{inherited[name].owner.name}`",
+                        info.span,
+                        labels=(Label(inherited[name].span, "inherited from here"),),
+                    )
 
     # ---- lookups ----
     def is_broken(self, t: TypeInfo, name: str) -> bool:
@@ -147,8 +173,12 @@ class TypeTable:
 
     def object_type_named(self, name: str, span, code: str = "E0101") -> TypeInfo | None:
         if name == BUILTIN_BOOL:
-            self.sink.report("E0605", "`bool` is not an object type", span,
-                             help="objects, groups and parameters have an object type")
+            self.sink.report(
+                "E0605",
+                "`bool` is not an object type",
+                span,
+                help="objects, groups and parameters have an object type",
+            )
             return None
         t = self.types.get(name)
         if t is None:
@@ -175,8 +205,11 @@ class TypeTable:
         all_types = list(self.types.values()) + [a for a, _ in self.anonymous]
 
         def parts(t: TypeInfo) -> list:
-            return [info for info in t.all_members().values()
-                    if isinstance(info, (SubObjectInfo, GroupInfo))]
+            return [
+                info
+                for info in t.all_members().values()
+                if isinstance(info, (SubObjectInfo, GroupInfo))
+            ]
 
         for root in all_types:
             if id(root) in state:
@@ -188,8 +221,9 @@ class TypeTable:
                 if i == len(todo):
                     stack.pop()
                     state[id(t)] = 2
-                    height[id(t)] = 1 + max((height.get(id(info.type), 0) for info in todo),
-                                            default=0)
+                    height[id(t)] = 1 + max(
+                        (height.get(id(info.type), 0) for info in todo), default=0
+                    )
                     continue
                 stack[-1] = (t, todo, i + 1)
                 info = todo[i]
@@ -199,19 +233,27 @@ class TypeTable:
                     start = next((k for k, n in enumerate(names) if n == child.name), 0)
                     cycle = names[start:] + [child.name]
                     if not on_cycle.intersection(cycle):
-                        self.sink.report("E0601", "recursive containment: " + " contains ".join(
-                            f"`{n}`" for n in cycle), info.span,
-                            help="an object cannot contain itself; use a property to refer to it")
+                        self.sink.report(
+                            "E0601",
+                            "recursive containment: " + " contains ".join(f"`{n}`" for n in cycle),
+                            info.span,
+                            help="an object cannot contain itself; use a property to refer to it",
+                        )
                     on_cycle.update(cycle)
                 elif id(child) not in state:
                     state[id(child)] = 1
                     stack.append((child, parts(child), 0))
-        too_deep = [t for t in all_types if height.get(id(t), 0) > MAX_NESTING
-                    and t.name not in on_cycle]
+        too_deep = [
+            t for t in all_types if height.get(id(t), 0) > MAX_NESTING and t.name not in on_cycle
+        ]
         if too_deep:
             first = next((t for t in too_deep if t.span is not None), too_deep[0])
             span = first.span or next(iter(self._decls.values())).span
-            self.sink.report("E0006", f"objects of `{first.name}` are nested more than "
-                             f"{MAX_NESTING} levels deep through sub-objects and groups", span,
-                             help="flatten the structure: refer with properties instead")
+            self.sink.report(
+                "E0006",
+                f"objects of `{first.name}` are nested more than "
+                f"{MAX_NESTING} levels deep through sub-objects and groups",
+                span,
+                help="flatten the structure: refer with properties instead",
+            )
         return on_cycle | {t.name for t in too_deep}

@@ -56,8 +56,12 @@ def available_planners() -> list[str]:
     return sorted(n for n, cls in engines.items() if cls.is_oneshot_planner())
 
 
-def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
-          timeout: float | None = None) -> SolveResult:
+def solve(
+    lowered: Lowered,
+    planner: str | None = None,
+    optimal: bool = False,
+    timeout: float | None = None,
+) -> SolveResult:
     from unified_planning.engines import OptimalityGuarantee
     from unified_planning.engines import PlanGenerationResultStatus as S
     from unified_planning.environment import get_environment
@@ -68,16 +72,19 @@ def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
     env.error_used_name = False
     name = planner or (OPTIMAL_PLANNER if optimal else DEFAULT_PLANNER)
     if name not in env.factory.engines:
-        raise PlannerUnavailable(f"planner `{name}` is not installed; available: "
-                                 + ", ".join(available_planners()))
+        raise PlannerUnavailable(
+            f"planner `{name}` is not installed; available: " + ", ".join(available_planners())
+        )
     up = to_up(lowered.task, optimal_metric=optimal)
     engine_cls = env.factory.engine(name)
     if optimal and not engine_cls.satisfies(OptimalityGuarantee.SOLVED_OPTIMALLY):
         raise PlannerUnavailable(f"planner `{name}` gives no optimality guarantee")
     if not engine_cls.supports(up.problem.kind):
         features = frozenset(_kind_features(up.problem.kind))
-        raise PlannerUnavailable(f"planner `{name}` does not support this problem "
-                                 f"({', '.join(sorted(features))})", features)
+        raise PlannerUnavailable(
+            f"planner `{name}` does not support this problem ({', '.join(sorted(features))})",
+            features,
+        )
     start = time.perf_counter()
     # Fast Downward's driver writes its translation to `output.sas` in the working
     # directory: two solves sharing one (parallel tests, two shells) read each other's task
@@ -89,17 +96,22 @@ def solve(lowered: Lowered, planner: str | None = None, optimal: bool = False,
     expanded = _expanded(log)
     status = result.status
     if status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY):
-        steps = [PlanStep(ai.action.name, tuple(str(p) for p in ai.actual_parameters))
-                 for ai in result.plan.actions]
+        steps = [
+            PlanStep(ai.action.name, tuple(str(p) for p in ai.actual_parameters))
+            for ai in result.plan.actions
+        ]
         ours = SOLVED_OPTIMALLY if status == S.SOLVED_OPTIMALLY else SOLVED
         return SolveResult(ours, name, elapsed, steps, expanded, status.name, log)
     if status == S.UNSOLVABLE_PROVEN:
         return SolveResult(UNSOLVABLE, name, elapsed, [], expanded, status.name, log)
-    why = {S.TIMEOUT: "the planner ran out of time", S.MEMOUT: "the planner ran out of memory",
-           S.UNSOLVABLE_INCOMPLETELY: "the planner found no plan, but it is not complete, so "
-           "the problem may still be solvable",
-           S.UNSUPPORTED_PROBLEM: "the planner does not support this problem",
-           S.INTERNAL_ERROR: "the planner failed"}.get(status, status.name)
+    why = {
+        S.TIMEOUT: "the planner ran out of time",
+        S.MEMOUT: "the planner ran out of memory",
+        S.UNSOLVABLE_INCOMPLETELY: "the planner found no plan, but it is not complete, so "
+        "the problem may still be solvable",
+        S.UNSUPPORTED_PROBLEM: "the planner does not support this problem",
+        S.INTERNAL_ERROR: "the planner failed",
+    }.get(status, status.name)
     return SolveResult(NO_ANSWER, name, elapsed, [], expanded, why, log)
 
 

@@ -44,8 +44,13 @@ class Path(Node):
 
     @property
     def root_span(self) -> Span:
-        return Span(self.span.file, self.span.line, self.span.column, self.span.line,
-                    self.span.column + len(self.root))
+        return Span(
+            self.span.file,
+            self.span.line,
+            self.span.column,
+            self.span.line,
+            self.span.column + len(self.root),
+        )
 
 
 @dataclass(frozen=True)

@@ -22,18 +22,52 @@ MAX_INT = 100_000  # group sizes and indices beyond this are surely mistakes
 MAX_DEPTH = 128
 
 _TOKEN_NAMES = {
-    "SEMICOLON": "`;`", "LBRACE": "`{`", "RBRACE": "`}`", "LPAR": "`(`", "RPAR": "`)`",
-    "LSQB": "`[`", "RSQB": "`]`", "COMMA": "`,`", "DOT": "`.`", "COLON": "`:`", "EQUAL": "`=`",
-    "EQ": "`==`", "NE": "`!=`", "BANG": "`!`", "NAME": "a name", "INT": "an integer",
-    "STRING": "a string", "TRUE": "`True`", "FALSE": "`False`", "NONE": "`None`",
-    "$END": "end of input", "__ANON_0": "`||`", "__ANON_1": "`&&`",
+    "SEMICOLON": "`;`",
+    "LBRACE": "`{`",
+    "RBRACE": "`}`",
+    "LPAR": "`(`",
+    "RPAR": "`)`",
+    "LSQB": "`[`",
+    "RSQB": "`]`",
+    "COMMA": "`,`",
+    "DOT": "`.`",
+    "COLON": "`:`",
+    "EQUAL": "`=`",
+    "EQ": "`==`",
+    "NE": "`!=`",
+    "BANG": "`!`",
+    "NAME": "a name",
+    "INT": "an integer",
+    "STRING": "a string",
+    "TRUE": "`True`",
+    "FALSE": "`False`",
+    "NONE": "`None`",
+    "$END": "end of input",
+    "__ANON_0": "`||`",
+    "__ANON_1": "`&&`",
 }
 
 
 # Keywords cannot be names. The contextual LALR lexer would accept most of them where a
 # name is expected, so they are rejected after lexing, with a message that says why.
-RESERVED = frozenset({"action", "goal", "group", "import", "object", "post", "pre", "property",
-                      "step", "type", "where", "True", "False", "None"})
+RESERVED = frozenset(
+    {
+        "action",
+        "goal",
+        "group",
+        "import",
+        "object",
+        "post",
+        "pre",
+        "property",
+        "step",
+        "type",
+        "where",
+        "True",
+        "False",
+        "None",
+    }
+)
 
 
 class Parser:
@@ -48,9 +82,11 @@ class Parser:
             start=["program", "recipe"],
             propagate_positions=True,
             maybe_placeholders=True,
-            lexer_callbacks={"LINE_COMMENT": self._comments.append,
-                             "BLOCK_COMMENT": self._comments.append,
-                             "NAME": self._check_name},
+            lexer_callbacks={
+                "LINE_COMMENT": self._comments.append,
+                "BLOCK_COMMENT": self._comments.append,
+                "NAME": self._check_name,
+            },
         )
         cache = _cache_file(text, cache_dir)
         try:
@@ -80,23 +116,35 @@ class Parser:
             return None
         too_deep = _too_deep(tree)
         if too_deep is not None:
-            sink.report("E0006", f"nested more than {MAX_DEPTH} levels deep",
-                        _point(source.name, too_deep.line, too_deep.column, 1),
-                        help="split the condition or declaration into simpler ones")
+            sink.report(
+                "E0006",
+                f"nested more than {MAX_DEPTH} levels deep",
+                _point(source.name, too_deep.line, too_deep.column, 1),
+                help="split the condition or declaration into simpler ones",
+            )
             return None
         if self._reserved:
             for tok in self._reserved:
-                sink.report("E0001", f"`{tok}` is a reserved word and cannot be a name",
-                            _token_span(source.name, tok), help="choose another name")
+                sink.report(
+                    "E0001",
+                    f"`{tok}` is a reserved word and cannot be a name",
+                    _token_span(source.name, tok),
+                    help="choose another name",
+                )
             return None
-        comments = tuple(ast.Comment(str(t).replace("\r\n", "\n"), _token_span(source.name, t))
-                         for t in self._comments)
+        comments = tuple(
+            ast.Comment(str(t).replace("\r\n", "\n"), _token_span(source.name, t))
+            for t in self._comments
+        )
         builder = _AstBuilder(source.name, sink)
         node = builder.transform(tree)
         if builder.failed:
             return None
-        return ast.Program(node.span, node.items, comments) if start == "program" else \
-            ast.Recipe(node.span, node.steps, comments)
+        return (
+            ast.Program(node.span, node.items, comments)
+            if start == "program"
+            else ast.Recipe(node.span, node.steps, comments)
+        )
 
 
 def _cache_file(grammar_text: str, cache_dir: Path | None) -> Path | None:
@@ -140,42 +188,64 @@ def parse_recipe(source: SourceFile, sink: DiagnosticSink) -> ast.Recipe | None:
 # ---- syntax errors ----
 
 
-def _report_syntax_error(err: UnexpectedInput, source: SourceFile, sink: DiagnosticSink,
-                        start: str = "program") -> None:
+def _report_syntax_error(
+    err: UnexpectedInput, source: SourceFile, sink: DiagnosticSink, start: str = "program"
+) -> None:
     text = source.text
     if isinstance(err, UnexpectedCharacters):
         line, col = err.line, err.column
         if text.startswith("/*", err.pos_in_stream):
-            sink.report("E0004", "unterminated block comment", _point(source.name, line, col, 2),
-                        help="close the comment with `*/`")
+            sink.report(
+                "E0004",
+                "unterminated block comment",
+                _point(source.name, line, col, 2),
+                help="close the comment with `*/`",
+            )
             return
         char = text[err.pos_in_stream] if err.pos_in_stream < len(text) else ""
         if char == '"':
-            sink.report("E0003", "unterminated string", _point(source.name, line, col, 1),
-                        help='a string ends with `"` on the same line')
+            sink.report(
+                "E0003",
+                "unterminated string",
+                _point(source.name, line, col, 1),
+                help='a string ends with `"` on the same line',
+            )
             return
-        sink.report("E0003", f"invalid character {char!r}", _point(source.name, line, col, 1),
-                    help=_expected_help(err.allowed) if err.allowed else None)
+        sink.report(
+            "E0003",
+            f"invalid character {char!r}",
+            _point(source.name, line, col, 1),
+            help=_expected_help(err.allowed) if err.allowed else None,
+        )
         return
-    if isinstance(err, UnexpectedEOF) or (isinstance(err, UnexpectedToken) and err.token.type == "$END"):
+    if isinstance(err, UnexpectedEOF) or (
+        isinstance(err, UnexpectedToken) and err.token.type == "$END"
+    ):
         tok = getattr(err, "token", None)
         if tok is not None and tok.end_line:  # `$END` borrows the last token's position
             line, col = tok.end_line, tok.end_column
         else:
             line, col = _end_position(text)
         expected = getattr(err, "expected", None) or getattr(err, "accepts", None) or ()
-        sink.report("E0002", "unexpected end of input", _point(source.name, line, col, 1),
-                    help=_expected_help(expected))
+        sink.report(
+            "E0002",
+            "unexpected end of input",
+            _point(source.name, line, col, 1),
+            help=_expected_help(expected),
+        )
         return
     if isinstance(err, UnexpectedToken):
         tok = err.token
         expected = err.accepts or err.expected
         help_ = _expected_help(expected)
         if start == "program" and str(tok) == "step" and "TYPE" in expected:
-            help_ = ("a recipe is not a blueprint; check it against one with "
-                     "`abpl check BLUEPRINT --recipe RECIPE`")
-        sink.report("E0001", f"unexpected {_describe_token(tok)}",
-                    _token_span(source.name, tok), help=help_)
+            help_ = (
+                "a recipe is not a blueprint; check it against one with "
+                "`abpl check BLUEPRINT --recipe RECIPE`"
+            )
+        sink.report(
+            "E0001", f"unexpected {_describe_token(tok)}", _token_span(source.name, tok), help=help_
+        )
         return
     sink.report("E0001", "syntax error", _point(source.name, err.line, err.column, 1))
 
@@ -200,8 +270,14 @@ def _describe_token(tok: Token) -> str:
 
 
 def _expected_help(expected) -> str | None:
-    names = sorted({_TOKEN_NAMES.get(t, f"`{t.lower()}`" if t.isalpha() else t) for t in expected
-                    if not t.startswith("__")} | {_TOKEN_NAMES[t] for t in expected if t in _TOKEN_NAMES})
+    names = sorted(
+        {
+            _TOKEN_NAMES.get(t, f"`{t.lower()}`" if t.isalpha() else t)
+            for t in expected
+            if not t.startswith("__")
+        }
+        | {_TOKEN_NAMES[t] for t in expected if t in _TOKEN_NAMES}
+    )
     if not names:
         return None
     if len(names) > 8:
@@ -316,18 +392,25 @@ class _AstBuilder(Transformer):
 
     def type_decl(self, meta, children):
         name, parent, *members = children
-        return ast.TypeDecl(self._span(meta), str(name), str(parent) if parent else None,
-                            self._tspan(parent) if parent else None, tuple(members))
+        return ast.TypeDecl(
+            self._span(meta),
+            str(name),
+            str(parent) if parent else None,
+            self._tspan(parent) if parent else None,
+            tuple(members),
+        )
 
     def property_decl(self, meta, children):
         type_tok, name, default = children
-        return ast.PropertyDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
-                                default)
+        return ast.PropertyDecl(
+            self._span(meta), str(name), str(type_tok), self._tspan(type_tok), default
+        )
 
     def typed_object(self, meta, children):
         name, type_tok, inits = children[0], children[1], children[2]
-        return ast.ObjectDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
-                              inits, None)
+        return ast.ObjectDecl(
+            self._span(meta), str(name), str(type_tok), self._tspan(type_tok), inits, None
+        )
 
     def inline_object(self, meta, children):
         name, *members = [c for c in children if c is not None]
@@ -335,14 +418,26 @@ class _AstBuilder(Transformer):
 
     def group_decl(self, meta, children):
         name, type_tok, size_tok, inits = children[0], children[1], children[2], children[3]
-        return ast.GroupDecl(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
-                             self._int(size_tok), self._tspan(size_tok), inits)
+        return ast.GroupDecl(
+            self._span(meta),
+            str(name),
+            str(type_tok),
+            self._tspan(type_tok),
+            self._int(size_tok),
+            self._tspan(size_tok),
+            inits,
+        )
 
     def param(self, meta, children):
         name, type_tok, count = children
-        return ast.Param(self._span(meta), str(name), str(type_tok), self._tspan(type_tok),
-                         self._int(count) if count is not None else None,
-                         self._tspan(count) if count is not None else None)
+        return ast.Param(
+            self._span(meta),
+            str(name),
+            str(type_tok),
+            self._tspan(type_tok),
+            self._int(count) if count is not None else None,
+            self._tspan(count) if count is not None else None,
+        )
 
     def params(self, meta, children):
         return tuple(children)
@@ -367,8 +462,17 @@ class _AstBuilder(Transformer):
                 if post_span is not None:
                     self.sink.report("E0404", "an action has at most one `post` block", span)
                 post, post_span = post + stmts, post_span or span
-        return ast.ActionDecl(self._span(meta), str(name), params or (), pre, post, pre_span,
-                              post_span, pre_span is not None, post_span is not None)
+        return ast.ActionDecl(
+            self._span(meta),
+            str(name),
+            params or (),
+            pre,
+            post,
+            pre_span,
+            post_span,
+            pre_span is not None,
+            post_span is not None,
+        )
 
     def goal_decl(self, meta, children):
         name, params, *body = children

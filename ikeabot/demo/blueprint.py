@@ -42,15 +42,19 @@ class Blueprint:
         return self.parts[self.spots[spot]][1]
 
 
-def load_or_make_blueprint(kit_path: str | Path, out_dir: str | Path,
-                           robots: Sequence[str] = ("deliverer", "assembler")) -> Blueprint:
+def load_or_make_blueprint(
+    kit_path: str | Path, out_dir: str | Path, robots: Sequence[str] = ("deliverer", "assembler")
+) -> Blueprint:
     """Run the preplanner on the kit into `out_dir`, then read its poses.json and blueprint."""
     kit_path, out_dir = Path(kit_path), Path(out_dir)
     try:
         from ikeabot.blueprint import cli_main
     except ImportError as err:
-        raise DemoError(f"the geometric preplanner (ikeabot.blueprint) is not available: {err}; "
-                        "it writes the blueprint the demo needs", 70) from None
+        raise DemoError(
+            f"the geometric preplanner (ikeabot.blueprint) is not available: {err}; "
+            "it writes the blueprint the demo needs",
+            70,
+        ) from None
     if not kit_path.is_file():
         raise DemoError(f"{kit_path}: no such kit file")
     argv = [str(kit_path), "-o", str(out_dir), "--robots", ",".join(robots)]
@@ -59,8 +63,10 @@ def load_or_make_blueprint(kit_path: str | Path, out_dir: str | Path,
         status = cli_main(argv)
     if status != 0:
         detail = err.getvalue().strip() or out.getvalue().strip()
-        raise DemoError(f"the preplanner failed on {kit_path} (status {status}): {detail}",
-                        status if status in (1, 2, 3) else 70)
+        raise DemoError(
+            f"the preplanner failed on {kit_path} (status {status}): {detail}",
+            status if status in (1, 2, 3) else 70,
+        )
     return read_blueprint(out_dir)
 
 
@@ -73,8 +79,9 @@ def read_blueprint(directory: str | Path) -> Blueprint:
     try:
         doc = json.loads(poses_path.read_text(encoding="utf-8"))
         root = doc["frame"]
-        parts = {name: (v["type"], np.asarray(v["transform"], float))
-                 for name, v in doc["parts"].items()}
+        parts = {
+            name: (v["type"], np.asarray(v["transform"], float)) for name, v in doc["parts"].items()
+        }
         spots: dict[str, str] = {}
         holes: dict[str, int] = {}
         for j in doc["joins"]:
@@ -87,5 +94,6 @@ def read_blueprint(directory: str | Path) -> Blueprint:
             holes[a["spot"]] = int(a["hole"])
     except (KeyError, TypeError, ValueError) as err:
         raise DemoError(f"{poses_path}: not a poses.json the demo understands ({err})") from None
-    return Blueprint(directory, abpl_path, abpl_path.read_text(encoding="utf-8"), root, parts,
-                     spots, holes)
+    return Blueprint(
+        directory, abpl_path, abpl_path.read_text(encoding="utf-8"), root, parts, spots, holes
+    )

@@ -58,8 +58,9 @@ class Cell:
         """Where a robot with nothing to do waits: the first assembly robot at rest (empty
         handed) at the hand-off spot, where the next leg comes; every other robot at its home
         (where it started, or for the first assembly robot a spot off the lanes)."""
-        taker = next((r for r, t in self.roles.items() if t == "AssemblyRobot" and r in at_rest),
-                     None)
+        taker = next(
+            (r for r, t in self.roles.items() if t == "AssemblyRobot" and r in at_rest), None
+        )
         if robot == taker:
             return self.taker_spot()
         return self.homes[robot]
@@ -93,8 +94,11 @@ class Cell:
 
     def near_hinge(self) -> tuple[str, str]:
         """The two parts at the root's x = 0 edge (the flip's first hinge), y = 0 side first."""
-        near = sorted((self.hole_in_root(s)[1], p) for s, p in self.blueprint.spots.items()
-                      if self.hole_in_root(s)[0] < self.top_size[0] / 2)
+        near = sorted(
+            (self.hole_in_root(s)[1], p)
+            for s, p in self.blueprint.spots.items()
+            if self.hole_in_root(s)[0] < self.top_size[0] / 2
+        )
         if len(near) != 2:
             raise DemoError("the flip needs two legs on the hinge edge of the top")
         return near[0][1], near[1][1]
@@ -116,16 +120,26 @@ def bar_geometry(blueprint: Blueprint, kit, part: str) -> BarGeometry:
     if len(ptype.holes) != 1:
         raise DemoError(f"`{part}`: the Lack demo needs bars with one screw hole at an end")
     hole = ptype.holes[0]
-    ok = (abs(hole.position[0]) < 1e-6 and abs(hole.position[1] - centre[1]) < 1e-6
-          and abs(hole.position[2] - centre[2]) < 1e-6 and hole.direction[0] > 0.999
-          and half[0] > 2 * max(half[1], half[2]))
+    ok = (
+        abs(hole.position[0]) < 1e-6
+        and abs(hole.position[1] - centre[1]) < 1e-6
+        and abs(hole.position[2] - centre[2]) < 1e-6
+        and hole.direction[0] > 0.999
+        and half[0] > 2 * max(half[1], half[2])
+    )
     if not ok:
         raise DemoError(f"`{part}`: its hole must be at the centre of its x = 0 end, along +x")
     return BarGeometry(2 * half[0], (float(centre[1]), float(centre[2])), 2 * half[1])
 
 
-def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, str],
-               seed: int = 0, mass_scale: float = 0.1) -> Cell:
+def build_cell(
+    world: World,
+    blueprint: Blueprint,
+    kit,
+    robot_types: dict[str, str],
+    seed: int = 0,
+    mass_scale: float = 0.1,
+) -> Cell:
     """Floor, platform, the kit's parts (root inverted on the platform), the robots."""
     rng = np.random.default_rng(seed)
     root = blueprint.root
@@ -137,8 +151,16 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
     top_pose = trans(0.0, -size[1] / 2, PLATFORM_HEIGHT)
     if jitter:
         top_pose = trans(*rng.uniform(-0.003, 0.003, 2), 0.0) @ top_pose
-    world.add_part(PartSpec(root, "root", top_pose, top_half, TOP_MASS * mass_scale,
-                            center_in_part=tuple(top_centre)))
+    world.add_part(
+        PartSpec(
+            root,
+            "root",
+            top_pose,
+            top_half,
+            TOP_MASS * mass_scale,
+            center_in_part=tuple(top_centre),
+        )
+    )
     bars: dict[str, BarGeometry] = {}
     starts = {root: top_pose}
     legs = sorted(p for p in blueprint.parts if p != root)
@@ -152,17 +174,21 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
         pose = trans(1.85, -1.75 - 0.45 * i, 0.0) @ rot4((0, 0, 1), math.pi)
         if jitter:
             dx, dy = rng.uniform(-0.015, 0.015, 2)
-            pose = trans(dx, dy, 0.0) @ rot4((0, 0, 1), rng.uniform(-0.035, 0.035),
-                                             pose[:3, 3]) @ pose
+            pose = (
+                trans(dx, dy, 0.0) @ rot4((0, 0, 1), rng.uniform(-0.035, 0.035), pose[:3, 3]) @ pose
+            )
         starts[name] = pose
-        world.add_part(PartSpec(name, "bar", pose, half, LEG_MASS * mass_scale,
-                                center_in_part=tuple(centre)))
+        world.add_part(
+            PartSpec(name, "bar", pose, half, LEG_MASS * mass_scale, center_in_part=tuple(centre))
+        )
     robots: dict[str, SimRobot] = {}
     used = {k: 0 for k in STARTS}
     for name, rtype in robot_types.items():
         if rtype not in STARTS or used[rtype] >= len(STARTS[rtype]):
-            raise DemoError(f"robot `{name}`: the Lack cell has room for "
-                            f"{len(STARTS.get(rtype, []))} robots of type {rtype}")
+            raise DemoError(
+                f"robot `{name}`: the Lack cell has room for "
+                f"{len(STARTS.get(rtype, []))} robots of type {rtype}"
+            )
         x, y, yaw = STARTS[rtype][used[rtype]]
         used[rtype] += 1
         if jitter:
@@ -172,5 +198,14 @@ def build_cell(world: World, blueprint: Blueprint, kit, robot_types: dict[str, s
     assemblers = [n for n, t in robot_types.items() if t == "AssemblyRobot"]
     for k, n in enumerate(assemblers):
         homes[n] = HOMES[k]
-    return Cell(world, blueprint, root, size, bars, robots, dict(robot_types),
-                start_poses=starts, homes=homes)
+    return Cell(
+        world,
+        blueprint,
+        root,
+        size,
+        bars,
+        robots,
+        dict(robot_types),
+        start_poses=starts,
+        homes=homes,
+    )

@@ -61,26 +61,39 @@ class SimExecutor:
         r = c.robots
         if run.action == "pick_up":
             robot = r[a["robot"]]
-            return Chain("pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]),
-                                     Navigate(robot, c.station)])
+            return Chain(
+                "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+            )
         if run.action == "hand_off":
             return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
         if run.action == "place":
             spot = a["hole"]
-            return Place(r[a["robot"]], a["part"], c.root, c.target_in_root(spot),
-                         c.approach(spot), c.bars[a["part"]])
+            return Place(
+                r[a["robot"]],
+                a["part"],
+                c.root,
+                c.target_in_root(spot),
+                c.approach(spot),
+                c.bars[a["part"]],
+            )
         if run.action == "take_tool":
             return TakeTool(r[a["robot"]])
         if run.action == "dock_tool":
             return DockTool(r[a["robot"]])
         if run.action == "screw":
             spot = self._spot_of(a["part"])
-            return ScrewIn(r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True))
+            return ScrewIn(
+                r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+            )
         if run.action == self.flip_action:
             robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
-            return Flip((robots[0], robots[1]), c.root,
-                        lack_flip_turns(c.root, c.near_hinge(), top_size=c.top_size[0],
-                                        top_thick=c.top_size[2]))
+            return Flip(
+                (robots[0], robots[1]),
+                c.root,
+                lack_flip_turns(
+                    c.root, c.near_hinge(), top_size=c.top_size[0], top_thick=c.top_size[2]
+                ),
+            )
         raise DemoError(f"no skill executes `{run.action}`", 70)
 
     def _spot_of(self, part: str) -> str:
@@ -148,8 +161,9 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
         owner = path.split(".")[0]
         if prop == "holding" and path.endswith(".arm") and owner in cell.robots:
             rb = cell.robots[owner]
-            value = None if rb.holding is None else (
-                f"{owner}.torq" if rb.tool_held else rb.holding)
+            value = (
+                None if rb.holding is None else (f"{owner}.torq" if rb.tool_held else rb.holding)
+            )
         elif prop == "tool_docked" and path in cell.robots:
             value = not cell.robots[path].tool_held
         elif prop == "held" and path in w.parts:
@@ -158,8 +172,14 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
             th = w.threads.get(path[:-4])
             value = None if th is None else _hole_of(cell, th)
         elif prop == "attached_to" and path in cell.blueprint.spots:
-            part = next((p for p, th in w.threads.items()
-                         if isinstance(th, ThreadState) and _hole_of(cell, th) == path), None)
+            part = next(
+                (
+                    p
+                    for p, th in w.threads.items()
+                    if isinstance(th, ThreadState) and _hole_of(cell, th) == path
+                ),
+                None,
+            )
             value = None if part is None else f"{part}.end"
         elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
             th = w.threads.get(path[:-4])

@@ -13,8 +13,13 @@ from ikeabot.sim.geometry import rot_to_quat
 from ikeabot.sim.world import TraceSample
 
 ACTION_COLOURS = {
-    "pick_up": "#4e79a7", "hand_off": "#f28e2b", "place": "#59a14f", "take_tool": "#b07aa1",
-    "screw": "#e15759", "dock_tool": "#9c755f", "flip": "#edc948",
+    "pick_up": "#4e79a7",
+    "hand_off": "#f28e2b",
+    "place": "#59a14f",
+    "take_tool": "#b07aa1",
+    "screw": "#e15759",
+    "dock_tool": "#9c755f",
+    "flip": "#edc948",
 }
 
 
@@ -45,8 +50,15 @@ def write_trace(path: Path, trace: Sequence[TraceSample], t0: float = 0.0) -> in
     return len(trace)
 
 
-def write_gantt(path: Path, events: Sequence[StepEvent], robots: Sequence[str],
-                roles: dict[str, str], makespan: float, bound: float, flip_action: str) -> None:
+def write_gantt(
+    path: Path,
+    events: Sequence[StepEvent],
+    robots: Sequence[str],
+    roles: dict[str, str],
+    makespan: float,
+    bound: float,
+    flip_action: str,
+) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -59,12 +71,25 @@ def write_gantt(path: Path, events: Sequence[StepEvent], robots: Sequence[str],
         kind = "flip" if e.action == flip_action else e.action
         colour = ACTION_COLOURS.get(kind, "#bab0ac")
         for r in e.robots:
-            ax.barh(rows[r], e.end - e.start, left=e.start, height=0.6, color=colour,
-                    edgecolor="black" if e.ok else "red", linewidth=0.6 if e.ok else 1.6,
-                    hatch=None if e.ok else "//")
+            ax.barh(
+                rows[r],
+                e.end - e.start,
+                left=e.start,
+                height=0.6,
+                color=colour,
+                edgecolor="black" if e.ok else "red",
+                linewidth=0.6 if e.ok else 1.6,
+                hatch=None if e.ok else "//",
+            )
             if e.end - e.start > 9:
-                ax.text((e.start + e.end) / 2, rows[r], str(e.index + 1), ha="center",
-                        va="center", fontsize=7)
+                ax.text(
+                    (e.start + e.end) / 2,
+                    rows[r],
+                    str(e.index + 1),
+                    ha="center",
+                    va="center",
+                    fontsize=7,
+                )
     ax.axvline(bound, color="grey", linestyle="--", linewidth=1)
     ax.text(bound, -0.55, f"bound {bound:.0f} s ", color="grey", fontsize=8, ha="right")
     ax.set_ylim(-0.7, len(robots) - 0.4)
@@ -72,11 +97,18 @@ def write_gantt(path: Path, events: Sequence[StepEvent], robots: Sequence[str],
     ax.set_yticklabels([f"{r}\n({roles.get(r, '')})" for r in rows], fontsize=8)
     ax.set_xlabel("simulated time (s)")
     ax.set_xlim(0, max(makespan, bound) * 1.02 + 1)
-    ax.set_title(f"Lack assembly: makespan {makespan:.1f} s, lower bound {bound:.1f} s "
-                 f"(ratio {makespan / bound if bound else float('nan'):.3f})", fontsize=10)
+    ax.set_title(
+        f"Lack assembly: makespan {makespan:.1f} s, lower bound {bound:.1f} s "
+        f"(ratio {makespan / bound if bound else float('nan'):.3f})",
+        fontsize=10,
+    )
     used = sorted({("flip" if e.action == flip_action else e.action) for e in events})
-    ax.legend(handles=[Patch(color=ACTION_COLOURS.get(k, "#bab0ac"), label=k) for k in used],
-              loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
+    ax.legend(
+        handles=[Patch(color=ACTION_COLOURS.get(k, "#bab0ac"), label=k) for k in used],
+        loc="upper left",
+        bbox_to_anchor=(1.0, 1.0),
+        fontsize=8,
+    )
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -64,8 +64,11 @@ def solve_blueprint(bp: Blueprint):
 
 def flip_action_of(model) -> str | None:
     """The blueprint's own team action (the one the standard library does not define)."""
-    team = [a.name for a in model.actions.values() if a.name not in KNOWN
-            and any(p.count is not None for p in a.params)]
+    team = [
+        a.name
+        for a in model.actions.values()
+        if a.name not in KNOWN and any(p.count is not None for p in a.params)
+    ]
     return team[0] if len(team) == 1 else None
 
 
@@ -79,12 +82,20 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
     out = {cell.root: {"position_m": 0.0, "rotation_deg": 0.0, "spot": None}}
     for spot, planned in sorted(cell.blueprint.spots.items()):
         target = cell.target_in_root(spot)
-        part = next((p for p, th in w.threads.items() if isinstance(th, ThreadState)
-                     and np.allclose(th.target_in_base, target)), planned)
+        part = next(
+            (
+                p
+                for p, th in w.threads.items()
+                if isinstance(th, ThreadState) and np.allclose(th.target_in_base, target)
+            ),
+            planned,
+        )
         T = inv(T_top) @ w.part_pose(part)
-        out[part] = {"position_m": float(np.linalg.norm(T[:3, 3] - target[:3, 3])),
-                     "rotation_deg": math.degrees(angle_between(T[:3, :3], target[:3, :3])),
-                     "spot": spot}
+        out[part] = {
+            "position_m": float(np.linalg.norm(T[:3, 3] - target[:3, 3])),
+            "rotation_deg": math.degrees(angle_between(T[:3, :3], target[:3, :3])),
+            "spot": spot,
+        }
     return out
 
 
@@ -117,15 +128,19 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     if unknown:
         raise DemoError(f"the recipe uses actions no skill executes: {', '.join(unknown)}")
     plan = DispatchPlan.build(model, sol.steps)
-    log(f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
-        f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}")
+    log(
+        f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
+        f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}"
+    )
 
     cam = Camera(target=(0.7, -1.35, 0.1), distance=3.3, yaw=-30.0, pitch=-42.0)
-    world = World(gui=opts.gui, frame_period=None if opts.frame_period <= 0 else
-                  opts.frame_period, camera=cam)
+    world = World(
+        gui=opts.gui, frame_period=None if opts.frame_period <= 0 else opts.frame_period, camera=cam
+    )
     try:
-        cell = build_cell(world, bp, kit, {r: i.type.name for r, i in plan.robots.items()},
-                          opts.seed)
+        cell = build_cell(
+            world, bp, kit, {r: i.type.name for r, i in plan.robots.items()}, opts.seed
+        )
         world.step(10)  # let the parts settle on the floor and the platform
         ex = SimExecutor(cell, flip)
         crew = Crew(plan, ex)
@@ -139,23 +154,34 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         errors = pose_errors(cell)
         upright = bool(world.part_pose(cell.root)[2, 2] < -0.99)
         ok_steps = {e.index: e for e in board.events if e.ok}
-        durations = [ok_steps[j].end - ok_steps[j].start if j in ok_steps else 0.0
-                     for j in range(len(plan.steps))]
+        durations = [
+            ok_steps[j].end - ok_steps[j].start if j in ok_steps else 0.0
+            for j in range(len(plan.steps))
+        ]
         bound = makespan_bound(plan, durations)
-        within = all(v["position_m"] <= POSITION_TOL and v["rotation_deg"] <= ROTATION_TOL_DEG
-                     for v in errors.values())
+        within = all(
+            v["position_m"] <= POSITION_TOL and v["rotation_deg"] <= ROTATION_TOL_DEG
+            for v in errors.values()
+        )
         success = bool(board.finished and board.goals_hold() and upright and within)
         t = time.perf_counter()
         from ikeabot.demo.outputs import write_gantt, write_gif, write_trace
 
         n_trace = write_trace(out / "trace.csv", world.trace, sim_t0)
-        write_gantt(out / "gantt.png", board.events, list(plan.robots),
-                    {r: i.role for r, i in plan.robots.items()}, makespan, bound.value,
-                    flip or "")
+        write_gantt(
+            out / "gantt.png",
+            board.events,
+            list(plan.robots),
+            {r: i.role for r, i in plan.robots.items()},
+            makespan,
+            bound.value,
+            flip or "",
+        )
         n_frames = write_gif(out / "assembly.gif", world.frames, opts.gif_fps)
         (out / "messages.jsonl").write_text(
             "".join(json.dumps(message_json(m, sim_t0)) + "\n" for m in crew.bus.log),
-            encoding="utf-8")
+            encoding="utf-8",
+        )
         wall["outputs_s"] = time.perf_counter() - t
         results = {}
         for run, res in ex.results:  # one per attempt, in the order the events were recorded
@@ -173,25 +199,39 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             "kit": str(opts.kit),
             "robots": {r: i.role for r, i in plan.robots.items()},
             "steps": [
-                {"step": e.index + 1, "action": e.action, "text": e.text,
-                 "robots": list(e.robots), "start": round(e.start - sim_t0, 3),
-                 "end": round(e.end - sim_t0, 3), "duration": round(e.end - e.start, 3),
-                 "ok": e.ok, "attempt": e.attempt, "message": e.message,
-                 "phases": _phases(results, e)}
-                for e in board.events],
-            "final_pose_error": {p: {k: (round(v, 6) if isinstance(v, float) else v)
-                                     for k, v in d.items()} for p, d in errors.items()},
+                {
+                    "step": e.index + 1,
+                    "action": e.action,
+                    "text": e.text,
+                    "robots": list(e.robots),
+                    "start": round(e.start - sim_t0, 3),
+                    "end": round(e.end - sim_t0, 3),
+                    "duration": round(e.end - e.start, 3),
+                    "ok": e.ok,
+                    "attempt": e.attempt,
+                    "message": e.message,
+                    "phases": _phases(results, e),
+                }
+                for e in board.events
+            ],
+            "final_pose_error": {
+                p: {k: (round(v, 6) if isinstance(v, float) else v) for k, v in d.items()}
+                for p, d in errors.items()
+            },
             "tolerance": {"position_m": POSITION_TOL, "rotation_deg": ROTATION_TOL_DEG},
             "durations_by_action": _by_action(board.events, flip),
             "partial_order": plan.order.reduced().as_json(),
-            "episodes": [{"robot": e.robot, "steps": [j + 1 for j in e.steps], "group": e.group}
-                         for e in plan.episodes],
+            "episodes": [
+                {"robot": e.robot, "steps": [j + 1 for j in e.steps], "group": e.group}
+                for e in plan.episodes
+            ],
             "recipe": [s.text() for s in sol.steps],
             "trace": {"file": "trace.csv", "samples": n_trace, "hz": world.trace_hz},
             "gif": {"file": "assembly.gif", "frames": n_frames},
             "sim_time_s": round(world.time, 3),
-            "wall_s": {k: round(v, 2) for k, v in
-                       {**wall, "total_s": time.perf_counter() - t_wall}.items()},
+            "wall_s": {
+                k: round(v, 2) for k, v in {**wall, "total_s": time.perf_counter() - t_wall}.items()
+            },
             "mismatches": board.mismatches,
             "robot_contacts_s": _contact_spans(world.robot_contacts, 1.0 / world.trace_hz),
         }
@@ -217,8 +257,11 @@ def _contact_spans(contacts, period: float) -> list[dict]:
             s[-1][1] = t
         else:
             s.append([t, t])
-    return [{"robots": [a, b], "from": round(s0, 2), "to": round(s1, 2)}
-            for (a, b), ss in sorted(spans.items()) for s0, s1 in ss]
+    return [
+        {"robots": [a, b], "from": round(s0, 2), "to": round(s1, 2)}
+        for (a, b), ss in sorted(spans.items())
+        for s0, s1 in ss
+    ]
 
 
 def _by_action(events, flip: str | None) -> dict:
@@ -229,8 +272,13 @@ def _by_action(events, flip: str | None) -> dict:
     out = {}
     for a, d in sorted(groups.items()):
         paper = PAPER_SECONDS.get("flip" if a == flip else a)
-        out[a] = {"n": len(d), "mean_s": round(sum(d) / len(d), 2), "min_s": round(min(d), 2),
-                  "max_s": round(max(d), 2), "paper_s": paper}
+        out[a] = {
+            "n": len(d),
+            "mean_s": round(sum(d) / len(d), 2),
+            "min_s": round(min(d), 2),
+            "max_s": round(max(d), 2),
+            "paper_s": paper,
+        }
     return out
 
 
@@ -271,9 +319,14 @@ class _Progress:
         from rich.console import Console
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-        self.bar = Progress(TextColumn("[bold]assembling"), BarColumn(), MofNCompleteColumn(),
-                            TextColumn("{task.description}"), console=Console(stderr=True),
-                            transient=False)
+        self.bar = Progress(
+            TextColumn("[bold]assembling"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.description}"),
+            console=Console(stderr=True),
+            transient=False,
+        )
         self.task = self.bar.add_task("", total=total)
         self.bar.start()
 
@@ -283,8 +336,7 @@ class _Progress:
         self.last = time.perf_counter()
         done = sum(1 for s in crew.observer.status if s == "done")
         running = ", ".join(f"{r.action}({'+'.join(r.robots)})" for r, _ in ex.running())
-        self.bar.update(self.task, completed=done,
-                        description=f"sim {now:6.1f} s  {running}")
+        self.bar.update(self.task, completed=done, description=f"sim {now:6.1f} s  {running}")
 
     def close(self, crew) -> None:
         if self.bar is None:

@@ -33,8 +33,9 @@ class Executor(Protocol):
 
 
 class RobotAgent:
-    def __init__(self, robot: str, plan: DispatchPlan, bus: Bus, executor: Executor,
-                 max_attempts: int = 3) -> None:
+    def __init__(
+        self, robot: str, plan: DispatchPlan, bus: Bus, executor: Executor, max_attempts: int = 3
+    ) -> None:
         self.robot = robot
         self.board = Board(plan, max_attempts)
         self.bus = bus
@@ -58,8 +59,16 @@ class RobotAgent:
             if out is not None:
                 run = self.leading
                 self.handle = self.leading = None
-                self._send(Done(run.index, self.robot, out.ok, now, out.message,
-                                tuple(sorted(out.observed.items()))))
+                self._send(
+                    Done(
+                        run.index,
+                        self.robot,
+                        out.ok,
+                        now,
+                        out.message,
+                        tuple(sorted(out.observed.items())),
+                    )
+                )
         self._sync()
         for _ in range(8):
             if self.board.version == self._idle_at or not self._decide(now):
@@ -76,9 +85,15 @@ class RobotAgent:
                 failing = b.failing(j, m)
                 if failing:
                     if not b.running and not any(b.startable(i) for i in b.claims if i != j):
-                        self._send(Abort(self.robot, now, f"step {j + 1} "
-                                         f"`{b.plan.steps[j].text()}`: preconditions do not hold "
-                                         f"({', '.join(failing)})"))
+                        self._send(
+                            Abort(
+                                self.robot,
+                                now,
+                                f"step {j + 1} "
+                                f"`{b.plan.steps[j].text()}`: preconditions do not hold "
+                                f"({', '.join(failing)})",
+                            )
+                        )
                         return True
                     return False
                 run = b.concrete(j, m)
@@ -112,8 +127,10 @@ class Crew:
     _mail: Mailbox = field(init=False)
 
     def __post_init__(self) -> None:
-        self.agents = [RobotAgent(r, self.plan, self.bus, self.executor, self.max_attempts)
-                       for r in self.plan.robots]
+        self.agents = [
+            RobotAgent(r, self.plan, self.bus, self.executor, self.max_attempts)
+            for r in self.plan.robots
+        ]
         self.observer = Board(self.plan, self.max_attempts)
         self._mail = self.bus.subscribe()
 
@@ -137,16 +154,20 @@ class Crew:
         b = self.observer
         if b.stuck() and not any(a.busy for a in self.agents):
             pending = [j + 1 for j, s in enumerate(b.status) if s != "done"]
-            self.bus.publish(Abort("dispatcher", now, f"no step can start; pending steps "
-                                   f"{pending}"))
+            self.bus.publish(
+                Abort("dispatcher", now, f"no step can start; pending steps {pending}")
+            )
             self.tick(now)
             return True
         return False
 
 
-def run_timed(plan: DispatchPlan, duration: Callable[[StepRun], float],
-              fail: Callable[[StepRun, int], str | None] | None = None,
-              max_time: float = 1e6) -> Crew:
+def run_timed(
+    plan: DispatchPlan,
+    duration: Callable[[StepRun], float],
+    fail: Callable[[StepRun, int], str | None] | None = None,
+    max_time: float = 1e6,
+) -> Crew:
     """Discrete-event run with fixed step durations (no simulation): tests and estimates.
 
     `fail(run, attempt)` may return a message to make that attempt fail."""
@@ -171,8 +192,11 @@ def run_timed(plan: DispatchPlan, duration: Callable[[StepRun], float],
 class TimedExecutor:
     """Each step takes `duration(run)`; the world does what the step says (or fails)."""
 
-    def __init__(self, duration: Callable[[StepRun], float],
-                 fail: Callable[[StepRun, int], str | None] | None = None) -> None:
+    def __init__(
+        self,
+        duration: Callable[[StepRun], float],
+        fail: Callable[[StepRun, int], str | None] | None = None,
+    ) -> None:
         self.duration, self.fail = duration, fail
         self.pending: dict[int, tuple[float, StepRun, int]] = {}
         self.attempts: dict[int, int] = {}

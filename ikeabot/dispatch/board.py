@@ -104,12 +104,13 @@ class Board:
         """Busy with the last step of its only unfinished episode."""
         j = self.robot_step.get(r)
         eps = self.robot_eps[r]
-        return (j is not None and len(eps) == 1
-                and self.plan.episodes[eps[0]].steps[-1] == j)
+        return j is not None and len(eps) == 1 and self.plan.episodes[eps[0]].steps[-1] == j
 
     def mapping(self, j: int) -> dict[str, str | None]:
-        return {sl.robot: self.ep_robot.get(self.plan.slot_episode[(j, sl.robot)])
-                for sl in self.plan.slots[j]}
+        return {
+            sl.robot: self.ep_robot.get(self.plan.slot_episode[(j, sl.robot)])
+            for sl in self.plan.slots[j]
+        }
 
     def projected_own(self, r: str) -> dict:
         """The robot's own fluents once its running step (if any) has had its effects."""
@@ -132,8 +133,10 @@ class Board:
     def failing(self, j: int, mapping: Mapping[str, str]) -> list[str]:
         """Preconditions of step j (with these robots) that the tracked state does not meet."""
         action, env = self._bind(j, mapping)
-        return [f"line {c.span.line}" for c in
-                self.interp.failing_preconditions(self.state, action, env)]
+        return [
+            f"line {c.span.line}"
+            for c in self.interp.failing_preconditions(self.state, action, env)
+        ]
 
     def _bind(self, j: int, mapping: Mapping[str, str]) -> tuple[ActionInfo, Env]:
         step = self.plan.concrete(j, mapping)
@@ -151,8 +154,14 @@ class Board:
             return True
         blocked = {q for q, eps in self.robot_eps.items() if any(self._waits(e) for e in eps)}
         blocked |= {r} | also
-        return all(any(self.plan.type_fits(self.plan.episodes[e], q)
-                       for q in self.plan.robots if q not in blocked) for e in pend)
+        return all(
+            any(
+                self.plan.type_fits(self.plan.episodes[e], q)
+                for q in self.plan.robots
+                if q not in blocked
+            )
+            for e in pend
+        )
 
     def can_take(self, ep: Episode, r: str, team: bool, also: set[str]) -> bool:
         if r in self.robot_claim or not self.plan.type_fits(ep, r):
@@ -176,8 +185,16 @@ class Board:
                 out[sl.robot] = r
                 continue
             pool = sorted(self.plan.robots, key=lambda q: (not self.idle(q), self.free_since[q], q))
-            chosen = next((q for q in pool if q not in taken and q not in out.values()
-                           and self.can_take(ep, q, team, set(out.values()))), None)
+            chosen = next(
+                (
+                    q
+                    for q in pool
+                    if q not in taken
+                    and q not in out.values()
+                    and self.can_take(ep, q, team, set(out.values()))
+                ),
+                None,
+            )
             if chosen is None:
                 return None
             out[sl.robot] = chosen
@@ -195,8 +212,7 @@ class Board:
             m = self._candidates(j, taken)
             if m is None:
                 continue
-            lead = next((m[sl.robot] for sl in self.plan.slots[j] if self.idle(m[sl.robot])),
-                        None)
+            lead = next((m[sl.robot] for sl in self.plan.slots[j] if self.idle(m[sl.robot])), None)
             if lead is None:
                 continue
             out.append(Claim(j, lead, tuple(m.items()), now))
@@ -239,8 +255,13 @@ class Board:
         return True
 
     def stuck(self) -> bool:
-        return (not self.finished and self.aborted is None and not self.running
-                and not any(self.startable(j) for j in self.claims) and not self.choose(0.0))
+        return (
+            not self.finished
+            and self.aborted is None
+            and not self.running
+            and not any(self.startable(j) for j in self.claims)
+            and not self.choose(0.0)
+        )
 
     # ---- applying messages ----
     def apply(self, msg: Message) -> bool:
@@ -296,10 +317,12 @@ class Board:
         self.attempts[j] += 1
         if ok:
             predicted = self.interp.apply(self.state, action, env)
-            wrong = [f"{'.'.join(k)} is {_show(v)}, expected {_show(predicted.values.get(k))}"
-                     for k, v in observed.items()
-                     if k in {effect_writes(e, env) for e in action.post}
-                     and not _same(v, predicted.values.get(k))]
+            wrong = [
+                f"{'.'.join(k)} is {_show(v)}, expected {_show(predicted.values.get(k))}"
+                for k, v in observed.items()
+                if k in {effect_writes(e, env) for e in action.post}
+                and not _same(v, predicted.values.get(k))
+            ]
             if wrong:
                 ok, message = False, "the world disagrees: " + "; ".join(wrong)
                 self.mismatches.append(f"step {j + 1}: {message}")
@@ -310,9 +333,19 @@ class Board:
                 if k in self.state.values:
                     self.state.values[k] = v
         robots = tuple(m[sl.robot] for sl in self.plan.slots[j])
-        self.events.append(StepEvent(j, self.plan.steps[j].step.action,
-                                     self.plan.concrete(j, m).text(), robots, t0, d.t, ok,
-                                     self.attempts[j], message))
+        self.events.append(
+            StepEvent(
+                j,
+                self.plan.steps[j].step.action,
+                self.plan.concrete(j, m).text(),
+                robots,
+                t0,
+                d.t,
+                ok,
+                self.attempts[j],
+                message,
+            )
+        )
         for r in robots:
             self.robot_step.pop(r, None)
             self.free_since[r] = d.t
@@ -329,8 +362,10 @@ class Board:
                 self._cancel(i)
         if self.attempts[j] >= self.max_attempts:
             self.status[j] = FAILED
-            self.aborted = f"step {j + 1} `{self.plan.steps[j].text()}` failed " \
-                           f"{self.attempts[j]} times: {message}"
+            self.aborted = (
+                f"step {j + 1} `{self.plan.steps[j].text()}` failed "
+                f"{self.attempts[j]} times: {message}"
+            )
         else:
             self.status[j] = PENDING  # retried by the same robots (its episodes stay bound)
         return True

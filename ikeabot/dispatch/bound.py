@@ -29,10 +29,12 @@ class Bound:
     parts: dict[str, float]  # "critical_path" and "work:<class>" -> bound
 
     def as_json(self) -> dict:
-        return {"lower_bound_s": round(self.value, 3),
-                "critical_path_s": round(self.critical_path, 3),
-                "critical_chain": [j + 1 for j in self.chain],
-                "parts": {k: round(v, 3) for k, v in self.parts.items()}}
+        return {
+            "lower_bound_s": round(self.value, 3),
+            "critical_path_s": round(self.critical_path, 3),
+            "critical_chain": [j + 1 for j in self.chain],
+            "parts": {k: round(v, 3) for k, v in self.parts.items()},
+        }
 
 
 def eligible(plan: DispatchPlan, j: int, planned: str) -> frozenset[str]:
@@ -68,8 +70,11 @@ def bound_order(plan: DispatchPlan) -> PartialOrder:
                 units.append(e.steps)
         covered = {j for u in units for j in u}
         for j in range(len(plan.steps)):
-            if j not in covered and forced_slots(plan, j, members) >= 1 and all(
-                    len(plan.episode_of(j, sl.robot).steps) == 1 for sl in plan.slots[j]):
+            if (
+                j not in covered
+                and forced_slots(plan, j, members) >= 1
+                and all(len(plan.episode_of(j, sl.robot).steps) == 1 for sl in plan.slots[j])
+            ):
                 units.append((j,))
         anc = [order.ancestors(j) for j in range(order.n)]
         for x in units:

@@ -77,7 +77,7 @@ class Mailbox:
     cursor: int = 0
 
     def drain(self) -> list[Message]:
-        out = self.bus.log[self.cursor:]
+        out = self.bus.log[self.cursor :]
         self.cursor = len(self.bus.log)
         return out
 

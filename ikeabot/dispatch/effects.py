@@ -95,7 +95,8 @@ def explicit_step(step: RecipeStep, action: ActionInfo, env: Env) -> RecipeStep:
                 bindings[symbol] = inst.path
     order = [v.name for p in action.params if p.count is not None for v in p.vars()]
     ordered = [(s, bindings[s]) for s in order] + sorted(
-        (s, b) for s, b in bindings.items() if s not in order)
+        (s, b) for s, b in bindings.items() if s not in order
+    )
     return RecipeStep(step.action, step.args, tuple(ordered))
 
 
@@ -118,8 +119,10 @@ def bind_recipe(model: Model, steps: list[RecipeStep]) -> tuple[list[BoundStep],
             raise DispatchError(f"step {n + 1} `{step.text()}`: no choice of members applies")
         failing = interp.failing_preconditions(state, action, env)
         if failing:
-            raise DispatchError(f"step {n + 1} `{step.text()}`: a precondition does not hold "
-                                f"(line {failing[0].span.line})")
+            raise DispatchError(
+                f"step {n + 1} `{step.text()}`: a precondition does not hold "
+                f"(line {failing[0].span.line})"
+            )
         reads, writes = read_write_sets(action, env)
         out.append(BoundStep(n, explicit_step(step, action, env), action, env, reads, writes))
         state = interp.apply(state, action, env)

@@ -109,13 +109,22 @@ class PartialOrder:
         return all(pos[i] < pos[j] for (i, j) in self.edges)
 
     def as_json(self) -> list[dict]:
-        return [{"before": e.before, "after": e.after, "reason": e.reason,
-                 "fluent": None if e.fluent is None else ".".join(e.fluent)}
-                for _, e in sorted(self.edges.items())]
+        return [
+            {
+                "before": e.before,
+                "after": e.after,
+                "reason": e.reason,
+                "fluent": None if e.fluent is None else ".".join(e.fluent),
+            }
+            for _, e in sorted(self.edges.items())
+        ]
 
 
-def deorder(steps: Sequence[BoundStep], keep: Callable[[Fluent], bool] | None = None,
-            extra: Mapping[tuple[int, int], str] | None = None) -> PartialOrder:
+def deorder(
+    steps: Sequence[BoundStep],
+    keep: Callable[[Fluent], bool] | None = None,
+    extra: Mapping[tuple[int, int], str] | None = None,
+) -> PartialOrder:
     """Causal links and threats over the fluents for which `keep` holds (all by default)."""
     po = PartialOrder(len(steps))
     last_writer: dict[Fluent, int] = {}

@@ -98,18 +98,23 @@ def owner_of(path: str, robots: Mapping[str, RobotInfo]) -> str | None:
 def _norm(value: object, robot: str) -> object:
     """A fluent value relative to its robot: its own parts become `~rel`, others a path."""
     if isinstance(value, Instance):
-        if value.path == robot or value.path.startswith(robot + ".") or \
-                value.path.startswith(robot + "["):
-            return "~" + value.path[len(robot):]
+        if (
+            value.path == robot
+            or value.path.startswith(robot + ".")
+            or value.path.startswith(robot + "[")
+        ):
+            return "~" + value.path[len(robot) :]
         return value.path
     return value
 
 
-def owned_state(state: State, robot: str, robots: Mapping[str, RobotInfo]) -> dict[OwnedKey, object]:
+def owned_state(
+    state: State, robot: str, robots: Mapping[str, RobotInfo]
+) -> dict[OwnedKey, object]:
     out = {}
     for (path, prop), v in state.values.items():
         if owner_of(path, robots) == robot:
-            out[(path[len(robot):], prop)] = _norm(v, robot)
+            out[(path[len(robot) :], prop)] = _norm(v, robot)
     return out
 
 
@@ -160,11 +165,12 @@ class DispatchPlan:
                     return actual
                 for sep in (".", "["):
                     if path.startswith(planned + sep):
-                        return actual + path[len(planned):]
+                        return actual + path[len(planned) :]
             return path
 
-        return RecipeStep(s.action, tuple(ren(a) for a in s.args),
-                          tuple((sym, ren(p)) for sym, p in s.bindings))
+        return RecipeStep(
+            s.action, tuple(ren(a) for a in s.args), tuple((sym, ren(p)) for sym, p in s.bindings)
+        )
 
     @staticmethod
     def build(model: Model, recipe: list[RecipeStep], rebinding: bool = True) -> DispatchPlan:
@@ -173,23 +179,46 @@ class DispatchPlan:
         slots = [_slots(s, robots) for s in steps]
         for s, sl in zip(steps, slots):
             if not sl:
-                raise DispatchError(f"step {s.index + 1} `{s.text()}` uses no robot "
-                                    f"(no parameter of a type derived from `{ROBOT_TYPE}`)")
+                raise DispatchError(
+                    f"step {s.index + 1} `{s.text()}` uses no robot "
+                    f"(no parameter of a type derived from `{ROBOT_TYPE}`)"
+                )
         rebinding = rebinding and _renamable(steps, states, slots, robots)
         rest = {r: owned_state(states[0], r, robots) for r in robots}
         episodes, slot_ep = _episodes(steps, states, slots, robots, rest)
         groups = _groups(episodes, slot_ep, len(steps))
-        episodes = [Episode(e.id, e.robot, e.steps, e.start, e.reads, e.types,
-                            next(g for g, eps in enumerate(groups) if e.id in eps))
-                    for e in episodes]
+        episodes = [
+            Episode(
+                e.id,
+                e.robot,
+                e.steps,
+                e.start,
+                e.reads,
+                e.types,
+                next(g for g, eps in enumerate(groups) if e.id in eps),
+            )
+            for e in episodes
+        ]
         plan_order = deorder(steps)
         if rebinding:
             chain = {(a, b): "episode" for e in episodes for a, b in zip(e.steps, e.steps[1:])}
             order = deorder(steps, keep=lambda f: owner_of(f[0], robots) is None, extra=chain)
         else:
             order = plan_order
-        plan = DispatchPlan(model, steps, states, robots, slots, episodes, slot_ep, groups,
-                            order, plan_order, rebinding, rest)
+        plan = DispatchPlan(
+            model,
+            steps,
+            states,
+            robots,
+            slots,
+            episodes,
+            slot_ep,
+            groups,
+            order,
+            plan_order,
+            rebinding,
+            rest,
+        )
         plan.group_deps = _group_deps(plan)
         return plan
 
@@ -201,8 +230,10 @@ class DispatchPlan:
             pre = ", ".join(str(i + 1) for i in self.order.reduced().preds(j)) or "-"
             lines.append(f"{j + 1:3d}. {s.text()}  [{who}]  after {pre}")
         for e in self.episodes:
-            lines.append(f"episode {e.id} ({e.robot}, group {e.group}): "
-                         + " ".join(str(j + 1) for j in e.steps))
+            lines.append(
+                f"episode {e.id} ({e.robot}, group {e.group}): "
+                + " ".join(str(j + 1) for j in e.steps)
+            )
         return "\n".join(lines)
 
 
@@ -262,11 +293,20 @@ def _episodes(steps, states, slots, robots, rest):
                 start = owned_state(states[cur[0]], r, robots)
                 reads: set[OwnedKey] = set()
                 for i in cur:
-                    reads |= {(path[len(r):], prop) for path, prop in steps[i].reads
-                              if owner_of(path, robots) == r}
+                    reads |= {
+                        (path[len(r) :], prop)
+                        for path, prop in steps[i].reads
+                        if owner_of(path, robots) == r
+                    }
                 types = tuple(x.type for i in cur for x in slots[i] if x.robot == r)
-                ep = Episode(len(episodes), r, tuple(cur), tuple(sorted(start.items(), key=str)),
-                             frozenset(reads), types)
+                ep = Episode(
+                    len(episodes),
+                    r,
+                    tuple(cur),
+                    tuple(sorted(start.items(), key=str)),
+                    frozenset(reads),
+                    types,
+                )
                 for i in cur:
                     slot_ep[(i, r)] = ep.id
                 episodes.append(ep)
@@ -292,8 +332,9 @@ def _groups(episodes, slot_ep, n) -> list[tuple[int, ...]]:
     out: dict[int, list[int]] = {}
     for e in range(len(episodes)):
         out.setdefault(find(e), []).append(e)
-    return sorted((tuple(sorted(v)) for v in out.values()), key=lambda g: min(
-        episodes[e].steps[0] for e in g))
+    return sorted(
+        (tuple(sorted(v)) for v in out.values()), key=lambda g: min(episodes[e].steps[0] for e in g)
+    )
 
 
 def _group_deps(plan: DispatchPlan) -> dict[int, frozenset[int]]:

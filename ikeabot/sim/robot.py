@@ -159,15 +159,26 @@ class SimRobot:
 
     # -- grasping -------------------------------------------------------------------------
     #: The links inside the Torq tool's housing when the robot holds it.
-    HAND_LINKS = ("arm_link_5", "gripper_palm_link", "gripper_finger_link_l",
-                  "gripper_finger_link_r", "tcp_link")
+    HAND_LINKS = (
+        "arm_link_5",
+        "gripper_palm_link",
+        "gripper_finger_link_l",
+        "gripper_finger_link_r",
+        "tcp_link",
+    )
 
     def hand_collides(self, body: int, enable: bool) -> None:
         """Let the hand pass through `body` or not: with the tool held, only its ring touches
         the part it turns (modelled by the thread), the gripper sits inside the housing."""
         for name in self.HAND_LINKS:
-            p.setCollisionFilterPair(self.body, body, self.link_index[name], -1, int(enable),
-                                     physicsClientId=self.world.client)
+            p.setCollisionFilterPair(
+                self.body,
+                body,
+                self.link_index[name],
+                -1,
+                int(enable),
+                physicsClientId=self.world.client,
+            )
 
     def finger_contacts(self, body: int) -> tuple[bool, bool]:
         w = self.world

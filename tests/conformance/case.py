@@ -72,8 +72,11 @@ def load_case(path: Path) -> Case:
         meta[key] = value
     if meta.get("expect") not in ("ok", "error"):
         raise ValueError(f"{path}: front matter needs `//! expect: ok` or `//! expect: error`")
-    expected = {(code, n) for n, line in enumerate(lines, start=1)
-                for _, code in _MARKER.findall(_front_marker_part(line))}
+    expected = {
+        (code, n)
+        for n, line in enumerate(lines, start=1)
+        for _, code in _MARKER.findall(_front_marker_part(line))
+    }
     return Case(path, meta, frozenset(expected))
 
 
@@ -87,6 +90,9 @@ def _front_marker_part(line: str) -> str:
 
 def all_cases(subdir: str | None = None) -> list[Case]:
     base = ROOT / subdir if subdir else ROOT
-    paths = sorted(p for p in base.rglob("*.abpl")
-                   if not any(part.startswith("_") for part in p.relative_to(ROOT).parts[:-1]))
+    paths = sorted(
+        p
+        for p in base.rglob("*.abpl")
+        if not any(part.startswith("_") for part in p.relative_to(ROOT).parts[:-1])
+    )
     return [load_case(p) for p in paths]

@@ -29,7 +29,8 @@ def test_diagnostics_match_markers(case: Case) -> None:
         got.add((d.code, d.span.line))
     assert got == set(case.expected), "\n".join(
         [f"missing: {c} on line {n}" for c, n in sorted(set(case.expected) - got)]
-        + [f"unexpected: {c} on line {n}" for c, n in sorted(got - set(case.expected))])
+        + [f"unexpected: {c} on line {n}" for c, n in sorted(got - set(case.expected))]
+    )
     if case.expect == "ok":
         assert result.ok
     else:

@@ -70,9 +70,20 @@ def translated(emitted) -> dict[tuple[str, str], subprocess.CompletedProcess]:
 
     def translate(folder: Path) -> subprocess.CompletedProcess:
         return subprocess.run(
-            [sys.executable, "-m", "fast_downward.translate", "domain.pddl", "problem.pddl",
-             "--sas-file", "output.sas"], cwd=folder, capture_output=True, text=True,
-            timeout=300)
+            [
+                sys.executable,
+                "-m",
+                "fast_downward.translate",
+                "domain.pddl",
+                "problem.pddl",
+                "--sas-file",
+                "output.sas",
+            ],
+            cwd=folder,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
 
     with ThreadPoolExecutor(max_workers=2) as pool:
         done = dict(zip(jobs, pool.map(translate, jobs.values())))
@@ -117,8 +128,7 @@ def test_up_pddl_reader(case: Case, profile: str, emitted) -> None:
     from unified_planning.io import PDDLReader
 
     folder = _folder(emitted, case, profile)
-    problem = PDDLReader().parse_problem(str(folder / "domain.pddl"),
-                                         str(folder / "problem.pddl"))
+    problem = PDDLReader().parse_problem(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
     assert len(problem.actions) == _written_actions(folder)
     if profile == "strips":
         features = {f.lower() for f in problem.kind.features}

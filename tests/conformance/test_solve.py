@@ -27,11 +27,15 @@ UNSOLVABLE = [c for c in CASES if c.unsolvable]
 SNAPSHOTS = [c for c in CASES if c.snapshot]
 # `strips` (no negative preconditions, no equality, unit costs) must keep the optimal
 # length too: its only extra steps are bookkeeping that every plan has equally often
-MODES = {"symmetry": LowerOptions(), "no-symmetry": LowerOptions(symmetry=False),
-         "strips": LowerOptions(positive=True)}
+MODES = {
+    "symmetry": LowerOptions(),
+    "no-symmetry": LowerOptions(symmetry=False),
+    "strips": LowerOptions(positive=True),
+}
 TIMEOUT = 120  # seconds per planner call; no case here needs more than a few
-LISTING2 = Path(__file__).resolve().parents[2].parent / "shared" / "paper" / \
-    "listing2-lack-blueprint.abpl"  # read in place
+LISTING2 = (
+    Path(__file__).resolve().parents[2].parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
+)  # read in place
 
 
 def _ids(cases: list[Case]) -> list[str]:
@@ -58,8 +62,9 @@ def _solved(path: Path, mode: str) -> tuple[Solution, engine.SolveResult]:
 def test_every_case_states_one_outcome() -> None:
     for case in CASES:
         assert case.expect == "ok", f"{case.name}: solve cases must check clean"
-        assert (case.optimal_length is not None) != case.unsolvable, \
+        assert (case.optimal_length is not None) != case.unsolvable, (
             f"{case.name}: needs exactly one of `optimal-length: N` and `unsolvable: true`"
+        )
 
 
 def test_enough_cases() -> None:
@@ -95,8 +100,9 @@ def test_recipe_replays(case: Case, mode: str) -> None:
     replay = Interpreter(model).replay(sol.steps)
     assert replay.ok, replay.failures
     sink = DiagnosticSink()
-    assert check_recipe(model, recipe_text(sol.steps), "plan.abpl", sink), \
-        [str(d) for d in sink.sorted()]
+    assert check_recipe(model, recipe_text(sol.steps), "plan.abpl", sink), [
+        str(d) for d in sink.sorted()
+    ]
 
 
 @pytest.mark.parametrize("mode", list(MODES))
@@ -110,8 +116,9 @@ def test_lowered_plan_validates(case: Case, mode: str) -> None:
 
     sol, result = _solved(case.path, mode)
     up = to_up(sol.lowered.task)
-    plan = SequentialPlan([ActionInstance(up.actions[s.action], [up.objects[a] for a in s.args])
-                           for s in result.plan])
+    plan = SequentialPlan(
+        [ActionInstance(up.actions[s.action], [up.objects[a] for a in s.args]) for s in result.plan]
+    )
     with PlanValidator(name="sequential_plan_validator") as validator:
         outcome = validator.validate(up.problem, plan)
     assert outcome.status == ValidationResultStatus.VALID, outcome.reason
@@ -126,6 +133,7 @@ def test_proven_unsolvable(case: Case, mode: str) -> None:
 
 
 # ---- PDDL snapshots ----
+
 
 def _snapshot_dir(case: Case) -> Path:
     return case.path.with_suffix(".pddl")
@@ -148,8 +156,9 @@ def test_pddl_snapshot(case: Case, request: pytest.FixtureRequest) -> None:
     for name, content in got.items():
         stored = folder / name
         assert stored.exists(), f"no snapshot {stored.relative_to(ROOT)}: run `pytest --bless`"
-        assert content == stored.read_text(encoding="utf-8"), \
+        assert content == stored.read_text(encoding="utf-8"), (
             f"{stored.relative_to(ROOT)} differs from the emitted PDDL (`pytest --bless` if meant)"
+        )
 
 
 def test_no_stale_snapshots() -> None:
@@ -160,11 +169,16 @@ def test_no_stale_snapshots() -> None:
 
 # ---- Listing 2 of the paper, read in place ----
 
+
 def test_listing2_solves_in_nine_steps_flip_last() -> None:
     text = LISTING2.read_text(encoding="utf-8")
     for mode in MODES.values():
-        sol = solve_checked(check_text(text, str(LISTING2), LISTING2.parent), optimal=True,
-                            options=mode, timeout=TIMEOUT)
+        sol = solve_checked(
+            check_text(text, str(LISTING2), LISTING2.parent),
+            optimal=True,
+            options=mode,
+            timeout=TIMEOUT,
+        )
         assert sol.status == "solved-optimally" and sol.replayed
         assert len(sol.steps) == 9
         assert [s.action for s in sol.steps].count("flip_table") == 1

@@ -211,8 +211,9 @@ class Chain(Skill):
             if sk.status is SkillStatus.RUNNING:
                 return
             assert sk.result is not None
-            self._records += [PhaseRecord(f"{sk.name}.{p.name}", p.start, p.duration)
-                              for p in sk.result.phases]
+            self._records += [
+                PhaseRecord(f"{sk.name}.{p.name}", p.start, p.duration) for p in sk.result.phases
+            ]
             if not sk.result.ok:
                 self._finish(world, False, sk.result.message)
                 return

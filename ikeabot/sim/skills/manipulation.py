@@ -110,7 +110,9 @@ class BarGeometry:
     def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
         return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]
 
-    def axis_point(self, T_part: np.ndarray, near: np.ndarray, end_margin: float = 0.03) -> np.ndarray:
+    def axis_point(
+        self, T_part: np.ndarray, near: np.ndarray, end_margin: float = 0.03
+    ) -> np.ndarray:
         """The point of the bar's axis closest to `near` (kept off its very ends)."""
         c0 = self.point(T_part, 0.0)
         u = T_part[:3, 0]
@@ -153,8 +155,10 @@ class PickUp(Skill):
             return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.2, ang_speed=1.5, name="carry")
 
         return [
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9,
-                                         name="tuck")),
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
             *nav_phases(r, goal),
             ("open", lambda w: Fingers(r, bar.width + 0.024)),
             ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
@@ -212,8 +216,13 @@ class HandOff(Skill):
             err = c - t.tcp_pose()[:3, 3]
             if np.linalg.norm(err) > 0.03:
                 raise SkillFailure(f"hand_off: bar {np.linalg.norm(err) * 1000:.0f} mm off")
-            return TcpMove(t, IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP), speed=0.03,
-                           pos_tol=0.001, name="approach_fine")
+            return TcpMove(
+                t,
+                IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP),
+                speed=0.03,
+                pos_tol=0.001,
+                name="approach_fine",
+            )
 
         def back(w: World) -> TcpMove:
             T = g.tcp_pose()
@@ -363,8 +372,10 @@ class Place(Skill):
             ("engage", check),
             ("release", lambda w: Release(r)),
             ("back_off", back),
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9,
-                                         name="tuck")),
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
         ]
 
 

@@ -203,8 +203,9 @@ def _outlines(world: World, robot: SimRobot) -> tuple[np.ndarray, np.ndarray | N
     """The base rectangle, and the outline of the hand and what it holds (base frame)."""
     x, y, yaw = robot.base_pose()
     c, s = math.cos(yaw), math.sin(yaw)
-    base = np.array([[sx * BASE_HALF[0], sy * BASE_HALF[1]] for sx, sy in
-                     ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+    base = np.array(
+        [[sx * BASE_HALF[0], sy * BASE_HALF[1]] for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    )
     pts = []
     tcp = robot.tcp_pose()[:3, 3]
     pts += [tcp[:2] + d for d in ((0.05, 0.05), (0.05, -0.05), (-0.05, 0.05), (-0.05, -0.05))]
@@ -498,8 +499,7 @@ class Navigate(Skill):
 
             steps.append(("tuck", lambda w: JointMove(r, arm_target(r, TUCK), name="tuck")))
         steps.append(
-            ("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore,
-                                         final=(gx, gy)))
+            ("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore, final=(gx, gy)))
         )
         steps.append(
             (

@@ -179,14 +179,22 @@ def tool_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
 
     return [
         ("tool_check", check),
-        ("tool_pre_grasp", lambda w: JointMove(r, _ik(r, _dock_target(r, 0.02)), arm_mask(),
-                                               speed=0.8, name="tool_pre_grasp")),
-        ("tool_descend", lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.05,
-                                           name="tool_descend")),
+        (
+            "tool_pre_grasp",
+            lambda w: JointMove(
+                r, _ik(r, _dock_target(r, 0.02)), arm_mask(), speed=0.8, name="tool_pre_grasp"
+            ),
+        ),
+        (
+            "tool_descend",
+            lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.05, name="tool_descend"),
+        ),
         ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
         ("tool_undock", lift_tool),
-        ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8,
-                                           name="tool_carry")),
+        (
+            "tool_carry",
+            lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8, name="tool_carry"),
+        ),
     ]
 
 
@@ -205,10 +213,16 @@ def dock_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
 
     return [
         ("dock_check", check),
-        ("dock_pre", lambda w: JointMove(r, _ik(r, _dock_target(r, 0.02)), arm_mask(),
-                                         speed=0.8, name="dock_pre")),
-        ("dock_descend", lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.04,
-                                           name="dock_descend")),
+        (
+            "dock_pre",
+            lambda w: JointMove(
+                r, _ik(r, _dock_target(r, 0.02)), arm_mask(), speed=0.8, name="dock_pre"
+            ),
+        ),
+        (
+            "dock_descend",
+            lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.04, name="dock_descend"),
+        ),
         ("dock", dock),
         ("dock_lift", lambda w: TcpMove(r, _dock_target(r, 0.03), speed=0.05, name="dock_lift")),
         ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
@@ -333,13 +347,18 @@ class ScrewIn(Skill):
         if self.navigate:
             move = nav_phases(r, goal, ignore=(self.part,))
         else:
-            move = [("reposition",
-                     lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="reposition"))]
+            move = [
+                ("reposition", lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="reposition"))
+            ]
         return [
             ("tool_check", tool_check),
             *move,
-            ("ring_pre", lambda w: JointMove(r, _ik(r, self.ring_target(w, 0.08)), arm_mask(),
-                                             speed=1.0, name="ring_pre")),
+            (
+                "ring_pre",
+                lambda w: JointMove(
+                    r, _ik(r, self.ring_target(w, 0.08)), arm_mask(), speed=1.0, name="ring_pre"
+                ),
+            ),
             ("ring_in", ring_in),
             (
                 "ring_fine",
@@ -354,10 +373,18 @@ class ScrewIn(Skill):
             ("spin", engage_check),
             ("seat", lambda w: Call(lambda w2: th.seat(w2), name="seat")),
             ("withdraw", withdraw),
-            ("hand_back", lambda w: Call(lambda w2: r.hand_collides(w2.part_body(self.part),
-                                                                     True), name="hand_back")),
-            ("tool_carry", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=1.0,
-                                               name="tool_carry")),
+            (
+                "hand_back",
+                lambda w: Call(
+                    lambda w2: r.hand_collides(w2.part_body(self.part), True), name="hand_back"
+                ),
+            ),
+            (
+                "tool_carry",
+                lambda w: JointMove(
+                    r, arm_target(r, TUCK), arm_mask(), speed=1.0, name="tool_carry"
+                ),
+            ),
         ]
 
 
@@ -386,8 +413,10 @@ class Screw(Skill):
         from ikeabot.sim.skills.navigate import BaseMove
 
         goal = self.inner.base_goal(world)
-        reposition = ("reposition", lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002,
-                                                       name="reposition"))
+        reposition = (
+            "reposition",
+            lambda w: BaseMove(r, goal, 0.12, 0.4, tol=0.002, name="reposition"),
+        )
         screw = [ph for ph in self.inner.plan(world) if ph[0] != "reposition"]
         return [reposition, *tool_phases(r)[1:], *screw, *dock_phases(r)[1:]]
 

@@ -23,8 +23,15 @@ def run(*args: str, stdin: str | None = None, tmp: Path | None = None):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     if tmp is not None:
         env["ABPL_CACHE_DIR"] = str(tmp / "cache")
-    return subprocess.run([sys.executable, "-m", "abpl", *args], input=stdin, capture_output=True,
-                          text=True, cwd=ROOT, env=env, timeout=60)
+    return subprocess.run(
+        [sys.executable, "-m", "abpl", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        timeout=60,
+    )
 
 
 def write(tmp_path: Path, name: str, text: str) -> Path:
@@ -72,8 +79,13 @@ def test_check_json(tmp_path: Path, capsys) -> None:
     out, err = capsys.readouterr()
     (diag,) = json.loads(out)
     assert diag["code"] == "E0101" and diag["severity"] == "error"
-    assert diag["span"] == {"file": str(path), "line": 2, "column": 12, "end_line": 2,
-                            "end_column": 16}
+    assert diag["span"] == {
+        "file": str(path),
+        "line": 2,
+        "column": 12,
+        "end_line": 2,
+        "end_column": 16,
+    }
     assert err == ""
 
 
@@ -100,9 +112,13 @@ def test_check_directory_and_binary_files(tmp_path: Path, capsys) -> None:
 def test_check_relative_import(tmp_path: Path, capsys) -> None:
     (tmp_path / "lib").mkdir()
     write(tmp_path / "lib", "rooms.abpl", "type Room {}\nobject hall(Room){}\n")
-    main_file = write(tmp_path, "main.abpl", 'import "lib/rooms.abpl";\n'
-                      "type Robot { property(Room) at = hall; }\nobject r(Robot){}\n"
-                      "goal g() { r.at == hall; }\n")
+    main_file = write(
+        tmp_path,
+        "main.abpl",
+        'import "lib/rooms.abpl";\n'
+        "type Robot { property(Room) at = hall; }\nobject r(Robot){}\n"
+        "goal g() { r.at == hall; }\n",
+    )
     assert main(["check", str(main_file)]) == 0, capsys.readouterr().err
 
 

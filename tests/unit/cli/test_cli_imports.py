@@ -24,8 +24,14 @@ print(json.dumps({"status": status, "heavy": heavy}))
 
 def probe(*args: str, tmp: Path) -> dict:
     env = {**os.environ, "PYTHONPATH": str(ROOT), "ABPL_CACHE_DIR": str(tmp)}
-    proc = subprocess.run([sys.executable, "-c", PROBE, *args], capture_output=True, text=True,
-                          cwd=ROOT, env=env, timeout=60)
+    proc = subprocess.run(
+        [sys.executable, "-c", PROBE, *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        timeout=60,
+    )
     assert proc.returncode == 0, proc.stderr
     return json.loads(proc.stdout.strip().splitlines()[-1])
 

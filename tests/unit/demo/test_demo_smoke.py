@@ -26,8 +26,11 @@ def _setup(tmp_path: Path):
 
     bp = load_or_make_blueprint(KIT, tmp_path / "bp")
     model = check_file(LACK).model
-    steps = read_recipe("step pick_up(deliverer, leg[0]);\n"
-                        "step hand_off(deliverer, assembler, leg[0]);\n", "<t>", DiagnosticSink())
+    steps = read_recipe(
+        "step pick_up(deliverer, leg[0]);\nstep hand_off(deliverer, assembler, leg[0]);\n",
+        "<t>",
+        DiagnosticSink(),
+    )
     return bp, DispatchPlan.build(model, steps)
 
 
@@ -53,7 +56,9 @@ def test_pick_up_and_hand_off_through_the_agents(tmp_path: Path) -> None:
 
     bp, plan = _setup(tmp_path)
     with World() as world:
-        cell = build_cell(world, bp, load_kit(KIT), {r: i.type.name for r, i in plan.robots.items()})
+        cell = build_cell(
+            world, bp, load_kit(KIT), {r: i.type.name for r, i in plan.robots.items()}
+        )
         world.step(10)
         ex = SimExecutor(cell, None)
         crew = Crew(plan, ex)
@@ -67,10 +72,21 @@ def test_pick_up_and_hand_off_through_the_agents(tmp_path: Path) -> None:
         assert all(e.ok for e in b.events) and not b.mismatches
         assert cell.robots["assembler"].holding == "leg[0]"
         assert cell.robots["deliverer"].holding is None
-        seen = observe(cell, [("assembler.arm", "holding"), ("leg[0]", "held"),
-                              ("leg[0].end", "attached_to"), ("table_top", "upside_down")])
-        assert seen == {("assembler.arm", "holding"): "leg[0]", ("leg[0]", "held"): True,
-                        ("leg[0].end", "attached_to"): None, ("table_top", "upside_down"): True}
+        seen = observe(
+            cell,
+            [
+                ("assembler.arm", "holding"),
+                ("leg[0]", "held"),
+                ("leg[0].end", "attached_to"),
+                ("table_top", "upside_down"),
+            ],
+        )
+        assert seen == {
+            ("assembler.arm", "holding"): "leg[0]",
+            ("leg[0]", "held"): True,
+            ("leg[0].end", "attached_to"): None,
+            ("table_top", "upside_down"): True,
+        }
         pick, hand = b.events
         assert 5.0 < pick.end - pick.start < 60.0 and 1.0 < hand.end - hand.start < 30.0
         assert hand.start >= pick.end  # the hand-off waited for the pick-up

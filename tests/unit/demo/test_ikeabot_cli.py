@@ -20,8 +20,20 @@ def test_usage_errors_exit_2(capsys) -> None:
 
 
 def test_a_missing_kit_is_reported(tmp_path: Path, capsys) -> None:
-    assert main(["demo", "lack", "--out", str(tmp_path), "--kit", str(tmp_path / "no.yaml"),
-                 "--no-progress"]) == 1
+    assert (
+        main(
+            [
+                "demo",
+                "lack",
+                "--out",
+                str(tmp_path),
+                "--kit",
+                str(tmp_path / "no.yaml"),
+                "--no-progress",
+            ]
+        )
+        == 1
+    )
     err = capsys.readouterr().err
     assert "no such kit file" in err and "Traceback" not in err
 

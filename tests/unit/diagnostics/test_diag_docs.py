@@ -17,7 +17,7 @@ def sections() -> dict[str, str]:
     out = {}
     for i, m in enumerate(heads):
         end = heads[i + 1].start() if i + 1 < len(heads) else len(text)
-        out[m.group(1)] = text[m.end():end]
+        out[m.group(1)] = text[m.end() : end]
     return out
 
 

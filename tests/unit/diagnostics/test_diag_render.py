@@ -12,23 +12,32 @@ SOURCE = SourceFile("lamp.abpl", "type Lamp {\n  property(bool) on = None;\n}\n"
 
 
 def test_text_has_header_location_line_and_caret() -> None:
-    diag = Diagnostic("E0303", "`on` is a bool and cannot be None",
-                      Span("lamp.abpl", 2, 23, 2, 27), help="use `True` or `False`")
+    diag = Diagnostic(
+        "E0303",
+        "`on` is a bool and cannot be None",
+        Span("lamp.abpl", 2, 23, 2, 27),
+        help="use `True` or `False`",
+    )
     assert render_text(diag, {"lamp.abpl": SOURCE}) == (
         "error[E0303]: `on` is a bool and cannot be None\n"
         " --> lamp.abpl:2:23\n"
         "  |\n"
         "2 |   property(bool) on = None;\n"
         "  |                       ^^^^\n"
-        "  help: use `True` or `False`")
+        "  help: use `True` or `False`"
+    )
 
 
 def test_labels_notes_and_gutter_width() -> None:
     lines = "\n".join(f"object o{i}(A){{}}" for i in range(1, 12))
     source = SourceFile("f.abpl", lines)
-    diag = Diagnostic("E0202", "`o` is declared twice", Span("f.abpl", 11, 1, 11, 7),
-                      notes=("objects and groups share one namespace",),
-                      labels=(Label(Span("f.abpl", 2, 8, 2, 10), "first declared here"),))
+    diag = Diagnostic(
+        "E0202",
+        "`o` is declared twice",
+        Span("f.abpl", 11, 1, 11, 7),
+        notes=("objects and groups share one namespace",),
+        labels=(Label(Span("f.abpl", 2, 8, 2, 10), "first declared here"),),
+    )
     assert render_text(diag, {"f.abpl": source}).split("\n") == [
         "error[E0202]: `o` is declared twice",
         "  --> f.abpl:11:1",
@@ -75,8 +84,10 @@ def test_all_errors_rendered_in_order() -> None:
     result = check_text("type A { property(B) x; property(C) y; }\nobject a(D){}\n", "m.abpl")
     text = render_all_text(result.diagnostics, result.sink.sources)
     assert [line for line in text.split("\n") if line.startswith("error")] == [
-        "error[E0101]: undefined type `B`", "error[E0101]: undefined type `C`",
-        "error[E0101]: undefined type `D`"]
+        "error[E0101]: undefined type `B`",
+        "error[E0101]: undefined type `C`",
+        "error[E0101]: undefined type `D`",
+    ]
     assert text.index("m.abpl:1:19") < text.index("m.abpl:1:34") < text.index("m.abpl:2:10")
     assert summary_line(result.diagnostics) == "3 errors"
 
@@ -100,8 +111,12 @@ def test_json_shape() -> None:
         "span": {"file": "d.abpl", "line": 2, "column": 1, "end_line": 2, "end_column": 10},
         "help": None,
         "notes": [],
-        "labels": [{"span": {"file": "d.abpl", "line": 1, "column": 1, "end_line": 1,
-                             "end_column": 10}, "message": "first defined here"}],
+        "labels": [
+            {
+                "span": {"file": "d.abpl", "line": 1, "column": 1, "end_line": 1, "end_column": 10},
+                "message": "first defined here",
+            }
+        ],
     }
 
 

@@ -34,8 +34,15 @@ step flip_table(robot, leg, table_top) where robot[0] = assembler, robot[1] = de
 """
 
 #: The paper's task times (s), with guesses for the tool steps.
-PAPER = {"pick_up": 20.0, "hand_off": 6.0, "place": 13.0, "take_tool": 8.0, "screw": 30.0,
-         "dock_tool": 8.0, "flip_table": 50.0}
+PAPER = {
+    "pick_up": 20.0,
+    "hand_off": 6.0,
+    "place": 13.0,
+    "take_tool": 8.0,
+    "screw": 30.0,
+    "dock_tool": 8.0,
+    "flip_table": 50.0,
+}
 
 
 def steps(text: str):
@@ -47,8 +54,9 @@ def steps(text: str):
 def model_of(text: str | None = None, extra: str = ""):
     if text is None:
         text = LACK.read_text(encoding="utf-8")
-    text = text.replace("object assembler(AssemblyRobot){}",
-                        "object assembler(AssemblyRobot){}\n" + extra)
+    text = text.replace(
+        "object assembler(AssemblyRobot){}", "object assembler(AssemblyRobot){}\n" + extra
+    )
     checked = check_text(text, "lack.abpl", LACK.parent)
     assert checked.ok, [d.message for d in checked.diagnostics]
     return checked.model

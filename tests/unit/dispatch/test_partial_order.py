@@ -13,8 +13,11 @@ def test_read_write_sets_come_from_the_bound_action(lack_model, lack_steps) -> N
     assert len(bound) == 19 and len(states) == 20
     place = bound[3]
     assert place.step.action == "place"
-    assert place.reads == {("assembler.arm", "holding"), ("table_top.hole[0]", "attached_to"),
-                           ("leg[0].end", "attached_to")}
+    assert place.reads == {
+        ("assembler.arm", "holding"),
+        ("table_top.hole[0]", "attached_to"),
+        ("leg[0].end", "attached_to"),
+    }
     assert place.writes == place.reads
     flip = bound[18]
     assert ("leg[3].end", "fastened") in flip.reads

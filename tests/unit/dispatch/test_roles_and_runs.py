@@ -25,11 +25,15 @@ def _run(plan, table=PAPER, **kw):
 
 def test_roles_come_from_the_types(lack_model, lack_steps) -> None:
     robots = robots_of(lack_model)
-    assert {r: i.role for r, i in robots.items()} == {"deliverer": "DeliveryRobot",
-                                                      "assembler": "AssemblyRobot"}
+    assert {r: i.role for r, i in robots.items()} == {
+        "deliverer": "DeliveryRobot",
+        "assembler": "AssemblyRobot",
+    }
     plan = DispatchPlan.build(lack_model, lack_steps)
-    assert [(s.symbol, s.robot) for s in plan.slots[1]] == [("giver", "deliverer"),
-                                                             ("taker", "assembler")]
+    assert [(s.symbol, s.robot) for s in plan.slots[1]] == [
+        ("giver", "deliverer"),
+        ("taker", "assembler"),
+    ]
     assert [s.symbol for s in plan.slots[18]] == ["robot[0]", "robot[1]"]
     assert plan.is_team(1) and plan.is_team(18) and not plan.is_team(0)
 
@@ -60,8 +64,10 @@ def test_one_of_each_runs_every_step_by_role(lack_model, lack_steps) -> None:
     # what ran, in the order it started, is a valid plan
     ran = sorted(b.events, key=lambda e: (e.start, e.index))
     interp = Interpreter(lack_model)
-    concrete = [plan.concrete(e.index, dict(zip([s.robot for s in plan.slots[e.index]],
-                                                e.robots))) for e in ran]
+    concrete = [
+        plan.concrete(e.index, dict(zip([s.robot for s in plan.slots[e.index]], e.robots)))
+        for e in ran
+    ]
     assert interp.replay(concrete).ok
     makespan = max(end.values())
     bound = makespan_bound(plan, [PAPER[s.step.action] for s in plan.steps])
@@ -90,8 +96,14 @@ def test_a_second_assembly_robot_screws_while_the_first_places(lack_steps) -> No
 
 def test_a_failed_step_is_retried_by_the_same_robots(lack_model, lack_steps) -> None:
     plan = DispatchPlan.build(lack_model, lack_steps)
-    b = _run(plan, fail=lambda run, k: "fingers closed on nothing"
-             if run.action == "hand_off" and run.index == 4 and k == 1 else None)
+    b = _run(
+        plan,
+        fail=lambda run, k: (
+            "fingers closed on nothing"
+            if run.action == "hand_off" and run.index == 4 and k == 1
+            else None
+        ),
+    )
     assert b.finished and b.goals_hold()
     tries = [e for e in b.events if e.index == 4]
     assert [e.ok for e in tries] == [False, True]
@@ -161,5 +173,6 @@ def test_the_lone_robot_bound_orders_its_episodes(lack_model, lack_steps) -> Non
     assert (11, 12) in added  # the last place before take_tool (the assembler is alone)
     assert (17, 18) in added  # docking the tool before the flip
     two = DispatchPlan.build(model_of(extra="object helper(AssemblyRobot){}"), lack_steps)
-    assert not any(e.reason == "lone robot" and e.after == 12
-                   for e in bound_order(two).edges.values())
+    assert not any(
+        e.reason == "lone robot" and e.after == 12 for e in bound_order(two).edges.values()
+    )

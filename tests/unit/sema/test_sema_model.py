@@ -34,8 +34,7 @@ def model():
 
 
 def test_types_and_inline_type(model) -> None:
-    assert set(model.types) == {"Object", "Robot", "AttachmentSpot", "TableTop", "Leg",
-                                "Robot.arm"}
+    assert set(model.types) == {"Object", "Robot", "AttachmentSpot", "TableTop", "Leg", "Robot.arm"}
     arm = model.types["Robot.arm"]
     assert arm.anonymous and arm.parent is model.object_type
     assert model.types["Leg"].is_subtype_of(model.object_type)
@@ -46,11 +45,24 @@ def test_types_and_inline_type(model) -> None:
 
 def test_instance_paths(model) -> None:
     assert [i.path for i in model.all_instances()] == [
-        "table_top", "table_top.hole[0]", "table_top.hole[1]", "table_top.hole[2]",
+        "table_top",
+        "table_top.hole[0]",
+        "table_top.hole[1]",
+        "table_top.hole[2]",
         "table_top.hole[3]",
-        "leg[0]", "leg[0].hole", "leg[1]", "leg[1].hole", "leg[2]", "leg[2].hole",
-        "leg[3]", "leg[3].hole",
-        "robot[0]", "robot[0].arm", "robot[1]", "robot[1].arm"]
+        "leg[0]",
+        "leg[0].hole",
+        "leg[1]",
+        "leg[1].hole",
+        "leg[2]",
+        "leg[2].hole",
+        "leg[3]",
+        "leg[3].hole",
+        "robot[0]",
+        "robot[0].arm",
+        "robot[1]",
+        "robot[1].arm",
+    ]
     assert set(model.objects) == {"table_top"} and set(model.groups) == {"leg", "robot"}
     assert model.top_order == ["table_top", "leg", "robot"]
     leg2 = model.lookup("leg[2]")
@@ -82,12 +94,17 @@ def test_instances_of_respects_subtyping(model) -> None:
 
 
 def test_action_params(model) -> None:
-    sig = {name: [(p.name, p.type.name, p.count) for p in a.params]
-           for name, a in model.actions.items()}
+    sig = {
+        name: [(p.name, p.type.name, p.count) for p in a.params]
+        for name, a in model.actions.items()
+    }
     assert sig == {
         "pick_up_leg": [("robot", "Robot", None), ("leg", "Leg", None)],
-        "attach_leg_to_top": [("robot", "Robot", None), ("leg", "Leg", None),
-                              ("table_top", "TableTop", None)],
+        "attach_leg_to_top": [
+            ("robot", "Robot", None),
+            ("leg", "Leg", None),
+            ("table_top", "TableTop", None),
+        ],
         "flip_table": [("robot", "Robot", 2), ("leg", "Leg", 4), ("table_top", "TableTop", None)],
     }
     flip = model.actions["flip_table"]
@@ -108,7 +125,10 @@ def test_symbolic_member_terms(model) -> None:
     hole0 = Member(Var("table_top", None), "hole", 0, None)
     assert attach.pre[1].left.term == hole0
     assert [term_str(e.target.term) for e in attach.post] == [
-        "robot.arm", "table_top.hole[0]", "leg.hole"]
+        "robot.arm",
+        "table_top.hole[0]",
+        "leg.hole",
+    ]
     assert isinstance(attach.post[1].value, ObjValue)
     assert attach.post[1].value.term == Sub(Var("leg", None), "hole", None)
     assert attach.post[2].value.term == hole0  # the same member as in the precondition
@@ -131,17 +151,20 @@ def test_effects_typed(model) -> None:
 def test_goal(model) -> None:
     goal = model.goals["assembly"]
     assert [(p.name, p.type.name, p.count) for p in goal.params] == [
-        ("table_top", "TableTop", None)]
+        ("table_top", "TableTop", None)
+    ]
     (cond,) = goal.conds
     assert cond.left.prop.name == "upside_down" and cond.right == BoolConst(False)
 
 
 def test_constants_and_members_of_top_level_groups() -> None:
-    result = check_text("type L { property(bool) up; object foot {} }\ngroup leg(L)[3]{}\n"
-                        "object one(L){}\n"
-                        "action a() { pre { !leg[1].up; one.foot == one.foot; } "
-                        "post { leg[1].up = True; } }\n"
-                        "goal g() { leg[2].up; }\n")
+    result = check_text(
+        "type L { property(bool) up; object foot {} }\ngroup leg(L)[3]{}\n"
+        "object one(L){}\n"
+        "action a() { pre { !leg[1].up; one.foot == one.foot; } "
+        "post { leg[1].up = True; } }\n"
+        "goal g() { leg[2].up; }\n"
+    )
     assert result.ok, [d.message for d in result.diagnostics]
     action = result.model.actions["a"]
     member = action.pre[0].operand.left.term

@@ -44,10 +44,12 @@ def test_listing3_is_a_fixed_point() -> None:
 
 
 def test_canonical_layout() -> None:
-    messy = ("type   Leg:Part{property( bool )mounted=True;object hole ( Spot ) { } }\n"
-             "group leg(Leg)[4]{hole.attached_to=None;};\n"
-             "action  a ( l ( Leg ) [ 2 ] ,t(Top) ){post{l[0].mounted=False;}pre{ ! l[1].mounted ;}}\n"
-             "goal g(){(a||b)&&!(c==None);}")
+    messy = (
+        "type   Leg:Part{property( bool )mounted=True;object hole ( Spot ) { } }\n"
+        "group leg(Leg)[4]{hole.attached_to=None;};\n"
+        "action  a ( l ( Leg ) [ 2 ] ,t(Top) ){post{l[0].mounted=False;}pre{ ! l[1].mounted ;}}\n"
+        "goal g(){(a||b)&&!(c==None);}"
+    )
     assert fmt(messy) == (
         "type Leg : Part {\n"
         "  property(bool) mounted = True;\n"
@@ -66,7 +68,8 @@ def test_canonical_layout() -> None:
         "}\n"
         "goal g() {\n"
         "  (a || b) && !(c == None);\n"
-        "}\n")
+        "}\n"
+    )
 
 
 def test_absent_and_empty_blocks_are_kept_apart() -> None:
@@ -79,31 +82,37 @@ def test_blank_lines_between_declarations_collapse_to_one() -> None:
 
 
 def test_comments_kept_in_place() -> None:
-    text = ("// header\n"
-            "type A { // after the brace\n"
-            "  property(bool) b; // trailing\n"
-            "  /* before the close */\n"
-            "}\n"
-            "object a(A){} // after an empty body\n"
-            "goal g() { a.b; } // after a one-line goal\n"
-            "// the end\n")
+    text = (
+        "// header\n"
+        "type A { // after the brace\n"
+        "  property(bool) b; // trailing\n"
+        "  /* before the close */\n"
+        "}\n"
+        "object a(A){} // after an empty body\n"
+        "goal g() { a.b; } // after a one-line goal\n"
+        "// the end\n"
+    )
     out = assert_stable(text)
-    assert out == ("// header\n"
-                   "type A { // after the brace\n"
-                   "  property(bool) b; // trailing\n"
-                   "  /* before the close */\n"
-                   "}\n"
-                   "object a(A){} // after an empty body\n"
-                   "goal g() {\n"
-                   "  a.b;\n"
-                   "} // after a one-line goal\n"
-                   "// the end\n")
+    assert out == (
+        "// header\n"
+        "type A { // after the brace\n"
+        "  property(bool) b; // trailing\n"
+        "  /* before the close */\n"
+        "}\n"
+        "object a(A){} // after an empty body\n"
+        "goal g() {\n"
+        "  a.b;\n"
+        "} // after a one-line goal\n"
+        "// the end\n"
+    )
 
 
 def test_comments_inside_statements_and_empty_bodies() -> None:
-    out = assert_stable("type /* a */ A { /* b */ }\n"
-                        "object x(A){ b = /* c */ True; /* d */ }\n"
-                        "action f(p(A)) { pre { /* e */ ! /* f */ p.b; } }\n")
+    out = assert_stable(
+        "type /* a */ A { /* b */ }\n"
+        "object x(A){ b = /* c */ True; /* d */ }\n"
+        "action f(p(A)) { pre { /* e */ ! /* f */ p.b; } }\n"
+    )
     assert "/* b */" in out and "/* d */" in out
 
 
@@ -118,12 +127,16 @@ def test_redundant_parentheses_are_dropped() -> None:
 
 
 def test_recipe_with_where_bindings() -> None:
-    text = ("step  flip_table( robot,leg , table_top )where leg[0]=leg[2] ,"
-            "table_top.hole[0] = table_top.hole[3] ;  // a comment\n\n\nstep noop( );\n")
+    text = (
+        "step  flip_table( robot,leg , table_top )where leg[0]=leg[2] ,"
+        "table_top.hole[0] = table_top.hole[3] ;  // a comment\n\n\nstep noop( );\n"
+    )
     recipe, _ = parse_recipe_text(text)
     out = format_recipe(recipe, text)
-    assert out == ("step flip_table(robot, leg, table_top) where leg[0] = leg[2], "
-                   "table_top.hole[0] = table_top.hole[3]; // a comment\n\nstep noop();\n")
+    assert out == (
+        "step flip_table(robot, leg, table_top) where leg[0] = leg[2], "
+        "table_top.hole[0] = table_top.hole[3]; // a comment\n\nstep noop();\n"
+    )
     again, _ = parse_recipe_text(out)
     assert format_recipe(again, out) == out
 
@@ -144,21 +157,29 @@ def test_empty_program() -> None:
 # ---- conditions: printing then parsing gives the same tree ----
 
 _names = st.sampled_from(["a", "b.c", "d[0].e", "f.g[1]"]).map(
-    lambda s: parse(f"goal g() {{ {s}; }}")[0].items[0].body[0].cond.value)
-_values = st.one_of(_names, st.sampled_from([ast.BoolLit(None, True), ast.BoolLit(None, False),
-                                             ast.NoneLit(None)]))
+    lambda s: parse(f"goal g() {{ {s}; }}")[0].items[0].body[0].cond.value
+)
+_values = st.one_of(
+    _names, st.sampled_from([ast.BoolLit(None, True), ast.BoolLit(None, False), ast.NoneLit(None)])
+)
 _atoms = st.one_of(
     st.builds(lambda v: ast.Truth(None, v), _values),
-    st.builds(lambda a, op, b: ast.Compare(None, a, op, b), _values, st.sampled_from(["==", "!="]),
-              _values),
+    st.builds(
+        lambda a, op, b: ast.Compare(None, a, op, b),
+        _values,
+        st.sampled_from(["==", "!="]),
+        _values,
+    ),
 )
 
 
 def _extend(children):
     pair = st.lists(children, min_size=2, max_size=3).map(tuple)
-    return st.one_of(st.builds(lambda c: ast.Not(None, c), children),
-                     st.builds(lambda cs: ast.And(None, cs), pair),
-                     st.builds(lambda cs: ast.Or(None, cs), pair))
+    return st.one_of(
+        st.builds(lambda c: ast.Not(None, c), children),
+        st.builds(lambda cs: ast.And(None, cs), pair),
+        st.builds(lambda cs: ast.Or(None, cs), pair),
+    )
 
 
 conditions = st.recursive(_atoms, _extend, max_leaves=8)

@@ -27,28 +27,86 @@ FRONTEND = ROOT / "tests" / "conformance" / "frontend"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
 EXTRA_VOCABULARY = [
-    "import", "type", "object", "group", "property", "action", "goal", "pre", "post", "step",
-    "where", "bool", "Object", "True", "False", "None", "!", "&&", "||", "==", "!=", "=", ":",
-    ";", ",", ".", "(", ")", "[", "]", "{", "}", "0", "1", "3", "4", "99", "100001",
-    "0000000000000000000007", '"_lib/rooms.abpl"', '"nowhere.abpl"', '""', '"', "/*", "*/",
-    "//", "\n", "\t", "\r", "\r\n", " ", "\x0b", "\x0c", "\x00", "\u2028", "\ufeff", "é", "λ",
-    "type A : A {}", "object x(bool){}", "group g(Leg)[0]{}",
+    "import",
+    "type",
+    "object",
+    "group",
+    "property",
+    "action",
+    "goal",
+    "pre",
+    "post",
+    "step",
+    "where",
+    "bool",
+    "Object",
+    "True",
+    "False",
+    "None",
+    "!",
+    "&&",
+    "||",
+    "==",
+    "!=",
+    "=",
+    ":",
+    ";",
+    ",",
+    ".",
+    "(",
+    ")",
+    "[",
+    "]",
+    "{",
+    "}",
+    "0",
+    "1",
+    "3",
+    "4",
+    "99",
+    "100001",
+    "0000000000000000000007",
+    '"_lib/rooms.abpl"',
+    '"nowhere.abpl"',
+    '""',
+    '"',
+    "/*",
+    "*/",
+    "//",
+    "\n",
+    "\t",
+    "\r",
+    "\r\n",
+    " ",
+    "\x0b",
+    "\x0c",
+    "\x00",
+    "\u2028",
+    "\ufeff",
+    "é",
+    "λ",
+    "type A : A {}",
+    "object x(bool){}",
+    "group g(Leg)[0]{}",
 ]
 IN_PROCESS_MUTANTS = 2400
 CLI_MUTANTS = 30
 
 
 def _seeds() -> list[tuple[str, str, Path]]:
-    seeds = [("listing2", (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8"),
-              DATA)]
+    seeds = [
+        ("listing2", (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8"), DATA)
+    ]
     for path in sorted(FRONTEND.glob("ok_*.abpl")):
         seeds.append((path.stem, path.read_text(encoding="utf-8"), FRONTEND))
     return seeds
 
 
 SEEDS = _seeds()
-VOCABULARY = sorted({t for _, text, _ in SEEDS for t in TOKEN.findall(text)
-                     if not t.isspace() and len(t) < 40} | set(EXTRA_VOCABULARY))
+VOCABULARY = sorted(
+    {t for _, text, _ in SEEDS for t in TOKEN.findall(text) if not t.isspace() and len(t) < 40}
+    | set(EXTRA_VOCABULARY)
+)
 
 
 def mutate(text: str, rng: random.Random) -> str:
@@ -56,9 +114,9 @@ def mutate(text: str, rng: random.Random) -> str:
     tokens = TOKEN.findall(text)
     kind = rng.randrange(8)
     if kind == 0:
-        return text[:rng.randrange(len(text) + 1)]
+        return text[: rng.randrange(len(text) + 1)]
     if kind == 1:
-        return "".join(tokens[:rng.randrange(len(tokens) + 1)])
+        return "".join(tokens[: rng.randrange(len(tokens) + 1)])
     for _ in range(rng.randint(1, 4)):
         if not tokens:
             break
@@ -75,8 +133,18 @@ def mutate(text: str, rng: random.Random) -> str:
         elif kind == 6:
             tokens.insert(i, rng.choice(VOCABULARY))
         else:
-            tokens.insert(i, chr(rng.choice([rng.randrange(0x20, 0x7f), rng.randrange(0, 0x20),
-                                              rng.randrange(0x80, 0x3000)])))
+            tokens.insert(
+                i,
+                chr(
+                    rng.choice(
+                        [
+                            rng.randrange(0x20, 0x7F),
+                            rng.randrange(0, 0x20),
+                            rng.randrange(0x80, 0x3000),
+                        ]
+                    )
+                ),
+            )
     return "".join(tokens)
 
 
@@ -132,10 +200,10 @@ def test_fuzz_through_the_cli(tmp_path: Path) -> None:
         path = tmp_path / f"mutant{n}.abpl"
         path.write_bytes(text.encode("utf-8", "surrogatepass"))
         as_json = n % 2 == 1
-        cmd = [sys.executable, "-m", "abpl", "check", str(path)] + \
-            (["--format", "json"] if as_json else [])
-        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env,
-                              timeout=60)
+        cmd = [sys.executable, "-m", "abpl", "check", str(path)] + (
+            ["--format", "json"] if as_json else []
+        )
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env, timeout=60)
         assert proc.returncode in (0, 1), (label, proc.returncode, proc.stderr)
         assert "Traceback" not in proc.stderr and "E9999" not in proc.stderr, (label, proc.stderr)
         if as_json:

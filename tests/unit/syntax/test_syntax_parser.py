@@ -44,11 +44,23 @@ def path(text: str) -> ast.Path:
 def test_listing2_items() -> None:
     program = ok(LISTING2)
     kinds = [type(i).__name__ for i in program.items]
-    assert kinds == ["TypeDecl"] * 4 + ["ObjectDecl", "GroupDecl", "GroupDecl"] + \
-        ["ActionDecl"] * 3 + ["GoalDecl"]
+    assert kinds == ["TypeDecl"] * 4 + ["ObjectDecl", "GroupDecl", "GroupDecl"] + [
+        "ActionDecl"
+    ] * 3 + ["GoalDecl"]
     names = [i.name for i in program.items]
-    assert names == ["Robot", "AttachmentSpot", "TableTop", "Leg", "table_top", "leg", "robot",
-                     "pick_up_leg", "attach_leg_to_top", "flip_table", "assembly"]
+    assert names == [
+        "Robot",
+        "AttachmentSpot",
+        "TableTop",
+        "Leg",
+        "table_top",
+        "leg",
+        "robot",
+        "pick_up_leg",
+        "attach_leg_to_top",
+        "flip_table",
+        "assembly",
+    ]
 
 
 def test_listing2_types_and_members() -> None:
@@ -58,8 +70,11 @@ def test_listing2_types_and_members() -> None:
     (holding,) = arm.members
     assert holding == ast.PropertyDecl(None, "holding", "Object", None, ast.NoneLit(None))
     hole, upside = top.members
-    assert isinstance(hole, ast.GroupDecl) and (hole.name, hole.type_name, hole.size) == \
-        ("hole", "AttachmentSpot", 4) and hole.inits == ()
+    assert (
+        isinstance(hole, ast.GroupDecl)
+        and (hole.name, hole.type_name, hole.size) == ("hole", "AttachmentSpot", 4)
+        and hole.inits == ()
+    )
     assert upside.default == ast.BoolLit(None, True)
     (leg_hole,) = leg.members
     assert (leg_hole.name, leg_hole.type_name, leg_hole.members) == ("hole", "AttachmentSpot", None)
@@ -69,8 +84,11 @@ def test_listing2_types_and_members() -> None:
 def test_listing2_actions() -> None:
     items = ok(LISTING2).items
     pick, attach, flip, goal = items[7:]
-    assert [(p.name, p.type_name, p.count) for p in flip.params] == \
-        [("robot", "Robot", 2), ("leg", "Leg", 4), ("table_top", "TableTop", None)]
+    assert [(p.name, p.type_name, p.count) for p in flip.params] == [
+        ("robot", "Robot", 2),
+        ("leg", "Leg", 4),
+        ("table_top", "TableTop", None),
+    ]
     assert (len(pick.pre), len(pick.post)) == (2, 1)
     assert (len(attach.pre), len(attach.post)) == (2, 3)
     assert (len(flip.pre), len(flip.post)) == (5, 1)
@@ -81,8 +99,11 @@ def test_listing2_actions() -> None:
     assert str(effect.value) == "leg.hole"
     first = flip.pre[0].cond
     assert isinstance(first, ast.Compare) and first.op == "=="
-    assert first.left.selectors == (ast.Index(None, 2), ast.Field(None, "hole"),
-                                    ast.Field(None, "attached_to"))
+    assert first.left.selectors == (
+        ast.Index(None, 2),
+        ast.Field(None, "hole"),
+        ast.Field(None, "attached_to"),
+    )
     assert [(p.name, p.type_name) for p in goal.params] == [("table_top", "TableTop")]
 
 
@@ -129,8 +150,10 @@ def test_inheritance_and_empty_bodies() -> None:
 
 
 def test_object_and_group_inits() -> None:
-    obj, grp = ok("object robby(Robot){ at = rooma; arm.holding = None; }\n"
-                  "group ball(Ball)[4]{ at = rooma; hole[1].x = True; };").items
+    obj, grp = ok(
+        "object robby(Robot){ at = rooma; arm.holding = None; }\n"
+        "group ball(Ball)[4]{ at = rooma; hole[1].x = True; };"
+    ).items
     assert [str(i.target) for i in obj.inits] == ["at", "arm.holding"]
     assert [str(i.value) for i in obj.inits] == ["rooma", "None"]
     assert grp.size == 4 and str(grp.inits[1].target) == "hole[1].x"
@@ -184,18 +207,24 @@ def test_chains_are_flat() -> None:
 
 def test_compare_and_literals() -> None:
     c = cond_of("None != x.y")
-    assert c == ast.Compare(None, ast.NoneLit(None), "!=", ast.Path(None, "x", (ast.Field(None, "y"),)))
+    assert c == ast.Compare(
+        None, ast.NoneLit(None), "!=", ast.Path(None, "x", (ast.Field(None, "y"),))
+    )
     assert cond_of("True") == ast.Truth(None, ast.BoolLit(None, True))
     assert cond_of("!!a") == ast.Not(None, ast.Not(None, truth("a")))
-    assert cond_of("((a == False))") == ast.Compare(None, ast.Path(None, "a"), "==",
-                                                    ast.BoolLit(None, False))
+    assert cond_of("((a == False))") == ast.Compare(
+        None, ast.Path(None, "a"), "==", ast.BoolLit(None, False)
+    )
 
 
 def test_path_str_and_selectors() -> None:
     p = path("table_top.hole[1].attached_to")
     assert str(p) == "table_top.hole[1].attached_to"
-    assert p.selectors == (ast.Field(None, "hole"), ast.Index(None, 1),
-                           ast.Field(None, "attached_to"))
+    assert p.selectors == (
+        ast.Field(None, "hole"),
+        ast.Index(None, 1),
+        ast.Field(None, "attached_to"),
+    )
 
 
 def test_statement_forms_in_bodies() -> None:
@@ -247,19 +276,22 @@ def test_keyword_prefixed_names_are_names() -> None:
     assert t.name == "preheat" and [m.name for m in t.members] == ["posts", "Truest"]
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("type A { property(bool) b }", [("E0001", 1, 27)]),
-    ("type A {}\n}", [("E0001", 2, 1)]),
-    ("object a(A){ b = 1; }", [("E0001", 1, 18)]),
-    ("type A {", [("E0002", 1, 9)]),
-    ("type A {\n  property(bool) b;\n\n  // trailing\n", [("E0002", 2, 20)]),
-    ("type", [("E0002", 1, 5)]),
-    ("type A {} @", [("E0003", 1, 11)]),
-    ('import "x.abpl;\n', [("E0003", 1, 8)]),
-    ("type A {}\n  /* open", [("E0004", 2, 3)]),
-    ("group g(A)[100001]{}", [("E0005", 1, 12)]),
-    ("group g(A)[100000]{}", []),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("type A { property(bool) b }", [("E0001", 1, 27)]),
+        ("type A {}\n}", [("E0001", 2, 1)]),
+        ("object a(A){ b = 1; }", [("E0001", 1, 18)]),
+        ("type A {", [("E0002", 1, 9)]),
+        ("type A {\n  property(bool) b;\n\n  // trailing\n", [("E0002", 2, 20)]),
+        ("type", [("E0002", 1, 5)]),
+        ("type A {} @", [("E0003", 1, 11)]),
+        ('import "x.abpl;\n', [("E0003", 1, 8)]),
+        ("type A {}\n  /* open", [("E0004", 2, 3)]),
+        ("group g(A)[100001]{}", [("E0005", 1, 12)]),
+        ("group g(A)[100000]{}", []),
+    ],
+)
 def test_syntax_errors_located(text: str, expected) -> None:
     program, sink = parse(text, "t.abpl")
     got = [(d.code, d.span.line, d.span.column) for d in sink.sorted()]
@@ -294,13 +326,17 @@ def test_listing3_recipe() -> None:
 
 
 def test_recipe_where_bindings() -> None:
-    text = ("step flip_table(robot, leg, table_top) where leg[0] = leg[2], "
-            "table_top.hole[0] = table_top.hole[3];\nstep noop();\n")
+    text = (
+        "step flip_table(robot, leg, table_top) where leg[0] = leg[2], "
+        "table_top.hole[0] = table_top.hole[3];\nstep noop();\n"
+    )
     recipe, sink = parse_recipe_text(text)
     assert recipe is not None and not sink.diagnostics
     step, noop = recipe.steps
-    assert [(str(b.symbol), str(b.member)) for b in step.bindings] == \
-        [("leg[0]", "leg[2]"), ("table_top.hole[0]", "table_top.hole[3]")]
+    assert [(str(b.symbol), str(b.member)) for b in step.bindings] == [
+        ("leg[0]", "leg[2]"),
+        ("table_top.hole[0]", "table_top.hole[3]"),
+    ]
     assert step.bindings[1].span.column == 63
     assert noop.args == () and noop.bindings == ()
 

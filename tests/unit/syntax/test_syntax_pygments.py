@@ -36,8 +36,10 @@ def test_conformance_cases_lex_without_errors() -> None:
 
 
 def test_token_kinds() -> None:
-    toks = tokens("type Leg : Part { property(bool) up = True; group g(Object)[4]{} } // c\n"
-                  "/* block\n */ action go() { pre { !a.b && c != None; } }")
+    toks = tokens(
+        "type Leg : Part { property(bool) up = True; group g(Object)[4]{} } // c\n"
+        "/* block\n */ action go() { pre { !a.b && c != None; } }"
+    )
     assert (Keyword.Declaration, "type") in toks and (Name.Class, "Leg") in toks
     assert (Keyword, "property") in toks and (Name.Builtin, "bool") in toks
     assert (Name.Builtin, "Object") in toks and (Keyword.Constant, "True") in toks
