@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 
-def add_solve_commands(sub) -> None:
+def register(sub) -> None:
     comp = sub.add_parser("compile", help="lower an ABPL file to PDDL")
     comp.add_argument("file", metavar="FILE")
     comp.add_argument(
@@ -39,7 +39,7 @@ def add_solve_commands(sub) -> None:
 
 def _check(args):
     from abpl.api import check_text
-    from abpl.cli import read_input
+    from abpl.cli.common import read_input
 
     loaded = read_input(args.file)
     if loaded is None:
@@ -49,7 +49,7 @@ def _check(args):
 
 
 def cmd_compile(args) -> int:
-    from abpl.cli import EXIT_ERRORS, EXIT_OK, print_diagnostics
+    from abpl.cli.common import EXIT_ERRORS, EXIT_OK, print_diagnostics
     from abpl.lower import LowerOptions
     from abpl.lower.pddl import save_pddl, write_pddl
     from abpl.pipeline import compile_checked
@@ -70,7 +70,13 @@ def cmd_compile(args) -> int:
 
 
 def cmd_solve(args) -> int:
-    from abpl.cli import EXIT_ERRORS, EXIT_NO_ANSWER, EXIT_OK, EXIT_UNSOLVABLE, print_diagnostics
+    from abpl.cli.common import (
+        EXIT_ERRORS,
+        EXIT_NO_ANSWER,
+        EXIT_OK,
+        EXIT_UNSOLVABLE,
+        print_diagnostics,
+    )
     from abpl.lift.recipe import recipe_text
     from abpl.lower import LowerOptions
     from abpl.pipeline import solve_checked
