@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 from ikeabot.kit import load_kit  # noqa: E402
 from ikeabot.preplan import preplan  # noqa: E402
 
-LACK = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+LACK = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 EXAMPLES = sorted((ROOT / "examples" / "kits").glob("*/*.yaml"))
 
 BOX = """<KinBody name="{name}">
@@ -126,7 +126,7 @@ def main() -> int:
     args = parser.parse_args()
     measure(LACK, 1)  # warm-up: imports and first-call costs
     rows: list[tuple[str, tuple[float, int, int, int, int]]] = [
-        ("lack (shared kit)", measure(LACK, 7))
+        ("lack", measure(LACK, 7))
     ]
     rows += [(f"{path.parent.name} (example)", measure(path, 3)) for path in EXAMPLES]
     with tempfile.TemporaryDirectory() as tmp:

@@ -17,7 +17,7 @@ from pathlib import Path
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_BUG = 0, 1, 2, 70
 ROOT = Path(__file__).resolve().parents[1]
-KITS = {"lack": ("examples/kits/lack/lack.yaml", "../shared/kits/lack/lack.yaml")}
+KITS = {"lack": ("examples/kits/lack/lack.yaml",)}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,8 +1,1 @@
-"""Shared test setup: where the reference material of ../shared lives."""
-
-from __future__ import annotations
-
-from pathlib import Path
-
-REPO = Path(__file__).resolve().parent.parent
-SHARED = REPO.parent / "shared"
+"""Shared test setup. Reference material of ../shared: see reference_material.py."""

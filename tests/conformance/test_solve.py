@@ -12,6 +12,7 @@ from unittest import mock
 
 import pytest
 from case import ROOT, Case, all_cases
+from reference_material import SHARED, shared_file
 
 from abpl.api import check_file, check_text
 from abpl.diagnostics import DiagnosticSink
@@ -33,9 +34,7 @@ MODES = {
     "strips": LowerOptions(positive=True),
 }
 TIMEOUT = 120  # seconds per planner call; no case here needs more than a few
-LISTING2 = (
-    Path(__file__).resolve().parents[2].parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
-)  # read in place
+LISTING2 = SHARED / "paper" / "listing2-lack-blueprint.abpl"  # read in place
 
 
 def _ids(cases: list[Case]) -> list[str]:
@@ -171,7 +170,7 @@ def test_no_stale_snapshots() -> None:
 
 
 def test_listing2_solves_in_nine_steps_flip_last() -> None:
-    text = LISTING2.read_text(encoding="utf-8")
+    text = shared_file("paper", "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
     for mode in MODES.values():
         sol = solve_checked(
             check_text(text, str(LISTING2), LISTING2.parent),
@@ -186,7 +185,7 @@ def test_listing2_solves_in_nine_steps_flip_last() -> None:
 
 
 def test_listing2_with_one_robot_is_proven_unsolvable() -> None:
-    text = LISTING2.read_text(encoding="utf-8")
+    text = shared_file("paper", "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
     one_robot = text.replace("group robot(Robot)[2]{}", "group robot(Robot)[1]{}")
     assert one_robot != text, "Listing 2 no longer declares `group robot(Robot)[2]{}`"
     for mode in MODES.values():

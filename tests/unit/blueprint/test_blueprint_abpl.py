@@ -24,7 +24,7 @@ from ikeabot.kit import load_kit
 from ikeabot.preplan import Assembly, preplan
 
 ROOT = Path(__file__).resolve().parents[3]
-LACK = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+LACK = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 EXAMPLES = ROOT / "examples" / "kits"
 STOOL = EXAMPLES / "stool" / "stool.yaml"
 KITS = [LACK, *sorted(EXAMPLES.glob("*/*.yaml"))]

@@ -14,7 +14,7 @@ from ikeabot.kit import load_kit
 from ikeabot.preplan import preplan
 
 ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT.parent / "shared" / "kits" / "lack"
+LACK_DIR = ROOT / "examples" / "kits" / "lack"
 LACK = LACK_DIR / "lack.yaml"
 
 

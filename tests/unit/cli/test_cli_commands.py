@@ -9,13 +9,14 @@ import sys
 from pathlib import Path
 
 import pytest
+from reference_material import shared_file
 
 from abpl import __version__
 from abpl.cli import main
 
 ROOT = Path(__file__).resolve().parents[3]
-LISTING2 = ROOT.parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
-LISTING3 = ROOT.parent / "shared" / "paper" / "listing3-lack-recipe.abpl"
+LISTING2 = shared_file("paper", "listing2-lack-blueprint.abpl")
+LISTING3 = shared_file("paper", "listing3-lack-recipe.abpl")
 BROKEN = "type Robot {\n  property(Room) at;\n}\n"
 
 

@@ -8,8 +8,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+from reference_material import shared_file
+
 ROOT = Path(__file__).resolve().parents[3]
-LISTING2 = ROOT.parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
+LISTING2 = shared_file("paper", "listing2-lack-blueprint.abpl")
 
 PROBE = """
 import json, sys

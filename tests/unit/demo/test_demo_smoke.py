@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[3]
-KIT = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 LACK = ROOT / "examples" / "abpl" / "lack_assembly.abpl"
 
 pytestmark = pytest.mark.skipif(not KIT.is_file(), reason="the shared Lack kit is not here")

@@ -10,7 +10,7 @@ import pytest
 from ikeabot.cli import main
 
 ROOT = Path(__file__).resolve().parents[3]
-KIT = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 
 
 def test_usage_errors_exit_2(capsys) -> None:

@@ -12,7 +12,7 @@ import pytest
 from ikeabot.kit import KitError, load_kit
 
 ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT.parent / "shared" / "kits" / "lack"
+LACK_DIR = ROOT / "examples" / "kits" / "lack"
 EXAMPLES = ROOT / "examples" / "kits"
 
 

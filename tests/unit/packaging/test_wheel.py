@@ -9,9 +9,10 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from reference_material import shared_file
 
 ROOT = Path(__file__).resolve().parents[3]
-LISTING2 = ROOT.parent / "shared" / "paper" / "listing2-lack-blueprint.abpl"
+LISTING2 = shared_file("paper", "listing2-lack-blueprint.abpl")
 
 
 @pytest.fixture(scope="module")

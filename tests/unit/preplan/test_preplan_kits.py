@@ -14,7 +14,7 @@ from ikeabot.preplan import Assembly, preplan
 from ikeabot.preplan.rigid import invert
 
 ROOT = Path(__file__).resolve().parents[3]
-LACK = ROOT.parent / "shared" / "kits" / "lack" / "lack.yaml"
+LACK = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 EXAMPLES = ROOT / "examples" / "kits"
 TOL = 1e-6
 

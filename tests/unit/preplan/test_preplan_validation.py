@@ -21,7 +21,7 @@ from ikeabot.preplan.matching import (
 from ikeabot.preplan.search import assign_fasteners
 
 ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT.parent / "shared" / "kits" / "lack"
+LACK_DIR = ROOT / "examples" / "kits" / "lack"
 
 BOX = """<KinBody name="{0}"><Body name="{0}"><Geom type="box">
   <Extents>{1} {2} {3}</Extents><Translation>{1} {2} {3}</Translation>

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
+from reference_material import shared_file
 
 from abpl.api import check_file, check_text
 from abpl.sema.model import (
@@ -22,8 +21,7 @@ from abpl.sema.model import (
     term_str,
 )
 
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
-LISTING2 = DATA / "listing2-lack-blueprint.abpl"
+LISTING2 = shared_file("paper", "listing2-lack-blueprint.abpl")
 
 
 @pytest.fixture(scope="module")

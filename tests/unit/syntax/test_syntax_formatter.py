@@ -6,12 +6,13 @@ from pathlib import Path
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from reference_material import shared_file
 
 from abpl.api import parse, parse_recipe_text
 from abpl.fmt import cond_text, format_program, format_recipe
 from abpl.syntax import ast
 
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
+DATA = shared_file("paper")
 LISTING2 = (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
 LISTING3 = (DATA / "listing3-lack-recipe.abpl").read_text(encoding="utf-8")
 CASES = sorted((Path(__file__).resolve().parents[2] / "conformance" / "frontend").glob("*.abpl"))

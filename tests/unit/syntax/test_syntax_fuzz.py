@@ -17,12 +17,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from reference_material import SHARED
 
 from abpl.api import check_text, parse
 from abpl.fmt import format_program
 
 ROOT = Path(__file__).resolve().parents[3]
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
+DATA = SHARED / "paper"  # Listing 2 seeds the fuzz when ../shared is here
 FRONTEND = ROOT / "tests" / "conformance" / "frontend"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
@@ -94,9 +95,8 @@ CLI_MUTANTS = 30
 
 
 def _seeds() -> list[tuple[str, str, Path]]:
-    seeds = [
-        ("listing2", (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8"), DATA)
-    ]
+    listing2 = DATA / "listing2-lack-blueprint.abpl"
+    seeds = [("listing2", listing2.read_text(encoding="utf-8"), DATA)] if listing2.is_file() else []
     for path in sorted(FRONTEND.glob("ok_*.abpl")):
         seeds.append((path.stem, path.read_text(encoding="utf-8"), FRONTEND))
     return seeds

@@ -5,13 +5,14 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from reference_material import shared_file
 
 from abpl.api import parse, parse_recipe_text
 from abpl.diagnostics import DiagnosticSink, SourceFile
 from abpl.syntax import ast
 from abpl.syntax.parser import RESERVED, Parser, first_word
 
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
+DATA = shared_file("paper")
 LISTING2 = (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
 LISTING3 = (DATA / "listing3-lack-recipe.abpl").read_text(encoding="utf-8")
 

@@ -8,11 +8,12 @@ from pathlib import Path
 
 from pygments.lexers import get_lexer_by_name, get_lexer_for_filename
 from pygments.token import Comment, Error, Keyword, Name, Number, Operator
+from reference_material import shared_file
 
 from abpl.pygments_lexer import ABPLLexer
 
 ROOT = Path(__file__).resolve().parents[3]
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "paper"  # read in place
+DATA = shared_file("paper")
 
 
 def tokens(text: str) -> list[tuple]:
