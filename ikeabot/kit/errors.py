@@ -2,18 +2,14 @@
 
 from __future__ import annotations
 
+from ikeabot.problems import EXIT_FAILED, BackendError, Problem, at
 
-class KitError(Exception):
+
+class KitError(BackendError):
     """A kit that cannot be used as written, rendered `error: <file>: <field>: <message>`."""
 
-    def __init__(self, file: str, field: str, message: str) -> None:
-        super().__init__(file, field, message)
+    def __init__(self, file: str, field: str, message: str, exit_code: int = EXIT_FAILED) -> None:
+        super().__init__(Problem(message, at(file, field), exit_code=exit_code))
         self.file = file
         self.field = field
         self.message = message
-
-    def render(self) -> str:
-        return f"error: {self.file}: {self.field}: {self.message}"
-
-    def __str__(self) -> str:
-        return self.render()

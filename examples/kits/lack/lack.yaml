@@ -1,7 +1,5 @@
-# IKEA Lack side table: a square top and four legs, each leg fastened by one double-ended
-# screw into a corner of the top's underside. Dimensions and hole positions from Listing 1
-# of the IkeaBot paper (Knepper et al., ICRA 2013). Lengths in meters, vectors in part
-# coordinates; geometry files are OpenRAVE KinBody XML (box Extents are half sizes).
+# IKEA Lack side table, from Listing 1 of the IkeaBot paper: a top and four legs, one double
+# screw each. Meters, part coordinates; KinBody XML geometry (box Extents are half sizes).
 parts: {table_top: 1, leg: 4}
 attach_parts: {double_screw: 4}
 hole_diameters: [0.006]
