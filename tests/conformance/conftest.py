@@ -1,9 +1,3 @@
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-
 def pytest_addoption(parser):
     parser.addoption(
         "--bless",

@@ -4,15 +4,15 @@ and `abpl fmt` is idempotent on it."""
 from __future__ import annotations
 
 import pytest
-from case import Case, all_cases
 
 from abpl.api import check_file
+from abpl.conformance.case import Case, all_cases
 from abpl.diagnostics import DiagnosticSink, SourceFile
 from abpl.diagnostics.codes import CODES
 from abpl.fmt import format_program
 from abpl.syntax.parser import parse_program
 
-CASES = all_cases()
+CASES = [c for c in all_cases() if c.kind != "recipe"]  # programs; recipes: test_runner
 
 
 def _ids(cases):

@@ -19,13 +19,13 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
-from case import Case, all_cases
 
 from abpl.api import check_file
+from abpl.conformance.case import Case, all_cases
 from abpl.lower import LowerOptions, lower_model
 from abpl.lower.pddl import save_pddl, write_pddl
 
-CASES = [c for c in all_cases() if c.expect == "ok"]
+CASES = [c for c in all_cases() if c.expect == "ok" and c.kind != "recipe"]
 PROFILES = {"default": LowerOptions(), "strips": LowerOptions(positive=True)}
 PAIRS = [(c, p) for c in CASES for p in PROFILES]
 

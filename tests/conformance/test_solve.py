@@ -11,10 +11,10 @@ from pathlib import Path
 from unittest import mock
 
 import pytest
-from case import ROOT, Case, all_cases
 from reference_material import SHARED, shared_file
 
 from abpl.api import check_file, check_text
+from abpl.conformance.case import Case, all_cases, suite_dir
 from abpl.diagnostics import DiagnosticSink
 from abpl.lift.reading import check_recipe
 from abpl.lift.recipe import recipe_text
@@ -135,7 +135,7 @@ def test_proven_unsolvable(case: Case, mode: str) -> None:
 
 
 def _snapshot_dir(case: Case) -> Path:
-    return case.path.with_suffix(".pddl")
+    return case.snapshot_dir
 
 
 @pytest.mark.parametrize("case", SNAPSHOTS, ids=_ids(SNAPSHOTS))
@@ -154,15 +154,17 @@ def test_pddl_snapshot(case: Case, request: pytest.FixtureRequest) -> None:
         return
     for name, content in got.items():
         stored = folder / name
-        assert stored.exists(), f"no snapshot {stored.relative_to(ROOT)}: run `pytest --bless`"
+        assert stored.exists(), (
+            f"no snapshot {stored.relative_to(suite_dir())}: run `pytest --bless`"
+        )
         assert content == stored.read_text(encoding="utf-8"), (
-            f"{stored.relative_to(ROOT)} differs from the emitted PDDL (`pytest --bless` if meant)"
+            f"{stored.relative_to(suite_dir())} differs from the emitted PDDL (`pytest --bless` if meant)"
         )
 
 
 def test_no_stale_snapshots() -> None:
     wanted = {_snapshot_dir(c) for c in SNAPSHOTS}
-    stored = set((ROOT / "solve").glob("*.pddl"))
+    stored = {p for p in (suite_dir() / "solve").rglob("*.pddl") if p.is_dir()}
     assert stored <= wanted, f"snapshots without a `snapshot: true` case: {sorted(stored - wanted)}"
 
 

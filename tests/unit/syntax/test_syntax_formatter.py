@@ -15,7 +15,7 @@ from abpl.syntax import ast
 DATA = shared_file("paper")
 LISTING2 = (DATA / "listing2-lack-blueprint.abpl").read_text(encoding="utf-8")
 LISTING3 = (DATA / "listing3-lack-recipe.abpl").read_text(encoding="utf-8")
-CASES = sorted((Path(__file__).resolve().parents[2] / "conformance" / "frontend").glob("*.abpl"))
+CASES = sorted((Path(__file__).resolve().parents[3] / "conformance" / "frontend").glob("*.abpl"))
 
 
 def fmt(text: str) -> str:

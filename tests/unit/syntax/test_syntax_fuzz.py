@@ -24,7 +24,7 @@ from abpl.fmt import format_program
 
 ROOT = Path(__file__).resolve().parents[3]
 DATA = SHARED / "paper"  # Listing 2 seeds the fuzz when ../shared is here
-FRONTEND = ROOT / "tests" / "conformance" / "frontend"
+FRONTEND = ROOT / "conformance" / "frontend"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
 EXTRA_VOCABULARY = [

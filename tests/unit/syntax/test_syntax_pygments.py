@@ -29,7 +29,7 @@ def test_listings_lex_without_errors() -> None:
 
 
 def test_conformance_cases_lex_without_errors() -> None:
-    for path in sorted((ROOT / "tests" / "conformance" / "frontend").glob("*.abpl")):
+    for path in sorted((ROOT / "conformance" / "frontend").glob("*.abpl")):
         text = path.read_text(encoding="utf-8")
         if "error[E0003]" in text or "error[E0004]" in text:
             continue  # deliberately invalid characters
