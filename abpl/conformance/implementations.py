@@ -168,10 +168,3 @@ def _check_answer(run: subprocess.CompletedProcess) -> CheckAnswer:
             f"check must exit with 0 or 1, got {run.returncode}" + _stderr_tail(run)
         )
     return CheckAnswer(run.returncode, diagnostics_from_json(run.stdout))
-
-
-def parse_command(template: str, option: str) -> str:
-    """The template, or a usage error naming the option that gave it."""
-    if "{file}" not in template:
-        raise ValueError(f"{option}: the command needs a `{{file}}` placeholder: {template!r}")
-    return template

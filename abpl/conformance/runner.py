@@ -50,11 +50,14 @@ class Outcome:
 
 
 def select(cases: Iterable[Case], patterns: list[str]) -> list[Case]:
-    """The cases whose name contains one of the patterns (or matches it as a glob)."""
+    """The cases whose name or area contains one of the patterns (or whose name matches
+    it as a glob)."""
     if not patterns:
         return list(cases)
     return [
-        c for c in cases if any(p in c.name or fnmatch.fnmatchcase(c.name, p) for p in patterns)
+        c
+        for c in cases
+        if any(p in c.name or p in c.area or fnmatch.fnmatchcase(c.name, p) for p in patterns)
     ]
 
 
