@@ -53,20 +53,13 @@ def test_fmt_is_idempotent(case: Case) -> None:
     assert [c.text for c in tree2.comments] == [c.text for c in tree.comments]
 
 
-# Codes no program can provoke in `abpl check`: they belong to later phases, whose own tests
-# cover them (recipes are checked against a model, lowering runs after the front end).
-RECIPE_CODES = {"E0105"}  # and every E07xx
-UNTESTABLE = {"E9999"}  # internal errors have no input that provokes them on purpose
-
-
-def _later_phase(code: str) -> bool:
-    return code in RECIPE_CODES or code.startswith(("E07", "E08"))
-
-
 def test_every_code_has_a_case() -> None:
-    covered = {code for case in CASES for code, _ in case.expected}
-    missing = sorted(c for c in set(CODES) - covered - UNTESTABLE if not _later_phase(c))
-    assert not missing, f"codes without a conformance case: {missing}"
+    """Recipe cases (`.recipe`) cover E0105 and E07xx; only the exempt codes have none."""
+    from abpl.conformance.coverage import EXEMPT
+
+    covered = {code for case in all_cases() for code, _ in case.expected}
+    assert sorted(set(CODES) - covered - set(EXEMPT)) == []
+    assert not covered & set(EXEMPT), "an exempt code has a case: drop its exemption"
 
 
 def test_enough_cases() -> None:
