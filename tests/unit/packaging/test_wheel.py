@@ -64,3 +64,87 @@ def test_unpacked_wheel_checks_listing2(wheel: Path, tmp_path: Path) -> None:
     )
     env = {**os.environ, "PYTHONPATH": str(tmp_path)}
     subprocess.run([sys.executable, "-c", code], check=True, cwd=tmp_path, env=env)
+
+
+# Modules of the optional extras (robot, planners, test) that a base install lacks (numpy,
+# scipy and pygments come with unified-planning and rich): `abpl conformance` needs none.
+EXTRAS = (
+    "pytest",
+    "hypothesis",
+    "pyperplan",
+    "up_pyperplan",
+    "pddl",
+    "ruff",
+    "trimesh",
+    "coal",
+    "pinocchio",
+    "pybullet",
+    "yaml",
+    "defusedxml",
+    "imageio",
+    "matplotlib",
+)
+_BLOCK_EXTRAS = (
+    "import importlib.abc, sys\n"
+    "class Block(importlib.abc.MetaPathFinder):\n"
+    "    def find_spec(self, name, path=None, target=None):\n"
+    f"        if name.split('.')[0] in {EXTRAS!r}:\n"
+    "            raise ImportError(f'{name} belongs to an optional extra')\n"
+    "sys.meta_path.insert(0, Block())\n"
+)
+
+
+def test_wheel_ships_the_conformance_suite(wheel: Path) -> None:
+    names = zipfile.ZipFile(wheel).namelist()
+    prefix = "abpl/_data/conformance/"
+    shipped = [n.removeprefix(prefix) for n in names if n.startswith(prefix)]
+    cases = [n for n in shipped if n.endswith((".abpl", ".recipe")) and "_lib/" not in n]
+    source = [
+        p
+        for p in (ROOT / "conformance").rglob("*")
+        if p.suffix in (".abpl", ".recipe")
+        and not any(s.startswith("_") for s in p.relative_to(ROOT / "conformance").parts)
+    ]
+    assert len(cases) == len(source) >= 170
+    assert "abpl/_data/conformance/solve/groups/group_param_team.pddl/domain.pddl" in names
+    assert "abpl/_data/conformance/recipes/_lib/one_leg.abpl" in names
+
+
+def _run_unpacked(wheel: Path, tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
+    """`abpl conformance ARGS` from the unpacked wheel, run in an unrelated folder, with the
+    optional extras made unimportable."""
+    site = tmp_path / "site"
+    zipfile.ZipFile(wheel).extractall(site)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    code = (
+        _BLOCK_EXTRAS
+        + "import abpl\n"
+        + f"assert abpl.__file__.startswith({str(site)!r}), abpl.__file__\n"
+        + "from abpl.cli import main\n"
+        + f"sys.exit(main(['conformance', *{list(args)!r}]))\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(site), "COLUMNS": "200"}
+    return subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=elsewhere,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+
+
+def test_unpacked_wheel_runs_conformance_without_extras(wheel: Path, tmp_path: Path) -> None:
+    run = _run_unpacked(
+        wheel, tmp_path, "-k", "frontend/types", "-k", "recipes/ok_", "-k", "sym_interchangeable"
+    )
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "14 cases: 14 passed, 0 failed, 0 skipped" in run.stdout
+
+
+@pytest.mark.slow
+def test_unpacked_wheel_passes_the_whole_suite_without_extras(wheel: Path, tmp_path: Path) -> None:
+    run = _run_unpacked(wheel, tmp_path)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    assert " 0 failed, 0 skipped" in run.stdout
