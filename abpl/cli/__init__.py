@@ -12,11 +12,11 @@ import argparse
 import sys
 
 from abpl import __version__
-from abpl.cli import check, fmt, solve
+from abpl.cli import check, explain, fmt, lsp, solve
 from abpl.cli.common import EXIT_BUG, EXIT_OK, report_bug
 
 # One entry per subcommand module, in the order `abpl --help` lists them.
-COMMANDS = (check, fmt, solve)
+COMMANDS = (check, fmt, solve, explain, lsp)
 
 __all__ = ["EXIT_BUG", "build_parser", "main"]
 

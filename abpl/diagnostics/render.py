@@ -33,7 +33,13 @@ def render_text(diag: Diagnostic, sources: dict[str, SourceFile], colour: bool =
         lines.append(f"  = note: {note}")
     if diag.help:
         lines.append(f"  {c['help']}help{c['reset']}: {diag.help}")
+    lines.append(explain_hint(diag.code))
     return "\n".join(lines)
+
+
+def explain_hint(code: str) -> str:
+    """The last line of every rendered diagnostic: where its long explanation is."""
+    return f"  = help: run `abpl explain {code}` for an explanation"
 
 
 def _snippet(

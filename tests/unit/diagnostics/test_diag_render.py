@@ -24,7 +24,8 @@ def test_text_has_header_location_line_and_caret() -> None:
         "  |\n"
         "2 |   property(bool) on = None;\n"
         "  |                       ^^^^\n"
-        "  help: use `True` or `False`"
+        "  help: use `True` or `False`\n"
+        "  = help: run `abpl explain E0303` for an explanation"
     )
 
 
@@ -49,23 +50,27 @@ def test_labels_notes_and_gutter_width() -> None:
         " 2 | object o2(A){}",
         "   |        -- first declared here",
         "  = note: objects and groups share one namespace",
+        "  = help: run `abpl explain E0202` for an explanation",
     ]
 
 
 def test_multi_line_span_underlines_to_end_of_line() -> None:
     diag = Diagnostic("W0002", "never useful", Span("lamp.abpl", 1, 1, 3, 2))
-    assert render_text(diag, {"lamp.abpl": SOURCE}).split("\n")[-1] == "  | " + "^" * 11
+    assert render_text(diag, {"lamp.abpl": SOURCE}).split("\n")[-2] == "  | " + "^" * 11
 
 
 def test_caret_under_tabs() -> None:
     source = SourceFile("t.abpl", "\tgoal g() { x; }")
     diag = Diagnostic("E0102", "undefined name `x`", Span("t.abpl", 1, 13, 1, 14))
-    assert render_text(diag, {"t.abpl": source}).split("\n")[-1] == "  | \t           ^"
+    assert render_text(diag, {"t.abpl": source}).split("\n")[-2] == "  | \t           ^"
 
 
 def test_warning_header_and_no_source() -> None:
     diag = Diagnostic("W0003", "no goal", Span("gone.abpl", 1, 1, 1, 2))
-    assert render_text(diag, {}) == "warning[W0003]: no goal\n --> gone.abpl:1:1"
+    assert render_text(diag, {}) == (
+        "warning[W0003]: no goal\n --> gone.abpl:1:1\n"
+        "  = help: run `abpl explain W0003` for an explanation"
+    )
 
 
 def test_colour_only_when_asked() -> None:
@@ -132,3 +137,12 @@ def test_sink_rejects_unregistered_codes_and_deduplicates() -> None:
         pass
     else:
         raise AssertionError("an unregistered code was accepted")
+
+
+def test_every_rendered_diagnostic_hints_at_abpl_explain() -> None:
+    result = check_text("type A { property(B) x; }\n", "h.abpl")
+    text = render_all_text(result.diagnostics, result.sink.sources)
+    headers = [line for line in text.split("\n") if line.startswith(("error[", "warning["))]
+    hints = [line for line in text.split("\n") if "abpl explain" in line]
+    assert headers and len(hints) == len(headers)
+    assert hints[0] == "  = help: run `abpl explain E0101` for an explanation"
