@@ -79,7 +79,11 @@ class ABPLServer(LanguageServer):
         analysis = self.docs.get(to_filename(uri))
         if analysis is None:  # a request about a document never opened: read it as it is
             doc = self.workspace.get_text_document(uri)
-            analysis = self.docs.update(to_filename(uri), doc.source)[0]
+            try:
+                text = doc.source
+            except OSError:  # nor is it on disk: an empty document
+                text = ""
+            analysis = self.docs.update(to_filename(uri), text)[0]
         return analysis
 
 
