@@ -8,8 +8,9 @@ import pytest
 
 pytest.importorskip("pygls", reason="the language server needs the `lsp` extra (pygls)")
 
-from abpl.lsp.client import Editor  # noqa: E402
 from reference_material import shared_file  # noqa: E402
+
+from abpl.lsp.client import Editor  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -8,10 +8,10 @@ from pathlib import Path
 from lsprotocol import types
 
 from abpl.api import check_text
+from abpl.diagnostics import DiagnosticSink, SourceFile
 from abpl.fmt import format_program
 from abpl.syntax.grammar_file import stdlib_dir
 from abpl.syntax.parser import parse_program
-from abpl.diagnostics import DiagnosticSink, SourceFile
 
 LISTING2 = "listing2-lack-blueprint.abpl"
 LISTING3 = "listing3-lack-recipe.abpl"
