@@ -43,6 +43,7 @@ def test_wheel_contains_data(wheel: Path) -> None:
     names = zipfile.ZipFile(wheel).namelist()
     assert "abpl/_data/grammar/abpl.lark" in names
     assert "abpl/_data/stdlib/assembly.abpl" in names
+    assert "abpl/_data/docs/diagnostics.md" in names  # what `abpl explain` prints
     assert any(n.startswith("ikeabot/") for n in names)
     entry_points = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(wheel).read(entry_points).decode()
@@ -61,6 +62,8 @@ def test_unpacked_wheel_checks_listing2(wheel: Path, tmp_path: Path) -> None:
         "from abpl.api import check_file\n"
         f"assert check_file({str(LISTING2)!r}).ok\n"
         f"assert check_file({str(program)!r}).ok\n"
+        "from abpl.diagnostics.explain import diagnostics_page, explanation\n"
+        "assert '_data' in str(diagnostics_page()) and 'Fix' in explanation('E0102')\n"
     )
     env = {**os.environ, "PYTHONPATH": str(tmp_path)}
     subprocess.run([sys.executable, "-c", code], check=True, cwd=tmp_path, env=env)
