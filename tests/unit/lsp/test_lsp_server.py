@@ -313,3 +313,21 @@ def test_bad_requests_are_answered_and_the_server_keeps_serving(editor, tmp_path
     assert ghost_hover is not None and "W0003" in ghost_hover.contents.value
     assert editor.completion(uri, 0, len("type A { property(")) != []
     assert editor.alive
+
+
+def test_rename_an_action_reaches_the_recipes_on_it(editor, lack, tmp_path) -> None:
+    import shutil
+
+    for name in (LISTING2, LISTING3):
+        shutil.copy(lack / name, tmp_path / name)
+    text = (tmp_path / LISTING2).read_text(encoding="utf-8")
+    recipe_text = (tmp_path / LISTING3).read_text(encoding="utf-8")
+    blueprint = editor.open(tmp_path / LISTING2)
+    editor.wait_diagnostics(blueprint)
+    recipe = editor.open(tmp_path / LISTING3)
+    editor.wait_diagnostics(recipe)
+    edit = editor.rename(blueprint, *pos(text, "action pick_up_leg", offset=8), "fetch_leg")
+    assert len(edit.changes[blueprint]) == 1
+    assert len(edit.changes[recipe]) == recipe_text.count("step pick_up_leg")
+    refs = editor.references(recipe, *pos(recipe_text, "step flip_table", offset=6))
+    assert {r.uri for r in refs} == {blueprint, recipe}
