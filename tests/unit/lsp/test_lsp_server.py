@@ -331,3 +331,14 @@ def test_rename_an_action_reaches_the_recipes_on_it(editor, lack, tmp_path) -> N
     assert len(edit.changes[recipe]) == recipe_text.count("step pick_up_leg")
     refs = editor.references(recipe, *pos(recipe_text, "step flip_table", offset=6))
     assert {r.uri for r in refs} == {blueprint, recipe}
+
+
+def test_positions_are_in_utf16_code_units(editor, tmp_path) -> None:
+    text = "/* 😀 é */ object x(Missing){}\n"
+    uri = editor.open(tmp_path / "emoji.abpl", text)
+    (d, *_) = [d for d in editor.wait_diagnostics(uri) if d.code == "E0101"]
+    start = text.index("Missing")
+    assert d.range.start.character == start + 1  # the emoji is two UTF-16 code units
+    assert d.range.end.character == start + 1 + len("Missing")
+    h = editor.hover(uri, 0, start + 1 + 2)
+    assert h is not None and "undefined type `Missing`" in h.contents.value
