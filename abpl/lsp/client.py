@@ -32,7 +32,6 @@ class Editor:
         self.versions: dict[str, int] = {}
         self.logs: list[str] = []
         self._published = asyncio.Event()
-        self._texts: dict[str, str] = {}
 
         @self.client.feature(types.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS)
         def on_diagnostics(params: types.PublishDiagnosticsParams) -> None:
@@ -99,7 +98,7 @@ class Editor:
         )
         text = Path(path).read_text(encoding="utf-8") if text is None else text
         self.versions[uri] = 1
-        self._texts[uri] = text
+        self.diagnostics.pop(uri, None)  # wait for this text's, not an earlier one's
         self._published.clear()
         self.client.text_document_did_open(
             types.DidOpenTextDocumentParams(
@@ -113,7 +112,7 @@ class Editor:
     def change(self, uri: str, text: str) -> None:
         """Replace the whole text (what most fuzzing needs)."""
         self.versions[uri] += 1
-        self._texts[uri] = text
+        self.diagnostics.pop(uri, None)
         self._published.clear()
         self.client.text_document_did_change(
             types.DidChangeTextDocumentParams(
@@ -129,6 +128,7 @@ class Editor:
     ) -> None:
         """An incremental edit (0-based positions), as editors send when one types."""
         self.versions[uri] += 1
+        self.diagnostics.pop(uri, None)
         self._published.clear()
         self.client.text_document_did_change(
             types.DidChangeTextDocumentParams(

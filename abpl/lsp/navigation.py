@@ -38,6 +38,9 @@ def rename_spans(
         raise RenameError(f"`{new_name}` is a reserved word")
     if sym.kind == "module":
         raise RenameError("an import names a file; rename the file instead")
+    indexes = list(indexes)
+    if new_name != sym.name and indexes and _taken(sym, indexes[0], new_name):
+        raise RenameError(f"`{new_name}` is already declared where `{sym.name}` is")
     frozen = [str(p) for p in read_only]
     spans = references(sym, indexes, include_declaration=True)
     for span in spans:
@@ -46,3 +49,20 @@ def rename_spans(
                 f"`{sym.name}` is declared or used in the standard library, which is read-only"
             )
     return spans
+
+
+def _taken(sym: Symbol, index: Index, name: str) -> bool:
+    """Would `name` clash with a declaration in the namespace of `sym`?"""
+    if sym.kind == "type":
+        return name in index.types
+    if sym.kind == "action":
+        return name in index.actions
+    if sym.kind == "parameter":
+        scope = next((s for s in index.scopes if sym.parent and s.span == sym.parent.span), None)
+        return scope is not None and name in scope.params
+    if sym.kind in ("object", "group", "property"):
+        if sym.parent is None:
+            return name in index.top
+        owner = sym.parent.value_type
+        return owner is not None and owner.member(name) is not None
+    return False

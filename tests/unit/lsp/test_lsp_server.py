@@ -342,3 +342,22 @@ def test_positions_are_in_utf16_code_units(editor, tmp_path) -> None:
     assert d.range.end.character == start + 1 + len("Missing")
     h = editor.hover(uri, 0, start + 1 + 2)
     assert h is not None and "undefined type `Missing`" in h.contents.value
+
+
+def test_rename_refuses_a_name_already_declared(editor, lack) -> None:
+    path = lack / LISTING2
+    text = path.read_text(encoding="utf-8")
+    uri = editor.open(path)
+    editor.wait_diagnostics(uri)
+    for needle, offset, taken in (
+        ("type Leg", 6, "Robot"),
+        ("upside_down = True", 0, "hole"),
+        ("group leg(Leg)[4]", 7, "robot"),
+        ("action flip_table", 8, "pick_up_leg"),
+    ):
+        try:
+            editor.rename(uri, *pos(text, needle, offset=offset), taken)
+        except Exception as err:  # noqa: BLE001 - the server answers an error
+            assert "already declared" in str(err), needle
+        else:
+            raise AssertionError(f"renaming {needle!r} to {taken!r} was accepted")
