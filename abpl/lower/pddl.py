@@ -20,7 +20,7 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
     from unified_planning.io.pddl_writer import PDDLWriter
 
     up = to_up(lowered.task, optimal_metric=optimal)
-    writer = PDDLWriter(up.problem)
+    writer = _closed_world_writer(PDDLWriter)(up.problem)
     domain = _explicit_preconditions(_sorted_constants(writer.get_domain()))
     problem = writer.get_problem()
     names = {}
@@ -29,6 +29,42 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
     for name, act in up.actions.items():
         names[writer.get_pddl_name(act)] = lowered.schemas[name].source
     return PddlText(domain, problem, names), up
+
+
+def _closed_world_writer(base: type) -> type:
+    """A `PDDLWriter` that writes only the facts set true in the initial state.
+
+    UP's writer asks the problem for `initial_values`, which grounds every fluent over every
+    tuple of objects to find their defaults: for a binary predicate over n objects (the
+    symmetry encoding's successor relation) that is n**2 expressions, minutes for n = 1,000.
+    Every fluent of a lowered task is a bool that defaults to false, so the facts set
+    explicitly are exactly the ones PDDL's closed world needs written.
+    """
+
+    class ClosedWorldWriter(base):
+        def _write_problem(self, out) -> None:
+            problem = self.problem
+            self.problem = _ExplicitInitialValues(problem)
+            try:
+                super()._write_problem(out)
+            finally:
+                self.problem = problem
+
+    return ClosedWorldWriter
+
+
+class _ExplicitInitialValues:
+    """A read-only view of a UP problem whose `initial_values` are the explicit ones."""
+
+    def __init__(self, problem) -> None:
+        self._problem = problem
+
+    @property
+    def initial_values(self):
+        return self._problem.explicit_initial_values
+
+    def __getattr__(self, name: str):
+        return getattr(self._problem, name)
 
 
 def save_pddl(text: PddlText, out_dir: Path) -> list[Path]:

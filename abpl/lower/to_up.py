@@ -41,7 +41,7 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     objects = {}
     for name, t in task.objects.items():
         objects[name] = Object(name, utype(t))
-    problem.add_objects(list(objects.values()))
+    _add_objects(problem, list(objects.values()))
 
     actions = {}
     for s in task.schemas:
@@ -89,6 +89,23 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     elif optimal_metric:
         problem.add_quality_metric(MinimizeSequentialPlanLength())
     return UpProblem(problem, actions, objects)
+
+
+def _add_objects(problem: Problem, objects: list[Object]) -> None:
+    """`problem.add_objects(objects)` in linear time.
+
+    UP's `add_object` compares each new name with every object already added, which is
+    quadratic in the object count (20 s of a 10,000-member group's compile). The names come
+    from a `NameTable`, unique across kinds; the check is repeated here with a set.
+    """
+    taken = {f.name for f in problem.fluents} | {a.name for a in problem.actions}
+    names = {o.name for o in objects}
+    if len(names) != len(objects) or names & taken or not hasattr(problem, "_objects"):
+        problem.add_objects(objects)  # UP reports the clash (or its private layout changed)
+        return
+    problem._objects.extend(objects)
+    for t in {o.type for o in objects}:
+        problem._add_user_type(t)
 
 
 def _ground(fluents, objects, atom: Atom):
