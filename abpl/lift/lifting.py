@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from abpl.lift.counts import CountLiftError, concrete_steps
 from abpl.lift.recipe import RecipeStep
 from abpl.lower.problem import Lowered
 from abpl.sema.model import ActionInfo
@@ -15,11 +16,12 @@ class LiftError(Exception):
 def lift_plan(lowered: Lowered, plan: list[PlanStep]) -> list[RecipeStep]:
     steps: list[RecipeStep] = []
     pending: dict[str, str] = {}  # bindings gathered by the parts of a split action
-    for ps in plan:
-        schema = lowered.schemas.get(ps.action)
-        if schema is None:
-            raise LiftError(f"plan step `{ps.action}` is not an action of the problem")
-        env = {var: obj for (var, _), obj in zip(schema.params, ps.args)}
+    try:
+        concrete = concrete_steps(lowered, plan)  # counted members named again
+    except CountLiftError as err:
+        raise LiftError(str(err)) from None
+    for schema, plan_args in concrete:
+        env = {var: obj for (var, _), obj in zip(schema.params, plan_args)}
         for symbol, var in schema.symbols.items():
             if var in env:
                 pending[symbol] = lowered.object_path(env[var])

@@ -57,6 +57,19 @@ def consistent(lits: list[Lit]) -> bool:
     return not any(lit.negate() in seen for lit in lits)
 
 
+@dataclass(frozen=True, eq=False)
+class CountedStep:
+    """How a schema of the counting lowering maps back to the schema it replaced: its first
+    parameters are the original's `kept` ones, then the member's state before (and, for a
+    move, after) the step; `member_var` is the original's parameter bound to the member."""
+
+    original: Schema
+    member_var: str
+    group: str
+    kept: tuple[str, ...]
+    moves: bool
+
+
 @dataclass
 class Schema:
     """One lowered action (an ABPL action may lower to several variants)."""
@@ -72,6 +85,7 @@ class Schema:
     kinds: dict[str, str] = field(default_factory=dict)  # symbol -> param / member / part
     bookkeeping: bool = False  # not a recipe step (goal check)
     completes: bool = True  # False for the leading parts of a split action
+    counted: CountedStep | None = None  # set on the schemas of the counting lowering
 
 
 @dataclass

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from abpl.diagnostics import DiagnosticSink
 from abpl.lower.actions import ActionLowering, TooComplex
 from abpl.lower.analysis import analyse
+from abpl.lower.counting import CountingReport
 from abpl.lower.goals import lower_goals
 from abpl.lower.ir import Atom, Lit, Schema, Task
 from abpl.lower.names import NameTable
@@ -19,6 +20,7 @@ from abpl.sema.model import ActionInfo, Const, Model, PropertyInfo
 @dataclass(frozen=True)
 class LowerOptions:
     symmetry: bool = True  # break the symmetry of interchangeable group members
+    counting: bool = True  # count interchangeable members instead of naming them (counting.py)
     split: bool = True  # split actions with many independent witnesses (Areces et al. 2014)
     positive: bool = False  # no negative preconditions at all (`abpl compile --strips`)
 
@@ -31,6 +33,11 @@ class Lowered:
     schemas: dict[str, Schema]
     fixed: dict[str, dict[str, str]]  # ABPL action -> symbol -> object (single-candidate params)
     notes: list[str] = field(default_factory=list)  # what the lowering did, for `--explain`
+    counting: CountingReport = field(default_factory=CountingReport)
+
+    def counted_groups(self) -> list[str]:
+        """The groups represented by counts (`abpl solve --json`: `counted_groups`)."""
+        return self.counting.counted_groups()
 
     def object_path(self, name: str) -> str:
         return self.task.provenance[name]
@@ -124,10 +131,14 @@ def lower_model(
         from abpl.lower.split import split_schemas
 
         split_schemas(lowered)
+    if options.counting:
+        from abpl.lower.counting import count_groups
+
+        lowered.counting = count_groups(lowered)
     if options.symmetry:
         from abpl.lower.symmetry import break_symmetry
 
-        break_symmetry(lowered)
+        break_symmetry(lowered, frozenset(lowered.counted_groups()))
     if options.positive:
         from abpl.lower.positive import make_positive
 

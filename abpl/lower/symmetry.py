@@ -91,16 +91,19 @@ def _referenced_from_outside(model) -> set[int]:
     return out
 
 
-def break_symmetry(lowered) -> None:
+def break_symmetry(lowered, skip: frozenset[str] = frozenset()) -> None:
+    """`skip`: groups the counting lowering replaced (their members are no objects any more)."""
     vocab, task = lowered.vocab, lowered.task
     by_name: dict[str, TypeInfo] = {
         vocab.type_names[id(t)]: t for t in lowered.model.types.values()
     }
     applied = []
     for cls in interchangeable_classes(lowered.model):
+        if cls.group in skip:
+            continue
         members = {vocab.obj(m) for m in cls.members}
         binders = {
-            s.name: [v for v, t in s.params if _can_bind(by_name[t], cls.members)]
+            s.name: [v for v, t in s.params if t in by_name and _can_bind(by_name[t], cls.members)]
             for s in task.schemas
         }
         if not any(len(vs) == 1 and _trackable(s) for s, vs in zip(task.schemas, binders.values())):
@@ -165,7 +168,7 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
 
 def _objects_of(task, by_name, type_name: str) -> list[str]:
     t = by_name[type_name]
-    return [o for o, ot in task.objects.items() if by_name[ot].is_subtype_of(t)]
+    return [o for o, ot in task.objects.items() if ot in by_name and by_name[ot].is_subtype_of(t)]
 
 
 def _common_type(members: list[Instance]) -> TypeInfo:
