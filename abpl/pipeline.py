@@ -34,6 +34,7 @@ class Solution:
             "optimal": self.status == "solved-optimally",
             "replayed": self.replayed,
             "detail": self.detail,
+            "counted_groups": self.lowered.counted_groups() if self.lowered else [],
         }
 
 

@@ -19,6 +19,14 @@ def register(sub) -> None:
     )
     comp.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
     comp.add_argument(
+        "--no-counting", action="store_true", help="name every group member (no counts)"
+    )
+    comp.add_argument(
+        "--explain",
+        action="store_true",
+        help="say what the lowering did, and which groups it counted",
+    )
+    comp.add_argument(
         "--optimal", action="store_true", help="add a plan-length metric, as optimal planners need"
     )
     comp.add_argument(
@@ -33,6 +41,9 @@ def register(sub) -> None:
     solve.add_argument("--timeout", type=float, metavar="S", help="planner time limit (seconds)")
     solve.add_argument("--json", action="store_true", help="print one JSON object")
     solve.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
+    solve.add_argument(
+        "--no-counting", action="store_true", help="name every group member (no counts)"
+    )
     solve.add_argument("-o", "--out", metavar="FILE", help="also write the recipe to FILE")
     solve.set_defaults(handler=cmd_solve)
 
@@ -58,11 +69,17 @@ def cmd_compile(args) -> int:
     if checked is None:
         return EXIT_ERRORS
     lowered = compile_checked(
-        checked, LowerOptions(symmetry=not args.no_symmetry, positive=args.strips)
+        checked,
+        LowerOptions(
+            symmetry=not args.no_symmetry, counting=not args.no_counting, positive=args.strips
+        ),
     )
     print_diagnostics(checked.sink)
     if lowered is None or checked.sink.has_errors:
         return EXIT_ERRORS
+    if args.explain:
+        for line in lowered.explain():
+            print(f"note: {line}", file=sys.stderr)
     text, _ = write_pddl(lowered, optimal=args.optimal)
     for path in save_pddl(text, Path(args.out)):
         print(path)
@@ -94,7 +111,7 @@ def cmd_solve(args) -> int:
             planner=args.planner,
             optimal=args.optimal,
             timeout=args.timeout,
-            options=LowerOptions(symmetry=not args.no_symmetry),
+            options=LowerOptions(symmetry=not args.no_symmetry, counting=not args.no_counting),
         )
     except PlannerUnavailable as err:
         print(f"error: {err}", file=sys.stderr)

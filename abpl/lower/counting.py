@@ -175,6 +175,8 @@ class _Analysis:
                     f"`{self._path(m)}` appears in the member states of the counted group "
                     f"`{self.entangled[m]}`"
                 )
+        changed = {a.pred for s in self.task.schemas for a in s.add + s.delete}
+        self.static = set(self.task.predicates) - changed
         self.binders = [b for s in self.task.schemas if (b := self._binder(s)) is not None]
         self.initial_atoms = self._initial()
         self.goal_rest, self.goal = self._goal()
@@ -189,7 +191,7 @@ class _Analysis:
         named = sorted(consts & self.set)
         if named:
             raise _RuledOut(f"{who} names member `{self._path(named[0])}` concretely")
-        vs = [v for v, t in s.params if self._binds(t)]
+        vs = [v for v, t in s.params if self._binds(t) and self._may_be_member(s, v)]
         if not vs:
             return None
         if len(vs) > 1:
@@ -219,6 +221,20 @@ class _Analysis:
             o not in self.set and self._below(t, types[v]) for o, t in self.task.objects.items()
         )
         return _Binder(s, v, pre, add, delete, others, domains, keep)
+
+    def _may_be_member(self, s: Schema, v: str) -> bool:
+        """False when a static literal of `s` keeps `v` off the members (`?leg_hole` is
+        `part_leg_hole(?leg, ?leg_hole)`, never a hole of the table top)."""
+        for lit in s.pre:
+            a = lit.atom
+            if not lit.positive or not isinstance(a, Atom) or a.pred not in self.static:
+                continue
+            for i, x in enumerate(a.args):
+                if x == v and not any(
+                    b.pred == a.pred and b.args[i] in self.set for b in self.task.init
+                ):
+                    return False
+        return True
 
     def _initial(self) -> dict[str, frozenset[Atom]]:
         atoms: dict[str, set[Atom]] = {m: set() for m in self.members}

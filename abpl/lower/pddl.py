@@ -28,6 +28,11 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
         names[writer.get_pddl_name(obj)] = lowered.task.provenance[name]
     for name, act in up.actions.items():
         names[writer.get_pddl_name(act)] = lowered.schemas[name].source
+    # not PDDL names (the colon keeps them apart): how each group was lowered, and why
+    for g in lowered.counting.counted:
+        names[f"group:{g.group}"] = f"counted ({len(g.states)} member states)"
+    for g, why in lowered.counting.ruled_out.items():
+        names[f"group:{g}"] = f"named, not counted: {why}"
     return PddlText(domain, problem, names), up
 
 

@@ -35,6 +35,11 @@ class Lowered:
     notes: list[str] = field(default_factory=list)  # what the lowering did, for `--explain`
     counting: CountingReport = field(default_factory=CountingReport)
 
+    def explain(self) -> list[str]:
+        """What the lowering did, and why a group was not counted (`abpl compile --explain`)."""
+        why = [f"group `{g}` not counted: {r}" for g, r in sorted(self.counting.ruled_out.items())]
+        return self.notes + why
+
     def counted_groups(self) -> list[str]:
         """The groups represented by counts (`abpl solve --json`: `counted_groups`)."""
         return self.counting.counted_groups()

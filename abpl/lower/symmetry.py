@@ -150,7 +150,11 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
         if any(o not in members for o in _objects_of(task, by_name, dict(s.params)[v])):
             if outside is None:
                 outside = vocab.extra(f"outside_{tag}", (vocab.tname(lowered.model.object_type),))
-                task.init |= {Atom(outside, (o,)) for o in task.objects if o not in members}
+                task.init |= {
+                    Atom(outside, (o,))
+                    for o, ot in task.objects.items()
+                    if o not in members and ot in by_name
+                }
             out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
         nxt = _fresh_var(s, "?next")
         out.append(

@@ -28,9 +28,13 @@ UNSOLVABLE = [c for c in CASES if c.unsolvable]
 SNAPSHOTS = [c for c in CASES if c.snapshot]
 # `strips` (no negative preconditions, no equality, unit costs) must keep the optimal
 # length too: its only extra steps are bookkeeping that every plan has equally often
+# `counting` is the default (groups as counts where they qualify, symmetry breaking for the
+# rest); `no-counting` names every member (`--no-counting`); `no-symmetry` neither counts nor
+# breaks symmetry (`--no-symmetry --no-counting`): all must agree on the optimal length
 MODES = {
-    "symmetry": LowerOptions(),
-    "no-symmetry": LowerOptions(symmetry=False),
+    "counting": LowerOptions(),
+    "no-counting": LowerOptions(counting=False),
+    "no-symmetry": LowerOptions(symmetry=False, counting=False),
     "strips": LowerOptions(positive=True),
 }
 TIMEOUT = 120  # seconds per planner call; no case here needs more than a few
@@ -81,10 +85,9 @@ def test_optimal_length(case: Case, mode: str) -> None:
 
 
 @pytest.mark.parametrize("case", OPTIMAL, ids=_ids(OPTIMAL))
-def test_same_length_with_and_without_symmetry(case: Case) -> None:
-    with_sym, _ = _solved(case.path, "symmetry")
-    without, _ = _solved(case.path, "no-symmetry")
-    assert len(with_sym.steps) == len(without.steps)
+def test_same_length_with_and_without_counting_and_symmetry(case: Case) -> None:
+    lengths = {mode: len(_solved(case.path, mode)[0].steps) for mode in MODES}
+    assert len(set(lengths.values())) == 1, lengths
 
 
 @pytest.mark.parametrize("mode", list(MODES))
