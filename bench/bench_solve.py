@@ -5,9 +5,13 @@
 1. cold `abpl solve` of Listing 2 (a fresh process; target < 2 s);
 2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved (target: N = 64
    in < 10 s);
-3. IPC gripper prob06 (14 balls): Fast Downward astar(lmcut()) on the original PDDL against
-   the same planner on our lowering of examples/abpl/gripper.abpl, with and without
-   symmetry breaking (targets: >= 100x fewer expanded states, <= 1/10 of the time, length 41).
+3. IPC gripper prob01-prob20 (4 to 42 balls), generated as ABPL from the IPC problem files
+   (bench/ipc_gripper.py): Fast Downward astar(lmcut()) on the IPC PDDL, on our lowering with
+   symmetry breaking only (`--no-counting`), and the pipeline with the counting lowering
+   (targets: every problem optimal at length 3n-1 within 60 s and replayed; prob07 >= 100x
+   fewer expanded states than the symmetry lowering).
+
+`--only cold|lack|gripper` runs one section.
 """
 
 from __future__ import annotations
@@ -76,9 +80,12 @@ def lack_scaling(sizes: list[int]) -> None:
     print("target: N = 64 in < 10 s")
 
 
-def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, int | None]:
+def _fd(
+    domain: Path, problem: Path, search: str, limit: float = 60
+) -> tuple[float, int | None, int | None]:
     """The bundled Fast Downward driver, in a scratch folder of its own (it writes
-    output.sas and the plan file there, and deletes an existing plan file first)."""
+    output.sas and the plan file there, and deletes an existing plan file first); `limit`
+    seconds for the whole run. Expanded states and length are None without a plan."""
     import tempfile
 
     import up_fast_downward
@@ -90,6 +97,8 @@ def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, in
             [
                 sys.executable,
                 str(driver),
+                "--overall-time-limit",
+                f"{int(limit)}s",
                 "--plan-file",
                 str(Path(scratch) / "plan"),
                 str(domain.resolve()),
@@ -104,43 +113,101 @@ def _fd(domain: Path, problem: Path, search: str) -> tuple[float, int | None, in
         elapsed = time.perf_counter() - start
     expanded = re.findall(r"Expanded (\d+) state", out.stdout)
     length = re.findall(r"Plan length: (\d+) step", out.stdout)
-    return elapsed, int(expanded[-1]) if expanded else None, int(length[-1]) if length else None
+    if not length:
+        return elapsed, None, None
+    return elapsed, int(expanded[-1]) if expanded else None, int(length[-1])
 
 
-def gripper(include_original: bool) -> None:
+def _lowered_fd(text: str, name: str, counting: bool, limit: float):
+    """Fast Downward astar(lmcut()) on our lowering of an ABPL program (symmetry on)."""
     import tempfile
 
-    from abpl.api import check_file
+    from abpl.api import check_text
     from abpl.lower import LowerOptions, lower_model
     from abpl.lower.pddl import save_pddl, write_pddl
 
-    print("\nIPC gripper prob06 (14 balls), Fast Downward astar(lmcut()), measured in this run:")
-    rows = []
-    if include_original:
-        ipc = SHARED / "ipc" / "gripper"
-        rows.append(
-            ("original PDDL", *_fd(ipc / "domain.pddl", ipc / "prob06.pddl", "astar(lmcut())"))
+    checked = check_text(text, name)
+    lowered = lower_model(checked.model, checked.sink, LowerOptions(counting=counting))
+    pddl, _ = write_pddl(lowered, optimal=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        save_pddl(pddl, Path(tmp))
+        return _fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl", "astar(lmcut())", limit)
+
+
+def _counted_solve(text: str, name: str, limit: float):
+    """The whole pipeline with counting (the default): plan, lift, replay."""
+    from abpl.pipeline import solve_text
+
+    start = time.perf_counter()
+    sol = solve_text(text, name, optimal=True, timeout=limit)
+    wall = time.perf_counter() - start
+    return sol, wall
+
+
+def gripper(problems: list[int], limit: float = 60) -> None:
+    """IPC gripper prob01 ... prob20 as ABPL: the IPC PDDL, our lowering with symmetry
+    breaking only, and with counting, all with Fast Downward astar(lmcut()), `limit` s each.
+    A column stops after its first time-out (the next problems are larger)."""
+    from functools import partial
+
+    from ipc_gripper import gripper_abpl, read_problem
+
+    ipc = SHARED / "ipc" / "gripper"
+    if not (ipc / "domain.pddl").exists():
+        print("\nIPC gripper: skipped (../shared/ipc/gripper is absent)")
+        return
+    print(
+        f"\nIPC gripper, Fast Downward astar(lmcut()), {limit:.0f} s per run, measured in this run"
+        " (expanded states / seconds; '-' after a time-out in that column):"
+    )
+    head = (
+        f"{'problem':8} {'balls':>5} {'IPC opt':>7} | {'FD on IPC PDDL':>20} | "
+        f"{'symmetry lowering':>20} | {'counting lowering':>20} {'length':>6} {'replays':>7}"
+    )
+    print(head)
+    print("-" * len(head))
+    dead = {"ipc": False, "sym": False}
+    all_ok, ratios = True, {}
+
+    def cell(key: str, run) -> tuple[str, int | None]:
+        if dead[key]:
+            return f"{'-':>20}", None
+        t, exp, length = run()
+        if length is None:
+            dead[key] = True
+            return f"{'> ' + str(int(limit)) + ' s':>20}", None
+        return f"{exp:>11,} {t:>7.2f} s", exp
+
+    for k in problems:
+        path = ipc / f"prob{k:02d}.pddl"
+        problem = read_problem(path.read_text(encoding="utf-8"))
+        n = len(problem.balls)
+        text = gripper_abpl(problem)
+        name = f"gripper-prob{k:02d}.abpl"
+        ipc_cell, _ = cell("ipc", partial(_fd, ipc / "domain.pddl", path, "astar(lmcut())", limit))
+        sym_cell, sym_exp = cell("sym", partial(_lowered_fd, text, name, False, limit))
+        sol, wall = _counted_solve(text, name, limit)
+        ok = sol.status == "solved-optimally" and len(sol.steps) == 3 * n - 1 and sol.replayed
+        all_ok &= ok and wall <= limit
+        if sym_exp and sol.expanded_states:
+            ratios[k] = sym_exp / sol.expanded_states
+        counted = (
+            f"{sol.expanded_states or 0:>11,} {wall:>7.2f} s"
+            if sol.status == "solved-optimally"
+            else f"{sol.status:>20}"
         )
-    checked = check_file(ROOT / "examples" / "abpl" / "gripper.abpl")
-    for label, symmetry in (("ABPL, no symmetry", False), ("ABPL, symmetry", True)):
-        lowered = lower_model(checked.model, checked.sink, LowerOptions(symmetry=symmetry))
-        text, _ = write_pddl(lowered, optimal=True)
-        with tempfile.TemporaryDirectory() as tmp:
-            save_pddl(text, Path(tmp))
-            rows.append(
-                (
-                    label,
-                    *_fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl", "astar(lmcut())"),
-                )
-            )
-    print(f"{'':20} {'time s':>8} {'expanded':>10} {'length':>7}")
-    for label, t, exp, length in rows:
-        print(f"{label:20} {t:>8.2f} {exp or 0:>10} {length or 0:>7}")
-    if include_original:
-        base, ours = rows[0], rows[-1]
         print(
-            f"ratio original / ABPL with symmetry: expanded {base[2] / ours[2]:.0f}x "
-            f"(target >= 100x), time {base[1] / ours[1]:.1f}x (target >= 10x)"
+            f"prob{k:02d}   {n:>5} {3 * n - 1:>7} | {ipc_cell} | {sym_cell} | {counted} "
+            f"{len(sol.steps):>6} {'yes' if sol.replayed else 'NO':>7}"
+        )
+    print(
+        "counting: every problem solved optimally at the IPC optimal length 3n-1, replayed, "
+        f"within {limit:.0f} s: {'met' if all_ok else 'MISSED'}"
+    )
+    if 7 in ratios:
+        print(
+            f"prob07: symmetry lowering / counting lowering expanded states = {ratios[7]:.0f}x "
+            f"(target >= 100x: {'met' if ratios[7] >= 100 else 'MISSED'})"
         )
 
 
@@ -149,12 +216,17 @@ def main() -> None:
     parser.add_argument(
         "--quick",
         action="store_true",
-        help="smaller sizes and no original gripper run (about 30 s)",
+        help="smaller sizes, gripper prob01-prob08 only",
     )
+    parser.add_argument("--only", choices=("cold", "lack", "gripper"), help="one section")
     args = parser.parse_args()
-    cold_solve(3 if args.quick else 5)
-    lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])
-    gripper(include_original=not args.quick)
+    if args.only in (None, "cold"):
+        cold_solve(3 if args.quick else 5)
+    if args.only in (None, "lack"):
+        lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])
+    if args.only not in (None, "gripper"):
+        return
+    gripper(list(range(1, 9)) if args.quick else list(range(1, 21)))
 
 
 if __name__ == "__main__":
