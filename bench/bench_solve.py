@@ -17,7 +17,9 @@
 from __future__ import annotations
 
 import argparse
+import os
 import re
+import signal
 import statistics
 import subprocess
 import sys
@@ -93,7 +95,9 @@ def _fd(
     driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
     with tempfile.TemporaryDirectory(prefix="abpl-bench-") as scratch:
         start = time.perf_counter()
-        out = subprocess.run(
+        # the driver's own limit counts CPU time; on a loaded machine wall time is what we
+        # promise, so the whole process group (driver and search) is ended at `limit`
+        proc = subprocess.Popen(
             [
                 sys.executable,
                 str(driver),
@@ -106,13 +110,21 @@ def _fd(
                 "--search",
                 search,
             ],
-            capture_output=True,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
             text=True,
             cwd=scratch,
+            start_new_session=True,
         )
+        try:
+            stdout, _ = proc.communicate(timeout=limit)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.communicate()
+            return time.perf_counter() - start, None, None
         elapsed = time.perf_counter() - start
-    expanded = re.findall(r"Expanded (\d+) state", out.stdout)
-    length = re.findall(r"Plan length: (\d+) step", out.stdout)
+    expanded = re.findall(r"Expanded (\d+) state", stdout)
+    length = re.findall(r"Plan length: (\d+) step", stdout)
     if not length:
         return elapsed, None, None
     return elapsed, int(expanded[-1]) if expanded else None, int(length[-1])
