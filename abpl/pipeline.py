@@ -9,6 +9,7 @@ from abpl.api import CheckResult, check_file, check_text
 from abpl.diagnostics import DiagnosticSink
 from abpl.lift.recipe import RecipeStep
 from abpl.lower import Lowered, LowerOptions, lower_model
+from abpl.solve.limits import Deadline
 
 
 @dataclass
@@ -22,6 +23,7 @@ class Solution:
     replayed: bool = False  # the ABPL interpreter confirmed the recipe
     lowered: Lowered | None = None
     sink: DiagnosticSink | None = None
+    via: str = ""  # how the planner ran: "direct" (Fast Downward) or "unified-planning"
 
     def as_json(self) -> dict:
         return {
@@ -34,6 +36,7 @@ class Solution:
             "optimal": self.status == "solved-optimally",
             "replayed": self.replayed,
             "detail": self.detail,
+            "via": self.via,
         }
 
 
@@ -54,18 +57,40 @@ def solve_checked(
     optimal: bool = False,
     timeout: float | None = None,
     options: LowerOptions = LowerOptions(),
+    memory: int | None = None,
+    deadline: Deadline | None = None,
 ) -> Solution:
+    """Lower, plan, lift and replay. `timeout` (or an enclosing `deadline`) bounds all of
+    it: lowering is interrupted in the main thread, the planner gets what is left.
+    `memory` bounds the planner's address space (bytes)."""
+    from abpl.solve.limits import TimeLimit, armed
+
+    if deadline is None:
+        deadline = Deadline(timeout)
+    phase = ["lowering"]
+    try:
+        with armed(deadline):
+            return _solve(checked, planner, optimal, options, memory, deadline, phase)
+    except TimeLimit:
+        why = f"the time limit ({deadline.seconds:g} s) ran out while {phase[0]}"
+        return Solution("no-answer", planner=planner or "", detail=why, sink=checked.sink)
+
+
+def _solve(checked, planner, optimal, options, memory, deadline, phase: list[str]) -> Solution:
     from dataclasses import replace
 
     from abpl.interp import Interpreter
     from abpl.lift.lifting import lift_plan
-    from abpl.solve.engine import PlannerUnavailable, solve
+    from abpl.solve.engine import PlannerUnavailable, UnknownPlanner, solve
 
     lowered = compile_checked(checked, options)
     if lowered is None or checked.sink.has_errors:
         return Solution("errors", sink=checked.sink)
+    phase[0] = "planning"
     try:
-        result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
+        result = solve(lowered, planner=planner, optimal=optimal, memory=memory, deadline=deadline)
+    except UnknownPlanner:
+        raise
     except PlannerUnavailable as err:
         if options.positive or not err.features & {
             "negative_conditions",
@@ -74,8 +99,10 @@ def solve_checked(
         }:
             raise
         # a positive-STRIPS planner (pyperplan): compile negations and costs away and retry
+        phase[0] = "lowering"
         lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
-        result = solve(lowered, planner=planner, optimal=optimal, timeout=timeout)
+        phase[0] = "planning"
+        result = solve(lowered, planner=planner, optimal=optimal, memory=memory, deadline=deadline)
     sol = Solution(
         result.status,
         [],
@@ -86,8 +113,10 @@ def solve_checked(
         False,
         lowered,
         checked.sink,
+        result.via,
     )
     if result.solved:
+        phase[0] = "replaying the plan"
         sol.steps = lift_plan(lowered, result.plan)
         replay = Interpreter(checked.model).replay(sol.steps)
         if not replay.ok:

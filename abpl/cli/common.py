@@ -41,6 +41,36 @@ def read_input(name: str) -> tuple[str, str, Path] | None:
     return None
 
 
+def output_file_problem(name: str) -> str | None:
+    """Why FILE cannot be written as an output file (checked before the work), or None."""
+    path = Path(name)
+    if path.is_dir():
+        return "is a directory"
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        return f"{parent} is not a folder" if parent.exists() else f"no folder {parent}"
+    if path.exists() and not path.is_file():
+        return "is not a regular file"
+    if not os.access(parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        return "not writable"
+    return None
+
+
+def output_dir_problem(name: str) -> str | None:
+    """Why DIR cannot be an output folder (made if missing), or None."""
+    path = Path(name)
+    if path.exists():
+        if not path.is_dir():
+            return "exists and is not a folder"
+        return None if os.access(path, os.W_OK) else "not writable"
+    for parent in path.parents:  # the nearest existing ancestor must take a new folder
+        if parent.exists():
+            if not parent.is_dir():
+                return f"{parent} is not a folder"
+            return None if os.access(parent, os.W_OK) else f"cannot create it in {parent}"
+    return None
+
+
 def print_diagnostics(sink, fmt: str = "text") -> None:
     from abpl.diagnostics.render import render_all_text, render_json, summary_line
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -29,12 +30,44 @@ def register(sub) -> None:
     solve = sub.add_parser("solve", help="compile, plan, and print the recipe")
     solve.add_argument("file", metavar="FILE")
     solve.add_argument("--optimal", action="store_true", help="optimal plan (astar(lmcut()))")
-    solve.add_argument("--planner", metavar="NAME", help="any installed unified-planning engine")
-    solve.add_argument("--timeout", type=float, metavar="S", help="planner time limit (seconds)")
+    solve.add_argument(
+        "--planner",
+        metavar="NAME",
+        help="a unified-planning engine instead of Fast Downward run directly "
+        "(an unknown name lists the installed ones)",
+    )
+    solve.add_argument(
+        "--timeout",
+        type=_argument("timeout"),
+        metavar="S",
+        help="time limit for the whole command, in seconds",
+    )
+    solve.add_argument(
+        "--memory",
+        type=_argument("memory"),
+        metavar="SIZE",
+        help="memory limit of the planner process, e.g. 2G or 512M (default: half the RAM)",
+    )
     solve.add_argument("--json", action="store_true", help="print one JSON object")
     solve.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
     solve.add_argument("-o", "--out", metavar="FILE", help="also write the recipe to FILE")
     solve.set_defaults(handler=cmd_solve)
+
+
+def _argument(what: str):
+    """An argparse `type` for `--timeout`/`--memory`: `abpl.solve.limits.parse_WHAT`,
+    imported only when the option is given (`abpl check` imports nothing of abpl.solve)."""
+
+    def convert(text: str):
+        from abpl.solve import limits
+
+        try:
+            return getattr(limits, f"parse_{what}")(text)
+        except ValueError as err:
+            raise argparse.ArgumentTypeError(str(err)) from None
+
+    convert.__name__ = what  # argparse names the type in its messages
+    return convert
 
 
 def _check(args):
@@ -49,11 +82,21 @@ def _check(args):
 
 
 def cmd_compile(args) -> int:
-    from abpl.cli.common import EXIT_ERRORS, EXIT_OK, print_diagnostics
+    from abpl.cli.common import (
+        EXIT_ERRORS,
+        EXIT_OK,
+        EXIT_USAGE,
+        output_dir_problem,
+        print_diagnostics,
+    )
     from abpl.lower import LowerOptions
     from abpl.lower.pddl import save_pddl, write_pddl
     from abpl.pipeline import compile_checked
 
+    problem = output_dir_problem(args.out)
+    if problem:
+        print(f"error: -o {args.out}: {problem}", file=sys.stderr)
+        return EXIT_USAGE
     checked = _check(args)
     if checked is None:
         return EXIT_ERRORS
@@ -64,38 +107,73 @@ def cmd_compile(args) -> int:
     if lowered is None or checked.sink.has_errors:
         return EXIT_ERRORS
     text, _ = write_pddl(lowered, optimal=args.optimal)
-    for path in save_pddl(text, Path(args.out)):
+    try:
+        paths = save_pddl(text, Path(args.out))
+    except OSError as err:
+        print(f"error: -o {args.out}: cannot write: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
+    for path in paths:
         print(path)
     return EXIT_OK
 
 
 def cmd_solve(args) -> int:
+    """Check, lower, plan, lift and replay, all under `--timeout`; SIGTERM and Ctrl-C
+    unwind through the planner runner, which kills its children and removes its scratch."""
+    from abpl.cli.common import EXIT_USAGE, output_file_problem
+    from abpl.solve.limits import Deadline, Terminated, TimeLimit, armed, sigterm_raises
+
+    if args.out:
+        problem = output_file_problem(args.out)
+        if problem:
+            print(f"error: -o {args.out}: {problem}", file=sys.stderr)
+            return EXIT_USAGE
+    deadline = Deadline(args.timeout)
+    try:
+        with sigterm_raises(), armed(deadline):
+            return _solve(args, deadline)
+    except TimeLimit:
+        return _no_answer(args, f"the time limit ({deadline.seconds:g} s) ran out while checking")
+    except Terminated:
+        print("terminated", file=sys.stderr)
+        return 128 + 15
+
+
+def _solve(args, deadline) -> int:
     from abpl.cli.common import (
         EXIT_ERRORS,
         EXIT_NO_ANSWER,
         EXIT_OK,
         EXIT_UNSOLVABLE,
+        EXIT_USAGE,
         print_diagnostics,
     )
     from abpl.lift.recipe import recipe_text
     from abpl.lower import LowerOptions
     from abpl.pipeline import solve_checked
-    from abpl.solve.engine import PlannerUnavailable
+    from abpl.solve.engine import PlannerUnavailable, UnknownPlanner
+    from abpl.solve.limits import default_memory
 
     checked = _check(args)
     if checked is None:
-        return EXIT_ERRORS
-    if args.timeout is not None and args.timeout <= 0:
-        print("error: --timeout must be positive", file=sys.stderr)
         return EXIT_ERRORS
     try:
         sol = solve_checked(
             checked,
             planner=args.planner,
             optimal=args.optimal,
-            timeout=args.timeout,
             options=LowerOptions(symmetry=not args.no_symmetry),
+            memory=args.memory or default_memory(),
+            deadline=deadline,
         )
+    except UnknownPlanner as err:
+        print(f"error: {err}", file=sys.stderr)
+        print("  = note: installed planners: " + ", ".join(err.available), file=sys.stderr)
+        print(
+            "  = help: leave out --planner to run Fast Downward directly (the default)",
+            file=sys.stderr,
+        )
+        return EXIT_USAGE
     except PlannerUnavailable as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_NO_ANSWER
@@ -133,7 +211,32 @@ def cmd_solve(args) -> int:
     else:
         print(f"no answer: {sol.detail}", file=sys.stderr)
     if args.out and sol.steps:
-        Path(args.out).write_text(recipe_text(sol.steps), encoding="utf-8")
+        try:
+            Path(args.out).write_text(recipe_text(sol.steps), encoding="utf-8")
+        except OSError as err:
+            print(f"error: -o {args.out}: cannot write: {err.strerror or err}", file=sys.stderr)
+            return EXIT_USAGE
     return {"solved": EXIT_OK, "solved-optimally": EXIT_OK, "unsolvable": EXIT_UNSOLVABLE}.get(
         sol.status, EXIT_NO_ANSWER
     )
+
+
+def _no_answer(args, why: str) -> int:
+    from abpl.cli.common import EXIT_NO_ANSWER
+
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "status": "no-answer",
+                    "steps": [],
+                    "planner": args.planner or "",
+                    "time_s": 0.0,
+                    "expanded_states": None,
+                    "detail": why,
+                }
+            )
+        )
+    else:
+        print(f"no answer: {why}", file=sys.stderr)
+    return EXIT_NO_ANSWER
