@@ -12,11 +12,13 @@ import re
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from ikeabot.kit.errors import KitError
 from ikeabot.kit.geometry import load_geometry, resolve_inside
 from ikeabot.kit.model import Fastener, Hole, Kit, PartType
+from ikeabot.problems import ProblemSink, at
 
 TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters")
 PART_FIELDS = ("file", "center", "holes")
@@ -46,6 +48,9 @@ RESERVED_NAMES = frozenset(
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 DIAMETER_TOLERANCE = 1e-4  # meters: two diameters closer than this are the same size
 BOUNDS_SLACK = 0.005  # meters: holes and centres may sit this far outside the part's bounds
+# A hole farther outside than the slack is a warning (real models place holes on the visual
+# mesh, off the collision primitives), unless it is this fraction of the part's diagonal away.
+HOLE_ABSURD_FRACTION = 0.5
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
@@ -65,8 +70,11 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
-def load_kit(path: str | Path) -> Kit:
-    """Load and check the kit file at `path`; raise `KitError` on the first problem."""
+def load_kit(path: str | Path, problems: ProblemSink | None = None) -> Kit:
+    """Load and check the kit file at `path`; raise `KitError` on the first problem.
+
+    Warnings (a hole off the part's geometry) go to `problems` when given.
+    """
     path = Path(path)
     file = str(path)
     try:
@@ -83,7 +91,7 @@ def load_kit(path: str | Path) -> Kit:
         raise KitError(file, where, f"invalid YAML: {err.problem or err.context}") from None
     except yaml.YAMLError as err:
         raise KitError(file, "<yaml>", f"invalid YAML: {err}") from None
-    return _KitReader(path, file).read(data)
+    return _KitReader(path, file, problems or ProblemSink()).read(data)
 
 
 def _suggest(word: str, choices: list[str]) -> str:
@@ -108,7 +116,8 @@ def _kind(value: object) -> str:
 class _KitReader:
     """Checks one kit file's data; `file` names it in every error."""
 
-    def __init__(self, path: Path, file: str) -> None:
+    def __init__(self, path: Path, file: str, problems: ProblemSink) -> None:
+        self.problems = problems
         self.path = path
         self.folder = path.parent
         self.file = file
@@ -319,9 +328,14 @@ class _KitReader:
     # ---- whole-kit checks ----
 
     def check_inside(self, part: PartType) -> None:
-        """Catch mistyped numbers: a centre or a hole far outside the part cannot be right."""
+        """Catch mistyped numbers: a centre or a hole far outside the part cannot be right.
+
+        A hole off the geometry by more than the slack is a warning with its distance, and an
+        error only when the distance is absurd for the part's size.
+        """
         bounds = part.bounds()
         low, high = bounds[0] - BOUNDS_SLACK, bounds[1] + BOUNDS_SLACK
+        absurd = HOLE_ABSURD_FRACTION * float(np.linalg.norm(bounds[1] - bounds[0]))
 
         def inside(point: tuple[float, float, float]) -> bool:
             return all(low[i] <= point[i] <= high[i] for i in range(3))
@@ -332,12 +346,30 @@ class _KitReader:
             raise self.fail(f"{part.name}.center", f"lies outside the part's geometry {box}")
         for hole in part.holes:
             field = f"{part.name}.holes[{hole.index}]"
-            if not inside(hole.position):
-                raise self.fail(f"{field}.position", f"lies outside the part's geometry {box}")
-            if hole.pass_through is not None and not inside(hole.exit_position):
-                raise self.fail(
-                    f"{field}.pass_through", f"the exit lies outside the part's geometry {box}"
+            self.check_hole_point(hole.position, f"{field}.position", "", bounds, absurd, box)
+            if hole.pass_through is not None:
+                self.check_hole_point(
+                    hole.exit_position, f"{field}.pass_through", "the exit ", bounds, absurd, box
                 )
+
+    def check_hole_point(
+        self,
+        point: tuple[float, float, float],
+        field: str,
+        what: str,
+        bounds: np.ndarray,
+        absurd: float,
+        box: str,
+    ) -> None:
+        distance = float(
+            np.linalg.norm(np.maximum(bounds[0] - point, 0) + np.maximum(point - bounds[1], 0))
+        )
+        if distance <= BOUNDS_SLACK:
+            return
+        message = f"{what}lies {distance * 1000:.1f} mm outside the part's geometry {box}"
+        if distance > absurd:
+            raise self.fail(field, f"{message}, too far for a part this size")
+        self.problems.warn(f"{message}; kept", at(self.file, field))
 
     def check_capacity(self, kit: Kit) -> None:
         """Every fastener fills two holes; refuse kits whose holes outnumber what can fill them."""

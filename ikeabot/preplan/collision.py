@@ -36,10 +36,23 @@ def _coal_geometry(shape: Shape) -> coal.CollisionGeometry:
 
 
 @dataclass(frozen=True, eq=False)
+class Overlap:
+    """The deepest overlap of two placed parts: how deep, where, and along which normal."""
+
+    depth: float
+    point: np.ndarray
+    normal: np.ndarray
+
+
+NO_OVERLAP = Overlap(0.0, np.zeros(3), np.zeros(3))
+
+
+@dataclass(frozen=True, eq=False)
 class _PartGeometry:
     geometries: tuple[coal.CollisionGeometry, ...]
     poses: tuple[np.ndarray, ...]  # each shape's pose in the part frame
     corners: np.ndarray  # 8 corners of the part-frame bounding box
+    thickness: float  # the smallest extent of the part-frame bounding box
 
 
 def _transform3s(matrix: np.ndarray) -> coal.Transform3s:
@@ -74,6 +87,7 @@ class Collider:
             tuple(_coal_geometry(shape) for shape in part.shapes),
             tuple(np.asarray(shape.transform) for shape in part.shapes),
             corners,
+            float(np.min(high - low)),
         )
 
     def bounds(self, part: str, pose: np.ndarray) -> np.ndarray:
@@ -81,12 +95,16 @@ class Collider:
         corners = self._parts[part].corners @ pose[:3, :3].T + pose[:3, 3]
         return np.array([corners.min(axis=0), corners.max(axis=0)])
 
+    def thickness(self, part: str) -> float:
+        """The part's smallest extent (of its bounding box in its own frame)."""
+        return self._parts[part].thickness
+
     def penetration(
         self, part_a: str, pose_a: np.ndarray, part_b: str, pose_b: np.ndarray
-    ) -> float:
-        """How deep two placed parts overlap (0 when apart or merely touching)."""
+    ) -> Overlap:
+        """How deep two placed parts overlap (depth 0 when apart or merely touching)."""
         a, b = self._parts[part_a], self._parts[part_b]
-        deepest = 0.0
+        deepest = NO_OVERLAP
         for geom_a, local_a in zip(a.geometries, a.poses, strict=True):
             tf_a = _transform3s(pose_a @ local_a)
             for geom_b, local_b in zip(b.geometries, b.poses, strict=True):
@@ -100,8 +118,14 @@ class Collider:
                     result,
                 ):
                     contacts = result.getContacts()
-                    depth = -contacts[0].penetration_depth if contacts else 0.0
-                    deepest = max(deepest, depth, 1e-9)
+                    if contacts:
+                        contact = contacts[0]
+                        depth = max(-contact.penetration_depth, 1e-9)
+                        point, normal = np.array(contact.pos), np.array(contact.normal)
+                    else:
+                        depth, point, normal = 1e-9, np.zeros(3), np.zeros(3)
+                    if depth > deepest.depth:
+                        deepest = Overlap(depth, point, normal)
         return deepest
 
     def clearance(self, part: str, pose: np.ndarray, center: np.ndarray, radius: float) -> float:

@@ -12,21 +12,31 @@ from ikeabot.kit.model import Kit
 
 @dataclass(frozen=True)
 class PreplanParams:
-    """Tunable parameters of hole matching, validation and scoring (lengths in meters).
+    """Every tolerance, weight and limit of the preplanner (lengths in meters, times in seconds).
 
-    As the paper notes, hand-made geometry files are not sensitive to these values.
+    The one place they are set; docs/preplanner.md ("Tolerances") explains each. Hand-made
+    geometry is not sensitive to them; they are sized for real CAD models, whose collision
+    primitives overlap or miss the holes by a few millimetres.
     """
 
-    pair_distance: float = 0.003  # two hole centres closer than this can be paired
+    pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
     pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
-    max_penetration: float = 0.002  # overlap up to this is a penalty, beyond it a rejection
+    max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts
+    penetration_fraction: float = 0.1  # ... or this fraction of the thinner part's thickness
+    join_penetration_fraction: float = 0.45  # near a join of the two parts: this fraction
+    join_penetration_cap: float = 0.008  # ... of the thinner part's thickness, at most this
+    join_reach: float = 0.05  # an overlap is near a join within this of its hole, or along its axis
     near_distance: float = 0.01  # a free hole this close to another part is a penalty
     probe_gap: float = 5e-4  # the probe for a covered hole floats this far off the surface
     icp_iterations: int = 5
+    congruence_distance: float = 0.003  # parts whose geometry and holes agree this well are one
+    contact_gap: float = 0.02  # faces this close and facing each other are in contact
     max_matings: int = 50_000  # budget of candidate matings the search may evaluate
+    beam_width: int = 4  # states kept per step by the beam search run before the exact search
+    timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
-    weight_penetration: float = 1.0  # per colliding pair of parts, times (depth / max_penetration)
+    weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)
 
 

@@ -48,6 +48,7 @@ from ikeabot.preplan.model import (
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
+from ikeabot.preplan.tolerance import JoinPoint, allowance
 
 EPSILON = 1e-9
 END_NAMES = ("entry", "exit")
@@ -251,9 +252,10 @@ class _Search:
         # Fitting moves a part by at most about the pairing tolerance, so a pose that is
         # already deep in another part is hopeless: reject it before fitting.
         slack = 2 * p.pair_distance
-        if self.collision_penalty(state, name, pose, p.max_penetration + slack) is None:
-            return None
         ends, local = state.open_ends, self.local[type_index]
+        anchor = (JoinPoint(int(ends.owners[a]), ends.positions[a], ends.directions[a]),)
+        if self.collision_penalty(state, name, pose, anchor, slack) is None:
+            return None
         pairing = pair_holes(ends, local, pose, a, p)
         if pairing is None:
             return None
@@ -261,7 +263,11 @@ class _Search:
         if assign_fasteners([j.mask for j in state.joins + joins], self.counts) is None:
             return None
         pose = pairing.pose
-        collision = self.collision_penalty(state, name, pose, p.max_penetration)
+        join_points = tuple(
+            JoinPoint(int(ends.owners[i]), ends.positions[i], ends.directions[i])
+            for i, _ in pairing.pairs
+        )
+        collision = self.collision_penalty(state, name, pose, join_points, 0.0)
         if collision is None:
             return None
         bounds = self.collider.bounds(name, pose)
@@ -306,9 +312,18 @@ class _Search:
         )
 
     def collision_penalty(
-        self, state: _State, name: str, pose: np.ndarray, limit: float
+        self,
+        state: _State,
+        name: str,
+        pose: np.ndarray,
+        joins: tuple[JoinPoint, ...],
+        slack: float,
     ) -> float | None:
-        """Penalty for overlapping the placed parts, or None when an overlap exceeds `limit`."""
+        """Penalty for overlapping the placed parts, or None when an overlap is too deep.
+
+        Each overlap is judged against its own allowance (`tolerance.allowance`): relative to
+        the thinner part, larger near a join between the two; `slack` widens it (before fitting).
+        """
         p = self.params
         bounds = self.collider.bounds(name, pose)
         near = np.all(bounds[0] <= state.bounds[:, 1], axis=1) & np.all(
@@ -317,11 +332,16 @@ class _Search:
         penalty = 0.0
         for k in np.flatnonzero(near):
             other = state.instances[k]
-            depth = self.collider.penetration(name, pose, self.type_name(other), state.poses[k])
-            if depth > limit:
+            other_name = self.type_name(other)
+            overlap = self.collider.penetration(name, pose, other_name, state.poses[k])
+            if overlap.depth <= p.flush_margin:
+                continue
+            thinner = min(self.collider.thickness(name), self.collider.thickness(other_name))
+            mine = tuple(j for j in joins if j.owner == other)
+            limit = allowance(p, thinner, overlap, mine)
+            if overlap.depth > limit + slack:
                 return None
-            if depth > p.flush_margin:
-                penalty += p.weight_penetration * depth / p.max_penetration
+            penalty += p.weight_penetration * overlap.depth / limit
         return penalty
 
     def type_name(self, instance: int) -> str:

@@ -70,12 +70,17 @@ def test_legs_pointing_the_wrong_way_collide(tmp_path: Path) -> None:
 
 
 def test_minor_penetration_is_a_penalty(tmp_path: Path) -> None:
-    """Holes 1 mm inside the leg's end: the legs overlap the top by 1 mm, a small penalty."""
+    """Holes 1 mm inside the leg's end: the legs overlap the top by 1 mm, a small penalty.
+
+    The overlap is at the join, so it is judged against the join allowance: 45 % of the
+    thinner part (5 cm), capped at 8 mm.
+    """
     kit = lack_with(tmp_path, "position: [0.0, 0.025, 0.025]", "position: [0.001, 0.025, 0.025]")
     assembly = preplan(load_kit(kit)).assembly
     assert assembly is not None
     params = PreplanParams()
-    per_leg = params.weight_penetration * 0.001 / params.max_penetration
+    allowance = min(params.join_penetration_fraction * 0.05, params.join_penetration_cap)
+    per_leg = params.weight_penetration * 0.001 / allowance
     assert assembly.penalty == pytest.approx(4 * per_leg, rel=0.05)
     assert assembly.score == pytest.approx(4 - 4 * per_leg, rel=0.05)
 
@@ -226,8 +231,8 @@ def test_second_pair_resolves_the_spin_and_icp_pairs_fuzzy_holes(tmp_path: Path)
 
 
 def test_holes_beyond_the_threshold_stay_free(tmp_path: Path) -> None:
-    """5 mm off is beyond the pairing threshold: the shelf's second hole stays free, and since
-    the panel covers it, the mating is rejected."""
-    pairing = first_pairing(shelf_kit(tmp_path, offset=0.005))
+    """8 mm off is beyond the pairing threshold (5 mm): the shelf's second hole stays free, and
+    since the panel covers it, the mating is rejected."""
+    pairing = first_pairing(shelf_kit(tmp_path, offset=0.008))
     assert pairing is not None and pairing.pairs == ((0, 0),)
     assert preplan(load_kit(tmp_path / "kit.yaml")).assembly is None
