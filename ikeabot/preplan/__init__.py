@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ikeabot.preplan.congruence import MergedType, PartClass
 from ikeabot.preplan.model import (
     Assembly,
     HoleRef,
@@ -12,12 +13,14 @@ from ikeabot.preplan.model import (
     PreplanResult,
     SearchStats,
 )
-from ikeabot.preplan.search import preplan
+from ikeabot.preplan.planner import preplan
 
 __all__ = [
     "Assembly",
     "HoleRef",
     "Join",
+    "MergedType",
+    "PartClass",
     "Mating",
     "PlacedPart",
     "PreplanParams",

@@ -195,19 +195,26 @@ def second_pair_spins(
 
 
 def candidate_spins(
-    anchor: Ends, a: int, local: Ends, b: int, base: np.ndarray, params: PreplanParams
+    anchor: Ends,
+    a: int,
+    local: Ends,
+    b: int,
+    base: np.ndarray,
+    params: PreplanParams,
+    flush: list[float] | None = None,
 ) -> tuple[list[float], list[float]]:
     """(spins to try, spins to try if none of those validates) for joining end `b` to end `a`.
 
     As in the paper: the spins that line up a second pair of holes, least error first;
-    without such a pair, the four spins that line the part up with the frame's axes.
+    without such a pair, the four spins that line the part up with the frame's axes, then
+    the `flush` spins (those lining a face up with a neighbour's face) not among them.
     """
     axis = -anchor.directions[a]
     start = reference_spin(axis, base, local.directions[b])
     quarter = [start + k * math.pi / 2 for k in range(4)]
     eighth = [start + math.pi / 4 + k * math.pi / 2 for k in range(4)]
     aligned = _unique_angles(second_pair_spins(anchor, a, local, b, base, params))
-    first = aligned or _unique_angles(quarter)
+    first = aligned or _unique_angles(quarter + (flush or []))
     return first, [x for x in _unique_angles(quarter + eighth) if x not in first]
 
 

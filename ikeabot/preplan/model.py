@@ -8,6 +8,8 @@ from typing import Literal
 import numpy as np
 
 from ikeabot.kit.model import Kit
+from ikeabot.preplan.congruence import PartClass
+from ikeabot.problems import Problem
 
 
 @dataclass(frozen=True)
@@ -112,13 +114,28 @@ class SearchStats:
     matings_evaluated: int
     nodes: int
     solutions: int
-    budget_exhausted: bool
+    budget_exhausted: bool  # the search stopped early: its budget or its time ran out
+    beam_states: int = 0  # subassemblies the beam search grew (not counted in `nodes`)
 
 
 @dataclass(frozen=True, eq=False)
 class PreplanResult:
-    """The best assembly found, or why there is none."""
+    """The best assembly found, or why there is none.
+
+    - `classes`: congruent part types merged into one type (docs/preplanner.md, "Congruent
+      parts"). The assembly is over the merged kit (`assembly.kit`): a class is one part type
+      named after its first member, so the blueprint writes it as one ABPL group;
+      `PartClass.origin(k)` tells which kit part its part `k` stands for.
+    - `notes`: what the output should say besides the assembly: the merges, and
+      `ambiguous: ...` where the geometry leaves a part's turn or side open (`Problem`s of
+      severity "note"), and why the search stopped early.
+    - `complete`: False when the search stopped (`--timeout` or the mating budget) before it
+      could prove the assembly best: it is then the best found so far.
+    """
 
     assembly: Assembly | None
     stats: SearchStats
     failure: str | None = None
+    classes: tuple[PartClass, ...] = ()
+    notes: tuple[Problem, ...] = ()
+    complete: bool = True

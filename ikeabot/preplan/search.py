@@ -20,13 +20,16 @@ the best (first found among equals), which makes the result deterministic.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
+from ikeabot.preplan.contact import aligning_spins, contact_area, part_faces
 from ikeabot.preplan.matching import (
     EMPTY_ENDS,
     Ends,
@@ -44,13 +47,13 @@ from ikeabot.preplan.model import (
     Mating,
     PlacedPart,
     PreplanParams,
-    PreplanResult,
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance
 
 EPSILON = 1e-9
+BEAM_SLACK = 1e-6  # the exact search may find an assembly this much worse than the beam's
 END_NAMES = ("entry", "exit")
 
 
@@ -77,6 +80,8 @@ class _State:
     joins: tuple[_Join, ...]
     matings: tuple[tuple[int, tuple[int, ...], float], ...]
     penalty: float
+    key: tuple[object, ...] = ()  # the signatures of its matings: identifies the state
+    ties: tuple[tuple[np.ndarray, ...], ...] = ()  # per mating, its tied alternatives
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,14 +96,29 @@ class _Candidate:
     penalty: float
     orphans: int  # free holes of the new part in the plane of a hole it joined: a partial fit
     signature: tuple[object, ...]
+    contact: float = 0.0  # face area (m^2) lying flush against the placed parts
+    spread: float = 0.0  # volume (m^3) of the subassembly's bounding box with this part
+    ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
 
-    def order(self) -> tuple[float, int, int]:
-        """Search order: lower penalty first, then whole hole patterns, then more joins."""
-        return (round(self.penalty, 9), self.orphans, -len(self.joins))
+    def order(self) -> tuple[float, int, int, float, float]:
+        """Search order: lower penalty first, then whole hole patterns, then more joins,
+        then more face contact, then a more compact subassembly."""
+        return (
+            round(self.penalty, 9),
+            self.orphans,
+            -len(self.joins),
+            -round(self.contact, 6),
+            round(self.spread, 6),
+        )
+
+    def step(self) -> tuple[object, ...]:
+        """Matings of one step that differ only in turn or side share this."""
+        holes = tuple(sorted({(j.a_owner, j.a_hole) for j in self.joins}))
+        return (self.type_index, holes, self.order())
 
 
 class _Stop(Exception):
-    """The evaluation budget ran out."""
+    """The evaluation budget or the time ran out."""
 
 
 def assign_fasteners(masks: list[int], counts: list[int]) -> list[int] | None:
@@ -129,15 +149,40 @@ def assign_fasteners(masks: list[int], counts: list[int]) -> list[int] | None:
     return choice
 
 
+Progress = Callable[[int, int, bool], None]  # (matings evaluated, budget, found one yet)
+
+
+def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
+    """Note on each candidate the other matings of its step that tie with it in every way."""
+    steps: dict[tuple[object, ...], list[_Candidate]] = {}
+    for candidate in candidates:
+        steps.setdefault(candidate.step(), []).append(candidate)
+    if all(len(group) == 1 for group in steps.values()):
+        return candidates
+    out = []
+    for candidate in candidates:
+        group = steps[candidate.step()]
+        ties = tuple(other.pose for other in group if other is not candidate)
+        out.append(replace(candidate, ties=ties) if ties else candidate)
+    return out
+
+
 def _keys(ends: Ends) -> np.ndarray:
     """One integer per (owner, hole): the identity of a hole, whichever end."""
     return ends.owners * 100_000 + ends.holes
 
 
 class _Search:
-    def __init__(self, kit: Kit, params: PreplanParams) -> None:
+    def __init__(self, kit: Kit, params: PreplanParams, progress: Progress | None = None) -> None:
         self.kit = kit
         self.params = params
+        self.progress = progress
+        self.deadline = math.inf if params.timeout is None else time.monotonic() + params.timeout
+        self.stop_reason = ""
+        self.faces = [part_faces(part) for part in kit.parts]
+        self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
+        self.budget = params.max_matings
+        self.beam_states = 0
         self.instances = kit.instances()
         self.first_id: list[int] = []
         count = 0
@@ -160,6 +205,12 @@ class _Search:
     # ---- search ----
 
     def run(self) -> None:
+        """A beam search for a good assembly fast, then the exact depth-first search.
+
+        The depth-first search starts with the beam's assembly as its bound (loosened by a
+        hair, so that among equals its own first find wins, as without the beam): it proves
+        the best or finds it. When the budget or time runs out, the best so far stands.
+        """
         root = 0
         pose = np.eye(4)
         ends = self.local[0].owned(root)
@@ -167,23 +218,52 @@ class _Search:
         bounds = self.collider.bounds(self.kit.parts[0].name, pose)[None]
         state = _State((root,), (pose,), bounds, next_index, ends, EMPTY_ENDS, (), (), 0.0)
         try:
+            if self.params.beam_width > 0:
+                self.beam(state)
+                if self.best is not None:
+                    self.best_penalty += BEAM_SLACK
+                self.budget = self.evaluated + self.params.max_matings  # the beam's are free
             self.expand(state)
         except _Stop:
             self.exhausted = True
 
+    def beam(self, root: _State) -> None:
+        """Keep the `beam_width` cheapest subassemblies of each size; grow them all."""
+        level = [root]
+        while level:
+            children: list[tuple[tuple[object, ...], _State]] = []
+            for state in level:
+                self.beam_states += 1
+                self.note_closest(state)
+                if self.finished(state, count=False) or len(state.instances) == len(self.instances):
+                    continue
+                candidates = self.candidates(state)
+                self.cache[state.key] = candidates
+                for candidate in candidates:
+                    child = self.apply(state, candidate)
+                    children.append(((round(child.penalty, 9), *candidate.order()[1:]), child))
+            children.sort(key=lambda item: item[0])
+            level = [child for _, child in children[: self.params.beam_width]]
+
+    def finished(self, state: _State, count: bool = True) -> bool:
+        """True for a whole assembly (noted if best); a state with no free hole ends a branch."""
+        if len(state.open_ends) != 0:
+            return False
+        if len(state.instances) == len(self.instances):
+            self.solutions += count
+            if state.penalty < self.best_penalty - EPSILON:
+                self.best, self.best_penalty = state, state.penalty
+        return True
+
     def expand(self, state: _State) -> None:
         self.nodes += 1
         self.note_closest(state)
-        all_placed = len(state.instances) == len(self.instances)
-        if len(state.open_ends) == 0:
-            if all_placed:
-                self.solutions += 1
-                if state.penalty < self.best_penalty - EPSILON:
-                    self.best, self.best_penalty = state, state.penalty
+        if self.finished(state) or len(state.instances) == len(self.instances):
             return
-        if all_placed:
-            return
-        for candidate in self.candidates(state):
+        candidates = self.cache.pop(state.key, None)
+        if candidates is None:
+            candidates = self.candidates(state)
+        for candidate in candidates:
             if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
                 break  # candidates come sorted by penalty: none after this can do better
             self.expand(self.apply(state, candidate))
@@ -218,7 +298,22 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        return sorted(found.values(), key=_Candidate.order)
+        return _with_ties(
+            sorted(self.break_ties(state, list(found.values())), key=_Candidate.order)
+        )
+
+    def break_ties(self, state: _State, candidates: list[_Candidate]) -> list[_Candidate]:
+        """Measure face contact and compactness where the score alone ties candidates."""
+        keys = [c.order()[:3] for c in candidates]
+        out = []
+        for candidate, key in zip(candidates, keys, strict=True):
+            if keys.count(key) > 1:
+                contact, spread = self.contact(
+                    state, candidate.type_index, candidate.pose, candidate.bounds
+                )
+                candidate = replace(candidate, contact=contact, spread=spread)
+            out.append(candidate)
+        return out
 
     def join_candidates(
         self, state: _State, a: int, type_index: int, instance: int, b: int
@@ -226,7 +321,11 @@ class _Search:
         ends, local = state.open_ends, self.local[type_index]
         base = base_rotation(ends.directions[a], local.directions[b])
         axis = -ends.directions[a]
-        first, fallback = candidate_spins(ends, a, local, b, base, self.params)
+        anchor = state.instances.index(int(ends.owners[a]))
+        fixed = self.faces[self.type_of[state.instances[anchor]]].moved(state.poses[anchor])
+        moving = self.faces[type_index].normals @ base.T
+        flush = aligning_spins(axis, moving, fixed.normals)
+        first, fallback = candidate_spins(ends, a, local, b, base, self.params, flush)
         results: list[_Candidate] = []
         for spins in (first, fallback):
             for spin in spins:
@@ -245,8 +344,15 @@ class _Search:
     ) -> _Candidate | None:
         """Fit, validate and score one proposed pose of `instance`; None when it is rejected."""
         self.evaluated += 1
-        if self.evaluated > self.params.max_matings:
+        if self.evaluated > self.budget:
+            self.stop_reason = f"the search budget ({self.budget} matings) ran out"
             raise _Stop
+        if self.evaluated % 64 == 0:
+            if time.monotonic() > self.deadline:
+                self.stop_reason = f"the search timed out after {self.params.timeout:g} s"
+                raise _Stop
+            if self.progress is not None:
+                self.progress(self.evaluated, self.budget, self.best is not None)
         p = self.params
         name = self.kit.parts[type_index].name
         # Fitting moves a part by at most about the pairing tolerance, so a pose that is
@@ -310,6 +416,23 @@ class _Search:
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
         )
+
+    def contact(
+        self, state: _State, type_index: int, pose: np.ndarray, bounds: np.ndarray
+    ) -> tuple[float, float]:
+        """(face contact with the placed parts, bounding volume of the subassembly with it)."""
+        gap = self.params.contact_gap
+        near = np.all(bounds[0] - gap <= state.bounds[:, 1], axis=1) & np.all(
+            state.bounds[:, 0] <= bounds[1] + gap, axis=1
+        )
+        faces = self.faces[type_index].moved(pose)
+        area = 0.0
+        for k in np.flatnonzero(near):
+            other = self.faces[self.type_of[state.instances[k]]].moved(state.poses[k])
+            area += contact_area(faces, other, gap)
+        low = np.minimum(state.bounds[:, 0].min(axis=0), bounds[0])
+        high = np.maximum(state.bounds[:, 1].max(axis=0), bounds[1])
+        return area, float(np.prod(high - low))
 
     def collision_penalty(
         self,
@@ -432,12 +555,16 @@ class _Search:
             state.joins + candidate.joins,
             state.matings + ((candidate.instance, join_ids, candidate.penalty),),
             state.penalty + candidate.penalty,
+            state.key + (candidate.signature,),
+            state.ties + (candidate.ties,),
         )
 
     # ---- results ----
 
     def stats(self) -> SearchStats:
-        return SearchStats(self.evaluated, self.nodes, self.solutions, self.exhausted)
+        return SearchStats(
+            self.evaluated, self.nodes, self.solutions, self.exhausted, self.beam_states
+        )
 
     def assembly(self, state: _State) -> Assembly:
         names = [inst.name for inst in self.instances]
@@ -466,7 +593,9 @@ class _Search:
         return Assembly(self.kit, parts, joins, matings, round(len(joins) - penalty, 9), penalty)
 
     def failure(self) -> str:
-        if self.exhausted:
+        if self.exhausted and self.stop_reason.startswith("the search timed out"):
+            head = f"no plausible assembly found: {self.stop_reason}"
+        elif self.exhausted:
             head = f"no plausible assembly found within the search budget ({self.params.max_matings} matings)"
         else:
             head = "no plausible assembly exists"
@@ -501,29 +630,3 @@ def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:
     offsets = free.positions[:, None, :] - paired.positions[None, :, :]
     in_plane = np.abs(np.einsum("ijk,jk->ij", offsets, paired.directions)) < params.pair_distance
     return int(np.count_nonzero((same_way & in_plane).any(axis=1)))
-
-
-def _static_failure(kit: Kit) -> str | None:
-    """Reasons no search can succeed, found without searching."""
-    total = sum(part.count for part in kit.parts)
-    holes = sum(part.count * len(part.holes) for part in kit.parts)
-    if total > 1:
-        for part in kit.parts:
-            if not part.holes:
-                return f"no plausible assembly exists: part type '{part.name}' has no holes, so it cannot be attached"
-    if holes % 2:
-        return f"no plausible assembly exists: the kit has {holes} holes, an odd number cannot be filled in pairs"
-    return None
-
-
-def preplan(kit: Kit, params: PreplanParams | None = None) -> PreplanResult:
-    """Find the best plausible assembly of `kit`: part poses in one frame, and the joins."""
-    params = params or PreplanParams()
-    search = _Search(kit, params)
-    reason = _static_failure(kit)
-    if reason is not None:
-        return PreplanResult(None, search.stats(), reason)
-    search.run()
-    if search.best is None:
-        return PreplanResult(None, search.stats(), search.failure())
-    return PreplanResult(search.assembly(search.best), search.stats(), None)

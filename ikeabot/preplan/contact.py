@@ -1,0 +1,113 @@
+"""Face contact between placed parts: how much of their faces lie flush against each other.
+
+Every solid of a part stands in as its bounding box in its own frame (exact for boxes), so a
+part is a set of rectangular faces. Two faces are in contact when they face each other
+(antiparallel within 5 degrees) and lie within `contact_gap` of each other (either way: the
+primitives of real models overlap or miss by a few millimetres); their contact is the area of
+one that falls on the other, sampled on a grid, weighted down linearly with the gap. Contact
+breaks ties between matings (a part held by one hole is turned so its faces lie flush), and
+the face normals propose the spins that line a part's faces up with its neighbour's.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikeabot.kit.model import PartType
+
+FACING_COSINE = math.cos(math.radians(5.0))
+GRID = (np.arange(5) + 0.5) / 5 * 2 - 1  # sample coordinates across a face, in [-1, 1]
+
+
+@dataclass(frozen=True, eq=False)
+class Faces:
+    """Rectangular faces of a part as parallel arrays, in the part's frame."""
+
+    centers: np.ndarray  # (n, 3)
+    normals: np.ndarray  # (n, 3), outward
+    u: np.ndarray  # (n, 3) half-size vectors spanning the face
+    v: np.ndarray
+    areas: np.ndarray  # (n,)
+
+    def moved(self, pose: np.ndarray) -> Faces:
+        r = pose[:3, :3]
+        return Faces(
+            self.centers @ r.T + pose[:3, 3],
+            self.normals @ r.T,
+            self.u @ r.T,
+            self.v @ r.T,
+            self.areas,
+        )
+
+
+def part_faces(part: PartType) -> Faces:
+    """The six faces of each solid's bounding box (in the solid's own frame)."""
+    centers, normals, us, vs = [], [], [], []
+    for shape in part.shapes:
+        points = shape.local_points()
+        low, high = points.min(axis=0), points.max(axis=0)
+        mid, half = (low + high) / 2, np.maximum((high - low) / 2, 1e-9)
+        matrix = np.asarray(shape.transform)
+        rotation = matrix[:3, :3]
+        for axis in range(3):
+            others = [k for k in range(3) if k != axis]
+            for sign in (-1.0, 1.0):
+                normal = np.zeros(3)
+                normal[axis] = sign
+                center = mid + normal * half[axis]
+                u = np.zeros(3)
+                u[others[0]] = half[others[0]]
+                v = np.zeros(3)
+                v[others[1]] = half[others[1]]
+                centers.append(rotation @ center + matrix[:3, 3])
+                normals.append(rotation @ normal)
+                us.append(rotation @ u)
+                vs.append(rotation @ v)
+    u, v = np.array(us), np.array(vs)
+    areas = 4 * np.linalg.norm(u, axis=1) * np.linalg.norm(v, axis=1)
+    return Faces(np.array(centers), np.array(normals), u, v, areas)
+
+
+def contact_area(a: Faces, b: Faces, gap: float) -> float:
+    """Area (m^2) of `a`'s faces lying flush on `b`'s, both in one frame."""
+    facing = a.normals @ b.normals.T < -FACING_COSINE
+    offsets = b.centers[None, :, :] - a.centers[:, None, :]
+    distance = np.abs(np.einsum("ijk,ik->ij", offsets, a.normals))
+    close = facing & (distance <= gap)
+    total = 0.0
+    for i, j in zip(*np.nonzero(close), strict=True):
+        samples = (
+            a.centers[i] + GRID[:, None, None] * a.u[i] + GRID[None, :, None] * a.v[i]
+        ).reshape(-1, 3) - b.centers[j]
+        su = samples @ b.u[j] / max(float(b.u[j] @ b.u[j]), 1e-18)
+        sv = samples @ b.v[j] / max(float(b.v[j] @ b.v[j]), 1e-18)
+        inside = np.mean((np.abs(su) <= 1.0) & (np.abs(sv) <= 1.0))
+        total += float(a.areas[i] * inside * (1.0 - distance[i, j] / gap))
+    return total
+
+
+def aligning_spins(
+    axis: np.ndarray, moving_normals: np.ndarray, fixed_normals: np.ndarray
+) -> list[float]:
+    """Spins about `axis` that make a face of the moving part parallel to a fixed face.
+
+    `moving_normals` are already turned by the base rotation; both are in the assembly frame.
+    """
+    spins: list[float] = []
+    for n in moving_normals:
+        n_perp = n - np.dot(n, axis) * axis
+        if np.linalg.norm(n_perp) < 0.1:
+            continue
+        for m in fixed_normals:
+            for target in (m, -m):
+                if abs(float(np.dot(n, axis) - np.dot(target, axis))) > 0.02:
+                    continue
+                t_perp = target - np.dot(target, axis) * axis
+                if np.linalg.norm(t_perp) < 0.1:
+                    continue
+                cross = float(np.dot(np.cross(n_perp, t_perp), axis))
+                spins.append(math.atan2(cross, float(np.dot(n_perp, t_perp))))
+    return spins

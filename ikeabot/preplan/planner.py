@@ -1,0 +1,96 @@
+"""`preplan(kit)`: checks, congruent classes, the search, and what the output should say."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ikeabot.kit.model import Kit
+from ikeabot.preplan.checks import static_failure
+from ikeabot.preplan.congruence import PartClass, find_classes, hausdorff, merged_kit, shape_points
+from ikeabot.preplan.model import PreplanParams, PreplanResult
+from ikeabot.preplan.search import Progress, _Search, _State
+from ikeabot.problems import EXIT_OK, Problem
+
+
+def _note(message: str, where: str = "") -> Problem:
+    return Problem(message, where, "note", EXIT_OK)
+
+
+def preplan(
+    kit: Kit, params: PreplanParams | None = None, progress: Progress | None = None
+) -> PreplanResult:
+    """Find the best plausible assembly of `kit`: part poses in one frame, and the joins.
+
+    `progress(evaluated, budget, found)` is called now and then during the search.
+    """
+    params = params or PreplanParams()
+    reason = static_failure(kit)
+    if reason is not None:
+        return PreplanResult(None, _Search(kit, params).stats(), reason)
+    classes = find_classes(kit, params.congruence_distance)
+    searched = merged_kit(kit, classes)
+    notes = [_note(c.describe(), kit.path.name) for c in classes]
+    search = _Search(searched, params, progress)
+    search.run()
+    if search.best is None:
+        return PreplanResult(None, search.stats(), search.failure(), classes, tuple(notes), False)
+    if search.exhausted:
+        notes.append(
+            _note(
+                f"{search.stop_reason}: this is the best assembly found so far, "
+                "not proven the best",
+                kit.path.name,
+            )
+        )
+    notes += _ambiguities(search, search.best, params)
+    return PreplanResult(
+        search.assembly(search.best),
+        search.stats(),
+        None,
+        classes,
+        tuple(notes),
+        not search.exhausted,
+    )
+
+
+def _ambiguities(search: _Search, state: _State, params: PreplanParams) -> list[Problem]:
+    """`ambiguous: ...` for parts held by one join that other turns or sides fit as well."""
+    names = [inst.name for inst in search.instances]
+    joined: dict[int, int] = {}
+    for join in state.joins:
+        joined[join.a_owner] = joined.get(join.a_owner, 0) + 1
+        joined[join.b_owner] = joined.get(join.b_owner, 0) + 1
+    notes = []
+    for (instance, join_ids, _penalty), ties, pose in zip(
+        state.matings, state.ties, state.poses[1:], strict=True
+    ):
+        if not ties or joined.get(instance, 0) != 1:
+            continue
+        points = shape_points(search.kit.parts[search.type_of[instance]])
+        here = points @ pose[:3, :3].T + pose[:3, 3]
+        distinct: list[np.ndarray] = []
+        for other in ties:
+            there = points @ other[:3, :3].T + other[:3, 3]
+            if hausdorff(here, there) <= params.congruence_distance:
+                continue  # the part's own symmetry: the same shape
+            if any(
+                hausdorff(there, points @ d[:3, :3].T + d[:3, 3]) <= params.congruence_distance
+                for d in distinct
+            ):
+                continue
+            distinct.append(other)
+        if distinct:
+            join = state.joins[join_ids[0]]
+            notes.append(
+                _note(
+                    f"ambiguous: {names[instance]} is held by one join "
+                    f"({names[join.a_owner]} hole {join.a_hole}) and fits "
+                    f"{len(distinct) + 1} ways equally well (turned about the hole or on "
+                    "its other side); the first was kept",
+                    names[instance],
+                )
+            )
+    return notes
+
+
+__all__ = ["PartClass", "preplan"]
