@@ -53,7 +53,6 @@ from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance
 
 EPSILON = 1e-9
-BEAM_SLACK = 1e-6  # the exact search may find an assembly this much worse than the beam's
 END_NAMES = ("entry", "exit")
 
 
@@ -183,6 +182,7 @@ class _Search:
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
+        self.tiebreaks: dict[int, tuple[_State, tuple[float, float]]] = {}
         self.instances = kit.instances()
         self.first_id: list[int] = []
         count = 0
@@ -220,8 +220,6 @@ class _Search:
         try:
             if self.params.beam_width > 0:
                 self.beam(state)
-                if self.best is not None:
-                    self.best_penalty += BEAM_SLACK
                 self.budget = self.evaluated + self.params.max_matings  # the beam's are free
             self.expand(state)
         except _Stop:
@@ -251,9 +249,49 @@ class _Search:
             return False
         if len(state.instances) == len(self.instances):
             self.solutions += count
-            if state.penalty < self.best_penalty - EPSILON:
+            if self.better(state):
                 self.best, self.best_penalty = state, state.penalty
         return True
+
+    def better(self, state: _State) -> bool:
+        """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
+        `tie_margin`) broken by more face contact (by 5 %), then a smaller bounding box (by
+        1 %), then the lower penalty; among equals the first found stays."""
+        if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
+            return True
+        if state.penalty > self.best_penalty + self.params.tie_margin:
+            return False
+        contact, spread = self.compactness(state)
+        best_contact, best_spread = self.compactness(self.best)
+        if abs(contact - best_contact) > 0.05 * max(contact, best_contact):
+            return contact > best_contact
+        if abs(spread - best_spread) > 0.01 * max(spread, best_spread):
+            return spread < best_spread
+        return state.penalty < self.best_penalty - EPSILON
+
+    def compactness(self, state: _State) -> tuple[float, float]:
+        """(face contact between all parts, volume of the bounding box), cached per state."""
+        cached = self.tiebreaks.get(id(state))
+        if cached is not None and cached[0] is state:
+            return cached[1]
+        gap = self.params.contact_gap
+        faces = [
+            self.faces[self.type_of[k]].moved(pose)
+            for k, pose in zip(state.instances, state.poses, strict=True)
+        ]
+        low, high = state.bounds[:, 0], state.bounds[:, 1]
+        area = 0.0
+        for i in range(len(faces)):
+            near = np.all(low[i] - gap <= high[i + 1 :], axis=1) & np.all(
+                low[i + 1 :] <= high[i] + gap, axis=1
+            )
+            for j in np.flatnonzero(near) + i + 1:
+                area += contact_area(faces[i], faces[j], gap) + contact_area(
+                    faces[j], faces[i], gap
+                )
+        value = (area, float(np.prod(high.max(axis=0) - low.min(axis=0))))
+        self.tiebreaks[id(state)] = (state, value)
+        return value
 
     def expand(self, state: _State) -> None:
         self.nodes += 1
@@ -264,7 +302,7 @@ class _Search:
         if candidates is None:
             candidates = self.candidates(state)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
+            if state.penalty + candidate.penalty >= self.best_penalty + self.params.tie_margin:
                 break  # candidates come sorted by penalty: none after this can do better
             self.expand(self.apply(state, candidate))
 
@@ -492,8 +530,9 @@ class _Search:
     def alignment_penalty(self, pairing: Pairing) -> float:
         p = self.params
         limit = math.radians(p.pair_angle_deg)
+        noise = math.radians(p.angle_noise_deg)
         total = sum(
-            d / p.pair_distance + a / limit
+            max(0.0, d - p.join_noise) / p.pair_distance + max(0.0, a - noise) / limit
             for d, a in zip(pairing.distances, pairing.angles, strict=True)
         )
         return p.weight_alignment * total if total > 1e-6 else 0.0

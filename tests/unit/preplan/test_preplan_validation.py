@@ -226,7 +226,7 @@ def test_second_pair_resolves_the_spin_and_icp_pairs_fuzzy_holes(tmp_path: Path)
     assert all(angle < math.radians(0.5) for angle in pairing.angles)
     assembly = preplan(load_kit(tmp_path / "kit.yaml")).assembly
     assert assembly is not None and len(assembly.joins) == 2
-    assert 0 < assembly.penalty < 1  # the alignment error costs a little
+    assert assembly.penalty == 0.0  # residuals of 0.5 mm are CAD noise (join_noise): free
     assert all(j.error == pytest.approx(0.0005, abs=1e-4) for j in assembly.joins)
 
 
