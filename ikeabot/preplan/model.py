@@ -8,25 +8,41 @@ from typing import Literal
 import numpy as np
 
 from ikeabot.kit.model import Kit
+from ikeabot.preplan.congruence import PartClass
+from ikeabot.problems import Problem
 
 
 @dataclass(frozen=True)
 class PreplanParams:
-    """Tunable parameters of hole matching, validation and scoring (lengths in meters).
+    """Every tolerance, weight and limit of the preplanner (lengths in meters, times in seconds).
 
-    As the paper notes, hand-made geometry files are not sensitive to these values.
+    The one place they are set; docs/preplanner.md ("Tolerances") explains each. Hand-made
+    geometry is not sensitive to them; they are sized for real CAD models, whose collision
+    primitives overlap or miss the holes by a few millimetres.
     """
 
-    pair_distance: float = 0.003  # two hole centres closer than this can be paired
+    pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
     pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
+    join_noise: float = 0.0015  # a join's residual up to this costs nothing (CAD noise)
+    angle_noise_deg: float = 1.0  # ... and so does its angle off antiparallel up to this
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
-    max_penetration: float = 0.002  # overlap up to this is a penalty, beyond it a rejection
+    max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts
+    penetration_fraction: float = 0.1  # ... or this fraction of the thinner part's thickness
+    join_penetration_fraction: float = 0.45  # near a join of the two parts: this fraction
+    join_penetration_cap: float = 0.008  # ... of the thinner part's thickness, at most this
+    join_reach: float = 0.05  # an overlap is near a join within this of its hole, or along its axis
     near_distance: float = 0.01  # a free hole this close to another part is a penalty
     probe_gap: float = 5e-4  # the probe for a covered hole floats this far off the surface
     icp_iterations: int = 5
+    congruence_distance: float = 0.003  # parts whose geometry and holes agree this well are one
+    contact_gap: float = 0.02  # faces this close and facing each other are in contact
     max_matings: int = 50_000  # budget of candidate matings the search may evaluate
+    tie_margin: float = 0.05  # assemblies whose penalties differ less than this tie: face
+    # contact, then a smaller bounding box decide between them
+    beam_width: int = 4  # states kept per step by the beam search run before the exact search
+    timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
-    weight_penetration: float = 1.0  # per colliding pair of parts, times (depth / max_penetration)
+    weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)
 
 
@@ -102,13 +118,28 @@ class SearchStats:
     matings_evaluated: int
     nodes: int
     solutions: int
-    budget_exhausted: bool
+    budget_exhausted: bool  # the search stopped early: its budget or its time ran out
+    beam_states: int = 0  # subassemblies the beam search grew (not counted in `nodes`)
 
 
 @dataclass(frozen=True, eq=False)
 class PreplanResult:
-    """The best assembly found, or why there is none."""
+    """The best assembly found, or why there is none.
+
+    - `classes`: congruent part types merged into one type (docs/preplanner.md, "Congruent
+      parts"). The assembly is over the merged kit (`assembly.kit`): a class is one part type
+      named after its first member, so the blueprint writes it as one ABPL group;
+      `PartClass.origin(k)` tells which kit part its part `k` stands for.
+    - `notes`: what the output should say besides the assembly: the merges, and
+      `ambiguous: ...` where the geometry leaves a part's turn or side open (`Problem`s of
+      severity "note"), and why the search stopped early.
+    - `complete`: False when the search stopped (`--timeout` or the mating budget) before it
+      could prove the assembly best: it is then the best found so far.
+    """
 
     assembly: Assembly | None
     stats: SearchStats
     failure: str | None = None
+    classes: tuple[PartClass, ...] = ()
+    notes: tuple[Problem, ...] = ()
+    complete: bool = True
