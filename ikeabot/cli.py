@@ -1,10 +1,12 @@
 """The `ikeabot` command line: a thin layer over the demo and the preplanner.
 
-    ikeabot demo lack --out DIR [--seed N] [--gui] [--kit KIT.yaml] [--robots NAME,...]
+    ikeabot demo KIT --out DIR [--seed N] [--gui] [--robots NAME,...]
     ikeabot blueprint KIT.yaml -o DIR [--robots ...]
 
-Exit status: 0 success, 1 the run failed or bad input, 2 usage, 3 no assembly or no recipe,
-70 internal error (a bug).
+KIT is a kit name under examples/kits (`lack`, `stool`, ...) or the path of a kit YAML;
+`--kit KIT` says the same. Problems are rendered here, in one place (`ikeabot.problems`).
+Exit status: 0 success, 1 the run failed or bad input, 2 usage, 3 the kit cannot be built
+(no assembly, no recipe, or beyond what the robots can do), 70 internal error (a bug).
 """
 
 from __future__ import annotations
@@ -15,9 +17,10 @@ import sys
 import traceback
 from pathlib import Path
 
-EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_BUG = 0, 1, 2, 70
+from ikeabot.problems import EXIT_BUG, EXIT_FAILED, EXIT_OK, EXIT_USAGE, BackendError, Problem
+
 ROOT = Path(__file__).resolve().parents[1]
-KITS = {"lack": ("examples/kits/lack/lack.yaml",)}
+KITS_DIR = ROOT / "examples" / "kits"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -27,7 +30,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     demo = sub.add_parser("demo", help="run the whole chain in simulation and report on it")
-    demo.add_argument("kit", choices=sorted(KITS), help="which furniture (lack)")
+    demo.add_argument(
+        "kit",
+        nargs="?",
+        metavar="KIT",
+        help=f"a kit name under examples/kits ({', '.join(kit_names()) or 'none found'}) "
+        "or the path of a kit YAML",
+    )
     demo.add_argument("--out", required=True, metavar="DIR", help="directory to write into")
     demo.add_argument(
         "--seed",
@@ -40,8 +49,8 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument(
         "--kit",
         dest="kit_file",
-        metavar="KIT.yaml",
-        help="the kit file (default: the project's Lack kit)",
+        metavar="KIT",
+        help="the same as the KIT argument (a name or a kit YAML)",
     )
     demo.add_argument(
         "--robots",
@@ -105,56 +114,81 @@ def cmd_blueprint(argv: list[str]) -> int:
         return report_bug(err)
 
 
+def kit_names() -> list[str]:
+    """The kits shipped under examples/kits (a folder with a YAML of its name)."""
+    if not KITS_DIR.is_dir():
+        return []
+    return sorted(d.name for d in KITS_DIR.iterdir() if (d / f"{d.name}.yaml").is_file())
+
+
+def resolve_kit(text: str) -> Path:
+    """A kit name (`stool`) or a path (`my/kit.yaml`) as the kit file's path."""
+    path = Path(text)
+    if path.suffix in (".yaml", ".yml") or path.is_file() or "/" in text:
+        if not path.is_file():
+            raise BackendError(Problem(f"no such kit file: {path}", "KIT", exit_code=EXIT_FAILED))
+        return path
+    named = KITS_DIR / text / f"{text}.yaml"
+    if named.is_file():
+        return named
+    raise BackendError(
+        Problem(
+            f"no kit called `{text}` (looked for {named})",
+            "KIT",
+            exit_code=EXIT_USAGE,
+            notes=(f"kits here: {', '.join(kit_names()) or 'none'}; or give a kit YAML path",),
+        )
+    )
+
+
 def default_kit(name: str) -> Path | None:
-    for rel in KITS[name]:
-        path = (ROOT / rel).resolve()
-        if path.is_file():
-            return path
-    return None
+    """The shipped kit called `name`, or None."""
+    try:
+        return resolve_kit(name)
+    except BackendError:
+        return None
 
 
 def cmd_demo(args) -> int:
-    from ikeabot.demo import DemoError
-
-    kit = Path(args.kit_file) if args.kit_file else default_kit(args.kit)
-    if kit is None:
-        print(
-            f"error: no {args.kit} kit found (looked for {', '.join(KITS[args.kit])} in "
-            f"{ROOT}); give one with --kit",
-            file=sys.stderr,
-        )
-        return EXIT_FAILED
+    # `--kit` names the kit when given (the old `demo lack --kit FILE` form keeps working)
+    text = args.kit_file or args.kit
+    if not text:
+        print(Problem("give a KIT (a name or a kit YAML)", "KIT").render(), file=sys.stderr)
+        return EXIT_USAGE
     try:
         from ikeabot.demo.run import DEFAULT_ROBOTS, DemoOptions, run_demo
     except ImportError as err:
         print(
-            f"error: the demo needs the robot extras (pybullet, pin, ...): {err}", file=sys.stderr
+            Problem(f"the demo needs the robot extras (pybullet, pin, ...): {err}").render(),
+            file=sys.stderr,
         )
         return EXIT_FAILED
     robots = tuple(r.strip() for r in args.robots.split(",")) if args.robots else DEFAULT_ROBOTS
-    opts = DemoOptions(
-        kit=kit,
-        out=Path(args.out),
-        seed=args.seed,
-        gui=args.gui,
-        robots=robots,
-        frame_period=0.0 if args.no_gif else 1.0,
-        progress=not args.no_progress,
-    )
     try:
+        kit = resolve_kit(text)
+        opts = DemoOptions(
+            kit=kit,
+            out=Path(args.out),
+            seed=args.seed,
+            gui=args.gui,
+            robots=robots,
+            frame_period=0.0 if args.no_gif else 1.0,
+            progress=not args.no_progress,
+        )
         result = run_demo(opts, log=lambda s: print(s, file=sys.stderr))
-    except DemoError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return err.code if err.code in (1, 2, 3, 70) else EXIT_FAILED
+    except BackendError as err:
+        print(err.render(), file=sys.stderr)
+        return err.exit_code
     except OSError as err:
-        print(f"error: {err.filename or args.out}: {err.strerror or err}", file=sys.stderr)
+        where = err.filename or args.out
+        print(Problem(f"{err.strerror or err}", str(where)).render(), file=sys.stderr)
         return EXIT_FAILED
     r = result.report
     worst = max(r["final_pose_error"].values(), key=lambda e: e["position_m"])
     print(
-        f"{'assembled' if r['success'] else 'FAILED'}: makespan {r['makespan_s']:.1f} s "
+        f"{'assembled' if r['success'] else 'FAILED'} {kit.stem}: makespan {r['makespan_s']:.1f} s "
         f"(lower bound {r['lower_bound_s']:.1f} s, ratio {r['ratio']}), worst part "
-        f"{worst['position_m'] * 1000:.2f} mm, table {'upright' if r['upright'] else 'not upright'}"
+        f"{worst['position_m'] * 1000:.2f} mm, {'upright' if r['upright'] else 'not upright'}"
         f"; wall {r['wall_s']['total_s']:.1f} s; wrote {result.out / 'report.json'}"
     )
     if not r["success"] and r.get("aborted"):

@@ -1,5 +1,5 @@
 """The end-to-end demo: kit -> preplanner -> ABPL -> dispatcher -> simulation -> report."""
 
-from ikeabot.demo.blueprint import Blueprint, DemoError, load_or_make_blueprint, read_blueprint
+from ikeabot.demo.blueprint import Blueprint, make_blueprint
 
-__all__ = ["Blueprint", "DemoError", "load_or_make_blueprint", "read_blueprint"]
+__all__ = ["Blueprint", "make_blueprint"]

@@ -1,99 +1,148 @@
-"""The demo's first phase: the kit through the geometric preplanner to a blueprint.
+"""The demo's first phase, in memory: a kit through the geometric preplanner to a blueprint.
 
-`load_or_make_blueprint` runs `ikeabot.blueprint` (the preplanner's command) into the output
-directory and reads back poses.json and blueprint.abpl. Spots are joined by name: the join
-at `table_top.hole[2]` says which pose a leg placed there must reach (legs are alike).
+`make_blueprint(kit, robots)` runs the preplanner and the blueprint generator and returns a
+`Blueprint`: every part's pose in the base part's frame, the joins, the ABPL program (text and
+model), the team action by name and the library skill each action stands for. Nothing is
+written or read back; `Blueprint.write` saves poses.json, blueprint.abpl and blueprint.png as
+outputs. Spots are joined by name: the join at `table_top.hole[2]` says which pose a leg placed
+there must reach (parts of one type are interchangeable).
 """
 
 from __future__ import annotations
 
-import contextlib
-import io
-import json
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-
-class DemoError(Exception):
-    """A problem the demo reports to its user (bad input, a phase that found no answer)."""
-
-    def __init__(self, message: str, code: int = 1) -> None:
-        super().__init__(message)
-        self.code = code
+from ikeabot.blueprint.abpl_ir import Blueprint as AbplModel
+from ikeabot.blueprint.abpl_ir import format_blueprint
+from ikeabot.blueprint.robots import RobotDecl, parse_robots, robot_problem
+from ikeabot.blueprint.structure import part_symbols, spot_path
+from ikeabot.kit.model import Kit
+from ikeabot.preplan.model import Assembly, Join
+from ikeabot.problems import EXIT_CANNOT_BUILD, EXIT_USAGE, BackendError, Problem
 
 
 @dataclass(frozen=True)
-class Blueprint:
-    """What the preplanner wrote: the ABPL blueprint and every part's pose in the root frame."""
+class JoinSpots:
+    """One join as ABPL spots: `a` on the part placed earlier, `b` on the part placed."""
 
-    directory: Path
-    abpl_path: Path
+    a_part: str
+    a_spot: str
+    b_part: str
+    b_spot: str
+    fastener: str
+    join: Join
+
+
+@dataclass(frozen=True, eq=False)
+class Blueprint:
+    """The preplanner's answer and the ABPL blueprint made from it, as values."""
+
+    kit: Kit
+    assembly: Assembly
+    robots: tuple[RobotDecl, ...]
+    model: AbplModel
     abpl_text: str
+    team_action: str
+    kinds: Mapping[str, str]  # action name -> library skill (`pick_up`, ..., `team`)
     root: str  # the frame part (`table_top`)
-    parts: dict[str, tuple[str, np.ndarray]]  # name -> (kit part type, pose in root frame)
-    spots: dict[str, str]  # root spot (`table_top.hole[0]`) -> part joined there (`leg[0]`)
-    holes: dict[str, int]  # root spot -> the root part's hole index
+    parts: Mapping[str, tuple[str, np.ndarray]]  # name -> (kit part type, pose in root frame)
+    joins: tuple[JoinSpots, ...]
+    spots: Mapping[str, str]  # root spot (`table_top.hole[0]`) -> part joined there (`leg[0]`)
+    holes: Mapping[str, int]  # root spot -> the root part's hole index
 
     def target(self, spot: str) -> np.ndarray:
         """Pose (in the root's frame) of the part that a step puts at `spot`."""
         return self.parts[self.spots[spot]][1]
 
+    def part_type(self, part: str):
+        """The kit's part type of the part `part`."""
+        return self.kit.part(self.parts[part][0])
 
-def load_or_make_blueprint(
-    kit_path: str | Path, out_dir: str | Path, robots: Sequence[str] = ("deliverer", "assembler")
-) -> Blueprint:
-    """Run the preplanner on the kit into `out_dir`, then read its poses.json and blueprint."""
-    kit_path, out_dir = Path(kit_path), Path(out_dir)
-    try:
-        from ikeabot.blueprint import cli_main
-    except ImportError as err:
-        raise DemoError(
-            f"the geometric preplanner (ikeabot.blueprint) is not available: {err}; "
-            "it writes the blueprint the demo needs",
-            70,
-        ) from None
-    if not kit_path.is_file():
-        raise DemoError(f"{kit_path}: no such kit file")
-    argv = [str(kit_path), "-o", str(out_dir), "--robots", ",".join(robots)]
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = cli_main(argv)
-    if status != 0:
-        detail = err.getvalue().strip() or out.getvalue().strip()
-        raise DemoError(
-            f"the preplanner failed on {kit_path} (status {status}): {detail}",
-            status if status in (1, 2, 3) else 70,
+    def write(self, directory: Path) -> list[Path]:
+        """poses.json, blueprint.abpl and blueprint.png into `directory` (outputs only)."""
+        from ikeabot.blueprint.poses import poses_json
+        from ikeabot.blueprint.render import render_assembly
+
+        directory.mkdir(parents=True, exist_ok=True)
+        written = [directory / "poses.json", directory / "blueprint.abpl"]
+        written[0].write_text(poses_json(self.assembly), encoding="utf-8")
+        written[1].write_text(self.abpl_text, encoding="utf-8")
+        render_assembly(self.assembly, directory / "blueprint.png")
+        return [*written, directory / "blueprint.png"]
+
+
+def robot_decls(robots: Sequence[str | RobotDecl]) -> tuple[RobotDecl, ...]:
+    """Robot declarations from names (`deliverer`, `assembler_2`, `name:Type`) or decls."""
+    out: list[RobotDecl] = []
+    for robot in robots:
+        if isinstance(robot, RobotDecl):
+            out.append(robot)
+            continue
+        try:
+            out.extend(parse_robots(robot))
+        except ValueError as err:
+            raise BackendError(Problem(str(err), "--robots", exit_code=EXIT_USAGE)) from None
+    return tuple(out)
+
+
+def make_blueprint(kit: Kit, robots: Sequence[str | RobotDecl]) -> Blueprint:
+    """Preplan `kit` and generate its blueprint for `robots`, all in memory."""
+    from ikeabot.blueprint.generate import generate
+    from ikeabot.preplan import preplan
+
+    decls = robot_decls(robots)
+    problem = robot_problem(decls, (p.name for p in kit.parts))
+    if problem is not None:
+        raise BackendError(Problem(problem, "--robots", exit_code=EXIT_USAGE))
+    result = preplan(kit)
+    if result.assembly is None:
+        raise BackendError(
+            Problem(
+                f"the preplanner found no plausible assembly: {result.failure}",
+                str(kit.path),
+                exit_code=EXIT_CANNOT_BUILD,
+            )
         )
-    return read_blueprint(out_dir)
-
-
-def read_blueprint(directory: str | Path) -> Blueprint:
-    directory = Path(directory)
-    poses_path, abpl_path = directory / "poses.json", directory / "blueprint.abpl"
-    for p in (poses_path, abpl_path):
-        if not p.is_file():
-            raise DemoError(f"the preplanner wrote no {p.name} in {directory}")
-    try:
-        doc = json.loads(poses_path.read_text(encoding="utf-8"))
-        root = doc["frame"]
-        parts = {
-            name: (v["type"], np.asarray(v["transform"], float)) for name, v in doc["parts"].items()
-        }
-        spots: dict[str, str] = {}
-        holes: dict[str, int] = {}
-        for j in doc["joins"]:
-            a, b = j["a"], j["b"]
-            if b["part"] == root:
-                a, b = b, a
-            if a["part"] != root:
-                continue  # only joins to the root part are placed by the demo's robots
-            spots[a["spot"]] = b["part"]
-            holes[a["spot"]] = int(a["hole"])
-    except (KeyError, TypeError, ValueError) as err:
-        raise DemoError(f"{poses_path}: not a poses.json the demo understands ({err})") from None
+    assembly = result.assembly
+    gen = generate(assembly, robots=decls)
+    symbols = part_symbols(assembly)
+    root = assembly.frame
+    parts = {
+        placed.name: (placed.type, np.array(placed.transform, float)) for placed in assembly.parts
+    }
+    joins = tuple(
+        JoinSpots(
+            j.a.part,
+            spot_path(symbols, assembly, j.a),
+            j.b.part,
+            spot_path(symbols, assembly, j.b),
+            j.fastener,
+            j,
+        )
+        for j in assembly.joins
+    )
+    spots: dict[str, str] = {}
+    holes: dict[str, int] = {}
+    for j in joins:
+        if j.a_part == root:
+            spots[j.a_spot], holes[j.a_spot] = j.b_part, j.join.a.hole
+        elif j.b_part == root:
+            spots[j.b_spot], holes[j.b_spot] = j.a_part, j.join.b.hole
     return Blueprint(
-        directory, abpl_path, abpl_path.read_text(encoding="utf-8"), root, parts, spots, holes
+        kit,
+        assembly,
+        decls,
+        gen.model,
+        format_blueprint(gen.model),
+        gen.team_action,
+        dict(gen.kinds),
+        root,
+        parts,
+        joins,
+        spots,
+        holes,
     )

@@ -1,11 +1,16 @@
-"""The work cell of the Lack demo: where the parts and robots start, where hand-offs happen.
+"""The work cell, laid out from the blueprint, the kit and the robots' reach.
 
-The table top lies inverted on a platform narrower than it (its rims overhang, as in the
-paper's flip); the legs lie on the floor in a row beside it, their screw ends facing the lane the delivery
-robot drives along (it picks and hands over facing the table, never turning round); it
-hands legs over at a station at the head of the row. Holes near the platform's end are worked
-from the table's sides, the others from its free end, so that one robot can place a leg
-while another screws the previous one; robots with nothing to do drive back to their start. `seed` moves the legs and robots a little.
+`plan_layout(bp, robots)` computes, with no per-kit numbers: where the base part lies (upside
+down on a flip platform sized from its footprint, its rims overhanging for the grippers, the
+joined face up), the platform's far end where the assembly ends up standing (from the base
+part's size and how far the parts stand off it), the staging row of loose parts beside the
+delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart),
+the hand-off station at the head of the row, and the robots' starts and waiting spots off the
+lanes. Distances come from the youBot's footprint and reach (`Fixture`). `build_cell` puts the
+layout into a pybullet world. `seed` moves the loose parts and robots a little.
+
+Holes near the platform's end are worked from the base part's sides, the others from its free
+end, so one robot can place a part while another screws the previous one.
 """
 
 from __future__ import annotations
@@ -15,49 +20,197 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ikeabot.demo.blueprint import Blueprint, DemoError
-from ikeabot.sim.geometry import rot4, trans
+from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.capability import PartModel, cannot_build, check_part, part_model
+from ikeabot.robot.youbot import YoubotDims
+from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.robot import SimRobot
-from ikeabot.sim.scenario import LEG_MASS, PLATFORM_HEIGHT, TOP_MASS, add_platform
-from ikeabot.sim.skills.manipulation import CARRY_REACH, BarGeometry
-from ikeabot.sim.world import PartSpec, World
+from ikeabot.sim.skills.manipulation import CARRY_REACH
+from ikeabot.sim.world import Camera, PartSpec, World
+from ikeabot.transforms import inv, rot4, trans
 
-#: Robot starts by role, in order of declaration (x, y, yaw).
-#: Where the delivery robot stands to hand a leg over (it faces -x; the taker faces it).
-STATION = (2.2, -1.1, math.pi)
-#: Robot starts by role, in order of declaration (x, y, yaw): the first delivery robot at the
-#: station, the first assembly robot facing it (where legs are handed over).
-STARTS = {
-    "DeliveryRobot": [STATION, (2.2, 1.1, math.pi)],
-    "AssemblyRobot": [(1.2, -1.1, 0.0), (-0.75, 1.05, 0.0), (-0.3, 1.6, 0.0)],
-}
-#: Where assembly robots wait when they are not the one at the hand-off spot (off the lanes).
-HOMES = [(-0.75, -1.05, 0.0), (-0.75, 1.05, 0.0), (-0.3, 1.6, 0.0)]
+Spot = tuple[float, float, float]  # x, y, yaw
+
+
+@dataclass(frozen=True)
+class Fixture:
+    """The cell's fixed dimensions, from the robot and the flip platform (not from a kit)."""
+
+    platform_height: float = 0.18  # the flip platform (the paper's, section VIII)
+    rim_margin: float = 0.04  # the base part overhangs the platform this much at each side
+    standing_margin: float = 0.03  # the far end is this much wider than the base part
+    base_length: float = YoubotDims().base_size[0]
+    base_width: float = YoubotDims().base_size[1]
+    reach: float = CARRY_REACH  # TCP ahead of the base centre when carrying
+    #: Between the platform's far edge and the taker's base centre: half a base length and
+    #: the carry reach, less the overlap of the carried bar with the table's end.
+    station_gap: float = 0.63
+    #: Between the base part's side and the delivery lane's centre line.
+    lane_gap: float = 0.82
+    #: The staging row: first part this far beyond the lane, rows a base width and a margin apart.
+    row_gap: float = 0.65
+    row_pitch: float = 0.45
+    #: Hole ends of the staged parts this far short of the station (inside the arm's reach).
+    stage_reach: float = 0.35
+    #: Waiting spots beside the far end, this far from the base part's side.
+    wait_gap: float = 0.775
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Where everything starts: poses are world poses of kit part frames."""
+
+    root: str
+    root_pose: np.ndarray
+    root_half: tuple[float, float, float]
+    root_centre: np.ndarray
+    platform: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...]
+    parts: dict[str, np.ndarray]
+    models: dict[str, PartModel]
+    robots: dict[str, Spot]
+    homes: dict[str, Spot]
+    station: Spot
+    stand_off: float  # how far the joined parts stand off the base part's joined face
+    camera: Camera
+
+
+def _stand_off(bp: Blueprint, models: dict[str, PartModel], root_thick: float) -> float:
+    """Height of the joined parts above the base part's joined face (its z = thickness)."""
+    top = root_thick
+    for part, m in models.items():
+        T = bp.parts[part][1]
+        corners = np.array(
+            [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        ) * np.asarray(m.half_extents) + np.asarray(m.centre)
+        top = max(top, float((corners @ T[:3, :3].T + T[:3, 3])[:, 2].max()))
+    return top - root_thick
+
+
+def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
+    """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
+    from ikeabot.demo.capability import _box
+
+    root = bp.root
+    half, centre = _box(bp, root)
+    models = {p: check_part(bp, p) for p in bp.parts if p != root}
+    lo = centre - half
+    root_holes = bp.part_type(root).holes
+    for spot, index in bp.holes.items():
+        hole = root_holes[index]
+        if abs(hole.position[2] - (lo[2] + 2 * half[2])) > 1e-6 or hole.direction[2] > -0.999:
+            raise cannot_build(
+                f"`{bp.spots[spot]}` joins it at {spot}, not on its +z face; the cell lays the "
+                "base part upside down with the face its parts join facing up",
+                f"part `{root}`",
+            )
+    sx, sy, sz = (2 * float(h) for h in half)
+    f = fixture
+    stand = _stand_off(bp, models, sz)
+    # The base part: its x = 0 edge on the flip hinge, centred on y = 0, on the platform.
+    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2])
+    x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
+    x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
+    x_edge = sx + 0.02
+    platform = (
+        (
+            "platform",
+            ((x_far + x_edge) / 2, 0.0, f.platform_height / 2),
+            ((x_edge - x_far) / 2, sy / 2 - f.rim_margin, f.platform_height / 2),
+        ),
+        (
+            "platform_end",
+            ((x_end + x_far) / 2, 0.0, f.platform_height / 2),
+            ((x_far - x_end) / 2, sy / 2 + f.standing_margin, f.platform_height / 2),
+        ),
+    )
+    lane_y = -(sy / 2 + f.lane_gap)
+    taker_x = x_edge + f.station_gap
+    station = (taker_x + 2 * f.reach, lane_y, math.pi)
+    parts: dict[str, np.ndarray] = {}
+    for i, name in enumerate(sorted(models)):
+        m = models[name]
+        # The bar frame lies along -x, hole end towards the lane, its side on the floor.
+        bar_pose = trans(station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i, 0.0)
+        parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
+    wait_x = (x_end + x_far) / 2
+    waits = [
+        (wait_x, -(sy / 2 + f.wait_gap), 0.0),
+        (wait_x, sy / 2 + f.wait_gap, 0.0),
+        (x_far + 0.14, sy / 2 + f.wait_gap + 0.55, 0.0),
+    ]
+    starts = {
+        "DeliveryRobot": [station, (station[0], -lane_y, math.pi)],
+        "AssemblyRobot": [(taker_x, lane_y, 0.0), waits[1], waits[2]],
+    }
+    robots: dict[str, Spot] = {}
+    homes: dict[str, Spot] = {}
+    used = {k: 0 for k in starts}
+    for name, rtype in robot_types.items():
+        if rtype not in starts or used[rtype] >= len(starts[rtype]):
+            raise cannot_build(
+                f"the cell has room for {len(starts.get(rtype, []))} robots of type {rtype}",
+                f"robot `{name}`",
+            )
+        robots[name] = starts[rtype][used[rtype]]
+        homes[name] = waits[used[rtype]] if rtype == "AssemblyRobot" else robots[name]
+        used[rtype] += 1
+    xs = [x_end, station[0]] + [float(T[0, 3]) for T in parts.values()]
+    ys = [sy / 2 + f.wait_gap] + [float(T[1, 3]) for T in parts.values()]
+    cx, cy = (min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2
+    extent = max(max(xs) - min(xs), max(ys) - min(ys))
+    camera = Camera(target=(cx, cy, 0.1), distance=1.05 * extent, yaw=-30.0, pitch=-42.0)
+    return Layout(
+        root,
+        root_pose,
+        tuple(float(h) for h in half),
+        centre,
+        platform,
+        parts,
+        models,
+        robots,
+        homes,
+        station,
+        stand,
+        camera,
+    )
 
 
 @dataclass
 class Cell:
     world: World
     blueprint: Blueprint
-    root: str
-    top_size: tuple[float, float, float]
+    layout: Layout
     bars: dict[str, BarGeometry]
     robots: dict[str, SimRobot]
     roles: dict[str, str]
-    station: tuple[float, float, float] = STATION
     start_poses: dict[str, np.ndarray] = field(default_factory=dict)
-    homes: dict[str, tuple[float, float, float]] = field(default_factory=dict)
 
-    def taker_spot(self) -> tuple[float, float, float]:
-        """Where an assembly robot stands to take a leg at the station (face to face)."""
+    @property
+    def root(self) -> str:
+        return self.blueprint.root
+
+    @property
+    def station(self) -> Spot:
+        return self.layout.station
+
+    @property
+    def top_size(self) -> tuple[float, float, float]:
+        return tuple(2 * h for h in self.layout.root_half)
+
+    @property
+    def homes(self) -> dict[str, Spot]:
+        return self.layout.homes
+
+    def taker_spot(self) -> Spot:
+        """Where an assembly robot stands to take a part at the station (face to face)."""
         x, y, yaw = self.station
         d = 2 * CARRY_REACH
         return (x + d * math.cos(yaw), y + d * math.sin(yaw), yaw + math.pi)
 
-    def park_spot(self, robot: str, at_rest: list[str]) -> tuple[float, float, float]:
+    def park_spot(self, robot: str, at_rest: list[str]) -> Spot:
         """Where a robot with nothing to do waits: the first assembly robot at rest (empty
-        handed) at the hand-off spot, where the next leg comes; every other robot at its home
-        (where it started, or for the first assembly robot a spot off the lanes)."""
+        handed) at the hand-off spot, where the next part comes; every other robot at its
+        home (where it started, or for the first assembly robot a spot off the lanes)."""
         taker = next(
             (r for r, t in self.roles.items() if t == "AssemblyRobot" and r in at_rest), None
         )
@@ -65,24 +218,29 @@ class Cell:
             return self.taker_spot()
         return self.homes[robot]
 
+    def bar_in_part(self, part: str) -> np.ndarray:
+        return self.layout.models[part].bar_in_part
+
     def target_in_root(self, spot: str) -> np.ndarray:
-        return self.blueprint.target(spot)
+        """The sim frame (bar frame) of the part placed at `spot`, in the root's frame."""
+        part = self.blueprint.spots[spot]
+        return self.blueprint.target(spot) @ self.bar_in_part(part)
 
     def hole_in_root(self, spot: str) -> np.ndarray:
         """The hole's centre on the root part (its frame), from the blueprint pose."""
         part = self.blueprint.spots[spot]
         bar = self.bars[part]
-        T = self.blueprint.parts[part][1]
+        T = self.target_in_root(spot)
         return (T @ np.array([0.0, bar.axis_offset[0], bar.axis_offset[1], 1.0]))[:3]
 
     def approach(self, spot: str, tool: bool = False) -> np.ndarray:
         """World direction a gripper (or with `tool` the Torq tool) comes in along at `spot`.
 
-        Legs are placed from the nearer side of the table, or from its free end (away from
-        the platform) for the holes there; they are screwed from the sides, so the robot
-        that screws one leg is never where the next one is being placed."""
+        Parts are placed from the nearer side of the base part, or from its free end (away
+        from the platform) for the holes there; they are screwed from the sides, so the
+        robot that screws one part is never where the next one is being placed."""
         sx, sy, _ = self.top_size
-        h = self.hole_in_root(spot)
+        h = self.hole_in_root(spot) - (self.layout.root_centre - np.asarray(self.layout.root_half))
         R = self.world.part_pose(self.root)[:3, :3]
         if h[0] > sx / 2 and not tool:
             a = np.array([-1.0, 0.0, 0.0])
@@ -93,119 +251,65 @@ class Cell:
         return out / np.linalg.norm(out)
 
     def near_hinge(self) -> tuple[str, str]:
-        """The two parts at the root's x = 0 edge (the flip's first hinge), y = 0 side first."""
-        near = sorted(
-            (self.hole_in_root(s)[1], p)
-            for s, p in self.blueprint.spots.items()
-            if self.hole_in_root(s)[0] < self.top_size[0] / 2
-        )
-        if len(near) != 2:
-            raise DemoError("the flip needs two legs on the hinge edge of the top")
-        return near[0][1], near[1][1]
+        """The two parts nearest the root's hinge edge (x = 0), the y = 0 side first."""
+        lo = self.layout.root_centre - np.asarray(self.layout.root_half)
+        holes = {p: self.hole_in_root(s) - lo for s, p in self.blueprint.spots.items()}
+        near = sorted(holes, key=lambda p: holes[p][0])[:2]
+        if len(near) != 2 or any(holes[p][0] > self.top_size[0] / 2 for p in near):
+            raise cannot_build(
+                "the flip needs two parts on the hinge edge of the base part",
+                f"part `{self.root}`",
+            )
+        return tuple(sorted(near, key=lambda p: holes[p][1]))  # type: ignore[return-value]
 
 
-def _box(blueprint: Blueprint, kit, part: str) -> tuple[tuple[float, float, float], np.ndarray]:
-    ptype = kit.part(blueprint.parts[part][0])
-    boxes = [s for s in ptype.shapes if s.kind == "box"]
-    if len(boxes) != 1 or len(ptype.shapes) != 1:
-        raise DemoError(f"`{part}`: the Lack demo needs parts made of one box each")
-    b = boxes[0]
-    return tuple(float(h) for h in b.half_extents), np.asarray(b.transform[:3, 3], float)
+def bar_geometry(model: PartModel) -> BarGeometry:
+    """The skills' view of a bar: length, axis (y, z) in its bar frame, grasp width."""
+    return BarGeometry(model.length, (model.width / 2, model.depth / 2), model.width)
 
 
-def bar_geometry(blueprint: Blueprint, kit, part: str) -> BarGeometry:
-    """A leg-like bar: long along its x, its screw hole at x = 0 pointing along +x."""
-    half, centre = _box(blueprint, kit, part)
-    ptype = kit.part(blueprint.parts[part][0])
-    if len(ptype.holes) != 1:
-        raise DemoError(f"`{part}`: the Lack demo needs bars with one screw hole at an end")
-    hole = ptype.holes[0]
-    ok = (
-        abs(hole.position[0]) < 1e-6
-        and abs(hole.position[1] - centre[1]) < 1e-6
-        and abs(hole.position[2] - centre[2]) < 1e-6
-        and hole.direction[0] > 0.999
-        and half[0] > 2 * max(half[1], half[2])
-    )
-    if not ok:
-        raise DemoError(f"`{part}`: its hole must be at the centre of its x = 0 end, along +x")
-    return BarGeometry(2 * half[0], (float(centre[1]), float(centre[2])), 2 * half[1])
-
-
-def build_cell(
-    world: World,
-    blueprint: Blueprint,
-    kit,
-    robot_types: dict[str, str],
-    seed: int = 0,
-    mass_scale: float = 0.1,
-) -> Cell:
-    """Floor, platform, the kit's parts (root inverted on the platform), the robots."""
+def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Cell:
+    """Floor, platform, the kit's parts (root upside down on the platform), the robots."""
     rng = np.random.default_rng(seed)
-    root = blueprint.root
-    top_half, top_centre = _box(blueprint, kit, root)
-    size = tuple(2 * h for h in top_half)
-    world.add_floor()
-    add_platform(world, size[0])
     jitter = seed != 0
-    top_pose = trans(0.0, -size[1] / 2, PLATFORM_HEIGHT)
+    world.add_floor()
+    for name, c, h in layout.platform:
+        world.add_static_box(name, c, h)
+    root_model = part_model(bp, bp.root)
+    top_pose = layout.root_pose
     if jitter:
         top_pose = trans(*rng.uniform(-0.003, 0.003, 2), 0.0) @ top_pose
     world.add_part(
         PartSpec(
-            root,
+            bp.root,
             "root",
             top_pose,
-            top_half,
-            TOP_MASS * mass_scale,
-            center_in_part=tuple(top_centre),
+            root_model.half_extents,
+            root_model.mass,
+            center_in_part=tuple(root_model.centre),
         )
     )
+    starts = {bp.root: top_pose}
     bars: dict[str, BarGeometry] = {}
-    starts = {root: top_pose}
-    legs = sorted(p for p in blueprint.parts if p != root)
-    if set(legs) != set(blueprint.spots.values()):
-        raise DemoError("every part but the root must join the root (the Lack demo)")
-    for i, name in enumerate(legs):
-        bar = bar_geometry(blueprint, kit, name)
-        bars[name] = bar
-        half, centre = _box(blueprint, kit, name)
-        # Hole end towards +x: the delivery robot picks facing -x, as it hands over.
-        pose = trans(1.85, -1.75 - 0.45 * i, 0.0) @ rot4((0, 0, 1), math.pi)
+    for name, pose in layout.parts.items():
+        m = layout.models[name]
+        bars[name] = bar_geometry(m)
+        sim_pose = pose @ m.bar_in_part  # the world part is in its bar frame
         if jitter:
             dx, dy = rng.uniform(-0.015, 0.015, 2)
-            pose = (
-                trans(dx, dy, 0.0) @ rot4((0, 0, 1), rng.uniform(-0.035, 0.035), pose[:3, 3]) @ pose
-            )
-        starts[name] = pose
-        world.add_part(
-            PartSpec(name, "bar", pose, half, LEG_MASS * mass_scale, center_in_part=tuple(centre))
-        )
+            turn = rot4((0, 0, 1), rng.uniform(-0.035, 0.035), sim_pose[:3, 3])
+            sim_pose = trans(dx, dy, 0.0) @ turn @ sim_pose
+        starts[name] = sim_pose
+        half = (m.length / 2, m.width / 2, m.depth / 2)
+        world.add_part(PartSpec(name, "bar", sim_pose, half, m.mass, center_in_part=half))
     robots: dict[str, SimRobot] = {}
-    used = {k: 0 for k in STARTS}
-    for name, rtype in robot_types.items():
-        if rtype not in STARTS or used[rtype] >= len(STARTS[rtype]):
-            raise DemoError(
-                f"robot `{name}`: the Lack cell has room for "
-                f"{len(STARTS.get(rtype, []))} robots of type {rtype}"
-            )
-        x, y, yaw = STARTS[rtype][used[rtype]]
-        used[rtype] += 1
+    for name, (x, y, yaw) in layout.robots.items():
         if jitter:
             x, y = x + rng.uniform(-0.03, 0.03), y + rng.uniform(-0.03, 0.03)
         robots[name] = world.add_robot(name, (x, y, yaw))
-    homes = {n: rb.base_pose() for n, rb in robots.items()}
-    assemblers = [n for n, t in robot_types.items() if t == "AssemblyRobot"]
-    for k, n in enumerate(assemblers):
-        homes[n] = HOMES[k]
-    return Cell(
-        world,
-        blueprint,
-        root,
-        size,
-        bars,
-        robots,
-        dict(robot_types),
-        start_poses=starts,
-        homes=homes,
-    )
+    roles = {n: t for n, t in _roles(bp).items() if n in robots}
+    return Cell(world, bp, layout, bars, robots, roles, start_poses=starts)
+
+
+def _roles(bp: Blueprint) -> dict[str, str]:
+    return {r.name: r.type for r in bp.robots}

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ikeabot.demo.blueprint import DemoError
 from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.dispatch.effects import Fluent
+from ikeabot.problems import EXIT_BUG, BackendError, Problem
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -32,10 +32,8 @@ from ikeabot.sim.skills import (
     SkillStatus,
     TakeTool,
 )
-from ikeabot.sim.skills.flip import Flip, lack_flip_turns
-from ikeabot.sim.skills.screw import ThreadState
-
-KNOWN = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool")
+from ikeabot.sim.skills.flip import Flip, flip_turns
+from ikeabot.sim.thread import ThreadState
 
 
 @dataclass
@@ -47,10 +45,10 @@ class _Active:
 class SimExecutor:
     """Starts a skill per step; `tick` drives every running skill for one control period."""
 
-    def __init__(self, cell: Cell, flip_action: str | None) -> None:
+    def __init__(self, cell: Cell) -> None:
         self.cell = cell
         self.world = cell.world
-        self.flip_action = flip_action
+        self.kinds = cell.blueprint.kinds
         self.active: dict[int, _Active] = {}
         self.results: list[tuple[StepRun, SkillResult]] = []
         self.parking: dict[str, Skill] = {}
@@ -59,14 +57,15 @@ class SimExecutor:
     def skill_for(self, run: StepRun) -> Skill:
         c, a = self.cell, run.args
         r = c.robots
-        if run.action == "pick_up":
+        kind = self.kinds.get(run.action)
+        if kind == "pick_up":
             robot = r[a["robot"]]
             return Chain(
                 "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
             )
-        if run.action == "hand_off":
+        if kind == "hand_off":
             return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
-        if run.action == "place":
+        if kind == "place":
             spot = a["hole"]
             return Place(
                 r[a["robot"]],
@@ -76,31 +75,32 @@ class SimExecutor:
                 c.approach(spot),
                 c.bars[a["part"]],
             )
-        if run.action == "take_tool":
+        if kind == "take_tool":
             return TakeTool(r[a["robot"]])
-        if run.action == "dock_tool":
+        if kind == "dock_tool":
             return DockTool(r[a["robot"]])
-        if run.action == "screw":
+        if kind == "screw":
             spot = self._spot_of(a["part"])
             return ScrewIn(
                 r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
             )
-        if run.action == self.flip_action:
+        if kind == "team":
             robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
+            near = c.near_hinge()
             return Flip(
                 (robots[0], robots[1]),
                 c.root,
-                lack_flip_turns(
-                    c.root, c.near_hinge(), top_size=c.top_size[0], top_thick=c.top_size[2]
-                ),
+                flip_turns(c.root, c.top_size, c.layout.stand_off, near, c.bars[near[0]]),
             )
-        raise DemoError(f"no skill executes `{run.action}`", 70)
+        raise BackendError(
+            Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
+        )
 
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)
         spot = _hole_of(self.cell, th) if isinstance(th, ThreadState) else None
         if spot is None:
-            raise DemoError(f"`{part}` is in no hole", 70)
+            raise BackendError(Problem("it is in no hole", f"part `{part}`", exit_code=EXIT_BUG))
         return spot
 
     # ---- the Executor protocol ----

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from ikeabot.dispatch import StepEvent
-from ikeabot.sim.geometry import rot_to_quat
 from ikeabot.sim.world import TraceSample
+from ikeabot.transforms import rot_to_quat
 
 ACTION_COLOURS = {
     "pick_up": "#4e79a7",

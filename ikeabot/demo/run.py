@@ -1,9 +1,11 @@
-"""`ikeabot demo lack`: kit -> preplanner -> blueprint.abpl -> abpl solve -> dispatcher -> sim.
+"""`ikeabot demo KIT`: kit -> preplanner -> blueprint -> ABPL solve -> dispatcher -> sim.
 
-Every phase takes the previous one's output: the preplanner writes the blueprint, the ABPL
-compiler solves it into a recipe, the dispatcher derives the partial order and runs one
-agent per robot, and their steps run as skills in the pybullet world. The run ends with
-report.json, trace.csv, gantt.png and assembly.gif in the output directory.
+One in-memory pipeline: the kit is loaded once, `make_blueprint` gives the blueprint as
+values (poses, joins, ABPL program, team action), the ABPL compiler solves the program text
+into a recipe, `check_buildable` stops a kit the robots cannot build before simulation (exit
+3), the dispatcher derives the partial order and runs one agent per robot, and their steps
+run as skills in the pybullet world. Files are outputs only: blueprint/ (poses.json,
+blueprint.abpl, blueprint.png), recipe.abpl, report.json, trace.csv, gantt.png, assembly.gif.
 """
 
 from __future__ import annotations
@@ -17,10 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ikeabot.demo.blueprint import Blueprint, DemoError, load_or_make_blueprint
+from ikeabot.demo.blueprint import Blueprint, make_blueprint
+from ikeabot.demo.capability import check_buildable
 from ikeabot.demo.cell import Cell, build_cell
-from ikeabot.demo.executor import KNOWN, SimExecutor
-from ikeabot.sim.geometry import angle_between, inv
+from ikeabot.demo.executor import SimExecutor
+from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
+from ikeabot.transforms import angle_between, inv
 
 PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
 DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
@@ -48,37 +52,35 @@ class DemoResult:
     messages: list[str] = field(default_factory=list)
 
 
-def solve_blueprint(bp: Blueprint):
-    """The ABPL phase: check, lower, plan, lift and replay the blueprint."""
-    from abpl.pipeline import solve_file
+def solve_blueprint(bp: Blueprint, filename: str = "blueprint.abpl"):
+    """The ABPL phase, in memory: check, lower, plan, lift and replay the blueprint's text."""
+    from abpl.pipeline import solve_text
 
-    sol = solve_file(bp.abpl_path)
+    sol = solve_text(bp.abpl_text, filename)
     if sol.status == "errors":
         diags = sol.sink.sorted() if sol.sink is not None else []
         first = diags[0].message if diags else "errors"
-        raise DemoError(f"{bp.abpl_path}: the blueprint does not compile: {first}")
+        raise BackendError(
+            Problem(f"the generated blueprint does not compile: {first}", filename, exit_code=70)
+        )
     if sol.status not in ("solved", "solved-optimally"):
-        raise DemoError(f"{bp.abpl_path}: no recipe ({sol.status}) {sol.detail}".strip(), 3)
+        raise BackendError(
+            Problem(
+                f"no recipe ({sol.status}) {sol.detail}".strip(),
+                filename,
+                exit_code=EXIT_CANNOT_BUILD,
+            )
+        )
     return sol
 
 
-def flip_action_of(model) -> str | None:
-    """The blueprint's own team action (the one the standard library does not define)."""
-    team = [
-        a.name
-        for a in model.actions.values()
-        if a.name not in KNOWN and any(p.count is not None for p in a.params)
-    ]
-    return team[0] if len(team) == 1 else None
-
-
 def pose_errors(cell: Cell) -> dict[str, dict]:
-    """Every part against its blueprint pose, in the top's frame (the part placed at a spot
-    is compared with the pose the blueprint gives that spot)."""
-    from ikeabot.sim.skills.screw import ThreadState
+    """Every part's kit frame against its blueprint pose, in the base part's frame (the part
+    placed at a spot is compared with the pose the blueprint gives that spot)."""
+    from ikeabot.sim.thread import ThreadState
 
     w = cell.world
-    T_top = w.part_pose(cell.root)
+    T_root = w.part_pose(cell.root)
     out = {cell.root: {"position_m": 0.0, "rotation_deg": 0.0, "spot": None}}
     for spot, planned in sorted(cell.blueprint.spots.items()):
         target = cell.target_in_root(spot)
@@ -90,10 +92,12 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
             ),
             planned,
         )
-        T = inv(T_top) @ w.part_pose(part)
+        kit_frame = inv(cell.bar_in_part(part))
+        T = inv(T_root) @ w.part_pose(part) @ kit_frame
+        goal = target @ kit_frame
         out[part] = {
-            "position_m": float(np.linalg.norm(T[:3, 3] - target[:3, 3])),
-            "rotation_deg": math.degrees(angle_between(T[:3, :3], target[:3, :3])),
+            "position_m": float(np.linalg.norm(T[:3, 3] - goal[:3, 3])),
+            "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
             "spot": spot,
         }
     return out
@@ -103,7 +107,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     from abpl.lift.recipe import recipe_text
     from ikeabot.dispatch import Crew, DispatchPlan, makespan_bound, message_json
     from ikeabot.kit import load_kit
-    from ikeabot.sim.world import Camera, World
+    from ikeabot.sim.world import World
 
     t_wall = time.perf_counter()
     out = opts.out
@@ -111,38 +115,39 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     wall: dict[str, float] = {}
 
     t = time.perf_counter()
-    bp = load_or_make_blueprint(opts.kit, out / "blueprint", opts.robots)
     kit = load_kit(opts.kit)
+    bp = make_blueprint(kit, opts.robots)
+    bp.write(out / "blueprint")
     wall["preplan_s"] = time.perf_counter() - t
-    log(f"preplanner: {len(bp.parts)} parts, {len(bp.spots)} joins -> {bp.abpl_path}")
+    log(f"preplanner: {len(bp.parts)} parts, {len(bp.joins)} joins -> {out / 'blueprint'}")
 
     t = time.perf_counter()
-    sol = solve_blueprint(bp)
+    sol = solve_blueprint(bp, str(out / "blueprint" / "blueprint.abpl"))
     model = sol.lowered.model
     (out / "recipe.abpl").write_text(recipe_text(sol.steps), encoding="utf-8")
     wall["solve_s"] = time.perf_counter() - t
     log(f"abpl solve: {len(sol.steps)} steps ({sol.planner}, {sol.time_s:.2f} s)")
 
-    flip = flip_action_of(model)
-    unknown = sorted({s.action for s in sol.steps} - set(KNOWN) - {flip})
-    if unknown:
-        raise DemoError(f"the recipe uses actions no skill executes: {', '.join(unknown)}")
+    check_buildable(bp, sol.steps)
+    flip = bp.team_action
     plan = DispatchPlan.build(model, sol.steps)
     log(
         f"dispatcher: {len(plan.episodes)} episodes, {len(plan.order.reduced().edges)} "
         f"ordering constraints, robots {', '.join(f'{r} ({i.role})' for r, i in plan.robots.items())}"
     )
 
-    cam = Camera(target=(0.7, -1.35, 0.1), distance=3.3, yaw=-30.0, pitch=-42.0)
+    from ikeabot.demo.cell import plan_layout
+
+    layout = plan_layout(bp, {r: i.type.name for r, i in plan.robots.items()})
     world = World(
-        gui=opts.gui, frame_period=None if opts.frame_period <= 0 else opts.frame_period, camera=cam
+        gui=opts.gui,
+        frame_period=None if opts.frame_period <= 0 else opts.frame_period,
+        camera=layout.camera,
     )
     try:
-        cell = build_cell(
-            world, bp, kit, {r: i.type.name for r, i in plan.robots.items()}, opts.seed
-        )
+        cell = build_cell(world, bp, layout, opts.seed)
         world.step(10)  # let the parts settle on the floor and the platform
-        ex = SimExecutor(cell, flip)
+        ex = SimExecutor(cell)
         crew = Crew(plan, ex)
         t = time.perf_counter()
         sim_t0 = world.time
@@ -197,6 +202,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             "aborted": board.aborted,
             "seed": opts.seed,
             "kit": str(opts.kit),
+            "team_action": flip,
             "robots": {r: i.role for r, i in plan.robots.items()},
             "steps": [
                 {

@@ -16,7 +16,7 @@ import pybullet as p
 
 from ikeabot.kinematics.model import ARM_SLICE, BASE_SLICE, FINGER_SLICE, frame_pose
 from ikeabot.robot.youbot import ALL_JOINTS, FINGER_TRAVEL, finger_for_opening
-from ikeabot.sim.geometry import inv, pq_to_pose, rot_axis
+from ikeabot.transforms import inv, pq_to_pose, rot_axis
 
 if TYPE_CHECKING:
     from ikeabot.sim.world import World
@@ -239,7 +239,7 @@ class SimRobot:
         T_dock_tool = np.eye(4)
         T_dock_tool[:3, :3] = rot_axis((1, 0, 0), math.pi)
         T_tool = T_dock @ T_dock_tool
-        from ikeabot.sim.geometry import pose_to_pq
+        from ikeabot.transforms import pose_to_pq
 
         pos, quat = pose_to_pq(T_tool)
         tool = p.createMultiBody(TOOL_MASS, cs, vs, pos, quat, physicsClientId=c)

@@ -16,11 +16,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ikeabot.sim.geometry import angle_between, inv, trans
+from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills import HandOff, Navigate, PickUp, Place, Screw, SkillResult, run_skills
-from ikeabot.sim.skills.flip import Flip, lack_flip_turns
-from ikeabot.sim.skills.screw import ThreadState
+from ikeabot.sim.skills.flip import Flip, flip_turns
+from ikeabot.sim.thread import ThreadState
 from ikeabot.sim.world import PartSpec, World
+from ikeabot.transforms import angle_between, inv, trans
 
 PLATFORM_HEIGHT = 0.18
 TOP_SIZE = 0.551
@@ -198,7 +199,9 @@ def run_lack_scenario(
         # Near legs: the ones on the hinge side (hole x small), robot 0 at the y = 0 side.
         near = ("leg0", "leg2")
         robots = (r1, r0) if r1.base_pose()[1] < 0.0 else (r0, r1)
-        ok = go(Flip(robots, "table_top", lack_flip_turns("table_top", near)))
+        size = (TOP_SIZE, TOP_SIZE, TOP_THICK)
+        turns = flip_turns("table_top", size, 2 * LEG_HALF[0], near, BarGeometry())
+        ok = go(Flip(robots, "table_top", turns))
     world.step(60)
     rep.pose_errors = pose_errors(world, lay)
     z_top = world.part_pose("table_top")[:3, 2]

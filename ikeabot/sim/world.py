@@ -7,7 +7,6 @@ that a skill creates when a gripper really holds them (or a screw really engages
 
 from __future__ import annotations
 
-import math
 import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -18,7 +17,7 @@ import numpy as np
 import pybullet as p
 
 from ikeabot.kinematics.model import YoubotModel
-from ikeabot.sim.geometry import pose_to_pq, pq_to_pose
+from ikeabot.transforms import inv, pose_to_pq, pq_to_pose, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -194,7 +193,7 @@ class World:
         vs = p.createVisualShape(
             p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client
         )
-        Tc = np.asarray(spec.pose, float) @ _translation(spec.center)
+        Tc = np.asarray(spec.pose, float) @ trans(*spec.center)
         pos, quat = pose_to_pq(Tc)
         body = p.createMultiBody(spec.mass, cs, vs, pos, quat, physicsClientId=self.client)
         p.changeDynamics(
@@ -242,7 +241,7 @@ class World:
     def part_pose(self, name: str) -> np.ndarray:
         """World pose (4x4) of a part's own frame (not its centre of mass)."""
         pt = self.parts[name]
-        return self.body_com_pose(pt.body) @ _translation(-pt.center_in_part)
+        return self.body_com_pose(pt.body) @ trans(*(-pt.center_in_part))
 
     def part_velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         v, w = p.getBaseVelocity(self.parts[name].body, physicsClientId=self.client)
@@ -265,7 +264,7 @@ class World:
         """Fixed constraint holding ``child``'s COM frame at ``T_parent_child`` in the parent's
         COM frame (pybullet constraint frames are inertial frames; ours coincide with links).
         The relative pose can be changed later with ``move_fixed`` (a screw's thread)."""
-        pos, quat = pose_to_pq(_inv(T_parent_child))
+        pos, quat = pose_to_pq(inv(T_parent_child))
         cid = p.createConstraint(
             parent[0],
             parent[1],
@@ -286,7 +285,7 @@ class World:
     def move_fixed(
         self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None
     ) -> None:
-        pos, quat = pose_to_pq(_inv(T_parent_child))
+        pos, quat = pose_to_pq(inv(T_parent_child))
         kw = {} if max_force is None else {"maxForce": max_force}
         p.changeConstraint(
             cid,
@@ -387,20 +386,3 @@ class World:
         )
         rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (c.height, c.width, 4))
         return rgba[:, :, :3].copy()
-
-
-def _inv(T: np.ndarray) -> np.ndarray:
-    Ti = np.eye(4)
-    Ti[:3, :3] = T[:3, :3].T
-    Ti[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return Ti
-
-
-def _translation(t: np.ndarray | tuple[float, ...]) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, 3] = t
-    return T
-
-
-def yaw_of(T: np.ndarray) -> float:
-    return math.atan2(T[1, 0], T[0, 0])

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills.base import Chain, Skill, SkillFailure, SkillResult, SkillStatus, run_skills
-from ikeabot.sim.skills.manipulation import LEG, BarGeometry, HandOff, PickUp, Place
+from ikeabot.sim.skills.manipulation import LEG, HandOff, PickUp, Place
 from ikeabot.sim.skills.navigate import Navigate
-from ikeabot.sim.skills.screw import DockTool, Screw, ScrewIn, TakeTool, ThreadState
+from ikeabot.sim.skills.screw import DockTool, Screw, ScrewIn, TakeTool
+from ikeabot.sim.thread import ThreadState
 
 __all__ = [
     "LEG",

@@ -21,7 +21,7 @@ import pinocchio as pin
 from ikeabot.kinematics.ik import ARM_DOFS, WHOLE_BODY_DOFS, IkOptions, IkTarget, solve_ik
 from ikeabot.kinematics.model import ARM_SLICE, BASE_SLICE
 from ikeabot.robot.youbot import finger_for_opening
-from ikeabot.sim.geometry import frame_from_axes, rot_axis
+from ikeabot.transforms import frame_from_axes, rot_axis
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot

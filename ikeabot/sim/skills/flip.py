@@ -19,7 +19,6 @@ import pinocchio as pin
 
 from ikeabot.kinematics.ik import IkTarget, twist_to_qdot
 from ikeabot.kinematics.model import TCP_FRAME, frame_jacobian
-from ikeabot.sim.geometry import inv, rot4
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -39,8 +38,10 @@ from ikeabot.sim.skills.base import (
 )
 from ikeabot.sim.skills.manipulation import base_pose_for
 from ikeabot.sim.skills.navigate import BaseMove
+from ikeabot.transforms import inv, rot4
 
 if TYPE_CHECKING:
+    from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
@@ -335,27 +336,27 @@ class _Both(Phase):
         return all(self.done)
 
 
-def lack_flip_turns(
+def flip_turns(
     top: str,
-    near_legs: tuple[str, str],
-    top_size: float = 0.551,
-    top_thick: float = 0.05,
-    leg_len: float = 0.40,
+    size: tuple[float, float, float],
+    stand_off: float,
+    near: tuple[str, str],
+    bar: BarGeometry,
     rim_at: float = 0.15,
-    leg_at: float = 0.20,
     inset: float = -0.004,
 ) -> tuple[QuarterTurn, ...]:
-    """The two quarter turns that right an inverted Lack table lying with part x along world x.
+    """The two quarter turns that right an upside-down base part lying with part x along
+    world x, its box spanning [0, size] in its frame, its parts standing `stand_off` off it.
 
-    Turn 1: hinge on the top's bottom edge x = 0; the robots pinch the side rims (which
-    overhang the platform) at ``rim_at`` from the hinge. Turn 2: hinge on the near legs'
-    tips; the robots pinch those legs ``leg_at`` from their tips.
-    Robot 0 works from the part's y = 0 side, robot 1 from the y = top_size side.
-    ``inset`` is how deep the TCP (the pads' centre) goes past the rim or leg face: the
-    50 mm pads then cover 25 mm + inset of it and stay 15 mm or more clear of the platform
-    edge, even with the table a few millimetres off its place.
+    Turn 1: hinge on the base part's bottom edge x = 0; the robots pinch the side rims (which
+    overhang the platform) at ``rim_at`` from the hinge (at most half the part's length).
+    Turn 2: hinge on the tips of the two `near` parts (bars, hole end in the base part); the
+    robots pinch those halfway along. Robot 0 works from the part's y = 0 side, robot 1 from
+    the y = size side. ``inset`` is how deep the TCP (the pads' centre) goes past the rim or
+    bar face: the 50 mm pads then stay clear of the platform edge, even with the part a few
+    millimetres off its place.
     """
-    from ikeabot.sim.geometry import frame_from_axes
+    from ikeabot.transforms import frame_from_axes
 
     def tcp(
         pos: tuple[float, float, float],
@@ -367,20 +368,23 @@ def lack_flip_turns(
         T[:3, 3] = pos
         return T
 
-    z_mid = top_thick / 2
-    g0 = FlipGrasp(top, tcp((rim_at, inset, z_mid), (0, 1, 0), (1, 0, 0)), top_thick)
-    g1 = FlipGrasp(top, tcp((rim_at, top_size - inset, z_mid), (0, -1, 0), (1, 0, 0)), top_thick)
-    # Near legs in their own frame: x along the leg from the hole end, axis at (0.025, 0.025).
-    # Pinch across the leg's faces that were part x (now vertical), at leg_at from the tip.
-    s = leg_len - leg_at
-    # Only the outer part of a near leg overhangs the platform: grasp there (pads clear it).
+    sx, sy, sz = size
+    rim = min(rim_at, sx / 2)
+    z_mid = sz / 2
+    g0 = FlipGrasp(top, tcp((rim, inset, z_mid), (0, 1, 0), (1, 0, 0)), sz)
+    g1 = FlipGrasp(top, tcp((rim, sy - inset, z_mid), (0, -1, 0), (1, 0, 0)), sz)
+    # Near bars in their own frame: x along the bar from the hole end. Pinch across the faces
+    # that were the base part's x (now vertical), halfway along; only their outer halves
+    # overhang the platform, so the pads go there.
+    s = bar.length / 2
+    depth = 2 * bar.axis_offset[1]
     li = inset + 0.001
-    h0 = FlipGrasp(near_legs[0], tcp((s, 0.025, li), (0, 0, 1), (1, 0, 0)), 0.05)
-    h1 = FlipGrasp(near_legs[1], tcp((s, 0.025, 0.05 - li), (0, 0, -1), (1, 0, 0)), 0.05)
-    t1 = QuarterTurn(np.array([0.0, top_size, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
-    tip = top_thick + leg_len
-    t2 = QuarterTurn(np.array([0.001, top_size, tip]), np.array([0.001, 0.0, tip]), (h0, h1))
+    h0 = FlipGrasp(near[0], tcp((s, bar.axis_offset[0], li), (0, 0, 1), (1, 0, 0)), depth)
+    h1 = FlipGrasp(near[1], tcp((s, bar.axis_offset[0], depth - li), (0, 0, -1), (1, 0, 0)), depth)
+    t1 = QuarterTurn(np.array([0.0, sy, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
+    tip = sz + stand_off
+    t2 = QuarterTurn(np.array([0.001, sy, tip]), np.array([0.001, 0.0, tip]), (h0, h1))
     return (t1, t2)
 
 
-__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "lack_flip_turns", "inv"]
+__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "flip_turns", "inv"]

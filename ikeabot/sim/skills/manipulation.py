@@ -8,13 +8,12 @@ hole end down, the gripper approaching horizontally (the 5-DOF arm's natural gra
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.geometry import inv, rot4, trans
+from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -29,6 +28,8 @@ from ikeabot.sim.skills.base import (
     move_to,
 )
 from ikeabot.sim.skills.navigate import _Coarse, precise
+from ikeabot.sim.thread import ThreadState
+from ikeabot.transforms import inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -97,27 +98,6 @@ def carry_target(
     pos = np.array([x, y, 0.0]) + fwd * reach + UP * height
     lx = float(leg_axis_in_tcp[0])
     return IkTarget(pos, fwd, UP * (1.0 if lx > 0 else -1.0), roll_symmetric=False, roll_weight=1.0)
-
-
-@dataclass(frozen=True)
-class BarGeometry:
-    """A bar part: length, and where its axis runs in the part frame (y, z)."""
-
-    length: float = 0.400
-    axis_offset: tuple[float, float] = (0.025, 0.025)
-    width: float = 0.050
-
-    def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
-        return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]
-
-    def axis_point(
-        self, T_part: np.ndarray, near: np.ndarray, end_margin: float = 0.03
-    ) -> np.ndarray:
-        """The point of the bar's axis closest to `near` (kept off its very ends)."""
-        c0 = self.point(T_part, 0.0)
-        u = T_part[:3, 0]
-        s = float(np.clip(np.dot(np.asarray(near) - c0, u), end_margin, self.length - end_margin))
-        return c0 + u * s
 
 
 LEG = BarGeometry()
@@ -377,6 +357,3 @@ class Place(Skill):
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
             ),
         ]
-
-
-from ikeabot.sim.skills.screw import ThreadState  # noqa: E402

@@ -15,7 +15,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pybullet as p
 
-from ikeabot.sim.geometry import wrap
 from ikeabot.sim.skills.base import (
     JointMove,
     Phase,
@@ -25,6 +24,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     base_mask,
 )
+from ikeabot.transforms import wrap
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot

@@ -17,7 +17,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.geometry import frame_from_axes, inv, rot4, trans
 from ikeabot.sim.robot import TOOL_RING_CENTER, TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -31,101 +30,16 @@ from ikeabot.sim.skills.base import (
     arm_mask,
     arm_target,
 )
+from ikeabot.sim.thread import ThreadState
+from ikeabot.transforms import frame_from_axes
 
 if TYPE_CHECKING:
+    from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.robot import SimRobot
-    from ikeabot.sim.skills.manipulation import BarGeometry
     from ikeabot.sim.world import World
 
 UP = np.array([0.0, 0.0, 1.0])
 DOWN = -UP
-
-
-@dataclass
-class ThreadState:
-    """A screw engaged in a hole: the constraint and the turns left until seated."""
-
-    part: str
-    base_part: str
-    target_in_base: np.ndarray
-    axis_point: np.ndarray
-    pitch: float
-    phi: float
-    cid: int
-    seated: bool = False
-
-    def rel(self, phi: float) -> np.ndarray:
-        """Pose of the part in the base part's frame at thread angle phi (0 = seated)."""
-        a = self.axis_point
-        turn = trans(*a) @ rot4((1, 0, 0), phi) @ trans(*(-a))
-        return self.target_in_base @ trans(self.pitch * phi / (2 * math.pi), 0, 0) @ turn
-
-    @staticmethod
-    def engage(
-        world: World,
-        part: str,
-        base_part: str,
-        target_in_base: np.ndarray,
-        bar: BarGeometry,
-        pitch: float = 0.001,
-    ) -> ThreadState:
-        T_rel = inv(world.part_pose(base_part)) @ world.part_pose(part)
-        E = inv(target_in_base) @ T_rel
-        h = float(E[0, 3])
-        alpha = math.atan2(E[2, 1], E[1, 1])
-        k = round((2 * math.pi * max(h, 0.0) / pitch - alpha) / (2 * math.pi))
-        phi = alpha + 2 * math.pi * k
-        a = np.array([0.0, bar.axis_offset[0], bar.axis_offset[1]])
-        st = ThreadState(
-            part, base_part, np.asarray(target_in_base, float), a, pitch, max(phi, 0.0), -1
-        )
-        base_pt, part_pt = world.parts[base_part], world.parts[part]
-        world.set_collision(base_pt.body, part_pt.body, False)
-        st.cid = world.create_fixed(
-            "thread",
-            (base_pt.body, -1),
-            (part_pt.body, -1),
-            st._com_rel(world, st.phi),
-            50.0,
-            base_part,
-            part,
-        )
-        return st
-
-    def _com_rel(self, world: World, phi: float) -> np.ndarray:
-        cb = world.parts[self.base_part].center_in_part
-        cp = world.parts[self.part].center_in_part
-        return trans(*(-cb)) @ self.rel(phi) @ trans(*cp)
-
-    def turn(self, world: World, dphi: float) -> None:
-        self.phi = max(self.phi - dphi, 0.0)
-        world.move_fixed(self.cid, self._com_rel(world, self.phi))
-
-    def quasi_static(self, world: World) -> None:
-        """Give the bar the base part's rigid motion: it turns by the thread, not by momentum
-        (a spinning bar's momentum would otherwise drag the light top round)."""
-        import pybullet as pb
-
-        base, part = world.parts[self.base_part].body, world.parts[self.part].body
-        v, om = pb.getBaseVelocity(base, physicsClientId=world.client)
-        cb = world.body_com_pose(base)[:3, 3]
-        cp = world.body_com_pose(part)[:3, 3]
-        vp = np.asarray(v) + np.cross(np.asarray(om), cp - cb)
-        pb.resetBaseVelocity(part, list(vp), list(om), physicsClientId=world.client)
-
-    def seat(self, world: World) -> None:
-        """Replace the thread by the final rigid attachment at the seated pose."""
-        world.remove(self.cid)
-        self.cid = world.create_fixed(
-            "attached",
-            (world.parts[self.base_part].body, -1),
-            (world.parts[self.part].body, -1),
-            self._com_rel(world, 0.0),
-            500.0,
-            self.base_part,
-            self.part,
-        )
-        self.seated = True
 
 
 @dataclass

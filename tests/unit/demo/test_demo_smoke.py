@@ -21,10 +21,11 @@ def _setup(tmp_path: Path):
     from abpl.api import check_file
     from abpl.diagnostics import DiagnosticSink
     from abpl.lift.reading import read_recipe
-    from ikeabot.demo import load_or_make_blueprint
+    from ikeabot.demo import make_blueprint
     from ikeabot.dispatch import DispatchPlan
+    from ikeabot.kit import load_kit
 
-    bp = load_or_make_blueprint(KIT, tmp_path / "bp")
+    bp = make_blueprint(load_kit(KIT), ("deliverer", "assembler"))
     model = check_file(LACK).model
     steps = read_recipe(
         "step pick_up(deliverer, leg[0]);\nstep hand_off(deliverer, assembler, leg[0]);\n",
@@ -37,10 +38,13 @@ def _setup(tmp_path: Path):
 def test_blueprint_gives_the_hole_targets(tmp_path: Path) -> None:
     import numpy as np
 
-    from ikeabot.demo import load_or_make_blueprint
+    from ikeabot.demo import make_blueprint
+    from ikeabot.kit import load_kit
 
-    bp = load_or_make_blueprint(KIT, tmp_path / "bp")
+    bp = make_blueprint(load_kit(KIT), ("deliverer", "assembler"))
     assert bp.root == "table_top" and len(bp.spots) == 4
+    assert bp.team_action == "flip_table" and bp.kinds["flip_table"] == "team"
+    assert not list(tmp_path.iterdir())  # nothing written: files are outputs only
     T = bp.target("table_top.hole[1]")
     # legs stand perpendicular on the top, hole end in the hole (0.525, 0.026) of the top
     assert np.allclose(T[:3, 0], [0, 0, 1]) and np.allclose(T[:3, 3], [0.5, 0.001, 0.05])
@@ -48,19 +52,17 @@ def test_blueprint_gives_the_hole_targets(tmp_path: Path) -> None:
 
 
 def test_pick_up_and_hand_off_through_the_agents(tmp_path: Path) -> None:
-    from ikeabot.demo.cell import build_cell
+    from ikeabot.demo.cell import build_cell, plan_layout
     from ikeabot.demo.executor import SimExecutor, observe
     from ikeabot.dispatch import Crew
-    from ikeabot.kit import load_kit
     from ikeabot.sim.world import World
 
     bp, plan = _setup(tmp_path)
+    layout = plan_layout(bp, {r: i.type.name for r, i in plan.robots.items()})
     with World() as world:
-        cell = build_cell(
-            world, bp, load_kit(KIT), {r: i.type.name for r, i in plan.robots.items()}
-        )
+        cell = build_cell(world, bp, layout)
         world.step(10)
-        ex = SimExecutor(cell, None)
+        ex = SimExecutor(cell)
         crew = Crew(plan, ex)
         while not crew.over and world.time < 90.0:
             crew.tick(world.time)

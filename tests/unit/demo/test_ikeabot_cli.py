@@ -16,7 +16,9 @@ KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 def test_usage_errors_exit_2(capsys) -> None:
     assert main(["demo"]) == 2
     assert "required" in capsys.readouterr().err
-    assert main(["demo", "stool", "--out", "x"]) == 2
+    assert main(["demo", "no_such_kit", "--out", "x"]) == 2
+    err = capsys.readouterr().err
+    assert "no kit called `no_such_kit`" in err and "lack" in err
 
 
 def test_a_missing_kit_is_reported(tmp_path: Path, capsys) -> None:
@@ -45,7 +47,7 @@ def test_an_internal_error_is_reported_as_a_bug(tmp_path: Path, capsys, monkeypa
         raise RuntimeError("boom")
 
     monkeypatch.setattr(run, "run_demo", broken)
-    assert main(["demo", "lack", "--out", str(tmp_path), "--kit", str(tmp_path / "k.yaml")]) == 70
+    assert main(["demo", str(KIT), "--out", str(tmp_path)]) == 70
     err = capsys.readouterr().err
     assert "internal error: RuntimeError: boom" in err and "bug" in err
     assert "Traceback" not in err
@@ -62,3 +64,26 @@ def test_blueprint_without_the_preplanner_says_so(tmp_path: Path, capsys, monkey
     monkeypatch.setitem(sys.modules, "ikeabot.blueprint", None)
     assert main(["blueprint", "kit.yaml", "-o", str(tmp_path)]) == 70
     assert "preplanner (ikeabot.blueprint) cannot be loaded" in capsys.readouterr().err
+
+
+def test_kits_are_named_or_given_by_path(tmp_path: Path) -> None:
+    from ikeabot.cli import kit_names, resolve_kit
+
+    assert {"lack", "stool", "three_leg_stool", "bench", "bookshelf", "cube_shelf"} <= set(
+        kit_names()
+    )
+    assert resolve_kit("stool").name == "stool.yaml"
+    assert resolve_kit(str(KIT)) == KIT
+
+
+def test_a_kit_the_robots_cannot_build_ends_before_simulation_with_exit_3(
+    tmp_path: Path, capsys
+) -> None:
+    """The bookshelf's side panel goes onto three shelves at once: no skill does that yet,
+    so the run stops after planning, naming the part, with exit 3 and no simulation."""
+    status = main(["demo", "bookshelf", "--out", str(tmp_path), "--no-progress", "--no-gif"])
+    err = capsys.readouterr().err
+    assert status == 3, err
+    assert "part `side_panel[1]`" in err and "Traceback" not in err
+    assert (tmp_path / "blueprint" / "blueprint.abpl").is_file()
+    assert not (tmp_path / "report.json").exists()

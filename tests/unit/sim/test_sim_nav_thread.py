@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from ikeabot.sim.geometry import trans
 from ikeabot.sim.skills.navigate import occupancy, oriented_occupancy, robots_in_the_way
 from ikeabot.sim.world import PartSpec, World
+from ikeabot.transforms import trans
 
 
 def test_driving_straight_uses_the_outline_not_a_disc() -> None:
@@ -39,7 +39,8 @@ def test_a_robot_in_the_final_approach_is_seen() -> None:
 def test_spinning_a_leg_home_leaves_the_top_where_it_is() -> None:
     from ikeabot.sim.scenario import leg_in_top
     from ikeabot.sim.skills.manipulation import LEG
-    from ikeabot.sim.skills.screw import Spin, ThreadState
+    from ikeabot.sim.skills.screw import Spin
+    from ikeabot.sim.thread import ThreadState
 
     with World() as w:
         w.add_floor()

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ikeabot.sim.geometry import trans
 from ikeabot.sim.skills import PickUp, run_skills
 from ikeabot.sim.world import PartSpec, World
+from ikeabot.transforms import trans
 
 
 def test_pick_up_leg_lifts_it_upright() -> None:

@@ -1,0 +1,97 @@
+"""Rigid transforms for the robot back end: 4x4 poses, rotations, quaternions.
+
+The one place the back end turns axes, angles and quaternions into matrices (scipy's
+`Rotation`), inverts a pose or measures the angle between two rotations. Quaternions are
+(x, y, z, w), as pybullet and scipy both write them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+Vector = Sequence[float] | np.ndarray
+
+
+def pose(rotation: np.ndarray | None = None, translation: Vector = (0.0, 0.0, 0.0)) -> np.ndarray:
+    """4x4 pose from a 3x3 rotation (identity by default) and a translation."""
+    T = np.eye(4)
+    if rotation is not None:
+        T[:3, :3] = rotation
+    T[:3, 3] = translation
+    return T
+
+
+def trans(x: float, y: float, z: float) -> np.ndarray:
+    """A pure translation."""
+    return pose(None, (x, y, z))
+
+
+def inv(T: np.ndarray) -> np.ndarray:
+    """Inverse of a rigid 4x4 pose."""
+    R = T[:3, :3]
+    return pose(R.T, -R.T @ T[:3, 3])
+
+
+def rot_axis(axis: Vector, angle: float) -> np.ndarray:
+    """3x3 rotation by `angle` (rad) about `axis` (any length but zero)."""
+    a = np.asarray(axis, float)
+    return Rotation.from_rotvec(a / np.linalg.norm(a) * angle).as_matrix()
+
+
+def rot4(axis: Vector, angle: float, about: Vector | None = None) -> np.ndarray:
+    """4x4 rotation about an axis through the point `about` (the origin by default)."""
+    R = rot_axis(axis, angle)
+    c = np.zeros(3) if about is None else np.asarray(about, float)
+    return pose(R, c - R @ c)
+
+
+def rot_z(yaw: float) -> np.ndarray:
+    return rot_axis((0.0, 0.0, 1.0), yaw)
+
+
+def quat_to_rot(quat: Vector) -> np.ndarray:
+    """3x3 rotation of an (x, y, z, w) quaternion."""
+    return Rotation.from_quat(np.asarray(quat, float)).as_matrix()
+
+
+def rot_to_quat(R: np.ndarray) -> list[float]:
+    """(x, y, z, w) unit quaternion of a rotation matrix."""
+    return [float(v) for v in Rotation.from_matrix(np.asarray(R, float)).as_quat()]
+
+
+def pq_to_pose(pos: Vector, quat: Vector) -> np.ndarray:
+    """4x4 from a position and an (x, y, z, w) quaternion."""
+    return pose(quat_to_rot(quat), pos)
+
+
+def pose_to_pq(T: np.ndarray) -> tuple[list[float], list[float]]:
+    """Position and (x, y, z, w) quaternion of a 4x4 pose."""
+    return [float(v) for v in T[:3, 3]], rot_to_quat(T[:3, :3])
+
+
+def angle_between(R1: np.ndarray, R2: np.ndarray) -> float:
+    """Geodesic angle (rad) between two rotations."""
+    c = (np.trace(R1.T @ R2) - 1.0) / 2.0
+    return float(math.acos(max(-1.0, min(1.0, c))))
+
+
+def wrap(a: float) -> float:
+    """An angle in [-pi, pi)."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def yaw_of(T: np.ndarray) -> float:
+    """Heading of a pose's x axis in the world's xy plane."""
+    return math.atan2(T[1, 0], T[0, 0])
+
+
+def frame_from_axes(x: Vector, z: Vector) -> np.ndarray:
+    """Rotation with given z and x (x is orthogonalised against z)."""
+    z = np.asarray(z, float) / np.linalg.norm(z)
+    x = np.asarray(x, float) - z * float(np.dot(x, z))
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
