@@ -158,7 +158,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     ys = [sy / 2 + f.wait_gap] + [float(T[1, 3]) for T in parts.values()]
     cx, cy = (min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2
     extent = max(max(xs) - min(xs), max(ys) - min(ys))
-    camera = Camera(target=(cx, cy, 0.1), distance=1.05 * extent, yaw=-30.0, pitch=-42.0)
+    camera = Camera(target=(cx, cy, 0.1), distance=0.8 * extent, yaw=-30.0, pitch=-42.0)
     return Layout(
         root,
         root_pose,
