@@ -24,7 +24,7 @@ from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, cannot_build, check_part, part_model
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.robot import SimRobot
+from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
 from ikeabot.transforms import inv, rot4, trans
@@ -306,7 +306,7 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     for name, (x, y, yaw) in layout.robots.items():
         if jitter:
             x, y = x + rng.uniform(-0.03, 0.03), y + rng.uniform(-0.03, 0.03)
-        robots[name] = world.add_robot(name, (x, y, yaw))
+        robots[name] = add_robot(world, name, (x, y, yaw))
     roles = {n: t for n, t in _roles(bp).items() if n in robots}
     return Cell(world, bp, layout, bars, robots, roles, start_poses=starts)
 

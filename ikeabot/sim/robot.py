@@ -323,3 +323,10 @@ class SimRobot:
 
     def base_q(self) -> np.ndarray:
         return self.q()[BASE_SLICE]
+
+
+def add_robot(world: World, name: str, base: tuple[float, float, float]) -> SimRobot:
+    """A youBot in `world` with its base at (x, y, yaw) and its Torq tool in the dock."""
+    robot = SimRobot(world, name, world.load_robot_body(), base)
+    world.register_robot(robot)
+    return robot

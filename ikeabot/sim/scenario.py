@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills import HandOff, Navigate, PickUp, Place, Screw, SkillResult, run_skills
 from ikeabot.sim.skills.flip import Flip, flip_turns
 from ikeabot.sim.thread import ThreadState
@@ -110,8 +111,8 @@ def build_lack_world(
             )
             st.seated = True
             world.threads[f"leg{i}"] = st
-    world.add_robot("r0", lay.r0_start)
-    world.add_robot("r1", lay.r1_start)
+    add_robot(world, "r0", lay.r0_start)
+    add_robot(world, "r1", lay.r1_start)
     return lay
 
 

@@ -11,7 +11,7 @@ import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 import pybullet as p
@@ -19,8 +19,18 @@ import pybullet as p
 from ikeabot.kinematics.model import YoubotModel
 from ikeabot.transforms import inv, pose_to_pq, pq_to_pose, trans
 
-if TYPE_CHECKING:
-    from ikeabot.sim.robot import SimRobot
+
+class RobotLike(Protocol):
+    """What the world needs of a robot (`ikeabot.sim.robot.SimRobot`, which builds on the
+    world: the world does not import it)."""
+
+    name: str
+    body: int
+    tool_body: int
+
+    def apply(self) -> None: ...
+
+    def base_pose(self) -> tuple[float, float, float]: ...
 
 
 @dataclass(frozen=True)
@@ -98,7 +108,7 @@ class World:
     trace: list[TraceSample] = field(init=False, default_factory=list)
     frames: list[np.ndarray] = field(init=False, default_factory=list)
     parts: dict[str, _Part] = field(init=False, default_factory=dict)
-    robots: dict[str, object] = field(init=False, default_factory=dict)
+    robots: dict[str, RobotLike] = field(init=False, default_factory=dict)
     attachments: dict[int, Attachment] = field(init=False, default_factory=dict)
     statics: dict[str, int] = field(init=False, default_factory=dict)
     #: Screws engaged in holes, by part name (state owned by the Screw skill's thread model).
@@ -209,20 +219,18 @@ class World:
             p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
         return body
 
-    def add_robot(self, name: str, base: tuple[float, float, float]) -> SimRobot:
-        """A youBot with its base at (x, y, yaw) and its Torq tool in the dock."""
-        from ikeabot.sim.robot import SimRobot
-
-        body = p.loadURDF(
+    def load_robot_body(self) -> int:
+        """A youBot body (URDF) at the origin; `ikeabot.sim.robot.add_robot` drives it."""
+        return p.loadURDF(
             str(self._urdf_path),
             [0, 0, 0],
             useFixedBase=True,
             flags=p.URDF_USE_INERTIA_FROM_FILE,
             physicsClientId=self.client,
         )
-        robot = SimRobot(self, name, body, base)
-        self.robots[name] = robot
-        return robot
+
+    def register_robot(self, robot: RobotLike) -> None:
+        self.robots[robot.name] = robot
 
     # -- queries --------------------------------------------------------------------------
     def part_body(self, name: str) -> int:
@@ -247,8 +255,8 @@ class World:
         v, w = p.getBaseVelocity(self.parts[name].body, physicsClientId=self.client)
         return np.asarray(v), np.asarray(w)
 
-    def robot(self, name: str) -> SimRobot:
-        return self.robots[name]  # type: ignore[return-value]
+    def robot(self, name: str) -> RobotLike:
+        return self.robots[name]
 
     # -- constraints ----------------------------------------------------------------------
     def create_fixed(
@@ -342,7 +350,7 @@ class World:
         """Advance ``n`` control periods: robots send motor commands, physics runs."""
         for _ in range(n):
             for r in self.robots.values():
-                r.apply()  # type: ignore[attr-defined]
+                r.apply()
             for _ in range(self.substeps):
                 if self.substep_hooks:
                     self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills.navigate import occupancy, oriented_occupancy, robots_in_the_way
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import trans
@@ -17,7 +18,7 @@ def test_driving_straight_uses_the_outline_not_a_disc() -> None:
         # two bars on the floor 0.7 m apart: a robot 0.36 m wide fits between them sideways
         w.add_part(PartSpec("a", "Leg", trans(0.0, 0.0, 0.0), (0.2, 0.025, 0.025), 0.045))
         w.add_part(PartSpec("b", "Leg", trans(0.0, 0.7, 0.0), (0.2, 0.025, 0.025), 0.045))
-        r = w.add_robot("r", (-1.5, 0.375, 0.0))
+        r = add_robot(w, "r", (-1.5, 0.375, 0.0))
         w.step(2)
         disc = occupancy(w, r)
         exact = oriented_occupancy(w, r, 0.0)
@@ -29,8 +30,8 @@ def test_driving_straight_uses_the_outline_not_a_disc() -> None:
 def test_a_robot_in_the_final_approach_is_seen() -> None:
     with World() as w:
         w.add_floor()
-        a = w.add_robot("a", (0.0, 0.0, 0.0))
-        w.add_robot("b", (1.2, 0.0, math.pi))
+        a = add_robot(w, "a", (0.0, 0.0, 0.0))
+        add_robot(w, "b", (1.2, 0.0, math.pi))
         w.step(2)
         assert robots_in_the_way(w, a, [(0.3, 0.0, 0.0)]) == []
         assert robots_in_the_way(w, a, [(0.7, 0.0, 0.0)]) == ["b"]
@@ -52,7 +53,7 @@ def test_spinning_a_leg_home_leaves_the_top_where_it_is() -> None:
         w.add_part(PartSpec("leg", "Leg", T_leg, (0.2, 0.025, 0.025), 0.045))
         th = ThreadState.engage(w, "leg", "top", target, LEG)  # as Place leaves it
         w.threads["leg"] = th
-        r = w.add_robot("r", (1.5, -1.5, 0.0))
+        r = add_robot(w, "r", (1.5, -1.5, 0.0))
         w.step(5)
         before = w.part_pose("top")
         spin = Spin(r, th, 4.0 * math.pi)

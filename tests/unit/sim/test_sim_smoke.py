@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills import PickUp, run_skills
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import trans
@@ -13,7 +14,7 @@ def test_pick_up_leg_lifts_it_upright() -> None:
     with World() as w:
         w.add_floor()
         w.add_part(PartSpec("leg0", "Leg", trans(1.2, -1.6, 0.0), (0.2, 0.025, 0.025), 0.045))
-        r = w.add_robot("r0", (0.5, -1.2, np.pi / 2))
+        r = add_robot(w, "r0", (0.5, -1.2, np.pi / 2))
         assert r.holding is None
         (res,) = run_skills(w, [PickUp(r, "leg0")], max_time=60.0)
         assert res.ok, res.message
@@ -30,7 +31,7 @@ def test_grasp_needs_both_fingers_in_contact() -> None:
     with World() as w:
         w.add_floor()
         w.add_part(PartSpec("leg0", "Leg", trans(1.2, -1.6, 0.0), (0.2, 0.025, 0.025), 0.045))
-        r = w.add_robot("r0", (0.0, 0.0, 0.0))
+        r = add_robot(w, "r0", (0.0, 0.0, 0.0))
         w.step(5)
         assert not r.try_grasp("leg0")
         assert r.holding is None and not any(a.kind == "grasp" for a in w.attachments.values())
@@ -39,7 +40,7 @@ def test_grasp_needs_both_fingers_in_contact() -> None:
 def test_frame_capture_and_pinocchio_agreement_in_world() -> None:
     with World() as w:
         w.add_floor()
-        r = w.add_robot("r0", (0.3, 0.2, 0.4))
+        r = add_robot(w, "r0", (0.3, 0.2, 0.4))
         w.step(10)
         img = w.capture_frame()
         assert img.shape == (240, 320, 3) and img.dtype == np.uint8
