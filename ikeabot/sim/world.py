@@ -7,21 +7,30 @@ that a skill creates when a gripper really holds them (or a screw really engages
 
 from __future__ import annotations
 
-import math
 import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 import pybullet as p
 
 from ikeabot.kinematics.model import YoubotModel
-from ikeabot.sim.geometry import pose_to_pq, pq_to_pose
+from ikeabot.transforms import inv, pose_to_pq, pq_to_pose, trans
 
-if TYPE_CHECKING:
-    from ikeabot.sim.robot import SimRobot
+
+class RobotLike(Protocol):
+    """What the world needs of a robot (`ikeabot.sim.robot.SimRobot`, which builds on the
+    world: the world does not import it)."""
+
+    name: str
+    body: int
+    tool_body: int
+
+    def apply(self) -> None: ...
+
+    def base_pose(self) -> tuple[float, float, float]: ...
 
 
 @dataclass(frozen=True)
@@ -99,7 +108,7 @@ class World:
     trace: list[TraceSample] = field(init=False, default_factory=list)
     frames: list[np.ndarray] = field(init=False, default_factory=list)
     parts: dict[str, _Part] = field(init=False, default_factory=dict)
-    robots: dict[str, object] = field(init=False, default_factory=dict)
+    robots: dict[str, RobotLike] = field(init=False, default_factory=dict)
     attachments: dict[int, Attachment] = field(init=False, default_factory=dict)
     statics: dict[str, int] = field(init=False, default_factory=dict)
     #: Screws engaged in holes, by part name (state owned by the Screw skill's thread model).
@@ -194,7 +203,7 @@ class World:
         vs = p.createVisualShape(
             p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client
         )
-        Tc = np.asarray(spec.pose, float) @ _translation(spec.center)
+        Tc = np.asarray(spec.pose, float) @ trans(*spec.center)
         pos, quat = pose_to_pq(Tc)
         body = p.createMultiBody(spec.mass, cs, vs, pos, quat, physicsClientId=self.client)
         p.changeDynamics(
@@ -210,20 +219,18 @@ class World:
             p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
         return body
 
-    def add_robot(self, name: str, base: tuple[float, float, float]) -> SimRobot:
-        """A youBot with its base at (x, y, yaw) and its Torq tool in the dock."""
-        from ikeabot.sim.robot import SimRobot
-
-        body = p.loadURDF(
+    def load_robot_body(self) -> int:
+        """A youBot body (URDF) at the origin; `ikeabot.sim.robot.add_robot` drives it."""
+        return p.loadURDF(
             str(self._urdf_path),
             [0, 0, 0],
             useFixedBase=True,
             flags=p.URDF_USE_INERTIA_FROM_FILE,
             physicsClientId=self.client,
         )
-        robot = SimRobot(self, name, body, base)
-        self.robots[name] = robot
-        return robot
+
+    def register_robot(self, robot: RobotLike) -> None:
+        self.robots[robot.name] = robot
 
     # -- queries --------------------------------------------------------------------------
     def part_body(self, name: str) -> int:
@@ -242,14 +249,14 @@ class World:
     def part_pose(self, name: str) -> np.ndarray:
         """World pose (4x4) of a part's own frame (not its centre of mass)."""
         pt = self.parts[name]
-        return self.body_com_pose(pt.body) @ _translation(-pt.center_in_part)
+        return self.body_com_pose(pt.body) @ trans(*(-pt.center_in_part))
 
     def part_velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         v, w = p.getBaseVelocity(self.parts[name].body, physicsClientId=self.client)
         return np.asarray(v), np.asarray(w)
 
-    def robot(self, name: str) -> SimRobot:
-        return self.robots[name]  # type: ignore[return-value]
+    def robot(self, name: str) -> RobotLike:
+        return self.robots[name]
 
     # -- constraints ----------------------------------------------------------------------
     def create_fixed(
@@ -265,7 +272,7 @@ class World:
         """Fixed constraint holding ``child``'s COM frame at ``T_parent_child`` in the parent's
         COM frame (pybullet constraint frames are inertial frames; ours coincide with links).
         The relative pose can be changed later with ``move_fixed`` (a screw's thread)."""
-        pos, quat = pose_to_pq(_inv(T_parent_child))
+        pos, quat = pose_to_pq(inv(T_parent_child))
         cid = p.createConstraint(
             parent[0],
             parent[1],
@@ -286,7 +293,7 @@ class World:
     def move_fixed(
         self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None
     ) -> None:
-        pos, quat = pose_to_pq(_inv(T_parent_child))
+        pos, quat = pose_to_pq(inv(T_parent_child))
         kw = {} if max_force is None else {"maxForce": max_force}
         p.changeConstraint(
             cid,
@@ -343,7 +350,7 @@ class World:
         """Advance ``n`` control periods: robots send motor commands, physics runs."""
         for _ in range(n):
             for r in self.robots.values():
-                r.apply()  # type: ignore[attr-defined]
+                r.apply()
             for _ in range(self.substeps):
                 if self.substep_hooks:
                     self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]
@@ -387,20 +394,3 @@ class World:
         )
         rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (c.height, c.width, 4))
         return rgba[:, :, :3].copy()
-
-
-def _inv(T: np.ndarray) -> np.ndarray:
-    Ti = np.eye(4)
-    Ti[:3, :3] = T[:3, :3].T
-    Ti[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return Ti
-
-
-def _translation(t: np.ndarray | tuple[float, ...]) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, 3] = t
-    return T
-
-
-def yaw_of(T: np.ndarray) -> float:
-    return math.atan2(T[1, 0], T[0, 0])
