@@ -11,7 +11,17 @@ from lsprotocol import types
 from abpl.api import check_text
 from abpl.lsp.documents import is_recipe
 
-CASES = sorted((Path(__file__).resolve().parents[2] / "conformance" / "frontend").glob("*.abpl"))
+ROOT = Path(__file__).resolve().parents[3]
+# the front-end cases: conformance/frontend/ at the root (tests/conformance/ in older layouts)
+FRONTEND = next(
+    (
+        d
+        for d in (ROOT / "conformance" / "frontend", ROOT / "tests" / "conformance" / "frontend")
+        if d.is_dir()
+    ),
+    ROOT / "conformance" / "frontend",
+)
+CASES = sorted(FRONTEND.glob("*.abpl"))
 
 
 def test_every_case_matches_abpl_check(editor) -> None:

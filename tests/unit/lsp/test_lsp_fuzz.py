@@ -11,7 +11,17 @@ import pytest
 
 from abpl.lsp.client import Editor
 
-CASES = sorted((Path(__file__).resolve().parents[2] / "conformance" / "frontend").glob("*.abpl"))
+ROOT = Path(__file__).resolve().parents[3]
+# the front-end cases: conformance/frontend/ at the root (tests/conformance/ in older layouts)
+FRONTEND = next(
+    (
+        d
+        for d in (ROOT / "conformance" / "frontend", ROOT / "tests" / "conformance" / "frontend")
+        if d.is_dir()
+    ),
+    ROOT / "conformance" / "frontend",
+)
+CASES = sorted(FRONTEND.glob("*.abpl"))
 DEADLINE = 10.0  # seconds for any one answer; far above the ~10 ms a request takes
 
 

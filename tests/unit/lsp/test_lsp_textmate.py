@@ -41,7 +41,8 @@ SCOPES = {
 
 
 def files() -> list[Path]:
-    found = sorted((ROOT / "tests" / "conformance").rglob("*.abpl"))
+    found = sorted((ROOT / "conformance").rglob("*.abpl"))
+    found += sorted((ROOT / "tests" / "conformance").rglob("*.abpl"))
     found += sorted((ROOT / "stdlib").glob("*.abpl")) + sorted((ROOT / "examples").rglob("*.abpl"))
     return found
 
