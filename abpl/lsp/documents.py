@@ -20,8 +20,9 @@ from abpl.syntax import ast
 from abpl.syntax.grammar_file import stdlib_dir
 from abpl.syntax.parser import first_word, parse_program, parse_recipe
 
-# `// blueprint: lack.abpl` in a recipe names the program it is checked against
-_BLUEPRINT = re.compile(r"^\s*//\s*blueprint:\s*(\S+)\s*$", re.M)
+# `//! program: lack.abpl` (the conformance cases' front matter) or `// blueprint: lack.abpl`
+# in a recipe names the program it is checked against, relative to the recipe
+_BLUEPRINT = re.compile(r"^\s*//!?\s*(?:program|blueprint):\s*(\S+)\s*$", re.M)
 _MAX_FOLDER_SCAN = 64  # a recipe looks at most this many files for its blueprint
 
 
@@ -41,8 +42,13 @@ class Analysis:
     program: ast.Program | ast.Recipe | None = field(default=None, repr=False)
 
 
-def is_recipe(text: str) -> bool:
-    return first_word(text) == "step"
+def is_recipe(text: str, filename: str = "") -> bool:
+    """A `.recipe` file, one that names its program, or one whose first word is `step`."""
+    return (
+        filename.endswith(".recipe")
+        or first_word(text) == "step"
+        or _BLUEPRINT.search(text) is not None
+    )
 
 
 def check_program(
@@ -184,7 +190,7 @@ class Documents:
 
     def _analyse(self, filename: str) -> Analysis:
         text = self.texts[filename]
-        if is_recipe(text):
+        if is_recipe(text, filename):
             analysis = analyse_recipe(text, filename, self._blueprint_for(filename, text))
         else:
             analysis = analyse_program(text, filename, _folder(filename))
@@ -194,8 +200,9 @@ class Documents:
         return analysis
 
     def _blueprint_for(self, filename: str, text: str) -> Analysis | None:
-        """The program a recipe is checked against: a `// blueprint: FILE` comment, else the
-        latest open program in its folder, else the only program file in its folder."""
+        """The program a recipe is checked against: a `//! program: FILE` (or `// blueprint:
+        FILE`) line, else the latest open program in its folder, else the only program file in
+        its folder."""
         folder = _folder(filename)
         named = _BLUEPRINT.search(text)
         if named and folder is not None:
@@ -217,7 +224,7 @@ class Documents:
                 head = path.read_text(encoding="utf-8-sig")
             except (OSError, UnicodeDecodeError):
                 continue
-            if not is_recipe(head):
+            if not is_recipe(head, str(path)):
                 candidates.append(str(path))
         return self._program_at(candidates[0]) if len(candidates) == 1 else None
 

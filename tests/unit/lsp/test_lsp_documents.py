@@ -70,3 +70,15 @@ def test_completion_uses_the_last_index_that_parsed(tmp_path) -> None:
     line = broken[: broken.index("robot.arm.\n")].count("\n") + 1
     items = complete(docs.index_for(str(blueprint)), str(blueprint), line, "    robot.arm.", False)
     assert [i.label for i in items] == ["holding"]
+
+
+def test_recipe_named_by_front_matter_or_extension(tmp_path) -> None:
+    blueprint, recipe = lack_folder(tmp_path)
+    (tmp_path / "other.abpl").write_text("type A {}\n")  # two programs: no guessing
+    docs = Documents()
+    text = f"//! program: {blueprint.name}\n" + recipe.read_text()
+    (r,) = docs.update(str(tmp_path / "case.abpl"), text)
+    assert r.kind == "recipe" and r.blueprint == str(blueprint)
+    # an empty `.recipe` file is a recipe (that reaches no goal), not an empty program
+    (e,) = docs.update(str(tmp_path / "empty.recipe"), f"//! program: {blueprint.name}\n")
+    assert e.kind == "recipe" and [d.code for d in e.diagnostics] == ["E0705"]
