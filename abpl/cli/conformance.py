@@ -41,6 +41,11 @@ def register(sub) -> None:
         "--timeout", type=float, default=120.0, metavar="S", help="limit per case (default 120)"
     )
     conf.add_argument(
+        "--readers",
+        action="store_true",
+        help="also read our PDDL with the installed PDDL readers (our compiler only)",
+    )
+    conf.add_argument(
         "--bless", action="store_true", help="rewrite the PDDL snapshots (our compiler only)"
     )
     conf.add_argument(
@@ -108,7 +113,12 @@ def _implementation(args):
         if extra:
             print(f"error: {' and '.join(extra)} need --impl", file=sys.stderr)
             return None
-        return Builtin(timeout=args.timeout)
+        return Builtin(timeout=args.timeout, readers=args.readers)
+    if args.readers:
+        print(
+            "error: --readers reads our compiler's PDDL; it cannot go with --impl", file=sys.stderr
+        )
+        return None
     templates = {
         "--impl": args.impl,
         "--impl-solve": args.impl_solve,
@@ -180,6 +190,6 @@ def _print_report(outcomes, name: str) -> None:
         console.print(f"skipped {count}x {escape(reason)}")
     total = summary(outcomes)
     console.print(
-        f"{total['cases']} cases: {total['pass']} passed, {total['fail']} failed, "
+        f"{total['cases']} case{'s' if total['cases'] != 1 else ''}: {total['pass']} passed, {total['fail']} failed, "
         f"{total['skip']} skipped"
     )

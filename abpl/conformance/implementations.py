@@ -31,6 +31,7 @@ class Builtin:
     """The ABPL compiler of this package, called through its Python API."""
 
     timeout: float = 120.0
+    readers: bool = False  # also read the emitted PDDL with independent readers
     name: str = "abpl (built in)"
 
     def check(self, path: Path) -> CheckAnswer:

@@ -21,7 +21,7 @@ from abpl.conformance.implementations import Builtin, Unavailable
 
 @dataclass(frozen=True)
 class Check:
-    name: str  # check / solve / recipe / snapshot
+    name: str  # check / solve / recipe / snapshot / reader NAME
     status: str  # pass / fail / skip
     detail: str = ""
 
@@ -88,7 +88,17 @@ def run_case(case: Case, impl, *, bless: bool = False) -> Outcome:
         checks.append(_guard("solve", lambda: _judge_solve(case, impl.solve(case.path))))
     if case.snapshot and isinstance(impl, Builtin):
         checks.append(_guard("snapshot", lambda: _judge_snapshot(case, impl, bless)))
+    if _reads(case, impl) and checks[0].status == "pass":
+        from abpl.conformance.readers import read_all
+
+        checks += [Check(*r) for r in read_all(case.path, impl.timeout)]
     return Outcome(case, tuple(checks), time.perf_counter() - start)
+
+
+def _reads(case: Case, impl) -> bool:
+    return (
+        isinstance(impl, Builtin) and impl.readers and case.kind != "recipe" and case.expect == "ok"
+    )
 
 
 def _guard(name: str, judge: Callable[[], list[str]]) -> Check:

@@ -36,8 +36,8 @@ def _ours() -> Command:
 CONTRACT_SAMPLE = [
     "frontend/ok_warning_unused_action.abpl",
     "frontend/e0301_bool_vs_reference.abpl",
-    "recipes/ok_assembly_one_leg.recipe",
-    "recipes/e0703_member_chosen_twice.recipe",
+    "recipes/accepted/assembly_one_leg.recipe",
+    "recipes/rejected/e0703_member_chosen_twice.recipe",
     "solve/groups/group_param_team.abpl",
     "solve/unsolvable/unsolvable_one_way.abpl",
 ]
@@ -152,7 +152,7 @@ def test_cli_passes_and_says_what_it_skipped(tmp_path, monkeypatch, capsys) -> N
 
 
 def test_reports_cover_every_outcome() -> None:
-    cases = select(CASES, ["frontend/e0201", "recipes/ok_"])
+    cases = select(CASES, ["frontend/e0201", "recipes/accepted"])
     outcomes = run_cases(cases, Builtin())
     data = as_json(outcomes, "ours")
     assert data["summary"]["cases"] == len(cases) == len(data["cases"])
@@ -226,3 +226,20 @@ def test_an_uncovered_feature_is_reported(tmp_path, capsys) -> None:
     (tmp_path / "only.abpl").write_text("//! expect: ok\ngoal g() {}\n", encoding="utf-8")
     assert main(["conformance", "--coverage", str(tmp_path)]) == 1
     assert "**UNCOVERED**" in capsys.readouterr().out
+
+
+# ---- independent PDDL readers ----
+
+
+def test_readers_read_our_pddl_and_a_missing_one_is_skipped(monkeypatch) -> None:
+    from abpl.conformance import readers
+    from abpl.conformance.runner import run_case
+
+    (case,) = select(CASES, ["solve/groups/group_param_team.abpl"])
+    monkeypatch.setitem(readers._MODULES, "pyperplan", "no_such_reader_module")
+    outcome = run_case(case, Builtin(readers=True))
+    states = {c.name: (c.status, c.detail) for c in outcome.checks}
+    assert outcome.status == "pass", outcome.problems
+    for reader in ("fast-downward", "unified-planning", "pddl"):
+        assert states[f"reader {reader}"] == ("pass", "")
+    assert states["reader pyperplan"] == ("skip", "no_such_reader_module is not installed")

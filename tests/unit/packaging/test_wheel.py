@@ -137,10 +137,25 @@ def _run_unpacked(wheel: Path, tmp_path: Path, *args: str) -> subprocess.Complet
 
 def test_unpacked_wheel_runs_conformance_without_extras(wheel: Path, tmp_path: Path) -> None:
     run = _run_unpacked(
-        wheel, tmp_path, "-k", "frontend/types", "-k", "recipes/ok_", "-k", "sym_interchangeable"
+        wheel,
+        tmp_path,
+        "-k",
+        "frontend/types",
+        "-k",
+        "recipes/accepted",
+        "-k",
+        "sym_interchangeable",
     )
     assert run.returncode == 0, run.stdout + run.stderr
     assert "14 cases: 14 passed, 0 failed, 0 skipped" in run.stdout
+
+
+def test_unpacked_wheel_says_which_readers_it_skipped(wheel: Path, tmp_path: Path) -> None:
+    run = _run_unpacked(wheel, tmp_path, "--readers", "-k", "solve/structure/zero_param_action")
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "skipped 1x reader pddl: pddl is not installed" in run.stdout
+    assert "skipped 1x reader pyperplan: pyperplan is not installed" in run.stdout
+    assert "1 case: 1 passed" in run.stdout
 
 
 @pytest.mark.slow
