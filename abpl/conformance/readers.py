@@ -26,6 +26,10 @@ _MODULES = {
 }
 
 
+class Unsupported(Exception):
+    """The reader cannot read this (valid) PDDL: a known limitation, a skipped check."""
+
+
 def installed(reader: str) -> bool:
     try:
         return importlib.util.find_spec(_MODULES[reader]) is not None
@@ -66,17 +70,25 @@ def read_all(path: Path, timeout: float) -> list[tuple[str, str, str]]:
             if not installed(reader):
                 out.append((f"reader {reader}", "skip", f"{_MODULES[reader]} is not installed"))
                 continue
-            problems = []
+            problems, unsupported = [], []
             for profile, folder in folders.items():
                 if reader == "pyperplan" and profile != "strips":
                     continue
                 try:
                     problem = _READ[reader](folder, timeout)
+                except Unsupported as why:
+                    unsupported.append(str(why))
+                    continue
                 except Exception as err:  # noqa: BLE001 - a reader's own failure, reported
                     problem = f"{type(err).__name__}: {err}"
                 if problem:
                     problems.append(f"{profile} profile: {problem}")
-            out.append((f"reader {reader}", "fail" if problems else "pass", "; ".join(problems)))
+            if problems:
+                out.append((f"reader {reader}", "fail", "; ".join(problems)))
+            elif unsupported:
+                out.append((f"reader {reader}", "skip", unsupported[0]))
+            else:
+                out.append((f"reader {reader}", "pass", ""))
     return out
 
 
@@ -124,6 +136,8 @@ def _pyperplan(folder: Path, timeout: float) -> str:
     from pyperplan import grounding
     from pyperplan.pddl.parser import Parser
 
+    if "(:predicates" not in (folder / "domain.pddl").read_text(encoding="utf-8"):
+        raise Unsupported("pyperplan cannot read a domain without a :predicates section")
     parser = Parser(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
     domain = parser.parse_domain()
     task = grounding.ground(parser.parse_problem(domain))

@@ -141,6 +141,8 @@ def test_pyperplan_parses_and_grounds_strips(case: Case, emitted) -> None:
     from pyperplan.pddl.parser import Parser
 
     folder = _folder(emitted, case, "strips")
+    if "(:predicates" not in (folder / "domain.pddl").read_text(encoding="utf-8"):
+        pytest.skip("pyperplan cannot read a domain without a :predicates section (valid PDDL)")
     parser = Parser(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
     domain = parser.parse_domain()
     problem = parser.parse_problem(domain)
