@@ -243,3 +243,51 @@ def test_readers_read_our_pddl_and_a_missing_one_is_skipped(monkeypatch) -> None
     for reader in ("fast-downward", "unified-planning", "pddl"):
         assert states[f"reader {reader}"] == ("pass", "")
     assert states["reader pyperplan"] == ("skip", "no_such_reader_module is not installed")
+
+
+# ---- the case format ----
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "message"),
+    [
+        ("a.abpl", "type T {}\n", r"a\.abpl:1: front matter needs `//! expect: ok`"),
+        ("a.abpl", "//! expect: ok\n//! optimal-length: many\n", "must be a whole number"),
+        (
+            "a.abpl",
+            "//! expect: ok\n//! optimal-length: 2\n//! unsolvable: true\n",
+            "either `optimal-length: N` or `unsolvable: true`",
+        ),
+        ("a.abpl", "//! expect: error\n//! unsolvable: true\n", "solve case must check clean"),
+        ("a.abpl", "//! expect: error\ntype T {}\n", "no `error\\[CODE\\]` marker"),
+        ("a.abpl", "//! expect: ok\ntype T {} // error[E0201]\n", "`expect: ok` but an `error"),
+        ("a.abpl", "//! expect: ok\ntype T {} // warning[E0201]\n", r"a\.abpl:2: marker"),
+        ("a.abpl", "//! expect: ok\n//! program: b.abpl\n", "only a `.recipe` case"),
+        ("a.recipe", "//! expect: ok\n", "needs `//! program: FILE.abpl`"),
+        (
+            "a.recipe",
+            "//! expect: ok\n//! program: none.abpl\n",
+            "program none.abpl does not exist",
+        ),
+    ],
+)
+def test_malformed_cases_are_refused(tmp_path, name, text, message) -> None:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(CaseError, match=message):
+        discover(path)
+
+
+def test_case_names_kinds_and_areas() -> None:
+    by_name = {c.name: c for c in CASES}
+    team = by_name["solve/groups/group_param_team.abpl"]
+    assert (team.kind, team.area, team.optimal_length, team.snapshot) == (
+        "solve",
+        "solve/groups",
+        3,
+        True,
+    )
+    assert by_name["frontend/e0301_bool_vs_reference.abpl"].area == "frontend/types"
+    recipe = by_name["recipes/rejected/e0703_member_chosen_twice.recipe"]
+    assert recipe.kind == "recipe" and recipe.program.name == "pegs.abpl"
+    assert recipe.expected == {("E0703", 5), ("E0703", 6)}
