@@ -108,6 +108,8 @@ def _guard(name: str, judge: Callable[[], list[str]]) -> Check:
         return Check(name, "skip", str(err))
     except ContractError as err:
         return Check(name, "fail", f"broke the contract: {err}")
+    except Exception as err:  # noqa: BLE001 - the built-in compiler crashed on this case
+        return Check(name, "fail", f"internal error: {type(err).__name__}: {err}")
     return Check(name, "fail", "; ".join(problems)) if problems else Check(name, "pass")
 
 

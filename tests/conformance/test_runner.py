@@ -291,3 +291,22 @@ def test_case_names_kinds_and_areas() -> None:
     recipe = by_name["recipes/rejected/e0703_member_chosen_twice.recipe"]
     assert recipe.kind == "recipe" and recipe.program.name == "pegs.abpl"
     assert recipe.expected == {("E0703", 5), ("E0703", 6)}
+
+
+def test_a_crash_of_the_built_in_compiler_fails_only_its_case(monkeypatch) -> None:
+    import abpl.api
+
+    cases = select(CASES, ["frontend/e0201_duplicate_type.abpl", "frontend/ok_logic_ops.abpl"])
+
+    def crash(path, sink=None):
+        if "e0201" in str(path):
+            raise RuntimeError("boom")
+        return real(path, sink)
+
+    real = abpl.api.check_file
+    monkeypatch.setattr(abpl.api, "check_file", crash)
+    outcomes = {o.case.name: o for o in run_cases(cases, Builtin())}
+    assert outcomes["frontend/e0201_duplicate_type.abpl"].problems == [
+        "check: internal error: RuntimeError: boom"
+    ]
+    assert outcomes["frontend/ok_logic_ops.abpl"].status == "pass"
