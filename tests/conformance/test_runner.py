@@ -36,8 +36,8 @@ def _ours() -> Command:
 CONTRACT_SAMPLE = [
     "frontend/ok_warning_unused_action.abpl",
     "frontend/e0301_bool_vs_reference.abpl",
-    "recipes/ok_assembly_one_leg.recipe",
-    "recipes/e0703_member_chosen_twice.recipe",
+    "recipes/accepted/assembly_one_leg.recipe",
+    "recipes/rejected/e0703_member_chosen_twice.recipe",
     "solve/groups/group_param_team.abpl",
     "solve/unsolvable/unsolvable_one_way.abpl",
 ]
@@ -152,7 +152,7 @@ def test_cli_passes_and_says_what_it_skipped(tmp_path, monkeypatch, capsys) -> N
 
 
 def test_reports_cover_every_outcome() -> None:
-    cases = select(CASES, ["frontend/e0201", "recipes/ok_"])
+    cases = select(CASES, ["frontend/e0201", "recipes/accepted"])
     outcomes = run_cases(cases, Builtin())
     data = as_json(outcomes, "ours")
     assert data["summary"]["cases"] == len(cases) == len(data["cases"])
@@ -226,3 +226,87 @@ def test_an_uncovered_feature_is_reported(tmp_path, capsys) -> None:
     (tmp_path / "only.abpl").write_text("//! expect: ok\ngoal g() {}\n", encoding="utf-8")
     assert main(["conformance", "--coverage", str(tmp_path)]) == 1
     assert "**UNCOVERED**" in capsys.readouterr().out
+
+
+# ---- independent PDDL readers ----
+
+
+def test_readers_read_our_pddl_and_a_missing_one_is_skipped(monkeypatch) -> None:
+    from abpl.conformance import readers
+    from abpl.conformance.runner import run_case
+
+    (case,) = select(CASES, ["solve/groups/group_param_team.abpl"])
+    monkeypatch.setitem(readers._MODULES, "pyperplan", "no_such_reader_module")
+    outcome = run_case(case, Builtin(readers=True))
+    states = {c.name: (c.status, c.detail) for c in outcome.checks}
+    assert outcome.status == "pass", outcome.problems
+    for reader in ("fast-downward", "unified-planning", "pddl"):
+        assert states[f"reader {reader}"] == ("pass", "")
+    assert states["reader pyperplan"] == ("skip", "no_such_reader_module is not installed")
+
+
+# ---- the case format ----
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "message"),
+    [
+        ("a.abpl", "type T {}\n", r"a\.abpl:1: front matter needs `//! expect: ok`"),
+        ("a.abpl", "//! expect: ok\n//! optimal-length: many\n", "must be a whole number"),
+        (
+            "a.abpl",
+            "//! expect: ok\n//! optimal-length: 2\n//! unsolvable: true\n",
+            "either `optimal-length: N` or `unsolvable: true`",
+        ),
+        ("a.abpl", "//! expect: error\n//! unsolvable: true\n", "solve case must check clean"),
+        ("a.abpl", "//! expect: error\ntype T {}\n", "no `error\\[CODE\\]` marker"),
+        ("a.abpl", "//! expect: ok\ntype T {} // error[E0201]\n", "`expect: ok` but an `error"),
+        ("a.abpl", "//! expect: ok\ntype T {} // warning[E0201]\n", r"a\.abpl:2: marker"),
+        ("a.abpl", "//! expect: ok\n//! program: b.abpl\n", "only a `.recipe` case"),
+        ("a.recipe", "//! expect: ok\n", "needs `//! program: FILE.abpl`"),
+        (
+            "a.recipe",
+            "//! expect: ok\n//! program: none.abpl\n",
+            "program none.abpl does not exist",
+        ),
+    ],
+)
+def test_malformed_cases_are_refused(tmp_path, name, text, message) -> None:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(CaseError, match=message):
+        discover(path)
+
+
+def test_case_names_kinds_and_areas() -> None:
+    by_name = {c.name: c for c in CASES}
+    team = by_name["solve/groups/group_param_team.abpl"]
+    assert (team.kind, team.area, team.optimal_length, team.snapshot) == (
+        "solve",
+        "solve/groups",
+        3,
+        True,
+    )
+    assert by_name["frontend/e0301_bool_vs_reference.abpl"].area == "frontend/types"
+    recipe = by_name["recipes/rejected/e0703_member_chosen_twice.recipe"]
+    assert recipe.kind == "recipe" and recipe.program.name == "pegs.abpl"
+    assert recipe.expected == {("E0703", 5), ("E0703", 6)}
+
+
+def test_a_crash_of_the_built_in_compiler_fails_only_its_case(monkeypatch) -> None:
+    import abpl.api
+
+    cases = select(CASES, ["frontend/e0201_duplicate_type.abpl", "frontend/ok_logic_ops.abpl"])
+
+    def crash(path, sink=None):
+        if "e0201" in str(path):
+            raise RuntimeError("boom")
+        return real(path, sink)
+
+    real = abpl.api.check_file
+    monkeypatch.setattr(abpl.api, "check_file", crash)
+    outcomes = {o.case.name: o for o in run_cases(cases, Builtin())}
+    assert outcomes["frontend/e0201_duplicate_type.abpl"].problems == [
+        "check: internal error: RuntimeError: boom"
+    ]
+    assert outcomes["frontend/ok_logic_ops.abpl"].status == "pass"
