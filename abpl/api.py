@@ -43,15 +43,31 @@ def check_text(
     filename: str = "<input>",
     base_dir: Path | None = None,
     sink: DiagnosticSink | None = None,
+    *,
+    confine_imports: bool = False,
 ) -> CheckResult:
-    """Parse and check ABPL source; imports resolve relative to `base_dir`."""
+    """Parse and check ABPL source; imports resolve relative to `base_dir`.
+
+    `confine_imports` (use it for services: a language server, a web form) lets file
+    imports read only inside `base_dir` and the standard library (E0608 otherwise).
+    """
     sink = sink or DiagnosticSink()
-    items = load_program(SourceFile(filename, text), sink, base_dir)
+    items = load_program(
+        SourceFile(filename, text), sink, base_dir, confine_imports=confine_imports
+    )
     model = check_items(items, sink, filename) if items is not None else None
     return CheckResult(model if not sink.has_errors else None, sink)
 
 
-def check_file(path: str | Path, sink: DiagnosticSink | None = None) -> CheckResult:
+def check_file(
+    path: str | Path, sink: DiagnosticSink | None = None, *, confine_imports: bool = False
+) -> CheckResult:
     path = Path(path)
     sink = sink or DiagnosticSink()
-    return check_text(path.read_text(encoding="utf-8-sig"), str(path), path.parent, sink)
+    return check_text(
+        path.read_text(encoding="utf-8-sig"),
+        str(path),
+        path.parent,
+        sink,
+        confine_imports=confine_imports,
+    )

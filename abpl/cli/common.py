@@ -24,20 +24,41 @@ def report_bug(err: BaseException) -> int:
 
 
 def read_input(name: str) -> tuple[str, str, Path] | None:
-    """(display name, text, base dir for imports), or None after printing why not."""
-    if name == "-":
-        return "<stdin>", sys.stdin.read().removeprefix("\ufeff"), Path.cwd()
-    path = Path(name)
+    """(display name, text, base dir for imports), or None after printing why not.
+
+    stdin and files are read alike: as bytes, at most the source limit, decoded as UTF-8
+    (a leading byte-order mark dropped)."""
+    from abpl.sema.loader import MAX_SOURCE_CHARS
+
+    limit = 4 * MAX_SOURCE_CHARS  # bytes: a character is at most 4
+    display = "<stdin>" if name == "-" else name
     try:
-        return name, path.read_text(encoding="utf-8-sig"), path.parent
+        if name == "-":
+            data = sys.stdin.buffer.read(limit + 1)
+        else:
+            with Path(name).open("rb") as f:
+                data = f.read(limit + 1)
+        if len(data) > limit:
+            print(
+                f"error: {display}: larger than {limit:,} bytes, the limit for ABPL source "
+                "(docs/limits.md)",
+                file=sys.stderr,
+            )
+            return None
+        text = data.decode("utf-8-sig")
     except FileNotFoundError:
         print(f"error: {name}: no such file", file=sys.stderr)
     except IsADirectoryError:
         print(f"error: {name}: is a directory", file=sys.stderr)
     except UnicodeDecodeError as err:
-        print(f"error: {name}: not UTF-8 text ({err.reason} at byte {err.start})", file=sys.stderr)
+        print(
+            f"error: {display}: not UTF-8 text ({err.reason} at byte {err.start})",
+            file=sys.stderr,
+        )
     except OSError as err:
-        print(f"error: {name}: {err.strerror}", file=sys.stderr)
+        print(f"error: {display}: {err.strerror}", file=sys.stderr)
+    else:
+        return display, text, Path.cwd() if name == "-" else Path(name).parent
     return None
 
 

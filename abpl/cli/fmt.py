@@ -34,7 +34,7 @@ def cmd_fmt(args) -> int:
     else:
         tree = parse_program(source, sink)
         out = format_program(tree, text) if tree is not None else None
-    if out is None:
+    if out is None or sink.has_errors:  # e.g. two `pre` blocks (E0404): not merged silently
         print_diagnostics(sink)
         return EXIT_ERRORS
     if args.check:

@@ -37,6 +37,7 @@ CODES: dict[str, Code] = _codes(
     ("E0004", "unterminated block comment"),
     ("E0005", "integer literal out of range"),
     ("E0006", "nesting too deep"),
+    ("E0007", "input too large"),
     # names
     ("E0101", "undefined type"),
     ("E0102", "undefined name"),
@@ -72,12 +73,16 @@ CODES: dict[str, Code] = _codes(
     # groups
     ("E0501", "group index out of range"),
     ("E0502", "group size must be at least 1"),
+    ("E0503", "too many objects"),
     # structure
     ("E0601", "recursive containment"),
     ("E0602", "inheritance cycle"),
     ("E0603", "unknown import"),
     ("E0604", "invalid parent type"),
     ("E0605", "bool is not an object type"),
+    ("E0606", "import chain too deep"),
+    ("E0607", "import of a file that is not ABPL"),
+    ("E0608", "import outside the allowed folders"),
     # recipes
     ("E0701", "wrong number of step arguments"),
     ("E0702", "step argument of the wrong kind"),

@@ -54,7 +54,7 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     if sink.has_errors:
         return None
     model = Model(
-        types={**table.types, **{a.name: a for a, _ in table.anonymous}},
+        types={**table.types, **_anonymous_types(table)},
         object_type=table.object_type,
         objects={
             n: t.instances[0] for n, t in inst.top.items() if isinstance(t.decl, ast.ObjectDecl)
@@ -72,3 +72,15 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     )
     lint(model, sink, Span(root_file, 1, 1, 1, 2))
     return model
+
+
+def _anonymous_types(table: TypeTable) -> dict:
+    """Inline object types by a key no named type has: `object T {}` beside `type T {}`
+    must not hide the named type (its instances would have no type in the model)."""
+    out = {}
+    for anon, _ in table.anonymous:
+        key = anon.name
+        while key in table.types or key in out:
+            key += "'"
+        out[key] = anon
+    return out

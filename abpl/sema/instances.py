@@ -17,6 +17,12 @@ from abpl.sema.model import (
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
+# Objects in a world, counting sub-objects and group members at every level. Each costs
+# about 1 KB through checking and lowering; nested groups multiply (`group g(T)[100000]`
+# of a type with its own group of 100,000 is 10**10), so the count is made from the types
+# before anything is built, and a program past it is refused (E0503). See docs/limits.md.
+MAX_INSTANCES = 250_000
+
 
 @dataclass
 class TopLevel:
@@ -37,6 +43,66 @@ class Instantiator:
         self.broken: set[str] = set()  # top-level names whose declaration had an error
         self._instantiated: set[int] = set()  # ids of the types some object has
         self._defaults: dict[int, tuple[bool, InitialValue]] = {}
+        self._counts: dict[int, int] = {}  # id of a type -> objects in one, capped
+        self.too_big: set[int] = set()  # ids of types one object of which is over the limit
+        self.total = 0  # objects declared so far
+
+    # ---- resource limit ----
+    def count(self, t: TypeInfo) -> int:
+        """Objects in one object of type `t` (itself and all its parts), capped at
+        MAX_INSTANCES + 1. The first member that takes a type over the limit is reported.
+        Containment is at most MAX_NESTING deep here (deeper types are in `recursive`)."""
+        key = id(t)
+        if key in self._counts:
+            return self._counts[key]
+        self._counts[key] = 1  # a cycle not caught upstream counts as one object
+        total = 1
+        if t.name not in self.recursive:
+            for info in t.all_members().values():
+                if isinstance(info, SubObjectInfo):
+                    total += self.count(info.type)
+                elif isinstance(info, GroupInfo):
+                    total += info.size * self.count(info.type)
+                else:
+                    continue
+                if total > MAX_INSTANCES:
+                    if id(info.type) not in self.too_big:
+                        self.sink.report(
+                            "E0503",
+                            f"one `{t.name}` would have more than {MAX_INSTANCES:,} objects "
+                            f"(`{info.name}` and the parts before it)",
+                            info.span,
+                            help="a program has at most "
+                            f"{MAX_INSTANCES:,} objects, counting sub-objects and group "
+                            "members at every level; see docs/limits.md",
+                        )
+                    total = MAX_INSTANCES + 1
+                    self.too_big.add(key)
+                    break
+        self._counts[key] = total
+        return total
+
+    def _admit(self, decl: ast.ObjectDecl | ast.GroupDecl, t: TypeInfo, n: int) -> bool:
+        """Whether `n` objects of type `t` still fit in the program (else report E0503)."""
+        one = self.count(t)
+        if id(t) in self.too_big:
+            return False  # reported where the type itself goes over
+        if self.total > MAX_INSTANCES:
+            return False  # reported at the declaration that went over
+        if self.total + n * one > MAX_INSTANCES:
+            self.sink.report(
+                "E0503",
+                f"`{decl.name}` would take the program to more than {MAX_INSTANCES:,} objects "
+                f"({n:,} x {one:,} here, {self.total:,} before it)",
+                decl.span,
+                help="a program has at most "
+                f"{MAX_INSTANCES:,} objects, counting sub-objects and group members at "
+                "every level; see docs/limits.md",
+            )
+            self.total = MAX_INSTANCES + 1
+            return False
+        self.total += n * one
+        return True
 
     # ---- structure ----
     def declare(self, decls: list[ast.ObjectDecl | ast.GroupDecl]) -> None:
@@ -60,7 +126,7 @@ class Instantiator:
                     self.broken.add(decl.name)
                     continue
                 t = self.table.object_type_named(decl.type_name, decl.type_span)
-                if t is None:
+                if t is None or not self._admit(decl, t, decl.size):
                     self.broken.add(decl.name)
                     continue
                 members = [
@@ -70,7 +136,7 @@ class Instantiator:
                 self.top[decl.name] = TopLevel(decl, t, members)
             else:
                 t = self.table.object_decl_type(decl, decl.name)
-                if t is None:
+                if t is None or not self._admit(decl, t, 1):
                     self.broken.add(decl.name)
                     continue
                 self.top[decl.name] = TopLevel(
@@ -109,7 +175,11 @@ class Instantiator:
         # types no object has are checked too: their defaults and inits, on a prototype
         # object that is not part of the world
         for t in list(self.table.types.values()) + [a for a, _ in self.table.anonymous]:
-            if id(t) not in self._instantiated and t.name not in self.recursive:
+            if (
+                id(t) not in self._instantiated
+                and t.name not in self.recursive
+                and self.count(t) <= MAX_INSTANCES
+            ):
                 self._assign(self._build(t, f"<{t.name}>", None, None, None, register=False))
         for top in self.top.values():
             inits = top.decl.inits

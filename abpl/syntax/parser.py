@@ -70,21 +70,50 @@ RESERVED = frozenset(
 )
 
 
+# The terminals of the grammar's keywords. Where a name cannot follow, the contextual lexer
+# would read `typeT` as `type T`: a keyword glued to a name is refused instead.
+_KEYWORD_TERMINALS = (
+    "ACTION",
+    "FALSE",
+    "GOAL",
+    "GROUP",
+    "IMPORT",
+    "NONE",
+    "OBJECT",
+    "POST",
+    "PRE",
+    "PROPERTY",
+    "STEP",
+    "TRUE",
+    "TYPE",
+    "WHERE",
+)
+_NAME_CHAR = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_")
+# Digits of an integer literal read at all; past MAX_INT it is refused anyway, and Python
+# refuses to convert more than 4,300 digits.
+_MAX_INT_DIGITS = len(str(MAX_INT))
+
+
 class Parser:
     """Owns the compiled LALR tables; one per process is enough (see `default_parser`)."""
 
     def __init__(self, cache_dir: Path | None = None) -> None:
         self._comments: list[Token] = []
         self._reserved: list[Token] = []
+        self._glued: list[Token] = []
+        self._text = ""
         text = grammar_path().read_text(encoding="utf-8")
         options = dict(
             parser="lalr",
             start=["program", "recipe"],
             propagate_positions=True,
             maybe_placeholders=True,
+            # NAME must come last: lark chains a callback after its own keyword check on NAME
+            # with a condition that reads the loop variable late, i.e. the last key
             lexer_callbacks={
                 "LINE_COMMENT": self._comments.append,
                 "BLOCK_COMMENT": self._comments.append,
+                **{k: self._check_keyword for k in _KEYWORD_TERMINALS},
                 "NAME": self._check_name,
             },
         )
@@ -99,6 +128,12 @@ class Parser:
             self._reserved.append(tok)
         return tok
 
+    def _check_keyword(self, tok: Token) -> Token:
+        end = tok.end_pos if tok.end_pos is not None else tok.start_pos + len(tok)
+        if end < len(self._text) and self._text[end] in _NAME_CHAR:
+            self._glued.append(tok)
+        return tok
+
     def parse_program(self, source: SourceFile, sink: DiagnosticSink) -> ast.Program | None:
         return self._parse(source, sink, "program")
 
@@ -109,10 +144,17 @@ class Parser:
         sink.add_source(source)
         self._comments.clear()
         self._reserved.clear()
+        self._glued.clear()
+        self._text = source.text
         try:
             tree = self._lark.parse(source.text, start=start)
         except UnexpectedInput as err:
-            _report_syntax_error(err, source, sink, start)
+            if not self._report_glued(source, sink):
+                _report_syntax_error(err, source, sink, start)
+            return None
+        finally:
+            self._text = ""
+        if self._report_glued(source, sink):
             return None
         too_deep = _too_deep(tree)
         if too_deep is not None:
@@ -145,6 +187,26 @@ class Parser:
             if start == "program"
             else ast.Recipe(node.span, node.steps, comments)
         )
+
+    def _report_glued(self, source: SourceFile, sink: DiagnosticSink) -> bool:
+        """Report keywords glued to the name after them (`typeT`); True if there were any."""
+        for tok in self._glued:
+            end = tok.end_pos if tok.end_pos is not None else tok.start_pos + len(tok)
+            word = _word_at(source.text, tok.start_pos)
+            sink.report(
+                "E0001",
+                f"`{word}` is not a keyword: `{tok}` must be followed by a space or symbol",
+                Span(source.name, tok.line, tok.column, tok.line, tok.column + len(word)),
+                help=f"write `{tok} {source.text[end : tok.start_pos + len(word)]}`",
+            )
+        return bool(self._glued)
+
+
+def _word_at(text: str, start: int) -> str:
+    end = start
+    while end < len(text) and text[end] in _NAME_CHAR and end - start < 80:
+        end += 1
+    return text[start:end]
 
 
 def _cache_file(grammar_text: str, cache_dir: Path | None) -> Path | None:
@@ -326,7 +388,13 @@ class _AstBuilder(Transformer):
         return _token_span(self.file, tok)
 
     def _int(self, tok: Token) -> int:
-        value = int(tok)
+        digits = str(tok).lstrip("0") or "0"
+        if len(digits) > _MAX_INT_DIGITS:  # do not convert: a huge literal is slow or refused
+            shown = str(tok) if len(tok) <= 20 else f"{str(tok)[:12]}... ({len(tok):,} digits)"
+            self.sink.report("E0005", f"integer {shown} is larger than {MAX_INT}", self._tspan(tok))
+            self.failed = True
+            return MAX_INT
+        value = int(digits)
         if value > MAX_INT:
             self.sink.report("E0005", f"integer {tok} is larger than {MAX_INT}", self._tspan(tok))
             self.failed = True

@@ -57,6 +57,9 @@ def test_fmt_is_idempotent(case: Case) -> None:
 # cover them (recipes are checked against a model, lowering runs after the front end).
 RECIPE_CODES = {"E0105"}  # and every E07xx
 UNTESTABLE = {"E9999"}  # internal errors have no input that provokes them on purpose
+# Limits and options a case file cannot show (a 1 MiB program, a chain of 65 files,
+# `confine_imports`): tests/unit/sema/test_sema_limits.py provokes each and asserts its line.
+UNIT_TESTED = {"E0007", "E0606", "E0608"}
 
 
 def _later_phase(code: str) -> bool:
@@ -65,7 +68,9 @@ def _later_phase(code: str) -> bool:
 
 def test_every_code_has_a_case() -> None:
     covered = {code for case in CASES for code, _ in case.expected}
-    missing = sorted(c for c in set(CODES) - covered - UNTESTABLE if not _later_phase(c))
+    missing = sorted(
+        c for c in set(CODES) - covered - UNTESTABLE - UNIT_TESTED if not _later_phase(c)
+    )
     assert not missing, f"codes without a conformance case: {missing}"
 
 
