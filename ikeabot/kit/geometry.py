@@ -21,6 +21,8 @@ from ikeabot.kit.errors import KitError
 from ikeabot.kit.model import Shape, frozen_array
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".glb", ".gltf", ".off")
+MAX_MESH_BYTES = 64 * 1024 * 1024  # a mesh file; docs/limits.md
+_MAX_SHOWN = 60  # characters of a value echoed in a message
 
 
 def resolve_inside(base: Path, name: object, kit_folder: Path, file: str, field: str) -> Path:
@@ -30,13 +32,13 @@ def resolve_inside(base: Path, name: object, kit_folder: Path, file: str, field:
     relative = Path(name.strip())
     if relative.is_absolute():
         raise KitError(
-            file, field, f"'{name}' is an absolute path; name a file inside the kit folder"
+            file, field, f"{_show(name)} is an absolute path; name a file inside the kit folder"
         )
     resolved = (base / relative).resolve()
     if not resolved.is_relative_to(kit_folder.resolve()):
-        raise KitError(file, field, f"'{name}' lies outside the kit folder")
+        raise KitError(file, field, f"{_show(name)} lies outside the kit folder")
     if not resolved.is_file():
-        raise KitError(file, field, f"geometry file '{name}' not found")
+        raise KitError(file, field, f"geometry file {_show(name)} not found")
     return resolved
 
 
@@ -57,7 +59,8 @@ def load_geometry(
 
 
 def _show(value: object) -> str:
-    return repr(value) if not isinstance(value, str) else f"'{value}'"
+    text = repr(value) if not isinstance(value, str) else f"'{value}'"
+    return text if len(text) <= _MAX_SHOWN else text[: _MAX_SHOWN - 3] + "..."
 
 
 # ---- KinBody XML ---------------------------------------------------------------------------
@@ -233,14 +236,86 @@ def _geom_shapes(
 # ---- meshes --------------------------------------------------------------------------------
 
 
+def _check_mesh_file(path: Path, display: str) -> None:
+    """Refuse what trimesh reports badly: huge files, binary STL whose length does not match
+    its triangle count (trimesh then guesses a text encoding with a module we do not ship),
+    ASCII STL that is not text, OBJ lines with too few numbers or faces out of range."""
+    size = path.stat().st_size
+    if size > MAX_MESH_BYTES:
+        raise KitError(display, "<mesh>", f"larger than {MAX_MESH_BYTES:,} bytes, the limit")
+    suffix = path.suffix.lower()
+    if suffix == ".stl":
+        data = path.read_bytes()
+        if len(data) >= 84:
+            triangles = int.from_bytes(data[80:84], "little")
+            if len(data) == 84 + 50 * triangles:
+                return  # a well-formed binary STL
+        if not data.lstrip().lower().startswith(b"solid"):
+            want = f"{84 + 50 * triangles:,}" if len(data) >= 84 else "at least 84"
+            raise KitError(
+                display,
+                "<mesh>",
+                f"malformed binary STL: {len(data):,} bytes, its header needs {want} (truncated?)",
+            )
+        try:
+            data.decode("ascii")
+        except UnicodeDecodeError as err:
+            raise KitError(
+                display, "<mesh>", f"malformed ASCII STL: a non-ASCII byte at {err.start:,}"
+            ) from None
+    elif suffix == ".obj":
+        _check_obj(path.read_bytes(), display)
+
+
+def _check_obj(data: bytes, display: str) -> None:
+    try:
+        lines = data.decode("utf-8").splitlines()
+    except UnicodeDecodeError as err:
+        raise KitError(display, "<mesh>", f"OBJ is not UTF-8 text (byte {err.start:,})") from None
+    vertices = sum(1 for line in lines if line.split()[:1] == ["v"])
+    for number, line in enumerate(lines, 1):
+        words = line.split()
+        if not words or words[0] not in ("v", "f"):
+            continue
+        where = f"line {number}"
+        if words[0] == "v":
+            try:
+                values = [float(w) for w in words[1:4]]
+            except ValueError:
+                raise KitError(display, where, "a vertex needs 3 numbers") from None
+            if len(values) < 3:
+                raise KitError(display, where, f"a vertex needs 3 numbers, got {len(values)}")
+            continue
+        if len(words) < 4:
+            raise KitError(
+                display, where, f"a face needs at least 3 vertices, got {len(words) - 1}"
+            )
+        for word in words[1:]:
+            head = word.split("/")[0]
+            try:
+                index = int(head)
+            except ValueError:
+                raise KitError(
+                    display, where, f"'{_show(word)[1:-1]}' is not a vertex index"
+                ) from None
+            if index == 0 or abs(index) > vertices:
+                raise KitError(
+                    display,
+                    where,
+                    f"vertex index {index} is out of range: the file has {vertices} vertices "
+                    "(truncated?)",
+                )
+
+
 def _load_mesh(path: Path, display: str, pose: np.ndarray, scale: np.ndarray) -> tuple[Shape, ...]:
     import trimesh  # imported here: trimesh costs a noticeable start-up time
 
+    _check_mesh_file(path, display)
     try:
         scene = trimesh.load(str(path), force="scene")
         meshes = scene.dump()
     except Exception as err:  # noqa: BLE001 - any reader failure is a bad input file
-        raise KitError(display, "<mesh>", f"cannot read mesh: {err}") from None
+        raise KitError(display, "<mesh>", f"cannot read mesh: {_show(str(err))[1:-1]}") from None
     shapes: list[Shape] = []
     for mesh in meshes:
         if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:

@@ -44,12 +44,66 @@ RESERVED_NAMES = frozenset(
     }
 )
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+# Resource limits (docs/limits.md): each is checked before what it protects is built.
+MAX_KIT_BYTES = 1_048_576  # the kit file, read no further
+MAX_YAML_DEPTH = 64  # mappings and lists inside one another
+MAX_PARTS = 1_000  # part instances: the sum of the `parts:` counts
+MAX_FASTENERS = 10_000  # the sum of the `attach_parts:` counts
+MAX_NUMBER_CHARS = 30  # an integer or float literal; Python refuses ints past 4,300 digits
+MAX_SHOWN = 60  # characters of a value echoed in a message
 DIAMETER_TOLERANCE = 1e-4  # meters: two diameters closer than this are the same size
 BOUNDS_SLACK = 0.005  # meters: holes and centres may sit this far outside the part's bounds
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """The safe loader, refusing a key given twice in one mapping."""
+    """The safe loader, refusing a key given twice in one mapping, aliases (`*name`: a kit
+    has no use for them, and a 1 KB alias bomb expands to gigabytes), nesting deeper than
+    MAX_YAML_DEPTH (PyYAML composes recursively) and overlong numbers. Also reads `1e-3` as
+    a number (YAML 1.1 wants `1.0e-3`)."""
+
+    def __init__(self, stream) -> None:
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.composer.ComposerError(
+                None,
+                None,
+                f"aliases (*{_clip(event.anchor or '')}) are not allowed in a kit",
+                event.start_mark,
+            )
+        self._depth += 1
+        try:
+            if self._depth > MAX_YAML_DEPTH:
+                event = self.peek_event()
+                raise yaml.composer.ComposerError(
+                    None,
+                    None,
+                    f"nested more than {MAX_YAML_DEPTH} levels deep",
+                    event.start_mark,
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def construct_yaml_int(self, node):
+        self._check_length(node)
+        return super().construct_yaml_int(node)
+
+    def construct_yaml_float(self, node):
+        self._check_length(node)
+        return super().construct_yaml_float(node)
+
+    def _check_length(self, node) -> None:
+        if len(node.value) > MAX_NUMBER_CHARS:
+            raise yaml.constructor.ConstructorError(
+                None,
+                None,
+                f"a number of {len(node.value):,} characters (at most {MAX_NUMBER_CHARS})",
+                node.start_mark,
+            )
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: set[object] = set()
@@ -65,16 +119,37 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:float", _UniqueKeyLoader.construct_yaml_float)
+_UniqueKeyLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
+def _clip(text: str) -> str:
+    return text if len(text) <= MAX_SHOWN else text[: MAX_SHOWN - 3] + "..."
+
+
 def load_kit(path: str | Path) -> Kit:
     """Load and check the kit file at `path`; raise `KitError` on the first problem."""
     path = Path(path)
     file = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        with path.open("rb") as f:
+            data = f.read(MAX_KIT_BYTES + 1)
+        if len(data) > MAX_KIT_BYTES:
+            raise KitError(file, "<file>", f"larger than {MAX_KIT_BYTES:,} bytes, the limit")
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise KitError(file, "<file>", "no such file") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise KitError(file, "<file>", f"cannot read: {err}") from None
+    except UnicodeDecodeError as err:
+        raise KitError(
+            file, "<file>", f"not UTF-8 text ({err.reason} at byte {err.start})"
+        ) from None
+    except OSError as err:
+        raise KitError(file, "<file>", f"cannot read: {err.strerror or err}") from None
     try:
         data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.MarkedYAMLError as err:
@@ -82,7 +157,9 @@ def load_kit(path: str | Path) -> Kit:
         where = f"line {mark.line + 1}" if mark is not None else "<yaml>"
         raise KitError(file, where, f"invalid YAML: {err.problem or err.context}") from None
     except yaml.YAMLError as err:
-        raise KitError(file, "<yaml>", f"invalid YAML: {err}") from None
+        raise KitError(file, "<yaml>", f"invalid YAML: {_clip(str(err))}") from None
+    except (ValueError, RecursionError) as err:  # e.g. a date PyYAML cannot construct
+        raise KitError(file, "<yaml>", f"invalid YAML: {_clip(str(err))}") from None
     return _KitReader(path, file).read(data)
 
 
@@ -97,12 +174,12 @@ def _kind(value: object) -> str:
     if isinstance(value, bool):
         return f"{value!s} (a boolean)"
     if isinstance(value, str):
-        return f"'{value}'"
+        return f"'{_clip(value)}'"
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):
         return "a list"
-    return repr(value)
+    return _clip(repr(value))
 
 
 class _KitReader:
@@ -169,6 +246,13 @@ class _KitReader:
         if data is None:
             raise self.fail("<file>", "the kit file is empty")
         top = self.mapping(data, "<file>")
+        if "parts" not in top:
+            misspelt = difflib.get_close_matches("parts", list(top), n=1)
+            if misspelt:
+                raise self.fail(misspelt[0], "unknown field (did you mean 'parts'?)")
+            raise self.fail(
+                "parts", "missing field: the kit lists its part types and counts under parts:"
+            )
         # A misspelt key is the likelier cause of a missing field: report it first.
         listed = top.get("parts")
         names = [k for k in listed if isinstance(k, str)] if isinstance(listed, dict) else []
@@ -200,11 +284,25 @@ class _KitReader:
             if name in RESERVED_NAMES:
                 raise self.fail(f"parts.{name}", f"'{name}' is reserved; choose another part name")
             counts[name] = self.count(count, f"parts.{name}", 1)
+            if sum(counts.values()) > MAX_PARTS:
+                raise self.fail(
+                    f"parts.{name}",
+                    f"the kit would have {sum(counts.values()):,} parts; the limit is {MAX_PARTS:,}",
+                )
         return counts
 
     def fastener_counts(self, value: object) -> dict[str, int]:
         block = self.mapping(value, "attach_parts")
-        return {name: self.count(n, f"attach_parts.{name}", 0) for name, n in block.items()}
+        counts: dict[str, int] = {}
+        for name, n in block.items():
+            counts[name] = self.count(n, f"attach_parts.{name}", 0)
+            if sum(counts.values()) > MAX_FASTENERS:
+                raise self.fail(
+                    f"attach_parts.{name}",
+                    f"the kit would have {sum(counts.values()):,} fasteners; "
+                    f"the limit is {MAX_FASTENERS:,}",
+                )
+        return counts
 
     def fasteners(self, value: object, counts: dict[str, int]) -> tuple[Fastener, ...]:
         block = self.mapping(value, "attach_diameters")
@@ -250,7 +348,7 @@ class _KitReader:
         geometry_path = resolve_inside(
             self.folder, self.require(block, "file", name), self.folder, self.file, file_field
         )
-        display = str(self.folder / str(block["file"]).strip())
+        display = str(self.folder / block["file"].strip())
         shapes = load_geometry(geometry_path, display, self.folder, self.file, file_field)
         center = self.vector(self.require(block, "center", name), f"{name}.center")
         holes_value = self.require(block, "holes", name)
@@ -341,15 +439,20 @@ class _KitReader:
 
     def check_capacity(self, kit: Kit) -> None:
         """Every fastener fills two holes; refuse kits whose holes outnumber what can fill them."""
-        holes = [h for part in kit.parts for h in part.holes for _ in range(part.count)]
+        total = sum(len(part.holes) * part.count for part in kit.parts)
         available = sum(f.count for f in kit.fasteners)
-        if len(holes) > 2 * available:
+        if total > 2 * available:
             raise self.fail(
                 "attach_parts",
-                f"{len(holes)} holes need at least {(len(holes) + 1) // 2} fasteners, the kit has {available}",
+                f"{total} holes need at least {(total + 1) // 2} fasteners, the kit has {available}",
             )
         for fastener in kit.fasteners:
-            named = sum(1 for h in holes if h.accepts == (fastener.name,))
+            named = sum(
+                part.count
+                for part in kit.parts
+                for h in part.holes
+                if h.accepts == (fastener.name,)
+            )
             if named > 2 * fastener.count:
                 raise self.fail(
                     f"attach_parts.{fastener.name}",
