@@ -31,7 +31,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--out", required=True, metavar="DIR", help="directory to write into")
     demo.add_argument(
         "--seed",
-        type=int,
+        type=_seed,
         default=0,
         metavar="N",
         help="moves the parts and robots a little (0: the nominal cell)",
@@ -57,6 +57,27 @@ def build_parser() -> argparse.ArgumentParser:
     )
     blueprint.add_argument("args", nargs=argparse.REMAINDER)
     return parser
+
+
+def _seed(text: str) -> int:
+    """A seed for numpy's generator: a whole number, 0 or more."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 or more, got {value}")
+    return value
+
+
+def _robots_problem(robots: tuple[str, ...]) -> str | None:
+    """Why `--robots` cannot be used, in the demo's own words (not the preplanner's usage)."""
+    from ikeabot.blueprint.robots import parse_robots, robot_problem
+
+    try:
+        return robot_problem(parse_robots(",".join(robots)), ())
+    except ValueError as err:
+        return str(err)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -132,6 +153,10 @@ def cmd_demo(args) -> int:
         )
         return EXIT_FAILED
     robots = tuple(r.strip() for r in args.robots.split(",")) if args.robots else DEFAULT_ROBOTS
+    problem = _robots_problem(robots)
+    if problem is not None:
+        print(f"ikeabot demo: error: argument --robots: {problem}", file=sys.stderr)
+        return EXIT_USAGE
     opts = DemoOptions(
         kit=kit,
         out=Path(args.out),
