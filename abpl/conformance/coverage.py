@@ -19,6 +19,9 @@ from abpl.conformance.case import Case
 EXEMPT = {
     "E9999": "an internal error: no valid or invalid input provokes it on purpose",
     "E0801": "an implementation limit of our lowering (disjuncts per action), not semantics",
+    "E0007": "a resource limit (a program over 1 MiB): tests/unit/sema/test_sema_limits.py",
+    "E0606": "a resource limit (an import chain 65 files deep): tests/unit/sema/test_sema_limits.py",
+    "E0608": "an option, not a program (confine_imports): tests/unit/sema/test_sema_limits.py",
 }
 SHOWN = 3  # case names listed per feature
 
