@@ -42,6 +42,7 @@ def concrete_steps(lowered, plan) -> list[tuple[Schema, tuple[str, ...]]]:
             ) from None
         states[i] = dst
         env = dict(zip(c.kept, ps.args[:k]))
-        env[c.member_var] = groups[c.group].members[i]
+        unit = dict(groups[c.group].units[i])
+        env.update({var: unit[place] for var, place in c.member_vars})
         out.append((c.original, tuple(env[v] for v, _ in c.original.params)))
     return out

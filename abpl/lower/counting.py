@@ -1,10 +1,11 @@
 """Counting interchangeable group members instead of naming them (bagged representations,
 after Riddle, Douglas, Barley and Franco, ICAPS 2016).
 
-A group qualifies when its members are interchangeable (the symmetry analysis), have no
-parts, and every atom of the STRIPS task mentions at most one of them. A member's *state* is
-then the set of atoms that mention it, with the member written `*`: `(at * rooma)`, and a
-reference from outside, `(carrying left *)`, is part of the referred member's state. The task
+A group qualifies when its members are interchangeable (the symmetry analysis) and every
+atom of the STRIPS task mentions at most one of them (a member with its parts). A member's
+*state* is then the set of atoms that mention it or its parts, written `*` and `*.hole`:
+`(at * rooma)`, and a reference from outside, `(carrying left *)`, is part of the referred
+member's state. The task
 keeps, instead of the members, how many of them are in each reachable state:
 `count_C(state, n)`, with state and number objects and a static `next_count(n, n+1)`. A schema
 that binds a member becomes a *move* (from state s to s', with a static table of the allowed
@@ -29,6 +30,7 @@ MAX_GROUNDINGS = 20_000  # bindings of the other arguments of one schema, per me
 class CountedGroup:
     group: str  # `ball`, `robby.gripper`
     members: tuple[str, ...]  # object names, in index order
+    units: tuple[tuple[tuple[str, str], ...], ...]  # per member: (place, object), `*.hole`
     paths: tuple[str, ...]  # their ABPL paths
     states: tuple[str, ...]  # state object names
     descriptions: tuple[str, ...]  # the atoms of each state, for people
@@ -74,8 +76,6 @@ def count_groups(lowered) -> CountingReport:
                     "its members are not interchangeable (different initial values, or "
                     "referred to from outside in the initial state)"
                 )
-            if any(m.children or m.groups for m in members):
-                raise _RuledOut("its members have parts (counting covers members without parts)")
             plan = _Analysis(lowered, name, members, entangled).run()
         except _RuledOut as why:
             report.ruled_out[name] = str(why)
@@ -100,8 +100,19 @@ def _args(lit: Lit) -> tuple[str, ...]:
     return a.args if isinstance(a, Atom) else (a.left, a.right)
 
 
-def _abstract(atom: Atom, member: str) -> Atom:
-    return Atom(atom.pred, tuple(STAR if x == member else x for x in atom.args))
+def _subtree(inst) -> list:
+    """An instance and its parts (sub-objects and group members), parents first."""
+    out = [inst]
+    for c in inst.children.values():
+        out += _subtree(c)
+    for ms in inst.groups.values():
+        for m in ms:
+            out += _subtree(m)
+    return out
+
+
+def _is_place(arg: str) -> bool:
+    return arg.startswith(STAR)
 
 
 class _Numbers:
@@ -132,7 +143,7 @@ class _Numbers:
 @dataclass
 class _Binder:
     schema: Schema
-    var: str  # the parameter that binds a member
+    places: dict[str, str]  # the parameters bound to the member or its parts -> their place
     pre: list[Lit]  # literals about the member
     add: list[Atom]
     delete: list[Atom]
@@ -151,9 +162,21 @@ class _Analysis:
         self.name = name
         self.members = [self.vocab.obj(m) for m in members]
         self.paths = [m.path for m in members]
-        self.set = set(self.members)
+        # a member with its parts is one unit; `place` names a part inside it (`*.hole`)
+        self.units: list[dict[str, str]] = []
+        self.owner: dict[str, int] = {}
+        self.place: dict[str, str] = {}
+        for i, m in enumerate(members):
+            unit = {}
+            for part in _subtree(m):
+                obj, place = self.vocab.obj(part), STAR + part.path[len(m.path) :]
+                unit[place] = obj
+                self.owner[obj], self.place[obj] = i, place
+            self.units.append(unit)
+        self.set = set(self.owner)
+        self.place_types = {p: self.task.objects[o] for p, o in self.units[0].items()}
+        self.member_types = set(self.place_types.values())
         self.entangled = entangled
-        self.member_types = {self.task.objects[m] for m in self.members}
 
     def _below(self, t: str | None, ancestor: str) -> bool:
         while t is not None:
@@ -169,7 +192,7 @@ class _Analysis:
         return self.task.provenance.get(obj, obj)
 
     def run(self) -> _Analysis:
-        for m in self.members:
+        for m in sorted(self.set):
             if m in self.entangled:
                 raise _RuledOut(
                     f"`{self._path(m)}` appears in the member states of the counted group "
@@ -177,13 +200,19 @@ class _Analysis:
                 )
         changed = {a.pred for s in self.task.schemas for a in s.add + s.delete}
         self.static = set(self.task.predicates) - changed
-        self.binders = [b for s in self.task.schemas if (b := self._binder(s)) is not None]
+        self.functional = {p.value for p in self.vocab.props.values() if not p.prop.is_bool}
+        self.binders = [b for s in self.task.schemas for b in self._binders(s)]
         self.initial_atoms = self._initial()
         self.goal_rest, self.goal = self._goal()
         self._reach()
         return self
 
-    def _binder(self, s: Schema) -> _Binder | None:
+    def _plain_objects(self, t: str) -> bool:
+        """Whether type `t` has objects outside the group's units."""
+        return any(o not in self.set and self._below(ot, t) for o, ot in self.task.objects.items())
+
+    def _binders(self, s: Schema) -> list[_Binder]:
+        """One binder per way of placing the schema's member parameters in a member."""
         who = "the goal" if s.source == "goal" else f"action `{s.source}`"
         consts = {a for lit in s.pre for a in _args(lit)} | {
             a for atom in s.add + s.delete for a in atom.args
@@ -193,23 +222,29 @@ class _Analysis:
             raise _RuledOut(f"{who} names member `{self._path(named[0])}` concretely")
         vs = [v for v, t in s.params if self._binds(t) and self._may_be_member(s, v)]
         if not vs:
-            return None
-        if len(vs) > 1:
+            return []
+        types = dict(s.params)
+        if len(vs) > 1 and not self._one_unit(s, vs):
             raise _RuledOut(
                 f"{who} binds {len(vs)} members of the group at once (a team action, or "
                 "members in different roles)"
             )
-        v = vs[0]
-        pre = [lit for lit in s.pre if v in _args(lit)]
-        add = [a for a in s.add if v in a.args]
-        delete = [a for a in s.delete if v in a.args]
+        pre = [lit for lit in s.pre if set(vs) & set(_args(lit))]
+        add = [a for a in s.add if set(vs) & set(a.args)]
+        delete = [a for a in s.delete if set(vs) & set(a.args)]
         others: list[str] = []
-        for x in [x for lit in pre for x in _args(lit)] + [x for a in add + delete for x in a.args]:
-            if is_var(x) and x != v and x not in others:
+        mentioned = [x for lit in pre for x in _args(lit)] + [
+            x for a in add + delete for x in a.args
+        ]
+        for x in mentioned:
+            if is_var(x) and x not in vs and x not in others:
                 others.append(x)
-        types = dict(s.params)
-        domains = [
-            sorted(o for o, t in self.task.objects.items() if self._below(t, types[x]))
+        domains = [  # a static literal keeps them off the group (`_may_be_member`)
+            sorted(
+                o
+                for o, t in self.task.objects.items()
+                if o not in self.set and self._below(t, types[x])
+            )
             for x in others
         ]
         size = 1
@@ -217,10 +252,41 @@ class _Analysis:
             size *= len(d)
         if size > MAX_GROUNDINGS:
             raise _RuledOut(f"{who} has more than {MAX_GROUNDINGS} bindings per member state")
-        keep = any(
-            o not in self.set and self._below(t, types[v]) for o, t in self.task.objects.items()
-        )
-        return _Binder(s, v, pre, add, delete, others, domains, keep)
+        keep = all(self._plain_objects(types[v]) for v in vs)
+        options = [[p for p, t in self.place_types.items() if self._below(t, types[v])] for v in vs]
+        return [
+            _Binder(s, dict(zip(vs, places)), pre, add, delete, others, domains, keep)
+            for places in product(*options)
+        ]
+
+    def _one_unit(self, s: Schema, vs: list[str]) -> bool:
+        """The member parameters are tied together by static literals among themselves whose
+        predicates never relate a member to another object: then in every binding they are
+        all one member and its parts, or (for the plain schema) all outside the group."""
+        parent = {v: v for v in vs}
+        closed = {
+            p
+            for p in self.static
+            if all(
+                all(x in self.set for x in a.args) or not any(x in self.set for x in a.args)
+                for a in self.task.init
+                if a.pred == p
+            )
+        }
+
+        def find(v: str) -> str:
+            while parent[v] != v:
+                v = parent[v]
+            return v
+
+        for lit in s.pre:
+            a = lit.atom
+            if lit.positive and isinstance(a, Atom) and a.pred in closed:
+                inside = [x for x in a.args if x in parent]
+                if len(inside) == len(a.args):
+                    for x, y in zip(inside, inside[1:]):
+                        parent[find(x)] = find(y)
+        return len({find(v) for v in vs}) == 1
 
     def _may_be_member(self, s: Schema, v: str) -> bool:
         """False when a static literal of `s` keeps `v` off the members (`?leg_hole` is
@@ -236,30 +302,34 @@ class _Analysis:
                     return False
         return True
 
+    def _abstract(self, atom: Atom) -> tuple[int | None, Atom]:
+        """The member an atom mentions (None: none) and the atom in that member's terms."""
+        hit = {self.owner[x] for x in atom.args if x in self.set}
+        if not hit:
+            return None, atom
+        if len(hit) > 1:
+            raise _RuledOut(f"its members refer to each other ({atom})")
+        return hit.pop(), Atom(atom.pred, tuple(self.place.get(x, x) for x in atom.args))
+
     def _initial(self) -> dict[str, frozenset[Atom]]:
         atoms: dict[str, set[Atom]] = {m: set() for m in self.members}
         for a in self.task.init:
-            hit = {x for x in a.args if x in self.set}
-            if not hit:
-                continue
-            if len(hit) > 1:
-                raise _RuledOut(f"its members refer to each other ({a})")
-            m = hit.pop()
-            atoms[m].add(_abstract(a, m))
+            i, abstract = self._abstract(a)
+            if i is not None:
+                atoms[self.members[i]].add(abstract)
         return {m: frozenset(s) for m, s in atoms.items()}
 
     def _goal(self) -> tuple[list[Lit], frozenset[Lit]]:
         rest: list[Lit] = []
         per: dict[str, set[Lit]] = {m: set() for m in self.members}
         for lit in self.task.goal:
-            hit = {x for x in _args(lit) if x in self.set}
-            if not hit:
+            if not {x for x in _args(lit) if x in self.set}:
                 rest.append(lit)
                 continue
-            if len(hit) > 1 or isinstance(lit.atom, Eq):
-                raise _RuledOut("the goal relates members to each other")
-            m = hit.pop()
-            per[m].add(Lit(_abstract(lit.atom, m), lit.positive))
+            if isinstance(lit.atom, Eq):
+                raise _RuledOut("the goal compares members")
+            i, abstract = self._abstract(lit.atom)
+            per[self.members[i]].add(Lit(abstract, lit.positive))
         shapes = {frozenset(g) for g in per.values()}
         if len(shapes) > 1:
             raise _RuledOut("the goal asks different things of different members")
@@ -296,8 +366,17 @@ class _Analysis:
                     else:
                         b.moves.append((i, j, values))
 
+    def capacity(self, state: frozenset[Atom]) -> int:
+        """How many members can be in `state` at once: one if an outside object's reference
+        property points into it (`(carrying left *)`: left carries one ball), else all."""
+        for a in state:
+            if a.pred in self.functional and not _is_place(a.args[0]):
+                if any(_is_place(x) for x in a.args[1:]):
+                    return 1
+        return len(self.members)
+
     def mentioned(self) -> set[str]:
-        out = {x for s in self.states for a in s for x in a.args if x != STAR}
+        out = {x for s in self.states for a in s for x in a.args if not _is_place(x)}
         for b in self.binders:
             out |= {x for _, _, vs in b.moves for x in vs} | {x for _, vs in b.stays for x in vs}
         return out
@@ -315,21 +394,28 @@ class _Analysis:
             task.objects[obj] = stype
             task.provenance[obj] = f"<{self.name} in state {text}>"
         count = vocab.extra(f"count_{tag}", (stype, numbers.type))
+        fits = vocab.extra(f"fits_{tag}", (stype, numbers.type))
+        for i, st in enumerate(self.states):
+            task.init |= {Atom(fits, (names[i], n)) for n in nums[: self.capacity(st) + 1]}
         tally = [self.initial.count(i) for i in range(len(self.states))]
         task.init = {a for a in task.init if not any(x in self.set for x in a.args)}
         task.init |= {Atom(count, (names[i], nums[k])) for i, k in enumerate(tally)}
-        for m in self.members:
-            del task.objects[m]
-        replaced = {id(b.schema): b for b in self.binders}
+        for obj in self.set:
+            del task.objects[obj]
+        replaced: dict[int, list[_Binder]] = {}
+        for b in self.binders:
+            replaced.setdefault(id(b.schema), []).append(b)
         out: list[Schema] = []
         for s in task.schemas:
-            b = replaced.get(id(s))
-            if b is None:
+            bs = replaced.get(id(s))
+            if bs is None:
                 out.append(s)
                 continue
-            if b.keep_plain:
+            if bs[0].keep_plain:
                 out.append(s)
-            out += self._counted(b, stype, names, count, numbers)
+            for k, b in enumerate(bs):
+                tables = (stype, names, count, fits, numbers)
+                out += self._counted(b, f"_{k}" if len(bs) > 1 else "", *tables)
         task.schemas[:] = out
         goal = list(self.goal_rest)
         if self.goal:
@@ -345,16 +431,20 @@ class _Analysis:
         return CountedGroup(
             self.name,
             tuple(self.members),
+            tuple(tuple(sorted(u.items())) for u in self.units),
             tuple(self.paths),
             tuple(names),
             tuple(descriptions),
             tuple(self.initial),
         )
 
-    def _counted(self, b: _Binder, stype: str, names, count: str, numbers) -> list[Schema]:
+    def _counted(
+        self, b: _Binder, suffix: str, stype: str, names, count: str, fits: str, numbers
+    ) -> list[Schema]:
         task, vocab, s = self.task, self.vocab, b.schema
         types = dict(s.params)
-        kept = [(v, t) for v, t in s.params if v != b.var]
+        kept = [(v, t) for v, t in s.params if v not in b.places]
+        bound = tuple(b.places.items())
         taken = {v for v, _ in s.params}
 
         def var(hint: str) -> str:
@@ -365,22 +455,22 @@ class _Analysis:
             taken.add(v)
             return v
 
-        pre_rest = [lit for lit in s.pre if b.var not in _args(lit)]
-        add_rest = [a for a in s.add if b.var not in a.args]
-        del_rest = [a for a in s.delete if b.var not in a.args]
-        symbols = {k: v for k, v in s.symbols.items() if v != b.var}
+        pre_rest = [lit for lit in s.pre if not set(b.places) & set(_args(lit))]
+        add_rest = [a for a in s.add if not set(b.places) & set(a.args)]
+        del_rest = [a for a in s.delete if not set(b.places) & set(a.args)]
+        symbols = {k: v for k, v in s.symbols.items() if v not in b.places}
         ctype, nxt = numbers.type, numbers.next
         xtypes = tuple(types[x] for x in b.others)
         out: list[Schema] = []
         if b.moves:
-            table = vocab.extra(f"move_{s.name}", (stype, stype, *xtypes))
+            table = vocab.extra(f"move_{s.name}{suffix}", (stype, stype, *xtypes))
             task.init |= {Atom(table, (names[i], names[j], *vs)) for i, j, vs in b.moves}
             src, dst = var("from_state"), var("to_state")
             k, k1, j, j1 = var("n_from"), var("n_from_less"), var("n_to"), var("n_to_more")
             out.append(
                 replace(
                     s,
-                    name=f"{s.name}__count",
+                    name=f"{s.name}__count{suffix}",
                     params=kept
                     + [(src, stype), (dst, stype)]
                     + [(x, ctype) for x in (k, k1, j, j1)],
@@ -391,32 +481,35 @@ class _Analysis:
                         Lit(Atom(nxt, (k1, k))),
                         Lit(Atom(count, (dst, j))),
                         Lit(Atom(nxt, (j, j1))),
+                        Lit(Atom(fits, (src, k))),  # capacities bound the grounding
+                        Lit(Atom(fits, (dst, j1))),
                     ],
                     add=add_rest + [Atom(count, (src, k1)), Atom(count, (dst, j1))],
                     delete=del_rest + [Atom(count, (src, k)), Atom(count, (dst, j))],
                     symbols=symbols,
-                    counted=CountedStep(s, b.var, self.name, tuple(v for v, _ in kept), True),
+                    counted=CountedStep(s, bound, self.name, tuple(v for v, _ in kept), True),
                 )
             )
         if b.stays and (add_rest or del_rest or s.bookkeeping):
-            table = vocab.extra(f"stay_{s.name}", (stype, *xtypes))
+            table = vocab.extra(f"stay_{s.name}{suffix}", (stype, *xtypes))
             task.init |= {Atom(table, (names[i], *vs)) for i, vs in b.stays}
             at, k, k1 = var("state"), var("n"), var("n_less")
             out.append(
                 replace(
                     s,
-                    name=f"{s.name}__count_stay",
+                    name=f"{s.name}__count_stay{suffix}",
                     params=kept + [(at, stype), (k, ctype), (k1, ctype)],
                     pre=pre_rest
                     + [
                         Lit(Atom(table, (at, *b.others))),
                         Lit(Atom(count, (at, k))),
                         Lit(Atom(nxt, (k1, k))),
+                        Lit(Atom(fits, (at, k))),
                     ],
                     add=add_rest,
                     delete=del_rest,
                     symbols=symbols,
-                    counted=CountedStep(s, b.var, self.name, tuple(v for v, _ in kept), False),
+                    counted=CountedStep(s, bound, self.name, tuple(v for v, _ in kept), False),
                 )
             )
         return out
@@ -428,7 +521,7 @@ def _ground(atom: Atom, env: dict[str, str]) -> Atom:
 
 def _step(b: _Binder, state: frozenset[Atom], values: dict[str, str]) -> frozenset[Atom] | None:
     """The member's state after `b` with these other arguments, or None if it cannot apply."""
-    env = {b.var: STAR, **values}
+    env = {**b.places, **values}
     for lit in b.pre:
         a = lit.atom
         if isinstance(a, Eq):

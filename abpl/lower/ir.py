@@ -61,10 +61,11 @@ def consistent(lits: list[Lit]) -> bool:
 class CountedStep:
     """How a schema of the counting lowering maps back to the schema it replaced: its first
     parameters are the original's `kept` ones, then the member's state before (and, for a
-    move, after) the step; `member_var` is the original's parameter bound to the member."""
+    move, after) the step; `member_vars` are the original's parameters bound to the member
+    or its parts, each with its place in the member (`*`, `*.hole`)."""
 
     original: Schema
-    member_var: str
+    member_vars: tuple[tuple[str, str], ...]
     group: str
     kept: tuple[str, ...]
     moves: bool
