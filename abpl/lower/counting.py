@@ -24,6 +24,9 @@ from abpl.lower.symmetry import interchangeable_classes
 STAR = "*"  # the counted member, inside a member state
 MAX_STATES = 512  # more reachable member states than this: not worth counting
 MAX_GROUNDINGS = 20_000  # bindings of the other arguments of one schema, per member state
+# ground atoms of the new predicates over their argument types (what unified-planning's
+# PDDL writer enumerates); a larger encoding costs more to write than counting saves
+MAX_ENCODING = 50_000
 
 
 @dataclass(frozen=True)
@@ -205,7 +208,24 @@ class _Analysis:
         self.initial_atoms = self._initial()
         self.goal_rest, self.goal = self._goal()
         self._reach()
+        size = self._encoding_size()
+        if size > MAX_ENCODING:
+            raise _RuledOut(
+                f"its counted encoding would have {size:,} possible ground atoms "
+                f"(more than {MAX_ENCODING:,}: {len(self.states)} member states)"
+            )
         return self
+
+    def _encoding_size(self) -> int:
+        n_states, n_counts = len(self.states), len(self.members) + 1
+        size = 2 * n_states * n_counts  # count_C and fits_C
+        for b in self.binders:
+            others = 1
+            for d in b.domains:
+                others *= len(d)
+            size += (n_states * n_states if b.moves else 0) * others
+            size += (n_states if b.stays else 0) * others
+        return size
 
     def _plain_objects(self, t: str) -> bool:
         """Whether type `t` has objects outside the group's units."""
