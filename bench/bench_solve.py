@@ -3,8 +3,9 @@
     .venv/bin/python bench/bench_solve.py [--quick]
 
 1. cold `abpl solve` of Listing 2 (a fresh process; target < 2 s);
-2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved (target: N = 64
-   in < 10 s);
+2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved with
+   lama-first, through `engine.solve` and through `write_pddl` + the Fast Downward driver
+   (issue 9 target: N = 64 at least 5x faster than 7.3 s);
 3. IPC gripper prob01-prob20 (4 to 42 balls), generated as ABPL from the IPC problem files
    (bench/ipc_gripper.py): Fast Downward astar(lmcut()) on the IPC PDDL, on our lowering with
    symmetry breaking only (`--no-counting`), and the pipeline with the counting lowering
@@ -54,46 +55,89 @@ def cold_solve(runs: int) -> None:
 
 
 def lack_scaling(sizes: list[int]) -> None:
-    from abpl.api import check_text
-    from abpl.lower import lower_model
-    from abpl.solve.engine import solve
+    """Lack-like N legs with Fast Downward lama-first, two ways: today's `engine.solve`
+    (unified-planning's engine, which writes the PDDL with PDDLWriter's full enumeration of
+    every fluent grounding), and the PDDL `write_pddl` writes (explicit initial values only)
+    run by the same Fast Downward directly; both plans are lifted and replayed."""
+    import tempfile
 
-    print("\nLack-like table with N legs (check + lower + Fast Downward lama-first):")
+    from abpl.api import check_text
+    from abpl.interp import Interpreter
+    from abpl.lift.lifting import lift_plan
+    from abpl.lower import lower_model
+    from abpl.lower.pddl import save_pddl, write_pddl
+    from abpl.solve.engine import PlanStep, solve
+
+    print("\nLack-like table with N legs (check + lower + Fast Downward lama-first + lift):")
     print(
-        f"{'N':>4} {'steps':>6} {'ops(PDDL)':>9} {'check s':>8} {'lower s':>8} {'solve s':>8}"
-        f" {'total s':>8} {'expanded':>9}"
+        f"{'N':>4} {'steps':>6} {'check+lower s':>13} {'engine.solve s':>14} "
+        f"{'write_pddl+FD s':>15} {'replays':>8} {'counted':>8}"
     )
+    last = None
     for n in sizes:
         t0 = time.perf_counter()
         checked = check_text(lack_like(n), f"lack{n}.abpl")
-        t1 = time.perf_counter()
         lowered = lower_model(checked.model, checked.sink)
-        t2 = time.perf_counter()
+        t1 = time.perf_counter()
         result = solve(lowered)
-        t3 = time.perf_counter()
-        from abpl.lift.lifting import lift_plan
-
+        t2 = time.perf_counter()
         steps = lift_plan(lowered, result.plan)
-        ops = re.findall(r"Translator operators: (\d+)", result.log)
-        print(
-            f"{n:>4} {len(steps):>6} {ops[-1] if ops else '?':>9} {t1 - t0:>8.2f} "
-            f"{t2 - t1:>8.2f} {t3 - t2:>8.2f} {t3 - t0:>8.2f} {result.expanded_states or 0:>9}"
+        ok = Interpreter(checked.model).replay(steps).ok
+        t3 = time.perf_counter()
+        text, _ = write_pddl(lowered)
+        with tempfile.TemporaryDirectory() as tmp:
+            save_pddl(text, Path(tmp))
+            _, _, plan = _fd_run(
+                Path(tmp) / "domain.pddl",
+                Path(tmp) / "problem.pddl",
+                ["--alias", "lama-first"],
+                [],
+                120,
+            )
+        direct = lift_plan(
+            lowered,
+            [
+                PlanStep(p.strip("()").split()[0], tuple(p.strip("()").split()[1:]))
+                for p in plan or []
+            ],
         )
-    print("target: N = 64 in < 10 s")
+        ok &= plan is not None and Interpreter(checked.model).replay(direct).ok
+        t4 = time.perf_counter()
+        counted = ",".join(lowered.counted_groups()) or "-"
+        print(
+            f"{n:>4} {len(steps):>6} {t1 - t0:>13.2f} {t2 - t1:>14.2f} {t4 - t3:>15.2f} "
+            f"{'yes' if ok else 'NO':>8} {counted:>8}"
+        )
+        last = (n, t1 - t0 + t2 - t1, t1 - t0 + t4 - t3)
+    if last and last[0] == 64:
+        print(
+            f"N = 64: engine.solve path {last[1]:.2f} s, write_pddl + Fast Downward "
+            f"{last[2]:.2f} s: {last[1] / last[2]:.1f}x (issue 9 target: >= 5x faster than "
+            "today's path; 7.3 s on an idle machine)"
+        )
 
 
 def _fd(
     domain: Path, problem: Path, search: str, limit: float = 60
 ) -> tuple[float, int | None, int | None]:
+    """Fast Downward with `--search SEARCH`: (seconds, expanded states, plan length)."""
+    t, expanded, plan = _fd_run(domain, problem, [], ["--search", search], limit)
+    return t, expanded, (len(plan) if plan is not None else None)
+
+
+def _fd_run(
+    domain: Path, problem: Path, driver_opts: list[str], search_opts: list[str], limit: float
+) -> tuple[float, int | None, list[str] | None]:
     """The bundled Fast Downward driver, in a scratch folder of its own (it writes
     output.sas and the plan file there, and deletes an existing plan file first); `limit`
-    seconds for the whole run. Expanded states and length are None without a plan."""
+    seconds for the whole run. Returns (seconds, expanded states, plan lines or None)."""
     import tempfile
 
     import up_fast_downward
 
     driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
     with tempfile.TemporaryDirectory(prefix="abpl-bench-") as scratch:
+        plan_file = Path(scratch) / "plan"
         start = time.perf_counter()
         # the driver's own limit counts CPU time; on a loaded machine wall time is what we
         # promise, so the whole process group (driver and search) is ended at `limit`
@@ -101,14 +145,14 @@ def _fd(
             [
                 sys.executable,
                 str(driver),
+                *driver_opts,
                 "--overall-time-limit",
                 f"{int(limit)}s",
                 "--plan-file",
-                str(Path(scratch) / "plan"),
+                str(plan_file),
                 str(domain.resolve()),
                 str(problem.resolve()),
-                "--search",
-                search,
+                *search_opts,
             ],
             stdout=subprocess.PIPE,
             stderr=subprocess.DEVNULL,
@@ -123,11 +167,12 @@ def _fd(
             proc.communicate()
             return time.perf_counter() - start, None, None
         elapsed = time.perf_counter() - start
+        plan = None
+        if plan_file.exists():
+            lines = plan_file.read_text(encoding="utf-8").splitlines()
+            plan = [ln for ln in lines if ln.startswith("(")]
     expanded = re.findall(r"Expanded (\d+) state", stdout)
-    length = re.findall(r"Plan length: (\d+) step", stdout)
-    if not length:
-        return elapsed, None, None
-    return elapsed, int(expanded[-1]) if expanded else None, int(length[-1])
+    return elapsed, int(expanded[-1]) if expanded else None, plan
 
 
 def _lowered_fd(text: str, name: str, counting: bool, limit: float):

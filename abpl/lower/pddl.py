@@ -22,7 +22,11 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
     up = to_up(lowered.task, optimal_metric=optimal)
     writer = PDDLWriter(up.problem)
     domain = _explicit_preconditions(_sorted_constants(writer.get_domain()))
-    problem = writer.get_problem()
+    writer.problem = _ExplicitInit(up.problem)
+    try:
+        problem = writer.get_problem()
+    finally:
+        writer.problem = up.problem
     names = {}
     for name, obj in up.objects.items():
         names[writer.get_pddl_name(obj)] = lowered.task.provenance[name]
@@ -34,6 +38,25 @@ def write_pddl(lowered: Lowered, optimal: bool = False) -> tuple[PddlText, UpPro
     for g, why in lowered.counting.ruled_out.items():
         names[f"group:{g}"] = f"named, not counted: {why}"
     return PddlText(domain, problem, names), up
+
+
+class _ExplicitInit:
+    """The problem as PDDLWriter's problem writer sees it, with the initial values we set.
+
+    `Problem.initial_values` also enumerates every grounding of every fluent to add the
+    defaults (all False here, and the writer skips False values): on Lack-like N = 64 that is
+    6.7 of the 7.3 s of a solve. `to_up` sets exactly the true atoms, so the text is the same.
+    """
+
+    def __init__(self, problem) -> None:
+        self._problem = problem
+
+    def __getattr__(self, name: str):
+        return getattr(self._problem, name)
+
+    @property
+    def initial_values(self):
+        return self._problem.explicit_initial_values
 
 
 def save_pddl(text: PddlText, out_dir: Path) -> list[Path]:
