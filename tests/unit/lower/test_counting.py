@@ -197,3 +197,56 @@ def test_solve_json_reports_counted_groups(tmp_path, capsys) -> None:
     assert main(["solve", str(path), "--optimal", "--json", "--no-counting"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["counted_groups"] == [] and out["plan_length"] == 5
+
+
+LEGS = """type Spot { property(Object) attached_to = None; }
+type Leg { object hole(Spot){} }
+type Top { group hole(Spot)[3]{} }
+type Robot { property(Object) holding = None; }
+object top(Top){}
+object bot(Robot){}
+group leg(Leg)[3]{}
+action pick(leg(Leg)) {
+  pre { bot.holding == None; leg.hole.attached_to == None; }
+  post { bot.holding = leg; }
+}
+action attach(leg(Leg)) {
+  pre { bot.holding == leg; leg.hole.attached_to == None; top.hole[0].attached_to == None; }
+  post {
+    bot.holding = None;
+    top.hole[0].attached_to = leg.hole;
+    leg.hole.attached_to = top.hole[0];
+  }
+}
+goal g() {
+  top.hole[0].attached_to != None;
+  top.hole[1].attached_to != None;
+  top.hole[2].attached_to != None;
+}
+"""
+
+
+def test_members_with_parts_are_counted_as_units_with_capacities() -> None:
+    low = lowered(LEGS)
+    assert low.counted_groups() == ["leg"]
+    (leg,) = low.counting.counted
+    assert dict(leg.units[1]) == {"*": "leg_1", "*.hole": "leg_1_hole"}
+    assert leg.descriptions[1] == (
+        "{(attached_to_none *.hole) (holding bot *) (part_leg_hole * *.hole)}"
+    )
+    fits = {(a.args[0], a.args[1]) for a in low.task.init if a.pred == "fits_leg"}
+    held = leg.states[1]  # the robot holds one leg at a time: counts 0 and 1 only
+    assert {n for s, n in fits if s == held} == {"n0", "n1"}
+    assert {n for s, n in fits if s == leg.states[0]} == {"n0", "n1", "n2", "n3"}
+    sol = solve_text(LEGS, "legs.abpl", optimal=True)
+    assert sol.status == "solved-optimally" and len(sol.steps) == 6 and sol.replayed
+    assert sol.steps[1].text() == "step attach(leg[0]) where top.hole[0] = top.hole[0];"
+
+
+def test_encodings_too_large_are_ruled_out(monkeypatch) -> None:
+    from abpl.lower import counting
+
+    monkeypatch.setattr(counting, "MAX_ENCODING", 10)
+    low = lowered(LEGS)
+    assert low.counted_groups() == []
+    assert "possible ground atoms (more than 10" in low.counting.ruled_out["leg"]
