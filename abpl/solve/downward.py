@@ -14,16 +14,14 @@ from __future__ import annotations
 import importlib.util
 import os
 import re
-import shutil
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 from abpl.lower.ir import Task
 from abpl.solve.limits import Deadline
 from abpl.solve.pddl_text import task_pddl
-from abpl.solve.processes import run_child
+from abpl.solve.processes import run_child, scratch_folder
 from abpl.solve.result import (
     NO_ANSWER,
     SOLVED,
@@ -105,13 +103,10 @@ def solve_task(
             "the goal is empty: the empty plan reaches it",
         )
     text = task_pddl(task)
-    scratch = Path(tempfile.mkdtemp(prefix="abpl-solve-"))
-    try:
+    with scratch_folder() as scratch:
         (scratch / "domain.pddl").write_text(text.domain, encoding="utf-8")
         (scratch / "problem.pddl").write_text(text.problem, encoding="utf-8")
         return _run(inst, scratch, name, optimal, deadline, memory)
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def _run(

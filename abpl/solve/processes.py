@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import signal
 import subprocess
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -51,16 +53,17 @@ def run_child(
     with contextlib.ExitStack() as files:
         out = files.enter_context(open(log, "ab"))
         inp = files.enter_context(open(stdin, "rb")) if stdin else subprocess.DEVNULL
-        proc = subprocess.Popen(
-            cmd,
-            cwd=cwd,
-            stdin=inp,
-            stdout=out,
-            stderr=subprocess.STDOUT,
-            env=env,
-            process_group=0,
-            preexec_fn=_child_setup(memory),
-        )
+        with _signals_blocked():  # no Ctrl-C between starting the child and owning it
+            proc = subprocess.Popen(
+                cmd,
+                cwd=cwd,
+                stdin=inp,
+                stdout=out,
+                stderr=subprocess.STDOUT,
+                env=env,
+                process_group=0,
+                preexec_fn=_child_setup(memory),
+            )
     return _wait_and_kill(proc, start, deadline)
 
 
@@ -73,23 +76,35 @@ def run_forked(
     if deadline is not None and deadline <= start:
         return ChildOutcome(None, 0.0)
     setup = _child_setup(memory)
-    pid = os.fork()
-    if pid == 0:  # the child: never return into the parent's stack
-        code = 1
-        try:
-            os.setpgid(0, 0)
-            for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGALRM):
-                signal.signal(sig, signal.SIG_DFL)
-            setup()
-            work()
-            code = 0
-        except BaseException:  # noqa: BLE001 - reported by the exit code
+    with _signals_blocked():  # no Ctrl-C between the fork and owning the child
+        pid = os.fork()
+        if pid == 0:  # the child: never return into the parent's stack
             code = 1
-        finally:
-            os._exit(code)
-    with contextlib.suppress(OSError):
-        os.setpgid(pid, pid)  # also here: the parent may signal before the child ran
+            try:
+                os.setpgid(0, 0)
+                for sig in _BLOCKED:
+                    signal.signal(sig, signal.SIG_DFL)
+                setup()
+                work()
+                code = 0
+            except BaseException:  # noqa: BLE001 - reported by the exit code
+                code = 1
+            finally:
+                os._exit(code)
+        with contextlib.suppress(OSError):
+            os.setpgid(pid, pid)  # also here: the parent may signal before the child ran
     return _wait_and_kill(_Forked(pid), start, deadline)
+
+
+@contextlib.contextmanager
+def scratch_folder():
+    """A fresh temporary folder, removed on the way out however the block ends."""
+    path = Path(tempfile.mkdtemp(prefix="abpl-solve-"))
+    try:
+        yield path
+    finally:
+        with _signals_blocked():
+            shutil.rmtree(path, ignore_errors=True)
 
 
 def _wait_and_kill(proc, start: float, deadline: float | None) -> ChildOutcome:
@@ -134,10 +149,10 @@ class _Forked:
 
 def kill_tree(proc) -> None:
     """SIGTERM the process groups of `proc` and all its descendants, SIGKILL survivors,
-    and reap `proc`."""
-    tree = [proc.pid, *descendants(proc.pid)] if proc.poll() is None else descendants(proc.pid)
-    if not tree:
+    and reap `proc`. (Once `proc` has exited its descendants belong to init: none left.)"""
+    if proc.poll() is not None:
         return
+    tree = [proc.pid, *descendants(proc.pid)]
     groups = {g for g in (_pgid(p) for p in tree) if g is not None and g != os.getpgrp()}
     _signal_all(groups, tree, signal.SIGTERM)
     end = time.monotonic() + GRACE_S
@@ -230,6 +245,7 @@ def _child_setup(memory: int | None):
     prctl = _prctl()
 
     def setup() -> None:  # runs in the child between fork and exec: no imports here
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _BLOCKED)  # the parent blocked them
         if memory is not None:
             resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))

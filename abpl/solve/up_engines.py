@@ -10,15 +10,12 @@ from __future__ import annotations
 
 import contextlib
 import pickle
-import shutil
-import tempfile
 import time
 import warnings
-from pathlib import Path
 
 from abpl.lower.problem import Lowered
 from abpl.solve.limits import Deadline
-from abpl.solve.processes import run_forked
+from abpl.solve.processes import run_forked, scratch_folder
 from abpl.solve.result import (
     NO_ANSWER,
     SOLVED,
@@ -72,9 +69,8 @@ def solve_with_engine(
             f"planner `{name}` does not support this problem ({', '.join(sorted(features))})",
             features,
         )
-    scratch = Path(tempfile.mkdtemp(prefix="abpl-solve-"))
-    answer = scratch / "result.pickle"
-    try:
+    with scratch_folder() as scratch:
+        answer = scratch / "result.pickle"
 
         def work() -> None:
             with contextlib.chdir(scratch):  # FD via UP writes output.sas to the cwd
@@ -91,8 +87,6 @@ def solve_with_engine(
                 why += f"; it may have run out of memory (limit {memory // 2**20} MB, --memory)"
             return SolveResult(NO_ANSWER, name, outcome.elapsed_s, detail=why, via=_VIA)
         return pickle.loads(answer.read_bytes())
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
 
 
 _VIA = "unified-planning"
