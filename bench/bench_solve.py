@@ -2,7 +2,8 @@
 
     .venv/bin/python bench/bench_solve.py [--quick]
 
-1. cold `abpl solve` of Listing 2 (a fresh process; target < 2 s);
+1. cold start: `abpl solve` of Listing 2 (fresh processes; target < 0.5 s median of 5)
+   and `abpl check` (< 0.3 s), beside Fast Downward through unified-planning;
 2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved (target: N = 64
    in < 10 s);
 3. IPC gripper prob06 (14 balls): Fast Downward astar(lmcut()) on the original PDDL against
@@ -13,6 +14,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import statistics
 import subprocess
@@ -28,23 +30,51 @@ sys.path.insert(0, str(ROOT / "bench"))
 from lack_like import lack_like  # noqa: E402
 
 
-def cold_solve(runs: int) -> None:
-    listing2 = SHARED / "paper" / "listing2-lack-blueprint.abpl"
+def _cold(args: list[str], runs: int) -> float:
+    """Median wall time of `runs` fresh `abpl ARGS` processes (interleaved by the caller)."""
     times = []
     for _ in range(runs):
         start = time.perf_counter()
         subprocess.run(
-            [sys.executable, "-m", "abpl", "solve", str(listing2)],
-            cwd=ROOT,
-            check=True,
-            capture_output=True,
+            [sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True
         )
         times.append(time.perf_counter() - start)
-    med = statistics.median(times)
-    print(
-        f"cold `abpl solve` Listing 2: median {med:.2f} s over {runs} runs "
-        f"(target 2.0 s: {'met' if med < 2 else 'MISSED'})"
-    )
+    return statistics.median(times)
+
+
+def cold_start(runs: int) -> None:
+    """Issue 9 item 4: cold `abpl solve` Listing 2 under 0.5 s (median), cold `abpl check`
+    under 0.3 s; side by side with the previous path (Fast Downward through
+    unified-planning's engines, still reachable as `--planner fast-downward`)."""
+    listing2 = str(SHARED / "paper" / "listing2-lack-blueprint.abpl")
+    rows = [
+        ("abpl check", ["check", listing2], 0.3),
+        ("abpl solve (FD direct)", ["solve", listing2], 0.5),
+        ("abpl solve --optimal (FD direct)", ["solve", listing2, "--optimal"], 0.5),
+        (
+            "abpl solve --planner fast-downward",
+            ["solve", listing2, "--planner", "fast-downward"],
+            None,
+        ),
+    ]
+    medians: dict[str, list[float]] = {label: [] for label, _, _ in rows}
+    for _ in range(runs):  # interleaved, so that load on the machine hits every row alike
+        for label, args, _ in rows:
+            medians[label].append(_cold(args, 1))
+    print(f"Cold start, Listing 2, median of {runs} fresh processes (measured in this run):")
+    for label, _, target in rows:
+        med = statistics.median(medians[label])
+        verdict = (
+            ""
+            if target is None
+            else (f"  target < {target} s: {'met' if med < target else 'MISSED'}")
+        )
+        print(f"  {label:38} {med:6.2f} s{verdict}")
+    direct = statistics.median(medians["abpl solve (FD direct)"])
+    via_up = statistics.median(medians["abpl solve --planner fast-downward"])
+    print(f"  ratio via unified-planning / direct: {via_up / direct:.1f}x")
+    cpu = os.times()
+    print(f"  (load average {os.getloadavg()[0]:.1f}; children's CPU {cpu[2] + cpu[3]:.1f} s)")
 
 
 def lack_scaling(sizes: list[int]) -> None:
@@ -152,7 +182,7 @@ def main() -> None:
         help="smaller sizes and no original gripper run (about 30 s)",
     )
     args = parser.parse_args()
-    cold_solve(3 if args.quick else 5)
+    cold_start(3 if args.quick else 5)
     lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])
     gripper(include_original=not args.quick)
 

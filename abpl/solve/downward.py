@@ -106,7 +106,11 @@ def solve_task(
     with scratch_folder() as scratch:
         (scratch / "domain.pddl").write_text(text.domain, encoding="utf-8")
         (scratch / "problem.pddl").write_text(text.problem, encoding="utf-8")
-        return _run(inst, scratch, name, optimal, deadline, memory)
+        try:
+            return _run(inst, scratch, name, optimal, deadline, memory)
+        except OSError as err:  # the child could not start (e.g. too little --memory)
+            why = f"the planner could not start: {err.strerror or err}"
+            return SolveResult(NO_ANSWER, name, 0.0, [], None, why)
 
 
 def _run(
@@ -119,8 +123,10 @@ def _run(
 ) -> SolveResult:
     log = scratch / "log.txt"
     env = {**os.environ, "PYTHONPATH": _path_with(inst.bin)}
+    # -S: the translator needs only the standard library and its own package (on
+    # PYTHONPATH, as the driver sets it); skipping site-packages' .pth files saves start-up
     translate = run_child(
-        [sys.executable, "-m", "fast_downward.translate", "domain.pddl", "problem.pddl"]
+        [sys.executable, "-S", "-m", "fast_downward.translate", "domain.pddl", "problem.pddl"]
         + ["--sas-file", "output.sas"],
         cwd=scratch,
         log=log,

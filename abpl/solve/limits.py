@@ -1,4 +1,4 @@
-"""Time and memory bounds of `abpl solve` (see docs/limits.md, "Solving").
+"""Time and memory bounds of `abpl solve` (docs/solving.md).
 
 `--timeout S` bounds the whole command: a deadline armed once (SIGALRM, main thread only)
 interrupts checking, lowering, lifting or replaying with `TimeLimit`, and every planner child
