@@ -52,3 +52,11 @@ def test_check_with_errors_does_not_import_it_either(tmp_path: Path) -> None:
 
 def test_fmt_does_not_import_it(tmp_path: Path) -> None:
     assert probe("fmt", "--check", str(LISTING2), tmp=tmp_path)["heavy"] == []
+
+
+def test_default_solve_does_not_import_unified_planning(tmp_path: Path) -> None:
+    """The cold-start path (issue 9): Fast Downward run directly, no UP model or engines."""
+    result = probe("solve", str(LISTING2), tmp=tmp_path)
+    assert result["status"] == 0
+    assert not [m for m in result["heavy"] if m.startswith(("unified_planning", "up_"))]
+    assert "abpl.solve.downward" in result["heavy"]  # it did take the direct path
