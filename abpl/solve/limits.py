@@ -17,7 +17,7 @@ import time
 
 MAX_TIMEOUT_S = 1e6  # about 11.6 days; beyond that a limit is a typo, not a bound
 MIN_MEMORY = 64 * 2**20  # the translator (Python) needs about 30 MB of address space to start
-ALARM_SLACK_S = 0.25  # the planner's own deadline comes first and leaves its statistics
+ALARM_SLACK_S = 1.0  # the planner's own deadline comes first and leaves its statistics
 _UNITS = {"": 2**20, "K": 2**10, "M": 2**20, "G": 2**30, "T": 2**40}
 
 

@@ -207,3 +207,27 @@ def test_signal_mid_search_leaves_no_planner_and_no_scratch(
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+
+
+def test_timeout_holds_for_an_engine_that_ignores_it(tmp_path: Path) -> None:
+    """pyperplan ignores unified-planning's timeout; it runs in a child killed at the deadline."""
+    path = tmp_path / "gripper.abpl"
+    path.write_text(gripper(14), encoding="utf-8")
+    proc = run("solve", str(path), "--planner", "pyperplan", "--timeout", "3", tmp=tmp_path)
+    assert proc.returncode == 4, proc.stderr
+    assert "time" in proc.stderr and "(3 s)" in proc.stderr
+    assert not list(tmp_path.glob("abpl-solve-*"))
+
+
+def test_timeout_covers_lowering(monkeypatch, capsys) -> None:
+    """The deadline interrupts a slow phase in the compiler itself, not only the planner."""
+    import abpl.pipeline
+
+    def slow_lowering(*args, **kwargs):
+        time.sleep(30)
+
+    monkeypatch.setattr(abpl.pipeline, "compile_checked", slow_lowering)
+    start = time.monotonic()
+    assert main(["solve", str(LISTING2), "--timeout", "0.5"]) == 4
+    assert time.monotonic() - start < 10
+    assert "ran out while lowering" in capsys.readouterr().err
