@@ -30,16 +30,18 @@ sys.path.insert(0, str(ROOT / "bench"))
 from lack_like import lack_like  # noqa: E402
 
 
-def _cold(args: list[str], runs: int) -> float:
-    """Median wall time of `runs` fresh `abpl ARGS` processes (interleaved by the caller)."""
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run(
-            [sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True
-        )
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+def _cold(args: list[str]) -> tuple[float, float]:
+    """Wall time and CPU time (user + system, the whole process tree) of one fresh
+    `abpl ARGS` process. CPU time does not grow with other load on the machine."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
 
 
 def cold_start(runs: int) -> None:
@@ -57,24 +59,27 @@ def cold_start(runs: int) -> None:
             None,
         ),
     ]
-    medians: dict[str, list[float]] = {label: [] for label, _, _ in rows}
+    walls: dict[str, list[float]] = {label: [] for label, _, _ in rows}
+    cpus: dict[str, list[float]] = {label: [] for label, _, _ in rows}
     for _ in range(runs):  # interleaved, so that load on the machine hits every row alike
         for label, args, _ in rows:
-            medians[label].append(_cold(args, 1))
+            wall, cpu = _cold(args)
+            walls[label].append(wall)
+            cpus[label].append(cpu)
     print(f"Cold start, Listing 2, median of {runs} fresh processes (measured in this run):")
+    print(f"  {'':38} {'wall s':>7} {'CPU s':>7}")
     for label, _, target in rows:
-        med = statistics.median(medians[label])
+        med, cpu = statistics.median(walls[label]), statistics.median(cpus[label])
         verdict = (
             ""
             if target is None
             else (f"  target < {target} s: {'met' if med < target else 'MISSED'}")
         )
-        print(f"  {label:38} {med:6.2f} s{verdict}")
-    direct = statistics.median(medians["abpl solve (FD direct)"])
-    via_up = statistics.median(medians["abpl solve --planner fast-downward"])
-    print(f"  ratio via unified-planning / direct: {via_up / direct:.1f}x")
-    cpu = os.times()
-    print(f"  (load average {os.getloadavg()[0]:.1f}; children's CPU {cpu[2] + cpu[3]:.1f} s)")
+        print(f"  {label:38} {med:7.2f} {cpu:7.2f}{verdict}")
+    direct = statistics.median(walls["abpl solve (FD direct)"])
+    via_up = statistics.median(walls["abpl solve --planner fast-downward"])
+    print(f"  ratio via unified-planning / direct (wall): {via_up / direct:.1f}x")
+    print(f"  (load average during the run: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)")
 
 
 def lack_scaling(sizes: list[int]) -> None:
