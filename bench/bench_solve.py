@@ -2,7 +2,8 @@
 
     .venv/bin/python bench/bench_solve.py [--quick]
 
-1. cold `abpl solve` of Listing 2 (a fresh process; target < 2 s);
+1. cold start: `abpl solve` of Listing 2 (fresh processes; target < 0.5 s median of 5)
+   and `abpl check` (< 0.3 s), beside Fast Downward through unified-planning;
 2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved with
    lama-first, through `engine.solve` and through `write_pddl` + the Fast Downward driver
    (issue 9 target: N = 64 at least 5x faster than 7.3 s);
@@ -35,23 +36,56 @@ sys.path.insert(0, str(ROOT / "bench"))
 from lack_like import lack_like  # noqa: E402
 
 
-def cold_solve(runs: int) -> None:
-    listing2 = SHARED / "paper" / "listing2-lack-blueprint.abpl"
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run(
-            [sys.executable, "-m", "abpl", "solve", str(listing2)],
-            cwd=ROOT,
-            check=True,
-            capture_output=True,
+def _cold(args: list[str]) -> tuple[float, float]:
+    """Wall time and CPU time (user + system, the whole process tree) of one fresh
+    `abpl ARGS` process. CPU time does not grow with other load on the machine."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+
+def cold_start(runs: int) -> None:
+    """Issue 9 item 4: cold `abpl solve` Listing 2 under 0.5 s (median), cold `abpl check`
+    under 0.3 s; side by side with the previous path (Fast Downward through
+    unified-planning's engines, still reachable as `--planner fast-downward`)."""
+    listing2 = str(SHARED / "paper" / "listing2-lack-blueprint.abpl")
+    rows = [
+        ("abpl check", ["check", listing2], 0.3),
+        ("abpl solve (FD direct)", ["solve", listing2], 0.5),
+        ("abpl solve --optimal (FD direct)", ["solve", listing2, "--optimal"], 0.5),
+        (
+            "abpl solve --planner fast-downward",
+            ["solve", listing2, "--planner", "fast-downward"],
+            None,
+        ),
+    ]
+    walls: dict[str, list[float]] = {label: [] for label, _, _ in rows}
+    cpus: dict[str, list[float]] = {label: [] for label, _, _ in rows}
+    for _ in range(runs):  # interleaved, so that load on the machine hits every row alike
+        for label, args, _ in rows:
+            wall, cpu = _cold(args)
+            walls[label].append(wall)
+            cpus[label].append(cpu)
+    print(f"Cold start, Listing 2, median of {runs} fresh processes (measured in this run):")
+    print(f"  {'':38} {'wall s':>7} {'CPU s':>7}")
+    for label, _, target in rows:
+        med, cpu = statistics.median(walls[label]), statistics.median(cpus[label])
+        verdict = (
+            ""
+            if target is None
+            else (f"  target < {target} s: {'met' if med < target else 'MISSED'}")
         )
-        times.append(time.perf_counter() - start)
-    med = statistics.median(times)
-    print(
-        f"cold `abpl solve` Listing 2: median {med:.2f} s over {runs} runs "
-        f"(target 2.0 s: {'met' if med < 2 else 'MISSED'})"
-    )
+        print(f"  {label:38} {med:7.2f} {cpu:7.2f}{verdict}")
+    direct = statistics.median(walls["abpl solve (FD direct)"])
+    via_up = statistics.median(walls["abpl solve --planner fast-downward"])
+    print(f"  ratio via unified-planning / direct (wall): {via_up / direct:.1f}x")
+    print(f"  (load average during the run: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)")
 
 
 def lack_scaling(sizes: list[int]) -> None:
@@ -278,7 +312,7 @@ def main() -> None:
     parser.add_argument("--only", choices=("cold", "lack", "gripper"), help="one section")
     args = parser.parse_args()
     if args.only in (None, "cold"):
-        cold_solve(3 if args.quick else 5)
+        cold_start(3 if args.quick else 5)
     if args.only in (None, "lack"):
         lack_scaling([4, 8, 16] if args.quick else [4, 8, 16, 32, 48, 64])
     if args.only not in (None, "gripper"):
