@@ -35,6 +35,7 @@ class PreplanParams:
     probe_gap: float = 5e-4  # the probe for a covered hole floats this far off the surface
     icp_iterations: int = 5
     congruence_distance: float = 0.003  # parts whose geometry and holes agree this well are one
+    ambiguity_distance: float = 0.01  # turns or sides of a part farther apart are ambiguous
     contact_gap: float = 0.02  # faces this close and facing each other are in contact
     max_matings: int = 50_000  # budget of candidate matings the search may evaluate
     tie_margin: float = 0.05  # assemblies whose penalties differ less than this tie: face

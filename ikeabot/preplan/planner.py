@@ -27,7 +27,7 @@ def preplan(
     reason = static_failure(kit)
     if reason is not None:
         return PreplanResult(None, _Search(kit, params).stats(), reason)
-    classes = find_classes(kit, params.congruence_distance)
+    classes = find_classes(kit, params.ambiguity_distance)
     searched = merged_kit(kit, classes)
     notes = [_note(c.describe(), kit.path.name) for c in classes]
     search = _Search(searched, params, progress)
@@ -71,10 +71,10 @@ def _ambiguities(search: _Search, state: _State, params: PreplanParams) -> list[
         distinct: list[np.ndarray] = []
         for other in ties:
             there = points @ other[:3, :3].T + other[:3, 3]
-            if hausdorff(here, there) <= params.congruence_distance:
+            if hausdorff(here, there) <= params.ambiguity_distance:
                 continue  # the part's own symmetry: the same shape
             if any(
-                hausdorff(there, points @ d[:3, :3].T + d[:3, 3]) <= params.congruence_distance
+                hausdorff(there, points @ d[:3, :3].T + d[:3, 3]) <= params.ambiguity_distance
                 for d in distinct
             ):
                 continue

@@ -29,6 +29,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
+from ikeabot.preplan.congruence import hausdorff, shape_points
 from ikeabot.preplan.contact import aligning_spins, contact_area, part_faces
 from ikeabot.preplan.matching import (
     EMPTY_ENDS,
@@ -98,22 +99,33 @@ class _Candidate:
     contact: float = 0.0  # face area (m^2) lying flush against the placed parts
     spread: float = 0.0  # volume (m^3) of the subassembly's bounding box with this part
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
+    bucket: int = 0  # the penalty in units of the tie margin, rounded: equal buckets tie
 
-    def order(self) -> tuple[float, int, int, float, float]:
-        """Search order: lower penalty first, then whole hole patterns, then more joins,
-        then more face contact, then a more compact subassembly."""
+    def order(self) -> tuple[float, int, int, float, float, float]:
+        """Search order: lower penalty first (to within the tie margin), then whole hole
+        patterns, then more joins, then more face contact, then a more compact subassembly."""
         return (
-            round(self.penalty, 9),
+            self.bucket,
             self.orphans,
             -len(self.joins),
             -round(self.contact, 6),
             round(self.spread, 6),
+            round(self.penalty, 9),
         )
 
     def step(self) -> tuple[object, ...]:
         """Matings of one step that differ only in turn or side share this."""
         holes = tuple(sorted({(j.a_owner, j.a_hole) for j in self.joins}))
-        return (self.type_index, holes, self.order())
+        return (self.type_index, holes, self.order()[:3])
+
+    def ties_with(self, other: _Candidate) -> bool:
+        """Equal to within the tie margin, 5 % of face contact and 1 % of compactness."""
+        contact = max(self.contact, other.contact)
+        spread = max(self.spread, other.spread)
+        return (
+            abs(self.contact - other.contact) <= 0.05 * contact
+            and abs(self.spread - other.spread) <= 0.01 * spread
+        )
 
 
 class _Stop(Exception):
@@ -161,9 +173,20 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
     out = []
     for candidate in candidates:
         group = steps[candidate.step()]
-        ties = tuple(other.pose for other in group if other is not candidate)
+        ties = tuple(
+            other.pose for other in group if other is not candidate and candidate.ties_with(other)
+        )
         out.append(replace(candidate, ties=ties) if ties else candidate)
     return out
+
+
+def _same_ends(a: Ends, b: Ends, tol: float) -> bool:
+    """Whether two sets of free hole ends lie within `tol` of each other, pointing alike."""
+    if len(a) == 0:
+        return True
+    gaps = np.linalg.norm(a.positions[:, None, :] - b.positions[None, :, :], axis=2)
+    alike = (a.directions @ b.directions.T > 0.99) & (gaps <= tol)
+    return bool(alike.any(axis=1).all() and alike.any(axis=0).all())
 
 
 def _keys(ends: Ends) -> np.ndarray:
@@ -179,6 +202,7 @@ class _Search:
         self.deadline = math.inf if params.timeout is None else time.monotonic() + params.timeout
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
+        self.points = [shape_points(part) for part in kit.parts]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -233,7 +257,7 @@ class _Search:
             for state in level:
                 self.beam_states += 1
                 self.note_closest(state)
-                if self.finished(state, count=False) or len(state.instances) == len(self.instances):
+                if self.finished(state) or len(state.instances) == len(self.instances):
                     continue
                 candidates = self.candidates(state)
                 self.cache[state.key] = candidates
@@ -302,8 +326,8 @@ class _Search:
         if candidates is None:
             candidates = self.candidates(state)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.best_penalty + self.params.tie_margin:
-                break  # candidates come sorted by penalty: none after this can do better
+            if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
+                continue  # cannot do better than the best found
             self.expand(self.apply(state, candidate))
 
     def note_closest(self, state: _State) -> None:
@@ -336,9 +360,36 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        return _with_ties(
-            sorted(self.break_ties(state, list(found.values())), key=_Candidate.order)
-        )
+        kept = self.distinct(sorted(found.values(), key=_Candidate.order))
+        return _with_ties(sorted(self.break_ties(state, kept), key=_Candidate.order))
+
+    def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
+        """Drop matings that leave the same shape as a better one, within CAD noise.
+
+        A symmetric part turned (a shelf end for end) whose geometry differs by a millimetre
+        is the same mating; without this its turns multiply the search.
+        """
+        tol = self.params.congruence_distance
+        kept: list[_Candidate] = []
+        clouds: list[np.ndarray] = []
+        for candidate in candidates:
+            points = self.points[candidate.type_index]
+            cloud = points @ candidate.pose[:3, :3].T + candidate.pose[:3, 3]
+            same = False
+            for other, other_cloud in zip(kept, clouds, strict=True):
+                if (
+                    other.type_index == candidate.type_index
+                    and other.signature[1] == candidate.signature[1]
+                    and len(other.open_ends) == len(candidate.open_ends)
+                    and hausdorff(cloud, other_cloud) <= tol
+                    and _same_ends(other.open_ends, candidate.open_ends, tol)
+                ):
+                    same = True
+                    break
+            if not same:
+                kept.append(candidate)
+                clouds.append(cloud)
+        return kept
 
     def break_ties(self, state: _State, candidates: list[_Candidate]) -> list[_Candidate]:
         """Measure face contact and compactness where the score alone ties candidates."""
@@ -442,6 +493,7 @@ class _Search:
         if near_b is None:
             return None
         used = sorted({(int(ends.owners[i]), int(ends.holes[i])) for i in paired_a})
+        penalty = self.alignment_penalty(pairing) + collision + near_a + near_b
         return _Candidate(
             instance,
             type_index,
@@ -450,9 +502,10 @@ class _Search:
             joins,
             Ends.concat([open_a, open_b]),
             Ends.concat([state.access_ends, new_access]),
-            self.alignment_penalty(pairing) + collision + near_a + near_b,
+            penalty,
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
+            bucket=round(penalty / p.tie_margin) if p.tie_margin > 0 else 0,
         )
 
     def contact(
