@@ -54,6 +54,7 @@ from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance
 
 EPSILON = 1e-9
+PARALLEL_COSINE = math.cos(math.radians(1.0))
 END_NAMES = ("entry", "exit")
 
 
@@ -82,6 +83,7 @@ class _State:
     penalty: float
     key: tuple[object, ...] = ()  # the signatures of its matings: identifies the state
     ties: tuple[tuple[np.ndarray, ...], ...] = ()  # per mating, its tied alternatives
+    aligned: int = 0  # faces lined up with the part each joined, summed over the matings
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,19 +99,22 @@ class _Candidate:
     orphans: int  # free holes of the new part in the plane of a hole it joined: a partial fit
     signature: tuple[object, ...]
     contact: float = 0.0  # face area (m^2) lying flush against the placed parts
-    spread: float = 0.0  # volume (m^3) of the subassembly's bounding box with this part
+    spread: float = 0.0  # compactness of the subassembly with this part (`_Search.spread`)
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
     bucket: int = 0  # the penalty in units of the tie margin, rounded: equal buckets tie
+    aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
 
-    def order(self) -> tuple[float, int, int, float, float, float]:
+    def order(self) -> tuple[float, int, int, float, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
-        patterns, then more joins, then more face contact, then a more compact subassembly."""
+        patterns, then more joins, then more face contact, then faces lined up with the
+        part it joins, then a more compact subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
             -round(self.contact, 6),
-            round(self.spread, 6),
+            -self.aligned,
+            round(self.spread, 4),
             round(self.penalty, 9),
         )
 
@@ -203,6 +208,7 @@ class _Search:
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
+        self.centroids = [points.mean(axis=0) for points in self.points]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -279,8 +285,8 @@ class _Search:
 
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
-        `tie_margin`) broken by more face contact (by 5 %), then a smaller bounding box (by
-        1 %), then the lower penalty; among equals the first found stays."""
+        `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
+        compactness (by 1 %), then the lower penalty; among equals the first found stays."""
         if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
             return True
         if state.penalty > self.best_penalty + self.params.tie_margin:
@@ -289,6 +295,8 @@ class _Search:
         best_contact, best_spread = self.compactness(self.best)
         if abs(contact - best_contact) > 0.05 * max(contact, best_contact):
             return contact > best_contact
+        if state.aligned != self.best.aligned:
+            return state.aligned > self.best.aligned
         if abs(spread - best_spread) > 0.01 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
@@ -313,7 +321,7 @@ class _Search:
                 area += contact_area(faces[i], faces[j], gap) + contact_area(
                     faces[j], faces[i], gap
                 )
-        value = (area, float(np.prod(high.max(axis=0) - low.min(axis=0))))
+        value = (area, self.spread(state.instances, state.poses))
         self.tiebreaks[id(state)] = (state, value)
         return value
 
@@ -360,8 +368,8 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        kept = self.distinct(sorted(found.values(), key=_Candidate.order))
-        return _with_ties(sorted(self.break_ties(state, kept), key=_Candidate.order))
+        measured = self.break_ties(state, list(found.values()))
+        return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
 
     def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
         """Drop matings that leave the same shape as a better one, within CAD noise.
@@ -506,7 +514,15 @@ class _Search:
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
             bucket=round(penalty / p.tie_margin) if p.tie_margin > 0 else 0,
+            aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
         )
+
+    def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
+        """How many faces of the placed part are parallel to a face of the part `owner`."""
+        k = state.instances.index(owner)
+        fixed = self.faces[self.type_of[owner]].normals @ state.poses[k][:3, :3].T
+        moving = self.faces[type_index].normals @ pose[:3, :3].T
+        return int(np.count_nonzero(np.abs(moving @ fixed.T).max(axis=1) > PARALLEL_COSINE))
 
     def contact(
         self, state: _State, type_index: int, pose: np.ndarray, bounds: np.ndarray
@@ -521,9 +537,19 @@ class _Search:
         for k in np.flatnonzero(near):
             other = self.faces[self.type_of[state.instances[k]]].moved(state.poses[k])
             area += contact_area(faces, other, gap)
-        low = np.minimum(state.bounds[:, 0].min(axis=0), bounds[0])
-        high = np.maximum(state.bounds[:, 1].max(axis=0), bounds[1])
-        return area, float(np.prod(high - low))
+        spread = self.spread((*state.instances, self.first_id[type_index]), (*state.poses, pose))
+        return area, spread
+
+    def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
+        """Compactness, whatever the frame: the squared distances (m^2) of the parts'
+        centroids from their mean, summed."""
+        centres = np.array(
+            [
+                pose[:3, :3] @ self.centroids[self.type_of[k]] + pose[:3, 3]
+                for k, pose in zip(instances, poses, strict=True)
+            ]
+        )
+        return float(np.sum((centres - centres.mean(axis=0)) ** 2))
 
     def collision_penalty(
         self,
@@ -649,6 +675,7 @@ class _Search:
             state.penalty + candidate.penalty,
             state.key + (candidate.signature,),
             state.ties + (candidate.ties,),
+            state.aligned + candidate.aligned,
         )
 
     # ---- results ----
