@@ -1,6 +1,11 @@
 """Geometric preplanner timings: the Lack kit, the example kits, and runtime against size.
 
-Run: .venv/bin/python bench/bench_preplan.py [--max-parts N]
+Run: .venv/bin/python bench/bench_preplan.py [--max-parts N] [--seeds N] [--kits a,b]
+
+Then, per perturbation level of tests/unit/preplan/perturb.py (primitives grown and shrunk,
+holes jittered, congruent parts split under other names, frames turned), the fraction of
+perturbed example kits whose shape is recovered (every part within 5 mm of its true pose)
+and the preplan time, each run with a 10 s timeout.
 
 Scaling kits are generated into a temporary folder: bookshelves with more and more
 shelves (two side panels, dowels, a cycle through every shelf) and tables with more and
@@ -21,7 +26,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from ikeabot.kit import load_kit  # noqa: E402
-from ikeabot.preplan import preplan  # noqa: E402
+from ikeabot.preplan import PreplanParams, preplan  # noqa: E402
+from ikeabot.problems import ProblemSink  # noqa: E402
+from tests.unit.preplan.perturb import LEVELS, perturb, recovered  # noqa: E402
 
 LACK = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 EXAMPLES = sorted((ROOT / "examples" / "kits").glob("*/*.yaml"))
@@ -120,14 +127,49 @@ def measure(kit_path: Path, repeats: int) -> tuple[float, int, int, int, int]:
     )
 
 
+def perturbed_rows(kits: list[Path], seeds: int, timeout: float) -> None:
+    """Per level: recovered fraction, median and worst preplan time over kits x seeds."""
+    print(f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}")
+    truths = {path: preplan(load_kit(path)).assembly for path in kits}
+    with tempfile.TemporaryDirectory() as tmp:
+        for level in LEVELS:
+            good, times = 0, []
+            failed: list[str] = []
+            for path in kits:
+                for seed in range(seeds):
+                    folder = Path(tmp) / level.name / f"{path.stem}{seed}"
+                    case = perturb(load_kit(path), truths[path], level, seed, folder)
+                    start = time.perf_counter()
+                    result = preplan(
+                        load_kit(case.path, ProblemSink()), PreplanParams(timeout=timeout)
+                    )
+                    times.append(time.perf_counter() - start)
+                    if recovered(case, result):
+                        good += 1
+                    else:
+                        failed.append(f"{path.stem}#{seed}")
+            total = len(kits) * seeds
+            print(
+                f"{level.name:<8} {good:>4} of {total:<3} {good / total:>9.2f} "
+                f"{statistics.median(times):>9.2f} {max(times):>7.2f}"
+                + (f"   not recovered: {', '.join(failed)}" if failed else "")
+            )
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-parts", type=int, default=24)
+    parser.add_argument("--seeds", type=int, default=3, help="perturbed copies per kit and level")
+    parser.add_argument("--kits", default="", help="example kits to perturb (default: all)")
+    parser.add_argument("--timeout", type=float, default=10.0)
+    parser.add_argument("--perturbed-only", action="store_true")
     args = parser.parse_args()
+    kits = [p for p in EXAMPLES if not args.kits or p.stem in args.kits.split(",")]
+    if args.perturbed_only:
+        perturbed_rows(kits, args.seeds, args.timeout)
+        return 0
     measure(LACK, 1)  # warm-up: imports and first-call costs
-    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [
-        ("lack", measure(LACK, 7))
-    ]
+    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [("lack", measure(LACK, 7))]
     rows += [(f"{path.parent.name} (example)", measure(path, 3)) for path in EXAMPLES]
     with tempfile.TemporaryDirectory() as tmp:
         for n in range(1, args.max_parts - 1):
@@ -148,6 +190,7 @@ def main() -> int:
     for name, (seconds, parts, *_rest) in rows:
         if parts == 20:
             print(f"{name}, 20 parts: {seconds:.3f} s, {10 / seconds:.1f}x under the 10 s target")
+    perturbed_rows(kits, args.seeds, args.timeout)
     return 0
 
 
