@@ -14,7 +14,9 @@ from ikeabot.blueprint.generate import generate_abpl
 from ikeabot.blueprint.poses import poses_json
 from ikeabot.blueprint.robots import DEFAULT_ROBOTS, RobotDecl, parse_robots, robot_problem
 from ikeabot.kit import KitError, load_kit
-from ikeabot.preplan import preplan
+from ikeabot.preplan import PreplanParams, preplan
+from ikeabot.preplan.progress import search_progress
+from ikeabot.problems import ProblemSink
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_USAGE, EXIT_NO_ASSEMBLY, EXIT_BUG = 0, 1, 2, 3, 70
 
@@ -37,7 +39,24 @@ def build_parser() -> argparse.ArgumentParser:
         "'deliver' is a DeliveryRobot, one starting with 'assembl' an AssemblyRobot, any "
         "other needs :DeliveryRobot or :AssemblyRobot",
     )
+    parser.add_argument(
+        "--timeout",
+        type=_seconds,
+        default=None,
+        metavar="SECONDS",
+        help="stop the search after this long and use the best assembly found so far",
+    )
     return parser
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: '{text}'") from None
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, got {text}")
+    return value
 
 
 def _robots(text: str) -> tuple[RobotDecl, ...]:
@@ -58,7 +77,7 @@ def cli_main(argv: list[str]) -> int:
     except SystemExit as stop:  # --help, or a usage error argparse already explained
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     try:
-        return _run(Path(args.kit), Path(args.output), args.robots)
+        return _run(Path(args.kit), Path(args.output), args.robots, args.timeout)
     except KitError as err:
         print(err.render(), file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -70,15 +89,23 @@ def cli_main(argv: list[str]) -> int:
         return EXIT_BUG
 
 
-def _run(kit_path: Path, output: Path, robots: tuple[RobotDecl, ...]) -> int:
+def _run(
+    kit_path: Path, output: Path, robots: tuple[RobotDecl, ...], timeout: float | None = None
+) -> int:
     from ikeabot.blueprint.render import render_assembly  # pybullet only when there is a picture
 
-    kit = load_kit(kit_path)
+    problems = ProblemSink()
+    kit = load_kit(kit_path, problems)
+    for warning in problems.warnings:
+        print(warning.render(), file=sys.stderr)
     problem = robot_problem(robots, (part.name for part in kit.parts))
     if problem is not None:
         print(f"error: --robots: {problem}", file=sys.stderr)
         return EXIT_USAGE
-    result = preplan(kit)
+    with search_progress() as progress:
+        result = preplan(kit, PreplanParams(timeout=timeout), progress)
+    for note in result.notes:
+        print(note.render(), file=sys.stderr)
     if result.assembly is None:
         print(f"error: {kit_path}: {result.failure}", file=sys.stderr)
         return EXIT_NO_ASSEMBLY
