@@ -95,19 +95,19 @@ def aligning_spins(
     """Spins about `axis` that make a face of the moving part parallel to a fixed face.
 
     `moving_normals` are already turned by the base rotation; both are in the assembly frame.
+    Returns each distinct spin once (to 1e-9 rad), smallest first.
     """
-    spins: list[float] = []
-    for n in moving_normals:
-        n_perp = n - np.dot(n, axis) * axis
-        if np.linalg.norm(n_perp) < 0.1:
-            continue
-        for m in fixed_normals:
-            for target in (m, -m):
-                if abs(float(np.dot(n, axis) - np.dot(target, axis))) > 0.02:
-                    continue
-                t_perp = target - np.dot(target, axis) * axis
-                if np.linalg.norm(t_perp) < 0.1:
-                    continue
-                cross = float(np.dot(np.cross(n_perp, t_perp), axis))
-                spins.append(math.atan2(cross, float(np.dot(n_perp, t_perp))))
-    return spins
+    n_perp = moving_normals - np.outer(moving_normals @ axis, axis)
+    targets = np.vstack([fixed_normals, -fixed_normals])
+    t_perp = targets - np.outer(targets @ axis, axis)
+    ok = (
+        (np.abs((moving_normals @ axis)[:, None] - (targets @ axis)[None, :]) <= 0.02)
+        & (np.linalg.norm(n_perp, axis=1) >= 0.1)[:, None]
+        & (np.linalg.norm(t_perp, axis=1) >= 0.1)[None, :]
+    )
+    if not ok.any():
+        return []
+    sines = np.cross(axis, n_perp) @ t_perp.T
+    cosines = n_perp @ t_perp.T
+    angles = np.arctan2(sines[ok], cosines[ok])
+    return [float(a) for a in np.unique(np.round(angles, 9))]
