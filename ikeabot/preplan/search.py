@@ -29,6 +29,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
+from ikeabot.preplan.congruence import hausdorff, shape_points
 from ikeabot.preplan.contact import aligning_spins, contact_area, part_faces
 from ikeabot.preplan.matching import (
     EMPTY_ENDS,
@@ -53,6 +54,7 @@ from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance
 
 EPSILON = 1e-9
+PARALLEL_COSINE = math.cos(math.radians(1.0))
 END_NAMES = ("entry", "exit")
 
 
@@ -81,6 +83,7 @@ class _State:
     penalty: float
     key: tuple[object, ...] = ()  # the signatures of its matings: identifies the state
     ties: tuple[tuple[np.ndarray, ...], ...] = ()  # per mating, its tied alternatives
+    aligned: int = 0  # faces lined up with the part each joined, summed over the matings
 
 
 @dataclass(frozen=True, eq=False)
@@ -96,24 +99,38 @@ class _Candidate:
     orphans: int  # free holes of the new part in the plane of a hole it joined: a partial fit
     signature: tuple[object, ...]
     contact: float = 0.0  # face area (m^2) lying flush against the placed parts
-    spread: float = 0.0  # volume (m^3) of the subassembly's bounding box with this part
+    spread: float = 0.0  # compactness of the subassembly with this part (`_Search.spread`)
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
+    bucket: int = 0  # the penalty in units of the tie margin, rounded: equal buckets tie
+    aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
 
-    def order(self) -> tuple[float, int, int, float, float]:
-        """Search order: lower penalty first, then whole hole patterns, then more joins,
-        then more face contact, then a more compact subassembly."""
+    def order(self) -> tuple[float, int, int, float, int, float, float]:
+        """Search order: lower penalty first (to within the tie margin), then whole hole
+        patterns, then more joins, then more face contact, then faces lined up with the
+        part it joins, then a more compact subassembly."""
         return (
-            round(self.penalty, 9),
+            self.bucket,
             self.orphans,
             -len(self.joins),
             -round(self.contact, 6),
-            round(self.spread, 6),
+            -self.aligned,
+            round(self.spread, 4),
+            round(self.penalty, 9),
         )
 
     def step(self) -> tuple[object, ...]:
         """Matings of one step that differ only in turn or side share this."""
         holes = tuple(sorted({(j.a_owner, j.a_hole) for j in self.joins}))
-        return (self.type_index, holes, self.order())
+        return (self.type_index, holes, self.order()[:3])
+
+    def ties_with(self, other: _Candidate) -> bool:
+        """Equal to within the tie margin, 5 % of face contact and 1 % of compactness."""
+        contact = max(self.contact, other.contact)
+        spread = max(self.spread, other.spread)
+        return (
+            abs(self.contact - other.contact) <= 0.05 * contact
+            and abs(self.spread - other.spread) <= 0.01 * spread
+        )
 
 
 class _Stop(Exception):
@@ -161,9 +178,20 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
     out = []
     for candidate in candidates:
         group = steps[candidate.step()]
-        ties = tuple(other.pose for other in group if other is not candidate)
+        ties = tuple(
+            other.pose for other in group if other is not candidate and candidate.ties_with(other)
+        )
         out.append(replace(candidate, ties=ties) if ties else candidate)
     return out
+
+
+def _same_ends(a: Ends, b: Ends, tol: float) -> bool:
+    """Whether two sets of free hole ends lie within `tol` of each other, pointing alike."""
+    if len(a) == 0:
+        return True
+    gaps = np.linalg.norm(a.positions[:, None, :] - b.positions[None, :, :], axis=2)
+    alike = (a.directions @ b.directions.T > 0.99) & (gaps <= tol)
+    return bool(alike.any(axis=1).all() and alike.any(axis=0).all())
 
 
 def _keys(ends: Ends) -> np.ndarray:
@@ -179,6 +207,8 @@ class _Search:
         self.deadline = math.inf if params.timeout is None else time.monotonic() + params.timeout
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
+        self.points = [shape_points(part) for part in kit.parts]
+        self.centroids = [points.mean(axis=0) for points in self.points]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -233,7 +263,7 @@ class _Search:
             for state in level:
                 self.beam_states += 1
                 self.note_closest(state)
-                if self.finished(state, count=False) or len(state.instances) == len(self.instances):
+                if self.finished(state) or len(state.instances) == len(self.instances):
                     continue
                 candidates = self.candidates(state)
                 self.cache[state.key] = candidates
@@ -255,8 +285,8 @@ class _Search:
 
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
-        `tie_margin`) broken by more face contact (by 5 %), then a smaller bounding box (by
-        1 %), then the lower penalty; among equals the first found stays."""
+        `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
+        compactness (by 1 %), then the lower penalty; among equals the first found stays."""
         if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
             return True
         if state.penalty > self.best_penalty + self.params.tie_margin:
@@ -265,6 +295,8 @@ class _Search:
         best_contact, best_spread = self.compactness(self.best)
         if abs(contact - best_contact) > 0.05 * max(contact, best_contact):
             return contact > best_contact
+        if state.aligned != self.best.aligned:
+            return state.aligned > self.best.aligned
         if abs(spread - best_spread) > 0.01 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
@@ -289,7 +321,7 @@ class _Search:
                 area += contact_area(faces[i], faces[j], gap) + contact_area(
                     faces[j], faces[i], gap
                 )
-        value = (area, float(np.prod(high.max(axis=0) - low.min(axis=0))))
+        value = (area, self.spread(state.instances, state.poses))
         self.tiebreaks[id(state)] = (state, value)
         return value
 
@@ -302,8 +334,8 @@ class _Search:
         if candidates is None:
             candidates = self.candidates(state)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.best_penalty + self.params.tie_margin:
-                break  # candidates come sorted by penalty: none after this can do better
+            if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
+                continue  # cannot do better than the best found
             self.expand(self.apply(state, candidate))
 
     def note_closest(self, state: _State) -> None:
@@ -336,9 +368,36 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        return _with_ties(
-            sorted(self.break_ties(state, list(found.values())), key=_Candidate.order)
-        )
+        measured = self.break_ties(state, list(found.values()))
+        return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
+
+    def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
+        """Drop matings that leave the same shape as a better one, within CAD noise.
+
+        A symmetric part turned (a shelf end for end) whose geometry differs by a millimetre
+        is the same mating; without this its turns multiply the search.
+        """
+        tol = self.params.congruence_distance
+        kept: list[_Candidate] = []
+        clouds: list[np.ndarray] = []
+        for candidate in candidates:
+            points = self.points[candidate.type_index]
+            cloud = points @ candidate.pose[:3, :3].T + candidate.pose[:3, 3]
+            same = False
+            for other, other_cloud in zip(kept, clouds, strict=True):
+                if (
+                    other.type_index == candidate.type_index
+                    and other.signature[1] == candidate.signature[1]
+                    and len(other.open_ends) == len(candidate.open_ends)
+                    and hausdorff(cloud, other_cloud) <= tol
+                    and _same_ends(other.open_ends, candidate.open_ends, tol)
+                ):
+                    same = True
+                    break
+            if not same:
+                kept.append(candidate)
+                clouds.append(cloud)
+        return kept
 
     def break_ties(self, state: _State, candidates: list[_Candidate]) -> list[_Candidate]:
         """Measure face contact and compactness where the score alone ties candidates."""
@@ -442,6 +501,7 @@ class _Search:
         if near_b is None:
             return None
         used = sorted({(int(ends.owners[i]), int(ends.holes[i])) for i in paired_a})
+        penalty = self.alignment_penalty(pairing) + collision + near_a + near_b
         return _Candidate(
             instance,
             type_index,
@@ -450,10 +510,19 @@ class _Search:
             joins,
             Ends.concat([open_a, open_b]),
             Ends.concat([state.access_ends, new_access]),
-            self.alignment_penalty(pairing) + collision + near_a + near_b,
+            penalty,
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
+            bucket=round(penalty / p.tie_margin) if p.tie_margin > 0 else 0,
+            aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
         )
+
+    def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
+        """How many faces of the placed part are parallel to a face of the part `owner`."""
+        k = state.instances.index(owner)
+        fixed = self.faces[self.type_of[owner]].normals @ state.poses[k][:3, :3].T
+        moving = self.faces[type_index].normals @ pose[:3, :3].T
+        return int(np.count_nonzero(np.abs(moving @ fixed.T).max(axis=1) > PARALLEL_COSINE))
 
     def contact(
         self, state: _State, type_index: int, pose: np.ndarray, bounds: np.ndarray
@@ -468,9 +537,19 @@ class _Search:
         for k in np.flatnonzero(near):
             other = self.faces[self.type_of[state.instances[k]]].moved(state.poses[k])
             area += contact_area(faces, other, gap)
-        low = np.minimum(state.bounds[:, 0].min(axis=0), bounds[0])
-        high = np.maximum(state.bounds[:, 1].max(axis=0), bounds[1])
-        return area, float(np.prod(high - low))
+        spread = self.spread((*state.instances, self.first_id[type_index]), (*state.poses, pose))
+        return area, spread
+
+    def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
+        """Compactness, whatever the frame: the squared distances (m^2) of the parts'
+        centroids from their mean, summed."""
+        centres = np.array(
+            [
+                pose[:3, :3] @ self.centroids[self.type_of[k]] + pose[:3, 3]
+                for k, pose in zip(instances, poses, strict=True)
+            ]
+        )
+        return float(np.sum((centres - centres.mean(axis=0)) ** 2))
 
     def collision_penalty(
         self,
@@ -596,6 +675,7 @@ class _Search:
             state.penalty + candidate.penalty,
             state.key + (candidate.signature,),
             state.ties + (candidate.ties,),
+            state.aligned + candidate.aligned,
         )
 
     # ---- results ----
