@@ -208,13 +208,16 @@ class _Analysis:
         self.initial_atoms = self._initial()
         self.goal_rest, self.goal = self._goal()
         self._reach()
+        self._check_size()
+        return self
+
+    def _check_size(self) -> None:
         size = self._encoding_size()
         if size > MAX_ENCODING:
             raise _RuledOut(
-                f"its counted encoding would have {size:,} possible ground atoms "
+                f"its counted encoding would have at least {size:,} possible ground atoms "
                 f"(more than {MAX_ENCODING:,}: {len(self.states)} member states)"
             )
-        return self
 
     def _encoding_size(self) -> int:
         n_states, n_counts = len(self.states), len(self.members) + 1
@@ -366,6 +369,8 @@ class _Analysis:
                 index[s] = len(self.states)
                 self.states.append(s)
                 work.append(s)
+                if len(self.states) % 16 == 0:  # the encoding only grows: give up early
+                    self._check_size()
             return index[s]
 
         work: list[frozenset[Atom]] = []
