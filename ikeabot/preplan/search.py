@@ -101,7 +101,7 @@ class _Candidate:
     contact: float = 0.0  # face area (m^2) lying flush against the placed parts
     spread: float = 0.0  # compactness of the subassembly with this part (`_Search.spread`)
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
-    bucket: int = 0  # the penalty in units of the tie margin, rounded: equal buckets tie
+    bucket: int = 0  # its tie group: penalties within the tie margin of the group's least
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
 
     def order(self) -> tuple[float, int, int, float, int, float, float]:
@@ -182,6 +182,18 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
             other.pose for other in group if other is not candidate and candidate.ties_with(other)
         )
         out.append(replace(candidate, ties=ties) if ties else candidate)
+    return out
+
+
+def _tie_groups(candidates: list[_Candidate], margin: float) -> list[_Candidate]:
+    """Number the candidates' tie groups: in penalty order, a group takes every candidate
+    within `margin` of its cheapest."""
+    out: list[_Candidate] = []
+    group, start = -1, -math.inf
+    for candidate in sorted(candidates, key=lambda c: round(c.penalty, 9)):
+        if candidate.penalty > start + margin:
+            group, start = group + 1, candidate.penalty
+        out.append(replace(candidate, bucket=group))
     return out
 
 
@@ -286,7 +298,7 @@ class _Search:
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
         `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
-        compactness (by 1 %), then the lower penalty; among equals the first found stays."""
+        compactness (by 0.1 %), then the lower penalty; among equals the first found stays."""
         if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
             return True
         if state.penalty > self.best_penalty + self.params.tie_margin:
@@ -297,7 +309,7 @@ class _Search:
             return contact > best_contact
         if state.aligned != self.best.aligned:
             return state.aligned > self.best.aligned
-        if abs(spread - best_spread) > 0.01 * max(spread, best_spread):
+        if abs(spread - best_spread) > 0.001 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
 
@@ -368,7 +380,8 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        measured = self.break_ties(state, list(found.values()))
+        grouped = _tie_groups(list(found.values()), self.params.tie_margin)
+        measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
 
     def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
@@ -513,7 +526,6 @@ class _Search:
             penalty,
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
-            bucket=round(penalty / p.tie_margin) if p.tie_margin > 0 else 0,
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
         )
 
