@@ -280,10 +280,16 @@ class _Search:
                 candidates = self.candidates(state)
                 self.cache[state.key] = candidates
                 for candidate in candidates:
-                    child = self.apply(state, candidate)
-                    children.append(((round(child.penalty, 9), *candidate.order()[1:]), child))
-            children.sort(key=lambda item: item[0])
-            level = [child for _, child in children[: self.params.beam_width]]
+                    children.append((candidate, self.apply(state, candidate)))
+            # Rank by the subassembly's penalty, ties (within the margin) by the mating's keys.
+            children.sort(key=lambda item: round(item[1].penalty, 9))
+            ranked, group, start = [], -1, -math.inf
+            for candidate, child in children:
+                if child.penalty > start + self.params.tie_margin:
+                    group, start = group + 1, child.penalty
+                ranked.append(((group, *candidate.order()[1:]), child))
+            ranked.sort(key=lambda item: item[0])
+            level = [child for _, child in ranked[: self.params.beam_width]]
 
     def finished(self, state: _State, count: bool = True) -> bool:
         """True for a whole assembly (noted if best); a state with no free hole ends a branch."""
