@@ -26,6 +26,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
+from scipy.spatial import ConvexHull, QhullError
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
@@ -103,6 +104,7 @@ class _Candidate:
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
     bucket: int = 0  # its tie group: penalties within the tie margin of the group's least
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
+    contact_rank: int = 0  # contact in tenths of the best contact among its ties
 
     def order(self) -> tuple[float, int, int, float, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
@@ -112,9 +114,9 @@ class _Candidate:
             self.bucket,
             self.orphans,
             -len(self.joins),
-            -round(self.contact, 6),
+            -self.contact_rank,
             -self.aligned,
-            round(self.spread, 4),
+            round(self.spread, 6),
             round(self.penalty, 9),
         )
 
@@ -220,7 +222,6 @@ class _Search:
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
-        self.centroids = [points.mean(axis=0) for points in self.points]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -429,7 +430,14 @@ class _Search:
                 )
                 candidate = replace(candidate, contact=contact, spread=spread)
             out.append(candidate)
-        return out
+        # Contact counts in steps of a tenth of the group's best: sampling noise does not.
+        best: dict[tuple[object, ...], float] = {}
+        for candidate, key in zip(out, keys, strict=True):
+            best[key] = max(best.get(key, 0.0), candidate.contact)
+        return [
+            replace(c, contact_rank=round(c.contact / (0.1 * best[k]))) if best[k] > 0 else c
+            for c, k in zip(out, keys, strict=True)
+        ]
 
     def join_candidates(
         self, state: _State, a: int, type_index: int, instance: int, b: int
@@ -559,15 +567,18 @@ class _Search:
         return area, spread
 
     def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
-        """Compactness, whatever the frame: the squared distances (m^2) of the parts'
-        centroids from their mean, summed."""
-        centres = np.array(
+        """Compactness, whatever the frame: the volume (m^3) of the convex hull of the parts'
+        sampled solids (a part turned out of line, or shifted past its neighbours, grows it)."""
+        points = np.vstack(
             [
-                pose[:3, :3] @ self.centroids[self.type_of[k]] + pose[:3, 3]
+                self.points[self.type_of[k]] @ pose[:3, :3].T + pose[:3, 3]
                 for k, pose in zip(instances, poses, strict=True)
             ]
         )
-        return float(np.sum((centres - centres.mean(axis=0)) ** 2))
+        try:
+            return float(ConvexHull(points).volume)
+        except QhullError:  # flat or degenerate: no volume to compare
+            return 0.0
 
     def collision_penalty(
         self,
