@@ -129,6 +129,8 @@ def measure(kit_path: Path, repeats: int) -> tuple[float, int, int, int, int]:
 
 def perturbed_rows(kits: list[Path], seeds: int, timeout: float) -> None:
     """Per level: recovered fraction, median and worst preplan time over kits x seeds."""
+    if seeds <= 0 or not kits:
+        return
     print(f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}")
     truths = {path: preplan(load_kit(path)).assembly for path in kits}
     with tempfile.TemporaryDirectory() as tmp:
