@@ -16,7 +16,9 @@ DELAY = 1.0  # seconds of searching before the bar appears
 
 
 @contextmanager
-def search_progress(enabled: bool | None = None) -> Iterator[ProgressCallback]:
+def search_progress(
+    enabled: bool | None = None, delay: float = DELAY
+) -> Iterator[ProgressCallback]:
     """Yield a `preplan(..., progress=)` callback drawing the matings evaluated of the budget.
 
     Draws only on a terminal (or when `enabled`), transient: the bar is gone when it ends.
@@ -37,7 +39,7 @@ def search_progress(enabled: bool | None = None) -> Iterator[ProgressCallback]:
 
     def update(evaluated: int, budget: int, found: bool) -> None:
         nonlocal task
-        if not show or time.monotonic() - start < DELAY:
+        if not show or time.monotonic() - start < delay:
             return
         if task is None:
             bar.start()

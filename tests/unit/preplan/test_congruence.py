@@ -102,3 +102,19 @@ def test_the_timeout_returns_the_best_so_far_or_says_it_timed_out() -> None:
     else:
         assert any("best assembly found so far" in n.message for n in result.notes)
     assert preplan(kit).complete
+
+
+def test_the_progress_bar_draws_during_a_search(capsys: pytest.CaptureFixture[str]) -> None:
+    from ikeabot.preplan.progress import search_progress
+
+    calls: list[tuple[int, int, bool]] = []
+    kit = load_kit(EXAMPLES / "bookshelf" / "bookshelf.yaml")
+    with search_progress(enabled=True, delay=0.0) as draw:
+
+        def progress(evaluated: int, budget: int, found: bool) -> None:
+            calls.append((evaluated, budget, found))
+            draw(evaluated, budget, found)
+
+        result = preplan(kit, progress=progress)
+    assert result.assembly is not None and calls
+    assert all(0 < evaluated <= budget for evaluated, budget, _ in calls)
