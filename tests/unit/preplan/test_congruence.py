@@ -104,7 +104,7 @@ def test_the_timeout_returns_the_best_so_far_or_says_it_timed_out() -> None:
     assert preplan(kit).complete
 
 
-def test_the_progress_bar_draws_during_a_search(capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_progress_bar_draws_during_a_search() -> None:
     from ikeabot.preplan.progress import search_progress
 
     calls: list[tuple[int, int, bool]] = []
