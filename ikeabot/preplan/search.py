@@ -26,6 +26,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
+from scipy.spatial import ConvexHull, QhullError
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
@@ -101,8 +102,9 @@ class _Candidate:
     contact: float = 0.0  # face area (m^2) lying flush against the placed parts
     spread: float = 0.0  # compactness of the subassembly with this part (`_Search.spread`)
     ties: tuple[np.ndarray, ...] = ()  # poses of other matings of its step that tie with it
-    bucket: int = 0  # the penalty in units of the tie margin, rounded: equal buckets tie
+    bucket: int = 0  # its tie group: penalties within the tie margin of the group's least
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
+    contact_rank: int = 0  # contact in tenths of the best contact among its ties
 
     def order(self) -> tuple[float, int, int, float, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
@@ -112,9 +114,9 @@ class _Candidate:
             self.bucket,
             self.orphans,
             -len(self.joins),
-            -round(self.contact, 6),
+            -self.contact_rank,
             -self.aligned,
-            round(self.spread, 4),
+            round(self.spread, 6),
             round(self.penalty, 9),
         )
 
@@ -185,6 +187,18 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
     return out
 
 
+def _tie_groups(candidates: list[_Candidate], margin: float) -> list[_Candidate]:
+    """Number the candidates' tie groups: in penalty order, a group takes every candidate
+    within `margin` of its cheapest."""
+    out: list[_Candidate] = []
+    group, start = -1, -math.inf
+    for candidate in sorted(candidates, key=lambda c: round(c.penalty, 9)):
+        if candidate.penalty > start + margin:
+            group, start = group + 1, candidate.penalty
+        out.append(replace(candidate, bucket=group))
+    return out
+
+
 def _same_ends(a: Ends, b: Ends, tol: float) -> bool:
     """Whether two sets of free hole ends lie within `tol` of each other, pointing alike."""
     if len(a) == 0:
@@ -208,7 +222,6 @@ class _Search:
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
-        self.centroids = [points.mean(axis=0) for points in self.points]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -268,10 +281,16 @@ class _Search:
                 candidates = self.candidates(state)
                 self.cache[state.key] = candidates
                 for candidate in candidates:
-                    child = self.apply(state, candidate)
-                    children.append(((round(child.penalty, 9), *candidate.order()[1:]), child))
-            children.sort(key=lambda item: item[0])
-            level = [child for _, child in children[: self.params.beam_width]]
+                    children.append((candidate, self.apply(state, candidate)))
+            # Rank by the subassembly's penalty, ties (within the margin) by the mating's keys.
+            children.sort(key=lambda item: round(item[1].penalty, 9))
+            ranked, group, start = [], -1, -math.inf
+            for candidate, child in children:
+                if child.penalty > start + self.params.tie_margin:
+                    group, start = group + 1, child.penalty
+                ranked.append(((group, *candidate.order()[1:]), child))
+            ranked.sort(key=lambda item: item[0])
+            level = [child for _, child in ranked[: self.params.beam_width]]
 
     def finished(self, state: _State, count: bool = True) -> bool:
         """True for a whole assembly (noted if best); a state with no free hole ends a branch."""
@@ -286,7 +305,7 @@ class _Search:
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
         `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
-        compactness (by 1 %), then the lower penalty; among equals the first found stays."""
+        compactness (by 0.1 %), then the lower penalty; among equals the first found stays."""
         if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
             return True
         if state.penalty > self.best_penalty + self.params.tie_margin:
@@ -297,7 +316,7 @@ class _Search:
             return contact > best_contact
         if state.aligned != self.best.aligned:
             return state.aligned > self.best.aligned
-        if abs(spread - best_spread) > 0.01 * max(spread, best_spread):
+        if abs(spread - best_spread) > 0.001 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
 
@@ -368,7 +387,8 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        measured = self.break_ties(state, list(found.values()))
+        grouped = _tie_groups(list(found.values()), self.params.tie_margin)
+        measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
 
     def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
@@ -410,7 +430,14 @@ class _Search:
                 )
                 candidate = replace(candidate, contact=contact, spread=spread)
             out.append(candidate)
-        return out
+        # Contact counts in steps of a tenth of the group's best: sampling noise does not.
+        best: dict[tuple[object, ...], float] = {}
+        for candidate, key in zip(out, keys, strict=True):
+            best[key] = max(best.get(key, 0.0), candidate.contact)
+        return [
+            replace(c, contact_rank=round(c.contact / (0.1 * best[k]))) if best[k] > 0 else c
+            for c, k in zip(out, keys, strict=True)
+        ]
 
     def join_candidates(
         self, state: _State, a: int, type_index: int, instance: int, b: int
@@ -513,7 +540,6 @@ class _Search:
             penalty,
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
-            bucket=round(penalty / p.tie_margin) if p.tie_margin > 0 else 0,
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
         )
 
@@ -541,15 +567,18 @@ class _Search:
         return area, spread
 
     def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
-        """Compactness, whatever the frame: the squared distances (m^2) of the parts'
-        centroids from their mean, summed."""
-        centres = np.array(
+        """Compactness, whatever the frame: the volume (m^3) of the convex hull of the parts'
+        sampled solids (a part turned out of line, or shifted past its neighbours, grows it)."""
+        points = np.vstack(
             [
-                pose[:3, :3] @ self.centroids[self.type_of[k]] + pose[:3, 3]
+                self.points[self.type_of[k]] @ pose[:3, :3].T + pose[:3, 3]
                 for k, pose in zip(instances, poses, strict=True)
             ]
         )
-        return float(np.sum((centres - centres.mean(axis=0)) ** 2))
+        try:
+            return float(ConvexHull(points).volume)
+        except QhullError:  # flat or degenerate: no volume to compare
+            return 0.0
 
     def collision_penalty(
         self,
