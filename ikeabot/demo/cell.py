@@ -226,6 +226,10 @@ class Cell:
         part = self.blueprint.spots[spot]
         return self.blueprint.target(spot) @ self.bar_in_part(part)
 
+    def spot_of_part(self, part: str) -> str:
+        """The root spot the blueprint joins `part` at."""
+        return next(s for s, p in self.blueprint.spots.items() if p == part)
+
     def hole_in_root(self, spot: str) -> np.ndarray:
         """The hole's centre on the root part (its frame), from the blueprint pose."""
         part = self.blueprint.spots[spot]

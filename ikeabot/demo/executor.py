@@ -90,7 +90,14 @@ class SimExecutor:
             return Flip(
                 (robots[0], robots[1]),
                 c.root,
-                flip_turns(c.root, c.top_size, c.layout.stand_off, near, c.bars[near[0]]),
+                flip_turns(
+                    c.root,
+                    c.top_size,
+                    c.layout.stand_off,
+                    near,
+                    c.bars[near[0]],
+                    tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
+                ),
             )
         raise BackendError(
             Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)

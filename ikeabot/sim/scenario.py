@@ -1,5 +1,9 @@
 """A scripted Lack assembly in simulation: the robot back end without the planners.
 
+A fixture for the skills' tests and `bench/bench_sim.py` only: its Lack numbers are the
+Listing 1 kit's, written out. The demo does not use it; its cell is laid out from the
+blueprint (`ikeabot/demo/cell.py`).
+
 Robot ``r0`` (delivery) picks each leg off the floor and hands it to ``r1`` (assembly), which
 places it in its hole and screws it in with its Torq tool, while ``r0`` fetches the next leg;
 then both flip the table upright about a virtual hinge. The table top starts inverted on a

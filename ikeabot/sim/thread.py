@@ -20,6 +20,10 @@ if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.world import World
 
+#: Most force (N) the seated joint of a screw exerts to hold its part: the joint carries the
+#: base part's weight and the robots' pull while a flip hinges on the parts.
+SEATED_FORCE = 500.0
+
 
 @dataclass
 class ThreadState:
@@ -101,7 +105,7 @@ class ThreadState:
             (world.parts[self.base_part].body, -1),
             (world.parts[self.part].body, -1),
             self._com_rel(world, 0.0),
-            500.0,
+            SEATED_FORCE,
             self.base_part,
             self.part,
         )

@@ -342,6 +342,7 @@ def flip_turns(
     stand_off: float,
     near: tuple[str, str],
     bar: BarGeometry,
+    near_in_top: tuple[np.ndarray, np.ndarray] | None = None,
     rim_at: float = 0.15,
     inset: float = -0.004,
 ) -> tuple[QuarterTurn, ...]:
@@ -350,40 +351,56 @@ def flip_turns(
 
     Turn 1: hinge on the base part's bottom edge x = 0; the robots pinch the side rims (which
     overhang the platform) at ``rim_at`` from the hinge (at most half the part's length).
-    Turn 2: hinge on the tips of the two `near` parts (bars, hole end in the base part); the
-    robots pinch those halfway along. Robot 0 works from the part's y = 0 side, robot 1 from
-    the y = size side. ``inset`` is how deep the TCP (the pads' centre) goes past the rim or
-    bar face: the 50 mm pads then stay clear of the platform edge, even with the part a few
-    millimetres off its place.
+    Turn 2: hinge on the tips of the two `near` parts (bars, hole end in the base part, at
+    `near_in_top`: their bar frames in the base part's frame); the robots pinch those halfway
+    along, across the side that faces the base part's y sides. Robot 0 works from the part's
+    y = 0 side, robot 1 from the y = size side. ``inset`` is how deep the TCP (the pads'
+    centre) goes past the rim or bar face: the 50 mm pads then stay clear of the platform
+    edge, even with the part a few millimetres off its place.
     """
     from ikeabot.transforms import frame_from_axes
 
-    def tcp(
-        pos: tuple[float, float, float],
-        approach: tuple[float, float, float],
-        x: tuple[float, float, float],
-    ) -> np.ndarray:
+    def tcp(pos: np.ndarray, approach: np.ndarray, x: tuple[float, float, float]) -> np.ndarray:
         T = np.eye(4)
-        T[:3, :3] = frame_from_axes(np.array(x, float), np.array(approach, float))
+        T[:3, :3] = frame_from_axes(np.array(x, float), np.asarray(approach, float))
         T[:3, 3] = pos
         return T
 
     sx, sy, sz = size
     rim = min(rim_at, sx / 2)
     z_mid = sz / 2
-    g0 = FlipGrasp(top, tcp((rim, inset, z_mid), (0, 1, 0), (1, 0, 0)), sz)
-    g1 = FlipGrasp(top, tcp((rim, sy - inset, z_mid), (0, -1, 0), (1, 0, 0)), sz)
-    # Near bars in their own frame: x along the bar from the hole end. Pinch across the faces
-    # that were the base part's x (now vertical), halfway along; only their outer halves
-    # overhang the platform, so the pads go there.
-    s = bar.length / 2
-    depth = 2 * bar.axis_offset[1]
+    g0 = FlipGrasp(top, tcp(np.array([rim, inset, z_mid]), np.array([0, 1, 0]), (1, 0, 0)), sz)
+    g1 = FlipGrasp(
+        top, tcp(np.array([rim, sy - inset, z_mid]), np.array([0, -1, 0]), (1, 0, 0)), sz
+    )
+    extent = np.array([bar.length, 2 * bar.axis_offset[0], 2 * bar.axis_offset[1]])
     li = inset + 0.001
-    h0 = FlipGrasp(near[0], tcp((s, bar.axis_offset[0], li), (0, 0, 1), (1, 0, 0)), depth)
-    h1 = FlipGrasp(near[1], tcp((s, bar.axis_offset[0], depth - li), (0, 0, -1), (1, 0, 0)), depth)
+
+    def bar_grasp(part: str, T_bar: np.ndarray | None, side: float) -> FlipGrasp:
+        # Halfway along the bar, pads across the bar side facing the base part's y sides;
+        # only the bars' outer halves overhang the platform, so the pads go there.
+        d = np.array([0.0, 0.0, 1.0]) if T_bar is None else T_bar[:3, :3].T @ np.array([0, 1, 0])
+        a = 1 if abs(d[1]) > abs(d[2]) else 2
+        b = 3 - a
+        approach = np.zeros(3)
+        approach[a] = side * math.copysign(1.0, d[a])
+        pos = np.zeros(3)
+        pos[0], pos[b] = bar.length / 2, extent[b] / 2
+        pos[a] = li if approach[a] > 0 else extent[a] - li
+        # the pads close across the other side (the TCP's y)
+        return FlipGrasp(part, tcp(pos, approach, (1, 0, 0)), float(extent[b]))
+
+    ins = near_in_top or (None, None)
+    h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
     t1 = QuarterTurn(np.array([0.0, sy, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
     tip = sz + stand_off
-    t2 = QuarterTurn(np.array([0.001, sy, tip]), np.array([0.001, 0.0, tip]), (h0, h1))
+    # The second hinge runs along the near bars' outer faces at their tips (the edge they
+    # stand on after turn 1).
+    edge = 0.001
+    if near_in_top is not None:
+        box = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * extent
+        edge = min(float((box @ T[:3, :3].T + T[:3, 3])[:, 0].min()) for T in near_in_top)
+    t2 = QuarterTurn(np.array([edge, sy, tip]), np.array([edge, 0.0, tip]), (h0, h1))
     return (t1, t2)
 
 

@@ -1,0 +1,55 @@
+"""`ikeabot demo` end to end (slow: minutes each on a busy machine).
+
+The Lack from the repository with the default crew, and two kits the demo was not written
+for: a coffee table (a long top, legs screwed by their far end) and a side table (a thin top,
+legs of a rectangular section). Each is laid out, fetched, placed, screwed and flipped from
+its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
+blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
+The two unseen kits do not pass yet (strict xfail: the test fails once they do, so the
+marker is taken off): see docs/demo.md, "Which kits it builds".
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from ikeabot.cli import main
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+NOT_YET = pytest.mark.xfail(
+    strict=True,
+    reason="the second quarter turn of the flip displaces the legs 5-10 mm (coffee table) or "
+    "closes on nothing (side table)",
+)
+
+
+def _assembled(path: Path, out: Path) -> dict:
+    status = main(["demo", str(path), "--out", str(out), "--no-progress"])
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert status == 0, report.get("aborted") or report["final_pose_error"]
+    assert report["success"] and report["upright"]
+    assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
+    for part, err in report["final_pose_error"].items():
+        assert err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0, part
+    assert (out / "gantt.png").stat().st_size > 0
+    assert (out / "assembly.gif").stat().st_size > 0
+    return report
+
+
+@pytest.mark.slow
+def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
+    report = _assembled(ROOT / "examples" / "kits" / "lack" / "lack.yaml", tmp_path)
+    assert report["makespan_s"] <= 229.0
+    assert (tmp_path / "blueprint" / "poses.json").is_file()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "kit", [pytest.param(k, marks=NOT_YET) for k in ("coffee_table", "side_table")]
+)
+def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
+    _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
