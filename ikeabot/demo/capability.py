@@ -31,8 +31,9 @@ DENSITY = 450.0
 #: Simulated masses are the kit's times this (as in docs/robots.md: the real table exceeds
 #: the two youBots' payload; the flip's hinge carries the rest, as the paper's platform did).
 MASS_SCALE = 0.1
-#: Fasteners the skills can drive: a screw turned by the Torq tool.
-SCREW_FASTENERS = ("screw", "double_screw", "cam_bolt", "bolt")
+#: Fasteners the skills can drive, by the word in the kit's fastener name (the kit format
+#: names fasteners but gives no kind): a screw or bolt turned by the Torq tool.
+SCREW_WORDS = ("screw", "bolt")
 #: Recipe action kinds a skill executes (`team` is the blueprint's flip).
 SKILL_KINDS = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool", "team")
 
@@ -59,7 +60,7 @@ def cannot_build(message: str, where: str, *notes: str) -> BackendError:
     return BackendError(Problem(message, where, exit_code=EXIT_CANNOT_BUILD, notes=notes))
 
 
-def _box(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
+def box_of(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
     ptype = bp.part_type(part)
     kinds = sorted({s.kind for s in ptype.shapes})
     if len(ptype.shapes) != 1 or kinds != ["box"]:
@@ -80,7 +81,7 @@ def _box(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
 
 def part_model(bp: Blueprint, part: str) -> PartModel:
     """The part's box, mass and, for a bar with a hole at the centre of an end, its bar frame."""
-    half, centre = _box(bp, part)
+    half, centre = box_of(bp, part)
     mass = float(np.prod(2 * half)) * DENSITY * MASS_SCALE
     axis = int(np.argmax(half))
     others = sorted((k for k in range(3) if k != axis), key=lambda k: half[k])
@@ -139,10 +140,10 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             "placing a part on several partners at once is not simulated yet (issue 8)",
         )
     (join,) = joins
-    if join.fastener not in SCREW_FASTENERS:
+    if not any(word in join.fastener.lower() for word in SCREW_WORDS):
         raise cannot_build(
             f"it is joined to `{bp.root}` by a `{join.fastener}`; the simulated skills turn "
-            f"screws ({', '.join(SCREW_FASTENERS)}) and no skill press-fits a `{join.fastener}`",
+            f"screws and bolts, and no skill press-fits a `{join.fastener}` yet",
             where,
         )
     model = part_model(bp, part)
@@ -177,5 +178,5 @@ def check_buildable(bp: Blueprint, steps: Iterable) -> dict[str, PartModel]:
         raise cannot_build(
             f"the recipe uses actions no skill executes: {', '.join(unknown)}", "recipe"
         )
-    _box(bp, bp.root)
+    box_of(bp, bp.root)
     return {p: check_part(bp, p) for p in bp.parts if p != bp.root}

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.capability import PartModel, cannot_build, check_part, part_model
+from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.robot import SimRobot, add_robot
@@ -88,10 +88,8 @@ def _stand_off(bp: Blueprint, models: dict[str, PartModel], root_thick: float) -
 
 def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
     """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
-    from ikeabot.demo.capability import _box
-
     root = bp.root
-    half, centre = _box(bp, root)
+    half, centre = box_of(bp, root)
     models = {p: check_part(bp, p) for p in bp.parts if p != root}
     lo = centre - half
     root_holes = bp.part_type(root).holes

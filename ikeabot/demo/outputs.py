@@ -58,6 +58,7 @@ def write_gantt(
     makespan: float,
     bound: float,
     flip_action: str,
+    title: str = "assembly",
 ) -> None:
     import matplotlib
 
@@ -98,7 +99,7 @@ def write_gantt(
     ax.set_xlabel("simulated time (s)")
     ax.set_xlim(0, max(makespan, bound) * 1.02 + 1)
     ax.set_title(
-        f"Lack assembly: makespan {makespan:.1f} s, lower bound {bound:.1f} s "
+        f"{title}: makespan {makespan:.1f} s, lower bound {bound:.1f} s "
         f"(ratio {makespan / bound if bound else float('nan'):.3f})",
         fontsize=10,
     )

@@ -181,6 +181,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             makespan,
             bound.value,
             flip or "",
+            f"{kit.name} assembly",
         )
         n_frames = write_gif(out / "assembly.gif", world.frames, opts.gif_fps)
         (out / "messages.jsonl").write_text(

@@ -25,12 +25,19 @@ from abpl.sema.model import (
     TOr,
     TValue,
 )
+from ikeabot.problems import EXIT_BUG, BackendError, Problem
 
 Fluent = tuple[str, str]  # (object path, property)
 
 
-class DispatchError(Exception):
-    """The recipe cannot be dispatched (it does not replay, or uses no robot...)."""
+class DispatchError(BackendError):
+    """The recipe cannot be dispatched (it does not replay, or uses no robot...).
+
+    The recipe comes from the planner and the blueprint generator, so this is a bug (exit 70).
+    """
+
+    def __init__(self, message: str) -> None:
+        super().__init__(Problem(message, "recipe", exit_code=EXIT_BUG))
 
 
 @dataclass(frozen=True)
