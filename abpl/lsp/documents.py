@@ -13,11 +13,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from abpl.api import check_text
-from abpl.diagnostics import Diagnostic, DiagnosticSink, SourceFile, Span
+from abpl.diagnostics import Diagnostic, DiagnosticSink, SourceFile
 from abpl.lsp.index import Index, build_index, index_recipe
 from abpl.sema.model import Model
 from abpl.syntax import ast
-from abpl.syntax.grammar_file import stdlib_dir
 from abpl.syntax.parser import first_word, parse_program, parse_recipe
 
 # `//! program: lack.abpl` (the conformance cases' front matter) or `// blueprint: lack.abpl`
@@ -54,41 +53,11 @@ def is_recipe(text: str, filename: str = "") -> bool:
 def check_program(
     text: str, filename: str, base_dir: Path | None
 ) -> tuple[Model | None, DiagnosticSink]:
-    """The one place the server calls the checker.
-
-    Imports are confined to the program's folder and the standard library. Until the check
-    API takes an import-confinement option, a file read from elsewhere is reported on the
-    import that reached it.
-    """
+    """The one place the server calls the checker: imports confined to the program's folder
+    and the standard library (E0608 on an import that leaves them; nothing outside is read)."""
     sink = DiagnosticSink()
-    result = check_text(text, filename, base_dir, sink)
-    allowed = [p for p in (base_dir, _stdlib()) if p is not None]
-    for name in list(sink.sources):
-        if name == filename:
-            continue
-        where = Path(name).resolve()
-        if not any(where.is_relative_to(root.resolve()) for root in allowed):
-            sink.report(
-                "E0603",
-                f"`{name}` is outside the program's folder and the standard library",
-                _import_span(text, filename, Path(name).name),
-                help="the language server reads imports only from the program's folder",
-            )
+    result = check_text(text, filename, base_dir, sink, confine_imports=True)
     return result.model, sink
-
-
-def _import_span(text: str, filename: str, target: str) -> Span:
-    for i, line in enumerate(text.split("\n"), start=1):
-        if line.lstrip().startswith("import") and target in line:
-            return Span(filename, i, 1, i, len(line) + 1)
-    return Span(filename, 1, 1, 1, 2)
-
-
-def _stdlib() -> Path | None:
-    try:
-        return stdlib_dir()
-    except FileNotFoundError:
-        return None
 
 
 def analyse_program(text: str, filename: str, base_dir: Path | None) -> Analysis:

@@ -55,8 +55,9 @@ def test_imports_outside_the_folder_are_reported(tmp_path) -> None:
     text = 'import "../outside.abpl";\nobject f(Far){}\ngoal g() {}\n'
     docs = Documents()
     (a,) = docs.update(str(program), text)
-    (diag,) = [d for d in a.diagnostics if d.code == "E0603"]
-    assert "outside the program's folder" in diag.message and diag.span.line == 1
+    (diag,) = [d for d in a.diagnostics if d.code == "E0608"]
+    assert "outside the folders imports may read" in diag.message and diag.span.line == 1
+    assert not any(d.span.file.endswith("outside.abpl") for d in a.diagnostics)  # never read
 
 
 def test_completion_uses_the_last_index_that_parsed(tmp_path) -> None:
