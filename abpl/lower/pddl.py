@@ -42,6 +42,31 @@ def _closed_world_writer(base: type) -> type:
     """
 
     class ClosedWorldWriter(base):
+        def _get_mangled_name(self, item) -> str:
+            # UP's version asserts `new_name not in self.otn_renamings.values()`, a scan of
+            # every name so far on each call (quadratic: minutes for 100,000 objects). The
+            # same invariant is `new_name not in self.nto_renamings`, a dict lookup; the rest
+            # is UP 1.3's logic.
+            if item in self.otn_renamings:
+                return self.otn_renamings[item]
+            from unified_planning.io.pddl_writer import _get_pddl_name
+            from unified_planning.model import Type
+
+            tmp_name = _get_pddl_name(item, self.pddl_keywords)
+            if isinstance(item, Type):
+                if self.problem_kind.has_hierarchical_typing() and tmp_name == "object":
+                    tmp_name = f"{tmp_name}_"
+            if tmp_name == item.name and tmp_name not in self.nto_renamings:
+                new_name = tmp_name
+            else:
+                count, new_name = 0, tmp_name
+                while self.problem.has_name(new_name) or new_name in self.nto_renamings:
+                    new_name = f"{tmp_name}_{count}"
+                    count += 1
+            self.otn_renamings[item] = new_name
+            self.nto_renamings[new_name] = item
+            return new_name
+
         def _write_problem(self, out) -> None:
             problem = self.problem
             self.problem = _ExplicitInitialValues(problem)
