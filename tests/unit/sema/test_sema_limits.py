@@ -226,3 +226,27 @@ def test_stdin_and_files_treat_bad_utf8_alike(tmp_path: Path) -> None:
     assert b"<stdin>: not UTF-8 text (invalid start byte at byte 9)" in from_stdin.stderr
     bom = _abpl("check", "-", stdin=b"\xef\xbb\xbftype T {}\n")
     assert bom.returncode == 0
+
+
+@pytest.mark.parametrize(
+    "text, status, code",
+    [
+        ("type S {}\ntype T { group s(S)[100000]{} }\ngroup g(T)[100000]{}\n", 1, "E0503"),
+        ("type T {} object T {} object t1(T){}\n", 0, None),
+        ("typeT{}\n", 1, "E0001"),
+        ("type T {}\ngroup g(T)[" + "9" * 5000 + "]{}\n", 1, "E0005"),
+        ('import "/proc/self/environ";\n', 1, "E0607"),
+    ],
+    ids=["nested-groups", "object-named-like-type", "glued-keyword", "huge-int", "environ"],
+)
+def test_issue_reproducers_through_compile(tmp_path: Path, text: str, status: int, code) -> None:
+    path = tmp_path / "p.abpl"
+    path.write_text(text)
+    proc = _abpl("compile", "-o", str(tmp_path / "out"), str(path))
+    assert proc.returncode == status, proc.stderr.decode()
+    assert b"E9999" not in proc.stderr and b"Traceback" not in proc.stderr
+    if code is not None:
+        assert f"error[{code}]".encode() in proc.stderr
+    assert b"PATH=" not in proc.stderr  # nothing of the environment is shown
+    if status == 0:
+        assert (tmp_path / "out" / "problem.pddl").is_file()
