@@ -12,7 +12,9 @@ Exit status: 0 success, 1 the run failed or bad input, 2 usage, 3 the kit cannot
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
 import traceback
 from pathlib import Path
@@ -87,6 +89,24 @@ def _robots_problem(robots: tuple[str, ...]) -> str | None:
         return robot_problem(parse_robots(",".join(robots)), ())
     except ValueError as err:
         return str(err)
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM stops the demo as Ctrl-C does, so the run still writes its partial report."""
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, interrupt)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -200,7 +220,8 @@ def cmd_demo(args) -> int:
             frame_period=0.0 if args.no_gif else 1.0,
             progress=not args.no_progress,
         )
-        result = run_demo(opts, log=lambda s: print(s, file=sys.stderr))
+        with _sigterm_as_interrupt():
+            result = run_demo(opts, log=lambda s: print(s, file=sys.stderr))
     except BackendError as err:
         print(err.render(), file=sys.stderr)
         return err.exit_code
@@ -209,6 +230,9 @@ def cmd_demo(args) -> int:
         print(Problem(f"{err.strerror or err}", str(where)).render(), file=sys.stderr)
         return EXIT_FAILED
     r = result.report
+    if r.get("interrupted"):
+        print(f"interrupted: partial report in {result.out / 'report.json'}", file=sys.stderr)
+        return 130
     worst = max(r["final_pose_error"].values(), key=lambda e: e["position_m"])
     print(
         f"{'assembled' if r['success'] else 'FAILED'} {kit.stem}: makespan {r['makespan_s']:.1f} s "

@@ -151,7 +151,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         crew = Crew(plan, ex)
         t = time.perf_counter()
         sim_t0 = world.time
-        _loop(world, crew, ex, opts, len(plan.steps))
+        interrupted = _loop(world, crew, ex, opts, len(plan.steps))
         wall["simulate_s"] = time.perf_counter() - t
         board = crew.observer
         makespan = max((e.end for e in board.events), default=world.time) - sim_t0
@@ -168,7 +168,9 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             v["position_m"] <= POSITION_TOL and v["rotation_deg"] <= ROTATION_TOL_DEG
             for v in errors.values()
         )
-        success = bool(board.finished and board.goals_hold() and upright and within)
+        success = not interrupted and bool(
+            board.finished and board.goals_hold() and upright and within
+        )
         t = time.perf_counter()
         from ikeabot.demo.outputs import write_gantt, write_gif, write_trace
 
@@ -194,6 +196,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             results.setdefault(run.index, []).append(res)
         report = {
             "success": success,
+            "interrupted": interrupted,  # stopped by Ctrl-C or SIGTERM: a partial report
             "makespan_s": round(makespan, 3),
             "lower_bound_s": round(bound.value, 3),
             "ratio": round(makespan / bound.value, 4) if bound.value else None,
@@ -289,30 +292,45 @@ def _by_action(events, flip: str | None) -> dict:
     return out
 
 
-def _loop(world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int) -> None:
-    """Tick the agents, drive the skills, step the world, until done, aborted or out of time."""
+def _loop(world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int) -> bool:
+    """Tick the agents, drive the skills, step the world, until done, aborted or out of time.
+
+    Returns True when Ctrl-C (or SIGTERM, which the CLI turns into it) stopped the run: the
+    crew is aborted and the caller still writes what happened so far."""
     t_end = world.time + opts.max_time
     progress = _Progress(n_steps, opts.progress)
     try:
-        while not crew.over and world.time < t_end:
-            crew.tick(world.time)
-            if crew.over:
-                break
-            b = crew.observer
-            idle = [r for r in b.plan.robots if b.idle(r) and r not in b.robot_claim]
-            ex.park_idle(idle, [r for r in idle if not b.robot_eps[r]])
-            ex.tick()
-            world.step()
-            if not ex.active and crew.check_stuck(world.time):
-                break
-            progress.update(world.time, crew, ex)
-        if not crew.over:
-            from ikeabot.dispatch import Abort
+        return _run_until_over(world, crew, ex, opts, t_end, progress)
+    except KeyboardInterrupt:
+        from ikeabot.dispatch import Abort
 
-            crew.bus.publish(Abort("demo", world.time, f"out of time ({opts.max_time:.0f} s)"))
-            crew.tick(world.time)
+        crew.bus.publish(Abort("demo", world.time, "interrupted (Ctrl-C or SIGTERM)"))
+        crew.tick(world.time)
+        return True
     finally:
         progress.close(crew)
+
+
+def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, progress) -> bool:
+    """The simulation loop proper; False when it ends by itself (done, aborted, out of time)."""
+    while not crew.over and world.time < t_end:
+        crew.tick(world.time)
+        if crew.over:
+            break
+        b = crew.observer
+        idle = [r for r in b.plan.robots if b.idle(r) and r not in b.robot_claim]
+        ex.park_idle(idle, [r for r in idle if not b.robot_eps[r]])
+        ex.tick()
+        world.step()
+        if not ex.active and crew.check_stuck(world.time):
+            break
+        progress.update(world.time, crew, ex)
+    if not crew.over:
+        from ikeabot.dispatch import Abort
+
+        crew.bus.publish(Abort("demo", world.time, f"out of time ({opts.max_time:.0f} s)"))
+        crew.tick(world.time)
+    return False
 
 
 class _Progress:
