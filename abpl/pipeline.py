@@ -67,16 +67,23 @@ def solve_checked(
 
     if deadline is None:
         deadline = Deadline(timeout)
-    phase = ["lowering"]
+    progress = _Progress()
     try:
         with armed(deadline):
-            return _solve(checked, planner, optimal, options, memory, deadline, phase)
+            return _solve(checked, planner, optimal, options, memory, deadline, progress)
     except TimeLimit:
-        why = f"the time limit ({deadline.seconds:g} s) ran out while {phase[0]}"
+        why = f"the time limit ({deadline.seconds:g} s) ran out while {progress.phase}"
         return Solution("no-answer", planner=planner or "", detail=why, sink=checked.sink)
 
 
-def _solve(checked, planner, optimal, options, memory, deadline, phase: list[str]) -> Solution:
+@dataclass
+class _Progress:
+    """The phase `solve_checked` is in, for the time-limit message."""
+
+    phase: str = "lowering"
+
+
+def _solve(checked, planner, optimal, options, memory, deadline, progress: _Progress) -> Solution:
     from dataclasses import replace
 
     from abpl.interp import Interpreter
@@ -86,7 +93,7 @@ def _solve(checked, planner, optimal, options, memory, deadline, phase: list[str
     lowered = compile_checked(checked, options)
     if lowered is None or checked.sink.has_errors:
         return Solution("errors", sink=checked.sink)
-    phase[0] = "planning"
+    progress.phase = "planning"
     try:
         result = solve(lowered, planner=planner, optimal=optimal, memory=memory, deadline=deadline)
     except UnknownPlanner:
@@ -99,9 +106,9 @@ def _solve(checked, planner, optimal, options, memory, deadline, phase: list[str
         }:
             raise
         # a positive-STRIPS planner (pyperplan): compile negations and costs away and retry
-        phase[0] = "lowering"
+        progress.phase = "lowering"
         lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
-        phase[0] = "planning"
+        progress.phase = "planning"
         result = solve(lowered, planner=planner, optimal=optimal, memory=memory, deadline=deadline)
     sol = Solution(
         result.status,
@@ -116,7 +123,7 @@ def _solve(checked, planner, optimal, options, memory, deadline, phase: list[str
         result.via,
     )
     if result.solved:
-        phase[0] = "replaying the plan"
+        progress.phase = "replaying the plan"
         sol.steps = lift_plan(lowered, result.plan)
         replay = Interpreter(checked.model).replay(sol.steps)
         if not replay.ok:

@@ -125,7 +125,9 @@ def main() -> int:
     parser.add_argument("--max-parts", type=int, default=24)
     args = parser.parse_args()
     measure(LACK, 1)  # warm-up: imports and first-call costs
-    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [("lack", measure(LACK, 7))]
+    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [
+        ("lack", measure(LACK, 7))
+    ]
     rows += [(f"{path.parent.name} (example)", measure(path, 3)) for path in EXAMPLES]
     with tempfile.TemporaryDirectory() as tmp:
         for n in range(1, args.max_parts - 1):
