@@ -24,6 +24,7 @@ class Solution:
     lowered: Lowered | None = None
     sink: DiagnosticSink | None = None
     via: str = ""  # how the planner ran: "direct" (Fast Downward) or "unified-planning"
+    plan_cost: int | None = None  # as the planner reports it (None: it does not say)
 
     def as_json(self) -> dict:
         return {
@@ -37,6 +38,7 @@ class Solution:
             "replayed": self.replayed,
             "detail": self.detail,
             "via": self.via,
+            "plan_cost": self.plan_cost,
         }
 
 
@@ -121,6 +123,7 @@ def _solve(checked, planner, optimal, options, memory, deadline, progress: _Prog
         lowered,
         checked.sink,
         result.via,
+        result.cost,
     )
     if result.solved:
         progress.phase = "replaying the plan"

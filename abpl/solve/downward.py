@@ -101,6 +101,7 @@ def solve_task(
             0,
             "SOLVED_OPTIMALLY" if optimal else "SOLVED_SATISFICING",
             "the goal is empty: the empty plan reaches it",
+            cost=0,
         )
     text = task_pddl(task)
     with scratch_folder() as scratch:
@@ -154,10 +155,13 @@ def _run(
         why = f"the planner ran out of time ({deadline.seconds:g} s)"
         return SolveResult(NO_ANSWER, name, elapsed, [], expanded, why, output)
     if code == 0:
-        plan = _read_plan(scratch / "sas_plan")
+        plan_text = (scratch / "sas_plan").read_text(encoding="utf-8")
         status = SOLVED_OPTIMALLY if optimal else SOLVED
         detail = "SOLVED_OPTIMALLY" if optimal else "SOLVED_SATISFICING"
-        return SolveResult(status, name, elapsed, plan, expanded, detail, output)
+        cost = _last_int(r"; cost = (\d+)", plan_text)
+        return SolveResult(
+            status, name, elapsed, _read_plan(plan_text), expanded, detail, output, cost=cost
+        )
     if code in _PROVEN:
         return SolveResult(UNSOLVABLE, name, elapsed, [], expanded, "UNSOLVABLE_PROVEN", output)
     if code in _NO_ANSWER:
@@ -170,9 +174,10 @@ def _run(
     return SolveResult(NO_ANSWER, name, elapsed, [], expanded, why, output)
 
 
-def _read_plan(path: Path) -> list[PlanStep]:
+def _read_plan(text: str) -> list[PlanStep]:
+    """FD's plan file: one `(action arg ...)` a line, then `; cost = N (unit cost)`."""
     steps = []
-    for line in path.read_text(encoding="utf-8").splitlines():
+    for line in text.splitlines():
         line = line.strip()
         if not line or line.startswith(";"):
             continue

@@ -25,6 +25,7 @@ class SolveResult:
     detail: str = ""  # the engine's own status, or why there is no answer
     log: str = ""
     via: str = "direct"  # "direct" (Fast Downward run by abpl) or "unified-planning"
+    cost: int | None = None  # the plan's cost as the planner reports it (bookkeeping included)
 
     @property
     def solved(self) -> bool:

@@ -109,6 +109,7 @@ def test_default_planner_is_fast_downward_run_directly(capsys) -> None:
     assert out["status"] == "solved-optimally" and out["plan_length"] == 9
     assert out["via"] == "direct" and out["planner"] == "fast-downward-opt"
     assert out["expanded_states"] > 0
+    assert out["plan_cost"] == 9  # unit costs: the plan's length
 
 
 # ---- output paths ----
