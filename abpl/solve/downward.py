@@ -154,6 +154,9 @@ def _run(
     if code is None:
         why = f"the planner ran out of time ({deadline.seconds:g} s)"
         return SolveResult(NO_ANSWER, name, elapsed, [], expanded, why, output)
+    if code == 0 and not (scratch / "sas_plan").exists():
+        why = "the planner failed: it reported success but wrote no plan file"
+        return SolveResult(NO_ANSWER, name, elapsed, [], expanded, why, output)
     if code == 0:
         plan_text = (scratch / "sas_plan").read_text(encoding="utf-8")
         status = SOLVED_OPTIMALLY if optimal else SOLVED
