@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import pickle
+import tempfile
 import time
 import warnings
 
@@ -73,7 +74,10 @@ def solve_with_engine(
         answer = scratch / "result.pickle"
 
         def work() -> None:
-            with contextlib.chdir(scratch):  # FD via UP writes output.sas to the cwd
+            # FD via UP writes output.sas to the cwd, and UP's own temporary files go to
+            # tempfile's folder: both inside our scratch folder, removed however this ends
+            tempfile.tempdir = str(scratch)
+            with contextlib.chdir(scratch):
                 result = _solve_in_child(up.problem, name, deadline)
             answer.write_bytes(pickle.dumps(result))
 

@@ -178,13 +178,18 @@ def _search_running(tmp: Path) -> bool:
 @pytest.mark.parametrize(
     "sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["INT", "TERM"]
 )
+@pytest.mark.parametrize(
+    "planner", [[], ["--planner", "fast-downward-opt"]], ids=["direct", "via-UP"]
+)
 def test_signal_mid_search_leaves_no_planner_and_no_scratch(
-    tmp_path: Path, sig: int, code: int
+    tmp_path: Path, sig: int, code: int, planner: list[str]
 ) -> None:
+    """Issue 14: unified-planning starts Fast Downward in a session of its own, so a
+    signal to `abpl` alone never reached it; now its whole tree goes, on either path."""
     path = tmp_path / "gripper.abpl"
     path.write_text(gripper(14), encoding="utf-8")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "abpl", "solve", str(path), "--optimal"],
+        [sys.executable, "-m", "abpl", "solve", str(path), "--optimal", *planner],
         cwd=ROOT,
         env=_env(tmp_path),
         stdout=subprocess.PIPE,
@@ -201,7 +206,7 @@ def test_signal_mid_search_leaves_no_planner_and_no_scratch(
         proc.send_signal(sig)
         time.sleep(2)
         assert _planner_processes(tmp_path) == []
-        assert not list(tmp_path.glob("abpl-solve-*"))
+        assert [p.name for p in tmp_path.iterdir() if p.name != "gripper.abpl"] in ([], ["cache"])
         assert proc.wait(10) == code
         assert "Traceback" not in proc.stderr.read()
     finally:
