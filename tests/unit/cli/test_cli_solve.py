@@ -219,7 +219,8 @@ def test_timeout_holds_for_an_engine_that_ignores_it(tmp_path: Path) -> None:
     """pyperplan ignores unified-planning's timeout; it runs in a child killed at the deadline."""
     path = tmp_path / "gripper.abpl"
     path.write_text(gripper(14), encoding="utf-8")
-    proc = run("solve", str(path), "--planner", "pyperplan", "--timeout", "3", tmp=tmp_path)
+    args = ["--planner", "pyperplan-opt", "--optimal", "--timeout", "3"]  # A*: takes long
+    proc = run("solve", str(path), *args, tmp=tmp_path)
     assert proc.returncode == 4, proc.stderr
     assert "time" in proc.stderr and "(3 s)" in proc.stderr
     assert not list(tmp_path.glob("abpl-solve-*"))
