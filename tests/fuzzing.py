@@ -16,9 +16,11 @@ import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from abpl.conformance.case import suite_dir
+
 ROOT = Path(__file__).resolve().parents[1]
-FRONTEND = ROOT / "tests" / "conformance" / "frontend"
-SOLVE = ROOT / "tests" / "conformance" / "solve"
+FRONTEND = suite_dir() / "frontend"
+SOLVE = suite_dir() / "solve"
 LACK_DIR = ROOT / "examples" / "kits" / "lack"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
@@ -98,10 +100,10 @@ def mutate(text: str, rng: random.Random, words: list[str], token: re.Pattern) -
 def program_seeds() -> list[tuple[str, str, Path]]:
     seeds = []
     for folder in (FRONTEND, SOLVE, ROOT / "examples" / "abpl"):
-        for path in sorted(folder.glob("*.abpl")):
+        for path in sorted(folder.rglob("*.abpl")):
             text = path.read_text(encoding="utf-8")
             if folder != FRONTEND or path.name.startswith("ok_"):
-                seeds.append((path.stem, text, folder))
+                seeds.append((path.stem, text, path.parent))
     return seeds
 
 

@@ -109,6 +109,7 @@ def test_default_planner_is_fast_downward_run_directly(capsys) -> None:
     assert out["status"] == "solved-optimally" and out["plan_length"] == 9
     assert out["via"] == "direct" and out["planner"] == "fast-downward-opt"
     assert out["expanded_states"] > 0
+    assert out["plan_cost"] == 9  # unit costs: the plan's length
 
 
 # ---- output paths ----
@@ -177,13 +178,18 @@ def _search_running(tmp: Path) -> bool:
 @pytest.mark.parametrize(
     "sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["INT", "TERM"]
 )
+@pytest.mark.parametrize(
+    "planner", [[], ["--planner", "fast-downward-opt"]], ids=["direct", "via-UP"]
+)
 def test_signal_mid_search_leaves_no_planner_and_no_scratch(
-    tmp_path: Path, sig: int, code: int
+    tmp_path: Path, sig: int, code: int, planner: list[str]
 ) -> None:
+    """Issue 14: unified-planning starts Fast Downward in a session of its own, so a
+    signal to `abpl` alone never reached it; now its whole tree goes, on either path."""
     path = tmp_path / "gripper.abpl"
     path.write_text(gripper(14), encoding="utf-8")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "abpl", "solve", str(path), "--optimal"],
+        [sys.executable, "-m", "abpl", "solve", str(path), "--optimal", *planner],
         cwd=ROOT,
         env=_env(tmp_path),
         stdout=subprocess.PIPE,
@@ -200,7 +206,7 @@ def test_signal_mid_search_leaves_no_planner_and_no_scratch(
         proc.send_signal(sig)
         time.sleep(2)
         assert _planner_processes(tmp_path) == []
-        assert not list(tmp_path.glob("abpl-solve-*"))
+        assert [p.name for p in tmp_path.iterdir() if p.name != "gripper.abpl"] in ([], ["cache"])
         assert proc.wait(10) == code
         assert "Traceback" not in proc.stderr.read()
     finally:
@@ -213,7 +219,8 @@ def test_timeout_holds_for_an_engine_that_ignores_it(tmp_path: Path) -> None:
     """pyperplan ignores unified-planning's timeout; it runs in a child killed at the deadline."""
     path = tmp_path / "gripper.abpl"
     path.write_text(gripper(14), encoding="utf-8")
-    proc = run("solve", str(path), "--planner", "pyperplan", "--timeout", "3", tmp=tmp_path)
+    args = ["--planner", "pyperplan-opt", "--optimal", "--timeout", "3"]  # A*: takes long
+    proc = run("solve", str(path), *args, tmp=tmp_path)
     assert proc.returncode == 4, proc.stderr
     assert "time" in proc.stderr and "(3 s)" in proc.stderr
     assert not list(tmp_path.glob("abpl-solve-*"))

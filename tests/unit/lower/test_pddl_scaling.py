@@ -7,7 +7,7 @@ import re
 import pytest
 
 from abpl.api import check_text
-from abpl.lower import lower_model
+from abpl.lower import LowerOptions, lower_model
 from abpl.lower.pddl import write_pddl
 
 PROGRAM = """
@@ -27,7 +27,8 @@ goal moved() {{ ball[0].at == right; }}
 def _lowered(n: int):
     checked = check_text(PROGRAM.format(n=n))
     assert checked.ok, checked.diagnostics
-    return lower_model(checked.model, checked.sink)
+    # the symmetry encoding is what grows with n: the balls are not counted here
+    return lower_model(checked.model, checked.sink, LowerOptions(counting=False))
 
 
 def _facts(init: str) -> list[str]:

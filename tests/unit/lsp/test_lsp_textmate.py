@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pytest
 
+from abpl.conformance.case import suite_dir
+
 pygments = pytest.importorskip("pygments")
 from pygments.token import Comment, Keyword, Name, Number, Operator, Punctuation, String  # noqa: E402
 
@@ -42,7 +44,7 @@ SCOPES = {
 
 def files() -> list[Path]:
     found = sorted((ROOT / "conformance").rglob("*.abpl"))
-    found += sorted((ROOT / "tests" / "conformance").rglob("*.abpl"))
+    found += sorted(suite_dir().rglob("*.abpl"))
     found += sorted((ROOT / "stdlib").glob("*.abpl")) + sorted((ROOT / "examples").rglob("*.abpl"))
     return found
 

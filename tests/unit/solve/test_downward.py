@@ -10,13 +10,14 @@ from hard_problems import gripper
 from reference_material import shared_file
 
 from abpl.api import check_file, check_text
+from abpl.conformance.case import suite_dir
 from abpl.lower import lower_model
 from abpl.solve import downward
 from abpl.solve.limits import Deadline
 from abpl.solve.result import NO_ANSWER, SOLVED, SOLVED_OPTIMALLY, UNSOLVABLE
 
 ROOT = Path(__file__).resolve().parents[3]
-SOLVE_CASES = ROOT / "tests" / "conformance" / "solve"
+SOLVE_CASES = suite_dir() / "solve"
 
 
 def _lowered(text: str, name: str = "t.abpl"):
@@ -32,7 +33,7 @@ def _solve(lowered, optimal=True, seconds=None, memory=None):
 
 
 def test_plan_names_the_tasks_schemas_and_objects() -> None:
-    checked = check_file(SOLVE_CASES / "blocks_reverse_4.abpl")
+    checked = check_file(SOLVE_CASES / "domains" / "blocks_reverse_4.abpl")
     lowered = lower_model(checked.model, checked.sink)
     result = _solve(lowered)
     assert result.status == SOLVED_OPTIMALLY and result.detail == "SOLVED_OPTIMALLY"
@@ -49,7 +50,7 @@ def test_satisficing_uses_the_drivers_lama_first_alias() -> None:
     inst = downward.find_installation()
     options = inst.search_options(optimal=False)
     assert options[0] == "--search" and "lazy_greedy" in options[1]
-    checked = check_file(SOLVE_CASES / "blocks_reverse_4.abpl")
+    checked = check_file(SOLVE_CASES / "domains" / "blocks_reverse_4.abpl")
     result = _solve(lower_model(checked.model, checked.sink), optimal=False)
     assert result.status == SOLVED and result.planner == "fast-downward"
 

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from abpl.api import check_file
+from abpl.conformance.case import suite_dir
 from abpl.lower import LowerOptions, lower_model
 from abpl.lower.pddl import write_pddl
 from abpl.solve.pddl_text import task_pddl
@@ -17,7 +18,7 @@ from abpl.solve.pddl_text import task_pddl
 pddl = pytest.importorskip("pddl")
 
 ROOT = Path(__file__).resolve().parents[3]
-CASES = sorted((ROOT / "tests" / "conformance" / "solve").glob("*.abpl"))
+CASES = sorted((suite_dir() / "solve").rglob("*.abpl"))
 MODES = {
     "symmetry": LowerOptions(),
     "no-symmetry": LowerOptions(symmetry=False),
