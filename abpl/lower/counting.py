@@ -27,6 +27,11 @@ MAX_GROUNDINGS = 20_000  # bindings of the other arguments of one schema, per me
 # ground atoms of the new predicates over their argument types (what unified-planning's
 # PDDL writer enumerates); a larger encoding costs more to write than counting saves
 MAX_ENCODING = 50_000
+# ground operators a planner may instantiate: a move takes a member from one count and adds it
+# to another, so it grounds over both counts (N + 1)**2 times per pair of states; past this
+# the named encoding with symmetry breaking is the smaller task (a group of 1,000 members
+# would otherwise ground billions of operators)
+MAX_OPERATORS = 2_000_000
 
 
 @dataclass(frozen=True)
@@ -218,6 +223,23 @@ class _Analysis:
                 f"its counted encoding would have at least {size:,} possible ground atoms "
                 f"(more than {MAX_ENCODING:,}: {len(self.states)} member states)"
             )
+        operators = self._operator_estimate()
+        if operators > MAX_OPERATORS:
+            raise _RuledOut(
+                f"its counted encoding could ground {operators:,} operators (more than "
+                f"{MAX_OPERATORS:,}: {len(self.members)} members, {len(self.states)} states)"
+            )
+
+    def _operator_estimate(self) -> int:
+        n_states, n_counts = len(self.states), len(self.members) + 1
+        total = 0
+        for b in self.binders:
+            others = 1
+            for d in b.domains:
+                others *= len(d)
+            total += (n_states * n_states * n_counts * n_counts if b.moves else 0) * others
+            total += (n_states * n_counts if b.stays else 0) * others
+        return total
 
     def _encoding_size(self) -> int:
         n_states, n_counts = len(self.states), len(self.members) + 1

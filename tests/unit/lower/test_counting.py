@@ -250,3 +250,20 @@ def test_encodings_too_large_are_ruled_out(monkeypatch) -> None:
     low = lowered(LEGS)
     assert low.counted_groups() == []
     assert "possible ground atoms (more than 10" in low.counting.ruled_out["leg"]
+
+
+def test_a_group_too_large_to_count_keeps_symmetry_breaking() -> None:
+    """A move grounds over two counts: 1,000 members would mean millions of operators."""
+    big = """
+type Room {}
+type Ball { property(bool) carried; property(Room) at; }
+object left(Room){}
+object right(Room){}
+group ball(Ball)[1000]{ at = left; }
+action carry(b(Ball), to(Room)) { pre { !b.carried; } post { b.at = to; b.carried = True; } }
+goal moved() { ball[0].at == right; }
+"""
+    low = lowered(big)
+    assert low.counted_groups() == []
+    assert "could ground" in low.counting.ruled_out["ball"]
+    assert any("symmetry broken" in n for n in low.notes)
