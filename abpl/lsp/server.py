@@ -55,10 +55,12 @@ class ABPLServer(LanguageServer):
         return Positions(analysis.sources, self.workspace.position_codec)
 
     def stdlib_prefix(self) -> str | None:
-        from abpl.lsp.documents import _stdlib
+        from abpl.syntax.grammar_file import stdlib_dir
 
-        lib = _stdlib()
-        return str(lib) if lib is not None else None
+        try:
+            return str(stdlib_dir())
+        except FileNotFoundError:
+            return None
 
     def publish(self, analysis: Analysis) -> None:
         positions = self.positions(analysis)
