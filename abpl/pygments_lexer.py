@@ -9,21 +9,10 @@ from __future__ import annotations
 from pygments.lexer import RegexLexer, bygroups, words
 from pygments.token import Comment, Keyword, Name, Number, Operator, Punctuation, String, Text
 
+from abpl.keywords import KEYWORDS
+
 __all__ = ["ABPLLexer"]
 
-KEYWORDS = (
-    "action",
-    "goal",
-    "group",
-    "import",
-    "object",
-    "post",
-    "pre",
-    "property",
-    "step",
-    "type",
-    "where",
-)
 DECLARATIONS = ("type", "object", "group", "action", "goal")
 
 

@@ -7,8 +7,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from abpl.keywords import RESERVED
 from abpl.lsp.index import Index, Symbol
-from abpl.syntax.parser import RESERVED
 
 _NAME = r"[A-Za-z_]\w*"
 _PATH_BEFORE_DOT = re.compile(rf"({_NAME}(?:\s*(?:\.\s*{_NAME}|\[\s*\d+\s*\]))*)\s*\.\s*(\w*)$")

@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from abpl.diagnostics import Span
+from abpl.keywords import RESERVED
 from abpl.lsp.index import Index, Symbol
-from abpl.syntax.parser import RESERVED
 
 _BUILTIN_NAMES = {"bool", "Object"}
 

@@ -13,6 +13,7 @@ from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from abpl.diagnostics import DiagnosticSink, SourceFile, Span
+from abpl.keywords import RESERVED
 from abpl.syntax import ast
 from abpl.syntax.grammar_file import grammar_path
 
@@ -46,28 +47,6 @@ _TOKEN_NAMES = {
     "__ANON_0": "`||`",
     "__ANON_1": "`&&`",
 }
-
-
-# Keywords cannot be names. The contextual LALR lexer would accept most of them where a
-# name is expected, so they are rejected after lexing, with a message that says why.
-RESERVED = frozenset(
-    {
-        "action",
-        "goal",
-        "group",
-        "import",
-        "object",
-        "post",
-        "pre",
-        "property",
-        "step",
-        "type",
-        "where",
-        "True",
-        "False",
-        "None",
-    }
-)
 
 
 # The terminals of the grammar's keywords. Where a name cannot follow, the contextual lexer
@@ -124,6 +103,8 @@ class Parser:
             self._lark = Lark(text, cache=False, **options)
 
     def _check_name(self, tok: Token) -> Token:
+        # keywords cannot be names: the contextual LALR lexer would accept most of them where
+        # a name is expected, so they are rejected after lexing, with a message that says why
         if tok in RESERVED:
             self._reserved.append(tok)
         return tok

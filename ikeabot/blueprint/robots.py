@@ -10,29 +10,13 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from abpl.keywords import RESERVED
+
 DELIVERY, ASSEMBLY = "DeliveryRobot", "AssemblyRobot"
 ROBOT_TYPES = (DELIVERY, ASSEMBLY)
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # ABPL's reserved words, and `robot`: the team action's robot parameter is called so.
-UNAVAILABLE = frozenset(
-    {
-        "action",
-        "goal",
-        "group",
-        "import",
-        "object",
-        "post",
-        "pre",
-        "property",
-        "step",
-        "type",
-        "where",
-        "True",
-        "False",
-        "None",
-        "robot",
-    }
-)
+UNAVAILABLE = RESERVED | {"robot"}
 
 
 @dataclass(frozen=True)

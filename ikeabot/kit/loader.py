@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from abpl.keywords import RESERVED
 from ikeabot.kit.errors import KitError
 from ikeabot.kit.geometry import load_geometry, resolve_inside
 from ikeabot.kit.model import Fastener, Hole, Kit, PartType
@@ -24,27 +25,7 @@ TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters")
 PART_FIELDS = ("file", "center", "holes")
 HOLE_FIELDS = ("diameter", "position", "direction", "pass_through")
 # Names the blueprint itself declares, and ABPL keywords.
-RESERVED_NAMES = frozenset(
-    {
-        "robot",
-        "arm",
-        "hole",
-        "attachment_spot",
-        "type",
-        "object",
-        "group",
-        "property",
-        "action",
-        "pre",
-        "post",
-        "goal",
-        "import",
-        "True",
-        "False",
-        "None",
-        *TOP_FIELDS,
-    }
-)
+RESERVED_NAMES = frozenset({"robot", "arm", "hole", "attachment_spot", *RESERVED, *TOP_FIELDS})
 NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # Resource limits (docs/limits.md): each is checked before what it protects is built.
 MAX_KIT_BYTES = 1_048_576  # the kit file, read no further
