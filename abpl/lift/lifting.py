@@ -22,7 +22,7 @@ def lift_plan(lowered: Lowered, plan: list[PlanStep]) -> list[RecipeStep]:
         raise LiftError(str(err)) from None
     for schema, plan_args in concrete:
         env = {var: obj for (var, _), obj in zip(schema.params, plan_args)}
-        for symbol, var in schema.symbols.items():
+        for symbol, var in schema.symbols_for(env).items():
             if var in env:
                 pending[symbol] = lowered.object_path(env[var])
         if schema.bookkeeping or not schema.completes:

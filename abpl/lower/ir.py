@@ -71,6 +71,15 @@ class CountedStep:
     moves: bool
 
 
+@dataclass(frozen=True, eq=False)
+class Folded:
+    """A schema standing for a run of split parts that differed in one object: `var` binds
+    that object, and `symbols[object]` is the part's own ABPL symbol -> variable table."""
+
+    var: str
+    symbols: dict[str, dict[str, str]]
+
+
 @dataclass
 class Schema:
     """One lowered action (an ABPL action may lower to several variants)."""
@@ -87,6 +96,13 @@ class Schema:
     bookkeeping: bool = False  # not a recipe step (goal check)
     completes: bool = True  # False for the leading parts of a split action
     counted: CountedStep | None = None  # set on the schemas of the counting lowering
+    folded: Folded | None = None  # set on the schemas of `abpl.lower.fold`
+
+    def symbols_for(self, env: dict[str, str]) -> dict[str, str]:
+        """ABPL symbol -> variable for a binding `env` (a folded part's depend on it)."""
+        if self.folded is None:
+            return self.symbols
+        return self.folded.symbols.get(env.get(self.folded.var, ""), {})
 
 
 @dataclass

@@ -23,6 +23,8 @@ class LowerOptions:
     counting: bool = True  # count interchangeable members instead of naming them (counting.py)
     split: bool = True  # split actions with many independent witnesses (Areces et al. 2014)
     positive: bool = False  # no negative preconditions at all (`abpl compile --strips`)
+    pairing: bool = True  # pair member classes an action uses up together (matching.py)
+    fold: bool = True  # fold split parts that differ in one object into one schema (fold.py)
 
 
 @dataclass
@@ -143,7 +145,11 @@ def lower_model(
     if options.symmetry:
         from abpl.lower.symmetry import break_symmetry
 
-        break_symmetry(lowered, frozenset(lowered.counted_groups()))
+        break_symmetry(lowered, frozenset(lowered.counted_groups()), options.pairing)
+    if options.split and options.fold:
+        from abpl.lower.fold import fold_chains
+
+        fold_chains(lowered)
     if options.positive:
         from abpl.lower.positive import make_positive
 

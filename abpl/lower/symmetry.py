@@ -26,7 +26,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from abpl.lower.bindings import candidates_of, static_facts
 from abpl.lower.ir import Atom, Lit, Schema
+from abpl.lower.matching import ClassInfo, pair_classes
 from abpl.sema.model import Instance, TypeInfo
 
 
@@ -91,30 +93,53 @@ def _referenced_from_outside(model) -> set[int]:
     return out
 
 
-def break_symmetry(lowered, skip: frozenset[str] = frozenset()) -> None:
-    """`skip`: groups the counting lowering replaced (their members are no objects any more)."""
+def break_symmetry(lowered, skip: frozenset[str] = frozenset(), pairing: bool = True) -> None:
+    """`skip`: groups the counting lowering replaced (their members are no objects any more);
+    `pairing`: pair classes that an action uses up together (abpl/lower/matching.py)."""
     vocab, task = lowered.vocab, lowered.task
     by_name: dict[str, TypeInfo] = {
         vocab.type_names[id(t)]: t for t in lowered.model.types.values()
     }
     applied = []
-    for cls in interchangeable_classes(lowered.model):
-        if cls.group in skip:
+    static = static_facts(task)
+    classes = [
+        (cls, _class_info(task, vocab, by_name, static, cls))
+        for cls in interchangeable_classes(lowered.model)
+        if cls.group not in skip
+    ]
+    paired = pair_classes(lowered, [info for _, info in classes], static) if pairing else set()
+    for cls, _ in classes:
+        if cls.group in paired:
             continue
-        members = {vocab.obj(m) for m in cls.members}
+        # the variants made for earlier classes are new schemas: look again
+        info = _class_info(task, vocab, by_name, static_facts(task), cls)
+        members = set(info.members)
         binders = {
-            s.name: [v for v, t in s.params if t in by_name and _can_bind(by_name[t], cls.members)]
-            for s in task.schemas
+            name: [v for v, objs in cands.items() if objs & members]
+            for name, cands in info.candidates.items()
         }
         if not any(len(vs) == 1 and _trackable(s) for s, vs in zip(task.schemas, binders.values())):
             continue
-        _apply(lowered, cls, members, binders, by_name)
+        _apply(lowered, cls, members, binders, info.candidates)
         applied.append(
             f"{cls.group}: {len(cls.members)} interchangeable members "
             f"({cls.members[0].path} ... {cls.members[-1].path})"
         )
     if applied:
         lowered.notes.append("symmetry broken (first use in index order) for " + "; ".join(applied))
+
+
+def _class_info(task, vocab, by_name, static, cls: MemberClass) -> ClassInfo:
+    candidates = {
+        s.name: {
+            v: candidates_of(task, by_name, static, s, v, t)
+            for v, t in s.params
+            if t in by_name and _can_bind(by_name[t], cls.members)
+        }
+        for s in task.schemas
+    }
+    members = tuple(vocab.obj(m) for m in cls.members)
+    return ClassInfo(cls.group, members, vocab.tname(_common_type(cls.members)), candidates)
 
 
 def _can_bind(var_type: TypeInfo, members: list[Instance]) -> bool:
@@ -126,7 +151,7 @@ def _trackable(s: Schema) -> bool:
     return s.completes and not s.bookkeeping
 
 
-def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> None:
+def _apply(lowered, cls: MemberClass, members: set[str], binders, candidates) -> None:
     vocab, task = lowered.vocab, lowered.task
     tname = vocab.tname(_common_type(cls.members))
     # the binding variable may have a supertype of the members' (`part(Insert)` binding a
@@ -140,6 +165,7 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
     task.init |= {Atom(ready, (names[0],)), Atom(last, (names[-1],))}
     task.init |= {Atom(succ, (a, b)) for a, b in zip(names, names[1:])}
     outside = None
+    outsiders: set[str] = set()
     out: list[Schema] = []
     for s in task.schemas:
         vs = binders[s.name]
@@ -147,14 +173,11 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
             out.append(s)  # untracked: see the module docstring
             continue
         v = vs[0]
-        if any(o not in members for o in _objects_of(task, by_name, dict(s.params)[v])):
+        others = candidates[s.name][v] - members
+        if others:
             if outside is None:
-                outside = vocab.extra(f"outside_{tag}", (vocab.tname(lowered.model.object_type),))
-                task.init |= {
-                    Atom(outside, (o,))
-                    for o, ot in task.objects.items()
-                    if o not in members and ot in by_name
-                }
+                outside = vocab.extra(f"outside_{tag}", (root,))
+            outsiders |= others
             out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
         nxt = _fresh_var(s, "?next")
         out.append(
@@ -167,12 +190,9 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, by_name) -> No
             )
         )
         out.append(_variant(s, "l", [Lit(Atom(ready, (v,))), Lit(Atom(last, (v,)))]))
+    if outside is not None:  # only the objects an `o` variant can bind
+        task.init |= {Atom(outside, (o,)) for o in outsiders}
     task.schemas[:] = out
-
-
-def _objects_of(task, by_name, type_name: str) -> list[str]:
-    t = by_name[type_name]
-    return [o for o, ot in task.objects.items() if ot in by_name and by_name[ot].is_subtype_of(t)]
 
 
 def _common_type(members: list[Instance]) -> TypeInfo:
