@@ -148,3 +148,113 @@ def solve_text(
     text: str, filename: str = "<input>", base_dir: Path | None = None, **kwargs
 ) -> Solution:
     return solve_checked(check_text(text, filename, base_dir), **kwargs)
+
+
+@dataclass
+class CompiledSet:
+    """`abpl compile` of one program, or of several instances of one domain (IPC style):
+    one domain text and a problem per instance (`problems`: instance file stem -> text)."""
+
+    sink: DiagnosticSink
+    domain: str = ""
+    problems: dict[str, str] = field(default_factory=dict)
+    names: dict[str, dict[str, str]] = field(default_factory=dict)  # stem -> names.json
+    explain: list[str] = field(default_factory=list)
+
+
+def compile_files(
+    paths: list[Path], sources: list[str], options: LowerOptions = LowerOptions()
+) -> CompiledSet:
+    """Check and lower each instance (`sources[i]` is the text of `paths[i]`). Several
+    instances must import one domain file; they are lowered without anything specialised
+    to an instance (`LowerOptions.general`, no symmetry breaking, counting or splitting) and
+    must then give the same domain text."""
+    from abpl.lower.pddl import pddl_name, write_pddl
+
+    sink = DiagnosticSink()
+    out = CompiledSet(sink)
+    domain_file = _shared_domain(paths, sources, sink) if len(paths) > 1 else paths[0]
+    if sink.has_errors:
+        return out
+    domain_name = pddl_name(domain_file.stem)
+    if len(paths) > 1:  # one domain for all: nothing specialised to an instance
+        from dataclasses import replace
+
+        options = replace(options, general=True, symmetry=False, counting=False, split=False)
+    first: tuple[Path, str] | None = None
+    for path, text in zip(paths, sources):
+        checked = check_text(text, str(path), path.parent, sink)
+        lowered = compile_checked(checked, options)
+        if lowered is None or sink.has_errors:
+            continue
+        written = write_pddl(lowered, domain_name, pddl_name(path.stem))
+        out.explain += lowered.explain()
+        if first is None:
+            first = (path, written.domain)
+            out.domain = written.domain
+        elif written.domain != first[1]:
+            sink.report(
+                "E0801",
+                f"`{path}` lowers to a different domain than `{first[0]}`: "
+                f"{_first_difference(first[1], written.domain)}",
+                _start(path),
+                help="a property can be None, or a bool False, in one instance's initial "
+                "state but not in the other's: give it the same default in the domain",
+            )
+            continue
+        out.problems[path.stem] = written.problem
+        out.names[path.stem] = written.names
+    return out
+
+
+def _shared_domain(paths: list[Path], sources: list[str], sink: DiagnosticSink) -> Path:
+    """The one file every instance imports (E0801 at an instance that does not)."""
+    from abpl.diagnostics import SourceFile
+    from abpl.syntax import ast
+    from abpl.syntax.parser import parse_program
+
+    imports: list[dict[Path, ast.ImportDecl]] = []
+    for path, text in zip(paths, sources):
+        program = parse_program(SourceFile(str(path), text), sink)
+        found = {}
+        for item in program.items if program else ():
+            if isinstance(item, ast.ImportDecl) and item.is_file:
+                found[(path.parent / item.target).resolve()] = item
+        imports.append(found)
+    if sink.has_errors:
+        return paths[0]
+    help_ = (
+        'each instance imports the same domain file (`import "domain.abpl";`) and declares '
+        "its own objects, groups and goals"
+    )
+    if not imports[0]:
+        sink.report(
+            "E0801", f"`{paths[0].name}` imports no domain file", _start(paths[0]), help=help_
+        )
+        return paths[0]
+    shared = [p for p in imports[0] if all(p in found for found in imports[1:])]
+    for path, found in zip(paths[1:], imports[1:]):
+        if not any(p in found for p in shared):
+            wanted = next(iter(imports[0])).name
+            first_import = next(iter(found.values()), None)
+            sink.report(
+                "E0801",
+                f"the instances do not share one domain file: `{path.name}` does not import "
+                f"`{wanted}`, which `{paths[0].name}` imports",
+                first_import.span if first_import else _start(path),
+                help=help_,
+            )
+    return shared[0] if shared else paths[0]
+
+
+def _start(path: Path):
+    from abpl.diagnostics.span import Span
+
+    return Span(str(path), 1, 1, 1, 1)
+
+
+def _first_difference(a: str, b: str) -> str:
+    for x, y in zip(a.splitlines(), b.splitlines()):
+        if x != y:
+            return f"`{x.strip()}` against `{y.strip()}`"
+    return "one is longer"

@@ -46,7 +46,7 @@ def compile_once(n: int, symmetry: bool) -> tuple[float, float, float, int]:
     t1 = time.perf_counter()
     lowered = lower_model(checked.model, checked.sink, LowerOptions(symmetry=symmetry))
     t2 = time.perf_counter()
-    text, _ = write_pddl(lowered)
+    text = write_pddl(lowered)
     t3 = time.perf_counter()
     return t1 - t0, t2 - t1, t3 - t2, len(text.problem)
 

@@ -4,8 +4,8 @@
 
 1. cold start: `abpl solve` of Listing 2 (fresh processes; target < 0.5 s median of 5)
    and `abpl check` (< 0.3 s), beside Fast Downward through unified-planning;
-2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered and solved with
-   lama-first, through `engine.solve` and through `write_pddl` + the Fast Downward driver
+2. a Lack-like problem with N legs, N = 4 ... 64, checked, lowered, solved with
+   lama-first, lifted and replayed, with the previous encoding and today's side by side
    (issue 9 target: N = 64 at least 5x faster than 7.3 s);
 3. IPC gripper prob01-prob20 (4 to 42 balls), generated as ABPL from the IPC problem files
    (bench/ipc_gripper.py): Fast Downward astar(lmcut()) on the IPC PDDL, on our lowering with
@@ -89,65 +89,61 @@ def cold_start(runs: int) -> None:
 
 
 def lack_scaling(sizes: list[int]) -> None:
-    """Lack-like N legs with Fast Downward lama-first, two ways: today's `engine.solve`
-    (unified-planning's engine, which writes the PDDL with PDDLWriter's full enumeration of
-    every fluent grounding), and the PDDL `write_pddl` writes (explicit initial values only)
-    run by the same Fast Downward directly; both plans are lifted and replayed."""
-    import tempfile
+    """Lack-like N legs with Fast Downward lama-first through `solve_checked` (what `abpl
+    solve` runs: check, lower, FD direct, lift, replay), two encodings side by side: the
+    previous one (`LowerOptions(pairing=False, fold=False)`: every leg may go to every
+    hole, one schema per witness of `flip_table`) and today's (legs paired with holes by
+    index, the witness chain folded; abpl/lower/matching.py, abpl/lower/fold.py)."""
+    import resource
 
     from abpl.api import check_text
-    from abpl.interp import Interpreter
-    from abpl.lift.lifting import lift_plan
-    from abpl.lower import lower_model
-    from abpl.lower.pddl import save_pddl, write_pddl
-    from abpl.solve.engine import PlanStep, solve
+    from abpl.lower import LowerOptions
+    from abpl.pipeline import solve_checked
 
-    print("\nLack-like table with N legs (check + lower + Fast Downward lama-first + lift):")
+    encodings = {
+        "previous": LowerOptions(pairing=False, fold=False),
+        "today": LowerOptions(),
+    }
     print(
-        f"{'N':>4} {'steps':>6} {'check+lower s':>13} {'engine.solve s':>14} "
-        f"{'write_pddl+FD s':>15} {'replays':>8} {'counted':>8}"
+        "\nLack-like table with N legs (check + lower + Fast Downward lama-first + lift + replay):"
+    )
+    print(
+        f"{'N':>4} | {'previous: wall s':>16} {'CPU s':>6} {'schemas':>7} | "
+        f"{'today: wall s':>13} {'CPU s':>6} {'schemas':>7} | {'steps':>5} {'replays':>7} "
+        f"{'speed-up':>8}"
     )
     last = None
     for n in sizes:
-        t0 = time.perf_counter()
-        checked = check_text(lack_like(n), f"lack{n}.abpl")
-        lowered = lower_model(checked.model, checked.sink)
-        t1 = time.perf_counter()
-        result = solve(lowered)
-        t2 = time.perf_counter()
-        steps = lift_plan(lowered, result.plan)
-        ok = Interpreter(checked.model).replay(steps).ok
-        t3 = time.perf_counter()
-        text, _ = write_pddl(lowered)
-        with tempfile.TemporaryDirectory() as tmp:
-            save_pddl(text, Path(tmp))
-            _, _, plan = _fd_run(
-                Path(tmp) / "domain.pddl",
-                Path(tmp) / "problem.pddl",
-                ["--alias", "lama-first"],
-                [],
-                120,
-            )
-        direct = lift_plan(
-            lowered,
-            [
-                PlanStep(p.strip("()").split()[0], tuple(p.strip("()").split()[1:]))
-                for p in plan or []
-            ],
-        )
-        ok &= plan is not None and Interpreter(checked.model).replay(direct).ok
-        t4 = time.perf_counter()
-        counted = ",".join(lowered.counted_groups()) or "-"
+        cells, steps, ok = [], 0, True
+        for options in encodings.values():
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            own = time.process_time()
+            start = time.perf_counter()
+            checked = check_text(lack_like(n), f"lack{n}.abpl")
+            sol = solve_checked(checked, options=options, timeout=300)
+            wall = time.perf_counter() - start
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = time.process_time() - own
+            cpu += (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+            schemas = len(sol.lowered.task.schemas) if sol.lowered else 0
+            cells.append((wall, cpu, schemas))
+            ok &= sol.replayed
+            steps = len(sol.steps)
+        (w0, c0, s0), (w1, c1, s1) = cells
         print(
-            f"{n:>4} {len(steps):>6} {t1 - t0:>13.2f} {t2 - t1:>14.2f} {t4 - t3:>15.2f} "
-            f"{'yes' if ok else 'NO':>8} {counted:>8}"
+            f"{n:>4} | {w0:>16.2f} {c0:>6.2f} {s0:>7} | {w1:>13.2f} {c1:>6.2f} {s1:>7} | "
+            f"{steps:>5} {'yes' if ok else 'NO':>7} {w0 / w1:>7.1f}x"
         )
-        last = (n, t1 - t0 + t2 - t1, t1 - t0 + t4 - t3)
+        last = (n, w0, w1, c0, c1)
     if last and last[0] == 64:
+        n, w0, w1, c0, c1 = last
         print(
-            f"N = 64: engine.solve path {last[1]:.2f} s, write_pddl + Fast Downward "
-            f"{last[2]:.2f} s: {last[1] / last[2]:.1f}x (issue 9 target: >= 5x faster than "
-            "today's path; 7.3 s on an idle machine)"
+            f"N = 64: previous encoding {w0:.2f} s ({c0:.2f} s CPU), today {w1:.2f} s "
+            f"({c1:.2f} s CPU): {w0 / w1:.1f}x wall, {c0 / c1:.1f}x CPU; issue 9 target: "
+            f"under {7.3 / 5:.2f} s (5x faster than 7.3 s on an idle machine): wall "
+            f"{'met' if w1 < 7.3 / 5 else 'MISSED'}, CPU time (what an idle machine's wall "
+            f"time would be) {'met' if c1 < 7.3 / 5 else 'MISSED'}"
+            f" (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)"
         )
 
 
@@ -219,7 +215,7 @@ def _lowered_fd(text: str, name: str, counting: bool, limit: float):
 
     checked = check_text(text, name)
     lowered = lower_model(checked.model, checked.sink, LowerOptions(counting=counting))
-    pddl, _ = write_pddl(lowered, optimal=True)
+    pddl = write_pddl(lowered)
     with tempfile.TemporaryDirectory() as tmp:
         save_pddl(pddl, Path(tmp))
         return _fd(Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl", "astar(lmcut())", limit)

@@ -12,11 +12,11 @@ import argparse
 import sys
 
 from abpl import __version__
-from abpl.cli import check, conformance, explain, fmt, lsp, solve
+from abpl.cli import check, compile_pddl, conformance, explain, fmt, lsp, solve
 from abpl.cli.common import EXIT_BUG, EXIT_OK, report_bug
 
 # One entry per subcommand module, in the order `abpl --help` lists them.
-COMMANDS = (check, fmt, solve, explain, conformance, lsp)
+COMMANDS = (check, fmt, compile_pddl, solve, explain, conformance, lsp)
 
 __all__ = ["EXIT_BUG", "build_parser", "main"]
 

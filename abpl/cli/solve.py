@@ -1,4 +1,4 @@
-"""`abpl compile` and `abpl solve` (registered here; `abpl check` imports none of it)."""
+"""`abpl solve` (registered here; `abpl check` imports none of it)."""
 
 from __future__ import annotations
 
@@ -9,32 +9,6 @@ from pathlib import Path
 
 
 def register(sub) -> None:
-    comp = sub.add_parser("compile", help="lower an ABPL file to PDDL")
-    comp.add_argument("file", metavar="FILE")
-    comp.add_argument(
-        "-o",
-        "--out",
-        required=True,
-        metavar="DIR",
-        help="folder for domain.pddl, problem.pddl and names.json",
-    )
-    comp.add_argument("--no-symmetry", action="store_true", help="keep group symmetry")
-    comp.add_argument(
-        "--no-counting", action="store_true", help="name every group member (no counts)"
-    )
-    comp.add_argument(
-        "--explain",
-        action="store_true",
-        help="say what the lowering did, and which groups it counted",
-    )
-    comp.add_argument(
-        "--optimal", action="store_true", help="add a plan-length metric, as optimal planners need"
-    )
-    comp.add_argument(
-        "--strips", action="store_true", help="positive STRIPS: compile negative preconditions away"
-    )
-    comp.set_defaults(handler=cmd_compile)
-
     solve = sub.add_parser("solve", help="compile, plan, and print the recipe")
     solve.add_argument("file", metavar="FILE")
     solve.add_argument("--optimal", action="store_true", help="optimal plan (astar(lmcut()))")
@@ -90,48 +64,6 @@ def _check(args):
         return None
     name, text, base = loaded
     return check_text(text, name, base)
-
-
-def cmd_compile(args) -> int:
-    from abpl.cli.common import (
-        EXIT_ERRORS,
-        EXIT_OK,
-        EXIT_USAGE,
-        output_dir_problem,
-        print_diagnostics,
-    )
-    from abpl.lower import LowerOptions
-    from abpl.lower.pddl import save_pddl, write_pddl
-    from abpl.pipeline import compile_checked
-
-    problem = output_dir_problem(args.out)
-    if problem:
-        print(f"error: -o {args.out}: {problem}", file=sys.stderr)
-        return EXIT_USAGE
-    checked = _check(args)
-    if checked is None:
-        return EXIT_ERRORS
-    lowered = compile_checked(
-        checked,
-        LowerOptions(
-            symmetry=not args.no_symmetry, counting=not args.no_counting, positive=args.strips
-        ),
-    )
-    print_diagnostics(checked.sink)
-    if lowered is None or checked.sink.has_errors:
-        return EXIT_ERRORS
-    if args.explain:
-        for line in lowered.explain():
-            print(f"note: {line}", file=sys.stderr)
-    text, _ = write_pddl(lowered, optimal=args.optimal)
-    try:
-        paths = save_pddl(text, Path(args.out))
-    except OSError as err:
-        print(f"error: -o {args.out}: cannot write: {err.strerror or err}", file=sys.stderr)
-        return EXIT_USAGE
-    for path in paths:
-        print(path)
-    return EXIT_OK
 
 
 def cmd_solve(args) -> int:

@@ -65,7 +65,7 @@ class Builtin:
         """domain.pddl and problem.pddl as `abpl compile` writes them (for snapshots)."""
         from abpl.api import check_file
         from abpl.lower import lower_model
-        from abpl.lower.pddl import write_pddl
+        from abpl.lower.pddl import pddl_name, write_pddl
 
         checked = check_file(path)
         if checked.model is None:
@@ -73,7 +73,8 @@ class Builtin:
         lowered = lower_model(checked.model, checked.sink)
         if lowered is None or checked.sink.has_errors:
             return None
-        text, _ = write_pddl(lowered)
+        name = pddl_name(path.stem)  # as `abpl compile` names them
+        text = write_pddl(lowered, name, name)
         return {"domain.pddl": text.domain, "problem.pddl": text.problem}
 
 

@@ -50,7 +50,7 @@ def emit(path: Path, folder: Path, positive: bool) -> bool:
     lowered = lower_model(checked.model, checked.sink, LowerOptions(positive=positive))
     if lowered is None or checked.sink.has_errors:
         return False
-    text, _ = write_pddl(lowered)
+    text = write_pddl(lowered)
     save_pddl(text, folder)
     return True
 
@@ -112,12 +112,33 @@ def _fast_downward(folder: Path, timeout: float) -> str:
 
 
 def _unified_planning(folder: Path, timeout: float) -> str:
-    from unified_planning.io import PDDLReader
-
-    problem = PDDLReader().parse_problem(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
+    problem = read_with_up(folder)
     if len(problem.actions) != _actions(folder):
         return f"reads {len(problem.actions)} actions of {_actions(folder)}"
     return ""
+
+
+def read_with_up(folder: Path):
+    """UP's PDDLReader on domain.pddl and problem.pddl, letting a type and an object share
+    a name as PDDL does (`hand - hand`): UP's `error_used_name` flag is off for the read and
+    restored after. (A fresh `Environment` would do, but UP's metrics then mix it with the
+    global one for action costs.)"""
+    import warnings
+
+    from unified_planning.environment import get_environment
+    from unified_planning.io import PDDLReader
+
+    env = get_environment()
+    before = env.error_used_name
+    env.error_used_name = False
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # UP warns about each shared name
+            return PDDLReader().parse_problem(
+                str(folder / "domain.pddl"), str(folder / "problem.pddl")
+            )
+    finally:
+        env.error_used_name = before
 
 
 def _pddl(folder: Path, timeout: float) -> str:

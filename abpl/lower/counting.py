@@ -135,7 +135,7 @@ class _Numbers:
     def upto(self, k: int) -> list[str]:
         task, vocab = self.lowered.task, self.lowered.vocab
         if self.type is None:
-            self.type = vocab.names.fresh("count")
+            self.type = vocab.names.fresh("count", kind="type")
             task.types[self.type] = None
             self.next = vocab.extra("next_count", (self.type, self.type))
         while len(self.objects) <= k:
@@ -433,7 +433,7 @@ class _Analysis:
         task, vocab = self.task, self.vocab
         nums = numbers.upto(len(self.members))
         tag = self.name.replace(".", "_")
-        stype = vocab.names.fresh(f"state_{tag}")
+        stype = vocab.names.fresh(f"state_{tag}", kind="type")
         task.types[stype] = None
         names = [vocab.names.fresh(f"{tag}_s{i}") for i in range(len(self.states))]
         descriptions = [_describe(s) for s in self.states]

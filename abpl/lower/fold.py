@@ -185,6 +185,8 @@ def _fold(lowered, run: list[Schema]) -> list[Schema] | None:
             folded=folded,
         )
 
+    for s in run[:-1]:  # the inner stages are gone with the parts
+        del task.predicates[s.add[0].pred]
     c_at, d_at = Atom(at, (cvar,)), Atom(at, (dvar,))
     step = [Lit(Atom(nxt, (cvar, dvar)))]
     lowered.notes.append(

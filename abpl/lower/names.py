@@ -22,7 +22,6 @@ _RESERVED = {
     "define",
     "domain",
     "problem",
-    "at",
     "over",
     "start",
     "end",
@@ -49,17 +48,26 @@ def mangle(text: str) -> str:
 
 
 class NameTable:
+    """Fresh names in two namespaces, as PDDL has them: types, and everything else
+    (objects, predicates, actions: one namespace, as unified-planning wants it). A type
+    and an object may share a name (`hand - hand`)."""
+
     def __init__(self) -> None:
-        self._taken: set[str] = set()
+        self._taken: dict[str, set[str]] = {"type": {"object"}, "symbol": set()}
         self.origin: dict[str, str] = {}
 
-    def fresh(self, wanted: str, origin: str | None = None) -> str:
+    def fresh(self, wanted: str, origin: str | None = None, kind: str = "symbol") -> str:
         base = mangle(wanted)
+        taken = self._taken[kind]
         name, n = base, 0
-        while name in self._taken:
+        while name in taken:
             n += 1
             name = f"{base}_{n}"
-        self._taken.add(name)
+        taken.add(name)
         if origin is not None:
             self.origin[name] = origin
         return name
+
+    def renamed(self) -> dict[str, str]:
+        """Names that differ from the ABPL name they stand for (name -> ABPL name)."""
+        return {n: o for n, o in self.origin.items() if n != o}

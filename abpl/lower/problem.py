@@ -24,6 +24,9 @@ class LowerOptions:
     split: bool = True  # split actions with many independent witnesses (Areces et al. 2014)
     positive: bool = False  # no negative preconditions at all (`abpl compile --strips`)
     pairing: bool = True  # pair member classes an action uses up together (matching.py)
+    # a domain that does not depend on the instance (`abpl compile` of several instances):
+    # no parameter replaced by its only candidate object, no group member pinned
+    general: bool = False
     fold: bool = True  # fold split parts that differ in one object into one schema (fold.py)
 
 
@@ -57,7 +60,9 @@ def lower_model(
     type_names: dict[int, str] = {}
     types: dict[str, str | None] = {}
     for t in model.types.values():
-        type_names[id(t)] = names.fresh(t.name, origin=t.name)
+        # ABPL's root type is PDDL's `object` (reserved in the table's type namespace)
+        root = t is model.object_type
+        type_names[id(t)] = "object" if root else names.fresh(t.name, t.name, kind="type")
     for t in model.types.values():
         types[type_names[id(t)]] = type_names[id(t.parent)] if t.parent else None
     vocab = Vocabulary(model, names, type_names)
@@ -84,7 +89,7 @@ def lower_model(
     schemas: list[Schema] = []
     fixed: dict[str, dict[str, str]] = {}
     for action in model.actions.values():
-        specialised, pinned = _specialise(model, action, notes)
+        specialised, pinned = (action, {}) if options.general else _specialise(model, action, notes)
         fixed[action.name] = {sym: vocab.obj(c.instance) for sym, c in pinned.items()}
         try:
             made = ActionLowering(vocab, specialised, set(pinned)).schemas()

@@ -24,11 +24,15 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     And, Not, Equals = em.And, em.Not, em.Equals
     problem = Problem(task.name)
     types: dict = {}
+    # PDDL keeps types apart from other names (`hand - hand`); UP wants every name unique,
+    # and a type never appears in a plan, so a type that shares a name gets a suffix here
+    symbols = set(task.objects) | set(task.predicates) | {s.name for s in task.schemas}
 
     def utype(name: str):
         if name not in types:
             parent = task.types[name]
-            types[name] = tm.UserType(name, utype(parent) if parent else None)
+            up_name = f"{name}_type" if name in symbols else name
+            types[name] = tm.UserType(up_name, utype(parent) if parent else None)
         return types[name]
 
     for name in task.types:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from abpl.lower.ir import Task
 from abpl.solve.limits import Deadline
-from abpl.solve.pddl_text import task_pddl
+from abpl.solve.pddl_text import plan_args, task_pddl
 from abpl.solve.processes import run_child, scratch_folder
 from abpl.solve.result import (
     NO_ANSWER,
@@ -108,7 +108,12 @@ def solve_task(
         (scratch / "domain.pddl").write_text(text.domain, encoding="utf-8")
         (scratch / "problem.pddl").write_text(text.problem, encoding="utf-8")
         try:
-            return _run(inst, scratch, name, optimal, deadline, memory)
+            result = _run(inst, scratch, name, optimal, deadline, memory)
+            # the writer puts root-typed parameters last: back to the schema's order
+            result.plan = [
+                PlanStep(p.action, plan_args(task, p.action, p.args)) for p in result.plan
+            ]
+            return result
         except OSError as err:  # the child could not start (e.g. too little --memory)
             why = f"the planner could not start: {err.strerror or err}"
             return SolveResult(NO_ANSWER, name, 0.0, [], None, why)

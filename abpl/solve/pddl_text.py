@@ -1,11 +1,15 @@
-"""The lowered task as PDDL text, written straight from the IR for Fast Downward.
+"""The lowered task as PDDL text, written straight from the IR: the one PDDL writer.
 
-The default solve path must start in well under a second, and any use of unified-planning's
-model builds its `Environment`, which imports the engines package (about 1 s). This writer
-emits the same task as `abpl.lower.pddl.write_pddl` (same names, types, constants, actions,
-initial state and goal; the IR's names are already valid, unique PDDL names) without
-unified-planning, so the plan Fast Downward returns names the IR's schemas and objects
-directly. `abpl compile` keeps writing through unified-planning's `PDDLWriter`.
+`abpl compile` writes these files and `abpl solve` hands them to Fast Downward. No
+unified-planning model is built (any use of it builds its `Environment`, which imports the
+engines package: about 1 s), and the IR's names are already valid, unique PDDL names, so a
+plan names the IR's schemas and objects directly. Output is sorted and deterministic.
+
+Forms every reader accepts (Fast Downward's optimal configurations too, pyperplan, the
+`pddl` package, VAL): an empty goal is written as one static initial fact (Fast Downward
+turns `(and)` into an axiom, which `astar(lmcut())` refuses), or a nullary `abpl_true` set
+in the initial state; a domain without actions gets one that never applies (VAL rejects a
+domain without actions).
 """
 
 from __future__ import annotations
@@ -28,12 +32,102 @@ class TaskText:
     problem: str
 
 
-def task_pddl(task: Task) -> TaskText:
-    """Domain and problem text for `task`; costs become `:action-costs` when it uses them."""
+def task_pddl(
+    task: Task, domain_name: str | None = None, problem_name: str | None = None
+) -> TaskText:
+    """Domain and problem text for `task` (named `domain_name` and `problem_name`, by
+    default after the task); costs become `:action-costs` when it uses them."""
+    task = _root_last(_readable(task))
     constants = _constants(task)
-    domain = _domain(task, constants)
-    problem = _problem(task, constants)
+    domain = _domain(task, constants, domain_name or task.name)
+    problem = _problem(task, constants, domain_name or task.name, problem_name or task.name)
     return TaskText(domain, problem)
+
+
+ROOT = "object"
+
+
+def written_order(types: tuple[str, ...] | list[str]) -> list[int]:
+    """The positions of a parameter list in the order the writer writes them: typed ones
+    first, then those of the root type, written untyped. PDDL types a run of names by the
+    `- type` after it, so untyped names can only come last; and `- object` on a variable
+    is refused by the `pddl` parser and unified-planning's reader."""
+    return [i for i, t in enumerate(types) if t != ROOT] + [
+        i for i, t in enumerate(types) if t == ROOT
+    ]
+
+
+def plan_args(task: Task, action: str, args: tuple[str, ...]) -> tuple[str, ...]:
+    """A plan step's arguments (in written order) in the order of the schema's parameters."""
+    schema = next((s for s in task.schemas if s.name == action), None)
+    if schema is None or len(args) != len(schema.params):
+        return args
+    out = [""] * len(args)
+    for arg, i in zip(args, written_order([t for _, t in schema.params])):
+        out[i] = arg
+    return tuple(out)
+
+
+def _root_last(task: Task) -> Task:
+    """`task` with every predicate's and schema's root-typed parameters moved last."""
+    from dataclasses import replace
+
+    orders = {p: written_order(ts) for p, ts in task.predicates.items()}
+    moved = {p for p, o in orders.items() if o != sorted(o)}
+    schemas_moved = [s for s in task.schemas if _moves([t for _, t in s.params])]
+    if not moved and not schemas_moved:
+        return task
+
+    def atom(a: Atom) -> Atom:
+        return Atom(a.pred, tuple(a.args[i] for i in orders[a.pred])) if a.pred in moved else a
+
+    def lit(x: Lit) -> Lit:
+        return Lit(atom(x.atom), x.positive) if isinstance(x.atom, Atom) else x
+
+    schemas = [
+        replace(
+            s,
+            params=[s.params[i] for i in written_order([t for _, t in s.params])],
+            pre=[lit(x) for x in s.pre],
+            add=[atom(a) for a in s.add],
+            delete=[atom(a) for a in s.delete],
+        )
+        for s in task.schemas
+    ]
+    return replace(
+        task,
+        predicates={p: tuple(ts[i] for i in orders[p]) for p, ts in task.predicates.items()},
+        init={atom(a) for a in task.init},
+        goal=[lit(x) for x in task.goal],
+        schemas=schemas,
+    )
+
+
+def _moves(types: list[str]) -> bool:
+    order = written_order(types)
+    return order != sorted(order)
+
+
+def _readable(task: Task) -> Task:
+    """`task`, with a goal and an action where it has none (see the module docstring)."""
+    from dataclasses import replace
+
+    if task.goal and task.schemas:
+        return task
+    predicates, init, goal, schemas = dict(task.predicates), set(task.init), task.goal, task.schemas
+    if not goal:
+        changed = {a.pred for s in task.schemas for a in s.add + s.delete}
+        static = sorted((a for a in init if a.pred not in changed), key=str)
+        if not static:
+            predicates["abpl_true"] = ()
+            static = [Atom("abpl_true", ())]
+            init.add(static[0])
+        goal = [Lit(static[0])]
+    if not schemas:
+        predicates["abpl_never"] = ()
+        never = Atom("abpl_never", ())
+        schemas = [Schema("abpl_no_action", "", [], [Lit(never)], [never], [])]
+    return replace(task, predicates=predicates, init=init, goal=goal, schemas=schemas)
 
 
 def _constants(task: Task) -> set[str]:
@@ -63,13 +157,14 @@ def _requirements(task: Task) -> str:
     return " ".join(reqs)
 
 
-def _domain(task: Task, constants: set[str]) -> str:
-    out = [f"(define (domain {_n(task.name)}-domain)", f" (:requirements {_requirements(task)})"]
-    if task.types:
+def _domain(task: Task, constants: set[str], name: str) -> str:
+    out = [f"(define (domain {_n(name)})", f" (:requirements {_requirements(task)})"]
+    types = {t: (p if p is not None else "object") for t, p in task.types.items() if t != "object"}
+    if types:
         out.append(" (:types")
-        for parent, children in _grouped(
-            {t: (p if p is not None else "object") for t, p in task.types.items()}
-        ):
+        # parents before children: unified-planning's reader needs a type declared before
+        # it is used as a parent
+        for parent, children in sorted(_grouped(types), key=lambda g: (_depth(types, g[0]), g[0])):
             out.append(f"    {' '.join(_n(c) for c in children)} - {_n(parent, root_ok=True)}")
         out.append(" )")
     if constants:
@@ -78,7 +173,7 @@ def _domain(task: Task, constants: set[str]) -> str:
         out.append(" )")
     out.append(" (:predicates")
     for pred, arg_types in task.predicates.items():
-        params = " ".join(f"?x{i} - {_n(t)}" for i, t in enumerate(arg_types))
+        params = " ".join(_typed(v, t) for v, t in zip(_param_names(arg_types), arg_types))
         out.append(f"    ({_n(pred)}{' ' + params if params else ''})")
     out.append(" )")
     if task.uses_costs:
@@ -90,7 +185,7 @@ def _domain(task: Task, constants: set[str]) -> str:
 
 
 def _action(s: Schema, costs: bool) -> list[str]:
-    params = " ".join(f"{_n(v)} - {_n(t)}" for v, t in s.params)
+    params = " ".join(_typed(_n(v), t) for v, t in s.params)
     effects = [f"(not {_atom(a)})" for a in s.delete] + [_atom(a) for a in s.add]
     if costs:
         effects.append(f"(increase (total-cost) {int(s.cost)})")
@@ -102,11 +197,8 @@ def _action(s: Schema, costs: bool) -> list[str]:
     ]
 
 
-def _problem(task: Task, constants: set[str]) -> str:
-    out = [
-        f"(define (problem {_n(task.name)}-problem)",
-        f" (:domain {_n(task.name)}-domain)",
-    ]
+def _problem(task: Task, constants: set[str], domain: str, name: str) -> str:
+    out = [f"(define (problem {_n(name)})", f" (:domain {_n(domain)})"]
     rest = set(task.objects) - constants
     if rest:
         out.append(" (:objects")
@@ -126,9 +218,37 @@ def _problem(task: Task, constants: set[str]) -> str:
 
 def _typed_objects(task: Task, names: set[str]) -> list[str]:
     return [
-        f"    {' '.join(_n(o) for o in objs)} - {_n(t)}"
-        for t, objs in _grouped({o: task.objects[o] for o in names})
+        f"    {_typed(' '.join(_n(o) for o in objs), t)}"
+        for t, objs in sorted(
+            _grouped({o: task.objects[o] for o in names}), key=lambda g: g[0] == ROOT
+        )
     ]
+
+
+def _depth(types: dict[str, str], t: str) -> int:
+    depth = 0
+    while t in types:
+        t, depth = types[t], depth + 1
+    return depth
+
+
+def _typed(names: str, t: str) -> str:
+    """`names - t`; names of the root type stay untyped, which means `object` (see
+    `written_order`: they come last)."""
+    return names if t == ROOT else f"{names} - {_n(t)}"
+
+
+def _param_names(arg_types: tuple[str, ...]) -> list[str]:
+    """A predicate's parameters named after their types: `(on ?block - block ?obj -
+    object)`; a type that comes twice is numbered (`?place1 ?place2`)."""
+    twice = {t for t in arg_types if arg_types.count(t) > 1}
+    seen: dict[str, int] = {}
+    out = []
+    for t in arg_types:
+        seen[t] = seen.get(t, 0) + 1
+        base = "obj" if t == "object" else t  # `?object`: a keyword to the `pddl` parser
+        out.append(f"?{base}{seen[t]}" if t in twice else f"?{base}")
+    return out
 
 
 def _grouped(kind: dict[str, str]) -> list[tuple[str, list[str]]]:

@@ -46,7 +46,7 @@ def emitted(tmp_path_factory) -> dict[tuple[str, str], Path]:
         if lowered is None or checked.sink.has_errors:
             out[case.name, profile] = [str(d) for d in checked.sink.sorted()]
             continue
-        text, _ = write_pddl(lowered)
+        text = write_pddl(lowered)
         folder = root / _pair_id(case, profile).replace("/", "__")
         save_pddl(text, folder)
         out[case.name, profile] = folder
@@ -125,10 +125,10 @@ def test_pddl_parser(case: Case, profile: str, emitted) -> None:
 
 @pytest.mark.parametrize(("case", "profile"), PAIRS, ids=[_pair_id(*p) for p in PAIRS])
 def test_up_pddl_reader(case: Case, profile: str, emitted) -> None:
-    from unified_planning.io import PDDLReader
+    from abpl.conformance.readers import read_with_up
 
     folder = _folder(emitted, case, profile)
-    problem = PDDLReader().parse_problem(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
+    problem = read_with_up(folder)
     assert len(problem.actions) == _written_actions(folder)
     if profile == "strips":
         features = {f.lower() for f in problem.kind.features}

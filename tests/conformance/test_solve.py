@@ -143,11 +143,12 @@ def _snapshot_dir(case: Case) -> Path:
 
 @pytest.mark.parametrize("case", SNAPSHOTS, ids=_ids(SNAPSHOTS))
 def test_pddl_snapshot(case: Case, request: pytest.FixtureRequest) -> None:
-    from abpl.lower.pddl import write_pddl
+    from abpl.lower.pddl import pddl_name, write_pddl
 
     checked = check_file(case.path)
     lowered = lower_model(checked.model, checked.sink)
-    text, _ = write_pddl(lowered)
+    name = pddl_name(Path(case.path).stem)  # as `abpl compile` names them
+    text = write_pddl(lowered, name, name)
     folder = _snapshot_dir(case)
     got = {"domain.pddl": text.domain, "problem.pddl": text.problem}
     if request.config.getoption("--bless"):

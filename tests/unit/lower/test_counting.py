@@ -182,7 +182,7 @@ def test_names_json_and_explain_say_which_groups_were_counted(tmp_path, capsys) 
 
 
 def test_counted_pddl_is_strips_with_typing() -> None:
-    text, _ = write_pddl(lowered(GRIPPER), optimal=True)
+    text = write_pddl(lowered(GRIPPER))
     assert "(:requirements :strips :typing" in text.domain
     assert "forall" not in text.domain and "when" not in text.domain
     assert "(count_ball ball_s" in text.problem

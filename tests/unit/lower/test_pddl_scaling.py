@@ -46,7 +46,7 @@ def test_the_writer_never_grounds_every_fluent(monkeypatch):
     monkeypatch.setattr(InitialStateMixin, "initial_values", property(refuse))
     lowered = _lowered(2000)
     assert any("symmetry broken" in n for n in lowered.notes)
-    text, _ = write_pddl(lowered)
+    text = write_pddl(lowered)
     init = text.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
     facts = re.findall(r"\(([a-z_0-9]+)[ )]", init)
     succ = [f for f in facts if f.startswith("succ_")]
@@ -57,7 +57,7 @@ def test_the_writer_never_grounds_every_fluent(monkeypatch):
 @pytest.mark.parametrize("n", [3, 40])
 def test_closed_world_output_matches_the_task(n):
     lowered = _lowered(n)
-    text, _ = write_pddl(lowered)
+    text = write_pddl(lowered)
     init = text.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
     assert len(_facts(init)) == len(lowered.task.init)
 

@@ -126,7 +126,7 @@ def test_object_named_like_a_type_compiles() -> None:
     checked = check_text("type T {} object T {} object t1(T){}")
     assert checked.ok
     lowered = lower_model(checked.model, checked.sink)
-    text, _ = write_pddl(lowered)
+    text = write_pddl(lowered)
     assert "t1 - t" in text.problem
 
 

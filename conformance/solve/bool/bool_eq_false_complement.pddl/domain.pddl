@@ -1,28 +1,27 @@
-(define (domain abpl_problem-domain)
+(define (domain bool_eq_false_complement)
  (:requirements :strips :typing)
  (:types
-    object_ - object
-    door - object_
+    door - object
  )
  (:constants
-   door_1 - door
+    door - door
  )
- (:predicates 
-             (locked ?x0 - door)
-             (not_locked ?x0 - door)
-             (open ?x0 - door)
-             (not_open ?x0 - door)
+ (:predicates
+    (locked ?door - door)
+    (not_locked ?door - door)
+    (open ?door - door)
+    (not_open ?door - door)
  )
  (:action unlock
   :parameters ()
-  :precondition (and (locked door_1))
-  :effect (and (not (locked door_1)) (not_locked door_1)))
+  :precondition (and (locked door))
+  :effect (and (not (locked door)) (not_locked door)))
  (:action lock
   :parameters ()
-  :precondition (and (not_locked door_1) (not_open door_1))
-  :effect (and (not (not_locked door_1)) (locked door_1)))
+  :precondition (and (not_locked door) (not_open door))
+  :effect (and (not (not_locked door)) (locked door)))
  (:action open_door
   :parameters ()
-  :precondition (and (not_locked door_1) (not_open door_1))
-  :effect (and (not (not_open door_1)) (open door_1)))
+  :precondition (and (not_locked door) (not_open door))
+  :effect (and (not (not_open door)) (open door)))
 )

@@ -1,13 +1,8 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem bool_eq_false_complement)
+ (:domain bool_eq_false_complement)
  (:init
-              (locked door_1)
-              (not_open door_1)
+    (locked door)
+    (not_open door)
  )
- (:goal (and 
-           (open door_1)
-        )
- )
+ (:goal (and (open door)))
 )

@@ -1,17 +1,16 @@
-(define (domain abpl_problem-domain)
+(define (domain bool_switch_on)
  (:requirements :strips :typing :negative-preconditions)
  (:types
-    object_ - object
-    lamp - object_
+    lamp - object
  )
  (:constants
-   lamp_1 - lamp
+    lamp - lamp
  )
- (:predicates 
-             (on ?x0 - lamp)
+ (:predicates
+    (on ?lamp - lamp)
  )
  (:action switch_on
   :parameters ()
-  :precondition (and (not (on lamp_1)))
-  :effect (and (on lamp_1)))
+  :precondition (and (not (on lamp)))
+  :effect (and (on lamp)))
 )

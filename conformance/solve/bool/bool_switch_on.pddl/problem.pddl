@@ -1,11 +1,6 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem bool_switch_on)
+ (:domain bool_switch_on)
  (:init
  )
- (:goal (and 
-           (on lamp_1)
-        )
- )
+ (:goal (and (on lamp)))
 )

@@ -1,19 +1,18 @@
-(define (domain abpl_problem-domain)
+(define (domain effect_old_unknown)
  (:requirements :strips :typing)
  (:types
-    object_ - object
-    ball room - object_
+    ball room - object
  )
- (:predicates 
-             (at_ ?x0 - ball ?x1 - room)
-             (at_none ?x0 - ball)
+ (:predicates
+    (at ?ball - ball ?room - room)
+    (at_none ?ball - ball)
  )
  (:action teleport__0
-  :parameters ( ?b - ball ?r - room)
+  :parameters (?b - ball ?r - room)
   :precondition (and (at_none ?b))
-  :effect (and (not (at_none ?b)) (at_ ?b ?r)))
+  :effect (and (not (at_none ?b)) (at ?b ?r)))
  (:action teleport__1
-  :parameters ( ?b - ball ?r - room ?old1 - room)
-  :precondition (and (at_ ?b ?old1))
-  :effect (and (not (at_ ?b ?old1)) (at_ ?b ?r)))
+  :parameters (?b - ball ?r - room ?old1 - room)
+  :precondition (and (at ?b ?old1))
+  :effect (and (not (at ?b ?old1)) (at ?b ?r)))
 )

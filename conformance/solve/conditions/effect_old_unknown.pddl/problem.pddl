@@ -1,16 +1,12 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
+(define (problem effect_old_unknown)
+ (:domain effect_old_unknown)
  (:objects
-   b1 b2 - ball
-   ra rb - room
+    b1 b2 - ball
+    ra rb - room
  )
  (:init
-              (at_ b1 ra)
-              (at_none b2)
+    (at b1 ra)
+    (at_none b2)
  )
- (:goal (and 
-           (at_ b1 rb)
-           (at_ b2 rb)
-        )
- )
+ (:goal (and (at b1 rb) (at b2 rb)))
 )

@@ -1,27 +1,26 @@
-(define (domain abpl_problem-domain)
+(define (domain or_variants)
  (:requirements :strips :typing :negative-preconditions)
  (:types
-    object_ - object
-    lamp door - object_
+    door lamp - object
  )
  (:constants
-   a b - lamp
-   door_1 - door
+    door - door
+    a b - lamp
  )
- (:predicates 
-             (on ?x0 - lamp)
-             (open ?x0_0 - door)
+ (:predicates
+    (on ?lamp - lamp)
+    (open ?door - door)
  )
  (:action switch_on
-  :parameters ( ?l - lamp)
+  :parameters (?l - lamp)
   :precondition (and (not (on ?l)))
   :effect (and (on ?l)))
  (:action open_door__0
   :parameters ()
   :precondition (and (on a))
-  :effect (and (open door_1)))
+  :effect (and (open door)))
  (:action open_door__1
   :parameters ()
   :precondition (and (on b))
-  :effect (and (open door_1)))
+  :effect (and (open door)))
 )

@@ -1,11 +1,6 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem or_variants)
+ (:domain or_variants)
  (:init
  )
- (:goal (and 
-           (open door_1)
-        )
- )
+ (:goal (and (open door)))
 )

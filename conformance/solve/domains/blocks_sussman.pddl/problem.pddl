@@ -1,19 +1,15 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
+(define (problem blocks_sussman)
+ (:domain blocks_sussman)
  (:objects
-   a b c - block
+    a b c - block
  )
  (:init
-              (clear b)
-              (clear c)
-              (holding_none hand_1)
-              (on a table_1)
-              (on b table_1)
-              (on c a)
+    (clear b)
+    (clear c)
+    (holding_none hand)
+    (on a table)
+    (on b table)
+    (on c a)
  )
- (:goal (and 
-           (on a b)
-           (on b c)
-        )
- )
+ (:goal (and (on a b) (on b c)))
 )

@@ -1,23 +1,20 @@
-(define (domain abpl_problem-domain)
+(define (domain goal_disjunction)
  (:requirements :strips :typing :negative-preconditions :action-costs)
  (:types
-    object_ - object
-    lamp - object_
+    lamp - object
  )
  (:constants
-   a b - lamp
+    a b - lamp
  )
- (:predicates 
-             (on ?x0 - lamp)
-             (broken ?x0 - lamp)
-             (playing)
-             (goal_reached)
+ (:predicates
+    (on ?lamp - lamp)
+    (broken ?lamp - lamp)
+    (playing)
+    (goal_reached)
  )
- (:functions 
-             (total-cost)
- )
+ (:functions (total-cost) - number)
  (:action switch_on
-  :parameters ( ?l - lamp)
+  :parameters (?l - lamp)
   :precondition (and (not (broken ?l)) (playing))
   :effect (and (on ?l) (increase (total-cost) 1)))
  (:action reach_goal__0

@@ -1,15 +1,10 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem goal_disjunction)
+ (:domain goal_disjunction)
  (:init
-              (broken a)
-              (playing)
-              (= (total-cost) 0)
+    (broken a)
+    (playing)
+    (= (total-cost) 0)
  )
- (:goal (and 
-           (goal_reached)
-        )
- )
+ (:goal (and (goal_reached)))
  (:metric minimize (total-cost))
 )

@@ -1,17 +1,16 @@
-(define (domain abpl_problem-domain)
+(define (domain goal_trivially_true)
  (:requirements :strips :typing)
  (:types
-    object_ - object
-    lamp - object_
+    lamp - object
  )
  (:constants
-   lamp_1 - lamp
+    lamp - lamp
  )
- (:predicates 
-             (on ?x0 - lamp)
+ (:predicates
+    (on ?lamp - lamp)
  )
  (:action switch_off
   :parameters ()
-  :precondition (and (on lamp_1))
-  :effect (and (not (on lamp_1))))
+  :precondition (and (on lamp))
+  :effect (and (not (on lamp))))
 )

@@ -1,12 +1,7 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem goal_trivially_true)
+ (:domain goal_trivially_true)
  (:init
-              (on lamp_1)
+    (on lamp)
  )
- (:goal (and 
-           (on lamp_1)
-        )
- )
+ (:goal (and (on lamp)))
 )

@@ -1,29 +1,28 @@
-(define (domain abpl_problem-domain)
+(define (domain group_param_team)
  (:requirements :strips :typing :negative-preconditions :equality)
  (:types
-    object_ - object
-    robot box - object_
+    box robot - object
  )
  (:constants
-   box_1 - box
+    box - box
  )
- (:predicates 
-             (ready ?x0 - robot)
-             (lifted ?x0_0 - box)
-             (ready_robot ?x0_1 - object_)
-             (succ_robot ?x0_1 - object_ ?x1 - robot)
-             (last_robot ?x0_1 - object_)
+ (:predicates
+    (ready ?robot - robot)
+    (lifted ?box - box)
+    (ready_robot ?obj)
+    (succ_robot ?robot - robot ?obj)
+    (last_robot ?obj)
  )
  (:action prepare__r
-  :parameters ( ?r - robot ?next - robot)
-  :precondition (and (not (ready ?r)) (ready_robot ?r) (succ_robot ?r ?next))
+  :parameters (?r - robot ?next - robot)
+  :precondition (and (not (ready ?r)) (ready_robot ?r) (succ_robot ?next ?r))
   :effect (and (ready ?r) (ready_robot ?next)))
  (:action prepare__l
-  :parameters ( ?r - robot)
+  :parameters (?r - robot)
   :precondition (and (not (ready ?r)) (ready_robot ?r) (last_robot ?r))
   :effect (and (ready ?r)))
  (:action lift
-  :parameters ( ?r_0 - robot ?r_1 - robot)
-  :precondition (and (not (= ?r_0 ?r_1)) (ready ?r_0) (ready ?r_1) (not (lifted box_1)))
-  :effect (and (lifted box_1)))
+  :parameters (?r_0 - robot ?r_1 - robot)
+  :precondition (and (not (= ?r_0 ?r_1)) (ready ?r_0) (ready ?r_1) (not (lifted box)))
+  :effect (and (lifted box)))
 )

@@ -1,26 +1,23 @@
-(define (domain abpl_problem-domain)
+(define (domain ref_prop_vs_prop_not_equal)
  (:requirements :strips :typing :negative-preconditions :action-costs)
  (:types
-    object_ - object
-    tile color - object_
+    color tile - object
  )
  (:constants
-   t1 t2 - tile
+    t1 t2 - tile
  )
- (:predicates 
-             (color_1 ?x0 - tile ?x1 - color)
-             (playing)
-             (goal_reached)
+ (:predicates
+    (color ?tile - tile ?color - color)
+    (playing)
+    (goal_reached)
  )
- (:functions 
-             (total-cost)
- )
+ (:functions (total-cost) - number)
  (:action paint
-  :parameters ( ?t - tile ?c - color ?old1 - color)
-  :precondition (and (not (color_1 ?t ?c)) (color_1 ?t ?old1) (playing))
-  :effect (and (not (color_1 ?t ?old1)) (color_1 ?t ?c) (increase (total-cost) 1)))
+  :parameters (?t - tile ?c - color ?old1 - color)
+  :precondition (and (not (color ?t ?c)) (color ?t ?old1) (playing))
+  :effect (and (not (color ?t ?old1)) (color ?t ?c) (increase (total-cost) 1)))
  (:action reach_goal
-  :parameters ( ?v1 - color)
-  :precondition (and (color_1 t1 ?v1) (not (color_1 t2 ?v1)) (playing))
+  :parameters (?v1 - color)
+  :precondition (and (color t1 ?v1) (not (color t2 ?v1)) (playing))
   :effect (and (not (playing)) (goal_reached) (increase (total-cost) 0)))
 )

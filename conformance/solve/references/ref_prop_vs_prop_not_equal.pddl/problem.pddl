@@ -1,17 +1,14 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
+(define (problem ref_prop_vs_prop_not_equal)
+ (:domain ref_prop_vs_prop_not_equal)
  (:objects
-   red blue - color
+    blue red - color
  )
  (:init
-              (color_1 t1 red)
-              (color_1 t2 red)
-              (playing)
-              (= (total-cost) 0)
+    (color t1 red)
+    (color t2 red)
+    (playing)
+    (= (total-cost) 0)
  )
- (:goal (and 
-           (goal_reached)
-        )
- )
+ (:goal (and (goal_reached)))
  (:metric minimize (total-cost))
 )

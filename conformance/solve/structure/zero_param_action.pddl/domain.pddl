@@ -1,17 +1,16 @@
-(define (domain abpl_problem-domain)
+(define (domain zero_param_action)
  (:requirements :strips :typing)
  (:types
-    object_ - object
-    button - object_
+    button - object
  )
  (:constants
-   button_1 - button
+    button - button
  )
- (:predicates 
-             (pressed ?x0 - button)
+ (:predicates
+    (pressed ?button - button)
  )
  (:action press
   :parameters ()
   :precondition (and )
-  :effect (and (pressed button_1)))
+  :effect (and (pressed button)))
 )

@@ -1,11 +1,6 @@
-(define (problem abpl_problem-problem)
- (:domain abpl_problem-domain)
- (:objects
- )
+(define (problem zero_param_action)
+ (:domain zero_param_action)
  (:init
  )
- (:goal (and 
-           (pressed button_1)
-        )
- )
+ (:goal (and (pressed button)))
 )

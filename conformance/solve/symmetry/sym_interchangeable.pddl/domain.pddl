@@ -1,33 +1,30 @@
-(define (domain abpl_problem-domain)
- (:requirements :strips :typing :negative-preconditions :equality :action-costs)
+(define (domain sym_interchangeable)
+ (:requirements :strips :typing :equality :action-costs)
  (:types
-    object_ - object
-    token place - object_
+    place token - object
  )
  (:constants
-   finish start_ - place
+    finish start_ - place
  )
- (:predicates 
-             (at_ ?x0 - token ?x1 - place)
-             (playing)
-             (goal_reached)
-             (ready_token ?x0_0 - object_)
-             (succ_token ?x0_0 - object_ ?x1_0 - token)
-             (last_token ?x0_0 - object_)
+ (:predicates
+    (at ?token - token ?place - place)
+    (playing)
+    (goal_reached)
+    (ready_token ?obj)
+    (succ_token ?token - token ?obj)
+    (last_token ?obj)
  )
- (:functions 
-             (total-cost)
- )
+ (:functions (total-cost) - number)
  (:action move__r
-  :parameters ( ?t - token ?next - token)
-  :precondition (and (at_ ?t start_) (playing) (ready_token ?t) (succ_token ?t ?next))
-  :effect (and (not (at_ ?t start_)) (at_ ?t finish) (ready_token ?next) (increase (total-cost) 1)))
+  :parameters (?t - token ?next - token)
+  :precondition (and (at ?t start_) (playing) (ready_token ?t) (succ_token ?next ?t))
+  :effect (and (not (at ?t start_)) (at ?t finish) (ready_token ?next) (increase (total-cost) 1)))
  (:action move__l
-  :parameters ( ?t - token)
-  :precondition (and (at_ ?t start_) (playing) (ready_token ?t) (last_token ?t))
-  :effect (and (not (at_ ?t start_)) (at_ ?t finish) (increase (total-cost) 1)))
+  :parameters (?t - token)
+  :precondition (and (at ?t start_) (playing) (ready_token ?t) (last_token ?t))
+  :effect (and (not (at ?t start_)) (at ?t finish) (increase (total-cost) 1)))
  (:action reach_goal
-  :parameters ( ?token_0 - token ?token_1 - token)
-  :precondition (and (not (= ?token_0 ?token_1)) (at_ ?token_0 finish) (at_ ?token_1 finish) (playing))
+  :parameters (?token_0 - token ?token_1 - token)
+  :precondition (and (not (= ?token_0 ?token_1)) (at ?token_0 finish) (at ?token_1 finish) (playing))
   :effect (and (not (playing)) (goal_reached) (increase (total-cost) 0)))
 )
