@@ -29,6 +29,7 @@ def fold_chains(lowered) -> None:
     task = lowered.task
     schemas = task.schemas
     out: list[Schema] = []
+    renamed: dict[str, str] = {}  # the stage after a run takes the name of its first inner one
     i = 0
     while i < len(schemas):
         run = _run_from(task, schemas, i)
@@ -36,11 +37,29 @@ def fold_chains(lowered) -> None:
             folded = _fold(lowered, run)
             if folded is not None:
                 out += folded
+                renamed[run[-1].add[0].pred] = run[0].add[0].pred
                 i += len(run)
                 continue
         out.append(schemas[i])
         i += 1
-    task.schemas[:] = out
+    task.schemas[:] = [_renamed(s, renamed) for s in out] if renamed else out
+    for old, new in renamed.items():  # `flip_table_stage_64` is `flip_table_stage_1` now
+        task.predicates[new] = task.predicates.pop(old)
+
+
+def _renamed(s: Schema, renamed: dict[str, str]) -> Schema:
+    def atom(a: Atom) -> Atom:
+        return Atom(renamed[a.pred], a.args) if a.pred in renamed else a
+
+    def lit(x: Lit) -> Lit:
+        return Lit(atom(x.atom), x.positive) if isinstance(x.atom, Atom) else x
+
+    return replace(
+        s,
+        pre=[lit(x) for x in s.pre],
+        add=[atom(a) for a in s.add],
+        delete=[atom(a) for a in s.delete],
+    )
 
 
 def _stage(s: Schema) -> tuple[str, str] | None:
@@ -185,7 +204,7 @@ def _fold(lowered, run: list[Schema]) -> list[Schema] | None:
             folded=folded,
         )
 
-    for s in run[:-1]:  # the inner stages are gone with the parts
+    for s in run[1:-1]:  # the inner stages are gone with the parts (the first is reused)
         del task.predicates[s.add[0].pred]
     c_at, d_at = Atom(at, (cvar,)), Atom(at, (dvar,))
     step = [Lit(Atom(nxt, (cvar, dvar)))]

@@ -63,7 +63,7 @@ def test_witness_chain_folded_into_three_schemas() -> None:
     assert len(flip) == 5, flip  # robots' part, first/next/last over the holes, the effect
     assert len([s for s in chained.task.schemas if s.source == "flip_table"]) == 18
     stages = {p for p in folded.task.predicates if "_stage_" in p}
-    assert stages == {"flip_table_stage_0", "flip_table_stage_16"}  # the 15 inner ones gone
+    assert stages == {"flip_table_stage_0", "flip_table_stage_1"}  # not one per hole
 
 
 @pytest.mark.parametrize(
