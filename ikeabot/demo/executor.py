@@ -85,23 +85,36 @@ class SimExecutor:
                 r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
             )
         if kind == "team":
-            robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
-            near = c.near_hinge()
-            return Flip(
-                (robots[0], robots[1]),
-                c.root,
-                flip_turns(
-                    c.root,
-                    c.top_size,
-                    c.layout.stand_off,
-                    near,
-                    c.bars[near[0]],
-                    tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
-                ),
-            )
+            return self.flip(run.robots)
         raise BackendError(
             Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
         )
+
+    def flip(self, robot_names: Iterable[str]) -> Flip:
+        """The two-robot flip of the base part and everything fastened to it."""
+        c = self.cell
+        robots = sorted((c.robots[x] for x in robot_names), key=lambda rb: rb.base_pose()[1])
+        near = c.near_hinge()
+        turns = flip_turns(
+            c.root,
+            c.top_size,
+            c.layout.stand_off,
+            near,
+            c.bars[near[0]],
+            tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
+            clear_y=self._platform_span(),
+        )
+        return Flip((robots[0], robots[1]), c.root, turns)
+
+    def _platform_span(self) -> tuple[float, float]:
+        """The y span of the flip platform under the base part, in the base part's frame."""
+        _, centre, half = next(b for b in self.cell.layout.platform if b[0] == "platform")
+        T = np.linalg.inv(self.world.part_pose(self.cell.root))
+        ys = [
+            float((T @ np.array([centre[0], centre[1] + s * half[1], centre[2], 1.0]))[1])
+            for s in (-1.0, 1.0)
+        ]
+        return (min(ys), max(ys))
 
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)

@@ -91,6 +91,8 @@ class Attachment:
     kind: str
     parent: str
     child: str
+    #: Fixed constraints: the pivot (the child's COM when made) in the parent's COM frame.
+    pivot: np.ndarray | None = None
 
 
 @dataclass
@@ -271,8 +273,12 @@ class World:
     ) -> int:
         """Fixed constraint holding ``child``'s COM frame at ``T_parent_child`` in the parent's
         COM frame (pybullet constraint frames are inertial frames; ours coincide with links).
-        The relative pose can be changed later with ``move_fixed`` (a screw's thread)."""
-        pos, quat = pose_to_pq(inv(T_parent_child))
+        The relative pose can be changed later with ``move_fixed`` (a screw's thread).
+
+        The pivot is the child's COM, with the parent's axes: pybullet's fixed constraint
+        corrects position errors at its pivot only, so a pivot far from the child (at the
+        parent's COM, say) lets a loaded child creep millimetres a second about it."""
+        pivot = np.asarray(T_parent_child, float)[:3, 3].copy()
         cid = p.createConstraint(
             parent[0],
             parent[1],
@@ -280,20 +286,21 @@ class World:
             child[1],
             p.JOINT_FIXED,
             [0, 0, 0],
-            parentFramePosition=[0, 0, 0],
-            childFramePosition=pos,
+            parentFramePosition=list(pivot),
+            childFramePosition=[0, 0, 0],
             parentFrameOrientation=[0, 0, 0, 1],
-            childFrameOrientation=quat,
+            childFrameOrientation=[0, 0, 0, 1],
             physicsClientId=self.client,
         )
-        p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
-        self.attachments[cid] = Attachment(cid, kind, parent_name, child_name)
+        self.attachments[cid] = Attachment(cid, kind, parent_name, child_name, pivot)
+        self.move_fixed(cid, T_parent_child, max_force)
         return cid
 
     def move_fixed(
         self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None
     ) -> None:
-        pos, quat = pose_to_pq(inv(T_parent_child))
+        pivot = self.attachments[cid].pivot
+        pos, quat = pose_to_pq(inv(T_parent_child) @ trans(*pivot))
         kw = {} if max_force is None else {"maxForce": max_force}
         p.changeConstraint(
             cid,

@@ -19,6 +19,7 @@ import pinocchio as pin
 
 from ikeabot.kinematics.ik import IkTarget, twist_to_qdot
 from ikeabot.kinematics.model import TCP_FRAME, frame_jacobian
+from ikeabot.robot.youbot import FINGER_SIZE
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -44,6 +45,12 @@ if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
+
+
+#: How far the finger pads reach past the TCP (their centre) along the approach.
+PAD_REACH = FINGER_SIZE[2] / 2
+#: The pads' inner ends stop this much short of the platform's edge.
+PAD_CLEARANCE = 0.004
 
 
 @dataclass(frozen=True)
@@ -345,6 +352,7 @@ def flip_turns(
     near_in_top: tuple[np.ndarray, np.ndarray] | None = None,
     rim_at: float = 0.15,
     inset: float = -0.004,
+    clear_y: tuple[float, float] | None = None,
 ) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an upside-down base part lying with part x along
     world x, its box spanning [0, size] in its frame, its parts standing `stand_off` off it.
@@ -356,7 +364,10 @@ def flip_turns(
     along, across the side that faces the base part's y sides. Robot 0 works from the part's
     y = 0 side, robot 1 from the y = size side. ``inset`` is how deep the TCP (the pads'
     centre) goes past the rim or bar face: the 50 mm pads then stay clear of the platform
-    edge, even with the part a few millimetres off its place.
+    edge, even with the part a few millimetres off its place. ``clear_y`` is the span (in
+    the base part's y) of the platform under it: a grasp whose pads would reach into it is
+    made shallower, so a lower pad never lands on the platform (a part whose outer face is
+    nearer the platform's edge than a pad's half length).
     """
     from ikeabot.transforms import frame_from_axes
 
@@ -369,12 +380,20 @@ def flip_turns(
     sx, sy, sz = size
     rim = min(rim_at, sx / 2)
     z_mid = sz / 2
-    g0 = FlipGrasp(top, tcp(np.array([rim, inset, z_mid]), np.array([0, 1, 0]), (1, 0, 0)), sz)
-    g1 = FlipGrasp(
-        top, tcp(np.array([rim, sy - inset, z_mid]), np.array([0, -1, 0]), (1, 0, 0)), sz
-    )
+    lo_y, hi_y = clear_y if clear_y is not None else (-math.inf, math.inf)
+
+    def depth(face_y: float, inward: float, want: float) -> float:
+        """How far past a face at base-part y ``face_y`` (pads going towards ``inward``) the
+        TCP goes: ``want``, or less where the pads' inner ends would reach the platform."""
+        room = (lo_y - face_y) if inward > 0 else (face_y - hi_y)
+        if room < 0:  # the face is over the platform: nothing to keep clear of beside it
+            return want
+        return min(want, room - PAD_REACH - PAD_CLEARANCE)
+
+    d0, d1 = depth(0.0, 1.0, inset), depth(sy, -1.0, inset)
+    g0 = FlipGrasp(top, tcp(np.array([rim, d0, z_mid]), np.array([0, 1, 0]), (1, 0, 0)), sz)
+    g1 = FlipGrasp(top, tcp(np.array([rim, sy - d1, z_mid]), np.array([0, -1, 0]), (1, 0, 0)), sz)
     extent = np.array([bar.length, 2 * bar.axis_offset[0], 2 * bar.axis_offset[1]])
-    li = inset + 0.001
 
     def bar_grasp(part: str, T_bar: np.ndarray | None, side: float) -> FlipGrasp:
         # Halfway along the bar, pads across the bar side facing the base part's y sides;
@@ -386,6 +405,13 @@ def flip_turns(
         approach[a] = side * math.copysign(1.0, d[a])
         pos = np.zeros(3)
         pos[0], pos[b] = bar.length / 2, extent[b] / 2
+        li = inset + 0.001
+        if T_bar is not None:
+            # The face the pads come in over, in the base part's y (the approach runs along it).
+            face = np.zeros(3)
+            face[a] = 0.0 if approach[a] > 0 else extent[a]
+            face_y = float((T_bar @ np.append(face, 1.0))[1])
+            li = depth(face_y, side, li)
         pos[a] = li if approach[a] > 0 else extent[a] - li
         # the pads close across the other side (the TCP's y)
         return FlipGrasp(part, tcp(pos, approach, (1, 0, 0)), float(extent[b]))

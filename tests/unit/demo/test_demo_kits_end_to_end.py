@@ -5,8 +5,6 @@ for: a coffee table (a long top, legs screwed by their far end) and a side table
 legs of a rectangular section). Each is laid out, fetched, placed, screwed and flipped from
 its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
 blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
-The two unseen kits do not pass yet (strict xfail: the test fails once they do, so the
-marker is taken off): see docs/demo.md, "Which kits it builds".
 """
 
 from __future__ import annotations
@@ -20,11 +18,6 @@ from ikeabot.cli import main
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-NOT_YET = pytest.mark.xfail(
-    strict=True,
-    reason="the second quarter turn of the flip displaces the legs 5-10 mm (coffee table) or "
-    "closes on nothing (side table)",
-)
 
 
 def _assembled(path: Path, out: Path) -> dict:
@@ -48,8 +41,6 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    "kit", [pytest.param(k, marks=NOT_YET) for k in ("coffee_table", "side_table")]
-)
+@pytest.mark.parametrize("kit", ["coffee_table", "side_table"])
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)

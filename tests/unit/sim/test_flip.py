@@ -1,0 +1,94 @@
+"""The two-robot flip of an assembled kit, from its geometry (hinges, grasps, arc).
+
+Each kit is laid out as the demo lays it out, every part seated at its blueprint pose on the
+upside-down base part, and the Flip skill the demo would run turns it over: it must end
+upright with every part still within 1 mm / 1 degree of its blueprint pose (the seated
+joints carry the base part's weight and the robots' pull through both quarter turns).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.skills.flip import PAD_CLEARANCE, PAD_REACH, flip_turns
+
+ROOT = Path(__file__).resolve().parents[3]
+KITS = ROOT / "tests" / "unit" / "demo" / "kits"
+
+
+def _flipped(kit_file: Path) -> tuple[object, dict, bool]:
+    from ikeabot.demo.blueprint import make_blueprint
+    from ikeabot.demo.cell import build_cell, plan_layout
+    from ikeabot.demo.executor import SimExecutor
+    from ikeabot.demo.run import DEFAULT_ROBOTS, pose_errors
+    from ikeabot.kit import load_kit
+    from ikeabot.sim.skills import run_skills
+    from ikeabot.sim.thread import ThreadState
+    from ikeabot.sim.world import World
+    from ikeabot.transforms import pose_to_pq, trans
+
+    bp = make_blueprint(load_kit(kit_file), DEFAULT_ROBOTS)
+    types = {r.name: r.type for r in bp.robots}
+    with World() as w:
+        cell = build_cell(w, bp, plan_layout(bp, types))
+        T_root = w.part_pose(cell.root)
+        for spot, part in bp.spots.items():
+            target = cell.target_in_root(spot)
+            pt = w.parts[part]
+            pos, quat = pose_to_pq(T_root @ target @ trans(*pt.center_in_part))
+            pb.resetBasePositionAndOrientation(pt.body, pos, quat, physicsClientId=w.client)
+            st = ThreadState.engage(w, part, cell.root, target, cell.bars[part])
+            st.seat(w)
+            w.threads[part] = st
+        w.step(10)
+        crew = sorted(r for r, t in types.items() if t == "AssemblyRobot")[:2]
+        skill = SimExecutor(cell).flip(crew)
+        (result,) = run_skills(w, [skill], 300.0)
+        w.step(int(round(1.0 / w.dt)))
+        upright = bool(w.part_pose(cell.root)[2, 2] < -0.99)
+        return result, pose_errors(cell), upright
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kit", ["coffee_table", "side_table"])
+def test_an_assembled_kit_is_flipped_without_moving_its_parts(kit: str) -> None:
+    result, errors, upright = _flipped(KITS / kit / f"{kit}.yaml")
+    assert result.ok, result.message
+    assert upright
+    for part, err in errors.items():
+        assert err["position_m"] < 0.001 and err["rotation_deg"] < 1.0, (part, err)
+
+
+def test_flip_grasps_keep_the_pads_off_the_platform() -> None:
+    """Legs whose outer faces are 15 mm from the platform's edges: on the second turn the pads
+    go in only so far that their inner ends stop short of the platform (a lower pad would
+    land on it); on the first turn the rims overhang enough for the default depth."""
+    bar = BarGeometry(0.30, (0.015, 0.0225), 0.03)
+    R = np.column_stack([(0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)])
+    legs = []
+    for y in (0.025, 0.4 - 0.025 - 0.045):  # 45 mm deep along the base part's y
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, (0.0025, y, 0.03)
+        legs.append(T)
+    size, clear = (0.5, 0.4, 0.03), (0.04, 0.36)
+    turns = flip_turns("top", size, 0.3, ("a", "b"), bar, tuple(legs), clear_y=clear)
+    frames = {"top": np.eye(4), "a": legs[0], "b": legs[1]}
+    for turn in turns:
+        for g in turn.grasps:
+            tcp = frames[g.part] @ g.T_part_tcp
+            inner_end = float((tcp[:3, 3] + tcp[:3, 2] * PAD_REACH)[1])
+            inside = clear[0] - PAD_CLEARANCE + 1e-9 < inner_end < clear[1] + PAD_CLEARANCE - 1e-9
+            assert not inside, (g.part, inner_end)
+    # The second turn's pads still overlap the legs (by 11 mm), and without a platform to keep
+    # clear of they go the default depth.
+    tcp_a = legs[0] @ turns[1].grasps[0].T_part_tcp
+    assert float(tcp_a[1, 3]) + PAD_REACH - 0.025 == pytest.approx(0.011)
+    free = flip_turns("top", size, 0.3, ("a", "b"), bar, tuple(legs))
+    assert float((legs[0] @ free[1].grasps[0].T_part_tcp)[1, 3]) == pytest.approx(0.025 - 0.003)
+    assert math.isclose(turns[0].grasps[0].T_part_tcp[1, 3], free[0].grasps[0].T_part_tcp[1, 3])
