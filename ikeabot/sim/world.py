@@ -17,6 +17,8 @@ import numpy as np
 import pybullet as p
 
 from ikeabot.kinematics.model import YoubotModel
+from ikeabot.kit.model import Shape
+from ikeabot.sim.bodies import box_shape, create_body, mass_properties
 from ikeabot.transforms import inv, pose_to_pq, pq_to_pose, trans
 
 
@@ -35,10 +37,12 @@ class RobotLike(Protocol):
 
 @dataclass(frozen=True)
 class PartSpec:
-    """A box part: world pose of its part frame, half extents, mass.
+    """A part: world pose of its part frame, its geometry, mass.
 
-    ``center_in_part`` is the box centre in the part frame; by default the box spans
-    [0, 2*half] as in the kit files (so the centre is ``half_extents``).
+    ``shapes`` is the kit's geometry in the part frame (boxes, cylinders, spheres, meshes);
+    without it the part is one box of ``half_extents``. ``center_in_part`` is the centre of
+    mass in the part frame: by default the shapes' (for the box, its centre; by default the
+    box spans [0, 2*half] as in the kit files, so the centre is ``half_extents``).
     """
 
     name: str
@@ -49,11 +53,19 @@ class PartSpec:
     center_in_part: tuple[float, float, float] | None = None
     color: tuple[float, float, float, float] = (0.93, 0.93, 0.9, 1.0)
     friction: float = 0.8
+    shapes: tuple[Shape, ...] = ()
 
     @property
     def center(self) -> np.ndarray:
-        c = self.half_extents if self.center_in_part is None else self.center_in_part
-        return np.asarray(c, float)
+        if self.center_in_part is not None:
+            return np.asarray(self.center_in_part, float)
+        if self.shapes:
+            return mass_properties(self.shapes).com
+        return np.asarray(self.half_extents, float)
+
+    def geometry(self) -> tuple[Shape, ...]:
+        """The part's shapes (one box centred on ``center`` when none were given)."""
+        return self.shapes or (box_shape(self.half_extents, self.center),)
 
 
 @dataclass(frozen=True)
@@ -200,14 +212,14 @@ class World:
             self.add_part(spec)
 
     def add_part(self, spec: PartSpec) -> int:
-        he = [float(h) for h in spec.half_extents]
-        cs = p.createCollisionShape(p.GEOM_BOX, halfExtents=he, physicsClientId=self.client)
-        vs = p.createVisualShape(
-            p.GEOM_BOX, halfExtents=he, rgbaColor=list(spec.color), physicsClientId=self.client
+        """A dynamic part built from its geometry (`ikeabot.sim.bodies`)."""
+        center = spec.center
+        Tc = np.asarray(spec.pose, float) @ trans(*center)
+        assert self._tmpdir is not None
+        scratch = Path(self._tmpdir.name) / "parts" / spec.name.replace("/", "_")
+        body = create_body(
+            self.client, spec.geometry(), spec.mass, Tc, spec.color, scratch, com=center
         )
-        Tc = np.asarray(spec.pose, float) @ trans(*spec.center)
-        pos, quat = pose_to_pq(Tc)
-        body = p.createMultiBody(spec.mass, cs, vs, pos, quat, physicsClientId=self.client)
         p.changeDynamics(
             body,
             -1,
@@ -216,7 +228,7 @@ class World:
             rollingFriction=0.0,
             physicsClientId=self.client,
         )
-        self.parts[spec.name] = _Part(spec, body, spec.center)
+        self.parts[spec.name] = _Part(spec, body, center)
         for r in self.robots.values():
             p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
         return body
