@@ -1,8 +1,9 @@
 """Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
 
-The standard library's actions map to skills: pick_up -> PickUp then carry to the hand-off
-station, hand_off -> HandOff, place -> Place, take_tool -> TakeTool, screw -> ScrewIn,
-dock_tool -> DockTool, and the blueprint's flip action -> Flip. `observe` reads the
+The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
+then carry to the hand-off station, hand_off -> HandOff, place -> Place, take_tool ->
+TakeTool, screw -> ScrewIn, dock_tool -> DockTool, press_fit -> PressFit, and the
+blueprint's flip action (team) -> Flip. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
 top is upside down), so the dispatcher checks every step against the world.
 """
@@ -10,8 +11,9 @@ top is upside down), so the dispatcher checks every step against the world.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 
@@ -33,6 +35,7 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.flip import Flip, flip_turns
+from ikeabot.sim.skills.press import PressFit
 from ikeabot.sim.thread import ThreadState
 
 
@@ -55,40 +58,13 @@ class SimExecutor:
         self._next = 0
 
     def skill_for(self, run: StepRun) -> Skill:
-        c, a = self.cell, run.args
-        r = c.robots
-        kind = self.kinds.get(run.action)
-        if kind == "pick_up":
-            robot = r[a["robot"]]
-            return Chain(
-                "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+        """The skill of the step's action kind (`SKILL_BUILDERS`)."""
+        build = SKILL_BUILDERS.get(self.kinds.get(run.action, ""))
+        if build is None:
+            raise BackendError(
+                Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
             )
-        if kind == "hand_off":
-            return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
-        if kind == "place":
-            spot = a["hole"]
-            return Place(
-                r[a["robot"]],
-                a["part"],
-                c.root,
-                c.target_in_root(spot),
-                c.approach(spot),
-                c.bars[a["part"]],
-            )
-        if kind == "take_tool":
-            return TakeTool(r[a["robot"]])
-        if kind == "dock_tool":
-            return DockTool(r[a["robot"]])
-        if kind == "screw":
-            spot = self._spot_of(a["part"])
-            return ScrewIn(
-                r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
-            )
-        if kind == "team":
-            return self.flip(run.robots)
-        raise BackendError(
-            Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
-        )
+        return build(self, run)
 
     def flip(self, robot_names: Iterable[str]) -> Flip:
         """The two-robot flip of the base part and everything fastened to it."""
@@ -169,6 +145,70 @@ class SimExecutor:
 
     def running(self) -> list[tuple[StepRun, str]]:
         return [(a.run, a.skill.state) for a in self.active.values()]
+
+
+def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    robot = c.robots[a["robot"]]
+    return Chain(
+        "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+    )
+
+
+def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    return HandOff(c.robots[a["giver"]], c.robots[a["taker"]], a["part"], c.bars[a["part"]])
+
+
+def _place(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    spot = a["hole"]
+    return Place(
+        c.robots[a["robot"]],
+        a["part"],
+        c.root,
+        c.target_in_root(spot),
+        c.approach(spot),
+        c.bars[a["part"]],
+    )
+
+
+def _screw(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    spot = ex._spot_of(a["part"])
+    return ScrewIn(
+        c.robots[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+    )
+
+
+def _press_fit(ex: SimExecutor, run: StepRun) -> Skill:
+    """Push the part's dowel end home into the hole the blueprint joins it at."""
+    c, a = ex.cell, run.args
+    spot = c.spot_of_part(a["part"])
+    return PressFit(
+        c.robots[a["robot"]],
+        a["part"],
+        c.root,
+        c.target_in_root(spot),
+        c.bars[a["part"]],
+        approach=c.approach(spot, tool=True),
+    )
+
+
+#: The skill that executes each action kind of the standard library (the blueprint's
+#: `kinds` map its actions to these): registration is data, keyed by what an action does.
+SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingProxyType(
+    {
+        "pick_up": _pick_up,
+        "hand_off": _hand_off,
+        "place": _place,
+        "take_tool": lambda ex, run: TakeTool(ex.cell.robots[run.args["robot"]]),
+        "dock_tool": lambda ex, run: DockTool(ex.cell.robots[run.args["robot"]]),
+        "screw": _screw,
+        "press_fit": _press_fit,
+        "team": lambda ex, run: ex.flip(run.robots),
+    }
+)
 
 
 def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:

@@ -1,4 +1,4 @@
-"""Skills as state machines: navigate, pick up, hand off, place, screw, flip."""
+"""Skills as state machines: navigate, pick up, hand off, place, screw, press-fit, flip."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills.base import Chain, Skill, SkillFailure, SkillResult, SkillStatus, run_skills
 from ikeabot.sim.skills.manipulation import LEG, HandOff, PickUp, Place
 from ikeabot.sim.skills.navigate import Navigate
+from ikeabot.sim.skills.press import DowelFit, PressFit
 from ikeabot.sim.skills.screw import DockTool, Screw, ScrewIn, TakeTool
 from ikeabot.sim.thread import ThreadState
 
@@ -14,10 +15,12 @@ __all__ = [
     "BarGeometry",
     "Chain",
     "DockTool",
+    "DowelFit",
     "HandOff",
     "Navigate",
     "PickUp",
     "Place",
+    "PressFit",
     "Screw",
     "ScrewIn",
     "Skill",

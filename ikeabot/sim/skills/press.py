@@ -1,0 +1,328 @@
+"""Press-fit: push a part's dowel end into its hole along the hole's axis until it is seated.
+
+The fit model: once the dowel's tip is in the hole's mouth (within the capture tolerance,
+at most ``reach`` short of seated), the hole holds the part on its axis with a fixed
+constraint at ``target @ Trans(h along the part's x)``, h >= 0 the depth still to go. The
+constraint's force is capped at the fit's holding force: the hole's friction. A push along
+the axis harder than that makes the part slip deeper, and every physics substep the
+constraint is moved to where the part now is (never back out, never past h = 0): the fit
+gives only to a real push, as a dowel in a tight hole does. The robot grasps the part about
+its axis and drives its TCP down the axis; the push it needs is read off the grasp
+constraint, and the skill stops with a failure when it exceeds ``force_limit`` before the
+part is seated (a jammed dowel). Seated, the fit becomes the final rigid attachment.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.robot import TUCK
+from ikeabot.sim.skills.base import (
+    Call,
+    Fingers,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Release,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    ik_config,
+)
+from ikeabot.transforms import frame_from_axes, inv, trans
+
+if TYPE_CHECKING:
+    from ikeabot.sim.bar import BarGeometry
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+#: Most force (N) a seated dowel's joint exerts to hold its part (as a seated screw's).
+SEATED_FORCE = 500.0
+UP = np.array([0.0, 0.0, 1.0])
+#: The fit's holding force (N): what a push along the axis must exceed to drive it deeper.
+DEFAULT_HOLD = 15.0
+#: The fit slips once the constraint carries this share of its holding force (it is capped at it).
+SLIP_FRACTION = 0.95
+
+
+@dataclass
+class DowelFit:
+    """A part's dowel end in its hole: the constraint, the depth to go, seated or not."""
+
+    part: str
+    base_part: str
+    target_in_base: np.ndarray
+    depth: float  # still to go along the part's -x (m)
+    hold: float  # the fit's holding force (N)
+    cid: int
+    seated: bool = False
+
+    def rel(self, h: float) -> np.ndarray:
+        """The part's pose in the base part's frame at depth h still to go (0 = seated)."""
+        return self.target_in_base @ trans(h, 0.0, 0.0)
+
+    def measured(self, world: World) -> np.ndarray:
+        """Where the part is, in the seated pose's frame (x: how far it still has to go)."""
+        T_rel = inv(world.part_pose(self.base_part)) @ world.part_pose(self.part)
+        return inv(self.target_in_base) @ T_rel
+
+    @staticmethod
+    def engage(
+        world: World,
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        hold: float = DEFAULT_HOLD,
+        capture: float = 0.003,
+        reach: float = 0.015,
+    ) -> DowelFit:
+        """Take a part whose dowel tip is in the hole's mouth (else a SkillFailure)."""
+        target = np.asarray(target_in_base, float)
+        fit = DowelFit(part, base_part, target, 0.0, hold, -1)
+        E = fit.measured(world)
+        lateral = math.hypot(E[1, 3], E[2, 3])
+        h = float(E[0, 3])
+        if lateral > capture or not -capture <= h <= reach:
+            raise SkillFailure(
+                f"press: the dowel of {part} is not in its hole's mouth ({lateral * 1000:.1f} mm "
+                f"off its axis, {h * 1000:.1f} mm from seated)"
+            )
+        fit.depth = max(h, 0.0)
+        base_pt, part_pt = world.parts[base_part], world.parts[part]
+        world.set_collision(base_pt.body, part_pt.body, False)
+        fit.cid = world.create_fixed(
+            "fit",
+            (base_pt.body, -1),
+            (part_pt.body, -1),
+            fit._com_rel(world),
+            hold,
+            base_part,
+            part,
+        )
+        world.threads[part] = fit
+        return fit
+
+    def _com_rel(self, world: World, h: float | None = None) -> np.ndarray:
+        cb = world.parts[self.base_part].center_in_part
+        cp = world.parts[self.part].center_in_part
+        return trans(*(-cb)) @ self.rel(self.depth if h is None else h) @ trans(*cp)
+
+    def follow(self, world: World) -> None:
+        """Let the fit give where the part was pushed deeper, when the push is at least the
+        fit's holding force (a physics substep's slip; below it the fit sticks: the
+        constraint's own small give is not taken for a slip)."""
+        force = pb.getConstraintState(self.cid, physicsClientId=world.client)[:3]
+        if float(np.linalg.norm(force)) < SLIP_FRACTION * self.hold:
+            return
+        h = float(self.measured(world)[0, 3])
+        if h < self.depth - 1e-5:
+            self.depth = max(h, 0.0)
+            world.move_fixed(self.cid, self._com_rel(world))
+
+    def seat(self, world: World) -> None:
+        """The final rigid attachment at the seated pose."""
+        world.remove(self.cid)
+        self.depth = 0.0
+        self.cid = world.create_fixed(
+            "attached",
+            (world.parts[self.base_part].body, -1),
+            (world.parts[self.part].body, -1),
+            self._com_rel(world, 0.0),
+            SEATED_FORCE,
+            self.base_part,
+            self.part,
+        )
+        self.seated = True
+
+
+@dataclass
+class Push(Phase):
+    """Drive the TCP down the part's axis; the fit slips deeper each substep it is pushed.
+
+    Done when the part is seated (within ``seated_tol``); fails as jammed when, for
+    ``jam_time`` without the part going deeper, the grasp pushes harder than ``force_limit``
+    or the arm stalls (its TCP ``stall_lag`` behind the command: it pushes its hardest; the
+    youBot's published efforts give about 26 N down the axis there)."""
+
+    robot: SimRobot
+    fit: DowelFit
+    speed: float = 0.01
+    overshoot: float = 0.004
+    force_limit: float = 40.0
+    jam_time: float = 0.5
+    stall_lag: float = 0.005
+    seated_tol: float = 0.0003
+    name: str = "push"
+    timeout: float = 30.0
+
+    def enter(self, world: World) -> None:
+        r, fit = self.robot, self.fit
+        self._live = True
+        self.peak = 0.0
+        self._over_since: float | None = None
+        self._depth_then = fit.depth
+
+        def slip(dt: float) -> bool:
+            if not self._live or fit.seated:
+                return False
+            fit.follow(world)
+            return True
+
+        world.substep_hooks.append(slip)
+        T_part = world.part_pose(fit.part)
+        down = -T_part[:3, 0]  # into the hole
+        T = r.tcp_pose()
+        self.move = TcpMove(
+            r,
+            IkTarget(
+                T[:3, 3] + down * (fit.depth + self.overshoot),
+                T[:3, 2],
+                T[:3, 0],
+                roll_symmetric=False,
+                roll_weight=1.0,
+            ),
+            speed=self.speed,
+            name="push",
+            pos_tol=0.0005,
+        )
+        self.move.enter(world)
+        self.down = down
+
+    def push_force(self, world: World) -> float:
+        """The force the grasp passes on to the part (N): the push, and the part's weight."""
+        g = self.robot.grasp
+        if g is None:
+            raise SkillFailure(f"press: {self.robot.name} lost its grasp of {self.fit.part}")
+        state = pb.getConstraintState(g.cid, physicsClientId=world.client)
+        return float(np.linalg.norm(np.asarray(state[:3])))
+
+    def update(self, world: World, t: float) -> bool:
+        fit = self.fit
+        f = self.push_force(world)
+        self.peak = max(self.peak, f)
+        if fit.depth <= self.seated_tol:
+            self._live = False
+            return True
+        r = self.robot
+        lag = float(np.linalg.norm(r.fk(r.q_cmd)[:3, 3] - r.tcp_pose()[:3, 3]))
+        if f > self.force_limit or lag > self.stall_lag:
+            if self._over_since is None or fit.depth < self._depth_then - 1e-4:
+                self._over_since, self._depth_then = t, fit.depth
+            elif t - self._over_since > self.jam_time:
+                self._live = False
+                why = (
+                    f"push over the {self.force_limit:g} N limit"
+                    if f > self.force_limit
+                    else f"the arm stalls {lag * 1000:.0f} mm behind its command at {f:.0f} N"
+                )
+                raise SkillFailure(
+                    f"press: {fit.part} jammed {fit.depth * 1000:.1f} mm short of seated ({why})"
+                )
+        else:
+            self._over_since = None
+        if self.move.update(world, t):
+            self._live = False
+            raise SkillFailure(
+                f"press: {fit.part} still {fit.depth * 1000:.1f} mm short of seated at the end "
+                "of the push"
+            )
+        return False
+
+
+class PressFit(Skill):
+    """Grasp a part whose dowel end is in its hole, push it home along the axis, let go.
+
+    ``approach`` (world, horizontal) is the direction the gripper comes in along; by default
+    the one from where the robot stands."""
+
+    name = "press_fit"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        bar: BarGeometry,
+        approach: np.ndarray | None = None,
+        grasp_at: float = 0.12,
+        hold: float = DEFAULT_HOLD,
+        force_limit: float = 40.0,
+    ) -> None:
+        super().__init__([robot])
+        self.robot, self.part, self.base_part, self.bar = robot, part, base_part, bar
+        self.target_in_base = np.asarray(target_in_base, float)
+        self.approach = None if approach is None else np.asarray(approach, float)
+        self.grasp_at, self.hold, self.force_limit = grasp_at, hold, force_limit
+
+    def fit(self, world: World) -> DowelFit:
+        fit = world.threads.get(self.part)
+        if isinstance(fit, DowelFit) and not fit.seated:
+            return fit
+        return DowelFit.engage(world, self.part, self.base_part, self.target_in_base, self.hold)
+
+    def grasp_target(self, world: World, back: float) -> IkTarget:
+        """Pads across the part about its axis, ``grasp_at`` along it, from the side."""
+        r = self.robot
+        T = world.part_pose(self.part)
+        c = self.bar.point(T, min(self.grasp_at, self.bar.length / 2))
+        a = self.approach
+        if a is None:
+            x, y, _ = r.base_pose()
+            a = c - np.array([x, y, c[2]])
+        a = np.array([a[0], a[1], 0.0])
+        a /= np.linalg.norm(a)
+        R = frame_from_axes(UP, a)
+        return IkTarget(c - a * back, a, R[:, 0], roll_symmetric=False, roll_weight=1.0)
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        from ikeabot.sim.skills.manipulation import base_pose_for, nav_phases
+
+        r = self.robot
+        if r.grasp is not None or r.tool_held:
+            raise SkillFailure(f"press: {r.name}'s gripper is not free")
+        fit = self.fit(world)
+        t = self.grasp_target(world, 0.0)
+        goal = base_pose_for(t.position, t.approach, 0.48)  # type: ignore[arg-type]
+        width = self.bar.width
+
+        def push(w: World) -> Push:
+            return Push(r, fit, force_limit=self.force_limit)
+
+        def back_off(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(
+                r,
+                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                speed=0.15,
+                name="back_off",
+            )
+
+        return [
+            *nav_phases(r, goal, ignore=(self.part,)),
+            (
+                "pre_grasp",
+                lambda w: JointMove(
+                    r, ik_config(r, self.grasp_target(w, 0.08)), arm_mask(), name="pre_grasp"
+                ),
+            ),
+            ("open", lambda w: Fingers(r, width + 0.024, name="open")),
+            ("reach", lambda w: TcpMove(r, self.grasp_target(w, 0.0), speed=0.05, name="reach")),
+            ("grasp", lambda w: Fingers(r, width - 0.012, grasp=self.part, name="grasp")),
+            ("push", push),
+            ("seat", lambda w: Call(lambda w2: fit.seat(w2), name="seat")),
+            ("release", lambda w: Release(r)),
+            ("back_off", back_off),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+        ]
+
+
+__all__ = ["DowelFit", "PressFit", "Push"]
