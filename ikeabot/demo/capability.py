@@ -19,6 +19,7 @@ import numpy as np
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL
+from ikeabot.sim.bodies import mass_properties
 
 #: The youBot gripper's widest opening between the pads (m).
 GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
@@ -61,14 +62,13 @@ def cannot_build(message: str, where: str, *notes: str) -> BackendError:
 
 
 def box_of(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
+    """Half extents and centre of the part's box; for a part of other shapes (cylinders,
+    spheres, meshes, several), of its bounding box (the world builds the shapes themselves,
+    `ikeabot.sim.bodies`; the skills see the bounding box: a round leg as a bar)."""
     ptype = bp.part_type(part)
-    kinds = sorted({s.kind for s in ptype.shapes})
-    if len(ptype.shapes) != 1 or kinds != ["box"]:
-        raise cannot_build(
-            f"its geometry ({ptype.file.name}) is {len(ptype.shapes)} shape(s) of kind "
-            f"{', '.join(kinds)}; the simulated cell builds parts made of one box",
-            f"part `{part}`",
-        )
+    if len(ptype.shapes) != 1 or ptype.shapes[0].kind != "box":
+        lo, hi = ptype.bounds()
+        return (hi - lo) / 2, (hi + lo) / 2
     shape = ptype.shapes[0]
     if not np.allclose(np.abs(shape.transform[:3, :3]), np.eye(3), atol=1e-6):
         raise cannot_build(
@@ -82,7 +82,7 @@ def box_of(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
 def part_model(bp: Blueprint, part: str) -> PartModel:
     """The part's box, mass and, for a bar with a hole at the centre of an end, its bar frame."""
     half, centre = box_of(bp, part)
-    mass = float(np.prod(2 * half)) * DENSITY * MASS_SCALE
+    mass = mass_properties(bp.part_type(part).shapes).volume * DENSITY * MASS_SCALE
     axis = int(np.argmax(half))
     others = sorted((k for k in range(3) if k != axis), key=lambda k: half[k])
     length = 2 * float(half[axis])

@@ -24,6 +24,7 @@ from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.bodies import shapes_in
 from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
@@ -289,6 +290,7 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
             root_model.half_extents,
             root_model.mass,
             center_in_part=tuple(root_model.centre),
+            shapes=shapes_in(bp.part_type(bp.root).shapes, np.eye(4)),
         )
     )
     starts = {bp.root: top_pose}
@@ -303,7 +305,10 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
             sim_pose = trans(dx, dy, 0.0) @ turn @ sim_pose
         starts[name] = sim_pose
         half = (m.length / 2, m.width / 2, m.depth / 2)
-        world.add_part(PartSpec(name, "bar", sim_pose, half, m.mass, center_in_part=half))
+        shapes = shapes_in(bp.part_type(name).shapes, inv(m.bar_in_part))
+        world.add_part(
+            PartSpec(name, "bar", sim_pose, half, m.mass, center_in_part=half, shapes=shapes)
+        )
     robots: dict[str, SimRobot] = {}
     for name, (x, y, yaw) in layout.robots.items():
         if jitter:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import partial
 from types import MappingProxyType
 
 import numpy as np
@@ -21,6 +22,7 @@ from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.dispatch.effects import Fluent
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.sim.bodies import outline_y
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -79,6 +81,8 @@ class SimExecutor:
             c.bars[near[0]],
             tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
             clear_y=self._platform_span(),
+            corner=c.layout.root_centre - np.asarray(c.layout.root_half),
+            outline=partial(outline_y, c.blueprint.part_type(c.root).shapes),
         )
         return Flip((robots[0], robots[1]), c.root, turns)
 

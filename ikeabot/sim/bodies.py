@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import pybullet as p
 
-from ikeabot.kit.model import Shape
+from ikeabot.kit.model import Shape, frozen_array
 from ikeabot.transforms import pose_to_pq
 
 
@@ -92,11 +92,55 @@ def mass_properties(shapes: Sequence[Shape]) -> MassProperties:
 
 def box_shape(half_extents: Sequence[float], centre: Sequence[float]) -> Shape:
     """One axis-aligned box (a part given only as its half extents)."""
-    from ikeabot.kit.model import frozen_array
-
     T = np.eye(4)
     T[:3, 3] = centre
     return Shape("box", frozen_array(T), half_extents=tuple(float(h) for h in half_extents))
+
+
+def shapes_in(shapes: Sequence[Shape], T_frame_part: np.ndarray) -> tuple[Shape, ...]:
+    """The part's shapes in another frame of the part (the skills' bar frame, say), for a
+    `PartSpec`; none for a part that is one axis-aligned box, which the world builds from its
+    half extents (as it always has)."""
+    if len(shapes) == 1 and shapes[0].kind == "box":
+        R = np.asarray(shapes[0].transform)[:3, :3]
+        if np.allclose(np.abs(R), np.eye(3), atol=1e-6):
+            return ()
+    T = np.asarray(T_frame_part, float)
+    return tuple(replace(s, transform=frozen_array(T @ np.asarray(s.transform))) for s in shapes)
+
+
+def _trimesh_of(shape: Shape):
+    """The shape as a closed triangle mesh in the part frame (for outline queries)."""
+    import trimesh
+
+    if shape.kind == "box":
+        mesh = trimesh.creation.box(extents=[2.0 * h for h in shape.half_extents])
+    elif shape.kind == "cylinder":
+        mesh = trimesh.creation.cylinder(radius=shape.radius, height=shape.height, sections=64)
+    elif shape.kind == "sphere":
+        mesh = trimesh.creation.icosphere(subdivisions=3, radius=shape.radius)
+    else:
+        mesh = trimesh.Trimesh(np.asarray(shape.vertices), np.asarray(shape.faces))
+    mesh.apply_transform(np.asarray(shape.transform, float))
+    return mesh
+
+
+def outline_y(shapes: Sequence[Shape], x: float, z: float) -> tuple[float, float] | None:
+    """Where the line (x, ., z) of the part frame enters and leaves the part's shapes: the
+    y span of its outline there (a round seat's edge), or None when it misses them all."""
+    import trimesh
+
+    ys: list[float] = []
+    for shape in shapes:
+        mesh = _trimesh_of(shape)
+        segments = trimesh.intersections.mesh_plane(mesh, [1.0, 0.0, 0.0], [x, 0.0, 0.0])
+        for p0, p1 in segments:  # the outline at x; where it crosses height z
+            z0, z1 = float(p0[2]), float(p1[2])
+            if min(z0, z1) <= z <= max(z0, z1) and z0 != z1:
+                ys.append(float(p0[1] + (p1[1] - p0[1]) * (z - z0) / (z1 - z0)))
+            elif z0 == z1 == z:
+                ys += [float(p0[1]), float(p1[1])]
+    return (min(ys), max(ys)) if ys else None
 
 
 def _mesh_file(shape: Shape, scratch: Path, hull: bool) -> str:
@@ -216,4 +260,11 @@ def _arrays(client: int, c: dict[str, list], v: dict[str, list]) -> tuple[int, i
     return cs, vs
 
 
-__all__ = ["MassProperties", "box_shape", "create_body", "mass_properties"]
+__all__ = [
+    "MassProperties",
+    "box_shape",
+    "create_body",
+    "mass_properties",
+    "outline_y",
+    "shapes_in",
+]

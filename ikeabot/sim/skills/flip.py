@@ -11,6 +11,7 @@ hinge moves to the next edge, and they regrasp for the next quarter turn.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -39,7 +40,7 @@ from ikeabot.sim.skills.base import (
 )
 from ikeabot.sim.skills.manipulation import base_pose_for
 from ikeabot.sim.skills.navigate import BaseMove
-from ikeabot.transforms import inv, rot4
+from ikeabot.transforms import inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -353,6 +354,8 @@ def flip_turns(
     rim_at: float = 0.15,
     inset: float = -0.004,
     clear_y: tuple[float, float] | None = None,
+    corner: Sequence[float] | None = None,
+    outline: Callable[[float, float], tuple[float, float] | None] | None = None,
 ) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an upside-down base part lying with part x along
     world x, its box spanning [0, size] in its frame, its parts standing `stand_off` off it.
@@ -368,6 +371,11 @@ def flip_turns(
     the base part's y) of the platform under it: a grasp whose pads would reach into it is
     made shallower, so a lower pad never lands on the platform (a part whose outer face is
     nearer the platform's edge than a pad's half length).
+
+    ``corner`` is the box's lowest corner in the base part's frame when that frame is not
+    at it (a round seat's frame at its centre); ``outline(x, z)`` gives the base part's y
+    span at (x, z) of its frame (a round seat's edge, `ikeabot.sim.bodies.outline_y`): the
+    rim grasps go to the real edge there, not to the bounding box's side.
     """
     from ikeabot.transforms import frame_from_axes
 
@@ -380,7 +388,14 @@ def flip_turns(
     sx, sy, sz = size
     rim = min(rim_at, sx / 2)
     z_mid = sz / 2
+    # Work in the box's corner frame (the box spans [0, size]); shift back at the end.
+    c = np.zeros(3) if corner is None else np.asarray(corner, float)
+    if near_in_top is not None:
+        near_in_top = tuple(trans(*(-c)) @ T for T in near_in_top)  # type: ignore[assignment]
     lo_y, hi_y = clear_y if clear_y is not None else (-math.inf, math.inf)
+    lo_y, hi_y = lo_y - c[1], hi_y - c[1]
+    span = outline(rim + c[0], z_mid + c[2]) if outline is not None else None
+    y_lo, y_hi = (0.0, sy) if span is None else (span[0] - c[1], span[1] - c[1])
 
     def depth(face_y: float, inward: float, want: float) -> float:
         """How far past a face at base-part y ``face_y`` (pads going towards ``inward``) the
@@ -390,9 +405,11 @@ def flip_turns(
             return want
         return min(want, room - PAD_REACH - PAD_CLEARANCE)
 
-    d0, d1 = depth(0.0, 1.0, inset), depth(sy, -1.0, inset)
-    g0 = FlipGrasp(top, tcp(np.array([rim, d0, z_mid]), np.array([0, 1, 0]), (1, 0, 0)), sz)
-    g1 = FlipGrasp(top, tcp(np.array([rim, sy - d1, z_mid]), np.array([0, -1, 0]), (1, 0, 0)), sz)
+    d0, d1 = depth(y_lo, 1.0, inset), depth(y_hi, -1.0, inset)
+    rim0 = tcp(np.array([rim, y_lo + d0, z_mid]) + c, np.array([0, 1, 0]), (1, 0, 0))
+    g0 = FlipGrasp(top, rim0, sz)
+    rim1 = tcp(np.array([rim, y_hi - d1, z_mid]) + c, np.array([0, -1, 0]), (1, 0, 0))
+    g1 = FlipGrasp(top, rim1, sz)
     extent = np.array([bar.length, 2 * bar.axis_offset[0], 2 * bar.axis_offset[1]])
 
     def bar_grasp(part: str, T_bar: np.ndarray | None, side: float) -> FlipGrasp:
@@ -418,7 +435,7 @@ def flip_turns(
 
     ins = near_in_top or (None, None)
     h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
-    t1 = QuarterTurn(np.array([0.0, sy, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
+    t1 = QuarterTurn(np.array([0.0, sy, 0.0]) + c, np.array([0.0, 0.0, 0.0]) + c, (g0, g1))
     tip = sz + stand_off
     # The second hinge runs along the near bars' outer faces at their tips (the edge they
     # stand on after turn 1).
@@ -426,7 +443,7 @@ def flip_turns(
     if near_in_top is not None:
         box = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * extent
         edge = min(float((box @ T[:3, :3].T + T[:3, 3])[:, 0].min()) for T in near_in_top)
-    t2 = QuarterTurn(np.array([edge, sy, tip]), np.array([edge, 0.0, tip]), (h0, h1))
+    t2 = QuarterTurn(np.array([edge, sy, tip]) + c, np.array([edge, 0.0, tip]) + c, (h0, h1))
     return (t1, t2)
 
 

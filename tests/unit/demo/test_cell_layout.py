@@ -91,7 +91,7 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
     ("kit", "part", "says"),
     [
         ("bookshelf", "side_panel[1]", "through 6 holes"),
-        ("three_leg_stool", "seat", "kind cylinder"),
+        ("three_leg_stool", "leg[0]", "no skill press-fits a `dowel`"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:

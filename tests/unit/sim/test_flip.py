@@ -92,3 +92,27 @@ def test_flip_grasps_keep_the_pads_off_the_platform() -> None:
     free = flip_turns("top", size, 0.3, ("a", "b"), bar, tuple(legs))
     assert float((legs[0] @ free[1].grasps[0].T_part_tcp)[1, 3]) == pytest.approx(0.025 - 0.003)
     assert math.isclose(turns[0].grasps[0].T_part_tcp[1, 3], free[0].grasps[0].T_part_tcp[1, 3])
+
+
+def test_a_round_seats_rim_grasps_go_to_its_edge() -> None:
+    """A seat of radius 0.17 m whose frame is at its centre: the first turn's pads pinch its
+    edge 0.15 m from the hinge line, 4 mm short of the disc, not the bounding box's side."""
+    from ikeabot.kit import load_kit
+    from ikeabot.sim.bodies import outline_y
+
+    seat = load_kit(KITS / "mesh_stool" / "mesh_stool.yaml").part("seat").shapes
+    bar = BarGeometry(0.40, (0.017, 0.017), 0.034)
+    turns = flip_turns(
+        "seat",
+        (0.34, 0.34, 0.028),
+        0.4,
+        ("a", "b"),
+        bar,
+        corner=(-0.17, -0.17, 0.0),
+        outline=lambda x, z: outline_y(seat, x, z),
+    )
+    edge = math.sqrt(0.17**2 - 0.02**2)  # the disc's edge 0.15 m in from x = -0.17
+    g0, g1 = turns[0].grasps
+    assert g0.T_part_tcp[:3, 3] == pytest.approx([-0.02, -edge - 0.004, 0.014], abs=5e-4)
+    assert g1.T_part_tcp[:3, 3] == pytest.approx([-0.02, edge + 0.004, 0.014], abs=5e-4)
+    assert turns[0].p0 == pytest.approx([-0.17, 0.17, 0.0])  # the hinge: the box's x = 0 edge

@@ -1,0 +1,76 @@
+"""Kits written by someone else, through `ikeabot demo` (slow: minutes each).
+
+- `round_leg_table`: a box top on four round legs (KinBody cylinders), screwed: the world
+  builds the legs as cylinders, the skills take them as bars about their axis.
+- `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled.
+- `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
+
+The stool and the shelf need what the standard library and the cell do not do yet (a
+press-fit action in the blueprint, placing a part on two holes at once): strict xfails with
+the message the demo stops with, so the marker comes off once they build.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from ikeabot.cli import main
+
+KITS = Path(__file__).resolve().parent / "kits"
+
+NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
+    strict=True,
+    reason="exit 3: part `leg[0]`: it is joined to `seat` by a `dowel`; the simulated skills "
+    "turn screws and bolts, and no skill press-fits a `dowel` yet (the blueprint has no "
+    "press_fit action for PressFit to run; then the cell lays the seat with its joined "
+    "face up only if its holes are on its +z face)",
+)
+NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
+    strict=True,
+    reason="exit 3: part `back`: it joins `bottom` through 2 holes; the simulated skills "
+    "place a part into one hole of the base part `bottom` only (and a board is no bar)",
+)
+
+
+def _assembled(kit: str, out: Path) -> dict:
+    status = main(["demo", str(KITS / kit / f"{kit}.yaml"), "--out", str(out), "--no-progress"])
+    assert status == 0, f"exit {status}"
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert report["success"] and report["upright"]
+    assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
+    for part, err in report["final_pose_error"].items():
+        assert err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0, part
+    assert (out / "gantt.png").stat().st_size > 0
+    assert (out / "assembly.gif").stat().st_size > 0
+    return report
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "kit",
+    [
+        "round_leg_table",
+        pytest.param("mesh_stool", marks=NEEDS_PRESS_FIT_ACTION),
+        pytest.param("dowel_shelf", marks=NEEDS_MULTI_HOLE_PLACE),
+    ],
+)
+def test_a_kit_written_elsewhere_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
+    _assembled(kit, tmp_path)
+
+
+def test_the_mesh_stool_is_meshes_and_the_shelf_dowels() -> None:
+    from ikeabot.kit import load_kit
+    from ikeabot.sim.bodies import mass_properties
+
+    stool = load_kit(KITS / "mesh_stool" / "mesh_stool.yaml")
+    for name in ("seat", "leg"):
+        part = stool.part(name)
+        assert part.file.suffix == ".stl" and {s.kind for s in part.shapes} == {"mesh"}
+    leg = mass_properties(stool.part("leg").shapes)
+    assert leg.volume == pytest.approx(3.14159 * 0.017**2 * 0.40, rel=0.02)
+    assert leg.com == pytest.approx([0.0, 0.0, 0.20], abs=1e-4)
+    shelf = load_kit(KITS / "dowel_shelf" / "dowel_shelf.yaml")
+    assert [f.name for f in shelf.fasteners] == ["dowel"]
