@@ -11,6 +11,7 @@ import pytest
 import trimesh
 
 from ikeabot.kit.model import Shape, frozen_array
+from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import mass_properties
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import rot4, trans
@@ -116,3 +117,33 @@ def test_a_part_of_two_boxes_collides_as_both() -> None:
     )
     assert low > -0.003
     assert abs(T[2, 3]) < 0.003
+
+
+@pytest.mark.slow
+def test_a_robot_picks_up_the_stools_stl_leg_about_its_axis() -> None:
+    """The STL leg lying on the floor (its bar frame: x along the leg from its dowel end) is
+    grasped top-down across its diameter and carried upright, as a box bar is."""
+    from ikeabot.kit import load_kit
+    from ikeabot.sim.bodies import shapes_in
+    from ikeabot.sim.robot import add_robot
+    from ikeabot.sim.skills import PickUp, run_skills
+
+    kit = load_kit(ROOT / "tests" / "unit" / "demo" / "kits" / "mesh_stool" / "mesh_stool.yaml")
+    leg = kit.part("leg").shapes
+    # Bar frame: x along the leg's z, the round section in [0, 0.034]^2 (its bounding box).
+    bar_in_part = np.eye(4)
+    bar_in_part[:3, :3] = np.column_stack([(0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)])
+    bar_in_part[:3, 3] = (-0.017, -0.017, 0.0)
+    shapes = shapes_in(leg, np.linalg.inv(bar_in_part))
+    assert shapes and shapes[0].kind == "mesh"
+    bar = BarGeometry(0.40, (0.017, 0.017), 0.034)
+    with World() as w:
+        w.add_floor()
+        half = (0.20, 0.017, 0.017)
+        spec = PartSpec("leg", "bar", trans(1.2, -1.6, 0.0), half, 0.016, half, shapes=shapes)
+        w.add_part(spec)
+        r = add_robot(w, "r0", (0.5, -1.2, np.pi / 2))
+        (res,) = run_skills(w, [PickUp(r, "leg", bar)], max_time=60.0)
+        assert res.ok, res.message
+        T = w.part_pose("leg")
+        assert r.holding == "leg" and T[2, 0] > 0.99 and T[2, 3] > 0.15
