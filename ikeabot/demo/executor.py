@@ -37,8 +37,11 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.flip import Flip, flip_turns
-from ikeabot.sim.skills.press import PressFit
+from ikeabot.sim.skills.press import DowelFit, PressFit
 from ikeabot.sim.thread import ThreadState
+
+#: What holds a part in its hole: a screw's thread or a dowel's fit (both seat).
+JOINTS = (ThreadState, DowelFit)
 
 
 @dataclass
@@ -98,7 +101,7 @@ class SimExecutor:
 
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)
-        spot = _hole_of(self.cell, th) if isinstance(th, ThreadState) else None
+        spot = _hole_of(self.cell, th) if isinstance(th, JOINTS) else None
         if spot is None:
             raise BackendError(Problem("it is in no hole", f"part `{part}`", exit_code=EXIT_BUG))
         return spot
@@ -240,14 +243,14 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
                 (
                     p
                     for p, th in w.threads.items()
-                    if isinstance(th, ThreadState) and _hole_of(cell, th) == path
+                    if isinstance(th, JOINTS) and _hole_of(cell, th) == path
                 ),
                 None,
             )
             value = None if part is None else f"{part}.end"
         elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
             th = w.threads.get(path[:-4])
-            value = bool(isinstance(th, ThreadState) and th.seated)
+            value = bool(isinstance(th, JOINTS) and th.seated)
         elif prop == "upside_down" and path == cell.root:
             value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
         if value is not _UNSEEN:
@@ -255,7 +258,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
     return out
 
 
-def _hole_of(cell: Cell, th: ThreadState) -> str | None:
+def _hole_of(cell: Cell, th: ThreadState | DowelFit) -> str | None:
     for spot in cell.blueprint.spots:
         if np.allclose(cell.target_in_root(spot), th.target_in_base):
             return spot
