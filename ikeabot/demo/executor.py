@@ -1,8 +1,9 @@
 """Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
 
-The standard library's actions map to skills: pick_up -> PickUp then carry to the hand-off
-station, hand_off -> HandOff, place -> Place, take_tool -> TakeTool, screw -> ScrewIn,
-dock_tool -> DockTool, and the blueprint's flip action -> Flip. `observe` reads the
+The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
+then carry to the hand-off station, hand_off -> HandOff, place -> Place, take_tool ->
+TakeTool, screw -> ScrewIn, dock_tool -> DockTool, press_fit -> PressFit, and the
+blueprint's flip action (team) -> Flip. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
 top is upside down), so the dispatcher checks every step against the world.
 """
@@ -10,8 +11,10 @@ top is upside down), so the dispatcher checks every step against the world.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import partial
+from types import MappingProxyType
 
 import numpy as np
 
@@ -19,6 +22,7 @@ from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.dispatch.effects import Fluent
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.sim.bodies import outline_y
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -33,7 +37,11 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.flip import Flip, flip_turns
+from ikeabot.sim.skills.press import DowelFit, PressFit
 from ikeabot.sim.thread import ThreadState
+
+#: What holds a part in its hole: a screw's thread or a dowel's fit (both seat).
+JOINTS = (ThreadState, DowelFit)
 
 
 @dataclass
@@ -55,57 +63,45 @@ class SimExecutor:
         self._next = 0
 
     def skill_for(self, run: StepRun) -> Skill:
-        c, a = self.cell, run.args
-        r = c.robots
-        kind = self.kinds.get(run.action)
-        if kind == "pick_up":
-            robot = r[a["robot"]]
-            return Chain(
-                "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+        """The skill of the step's action kind (`SKILL_BUILDERS`)."""
+        build = SKILL_BUILDERS.get(self.kinds.get(run.action, ""))
+        if build is None:
+            raise BackendError(
+                Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
             )
-        if kind == "hand_off":
-            return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
-        if kind == "place":
-            spot = a["hole"]
-            return Place(
-                r[a["robot"]],
-                a["part"],
-                c.root,
-                c.target_in_root(spot),
-                c.approach(spot),
-                c.bars[a["part"]],
-            )
-        if kind == "take_tool":
-            return TakeTool(r[a["robot"]])
-        if kind == "dock_tool":
-            return DockTool(r[a["robot"]])
-        if kind == "screw":
-            spot = self._spot_of(a["part"])
-            return ScrewIn(
-                r[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
-            )
-        if kind == "team":
-            robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
-            near = c.near_hinge()
-            return Flip(
-                (robots[0], robots[1]),
-                c.root,
-                flip_turns(
-                    c.root,
-                    c.top_size,
-                    c.layout.stand_off,
-                    near,
-                    c.bars[near[0]],
-                    tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
-                ),
-            )
-        raise BackendError(
-            Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
+        return build(self, run)
+
+    def flip(self, robot_names: Iterable[str]) -> Flip:
+        """The two-robot flip of the base part and everything fastened to it."""
+        c = self.cell
+        robots = sorted((c.robots[x] for x in robot_names), key=lambda rb: rb.base_pose()[1])
+        near = c.near_hinge()
+        turns = flip_turns(
+            c.root,
+            c.top_size,
+            c.layout.stand_off,
+            near,
+            c.bars[near[0]],
+            tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
+            clear_y=self._platform_span(),
+            corner=c.layout.root_centre - np.asarray(c.layout.root_half),
+            outline=partial(outline_y, c.blueprint.part_type(c.root).shapes),
         )
+        return Flip((robots[0], robots[1]), c.root, turns)
+
+    def _platform_span(self) -> tuple[float, float]:
+        """The y span of the flip platform under the base part, in the base part's frame."""
+        _, centre, half = next(b for b in self.cell.layout.platform if b[0] == "platform")
+        T = np.linalg.inv(self.world.part_pose(self.cell.root))
+        ys = [
+            float((T @ np.array([centre[0], centre[1] + s * half[1], centre[2], 1.0]))[1])
+            for s in (-1.0, 1.0)
+        ]
+        return (min(ys), max(ys))
 
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)
-        spot = _hole_of(self.cell, th) if isinstance(th, ThreadState) else None
+        spot = _hole_of(self.cell, th) if isinstance(th, JOINTS) else None
         if spot is None:
             raise BackendError(Problem("it is in no hole", f"part `{part}`", exit_code=EXIT_BUG))
         return spot
@@ -158,6 +154,70 @@ class SimExecutor:
         return [(a.run, a.skill.state) for a in self.active.values()]
 
 
+def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    robot = c.robots[a["robot"]]
+    return Chain(
+        "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+    )
+
+
+def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    return HandOff(c.robots[a["giver"]], c.robots[a["taker"]], a["part"], c.bars[a["part"]])
+
+
+def _place(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    spot = a["hole"]
+    return Place(
+        c.robots[a["robot"]],
+        a["part"],
+        c.root,
+        c.target_in_root(spot),
+        c.approach(spot),
+        c.bars[a["part"]],
+    )
+
+
+def _screw(ex: SimExecutor, run: StepRun) -> Skill:
+    c, a = ex.cell, run.args
+    spot = ex._spot_of(a["part"])
+    return ScrewIn(
+        c.robots[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+    )
+
+
+def _press_fit(ex: SimExecutor, run: StepRun) -> Skill:
+    """Push the part's dowel end home into the hole the blueprint joins it at."""
+    c, a = ex.cell, run.args
+    spot = c.spot_of_part(a["part"])
+    return PressFit(
+        c.robots[a["robot"]],
+        a["part"],
+        c.root,
+        c.target_in_root(spot),
+        c.bars[a["part"]],
+        approach=c.approach(spot, tool=True),
+    )
+
+
+#: The skill that executes each action kind of the standard library (the blueprint's
+#: `kinds` map its actions to these): registration is data, keyed by what an action does.
+SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingProxyType(
+    {
+        "pick_up": _pick_up,
+        "hand_off": _hand_off,
+        "place": _place,
+        "take_tool": lambda ex, run: TakeTool(ex.cell.robots[run.args["robot"]]),
+        "dock_tool": lambda ex, run: DockTool(ex.cell.robots[run.args["robot"]]),
+        "screw": _screw,
+        "press_fit": _press_fit,
+        "team": lambda ex, run: ex.flip(run.robots),
+    }
+)
+
+
 def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
     """What the simulated world shows for these fluents (those it can see)."""
     w = cell.world
@@ -183,14 +243,14 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
                 (
                     p
                     for p, th in w.threads.items()
-                    if isinstance(th, ThreadState) and _hole_of(cell, th) == path
+                    if isinstance(th, JOINTS) and _hole_of(cell, th) == path
                 ),
                 None,
             )
             value = None if part is None else f"{part}.end"
         elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
             th = w.threads.get(path[:-4])
-            value = bool(isinstance(th, ThreadState) and th.seated)
+            value = bool(isinstance(th, JOINTS) and th.seated)
         elif prop == "upside_down" and path == cell.root:
             value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
         if value is not _UNSEEN:
@@ -198,7 +258,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
     return out
 
 
-def _hole_of(cell: Cell, th: ThreadState) -> str | None:
+def _hole_of(cell: Cell, th: ThreadState | DowelFit) -> str | None:
     for spot in cell.blueprint.spots:
         if np.allclose(cell.target_in_root(spot), th.target_in_base):
             return spot

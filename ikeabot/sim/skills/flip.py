@@ -11,6 +11,7 @@ hinge moves to the next edge, and they regrasp for the next quarter turn.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -19,6 +20,7 @@ import pinocchio as pin
 
 from ikeabot.kinematics.ik import IkTarget, twist_to_qdot
 from ikeabot.kinematics.model import TCP_FRAME, frame_jacobian
+from ikeabot.robot.youbot import FINGER_SIZE
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -38,12 +40,18 @@ from ikeabot.sim.skills.base import (
 )
 from ikeabot.sim.skills.manipulation import base_pose_for
 from ikeabot.sim.skills.navigate import BaseMove
-from ikeabot.transforms import inv, rot4
+from ikeabot.transforms import inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
+
+
+#: How far the finger pads reach past the TCP (their centre) along the approach.
+PAD_REACH = FINGER_SIZE[2] / 2
+#: The pads' inner ends stop this much short of the platform's edge.
+PAD_CLEARANCE = 0.004
 
 
 @dataclass(frozen=True)
@@ -345,6 +353,9 @@ def flip_turns(
     near_in_top: tuple[np.ndarray, np.ndarray] | None = None,
     rim_at: float = 0.15,
     inset: float = -0.004,
+    clear_y: tuple[float, float] | None = None,
+    corner: Sequence[float] | None = None,
+    outline: Callable[[float, float], tuple[float, float] | None] | None = None,
 ) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an upside-down base part lying with part x along
     world x, its box spanning [0, size] in its frame, its parts standing `stand_off` off it.
@@ -356,7 +367,15 @@ def flip_turns(
     along, across the side that faces the base part's y sides. Robot 0 works from the part's
     y = 0 side, robot 1 from the y = size side. ``inset`` is how deep the TCP (the pads'
     centre) goes past the rim or bar face: the 50 mm pads then stay clear of the platform
-    edge, even with the part a few millimetres off its place.
+    edge, even with the part a few millimetres off its place. ``clear_y`` is the span (in
+    the base part's y) of the platform under it: a grasp whose pads would reach into it is
+    made shallower, so a lower pad never lands on the platform (a part whose outer face is
+    nearer the platform's edge than a pad's half length).
+
+    ``corner`` is the box's lowest corner in the base part's frame when that frame is not
+    at it (a round seat's frame at its centre); ``outline(x, z)`` gives the base part's y
+    span at (x, z) of its frame (a round seat's edge, `ikeabot.sim.bodies.outline_y`): the
+    rim grasps go to the real edge there, not to the bounding box's side.
     """
     from ikeabot.transforms import frame_from_axes
 
@@ -369,12 +388,29 @@ def flip_turns(
     sx, sy, sz = size
     rim = min(rim_at, sx / 2)
     z_mid = sz / 2
-    g0 = FlipGrasp(top, tcp(np.array([rim, inset, z_mid]), np.array([0, 1, 0]), (1, 0, 0)), sz)
-    g1 = FlipGrasp(
-        top, tcp(np.array([rim, sy - inset, z_mid]), np.array([0, -1, 0]), (1, 0, 0)), sz
-    )
+    # Work in the box's corner frame (the box spans [0, size]); shift back at the end.
+    c = np.zeros(3) if corner is None else np.asarray(corner, float)
+    if near_in_top is not None:
+        near_in_top = tuple(trans(*(-c)) @ T for T in near_in_top)  # type: ignore[assignment]
+    lo_y, hi_y = clear_y if clear_y is not None else (-math.inf, math.inf)
+    lo_y, hi_y = lo_y - c[1], hi_y - c[1]
+    span = outline(rim + c[0], z_mid + c[2]) if outline is not None else None
+    y_lo, y_hi = (0.0, sy) if span is None else (span[0] - c[1], span[1] - c[1])
+
+    def depth(face_y: float, inward: float, want: float) -> float:
+        """How far past a face at base-part y ``face_y`` (pads going towards ``inward``) the
+        TCP goes: ``want``, or less where the pads' inner ends would reach the platform."""
+        room = (lo_y - face_y) if inward > 0 else (face_y - hi_y)
+        if room < 0:  # the face is over the platform: nothing to keep clear of beside it
+            return want
+        return min(want, room - PAD_REACH - PAD_CLEARANCE)
+
+    d0, d1 = depth(y_lo, 1.0, inset), depth(y_hi, -1.0, inset)
+    rim0 = tcp(np.array([rim, y_lo + d0, z_mid]) + c, np.array([0, 1, 0]), (1, 0, 0))
+    g0 = FlipGrasp(top, rim0, sz)
+    rim1 = tcp(np.array([rim, y_hi - d1, z_mid]) + c, np.array([0, -1, 0]), (1, 0, 0))
+    g1 = FlipGrasp(top, rim1, sz)
     extent = np.array([bar.length, 2 * bar.axis_offset[0], 2 * bar.axis_offset[1]])
-    li = inset + 0.001
 
     def bar_grasp(part: str, T_bar: np.ndarray | None, side: float) -> FlipGrasp:
         # Halfway along the bar, pads across the bar side facing the base part's y sides;
@@ -386,13 +422,20 @@ def flip_turns(
         approach[a] = side * math.copysign(1.0, d[a])
         pos = np.zeros(3)
         pos[0], pos[b] = bar.length / 2, extent[b] / 2
+        li = inset + 0.001
+        if T_bar is not None:
+            # The face the pads come in over, in the base part's y (the approach runs along it).
+            face = np.zeros(3)
+            face[a] = 0.0 if approach[a] > 0 else extent[a]
+            face_y = float((T_bar @ np.append(face, 1.0))[1])
+            li = depth(face_y, side, li)
         pos[a] = li if approach[a] > 0 else extent[a] - li
         # the pads close across the other side (the TCP's y)
         return FlipGrasp(part, tcp(pos, approach, (1, 0, 0)), float(extent[b]))
 
     ins = near_in_top or (None, None)
     h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
-    t1 = QuarterTurn(np.array([0.0, sy, 0.0]), np.array([0.0, 0.0, 0.0]), (g0, g1))
+    t1 = QuarterTurn(np.array([0.0, sy, 0.0]) + c, np.array([0.0, 0.0, 0.0]) + c, (g0, g1))
     tip = sz + stand_off
     # The second hinge runs along the near bars' outer faces at their tips (the edge they
     # stand on after turn 1).
@@ -400,7 +443,7 @@ def flip_turns(
     if near_in_top is not None:
         box = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * extent
         edge = min(float((box @ T[:3, :3].T + T[:3, 3])[:, 0].min()) for T in near_in_top)
-    t2 = QuarterTurn(np.array([edge, sy, tip]), np.array([edge, 0.0, tip]), (h0, h1))
+    t2 = QuarterTurn(np.array([edge, sy, tip]) + c, np.array([edge, 0.0, tip]) + c, (h0, h1))
     return (t1, t2)
 
 
