@@ -206,16 +206,31 @@ def candidate_spins(
     """(spins to try, spins to try if none of those validates) for joining end `b` to end `a`.
 
     As in the paper: the spins that line up a second pair of holes, least error first;
-    without such a pair, the four spins that line the part up with the frame's axes, then
-    the `flush` spins (those lining a face up with a neighbour's face) not among them.
+    without such a pair, the `flush` spins (those lining a face up with a neighbour's face;
+    those among the four quarter turns from the frame's axes first), or with none of those
+    the quarter turns; the other quarter and eighth turns if none validates.
     """
     axis = -anchor.directions[a]
     start = reference_spin(axis, base, local.directions[b])
     quarter = [start + k * math.pi / 2 for k in range(4)]
     eighth = [start + math.pi / 4 + k * math.pi / 2 for k in range(4)]
     aligned = _unique_angles(second_pair_spins(anchor, a, local, b, base, params))
-    first = aligned or _unique_angles(quarter + (flush or []))
-    return first, [x for x in _unique_angles(quarter + eighth) if x not in first]
+    if aligned:
+        first = aligned
+    elif flush:
+        # A part drawn in an arbitrary frame: its quarter turns mean nothing, so only the
+        # spins that lay a face flush with a neighbour's come first (in quarter-turn order
+        # where they coincide, as for a part drawn square).
+        flush = _unique_angles(flush)
+        square = [q for q in _unique_angles(quarter) if _among(q, flush)]
+        first = square + [f for f in flush if not _among(f, square)]
+    else:
+        first = _unique_angles(quarter)
+    return first, [x for x in _unique_angles(quarter + eighth) if not _among(x, first)]
+
+
+def _among(angle: float, angles: list[float]) -> bool:
+    return any(abs(math.remainder(angle - s, 2 * math.pi)) <= 1e-7 for s in angles)
 
 
 def _unique_angles(angles: list[float]) -> list[float]:

@@ -44,6 +44,7 @@ class PreplanParams:
     timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
     weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)
+    weight_join_penetration: float = 0.0  # ... for an overlap at a join, along its axis
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)
 
 

@@ -26,7 +26,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
-from scipy.spatial import ConvexHull, QhullError
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
@@ -52,7 +51,7 @@ from ikeabot.preplan.model import (
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
-from ikeabot.preplan.tolerance import JoinPoint, allowance
+from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
 EPSILON = 1e-9
 PARALLEL_COSINE = math.cos(math.radians(1.0))
@@ -222,6 +221,10 @@ class _Search:
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
+        self.axes = natural_axes(self.points[0])
+        self.through = [
+            tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
+        ]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -282,15 +285,39 @@ class _Search:
                 self.cache[state.key] = candidates
                 for candidate in candidates:
                     children.append((candidate, self.apply(state, candidate)))
-            # Rank by the subassembly's penalty, ties (within the margin) by the mating's keys.
-            children.sort(key=lambda item: round(item[1].penalty, 9))
+            # Rank by the subassembly's score (joins less penalty: one mating that closes a
+            # cycle of six joins beats one of two), ties (within the margin) by the mating's
+            # keys. A subassembly with no free hole left, but parts left over, is dead.
+            children = [
+                (c, child)
+                for c, child in children
+                if len(child.open_ends) or len(child.instances) == len(self.instances)
+            ]
+            children.sort(key=lambda item: round(item[1].penalty - len(item[1].joins), 9))
             ranked, group, start = [], -1, -math.inf
             for candidate, child in children:
-                if child.penalty > start + self.params.tie_margin:
-                    group, start = group + 1, child.penalty
+                cost = child.penalty - len(child.joins)
+                if cost > start + self.params.tie_margin:
+                    group, start = group + 1, cost
                 ranked.append(((group, *candidate.order()[1:]), child))
             ranked.sort(key=lambda item: item[0])
-            level = [child for _, child in ranked[: self.params.beam_width]]
+            level = self.diverse([child for _, child in ranked])
+
+    def diverse(self, ranked: list[_State]) -> list[_State]:
+        """The beam's next level: `beam_width` states, taken in rank order from each build
+        order (the part types in placement order) in turn, so that one kind of build that
+        looks best early (two side panels doweled face to face) cannot crowd out the rest."""
+        lineages: dict[tuple[int, ...], list[_State]] = {}
+        for state in ranked:
+            lineages.setdefault(tuple(self.type_of[k] for k in state.instances), []).append(state)
+        level: list[_State] = []
+        depth = 0
+        while len(level) < min(self.params.beam_width, len(ranked)):
+            for states in lineages.values():
+                if depth < len(states) and len(level) < self.params.beam_width:
+                    level.append(states[depth])
+            depth += 1
+        return level
 
     def finished(self, state: _State, count: bool = True) -> bool:
         """True for a whole assembly (noted if best); a state with no free hole ends a branch."""
@@ -305,7 +332,8 @@ class _Search:
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
         `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
-        compactness (by 0.1 %), then the lower penalty; among equals the first found stays."""
+        fewer fasteners driven against their holes' direction, then compactness (by 0.1 %),
+        then the lower penalty; among equals the first found stays."""
         if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
             return True
         if state.penalty > self.best_penalty + self.params.tie_margin:
@@ -316,9 +344,24 @@ class _Search:
             return contact > best_contact
         if state.aligned != self.best.aligned:
             return state.aligned > self.best.aligned
+        against, best_against = self.against(state), self.against(self.best)
+        if against != best_against:
+            return against < best_against
         if abs(spread - best_spread) > 0.001 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
+
+    def against(self, state: _State) -> int:
+        """Joins at the entry end of a pass-through hole: a fastener driven in from the
+        exit, against the hole's direction (the kit gives a hole where its fastener goes in)."""
+        count = 0
+        for join in state.joins:
+            for owner, hole, kind in (
+                (join.a_owner, join.a_hole, join.a_kind),
+                (join.b_owner, join.b_hole, join.b_kind),
+            ):
+                count += kind == 0 and self.through[self.type_of[owner]][hole]
+        return count
 
     def compactness(self, state: _State) -> tuple[float, float]:
         """(face contact between all parts, volume of the bounding box), cached per state."""
@@ -567,18 +610,18 @@ class _Search:
         return area, spread
 
     def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
-        """Compactness, whatever the frame: the volume (m^3) of the convex hull of the parts'
-        sampled solids (a part turned out of line, or shifted past its neighbours, grows it)."""
-        points = np.vstack(
+        """Compactness, whatever the kit's frames: the volume (m^3) of the box around the
+        parts' sampled solids, square to the base part's own axes (its tightest box). A part
+        turned out of line, shifted past its neighbours, or a panel turned end for end (whose
+        holes fit, but whose ends no longer line up with its neighbours') grows it."""
+        rotation = np.vstack(
             [
-                self.points[self.type_of[k]] @ pose[:3, :3].T + pose[:3, 3]
+                self.points[self.type_of[k]] @ (self.axes @ pose[:3, :3]).T
+                + self.axes @ pose[:3, 3]
                 for k, pose in zip(instances, poses, strict=True)
             ]
         )
-        try:
-            return float(ConvexHull(points).volume)
-        except QhullError:  # flat or degenerate: no volume to compare
-            return 0.0
+        return float(np.prod(np.ptp(rotation, axis=0)))
 
     def collision_penalty(
         self,
@@ -607,10 +650,10 @@ class _Search:
                 continue
             thinner = min(self.collider.thickness(name), self.collider.thickness(other_name))
             mine = tuple(j for j in joins if j.owner == other)
-            limit = allowance(p, thinner, overlap, mine)
-            if overlap.depth > limit + slack:
+            allowed = allowance(p, thinner, overlap, mine)
+            if overlap.depth > allowed.limit + slack:
                 return None
-            penalty += p.weight_penetration * overlap.depth / limit
+            penalty += overlap_penalty(p, overlap.depth, allowed)
         return penalty
 
     def type_name(self, instance: int) -> str:
@@ -767,6 +810,18 @@ class _Search:
         if holes:
             detail += f" and {len(holes)} holes unfilled ({', '.join(holes[:4])}{', ...' if len(holes) > 4 else ''})"
         return head + detail
+
+
+def natural_axes(points: np.ndarray) -> np.ndarray:
+    """The rotation (3x3) taking a part's frame to the axes of its tightest box (trimesh's
+    oriented bounds): the axes the furniture is built square to, whatever frame it was drawn in."""
+    from trimesh.bounds import oriented_bounds  # trimesh is slow to import
+
+    try:
+        to_origin, _extents = oriented_bounds(points)
+    except Exception:  # noqa: BLE001 - too few or degenerate points: keep the part's frame
+        return np.eye(3)
+    return np.asarray(to_origin, dtype=float)[:3, :3]
 
 
 def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:

@@ -30,9 +30,18 @@ class JoinPoint:
     axis: np.ndarray
 
 
+@dataclass(frozen=True)
+class Allowance:
+    """How deep an overlap may go (`limit`), and whether it lies along a joined hole's axis
+    (`along`): the mating faces of a join pressed into each other, which costs nothing."""
+
+    limit: float
+    along: bool = False
+
+
 def allowance(
     params: PreplanParams, thinner: float, overlap: Overlap, joins: tuple[JoinPoint, ...]
-) -> float:
+) -> Allowance:
     """The overlap depth tolerated (as a penalty) between two parts; `joins` are theirs."""
     p = params
     base = max(p.max_penetration, p.penetration_fraction * thinner)
@@ -41,5 +50,13 @@ def allowance(
         along = abs(float(np.dot(overlap.normal, join.axis))) >= AXIS_COSINE
         if near or along:
             forgiven = min(p.join_penetration_fraction * thinner, p.join_penetration_cap)
-            return max(base, forgiven)
-    return base
+            return Allowance(max(base, forgiven), along)
+    return Allowance(base)
+
+
+def overlap_penalty(params: PreplanParams, depth: float, allowed: Allowance) -> float:
+    """The penalty of an overlap within its allowance: depth over the limit, weighted; an
+    overlap at a join along its axis (approximate primitives of mating faces) is CAD noise
+    and weighs `weight_join_penetration`."""
+    weight = params.weight_join_penetration if allowed.along else params.weight_penetration
+    return weight * depth / allowed.limit

@@ -73,14 +73,16 @@ def test_minor_penetration_is_a_penalty(tmp_path: Path) -> None:
     """Holes 1 mm inside the leg's end: the legs overlap the top by 1 mm, a small penalty.
 
     The overlap is at the join, so it is judged against the join allowance: 45 % of the
-    thinner part (5 cm), capped at 8 mm.
+    thinner part (5 cm), capped at 8 mm. Along the screw's axis it weighs
+    `weight_join_penetration` (0 by default: mating faces of approximate primitives).
     """
     kit = lack_with(tmp_path, "position: [0.0, 0.025, 0.025]", "position: [0.001, 0.025, 0.025]")
-    assembly = preplan(load_kit(kit)).assembly
+    assert preplan(load_kit(kit)).assembly.penalty == 0.0
+    params = PreplanParams(weight_join_penetration=0.5)
+    assembly = preplan(load_kit(kit), params).assembly
     assert assembly is not None
-    params = PreplanParams()
     allowance = min(params.join_penetration_fraction * 0.05, params.join_penetration_cap)
-    per_leg = params.weight_penetration * 0.001 / allowance
+    per_leg = params.weight_join_penetration * 0.001 / allowance
     assert assembly.penalty == pytest.approx(4 * per_leg, rel=0.05)
     assert assembly.score == pytest.approx(4 - 4 * per_leg, rel=0.05)
 

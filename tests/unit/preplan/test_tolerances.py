@@ -69,7 +69,10 @@ def test_overlap_at_a_join_is_forgiven(tmp_path: Path, depth: float) -> None:
     )
     assembly = preplan(load_kit(kit)).assembly
     assert assembly is not None and len(assembly.joins) == 4
-    params = PreplanParams()
+    assert assembly.penalty == 0.0  # mating faces along the screw's axis: CAD noise, free
+    params = PreplanParams(weight_join_penetration=1.0)
+    assembly = preplan(load_kit(kit), params).assembly
+    assert assembly is not None and len(assembly.joins) == 4
     assert assembly.penalty == pytest.approx(4 * depth / params.join_penetration_cap, rel=0.05)
 
 
@@ -77,14 +80,14 @@ def test_overlap_far_from_any_join_is_judged_strictly() -> None:
     """The default allowance away from a join is 10 % of the thinner part, at least 2 mm."""
     params = PreplanParams()
     overlap = Overlap(0.004, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
-    assert allowance(params, 0.018, overlap, ()) == pytest.approx(0.002)
-    assert allowance(params, 0.05, overlap, ()) == pytest.approx(0.005)
+    assert allowance(params, 0.018, overlap, ()).limit == pytest.approx(0.002)
+    assert allowance(params, 0.05, overlap, ()).limit == pytest.approx(0.005)
     far = JoinPoint(0, np.zeros(3), np.array([0.0, 0.0, 1.0]))
-    assert allowance(params, 0.018, overlap, (far,)) == pytest.approx(0.002)
+    assert allowance(params, 0.018, overlap, (far,)).limit == pytest.approx(0.002)
     along = JoinPoint(0, np.zeros(3), np.array([0.0, 1.0, 0.0]))
-    assert allowance(params, 0.012, overlap, (along,)) == pytest.approx(0.0054)
+    assert allowance(params, 0.012, overlap, (along,)).limit == pytest.approx(0.0054)
     near = JoinPoint(0, np.array([0.98, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
-    assert allowance(params, 0.05, overlap, (near,)) == pytest.approx(0.008)
+    assert allowance(params, 0.05, overlap, (near,)).limit == pytest.approx(0.008)
 
 
 def test_a_join_a_few_mm_off_is_still_a_join_with_its_residual(tmp_path: Path) -> None:
