@@ -253,7 +253,7 @@ class Pairing:
 
 
 def _pairs(
-    anchor: Ends, moved: Ends, params: PreplanParams
+    anchor: Ends, moved: Ends, params: PreplanParams, radius: float
 ) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
     if len(anchor) == 0 or len(moved) == 0:
         return [], np.zeros((0, 0)), np.zeros((0, 0))
@@ -261,7 +261,7 @@ def _pairs(
     dots = moved.directions @ anchor.directions.T
     cos_limit = math.cos(math.radians(params.pair_angle_deg))
     ok = (
-        (gaps < params.pair_distance)
+        (gaps < radius)
         & (dots < -cos_limit)
         & ((moved.masks[:, None] & anchor.masks[None, :]) != 0)
     )
@@ -307,19 +307,24 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
 def pair_holes(
     anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams
 ) -> Pairing | None:
-    """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP.
+    """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP: pairs
+    within `pair_distance` first, then, fitted to those, within `capture_distance`.
 
     Returns None unless the hole of anchor end `a` ends up paired.
     """
     required = (int(anchor.owners[a]), int(anchor.holes[a]))
-    pairs, gaps, dots = _pairs(anchor, local.moved(pose), params)
+    pairs, gaps, dots = _pairs(anchor, local.moved(pose), params, params.pair_distance)
     for _ in range(params.icp_iterations):
         if len(pairs) < 2:
             break
         refit = _refit(anchor, local, pairs)
         if refit is None:
             break
-        new_pairs, new_gaps, new_dots = _pairs(anchor, local.moved(refit), params)
+        # Once fitted to two or more pairs, a hole a little farther off is still a join: the
+        # error of parts placed before adds up along a chain (a shelf held at one end).
+        new_pairs, new_gaps, new_dots = _pairs(
+            anchor, local.moved(refit), params, params.capture_distance
+        )
         pose, gaps, dots = refit, new_gaps, new_dots
         if new_pairs == pairs:
             break

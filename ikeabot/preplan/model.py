@@ -23,6 +23,7 @@ class PreplanParams:
 
     pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
     pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
+    capture_distance: float = 0.009  # ... or this, once the part is fitted to two pairs
     join_noise: float = 0.0015  # a join's residual up to this costs nothing (CAD noise)
     angle_noise_deg: float = 1.0  # ... and so does its angle off antiparallel up to this
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
@@ -37,9 +38,10 @@ class PreplanParams:
     congruence_distance: float = 0.003  # parts whose geometry and holes agree this well are one
     ambiguity_distance: float = 0.01  # turns or sides of a part farther apart are ambiguous
     contact_gap: float = 0.02  # faces this close and facing each other are in contact
-    max_matings: int = 50_000  # budget of candidate matings the search may evaluate
+    max_matings: int = 2_000  # budget of matings the exact search may evaluate after the beam
     tie_margin: float = 0.05  # assemblies whose penalties differ less than this tie: face
     # contact, then a smaller bounding box decide between them
+    tie_fraction: float = 0.25  # ... or less than this fraction of the larger penalty
     beam_width: int = 4  # states kept per step by the beam search run before the exact search
     timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)

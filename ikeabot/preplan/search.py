@@ -186,13 +186,13 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
     return out
 
 
-def _tie_groups(candidates: list[_Candidate], margin: float) -> list[_Candidate]:
+def _tie_groups(candidates: list[_Candidate], margin: Callable[[float], float]) -> list[_Candidate]:
     """Number the candidates' tie groups: in penalty order, a group takes every candidate
-    within `margin` of its cheapest."""
+    within `margin(penalty)` of its cheapest."""
     out: list[_Candidate] = []
     group, start = -1, -math.inf
     for candidate in sorted(candidates, key=lambda c: round(c.penalty, 9)):
-        if candidate.penalty > start + margin:
+        if candidate.penalty > start + margin(candidate.penalty):
             group, start = group + 1, candidate.penalty
         out.append(replace(candidate, bucket=group))
     return out
@@ -297,11 +297,22 @@ class _Search:
             ranked, group, start = [], -1, -math.inf
             for candidate, child in children:
                 cost = child.penalty - len(child.joins)
-                if cost > start + self.params.tie_margin:
+                if cost > start + self.margin(child.penalty):
                     group, start = group + 1, cost
                 ranked.append(((group, *candidate.order()[1:]), child))
             ranked.sort(key=lambda item: item[0])
             level = self.diverse([child for _, child in ranked])
+
+    def bound(self) -> float:
+        """Branches whose penalty reaches this are pruned: beyond the best by the tie margin."""
+        if self.best is None:
+            return math.inf
+        return self.best_penalty + self.params.tie_margin - EPSILON
+
+    def margin(self, penalty: float) -> float:
+        """Penalties closer than this (to `penalty`, the larger) tie: `tie_margin`, plus
+        `tie_fraction` of the penalty, since hole residuals of real models add up as noise."""
+        return self.params.tie_margin + self.params.tie_fraction * max(penalty, 0.0)
 
     def diverse(self, ranked: list[_State]) -> list[_State]:
         """The beam's next level: `beam_width` states, taken in rank order from each build
@@ -334,9 +345,12 @@ class _Search:
         `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
         fewer fasteners driven against their holes' direction, then compactness (by 0.1 %),
         then the lower penalty; among equals the first found stays."""
-        if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
+        if self.best is None:
             return True
-        if state.penalty > self.best_penalty + self.params.tie_margin:
+        margin = self.margin(max(state.penalty, self.best_penalty))
+        if state.penalty < self.best_penalty - margin:
+            return True
+        if state.penalty > self.best_penalty + margin:
             return False
         contact, spread = self.compactness(state)
         best_contact, best_spread = self.compactness(self.best)
@@ -396,8 +410,8 @@ class _Search:
         if candidates is None:
             candidates = self.candidates(state)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
-                continue  # cannot do better than the best found
+            if state.penalty + candidate.penalty >= self.bound():
+                continue  # cannot do better than the best found, nor tie with it
             self.expand(self.apply(state, candidate))
 
     def note_closest(self, state: _State) -> None:
@@ -430,7 +444,7 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        grouped = _tie_groups(list(found.values()), self.params.tie_margin)
+        grouped = _tie_groups(list(found.values()), self.margin)
         measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
 

@@ -1,0 +1,63 @@
+"""Generated furniture families (families.py): drawn right, recovered, and when perturbed."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ikeabot.kit import load_kit
+from ikeabot.preplan import PreplanParams, preplan
+from ikeabot.problems import ProblemSink
+from tests.unit.preplan.families import FAMILIES, write
+from tests.unit.preplan.perturb import LEVELS, perturb, pose_errors, recovered
+
+LEVEL = {level.name: level for level in LEVELS}
+
+
+UNSOLVED = {
+    "apron_table": "legs held by one screw whose turn only the aprons placed later decide: "
+    "the search fixes each leg's turn when it places it, and the budget runs out",
+    "wide_shelf": "11 parts, 32 dowels: the budget runs out with a side on the wrong side",
+}
+
+
+@pytest.mark.parametrize(
+    "family",
+    [
+        pytest.param(f, marks=pytest.mark.xfail(strict=True, reason=UNSOLVED[f]))
+        if f in UNSOLVED
+        else f
+        for f in sorted(FAMILIES)
+    ],
+)
+def test_the_drawn_family_assembles_as_designed(family: str, tmp_path: Path) -> None:
+    path, truth = write(FAMILIES[family](), tmp_path / family)
+    case = perturb(load_kit(path), truth, LEVEL["exact"], 0, tmp_path / "copy")
+    result = preplan(load_kit(case.path))
+    assert result.assembly is not None, result.failure
+    assert max(pose_errors(case, result)) <= 1e-3, pose_errors(case, result)
+
+
+def test_a_misdrawn_family_is_refused() -> None:
+    """The design check fails for a hole that meets no other hole."""
+    design = FAMILIES["chair"]()
+    broken = type(design)(design.name, design.types, design.parts[:-1], design.fasteners)
+    with pytest.raises(AssertionError, match="meets"):
+        write(broken, Path(tempfile.mkdtemp()))
+
+
+@pytest.mark.slow
+@settings(
+    max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
+@given(seed=st.integers(0, 2**31 - 1), family=st.sampled_from(["chair", "tall_shelf"]))
+def test_real_like_families_are_recovered(seed: int, family: str) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        path, truth = write(FAMILIES[family](), Path(tmp) / family)
+        case = perturb(load_kit(path), truth, LEVEL["real"], seed, Path(tmp) / "copy")
+        result = preplan(load_kit(case.path, ProblemSink()), PreplanParams(timeout=60))
+        assert recovered(case, result), [round(e, 4) for e in pose_errors(case, result)]
