@@ -1,6 +1,7 @@
 """Geometric preplanner timings: the Lack kit, the example kits, and runtime against size.
 
 Run: .venv/bin/python bench/bench_preplan.py [--max-parts N] [--seeds N] [--kits a,b]
+     [--perturbed-only] [--families chair,tall_shelf | all] [--timeout S]
 
 Then, per perturbation level of tests/unit/preplan/perturb.py (primitives grown and shrunk,
 holes jittered, congruent parts split under other names, frames turned), the fraction of
@@ -28,6 +29,7 @@ sys.path.insert(0, str(ROOT))
 from ikeabot.kit import load_kit  # noqa: E402
 from ikeabot.preplan import PreplanParams, preplan  # noqa: E402
 from ikeabot.problems import ProblemSink  # noqa: E402
+from tests.unit.preplan.families import FAMILIES, write  # noqa: E402
 from tests.unit.preplan.perturb import LEVELS, perturb, recovered  # noqa: E402
 
 LACK = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
@@ -127,13 +129,19 @@ def measure(kit_path: Path, repeats: int) -> tuple[float, int, int, int, int]:
     )
 
 
-def perturbed_rows(kits: list[Path], seeds: int, timeout: float) -> None:
-    """Per level: recovered fraction, median and worst preplan time over kits x seeds."""
-    if seeds <= 0 or not kits:
+def perturbed_rows(kits: list[Path], seeds: int, timeout: float, families: list[str]) -> None:
+    """Per level: recovered fraction, median and worst preplan time over kits x seeds.
+
+    `families` (tests/unit/preplan/families.py) are judged against their design."""
+    if seeds <= 0 or not (kits or families):
         return
     print(f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}")
     truths = {path: preplan(load_kit(path)).assembly for path in kits}
     with tempfile.TemporaryDirectory() as tmp:
+        for family in families:
+            path, truth = write(FAMILIES[family](), Path(tmp) / "designs" / family)
+            kits = [*kits, path]
+            truths[path] = truth
         for level in LEVELS:
             good, times = 0, []
             failed: list[str] = []
@@ -165,15 +173,21 @@ def main() -> int:
     parser.add_argument("--kits", default="", help="example kits to perturb (default: all)")
     parser.add_argument("--timeout", type=float, default=10.0)
     parser.add_argument("--perturbed-only", action="store_true")
+    parser.add_argument(
+        "--families",
+        default="",
+        help=f"generated furniture to perturb too, comma-separated ({', '.join(FAMILIES)}; 'all')",
+    )
     args = parser.parse_args()
     kits = [p for p in EXAMPLES if not args.kits or p.stem in args.kits.split(",")]
+    families = (
+        list(FAMILIES) if args.families == "all" else [f for f in args.families.split(",") if f]
+    )
     if args.perturbed_only:
-        perturbed_rows(kits, args.seeds, args.timeout)
+        perturbed_rows(kits, args.seeds, args.timeout, families)
         return 0
     measure(LACK, 1)  # warm-up: imports and first-call costs
-    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [
-        ("lack", measure(LACK, 7))
-    ]
+    rows: list[tuple[str, tuple[float, int, int, int, int]]] = [("lack", measure(LACK, 7))]
     rows += [(f"{path.parent.name} (example)", measure(path, 3)) for path in EXAMPLES]
     with tempfile.TemporaryDirectory() as tmp:
         for n in range(1, args.max_parts - 1):
@@ -194,7 +208,7 @@ def main() -> int:
     for name, (seconds, parts, *_rest) in rows:
         if parts == 20:
             print(f"{name}, 20 parts: {seconds:.3f} s, {10 / seconds:.1f}x under the 10 s target")
-    perturbed_rows(kits, args.seeds, args.timeout)
+    perturbed_rows(kits, args.seeds, args.timeout, families)
     return 0
 
 
