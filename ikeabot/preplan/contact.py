@@ -3,9 +3,10 @@
 Every solid of a part stands in as its bounding box in its own frame (exact for boxes), so a
 part is a set of rectangular faces. Two faces are in contact when they face each other
 (antiparallel within 5 degrees) and lie within `contact_gap` of each other (either way: the
-primitives of real models overlap or miss by a few millimetres); their contact is the area of
-one that falls on the other, sampled on a grid, weighted down linearly with the gap. Contact
-breaks ties between matings (a part held by one hole is turned so its faces lie flush), and
+primitives of real models overlap or miss by a few millimetres); their contact is the area
+where one, projected on the other's plane, overlaps it (exact: the rectangles are clipped),
+whatever the gap within `contact_gap` (a face shrunk 12 mm off the holes is as much in contact
+as one grown 3 mm past them: which way the primitives err is noise). Contact breaks ties between matings (a part held by one hole is turned so its faces lie flush), and
 the face normals propose the spins that line a part's faces up with its neighbour's.
 """
 
@@ -19,7 +20,6 @@ import numpy as np
 from ikeabot.kit.model import PartType
 
 FACING_COSINE = math.cos(math.radians(5.0))
-GRID = (np.arange(5) + 0.5) / 5 * 2 - 1  # sample coordinates across a face, in [-1, 1]
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,6 +71,43 @@ def part_faces(part: PartType) -> Faces:
     return Faces(np.array(centers), np.array(normals), u, v, areas)
 
 
+def _clip(polygon: np.ndarray, axis: int, limit: float) -> np.ndarray:
+    """The part of a convex polygon (k, 2) where |coordinate `axis`| <= `limit` (one side at
+    a time: Sutherland-Hodgman)."""
+    for sign in (1.0, -1.0):
+        if len(polygon) == 0:
+            return polygon
+        values = sign * polygon[:, axis] - limit  # <= 0 inside
+        out = []
+        for k in range(len(polygon)):
+            here, there = polygon[k], polygon[(k + 1) % len(polygon)]
+            a, b = values[k], values[(k + 1) % len(polygon)]
+            if a <= 0:
+                out.append(here)
+            if (a <= 0) != (b <= 0):
+                out.append(here + (there - here) * (a / (a - b)))
+        polygon = np.array(out) if out else np.zeros((0, 2))
+    return polygon
+
+
+def overlap_area(a: Faces, i: int, b: Faces, j: int) -> float:
+    """Area (m^2) of face `j` of `b`, projected onto the plane of face `i` of `a`, that lies
+    on that face: exact, by clipping one rectangle against the other."""
+    lu, lv = float(np.linalg.norm(a.u[i])), float(np.linalg.norm(a.v[i]))
+    if lu < 1e-12 or lv < 1e-12:
+        return 0.0
+    eu, ev = a.u[i] / lu, a.v[i] / lv
+    corners = b.centers[j] + np.array(
+        [b.u[j] + b.v[j], b.u[j] - b.v[j], -b.u[j] - b.v[j], -b.u[j] + b.v[j]]
+    )
+    polygon = np.stack([(corners - a.centers[i]) @ eu, (corners - a.centers[i]) @ ev], axis=1)
+    polygon = _clip(_clip(polygon, 0, lu), 1, lv)
+    if len(polygon) < 3:
+        return 0.0
+    x, y = polygon[:, 0], polygon[:, 1]
+    return 0.5 * abs(float(x @ np.roll(y, -1) - y @ np.roll(x, -1)))
+
+
 def contact_area(a: Faces, b: Faces, gap: float) -> float:
     """Area (m^2) of `a`'s faces lying flush on `b`'s, both in one frame."""
     facing = a.normals @ b.normals.T < -FACING_COSINE
@@ -79,13 +116,7 @@ def contact_area(a: Faces, b: Faces, gap: float) -> float:
     close = facing & (distance <= gap)
     total = 0.0
     for i, j in zip(*np.nonzero(close), strict=True):
-        samples = (
-            a.centers[i] + GRID[:, None, None] * a.u[i] + GRID[None, :, None] * a.v[i]
-        ).reshape(-1, 3) - b.centers[j]
-        su = samples @ b.u[j] / max(float(b.u[j] @ b.u[j]), 1e-18)
-        sv = samples @ b.v[j] / max(float(b.v[j] @ b.v[j]), 1e-18)
-        inside = np.mean((np.abs(su) <= 1.0) & (np.abs(sv) <= 1.0))
-        total += float(a.areas[i] * inside * (1.0 - distance[i, j] / gap))
+        total += overlap_area(a, int(i), b, int(j))
     return total
 
 
