@@ -304,10 +304,11 @@ class _Search:
             level = self.diverse([child for _, child in ranked])
 
     def bound(self) -> float:
-        """Branches whose penalty reaches this are pruned: beyond the best by the tie margin."""
-        if self.best is None:
-            return math.inf
-        return self.best_penalty + self.params.tie_margin - EPSILON
+        """Branches whose penalty reaches this are pruned: the best's. (A tie that the
+        tie-breaks would prefer is found only when its branch comes first: the candidates
+        of a step are ordered by those same tie-breaks. Exploring every tie would walk the
+        turns of every square leg.)"""
+        return self.best_penalty - EPSILON
 
     def margin(self, penalty: float) -> float:
         """Penalties closer than this (to `penalty`, the larger) tie: `tie_margin`, plus
@@ -411,7 +412,7 @@ class _Search:
             candidates = self.candidates(state)
         for candidate in candidates:
             if state.penalty + candidate.penalty >= self.bound():
-                continue  # cannot do better than the best found, nor tie with it
+                continue  # cannot do better than the best found
             self.expand(self.apply(state, candidate))
 
     def note_closest(self, state: _State) -> None:

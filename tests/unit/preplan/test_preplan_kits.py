@@ -116,11 +116,10 @@ def test_lack_table() -> None:
 def test_identical_legs_are_not_permuted() -> None:
     """One subassembly per part: the legs' permutations are never searched.
 
-    The beam search grows the five; the exact search then walks the same five once more
-    (a tie with the best is not pruned: tie-breaks may prefer it) and nothing else."""
+    The beam search grows the five; the exact search then only proves nothing beats it."""
     result = preplan(load_kit(LACK))
-    assert result.stats.beam_states == 5 and result.stats.solutions == 2
-    assert result.stats.nodes == 5 and result.stats.matings_evaluated == 16
+    assert result.stats.beam_states == 5 and result.stats.solutions == 1
+    assert result.stats.nodes == 1
 
 
 def test_two_level_table() -> None:
