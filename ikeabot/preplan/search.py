@@ -50,6 +50,7 @@ from ikeabot.preplan.model import (
     PreplanParams,
     SearchStats,
 )
+from ikeabot.preplan.refine import JoinEnds, refine
 from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
@@ -104,17 +105,20 @@ class _Candidate:
     bucket: int = 0  # its tie group: penalties within the tie margin of the group's least
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
     contact_rank: int = 0  # contact in tenths of the best contact among its ties
+    against: int = 0  # its joins at the entry end of a pass-through hole (`_Search.against`)
 
-    def order(self) -> tuple[float, int, int, float, int, float, float]:
+    def order(self) -> tuple[float, int, int, float, int, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
         patterns, then more joins, then more face contact, then faces lined up with the
-        part it joins, then a more compact subassembly."""
+        part it joins, then fewer fasteners driven against their hole, then a more compact
+        subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
             -self.contact_rank,
             -self.aligned,
+            self.against,
             round(self.spread, 6),
             round(self.penalty, 9),
         )
@@ -286,8 +290,7 @@ class _Search:
                 for candidate in candidates:
                     children.append((candidate, self.apply(state, candidate)))
             # Rank by the subassembly's score (joins less penalty: one mating that closes a
-            # cycle of six joins beats one of two), ties (within the margin) by the mating's
-            # keys. A subassembly with no free hole left, but parts left over, is dead.
+            # cycle of six joins beats one of two), ties (within the margin) by the keys below. A subassembly with no free hole left, but parts left over, is dead.
             children = [
                 (c, child)
                 for c, child in children
@@ -299,15 +302,34 @@ class _Search:
                 cost = child.penalty - len(child.joins)
                 if cost > start + self.margin(child.penalty):
                     group, start = group + 1, cost
-                ranked.append(((group, *candidate.order()[1:]), child))
+                # The mating's own keys, then the whole subassembly's: squareness, fastener
+                # direction and compactness summed over every mating, so that a child of a
+                # better parent comes first among equal last steps.
+                ranked.append(
+                    (
+                        (
+                            group,
+                            *candidate.order()[1:4],
+                            -child.aligned,
+                            self.against(child),
+                            round(self.spread(child.instances, child.poses), 6),
+                            round(child.penalty, 9),
+                        ),
+                        child,
+                    )
+                )
             ranked.sort(key=lambda item: item[0])
             level = self.diverse([child for _, child in ranked])
 
-    def bound(self) -> float:
-        """Branches whose penalty reaches this are pruned: the best's. (A tie that the
-        tie-breaks would prefer is found only when its branch comes first: the candidates
-        of a step are ordered by those same tie-breaks. Exploring every tie would walk the
-        turns of every square leg.)"""
+    def bound(self, last: bool = False) -> float:
+        """Branches whose penalty reaches this are pruned: the best's; for the mating that
+        completes an assembly, the best's plus its tie margin, so that a tie the tie-breaks
+        prefer (a side panel upright, not turned end for end and a hair better fitted) is
+        still compared. (Exploring every tie higher up would walk the turns of every leg.)"""
+        if self.best is None:
+            return math.inf
+        if last:
+            return self.best_penalty + self.margin(self.best_penalty)
         return self.best_penalty - EPSILON
 
     def margin(self, penalty: float) -> float:
@@ -369,8 +391,11 @@ class _Search:
     def against(self, state: _State) -> int:
         """Joins at the entry end of a pass-through hole: a fastener driven in from the
         exit, against the hole's direction (the kit gives a hole where its fastener goes in)."""
+        return self.against_joins(state.joins)
+
+    def against_joins(self, joins: tuple[_Join, ...]) -> int:
         count = 0
-        for join in state.joins:
+        for join in joins:
             for owner, hole, kind in (
                 (join.a_owner, join.a_hole, join.a_kind),
                 (join.b_owner, join.b_hole, join.b_kind),
@@ -410,8 +435,9 @@ class _Search:
         candidates = self.cache.pop(state.key, None)
         if candidates is None:
             candidates = self.candidates(state)
+        last = len(state.instances) + 1 == len(self.instances)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.bound():
+            if state.penalty + candidate.penalty >= self.bound(last):
                 continue  # cannot do better than the best found
             self.expand(self.apply(state, candidate))
 
@@ -599,6 +625,7 @@ class _Search:
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
+            against=self.against_joins(joins),
         )
 
     def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
@@ -772,9 +799,36 @@ class _Search:
             self.evaluated, self.nodes, self.solutions, self.exhausted, self.beam_states
         )
 
+    def end(self, owner: int, hole: int, kind: int) -> tuple[np.ndarray, np.ndarray]:
+        """(position, direction) of one hole end of part instance `owner`, in its frame."""
+        local = self.local[self.type_of[owner]]
+        k = int(np.flatnonzero((local.holes == hole) & (local.kinds == kind))[0])
+        return local.positions[k], local.directions[k]
+
     def assembly(self, state: _State) -> Assembly:
+        """The state as an `Assembly`, its poses refitted to all joins at once (`refine`)."""
         names = [inst.name for inst in self.instances]
-        poses = dict(zip(state.instances, state.poses, strict=True))
+        ends = []
+        for j in state.joins:
+            a_position, a_direction = self.end(j.a_owner, j.a_hole, j.a_kind)
+            b_position, b_direction = self.end(j.b_owner, j.b_hole, j.b_kind)
+            ends.append(
+                JoinEnds(j.a_owner, a_position, a_direction, j.b_owner, b_position, b_direction)
+            )
+        poses = refine(
+            dict(zip(state.instances, state.poses, strict=True)), ends, state.instances[0]
+        )
+        errors = [
+            float(
+                np.linalg.norm(
+                    poses[e.a][:3, :3] @ e.a_position
+                    + poses[e.a][:3, 3]
+                    - poses[e.b][:3, :3] @ e.b_position
+                    - poses[e.b][:3, 3]
+                )
+            )
+            for e in ends
+        ]
         parts = tuple(
             PlacedPart(inst.name, inst.type.name, inst.index, clean(poses[k]))
             for k, inst in enumerate(self.instances)
@@ -787,9 +841,9 @@ class _Search:
                 HoleRef(names[j.a_owner], j.a_hole, END_NAMES[j.a_kind]),
                 HoleRef(names[j.b_owner], j.b_hole, END_NAMES[j.b_kind]),
                 fastener_names[f],
-                round(j.error, 9),
+                round(error, 9),
             )
-            for j, f in zip(state.joins, choice, strict=True)
+            for j, f, error in zip(state.joins, choice, errors, strict=True)
         )
         root = state.instances[0]
         matings = (Mating(names[root], (), 0.0),) + tuple(

@@ -1,11 +1,13 @@
 """Perturb our kits the way real CAD models are perturbed, and check the shape is recovered.
 
-Real models converted to kits differ from hand-drawn ones in four ways, each a knob here:
+Real models converted to kits differ from hand-drawn ones in five ways, each a knob here:
 
 - approximate collision primitives: every box face moved out (grown, overlapping its
   neighbour at the joint) or in (shrunk, so the holes, placed on the visual mesh, sit off the
   geometry) by a random amount in `resize`;
 - holes not exactly where their partners are: each moved by up to `hole_jitter`;
+- parts drawn as several primitives (`pieces`): a box longer than 20 cm is cut into up to
+  that many boxes, each resized on its own (so the seams overlap or gap by a few mm);
 - congruent parts listed as separate part types (`split`): a type of two or more parts becomes
   two types under different names, the second drawn in its own frame (a random rigid motion)
   with its holes in a shuffled order;
@@ -44,13 +46,18 @@ class Level:
     hole_jitter: float = 0.0
     split: bool = False
     turn_frames: bool = False
+    pieces: int = 1  # a long box becomes up to this many boxes, each resized on its own
 
 
 LEVELS = (
     Level("exact"),
     Level("mild", resize=(-0.002, 0.002), hole_jitter=0.0005, split=True),
-    Level("real", resize=(-0.012, 0.003), hole_jitter=0.001, split=True, turn_frames=True),
-    Level("rough", resize=(-0.03, 0.004), hole_jitter=0.0015, split=True, turn_frames=True),
+    Level(
+        "real", resize=(-0.012, 0.0035), hole_jitter=0.001, split=True, turn_frames=True, pieces=2
+    ),
+    Level(
+        "rough", resize=(-0.031, 0.004), hole_jitter=0.0015, split=True, turn_frames=True, pieces=3
+    ),
 )
 
 
@@ -136,6 +143,31 @@ def _resized(shape: Shape, rng: np.random.Generator, level: Level) -> Shape:
     return Shape("box", pose, half_extents=tuple(float(v) for v in new_half))
 
 
+def _pieces(shape: Shape, rng: np.random.Generator, level: Level) -> list[Shape]:
+    """A box longer than 20 cm cut across its longest axis into up to `level.pieces` boxes
+    (real models draw a panel as several primitives), each then resized on its own."""
+    if shape.kind != "box" or level.pieces < 2:
+        return [_resized(shape, rng, level)]
+    half = np.asarray(shape.half_extents)
+    axis = int(np.argmax(half))
+    count = int(rng.integers(1, level.pieces + 1))
+    if 2 * half[axis] < 0.2 or count < 2:
+        return [_resized(shape, rng, level)]
+    cuts = np.sort(rng.uniform(0.2, 0.8, count - 1))
+    edges = np.concatenate([[-1.0], 2 * cuts - 1, [1.0]]) * half[axis]
+    out = []
+    for low, high in zip(edges[:-1], edges[1:], strict=True):
+        piece_half = half.copy()
+        piece_half[axis] = (high - low) / 2
+        shift = np.zeros(3)
+        shift[axis] = (high + low) / 2
+        pose = np.array(shape.transform)
+        pose[:3, 3] = pose[:3, 3] + pose[:3, :3] @ shift
+        piece = Shape("box", pose, half_extents=tuple(float(v) for v in piece_half))
+        out.append(_resized(piece, rng, level))
+    return out
+
+
 def _random_motion(rng: np.random.Generator) -> np.ndarray:
     motion = np.eye(4)
     motion[:3, :3] = Rotation.random(random_state=rng).as_matrix()
@@ -167,7 +199,7 @@ def perturb(kit: Kit, truth: Assembly, level: Level, seed: int, folder: Path) ->
     extra_counts: list[tuple[str, int]] = []
     origins: dict[str, Origin] = {}
     for part in kit.parts:
-        shapes = [_resized(shape, rng, level) for shape in part.shapes]
+        shapes = [piece for shape in part.shapes for piece in _pieces(shape, rng, level)]
         jitter = [
             rng.normal(size=3) * level.hole_jitter / math.sqrt(3)
             if level.hole_jitter
