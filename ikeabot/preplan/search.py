@@ -50,7 +50,6 @@ from ikeabot.preplan.model import (
     PreplanParams,
     SearchStats,
 )
-from ikeabot.preplan.refine import JoinEnds, refine
 from ikeabot.preplan.rigid import clean
 from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
@@ -799,36 +798,9 @@ class _Search:
             self.evaluated, self.nodes, self.solutions, self.exhausted, self.beam_states
         )
 
-    def end(self, owner: int, hole: int, kind: int) -> tuple[np.ndarray, np.ndarray]:
-        """(position, direction) of one hole end of part instance `owner`, in its frame."""
-        local = self.local[self.type_of[owner]]
-        k = int(np.flatnonzero((local.holes == hole) & (local.kinds == kind))[0])
-        return local.positions[k], local.directions[k]
-
     def assembly(self, state: _State) -> Assembly:
-        """The state as an `Assembly`, its poses refitted to all joins at once (`refine`)."""
         names = [inst.name for inst in self.instances]
-        ends = []
-        for j in state.joins:
-            a_position, a_direction = self.end(j.a_owner, j.a_hole, j.a_kind)
-            b_position, b_direction = self.end(j.b_owner, j.b_hole, j.b_kind)
-            ends.append(
-                JoinEnds(j.a_owner, a_position, a_direction, j.b_owner, b_position, b_direction)
-            )
-        poses = refine(
-            dict(zip(state.instances, state.poses, strict=True)), ends, state.instances[0]
-        )
-        errors = [
-            float(
-                np.linalg.norm(
-                    poses[e.a][:3, :3] @ e.a_position
-                    + poses[e.a][:3, 3]
-                    - poses[e.b][:3, :3] @ e.b_position
-                    - poses[e.b][:3, 3]
-                )
-            )
-            for e in ends
-        ]
+        poses = dict(zip(state.instances, state.poses, strict=True))
         parts = tuple(
             PlacedPart(inst.name, inst.type.name, inst.index, clean(poses[k]))
             for k, inst in enumerate(self.instances)
@@ -841,9 +813,9 @@ class _Search:
                 HoleRef(names[j.a_owner], j.a_hole, END_NAMES[j.a_kind]),
                 HoleRef(names[j.b_owner], j.b_hole, END_NAMES[j.b_kind]),
                 fastener_names[f],
-                round(error, 9),
+                round(j.error, 9),
             )
-            for j, f, error in zip(state.joins, choice, errors, strict=True)
+            for j, f in zip(state.joins, choice, strict=True)
         )
         root = state.instances[0]
         matings = (Mating(names[root], (), 0.0),) + tuple(
