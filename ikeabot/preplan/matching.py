@@ -19,7 +19,7 @@ from ikeabot.preplan.model import PreplanParams
 from ikeabot.preplan.rigid import align, rotation_about, signed_angle, transform
 
 LEVER = 0.01  # meters: how far along a hole's axis its direction is sampled for a fit
-SPIN_SPREAD = 0.01  # meters: pairs closer than this (RMS) to one line leave the spin free
+SPIN_SPREAD = LEVER / 4  # pairs closer than this (RMS) to one line leave the spin free
 
 
 @dataclass(frozen=True, eq=False)
@@ -297,7 +297,7 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
         [anchor.positions[a_idx], anchor.positions[a_idx] - LEVER * anchor.directions[a_idx]]
     )
     centred = source - source.mean(axis=0)
-    # Holes (and their lever points) within a centimetre (RMS) of one line leave the spin
+    # Holes (and their lever points) within 2.5 mm (RMS) of one line leave the spin
     # about it to the faces: fitted, a millimetre of noise off the axis would turn the part.
     if np.linalg.svd(centred, compute_uv=False)[1] / math.sqrt(len(source)) < SPIN_SPREAD:
         return None
