@@ -129,7 +129,9 @@ def measure(kit_path: Path, repeats: int) -> tuple[float, int, int, int, int]:
     )
 
 
-def perturbed_rows(kits: list[Path], seeds: int, timeout: float, families: list[str]) -> None:
+def perturbed_rows(
+    kits: list[Path], seeds: int, timeout: float, families: list[str], budget: int | None = None
+) -> None:
     """Per level: recovered fraction, median and worst preplan time over kits x seeds.
 
     `families` (tests/unit/preplan/families.py) are judged against their design."""
@@ -137,6 +139,7 @@ def perturbed_rows(kits: list[Path], seeds: int, timeout: float, families: list[
         return
     print(f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}")
     truths = {path: preplan(load_kit(path)).assembly for path in kits}
+    default_budget = PreplanParams().max_matings
     with tempfile.TemporaryDirectory() as tmp:
         for family in families:
             path, truth = write(FAMILIES[family](), Path(tmp) / "designs" / family)
@@ -151,7 +154,8 @@ def perturbed_rows(kits: list[Path], seeds: int, timeout: float, families: list[
                     case = perturb(load_kit(path), truths[path], level, seed, folder)
                     start = time.perf_counter()
                     result = preplan(
-                        load_kit(case.path, ProblemSink()), PreplanParams(timeout=timeout)
+                        load_kit(case.path, ProblemSink()),
+                        PreplanParams(timeout=timeout, max_matings=budget or default_budget),
                     )
                     times.append(time.perf_counter() - start)
                     if recovered(case, result):
@@ -171,7 +175,15 @@ def main() -> int:
     parser.add_argument("--max-parts", type=int, default=24)
     parser.add_argument("--seeds", type=int, default=3, help="perturbed copies per kit and level")
     parser.add_argument("--kits", default="", help="example kits to perturb (default: all)")
-    parser.add_argument("--timeout", type=float, default=10.0)
+    parser.add_argument(
+        "--timeout", type=float, default=10.0, help="seconds per perturbed kit (a safety net)"
+    )
+    parser.add_argument(
+        "--budget",
+        type=int,
+        default=None,
+        help="matings after the beam (PreplanParams.max_matings)",
+    )
     parser.add_argument("--perturbed-only", action="store_true")
     parser.add_argument(
         "--families",
@@ -184,7 +196,7 @@ def main() -> int:
         list(FAMILIES) if args.families == "all" else [f for f in args.families.split(",") if f]
     )
     if args.perturbed_only:
-        perturbed_rows(kits, args.seeds, args.timeout, families)
+        perturbed_rows(kits, args.seeds, args.timeout, families, args.budget)
         return 0
     measure(LACK, 1)  # warm-up: imports and first-call costs
     rows: list[tuple[str, tuple[float, int, int, int, int]]] = [("lack", measure(LACK, 7))]
@@ -208,7 +220,7 @@ def main() -> int:
     for name, (seconds, parts, *_rest) in rows:
         if parts == 20:
             print(f"{name}, 20 parts: {seconds:.3f} s, {10 / seconds:.1f}x under the 10 s target")
-    perturbed_rows(kits, args.seeds, args.timeout, families)
+    perturbed_rows(kits, args.seeds, args.timeout, families, args.budget)
     return 0
 
 
