@@ -308,7 +308,9 @@ class _Search:
                     (
                         (
                             group,
-                            *candidate.order()[1:4],
+                            *candidate.order()[1:3],
+                            -len(child.open_ends),  # a part that brings holes to build on
+                            candidate.order()[3],
                             -child.aligned,
                             self.against(child),
                             round(self.spread(child.instances, child.poses), 6),

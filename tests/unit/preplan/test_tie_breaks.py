@@ -4,6 +4,7 @@ by their faces, the base part's square box, the fastener's direction, a diverse 
 from __future__ import annotations
 
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -126,3 +127,22 @@ def test_the_chair_is_recovered_in_a_random_frame(tmp_path: Path) -> None:
     case = perturb(load_kit(path), truth, LEVEL["real"], 1, tmp_path / "copy")
     result = preplan(load_kit(case.path, ProblemSink()), PreplanParams(timeout=60))
     assert recovered(case, result), [round(e, 4) for e in pose_errors(case, result)]
+
+
+def test_a_turn_the_geometry_cannot_tell_is_reported_ambiguous(tmp_path: Path) -> None:
+    """Lack legs 50 x 20 mm, each on one screw at a corner: turned a quarter they fit as well
+    (same contact, same box), so the output says so; square legs (own symmetry) do not."""
+    folder = tmp_path / "lack"
+    shutil.copytree(EXAMPLES / "lack", folder)
+    leg = folder / "leg.xml"
+    leg.write_text(
+        leg.read_text().replace(
+            "<Extents>0.200 0.025 0.025</Extents>", "<Extents>0.200 0.025 0.010</Extents>"
+        )
+    )
+    result = preplan(load_kit(folder / "lack.yaml"))
+    assert result.assembly is not None
+    notes = [n.message for n in result.notes if "ambiguous" in n.message]
+    assert len(notes) == 4 and all("fits 2 ways equally well" in n for n in notes), notes
+    square_legs = preplan(load_kit(EXAMPLES / "lack" / "lack.yaml"))
+    assert not [n for n in square_legs.notes if "ambiguous" in n.message]
