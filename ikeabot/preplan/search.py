@@ -494,6 +494,9 @@ class _Search:
                     other.type_index == candidate.type_index
                     and other.signature[1] == candidate.signature[1]
                     and len(other.open_ends) == len(candidate.open_ends)
+                    # Boxes apart by more than tol: so are the clouds (a cheap lower bound).
+                    and np.abs(cloud.min(axis=0) - other_cloud.min(axis=0)).max() <= tol
+                    and np.abs(cloud.max(axis=0) - other_cloud.max(axis=0)).max() <= tol
                     and hausdorff(cloud, other_cloud) <= tol
                     and _same_ends(other.open_ends, candidate.open_ends, tol)
                 ):
