@@ -1,12 +1,15 @@
 """Geometric preplanner timings: the Lack kit, the example kits, and runtime against size.
 
 Run: .venv/bin/python bench/bench_preplan.py [--max-parts N] [--seeds N] [--kits a,b]
-     [--perturbed-only] [--families chair,tall_shelf | all] [--timeout S]
+     [--perturbed-only] [--families chair,tall_shelf | all] [--timeout S] [--budget N]
 
-Then, per perturbation level of tests/unit/preplan/perturb.py (primitives grown and shrunk,
-holes jittered, congruent parts split under other names, frames turned), the fraction of
-perturbed example kits whose shape is recovered (every part within 5 mm of its true pose)
-and the preplan time, each run with a 10 s timeout.
+Then, per perturbation level of tests/unit/preplan/perturb.py (primitives grown, shrunk and
+cut in pieces, holes jittered, congruent parts split under other names, frames turned), the
+fraction of perturbed example kits (and generated families, tests/unit/preplan/families.py)
+whose shape is recovered (every part within 5 mm of its true pose) and the preplan time,
+median and worst. The search stops on its mating budget (PreplanParams.max_matings, the
+same on any machine); --timeout (default 10 s) is only a safety net: a row that reaches it
+depends on the machine's load.
 
 Scaling kits are generated into a temporary folder: bookshelves with more and more
 shelves (two side panels, dowels, a cycle through every shelf) and tables with more and
