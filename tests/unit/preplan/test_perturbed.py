@@ -45,7 +45,7 @@ SETTINGS = settings(
 @SETTINGS
 @given(
     seed=st.integers(0, 2**31 - 1),
-    kit=st.sampled_from(["lack", "three_leg_stool", "cube_shelf"]),
+    kit=st.sampled_from(["lack", "three_leg_stool", "cube_shelf", "bench", "bookshelf"]),
 )
 def test_mildly_perturbed_kits_are_recovered(seed: int, kit: str) -> None:
     """Primitives grown or shrunk by 2 mm, holes off by 0.5 mm, congruent parts split."""
