@@ -19,6 +19,7 @@ from ikeabot.preplan.model import PreplanParams
 from ikeabot.preplan.rigid import align, rotation_about, signed_angle, transform
 
 LEVER = 0.01  # meters: how far along a hole's axis its direction is sampled for a fit
+SPIN_SPREAD = LEVER / 4  # pairs closer than this (RMS) to one line leave the spin free
 
 
 @dataclass(frozen=True, eq=False)
@@ -206,16 +207,31 @@ def candidate_spins(
     """(spins to try, spins to try if none of those validates) for joining end `b` to end `a`.
 
     As in the paper: the spins that line up a second pair of holes, least error first;
-    without such a pair, the four spins that line the part up with the frame's axes, then
-    the `flush` spins (those lining a face up with a neighbour's face) not among them.
+    without such a pair, the `flush` spins (those lining a face up with a neighbour's face;
+    those among the four quarter turns from the frame's axes first), or with none of those
+    the quarter turns; the other quarter and eighth turns if none validates.
     """
     axis = -anchor.directions[a]
     start = reference_spin(axis, base, local.directions[b])
     quarter = [start + k * math.pi / 2 for k in range(4)]
     eighth = [start + math.pi / 4 + k * math.pi / 2 for k in range(4)]
     aligned = _unique_angles(second_pair_spins(anchor, a, local, b, base, params))
-    first = aligned or _unique_angles(quarter + (flush or []))
-    return first, [x for x in _unique_angles(quarter + eighth) if x not in first]
+    if aligned:
+        first = aligned
+    elif flush:
+        # A part drawn in an arbitrary frame: its quarter turns mean nothing, so only the
+        # spins that lay a face flush with a neighbour's come first (in quarter-turn order
+        # where they coincide, as for a part drawn square).
+        flush = _unique_angles(flush)
+        square = [q for q in _unique_angles(quarter) if _among(q, flush)]
+        first = square + [f for f in flush if not _among(f, square)]
+    else:
+        first = _unique_angles(quarter)
+    return first, [x for x in _unique_angles(quarter + eighth) if not _among(x, first)]
+
+
+def _among(angle: float, angles: list[float]) -> bool:
+    return any(abs(math.remainder(angle - s, 2 * math.pi)) <= 1e-7 for s in angles)
 
 
 def _unique_angles(angles: list[float]) -> list[float]:
@@ -238,7 +254,7 @@ class Pairing:
 
 
 def _pairs(
-    anchor: Ends, moved: Ends, params: PreplanParams
+    anchor: Ends, moved: Ends, params: PreplanParams, radius: float
 ) -> tuple[list[tuple[int, int]], np.ndarray, np.ndarray]:
     if len(anchor) == 0 or len(moved) == 0:
         return [], np.zeros((0, 0)), np.zeros((0, 0))
@@ -246,7 +262,7 @@ def _pairs(
     dots = moved.directions @ anchor.directions.T
     cos_limit = math.cos(math.radians(params.pair_angle_deg))
     ok = (
-        (gaps < params.pair_distance)
+        (gaps < radius)
         & (dots < -cos_limit)
         & ((moved.masks[:, None] & anchor.masks[None, :]) != 0)
     )
@@ -281,7 +297,9 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
         [anchor.positions[a_idx], anchor.positions[a_idx] - LEVER * anchor.directions[a_idx]]
     )
     centred = source - source.mean(axis=0)
-    if np.linalg.svd(centred, compute_uv=False)[1] < 1e-6:
+    # Holes (and their lever points) within 2.5 mm (RMS) of one line leave the spin
+    # about it to the faces: fitted, a millimetre of noise off the axis would turn the part.
+    if np.linalg.svd(centred, compute_uv=False)[1] / math.sqrt(len(source)) < SPIN_SPREAD:
         return None
     matrix = procrustes(
         source, target, reflection=False, translation=True, scale=False, return_cost=False
@@ -292,19 +310,24 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
 def pair_holes(
     anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams
 ) -> Pairing | None:
-    """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP.
+    """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP: pairs
+    within `pair_distance` first, then, fitted to those, within `capture_distance`.
 
     Returns None unless the hole of anchor end `a` ends up paired.
     """
     required = (int(anchor.owners[a]), int(anchor.holes[a]))
-    pairs, gaps, dots = _pairs(anchor, local.moved(pose), params)
+    pairs, gaps, dots = _pairs(anchor, local.moved(pose), params, params.pair_distance)
     for _ in range(params.icp_iterations):
         if len(pairs) < 2:
             break
         refit = _refit(anchor, local, pairs)
         if refit is None:
             break
-        new_pairs, new_gaps, new_dots = _pairs(anchor, local.moved(refit), params)
+        # Once fitted to two or more pairs, a hole a little farther off is still a join: the
+        # error of parts placed before adds up along a chain (a shelf held at one end).
+        new_pairs, new_gaps, new_dots = _pairs(
+            anchor, local.moved(refit), params, params.capture_distance
+        )
         pose, gaps, dots = refit, new_gaps, new_dots
         if new_pairs == pairs:
             break

@@ -26,7 +26,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
-from scipy.spatial import ConvexHull, QhullError
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
@@ -52,7 +51,7 @@ from ikeabot.preplan.model import (
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
-from ikeabot.preplan.tolerance import JoinPoint, allowance
+from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
 EPSILON = 1e-9
 PARALLEL_COSINE = math.cos(math.radians(1.0))
@@ -105,17 +104,20 @@ class _Candidate:
     bucket: int = 0  # its tie group: penalties within the tie margin of the group's least
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
     contact_rank: int = 0  # contact in tenths of the best contact among its ties
+    against: int = 0  # its joins at the entry end of a pass-through hole (`_Search.against`)
 
-    def order(self) -> tuple[float, int, int, float, int, float, float]:
+    def order(self) -> tuple[float, int, int, float, int, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
         patterns, then more joins, then more face contact, then faces lined up with the
-        part it joins, then a more compact subassembly."""
+        part it joins, then fewer fasteners driven against their hole, then a more compact
+        subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
             -self.contact_rank,
             -self.aligned,
+            self.against,
             round(self.spread, 6),
             round(self.penalty, 9),
         )
@@ -187,13 +189,13 @@ def _with_ties(candidates: list[_Candidate]) -> list[_Candidate]:
     return out
 
 
-def _tie_groups(candidates: list[_Candidate], margin: float) -> list[_Candidate]:
+def _tie_groups(candidates: list[_Candidate], margin: Callable[[float], float]) -> list[_Candidate]:
     """Number the candidates' tie groups: in penalty order, a group takes every candidate
-    within `margin` of its cheapest."""
+    within `margin(penalty)` of its cheapest."""
     out: list[_Candidate] = []
     group, start = -1, -math.inf
     for candidate in sorted(candidates, key=lambda c: round(c.penalty, 9)):
-        if candidate.penalty > start + margin:
+        if candidate.penalty > start + margin(candidate.penalty):
             group, start = group + 1, candidate.penalty
         out.append(replace(candidate, bucket=group))
     return out
@@ -222,6 +224,10 @@ class _Search:
         self.stop_reason = ""
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
+        self.axes = natural_axes(self.points[0])
+        self.through = [
+            tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
+        ]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
         self.budget = params.max_matings
         self.beam_states = 0
@@ -282,15 +288,71 @@ class _Search:
                 self.cache[state.key] = candidates
                 for candidate in candidates:
                     children.append((candidate, self.apply(state, candidate)))
-            # Rank by the subassembly's penalty, ties (within the margin) by the mating's keys.
-            children.sort(key=lambda item: round(item[1].penalty, 9))
+            # Rank by the subassembly's score (joins less penalty: one mating that closes a
+            # cycle of six joins beats one of two), ties (within the margin) by the keys below. A subassembly with no free hole left, but parts left over, is dead.
+            children = [
+                (c, child)
+                for c, child in children
+                if len(child.open_ends) or len(child.instances) == len(self.instances)
+            ]
+            children.sort(key=lambda item: round(item[1].penalty - len(item[1].joins), 9))
             ranked, group, start = [], -1, -math.inf
             for candidate, child in children:
-                if child.penalty > start + self.params.tie_margin:
-                    group, start = group + 1, child.penalty
-                ranked.append(((group, *candidate.order()[1:]), child))
+                cost = child.penalty - len(child.joins)
+                if cost > start + self.margin(child.penalty):
+                    group, start = group + 1, cost
+                # The mating's own keys, then the whole subassembly's: squareness, fastener
+                # direction and compactness summed over every mating, so that a child of a
+                # better parent comes first among equal last steps.
+                ranked.append(
+                    (
+                        (
+                            group,
+                            *candidate.order()[1:3],
+                            -len(child.open_ends),  # a part that brings holes to build on
+                            candidate.order()[3],
+                            -child.aligned,
+                            self.against(child),
+                            round(self.spread(child.instances, child.poses), 6),
+                            round(child.penalty, 9),
+                        ),
+                        child,
+                    )
+                )
             ranked.sort(key=lambda item: item[0])
-            level = [child for _, child in ranked[: self.params.beam_width]]
+            level = self.diverse([child for _, child in ranked])
+
+    def bound(self, last: bool = False) -> float:
+        """Branches whose penalty reaches this are pruned: the best's; for the mating that
+        completes an assembly, the best's plus its tie margin, so that a tie the tie-breaks
+        prefer (a side panel upright, not turned end for end and a hair better fitted) is
+        still compared. (Exploring every tie higher up would walk the turns of every leg.)"""
+        if self.best is None:
+            return math.inf
+        if last:
+            return self.best_penalty + self.margin(self.best_penalty)
+        return self.best_penalty - EPSILON
+
+    def margin(self, penalty: float) -> float:
+        """Penalties closer than this (to `penalty`, the larger) tie: `tie_margin`, plus
+        `tie_fraction` of the penalty, since hole residuals of real models add up as noise."""
+        return self.params.tie_margin + self.params.tie_fraction * max(penalty, 0.0)
+
+    def diverse(self, ranked: list[_State]) -> list[_State]:
+        """The beam's next level: `beam_width` states, taken in rank order from each build
+        order (the part types in placement order) in turn, so that one kind of build that
+        looks best early (two side panels doweled face to face) cannot crowd out the rest."""
+        lineages: dict[tuple[int, ...], list[_State]] = {}
+        for state in ranked:
+            lineages.setdefault(tuple(self.type_of[k] for k in state.instances), []).append(state)
+        level: list[_State] = []
+        depth = 0
+        while len(level) < min(self.params.beam_width, len(ranked)):
+            for states in lineages.values():
+                if depth < len(states) and len(level) < self.params.beam_width:
+                    level.append(states[depth])
+            depth += 1
+        return level
 
     def finished(self, state: _State, count: bool = True) -> bool:
         """True for a whole assembly (noted if best); a state with no free hole ends a branch."""
@@ -305,10 +367,14 @@ class _Search:
     def better(self, state: _State) -> bool:
         """Whether a whole assembly beats the best so far: a lower penalty, or a tie (within
         `tie_margin`) broken by more face contact (by 5 %), then more faces lined up, then
-        compactness (by 0.1 %), then the lower penalty; among equals the first found stays."""
-        if self.best is None or state.penalty < self.best_penalty - self.params.tie_margin:
+        fewer fasteners driven against their holes' direction, then compactness (by 0.1 %),
+        then the lower penalty; among equals the first found stays."""
+        if self.best is None:
             return True
-        if state.penalty > self.best_penalty + self.params.tie_margin:
+        margin = self.margin(max(state.penalty, self.best_penalty))
+        if state.penalty < self.best_penalty - margin:
+            return True
+        if state.penalty > self.best_penalty + margin:
             return False
         contact, spread = self.compactness(state)
         best_contact, best_spread = self.compactness(self.best)
@@ -316,9 +382,27 @@ class _Search:
             return contact > best_contact
         if state.aligned != self.best.aligned:
             return state.aligned > self.best.aligned
+        against, best_against = self.against(state), self.against(self.best)
+        if against != best_against:
+            return against < best_against
         if abs(spread - best_spread) > 0.001 * max(spread, best_spread):
             return spread < best_spread
         return state.penalty < self.best_penalty - EPSILON
+
+    def against(self, state: _State) -> int:
+        """Joins at the entry end of a pass-through hole: a fastener driven in from the
+        exit, against the hole's direction (the kit gives a hole where its fastener goes in)."""
+        return self.against_joins(state.joins)
+
+    def against_joins(self, joins: tuple[_Join, ...]) -> int:
+        count = 0
+        for join in joins:
+            for owner, hole, kind in (
+                (join.a_owner, join.a_hole, join.a_kind),
+                (join.b_owner, join.b_hole, join.b_kind),
+            ):
+                count += kind == 0 and self.through[self.type_of[owner]][hole]
+        return count
 
     def compactness(self, state: _State) -> tuple[float, float]:
         """(face contact between all parts, volume of the bounding box), cached per state."""
@@ -352,8 +436,9 @@ class _Search:
         candidates = self.cache.pop(state.key, None)
         if candidates is None:
             candidates = self.candidates(state)
+        last = len(state.instances) + 1 == len(self.instances)
         for candidate in candidates:
-            if state.penalty + candidate.penalty >= self.best_penalty - EPSILON:
+            if state.penalty + candidate.penalty >= self.bound(last):
                 continue  # cannot do better than the best found
             self.expand(self.apply(state, candidate))
 
@@ -387,7 +472,7 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        grouped = _tie_groups(list(found.values()), self.params.tie_margin)
+        grouped = _tie_groups(list(found.values()), self.margin)
         measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
 
@@ -409,6 +494,9 @@ class _Search:
                     other.type_index == candidate.type_index
                     and other.signature[1] == candidate.signature[1]
                     and len(other.open_ends) == len(candidate.open_ends)
+                    # Boxes apart by more than tol: so are the clouds (a cheap lower bound).
+                    and np.abs(cloud.min(axis=0) - other_cloud.min(axis=0)).max() <= tol
+                    and np.abs(cloud.max(axis=0) - other_cloud.max(axis=0)).max() <= tol
                     and hausdorff(cloud, other_cloud) <= tol
                     and _same_ends(other.open_ends, candidate.open_ends, tol)
                 ):
@@ -541,6 +629,7 @@ class _Search:
             _orphans(open_b, moved.take(paired_b), p),
             self.signature(type_index, used, open_b, bounds),
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
+            against=self.against_joins(joins),
         )
 
     def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
@@ -567,18 +656,18 @@ class _Search:
         return area, spread
 
     def spread(self, instances: tuple[int, ...], poses: tuple[np.ndarray, ...]) -> float:
-        """Compactness, whatever the frame: the volume (m^3) of the convex hull of the parts'
-        sampled solids (a part turned out of line, or shifted past its neighbours, grows it)."""
-        points = np.vstack(
+        """Compactness, whatever the kit's frames: the volume (m^3) of the box around the
+        parts' sampled solids, square to the base part's own axes (its tightest box). A part
+        turned out of line, shifted past its neighbours, or a panel turned end for end (whose
+        holes fit, but whose ends no longer line up with its neighbours') grows it."""
+        rotation = np.vstack(
             [
-                self.points[self.type_of[k]] @ pose[:3, :3].T + pose[:3, 3]
+                self.points[self.type_of[k]] @ (self.axes @ pose[:3, :3]).T
+                + self.axes @ pose[:3, 3]
                 for k, pose in zip(instances, poses, strict=True)
             ]
         )
-        try:
-            return float(ConvexHull(points).volume)
-        except QhullError:  # flat or degenerate: no volume to compare
-            return 0.0
+        return float(np.prod(np.ptp(rotation, axis=0)))
 
     def collision_penalty(
         self,
@@ -607,10 +696,10 @@ class _Search:
                 continue
             thinner = min(self.collider.thickness(name), self.collider.thickness(other_name))
             mine = tuple(j for j in joins if j.owner == other)
-            limit = allowance(p, thinner, overlap, mine)
-            if overlap.depth > limit + slack:
+            allowed = allowance(p, thinner, overlap, mine)
+            if overlap.depth > allowed.limit + slack:
                 return None
-            penalty += p.weight_penetration * overlap.depth / limit
+            penalty += overlap_penalty(p, overlap.depth, allowed)
         return penalty
 
     def type_name(self, instance: int) -> str:
@@ -767,6 +856,18 @@ class _Search:
         if holes:
             detail += f" and {len(holes)} holes unfilled ({', '.join(holes[:4])}{', ...' if len(holes) > 4 else ''})"
         return head + detail
+
+
+def natural_axes(points: np.ndarray) -> np.ndarray:
+    """The rotation (3x3) taking a part's frame to the axes of its tightest box (trimesh's
+    oriented bounds): the axes the furniture is built square to, whatever frame it was drawn in."""
+    from trimesh.bounds import oriented_bounds  # trimesh is slow to import
+
+    try:
+        to_origin, _extents = oriented_bounds(points)
+    except Exception:  # noqa: BLE001 - too few or degenerate points: keep the part's frame
+        return np.eye(3)
+    return np.asarray(to_origin, dtype=float)[:3, :3]
 
 
 def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:
