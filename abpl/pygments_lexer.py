@@ -13,7 +13,7 @@ from abpl.keywords import KEYWORDS
 
 __all__ = ["ABPLLexer"]
 
-DECLARATIONS = ("type", "object", "group", "action", "goal")
+DECLARATIONS = ("type", "object", "group", "action", "goal", "relation", "init")
 
 
 class ABPLLexer(RegexLexer):
@@ -36,7 +36,7 @@ class ABPLLexer(RegexLexer):
                 bygroups(Keyword.Declaration, Text.Whitespace, Name.Class),
             ),
             (
-                r"(action|goal)(\s+)([A-Za-z_]\w*)",
+                r"(action|goal|relation)(\s+)([A-Za-z_]\w*)",
                 bygroups(Keyword.Declaration, Text.Whitespace, Name.Function),
             ),
             (r"(step)(\s+)([A-Za-z_]\w*)", bygroups(Keyword, Text.Whitespace, Name.Function)),

@@ -44,6 +44,7 @@ CODES: dict[str, Code] = _codes(
     ("E0103", "undefined member"),
     ("E0104", "undefined parameter type"),
     ("E0105", "undefined action"),
+    ("E0106", "undefined relation"),
     # duplicates
     ("E0201", "duplicate type"),
     ("E0202", "duplicate object"),
@@ -52,6 +53,7 @@ CODES: dict[str, Code] = _codes(
     ("E0205", "duplicate parameter"),
     ("E0206", "duplicate goal"),
     ("E0207", "member redefines an inherited member"),
+    ("E0208", "duplicate relation"),
     # types
     ("E0301", "type mismatch: bool and reference"),
     ("E0302", "reference of the wrong type"),
@@ -62,6 +64,7 @@ CODES: dict[str, Code] = _codes(
     ("E0307", "a group must be indexed"),
     ("E0308", "cannot select a member of a property value"),
     ("E0309", "a type name is not a value"),
+    ("E0310", "relation used wrongly"),
     # statements
     ("E0401", "assignment to a sub-object or group"),
     ("E0402", "assignment in a condition"),
@@ -70,6 +73,8 @@ CODES: dict[str, Code] = _codes(
     ("E0405", "conflicting effects"),
     ("E0406", "effect value must be a constant or an object"),
     ("E0407", "initial value given twice"),
+    ("E0408", "effect on a static property or relation"),
+    ("E0409", "quantifier where it cannot be"),
     # groups
     ("E0501", "group index out of range"),
     ("E0502", "group size must be at least 1"),

@@ -121,11 +121,20 @@ class _Formatter:
         elif isinstance(item, ast.GoalDecl):
             head = f"goal {item.name}({_params(item.params)})"
             self._block(head, item.body, depth, item.span, self._statement, space=True)
+        elif isinstance(item, ast.RelationDecl):
+            self._member(item, depth)
+        elif isinstance(item, ast.InitDecl):
+            self._block("init", item.items, depth, item.span, self._init, space=True)
 
     def _member(self, m, depth: int) -> None:
         if isinstance(m, ast.PropertyDecl):
             default = f" = {m.default}" if m.default is not None else ""
-            self._line(f"property({m.type_name}) {m.name}{default};", depth, m.span)
+            static = "static " if m.static else ""
+            self._line(f"{static}property({m.type_name}) {m.name}{default};", depth, m.span)
+        elif isinstance(m, ast.RelationDecl):
+            static = "static " if m.static else ""
+            args = ", ".join(m.arg_types)
+            self._line(f"{static}relation {m.name}({args});", depth, m.span)
         elif isinstance(m, ast.GroupDecl):
             head = f"group {m.name}({m.type_name})[{m.size}]"
             self._block(head, m.inits, depth, m.span, self._init, space=False)
@@ -136,8 +145,11 @@ class _Formatter:
                 f"object {m.name}({m.type_name})", m.inits, depth, m.span, self._init, space=False
             )
 
-    def _init(self, init: ast.Init, depth: int) -> None:
-        self._line(f"{init.target} = {init.value};", depth, init.span)
+    def _init(self, init: ast.Init | ast.Fact, depth: int) -> None:
+        if isinstance(init, ast.Fact):
+            self._line(f"{init.call};", depth, init.span)
+        else:
+            self._line(f"{init.target} = {init.value};", depth, init.span)
 
     def _block(self, head: str, body, depth: int, span: Span, emit, space: bool = True) -> None:
         sep = " " if space else ""
@@ -154,10 +166,13 @@ class _Formatter:
         self._close(depth, span)
 
     def _action(self, a: ast.ActionDecl, depth: int) -> None:
+        head = f"action {a.name}({_params(a.params)})"
+        if a.cost is not None:
+            head += f" cost {a.cost}"
         if not (a.has_pre or a.has_post):
-            self._block(f"action {a.name}({_params(a.params)})", (), depth, a.span, None)
+            self._block(head, (), depth, a.span, None)
             return
-        self._line(f"action {a.name}({_params(a.params)}) {{", depth, a.span, src_line=a.span.line)
+        self._line(f"{head} {{", depth, a.span, src_line=a.span.line)
         for kind, present, stmts, span in (
             ("pre", a.has_pre, a.pre, a.pre_span),
             ("post", a.has_post, a.post, a.post_span),
@@ -167,6 +182,10 @@ class _Formatter:
         self._close(depth, a.span)
 
     def _statement(self, s: ast.Statement, depth: int) -> None:
+        if isinstance(s, ast.Quantified):
+            over = f"{s.var} in {s.group}" if s.group is not None else f"{s.var}({s.type_name})"
+            self._block(f"{s.kind} {over}", s.body, depth, s.span, self._statement)
+            return
         if isinstance(s, ast.Assign):
             self._line(f"{s.target} = {s.value};", depth, s.span)
         else:

@@ -8,10 +8,29 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from abpl.interp.state import Env, State, Unbound, eval_term, eval_value, holds, members_of
+from abpl.interp.state import (
+    Env,
+    State,
+    Unbound,
+    eval_term,
+    eval_value,
+    holds,
+    members_of,
+    relation_key,
+)
 from abpl.lift.recipe import RecipeStep
 from abpl.lower.rewrite import canonical_members, terms_of_cond, terms_of_effect
-from abpl.sema.model import ActionInfo, GoalInfo, Instance, Member, Model, ParamInfo, Var, term_str
+from abpl.sema.model import (
+    ActionInfo,
+    GoalInfo,
+    Instance,
+    Member,
+    Model,
+    ParamInfo,
+    RelValue,
+    Var,
+    term_str,
+)
 
 
 class StepError(Exception):
@@ -137,16 +156,22 @@ class Interpreter:
 
     # ---- applying ----
     def failing_preconditions(self, state: State, action: ActionInfo, env: Env) -> list:
-        return [c for c in action.pre if not holds(c, state, env)]
+        return [c for c in action.pre if not holds(c, state, env, self.model)]
 
     def apply(self, state: State, action: ActionInfo, env: Env) -> State:
         updates = []
         for e in action.post:
+            if isinstance(e.target, RelValue):
+                updates.append((relation_key(e.target, env), e.value.value))
+                continue
             target = eval_term(e.target.term, env)
             updates.append(((target.path, e.target.prop.name), eval_value(e.value, state, env)))
         out = state.copy()
         for key, value in updates:
-            out.values[key] = value
+            if key[0].endswith("()") and value is False:  # a relation fact no longer holds
+                out.values.pop(key, None)
+            else:
+                out.values[key] = value
         return out
 
     # ---- goals ----
@@ -258,7 +283,7 @@ class _Search:
                 return False
         for c in self.conds:
             try:
-                if not holds(c, self.state, env):
+                if not holds(c, self.state, env, self.model):
                     return False
             except Unbound:
                 continue

@@ -15,10 +15,12 @@ from abpl.sema.model import (
     ObjTerm,
     ObjValue,
     PropValue,
+    RelValue,
     Sub,
     TAnd,
     TCompare,
     TCond,
+    TExists,
     TNot,
     TOr,
     TValue,
@@ -39,7 +41,11 @@ class State:
 
     @staticmethod
     def initial(model: Model) -> State:
-        return State({(i.path, p): v for i in model.all_instances() for p, v in i.values.items()})
+        values = {(i.path, p): v for i in model.all_instances() for p, v in i.values.items()}
+        labels = {id(r): r.label for r in model.relations.values()}
+        for rel_id, args in model.facts:
+            values[fact_key(labels[rel_id], args)] = True
+        return State(values)
 
     def copy(self) -> State:
         return State(dict(self.values))
@@ -51,6 +57,15 @@ class State:
         return frozenset(
             (k, v.path if isinstance(v, Instance) else v) for k, v in self.values.items()
         )
+
+
+def fact_key(label: str, args: tuple[str, ...]) -> tuple[str, str]:
+    """Where a relation fact is kept in `State.values` (present: it holds)."""
+    return (f"{label}()", ",".join(args))
+
+
+def relation_key(v: RelValue, env: Env) -> tuple[str, str]:
+    return fact_key(v.rel.label, tuple(eval_term(t, env).path for t in v.args))
 
 
 def eval_term(t: ObjTerm, env: Env) -> Instance:
@@ -73,6 +88,8 @@ def eval_value(v: TValue, state: State, env: Env):
         return v.value
     if isinstance(v, NoneConst):
         return None
+    if isinstance(v, RelValue):
+        return relation_key(v, env) in state.values
     inst = eval_term(v.term, env)
     if isinstance(v, ObjValue):
         return inst
@@ -80,7 +97,14 @@ def eval_value(v: TValue, state: State, env: Env):
     return state.get(inst, v.prop.name)
 
 
-def holds(c: TCond, state: State, env: Env) -> bool:
+def holds(c: TCond, state: State, env: Env, model: Model | None = None) -> bool:
+    if isinstance(c, TExists):
+        if model is None:
+            raise Unbound(c.var.name)
+        for cand in model.instances_of(c.var.type):
+            if holds(c.operand, state, {**env, c.var.name: cand}, model):
+                return True
+        return False
     if isinstance(c, TCompare):
         left, right = eval_value(c.left, state, env), eval_value(c.right, state, env)
         same = (
@@ -90,11 +114,11 @@ def holds(c: TCond, state: State, env: Env) -> bool:
         )
         return same if c.op == "==" else not same
     if isinstance(c, TNot):
-        return not holds(c.operand, state, env)
+        return not holds(c.operand, state, env, model)
     if isinstance(c, TAnd):
-        return all(holds(o, state, env) for o in c.operands)
+        return all(holds(o, state, env, model) for o in c.operands)
     assert isinstance(c, TOr)
-    return any(holds(o, state, env) for o in c.operands)
+    return any(holds(o, state, env, model) for o in c.operands)
 
 
 def members_of(m: Member, env: Env, model: Model) -> list[Instance]:

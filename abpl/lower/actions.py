@@ -13,9 +13,10 @@ from __future__ import annotations
 from abpl.lower.ir import Atom, Lit, Schema, consistent
 from abpl.lower.literals import LiteralLowering, TooComplex
 from abpl.lower.nnf import nnf_all
+from abpl.lower.relations import relation_atom
 from abpl.lower.scope import Scope
 from abpl.lower.vocabulary import Vocabulary
-from abpl.sema.model import ActionInfo, BoolConst, NoneConst, TAssign
+from abpl.sema.model import ActionInfo, BoolConst, NoneConst, RelValue, TAssign
 
 
 class ActionLowering:
@@ -40,7 +41,8 @@ class ActionLowering:
         variants = self.lits.tree(nnf_all(self.action.pre))
         # make every effect's terms known before variants are closed over their variables
         for e in self.action.post:
-            self.scope.arg(e.target.term)
+            for t in e.target.args if isinstance(e.target, RelValue) else (e.target.term,):
+                self.scope.arg(t)
             if not isinstance(e.value, (BoolConst, NoneConst)):
                 self.scope.arg(e.value.term)
         out: list[Schema] = []
@@ -78,6 +80,12 @@ class ActionLowering:
                 yield pre2, add1 + add2, del1 + del2, extra
 
     def _effect(self, pre: list[Lit], e: TAssign):
+        if isinstance(e.target, RelValue):  # a relation: add or delete its atom
+            atom = relation_atom(
+                self.vocab, e.target.rel, tuple(map(self.scope.arg, e.target.args))
+            )
+            yield pre, ([atom] if e.value.value else []), ([] if e.value.value else [atom])
+            return
         preds = self.vocab.of(e.target.prop)
         x = self.scope.arg(e.target.term)
         if e.target.prop.is_bool:

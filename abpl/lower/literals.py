@@ -7,10 +7,11 @@ complement predicate `not_p`, and `x.p == None` the predicate `p_none`.
 from __future__ import annotations
 
 from abpl.lower.ir import Atom, Eq, Lit, is_var
-from abpl.lower.nnf import All, Any, Rel
+from abpl.lower.nnf import All, Any, Rel, Some
+from abpl.lower.relations import relation_atom
 from abpl.lower.scope import Scope
 from abpl.lower.vocabulary import Vocabulary
-from abpl.sema.model import BoolConst, NoneConst, ObjValue, PropValue
+from abpl.sema.model import BoolConst, NoneConst, ObjValue, PropValue, RelValue
 
 Alternatives = list[list[Lit]]
 TRUE: Alternatives = [[]]
@@ -39,6 +40,10 @@ class LiteralLowering:
     def tree(self, t) -> Alternatives:
         if isinstance(t, Rel):
             return self.rel(t)
+        if isinstance(t, Some):  # a fresh variable of the action or goal
+            if t.var.name not in self.scope.symbols:
+                self.scope.declare(t.var.name, t.var.type, "exists")
+            return self.tree(t.part)
         if isinstance(t, All):
             out = TRUE
             for p in t.parts:
@@ -54,8 +59,10 @@ class LiteralLowering:
 
     def rel(self, r: Rel) -> Alternatives:
         left, right = r.left, r.right
-        if not isinstance(left, PropValue) and isinstance(right, PropValue):
+        if not isinstance(left, (PropValue, RelValue)) and isinstance(right, (PropValue, RelValue)):
             left, right = right, left
+        if isinstance(left, RelValue):
+            return self._relation(left, r.equal, right)
         if isinstance(left, PropValue):
             if left.prop.is_bool:
                 return self._bool(left, r.equal, right)
@@ -112,6 +119,23 @@ class LiteralLowering:
                 )
         alts.append([Lit(Atom(preds.value, (x, v))), Lit(Atom(other.value, (y, v)), equal)])
         return alts
+
+    # a relation atom against True/False (or another bool fluent)
+    def _relation(self, left: RelValue, equal: bool, right) -> Alternatives:
+        lit = self.relation_lit(left)
+        if isinstance(right, BoolConst):
+            return [[lit if right.value == equal else lit.negate()]]
+        other = (
+            self.relation_lit(right)
+            if isinstance(right, RelValue)
+            else self.bool_lit(right, self.scope.arg(right.term), True)
+        )
+        if equal:
+            return [[lit, other], [lit.negate(), other.negate()]]
+        return [[lit, other.negate()], [lit.negate(), other]]
+
+    def relation_lit(self, v: RelValue) -> Lit:
+        return Lit(relation_atom(self.vocab, v.rel, tuple(self.scope.arg(t) for t in v.args)))
 
     # objects, constants and None compared directly
     def _plain(self, left, equal: bool, right) -> Alternatives:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from abpl.sema.model import TAnd, TCompare, TCond, TNot, TOr, TValue
+from abpl.sema.model import TAnd, TCompare, TCond, TExists, TNot, TOr, TValue, Var
 
 
 @dataclass(frozen=True)
@@ -28,7 +28,18 @@ class Any:
     parts: tuple
 
 
+@dataclass(frozen=True)
+class Some:
+    """`exists var { part }` (never under a negation: quantifiers are statements)."""
+
+    var: Var
+    part: object
+
+
 def nnf(c: TCond, negated: bool = False):
+    if isinstance(c, TExists):
+        assert not negated, "exists is a statement, never negated"
+        return Some(c.var, nnf(c.operand))
     if isinstance(c, TCompare):
         equal = (c.op == "==") != negated
         return Rel(c.left, equal, c.right)
@@ -46,10 +57,12 @@ def nnf_all(conds: list[TCond]) -> All:
 def literals(tree) -> list[Rel]:
     if isinstance(tree, Rel):
         return [tree]
+    if isinstance(tree, Some):
+        return literals(tree.part)
     out: list[Rel] = []
     for p in tree.parts:
         out += literals(p)
     return out
 
 
-__all__ = ["All", "Any", "Rel", "TOr", "literals", "nnf", "nnf_all"]
+__all__ = ["All", "Any", "Rel", "Some", "TOr", "literals", "nnf", "nnf_all"]

@@ -12,6 +12,7 @@ from abpl.lower.counting import CountingReport
 from abpl.lower.goals import lower_goals
 from abpl.lower.ir import Atom, Lit, Schema, Task
 from abpl.lower.names import NameTable
+from abpl.lower.relations import declare_relations
 from abpl.lower.rewrite import canonical_members, sub_cond, sub_effect
 from abpl.lower.vocabulary import Vocabulary
 from abpl.sema.model import ActionInfo, Const, Model, PropertyInfo
@@ -77,6 +78,7 @@ def lower_model(
             qualified=counts[prop.name] > 1,
         )
     init = _initial_state(model, vocab)
+    init |= declare_relations(model, vocab)  # relations: predicates and facts (relations.py)
 
     notes: list[str] = []
     schemas: list[Schema] = []
@@ -101,6 +103,8 @@ def lower_model(
             notes.append(f"action `{action.name}` changes nothing: left out of the PDDL")
         # a variant without effects is a no-op, never needed in a plan (and PDDL readers such
         # as Fast Downward's want an `:effect`)
+        for v in made:
+            v.cost = action.cost
         schemas += [v for v in made if v.add or v.delete]
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))

@@ -12,11 +12,13 @@ from abpl.sema.model import (
     ObjTerm,
     ObjValue,
     PropValue,
+    RelValue,
     Sub,
     TAnd,
     TAssign,
     TCompare,
     TCond,
+    TExists,
     TNot,
     TValue,
     Var,
@@ -42,6 +44,8 @@ def sub_value(v: TValue, m: dict) -> TValue:
         return ObjValue(sub_term(v.term, m))
     if isinstance(v, PropValue):
         return PropValue(sub_term(v.term, m), v.prop, v.name)
+    if isinstance(v, RelValue):
+        return RelValue(v.rel, tuple(sub_term(t, m) for t in v.args), v.key)
     return v
 
 
@@ -50,6 +54,8 @@ def sub_cond(c: TCond, m: dict) -> TCond:
         return TCompare(sub_value(c.left, m), c.op, sub_value(c.right, m), c.span)
     if isinstance(c, TNot):
         return TNot(sub_cond(c.operand, m), c.span)
+    if isinstance(c, TExists):
+        return TExists(c.var, sub_cond(c.operand, m), c.span)
     return type(c)(tuple(sub_cond(o, m) for o in c.operands), c.span)
 
 
@@ -68,13 +74,15 @@ def terms_of_term(t: ObjTerm) -> set[ObjTerm]:
 
 
 def terms_of_value(v: TValue) -> set[ObjTerm]:
+    if isinstance(v, RelValue):
+        return set().union(*(terms_of_term(t) for t in v.args))
     return terms_of_term(v.term) if isinstance(v, (ObjValue, PropValue)) else set()
 
 
 def terms_of_cond(c: TCond) -> set[ObjTerm]:
     if isinstance(c, TCompare):
         return terms_of_value(c.left) | terms_of_value(c.right)
-    if isinstance(c, TNot):
+    if isinstance(c, (TNot, TExists)):
         return terms_of_cond(c.operand)
     out: set[ObjTerm] = set()
     for o in c.operands:

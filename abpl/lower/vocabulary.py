@@ -34,6 +34,7 @@ class Vocabulary:
     structure: dict[tuple, str] = field(default_factory=dict)
     static_facts: set[Atom] = field(default_factory=set)
     object_names: dict[int, str] = field(default_factory=dict)
+    relations: dict[int, str] = field(default_factory=dict)  # id(RelationInfo) -> predicate
 
     def tname(self, t: TypeInfo) -> str:
         return self.type_names[id(t)]

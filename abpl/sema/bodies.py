@@ -22,20 +22,25 @@ from abpl.sema.model import (
     ParamInfo,
     PropertyInfo,
     PropValue,
+    RelationInfo,
+    RelValue,
     Sub,
     SubObjectInfo,
     TAnd,
     TAssign,
     TCompare,
     TCond,
+    TExists,
     TNot,
     TOr,
     TValue,
     TypeInfo,
     Var,
+    rel_value,
     term_str,
     type_name,
 )
+from abpl.sema.relations import arg_type_ok, arity_ok
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -57,6 +62,9 @@ class BodyChecker:
         self.sink = sink
         self.params: dict[str, ParamInfo] = {}
         self.broken: set[str] = set()  # parameters already reported: their uses stay quiet
+        self.relations: dict[str, RelationInfo] = {}  # top-level relations
+        self.bound: dict[str, TValue] = {}  # quantified variables in scope
+        self._exists = 0
 
     # ---- declarations ----
     def params_of(self, decls: tuple[ast.Param, ...]) -> list[ParamInfo] | None:
@@ -111,7 +119,8 @@ class BodyChecker:
         post = self.effects(decl.post)
         if params is None or pre is None or post is None:
             return None
-        return ActionInfo(decl.name, params, pre, post, decl.span)
+        cost = decl.cost if decl.cost is not None else 1
+        return ActionInfo(decl.name, params, pre, post, decl.span, cost)
 
     def goal(self, decl: ast.GoalDecl) -> GoalInfo | None:
         params = self.params_of(decl.params)
@@ -124,6 +133,12 @@ class BodyChecker:
     def conditions(self, stmts: tuple[ast.Statement, ...], where: str) -> list[TCond] | None:
         out, ok = [], True
         for stmt in stmts:
+            if isinstance(stmt, ast.Quantified):
+                cond = self.quantified(stmt, where)
+                ok = ok and cond is not None
+                if cond is not None:
+                    out.append(cond)
+                continue
             if isinstance(stmt, ast.Assign):
                 self.sink.report(
                     "E0402",
@@ -144,6 +159,15 @@ class BodyChecker:
         ok = True
         seen: dict[PropValue, ast.Assign] = {}
         for stmt in stmts:
+            if isinstance(stmt, ast.Quantified):
+                self.sink.report(
+                    "E0409",
+                    f"`{stmt.kind}` quantifies conditions; a `post` block holds effects",
+                    stmt.span,
+                    help="write one effect per object, or quantify in `pre` or a goal",
+                )
+                ok = False
+                continue
             if isinstance(stmt, ast.CondStmt):
                 c = stmt.cond
                 hint = (
@@ -176,6 +200,32 @@ class BodyChecker:
         value = self.value(stmt.value)
         if target is None or value is None:
             return None
+        if isinstance(target, RelValue):
+            if target.rel.static:
+                self.sink.report(
+                    "E0408",
+                    f"relation `{target.rel.label}` is static: no action may change it",
+                    stmt.target.span,
+                    labels=(Label(target.rel.span, "declared static here"),),
+                )
+                return None
+            if not isinstance(value, BoolConst):
+                self.sink.report(
+                    "E0301",
+                    f"`{stmt.target}` is a relation: assign `True` or `False`",
+                    stmt.value.span,
+                )
+                return None
+            return TAssign(target, value, stmt.span)
+        if isinstance(target, PropValue) and target.prop.static:
+            self.sink.report(
+                "E0408",
+                f"property `{target.prop.owner.name}.{target.prop.name}` is static: "
+                "no action may change it",
+                stmt.target.span,
+                labels=(Label(target.prop.span, "declared static here"),),
+            )
+            return None
         if not isinstance(target, PropValue):
             kind = (
                 "a parameter"
@@ -200,6 +250,100 @@ class BodyChecker:
         if not self._compatible(target, value, stmt.value.span, stmt.target):
             return None
         return TAssign(target, value, stmt.span)
+
+    # ---- quantifiers ----
+    def quantified(self, q: ast.Quantified, where: str) -> TCond | None:
+        """`forall` over a type or a group: the conjunction over its (known, finite) objects;
+        `exists` over a type: a fresh variable."""
+        if q.var in self.params or q.var in self.bound:
+            self.sink.report(
+                "E0205", f"`{q.var}` is already a parameter or quantified variable", q.var_span
+            )
+            return None
+        if q.group is not None:
+            objs = self._group_members(q.group)
+        else:
+            t = self.table.object_type_named(q.type_name, q.type_span, code="E0104")
+            if t is None:
+                return None
+            if q.kind == "exists":
+                self._exists += 1
+                var = Var(f"{q.var}#{self._exists}", t)
+                body = self._with(q.var, ObjValue(var), q.body, where)
+                return TExists(var, TAnd(tuple(body), q.span), q.span) if body is not None else None
+            objs = [
+                ObjValue(Const(i, i.path))
+                for i in self.inst.by_path.values()
+                if i.type.is_subtype_of(t)
+            ]
+        if objs is None:
+            return None
+        parts: list[TCond] = []
+        for obj in objs:
+            body = self._with(q.var, obj, q.body, where)
+            if body is None:
+                return None
+            parts += body
+        return TAnd(tuple(parts), q.span)
+
+    def _with(self, name: str, value: TValue, body, where: str) -> list[TCond] | None:
+        self.bound[name] = value
+        try:
+            return self.conditions(body, where)
+        finally:
+            del self.bound[name]
+
+    def _group_members(self, path: ast.Path) -> list[TValue] | None:
+        g = self.resolve(path)
+        if g is None:
+            return None
+        if not isinstance(g, _GroupRef):
+            self.sink.report("E0409", f"`{path}` is not a group", path.span)
+            return None
+        return [self._pick(g, i) for i in range(g.size)]
+
+    # ---- relations ----
+    def call(self, c: ast.Call) -> RelValue | None:
+        target = c.target
+        if not target.selectors:
+            rel = self.relations.get(target.root)
+            if rel is None:
+                self.sink.report("E0106", f"undefined relation `{target.root}`", target.span)
+                return None
+            terms: list = []
+        else:
+            last = target.selectors[-1]
+            base = self.value(ast.Path(target.span, target.root, target.selectors[:-1]))
+            if base is None:
+                return None
+            if not isinstance(last, ast.Field) or not isinstance(base, ObjValue):
+                self.sink.report("E0310", f"`{target}` is not a relation", target.span)
+                return None
+            rel = base.term.type.member(last.name)
+            if not isinstance(rel, RelationInfo):
+                self.sink.report(
+                    "E0106", f"`{base.term.type.name}` has no relation `{last.name}`", last.span
+                )
+                return None
+            terms = [base.term]
+        if not arity_ok(rel, len(c.args), c.span, self.sink, rel.owner is not None):
+            return None
+        for a in c.args:
+            v = self.value(a)
+            if v is None:
+                return None
+            if not isinstance(v, ObjValue):
+                self.sink.report(
+                    "E0310",
+                    f"a relation's arguments name objects; `{a}` is not an object",
+                    a.span,
+                    help="bind the value with a parameter and a precondition",
+                )
+                return None
+            if not arg_type_ok(rel, len(terms), v.term.type, a.span, self.sink):
+                return None
+            terms.append(v.term)
+        return rel_value(rel, tuple(terms))
 
     # ---- conditions ----
     def cond(self, c: ast.Cond) -> TCond | None:
@@ -299,6 +443,8 @@ class BodyChecker:
             return BoolConst(v.value)
         if isinstance(v, ast.NoneLit):
             return NoneConst()
+        if isinstance(v, ast.Call):
+            return self.call(v)
         resolved = self.resolve(v)
         if resolved is None:
             return None
@@ -366,6 +512,14 @@ class BodyChecker:
                 return None
             if isinstance(info, PropertyInfo):
                 current = PropValue(term, info, info.name)
+            elif isinstance(info, RelationInfo):
+                self.sink.report(
+                    "E0310",
+                    f"`{_prefix(path, i + 2)}` is a relation: apply it to its arguments",
+                    sel.span,
+                    help=f"write `{_prefix(path, i + 2)}(...)`",
+                )
+                return None
             elif isinstance(info, SubObjectInfo):
                 sub = (
                     Const(term.instance.children[sel.name], f"{term.instance.path}.{sel.name}")
@@ -383,6 +537,9 @@ class BodyChecker:
         return ObjValue(Member(g.base, g.name, index, g.type, g.size))
 
     def _root(self, path: ast.Path):
+        if path.root in self.bound:
+            v = self.bound[path.root]
+            return v
         if path.root in self.broken and path.root not in self.params:
             return None
         p = self.params.get(path.root)

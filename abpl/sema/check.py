@@ -7,6 +7,7 @@ from abpl.sema.bodies import BodyChecker
 from abpl.sema.instances import Instantiator, check_init_blocks
 from abpl.sema.lints import lint
 from abpl.sema.model import GroupInfo, Model
+from abpl.sema.relations import InitBlocks, declare_relations, member_relations
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -28,8 +29,12 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     inst.declare(top_decls)
     check_init_blocks(items, sink)
     inst.assign_values()
+    relations = declare_relations(items, table, sink)
+    init_blocks = InitBlocks(inst, relations, sink)
+    init_blocks.apply(items)
 
     bodies = BodyChecker(table, inst, sink)
+    bodies.relations = relations
     actions, goals = {}, {}
     first: dict[str, ast.Node] = {}
     for item in items:
@@ -69,6 +74,9 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         goals=goals,
         top_order=list(inst.top),
         by_path=dict(inst.by_path),
+        relations={**relations, **member_relations(table)},
+        facts=init_blocks.facts,
+        distinguished=frozenset(init_blocks.distinguished),
     )
     lint(model, sink, Span(root_file, 1, 1, 1, 2))
     return model

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Span
-from abpl.sema.model import Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
+from abpl.sema.model import Model, PropValue, RelValue, TAnd, TCompare, TCond, TExists, TNot, TOr
 
 
 def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
@@ -69,14 +69,16 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
             sink.report("W0002", f"action `{action.name}` is never useful: {why}", action.span)
 
 
-def _prop_key(v: PropValue) -> tuple[str, str]:
+def _prop_key(v: PropValue | RelValue) -> tuple[str, str]:
+    if isinstance(v, RelValue):
+        return ("relation", v.rel.label)
     return (v.prop.owner.name, v.prop.name)
 
 
 def props_read(c: TCond) -> set[tuple[str, str]]:
     if isinstance(c, TCompare):
-        return {_prop_key(v) for v in (c.left, c.right) if isinstance(v, PropValue)}
-    if isinstance(c, TNot):
+        return {_prop_key(v) for v in (c.left, c.right) if isinstance(v, (PropValue, RelValue))}
+    if isinstance(c, (TNot, TExists)):
         return props_read(c.operand)
     if isinstance(c, (TAnd, TOr)):
         out: set[tuple[str, str]] = set()

@@ -71,10 +71,27 @@ class PropertyInfo:
     value_type: ValueType
     span: Span
     default_ast: object = None  # the declared default (an ast value), or None
+    static: bool = False  # declared `static`: no action may assign it
 
     @property
     def is_bool(self) -> bool:
         return self.value_type == BOOL
+
+
+@dataclass(eq=False)
+class RelationInfo:
+    """A many-to-many relation: `relation road(City, City);` at the top level (owner None),
+    or `relation above(Floor);` in a type, whose first argument is the owning object."""
+
+    name: str
+    owner: TypeInfo | None
+    arg_types: tuple[TypeInfo, ...]  # every argument, the owner's first for a member relation
+    span: Span
+    static: bool = False  # declared `static`
+
+    @property
+    def label(self) -> str:
+        return f"{self.owner.name}.{self.name}" if self.owner is not None else self.name
 
 
 @dataclass(eq=False)
@@ -96,7 +113,7 @@ class GroupInfo:
     inits: tuple = ()
 
 
-MemberInfo = Union[PropertyInfo, SubObjectInfo, GroupInfo]
+MemberInfo = Union[PropertyInfo, SubObjectInfo, GroupInfo, RelationInfo]
 
 
 @dataclass(eq=False)
@@ -221,7 +238,24 @@ class NoneConst:
         return None
 
 
-TValue = Union[ObjValue, PropValue, BoolConst, NoneConst]
+@dataclass(frozen=True)
+class RelValue:
+    """A relation applied to objects, `road(a, b)`: a bool-valued fluent."""
+
+    rel: RelationInfo = field(compare=False)
+    args: tuple[ObjTerm, ...] = ()
+    key: int = 0  # id(rel): equality and hashing by the relation's identity
+
+    @property
+    def value_type(self) -> ValueType:
+        return BOOL
+
+
+def rel_value(rel: RelationInfo, args: tuple[ObjTerm, ...]) -> RelValue:
+    return RelValue(rel, tuple(args), id(rel))
+
+
+TValue = Union[ObjValue, PropValue, BoolConst, NoneConst, RelValue]
 
 
 @dataclass(frozen=True)
@@ -250,12 +284,21 @@ class TOr:
     span: Span = field(compare=False)
 
 
-TCond = Union[TCompare, TNot, TAnd, TOr]
+@dataclass(frozen=True)
+class TExists:
+    """`exists x(T) { ... }`: some object `x` (a fresh variable) satisfies the conditions."""
+
+    var: Var
+    operand: TCond
+    span: Span = field(compare=False)
+
+
+TCond = Union[TCompare, TNot, TAnd, TOr, TExists]
 
 
 @dataclass(frozen=True)
 class TAssign:
-    target: PropValue
+    target: PropValue | RelValue
     value: TValue  # BoolConst, NoneConst or ObjValue
     span: Span = field(compare=False)
 
@@ -280,6 +323,7 @@ class ActionInfo:
     pre: list[TCond]
     post: list[TAssign]
     span: Span
+    cost: int = 1  # `cost N` in the declaration: what `abpl solve --optimal` minimises
 
     def param(self, name: str) -> ParamInfo | None:
         return next((p for p in self.params if p.name == name), None)
@@ -302,6 +346,9 @@ class Model:
     group_infos: dict[str, GroupInfo]
     actions: dict[str, ActionInfo]
     goals: dict[str, GoalInfo]
+    relations: dict[str, RelationInfo] = field(default_factory=dict)  # by label
+    facts: set[tuple[int, tuple[str, ...]]] = field(default_factory=set)  # (id(rel), paths)
+    distinguished: frozenset[str] = frozenset()  # member paths named in an init or a goal
 
     def all_instances(self) -> list[Instance]:
         """Every instance, in declaration order, parents before their parts."""
@@ -327,6 +374,19 @@ class Model:
         return list(self.top_order)
 
     top_order: list[str] = field(default_factory=list)
+
+    def holds_initially(self, rel: RelationInfo, args: tuple[Instance, ...]) -> bool:
+        return (id(rel), tuple(a.path for a in args)) in self.facts
+
+    def static_relations(self) -> list[RelationInfo]:
+        """Relations no action changes (declared `static` or inferred)."""
+        changed = {
+            id(e.target.rel)
+            for a in self.actions.values()
+            for e in a.post
+            if isinstance(e.target, RelValue)
+        }
+        return [r for r in self.relations.values() if r.static or id(r) not in changed]
 
     def instances_of(self, t: TypeInfo) -> list[Instance]:
         return [i for i in self.all_instances() if i.type.is_subtype_of(t)]

@@ -3,7 +3,14 @@
 from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Label
-from abpl.sema.model import BOOL, GroupInfo, PropertyInfo, SubObjectInfo, TypeInfo
+from abpl.sema.model import (
+    BOOL,
+    GroupInfo,
+    PropertyInfo,
+    RelationInfo,
+    SubObjectInfo,
+    TypeInfo,
+)
 from abpl.syntax import ast
 
 BUILTIN_BOOL = BOOL
@@ -112,7 +119,11 @@ class TypeTable:
     def member_info(self, owner: TypeInfo, m: ast.Node):
         if isinstance(m, ast.PropertyDecl):
             vt = self.value_type(m.type_name, m.type_span)
-            return PropertyInfo(m.name, owner, vt, m.span, m.default) if vt is not None else None
+            if vt is None:
+                return None
+            return PropertyInfo(m.name, owner, vt, m.span, m.default, m.static)
+        if isinstance(m, ast.RelationDecl):
+            return self.relation_info(m, owner)
         if isinstance(m, ast.GroupDecl):
             t = self.object_type_named(m.type_name, m.type_span)
             if m.size < 1:
@@ -128,6 +139,14 @@ class TypeTable:
             t = self.object_decl_type(m, f"{owner.name}.{m.name}")
             return SubObjectInfo(m.name, owner, t, m.span, m.inits) if t else None
         return None
+
+    def relation_info(self, m: ast.RelationDecl, owner: TypeInfo | None) -> RelationInfo | None:
+        """A relation's argument types (the owner first for a member relation)."""
+        types = [self.object_type_named(n, sp) for n, sp in zip(m.arg_types, m.arg_spans)]
+        if any(t is None for t in types):
+            return None
+        args = ((owner,) if owner is not None else ()) + tuple(types)
+        return RelationInfo(m.name, owner, args, m.span, m.static)
 
     def object_decl_type(self, decl: ast.ObjectDecl, anon_name: str) -> TypeInfo | None:
         if decl.members is None:

@@ -67,7 +67,18 @@ class NoneLit(Node):
         return "None"
 
 
-Value = Union[Path, BoolLit, NoneLit]
+@dataclass(frozen=True)
+class Call(Node):
+    """`road(a, b)`: a relation applied to objects; `f.above(g)` for a member relation."""
+
+    target: Path
+    args: tuple[Value, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.target}({', '.join(str(a) for a in self.args)})"
+
+
+Value = Union[Path, Call, BoolLit, NoneLit]
 
 
 # ---- conditions ----
@@ -110,7 +121,7 @@ Cond = Union[Compare, Truth, Not, And, Or]
 
 @dataclass(frozen=True)
 class Assign(Node):
-    target: Path
+    target: Path | Call
     value: Value
 
 
@@ -119,7 +130,20 @@ class CondStmt(Node):
     cond: Cond
 
 
-Statement = Union[Assign, CondStmt]
+@dataclass(frozen=True)
+class Quantified(Node):
+    """`forall x(T) { ... }`, `exists x(T) { ... }` or `forall x in group { ... }`."""
+
+    kind: str  # "forall" or "exists"
+    var: str
+    var_span: Span = field(compare=False, repr=False)
+    type_name: str | None = None  # over every object of a type
+    type_span: Span | None = field(default=None, compare=False, repr=False)
+    group: Path | None = None  # over the members of a group
+    body: tuple[Statement, ...] = ()
+
+
+Statement = Union[Assign, CondStmt, Quantified]
 
 
 # ---- declarations ----
@@ -139,6 +163,7 @@ class PropertyDecl(Node):
     type_name: str
     type_span: Span = field(compare=False, repr=False)
     default: Value | None = None
+    static: bool = False
 
 
 @dataclass(frozen=True)
@@ -162,7 +187,32 @@ class GroupDecl(Node):
     inits: tuple[Init, ...] = ()
 
 
-Member = Union[PropertyDecl, ObjectDecl, GroupDecl]
+@dataclass(frozen=True)
+class RelationDecl(Node):
+    """`relation road(City, City);` (top level) or `relation above(Floor);` in a type, whose
+    first argument is then the object itself; `static` forbids effects on it."""
+
+    name: str
+    arg_types: tuple[str, ...]
+    arg_spans: tuple[Span, ...] = field(compare=False, repr=False)
+    static: bool = False
+
+
+@dataclass(frozen=True)
+class Fact(Node):
+    """`road(a, b);` in an `init` block: the relation holds initially."""
+
+    call: Call
+
+
+@dataclass(frozen=True)
+class InitDecl(Node):
+    """`init { facts; path = value; }`: initial facts and values, concrete global paths."""
+
+    items: tuple[Init | Fact, ...] = ()
+
+
+Member = Union[PropertyDecl, ObjectDecl, GroupDecl, RelationDecl]
 
 
 @dataclass(frozen=True)
@@ -194,6 +244,8 @@ class ActionDecl(Node):
     post_span: Span | None = field(default=None, compare=False, repr=False)
     has_pre: bool = False
     has_post: bool = False
+    cost: int | None = None  # `action a(...) cost 13 { ... }`; None means 1
+    cost_span: Span | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -211,7 +263,9 @@ class ImportDecl(Node):
     is_file: bool
 
 
-Item = Union[ImportDecl, TypeDecl, ObjectDecl, GroupDecl, ActionDecl, GoalDecl]
+Item = Union[
+    ImportDecl, TypeDecl, ObjectDecl, GroupDecl, ActionDecl, GoalDecl, RelationDecl, InitDecl
+]
 
 
 @dataclass(frozen=True)

@@ -53,15 +53,22 @@ _TOKEN_NAMES = {
 # would read `typeT` as `type T`: a keyword glued to a name is refused instead.
 _KEYWORD_TERMINALS = (
     "ACTION",
+    "COST",
+    "EXISTS",
     "FALSE",
+    "FORALL",
     "GOAL",
     "GROUP",
     "IMPORT",
+    "IN",
+    "INIT",
     "NONE",
     "OBJECT",
     "POST",
     "PRE",
     "PROPERTY",
+    "RELATION",
+    "STATIC",
     "STEP",
     "TRUE",
     "TYPE",
@@ -387,6 +394,10 @@ class _AstBuilder(Transformer):
         root, *selectors = children
         return ast.Path(self._span(meta), str(root), tuple(selectors))
 
+    def call(self, meta, children):
+        target, *args = children
+        return ast.Call(self._span(meta), target, tuple(a for a in args if a is not None))
+
     def field(self, meta, children):
         return ast.Field(self._tspan(children[0]), str(children[0]))
 
@@ -426,6 +437,43 @@ class _AstBuilder(Transformer):
     def cond_stmt(self, meta, children):
         return ast.CondStmt(self._span(meta), children[0])
 
+    def quantified(self, meta, children):
+        kind, var, type_tok, *body = children
+        return ast.Quantified(
+            self._span(meta),
+            str(kind),
+            str(var),
+            self._tspan(var),
+            type_name=str(type_tok),
+            type_span=self._tspan(type_tok),
+            body=tuple(body),
+        )
+
+    def quantified_in(self, meta, children):
+        kind, var, group, *body = children
+        return ast.Quantified(
+            self._span(meta), str(kind), str(var), self._tspan(var), group=group, body=tuple(body)
+        )
+
+    def fact(self, meta, children):
+        return ast.Fact(self._span(meta), children[0])
+
+    def init_decl(self, meta, children):
+        return ast.InitDecl(self._span(meta), tuple(children))
+
+    def relation_decl(self, meta, children):
+        static, name, *types = children
+        return ast.RelationDecl(
+            self._span(meta),
+            str(name),
+            tuple(str(t) for t in types),
+            tuple(self._tspan(t) for t in types),
+            static is not None,
+        )
+
+    def cost(self, meta, children):
+        return ("cost", self._tspan(children[0]), self._int(children[0]))
+
     def init(self, meta, children):
         return ast.Init(self._span(meta), children[0], children[1])
 
@@ -450,9 +498,14 @@ class _AstBuilder(Transformer):
         )
 
     def property_decl(self, meta, children):
-        type_tok, name, default = children
+        static, type_tok, name, default = children
         return ast.PropertyDecl(
-            self._span(meta), str(name), str(type_tok), self._tspan(type_tok), default
+            self._span(meta),
+            str(name),
+            str(type_tok),
+            self._tspan(type_tok),
+            default,
+            static is not None,
         )
 
     def typed_object(self, meta, children):
@@ -498,7 +551,7 @@ class _AstBuilder(Transformer):
         return ("post", self._span(meta), tuple(children))
 
     def action_decl(self, meta, children):
-        name, params, *parts = children
+        name, params, cost, *parts = children
         pre: tuple = ()
         post: tuple = ()
         pre_span = post_span = None
@@ -521,6 +574,8 @@ class _AstBuilder(Transformer):
             post_span,
             pre_span is not None,
             post_span is not None,
+            cost[2] if cost is not None else None,
+            cost[1] if cost is not None else None,
         )
 
     def goal_decl(self, meta, children):
