@@ -71,3 +71,9 @@ def check_file(
         sink,
         confine_imports=confine_imports,
     )
+
+
+def action_costs(model: Model) -> dict[str, int]:
+    """Each action's declared cost (`action place(...) cost 13 { ... }`; 1 when none is
+    given): the numbers `abpl solve --optimal` minimises, for a dispatcher to read too."""
+    return {name: action.cost for name, action in model.actions.items()}

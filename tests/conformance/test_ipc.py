@@ -1,0 +1,95 @@
+"""IPC domains written in ABPL (examples/abpl/ipc/): each instance solves to the optimal cost
+that Fast Downward's astar(lmcut()) finds on the original IPC PDDL (computed here, from
+../shared/ipc), its recipe replays in the ABPL interpreter, and the lowered plan passes
+unified-planning's plan validator against the PDDL we emit."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from reference_material import SHARED, shared_file
+
+from abpl.api import check_file
+from abpl.pipeline import solve_checked
+
+ROOT = Path(__file__).resolve().parents[2]
+IPC_ABPL = ROOT / "examples" / "abpl" / "ipc"
+# (ABPL instance, IPC folder, IPC problem file)
+INSTANCES = [
+    ("visitall/problem02_full.abpl", "visitall-opt11-strips", "problem02-full.pddl"),
+    ("visitall/problem03_full.abpl", "visitall-opt11-strips", "problem03-full.pddl"),
+    ("visitall/problem04_full.abpl", "visitall-opt11-strips", "problem04-full.pddl"),
+    ("miconic/s1_0.abpl", "miconic", "s1-0.pddl"),
+    ("miconic/s2_0.abpl", "miconic", "s2-0.pddl"),
+    ("miconic/s3_0.abpl", "miconic", "s3-0.pddl"),
+    ("miconic/s4_0.abpl", "miconic", "s4-0.pddl"),
+]
+
+
+def _ipc_optimum(folder: str, problem: str, tmp: Path) -> int:
+    """The optimal plan cost of the original IPC task, by Fast Downward astar(lmcut())."""
+    import up_fast_downward
+
+    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
+    ipc = shared_file("ipc", folder)
+    out = subprocess.run(
+        [sys.executable, str(driver), str(ipc / "domain.pddl"), str(ipc / problem)]
+        + ["--search", "astar(lmcut())"],
+        cwd=tmp,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    found = re.search(r"Plan cost: (\d+)", out.stdout)
+    assert found, out.stdout[-2000:]
+    return int(found.group(1))
+
+
+@pytest.mark.parametrize("instance, folder, problem", INSTANCES, ids=[i[0] for i in INSTANCES])
+def test_ipc_instance_solves_to_the_ipc_optimum(
+    instance: str, folder: str, problem: str, tmp_path: Path
+) -> None:
+    from unified_planning.engines import ValidationResultStatus
+    from unified_planning.plans import ActionInstance, SequentialPlan
+    from unified_planning.shortcuts import PlanValidator
+
+    from abpl.lower.to_up import to_up
+    from abpl.solve import engine
+
+    want = _ipc_optimum(folder, problem, tmp_path)
+    checked = check_file(IPC_ABPL / instance)
+    assert checked.model is not None, [str(d) for d in checked.diagnostics]
+    results: list = []
+    real = engine.solve
+
+    def spy(*args, **kwargs):
+        results.append(real(*args, **kwargs))
+        return results[-1]
+
+    from unittest import mock
+
+    with mock.patch.object(engine, "solve", spy):
+        sol = solve_checked(checked, optimal=True, timeout=120)
+    assert sol.status == "solved-optimally", sol.status
+    assert sol.replayed
+    assert sol.plan_cost == want
+    up = to_up(sol.lowered.task)
+    plan = SequentialPlan(
+        [
+            ActionInstance(up.actions[s.action], [up.objects[a] for a in s.args])
+            for s in results[-1].plan
+        ]
+    )
+    with PlanValidator(name="sequential_plan_validator") as validator:
+        outcome = validator.validate(up.problem, plan)
+    assert outcome.status == ValidationResultStatus.VALID, outcome.reason
+
+
+def test_ipc_folder_is_beside_the_suite() -> None:
+    if not (SHARED / "ipc").exists():
+        pytest.skip("../shared/ipc is absent")
+    assert (IPC_ABPL / "visitall" / "domain.abpl").exists()
