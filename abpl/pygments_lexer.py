@@ -48,7 +48,7 @@ class ABPLLexer(RegexLexer):
             (r"[A-Za-z_]\w*", Name),
             (r"[0-9]+", Number.Integer),
             (r"==|!=|&&|\|\||[!=]", Operator),
-            (r"[{}()\[\];,.:]", Punctuation),
+            (r"[{}()\[\];,.:#]", Punctuation),
         ],
         "comment": [
             (r"[^*]+", Comment.Multiline),

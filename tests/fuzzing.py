@@ -31,6 +31,9 @@ PROGRAM_WORDS = [
     "9" * 40, "typeT", "objectx", '"_lib/rooms.abpl"', '"/proc/self/environ"', '"x.txt"',
     "\n", " ", "\t", "\x00", "\ufeff", "é", "group g(T)[100000]{}",
     "type T { group s(T)[2]{} }", "type T {} object T {}", "pre { }", "post { }",
+    "relation", "static", "init", "cost", "forall", "exists", "in", "#", "[#0]", "[#9]",
+    "relation r(T);", "static relation r(T, T);", "init { }", "cost 5", "forall x(T) {",
+    "exists x(T) {", "forall x in g {", "r(t, t)", "t.r(t)",
 ]  # fmt: skip
 YAML_WORDS = [
     "0", "1", "-1", "4", "1000000000", "9" * 40, "1e-3", "6e-3", "0.006", ".nan", ".inf",

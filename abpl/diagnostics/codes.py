@@ -65,6 +65,7 @@ CODES: dict[str, Code] = _codes(
     ("E0308", "cannot select a member of a property value"),
     ("E0309", "a type name is not a value"),
     ("E0310", "relation used wrongly"),
+    ("E0311", "concrete index on a group of a parameter"),
     # statements
     ("E0401", "assignment to a sub-object or group"),
     ("E0402", "assignment in a condition"),

@@ -81,8 +81,9 @@ def count_groups(lowered) -> CountingReport:
             found = classes.get(name, [])
             if len(found) != 1 or len(found[0].members) != len(members):
                 raise _RuledOut(
-                    "its members are not interchangeable (different initial values, or "
-                    "referred to from outside in the initial state)"
+                    "its members are not interchangeable (different initial values, "
+                    "referred to from outside in the initial state, or named in an `init` "
+                    "block or by a concrete index `[#i]`)"
                 )
             plan = _Analysis(lowered, name, members, entangled).run()
         except _RuledOut as why:

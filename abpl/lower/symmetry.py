@@ -38,6 +38,8 @@ class MemberClass:
 
 def interchangeable_classes(model) -> list[MemberClass]:
     referenced = _referenced_from_outside(model)
+    # members named in an `init` block or by a concrete index (`leg[#2]`) in a body
+    referenced |= {id(i) for i in model.all_instances() if i.path in model.distinguished}
     groups: list[tuple[str, list[Instance]]] = list(model.groups.items())
     for inst in model.all_instances():
         groups += [(f"{inst.path}.{g}", ms) for g, ms in inst.groups.items()]

@@ -252,6 +252,8 @@ class _Builder:
                     anonymous[id(item)] = t
                 sym = self._part(item, None, anonymous)
                 self.index.top.setdefault(item.name, sym)
+            elif isinstance(item, ast.RelationDecl):
+                self._relation(item, None)
         for item in self.items:
             if isinstance(item, (ast.ActionDecl, ast.GoalDecl)):
                 self._body(item)
@@ -265,6 +267,15 @@ class _Builder:
                 self._member_uses((item,), None, anonymous, top=True)
             elif isinstance(item, ast.ImportDecl):
                 self._import(item)
+            elif isinstance(item, ast.RelationDecl):
+                self._member_uses((item,), None, anonymous, top=True)
+            elif isinstance(item, ast.InitDecl):
+                for entry in item.items:
+                    if isinstance(entry, ast.Fact):
+                        self.value(entry.call, None)
+                    else:
+                        self.path(entry.target, None)
+                        self.value(entry.value, None)
         return self.index
 
     # ---- declarations ----
@@ -306,8 +317,15 @@ class _Builder:
                 if m.default is not None:
                     detail += f" = {m.default}"
                 self.declare("property", m, m.name, detail, owner, vt, keyword=")")
+            elif isinstance(m, ast.RelationDecl):
+                self._relation(m, owner)
             else:
                 self._part(m, owner, anonymous)
+
+    def _relation(self, m: ast.RelationDecl, owner: Symbol | None) -> Symbol:
+        static = "static " if m.static else ""
+        detail = f"{static}relation {m.name}({', '.join(m.arg_types)})"
+        return self.declare("relation", m, m.name, detail, owner, keyword="relation")
 
     def _part(self, decl, owner: Symbol | None, anonymous) -> Symbol:
         if isinstance(decl, ast.GroupDecl):
@@ -327,6 +345,10 @@ class _Builder:
 
     def _member_uses(self, members, owner_t: TypeInfo | None, anonymous, top=False) -> None:
         for m in members:
+            if isinstance(m, ast.RelationDecl):
+                for name, span in zip(m.arg_types, m.arg_spans):
+                    self.type_ref(name, span)
+                continue
             if isinstance(m, ast.PropertyDecl):
                 if m.type_name != "bool":
                     self.type_ref(m.type_name, m.type_span)
@@ -362,10 +384,17 @@ class _Builder:
             scope.params.setdefault(p.name, psym)
             self.type_ref(p.type_name, p.type_span)
         self.index.scopes.append(scope)
-        stmts = decl.pre + decl.post if isinstance(decl, ast.ActionDecl) else decl.body
-        for stmt in stmts:
-            if isinstance(stmt, ast.Assign):
-                self.path(stmt.target, scope)
+        stmts = list(decl.pre + decl.post if isinstance(decl, ast.ActionDecl) else decl.body)
+        while stmts:
+            stmt = stmts.pop(0)
+            if isinstance(stmt, ast.Quantified):
+                if stmt.type_name is not None and stmt.type_span is not None:
+                    self.type_ref(stmt.type_name, stmt.type_span)
+                if stmt.group is not None:
+                    self.path(stmt.group, scope)
+                stmts[:0] = stmt.body
+            elif isinstance(stmt, ast.Assign):
+                self.value(stmt.target, scope)
                 self.value(stmt.value, scope)
             else:
                 self.cond(stmt.cond, scope)
@@ -387,6 +416,11 @@ class _Builder:
     def value(self, v, scope: Scope | None) -> None:
         if isinstance(v, ast.Path):
             self.path(v, scope)
+        elif isinstance(v, ast.Call):
+            if v.target.selectors:  # `x.rel(...)`: the object's path
+                self.path(ast.Path(v.target.span, v.target.root, v.target.selectors[:-1]), scope)
+            for a in v.args:
+                self.value(a, scope)
 
     # ---- uses ----
     def path(self, p: ast.Path, scope: Scope | None, start: TypeInfo | None = None) -> None:

@@ -27,6 +27,7 @@ _SYMBOL_KINDS = {
     "group": types.SymbolKind.Array,
     "action": types.SymbolKind.Function,
     "goal": types.SymbolKind.Event,
+    "relation": types.SymbolKind.Interface,
     "parameter": types.SymbolKind.Variable,
     "module": types.SymbolKind.Module,
 }
@@ -37,6 +38,7 @@ _COMPLETION_KINDS = {
     "group": types.CompletionItemKind.Variable,
     "action": types.CompletionItemKind.Function,
     "goal": types.CompletionItemKind.Event,
+    "relation": types.CompletionItemKind.Interface,
     "parameter": types.CompletionItemKind.Variable,
     "module": types.CompletionItemKind.Module,
     "keyword": types.CompletionItemKind.Keyword,

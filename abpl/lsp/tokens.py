@@ -15,6 +15,7 @@ _BY_KIND = {
     "group": "variable",
     "action": "function",
     "goal": "function",
+    "relation": "function",
     "parameter": "parameter",
     "module": "namespace",
 }

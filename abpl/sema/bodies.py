@@ -64,6 +64,7 @@ class BodyChecker:
         self.broken: set[str] = set()  # parameters already reported: their uses stay quiet
         self.relations: dict[str, RelationInfo] = {}  # top-level relations
         self.bound: dict[str, TValue] = {}  # quantified variables in scope
+        self.named: set[str] = set()  # members named by a concrete index `g[#i]`
         self._exists = 0
 
     # ---- declarations ----
@@ -488,7 +489,13 @@ class BodyChecker:
                         help=f"indices run from 0 to {current.size - 1}",
                     )
                     return None
-                current = self._pick(current, sel.index)
+                current = (
+                    self._concrete(current, sel, path, i)
+                    if sel.concrete
+                    else self._pick(current, sel.index)
+                )
+                if current is None:
+                    return None
                 continue
             if isinstance(current, _GroupRef):
                 self.sink.report(
@@ -530,6 +537,25 @@ class BodyChecker:
             else:
                 current = _GroupRef(term, sel.name, info.type, info.size)
         return current
+
+    def _concrete(self, g: _GroupRef, sel: ast.Index, path: ast.Path, i: int):
+        """`leg[#2]`: the member at index 2 itself, of a group whose members are known."""
+        if g.base is None:
+            members = self.inst.top[g.name].instances
+        elif isinstance(g.base, Const):
+            members = g.base.instance.groups[g.name]
+        else:
+            self.sink.report(
+                "E0311",
+                f"`{_prefix(path, i + 1)}` belongs to a parameter: its members are not known, "
+                "so a concrete index cannot name one",
+                sel.span,
+                help=f"write `[{sel.index}]` for a symbolic member",
+            )
+            return None
+        inst = members[sel.index]
+        self.named.add(inst.path)
+        return ObjValue(Const(inst, inst.path))
 
     def _pick(self, g: _GroupRef, index: int):
         if isinstance(g.base, ParamInfo):

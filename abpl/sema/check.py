@@ -76,7 +76,7 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         by_path=dict(inst.by_path),
         relations={**relations, **member_relations(table)},
         facts=init_blocks.facts,
-        distinguished=frozenset(init_blocks.distinguished),
+        distinguished=frozenset(init_blocks.distinguished | _with_owners(inst, bodies.named)),
     )
     lint(model, sink, Span(root_file, 1, 1, 1, 2))
     return model
@@ -91,4 +91,16 @@ def _anonymous_types(table: TypeTable) -> dict:
         while key in table.types or key in out:
             key += "'"
         out[key] = anon
+    return out
+
+
+def _with_owners(inst: Instantiator, paths: set[str]) -> set[str]:
+    """The paths and those of the group members that contain them."""
+    out: set[str] = set()
+    for path in paths:
+        node = inst.by_path.get(path)
+        while node is not None:
+            if node.group is not None:
+                out.add(node.path)
+            node = node.parent
     return out

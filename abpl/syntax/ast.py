@@ -24,6 +24,10 @@ class Field(Node):
 @dataclass(frozen=True)
 class Index(Node):
     index: int
+    concrete: bool = False  # `leg[#2]`: that very member, also inside actions and goals
+
+    def __str__(self) -> str:
+        return f"[#{self.index}]" if self.concrete else f"[{self.index}]"
 
 
 Selector = Union[Field, Index]
@@ -39,7 +43,7 @@ class Path(Node):
     def __str__(self) -> str:
         out = [self.root]
         for sel in self.selectors:
-            out.append(f".{sel.name}" if isinstance(sel, Field) else f"[{sel.index}]")
+            out.append(f".{sel.name}" if isinstance(sel, Field) else str(sel))
         return "".join(out)
 
     @property

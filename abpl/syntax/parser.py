@@ -37,6 +37,7 @@ _TOKEN_NAMES = {
     "EQ": "`==`",
     "NE": "`!=`",
     "BANG": "`!`",
+    "HASH": "`#`",
     "NAME": "a name",
     "INT": "an integer",
     "STRING": "a string",
@@ -403,6 +404,9 @@ class _AstBuilder(Transformer):
 
     def index(self, meta, children):
         return ast.Index(self._span(meta), self._int(children[0]))
+
+    def concrete_index(self, meta, children):
+        return ast.Index(self._span(meta), self._int(children[0]), concrete=True)
 
     def true(self, meta, children):
         return ast.BoolLit(self._span(meta), True)

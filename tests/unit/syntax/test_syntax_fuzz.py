@@ -28,6 +28,14 @@ FRONTEND = ROOT / "conformance" / "frontend"
 
 TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
 EXTRA_VOCABULARY = [
+    "relation",
+    "static",
+    "init",
+    "cost",
+    "forall",
+    "exists",
+    "in",
+    "#",
     "import",
     "type",
     "object",
