@@ -27,6 +27,12 @@ INSTANCES = [
     ("miconic/s2_0.abpl", "miconic", "s2-0.pddl"),
     ("miconic/s3_0.abpl", "miconic", "s3-0.pddl"),
     ("miconic/s4_0.abpl", "miconic", "s4-0.pddl"),
+    ("logistics/logistics_4_0.abpl", "logistics00", "probLOGISTICS-4-0.pddl"),
+    ("logistics/logistics_4_1.abpl", "logistics00", "probLOGISTICS-4-1.pddl"),
+    ("logistics/logistics_5_0.abpl", "logistics00", "probLOGISTICS-5-0.pddl"),
+    ("satellite/p01.abpl", "satellite", "p01-pfile1.pddl"),
+    ("satellite/p02.abpl", "satellite", "p02-pfile2.pddl"),
+    ("satellite/p03.abpl", "satellite", "p03-pfile3.pddl"),
 ]
 
 
