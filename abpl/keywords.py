@@ -13,6 +13,7 @@ KEYWORDS = (
     "import",
     "in",
     "init",
+    "number",
     "object",
     "post",
     "pre",

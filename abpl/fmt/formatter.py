@@ -123,6 +123,9 @@ class _Formatter:
             self._block(head, item.body, depth, item.span, self._statement, space=True)
         elif isinstance(item, ast.RelationDecl):
             self._member(item, depth)
+        elif isinstance(item, ast.NumberDecl):
+            args = ", ".join(item.arg_types)
+            self._line(f"static number {item.name}({args});", depth, item.span)
         elif isinstance(item, ast.InitDecl):
             self._block("init", item.items, depth, item.span, self._init, space=True)
 
@@ -145,9 +148,11 @@ class _Formatter:
                 f"object {m.name}({m.type_name})", m.inits, depth, m.span, self._init, space=False
             )
 
-    def _init(self, init: ast.Init | ast.Fact, depth: int) -> None:
+    def _init(self, init: ast.Init | ast.Fact | ast.NumberFact, depth: int) -> None:
         if isinstance(init, ast.Fact):
             self._line(f"{init.call};", depth, init.span)
+        elif isinstance(init, ast.NumberFact):
+            self._line(f"{init.call} = {init.value};", depth, init.span)
         else:
             self._line(f"{init.target} = {init.value};", depth, init.span)
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from abpl.diagnostics import DiagnosticSink
 from abpl.lower.actions import ActionLowering, TooComplex
 from abpl.lower.analysis import analyse
+from abpl.lower.costs import cost_variants
 from abpl.lower.counting import CountingReport
 from abpl.lower.goals import lower_goals
 from abpl.lower.ir import Atom, Lit, Schema, Task
@@ -103,8 +104,7 @@ def lower_model(
             notes.append(f"action `{action.name}` changes nothing: left out of the PDDL")
         # a variant without effects is a no-op, never needed in a plan (and PDDL readers such
         # as Fast Downward's want an `:effect`)
-        for v in made:
-            v.cost = action.cost
+        made = cost_variants(vocab, model, action, made, fixed[action.name])  # costs.py
         schemas += [v for v in made if v.add or v.delete]
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))

@@ -35,6 +35,9 @@ class Vocabulary:
     static_facts: set[Atom] = field(default_factory=set)
     object_names: dict[int, str] = field(default_factory=dict)
     relations: dict[int, str] = field(default_factory=dict)  # id(RelationInfo) -> predicate
+    costs: dict[int, dict[int, str]] = field(
+        default_factory=dict
+    )  # id(NumberInfo) -> value -> pred
 
     def tname(self, t: TypeInfo) -> str:
         return self.type_names[id(t)]

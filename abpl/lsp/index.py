@@ -267,11 +267,12 @@ class _Builder:
                 self._member_uses((item,), None, anonymous, top=True)
             elif isinstance(item, ast.ImportDecl):
                 self._import(item)
-            elif isinstance(item, ast.RelationDecl):
-                self._member_uses((item,), None, anonymous, top=True)
+            elif isinstance(item, (ast.RelationDecl, ast.NumberDecl)):
+                for name, span in zip(item.arg_types, item.arg_spans):
+                    self.type_ref(name, span)
             elif isinstance(item, ast.InitDecl):
                 for entry in item.items:
-                    if isinstance(entry, ast.Fact):
+                    if isinstance(entry, (ast.Fact, ast.NumberFact)):
                         self.value(entry.call, None)
                     else:
                         self.path(entry.target, None)

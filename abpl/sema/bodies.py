@@ -63,6 +63,7 @@ class BodyChecker:
         self.params: dict[str, ParamInfo] = {}
         self.broken: set[str] = set()  # parameters already reported: their uses stay quiet
         self.relations: dict[str, RelationInfo] = {}  # top-level relations
+        self.numbers: dict = {}  # `static number` declarations, for costs
         self.bound: dict[str, TValue] = {}  # quantified variables in scope
         self.named: set[str] = set()  # members named by a concrete index `g[#i]`
         self._exists = 0
@@ -120,8 +121,50 @@ class BodyChecker:
         post = self.effects(decl.post)
         if params is None or pre is None or post is None:
             return None
+        if isinstance(decl.cost, ast.Call):
+            number = self.cost_number(decl.cost, params)
+            if number is None:
+                return None
+            return ActionInfo(decl.name, params, pre, post, decl.span, 1, number)
         cost = decl.cost if decl.cost is not None else 1
         return ActionInfo(decl.name, params, pre, post, decl.span, cost)
+
+    def cost_number(self, call: ast.Call, params: list[ParamInfo]):
+        """`cost travel(f1, f2)`: a static number read for one-object parameters."""
+        num = self.numbers.get(call.target.root) if not call.target.selectors else None
+        if num is None:
+            self.sink.report("E0106", f"undefined number `{call.target}`", call.target.span)
+            return None
+        if len(call.args) != len(num.arg_types):
+            self.sink.report(
+                "E0310",
+                f"`{num.name}` takes {len(num.arg_types)} arguments, not {len(call.args)}",
+                call.span,
+            )
+            return None
+        by_name = {p.name: p for p in params}
+        names: list[str] = []
+        for i, a in enumerate(call.args):
+            p = by_name.get(a.root) if isinstance(a, ast.Path) and not a.selectors else None
+            if p is None or p.count is not None:
+                self.sink.report(
+                    "E0310",
+                    f"a cost reads a number for the action's parameters; `{a}` is not one",
+                    a.span,
+                )
+                return None
+            if not p.type.is_subtype_of(num.arg_types[i]) and not num.arg_types[i].is_subtype_of(
+                p.type
+            ):
+                self.sink.report(
+                    "E0310",
+                    f"argument {i + 1} of `{num.name}` is a `{num.arg_types[i].name}`, "
+                    f"not a `{p.type.name}`",
+                    a.span,
+                )
+                return None
+            names.append(p.name)
+        return (num, tuple(names))
 
     def goal(self, decl: ast.GoalDecl) -> GoalInfo | None:
         params = self.params_of(decl.params)

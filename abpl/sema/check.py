@@ -7,7 +7,7 @@ from abpl.sema.bodies import BodyChecker
 from abpl.sema.instances import Instantiator, check_init_blocks
 from abpl.sema.lints import lint
 from abpl.sema.model import GroupInfo, Model
-from abpl.sema.relations import InitBlocks, declare_relations, member_relations
+from abpl.sema.relations import InitBlocks, declare_numbers, declare_relations, member_relations
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -30,11 +30,13 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     check_init_blocks(items, sink)
     inst.assign_values()
     relations = declare_relations(items, table, sink)
-    init_blocks = InitBlocks(inst, relations, sink)
+    numbers = declare_numbers(items, table, sink, relations)
+    init_blocks = InitBlocks(inst, relations, sink, numbers)
     init_blocks.apply(items)
 
     bodies = BodyChecker(table, inst, sink)
     bodies.relations = relations
+    bodies.numbers = numbers
     actions, goals = {}, {}
     first: dict[str, ast.Node] = {}
     for item in items:
@@ -76,6 +78,8 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         by_path=dict(inst.by_path),
         relations={**relations, **member_relations(table)},
         facts=init_blocks.facts,
+        numbers=numbers,
+        number_values=init_blocks.number_values,
         distinguished=frozenset(init_blocks.distinguished | _with_owners(inst, bodies.named)),
     )
     lint(model, sink, Span(root_file, 1, 1, 1, 2))

@@ -113,6 +113,15 @@ class GroupInfo:
     inits: tuple = ()
 
 
+@dataclass(eq=False)
+class NumberInfo:
+    """`static number travel(Floor, Floor);`: a whole number per tuple of objects."""
+
+    name: str
+    arg_types: tuple[TypeInfo, ...]
+    span: Span
+
+
 MemberInfo = Union[PropertyInfo, SubObjectInfo, GroupInfo, RelationInfo]
 
 
@@ -324,6 +333,8 @@ class ActionInfo:
     post: list[TAssign]
     span: Span
     cost: int = 1  # `cost N` in the declaration: what `abpl solve --optimal` minimises
+    # `cost travel(a, b)`: the number read, and the parameters (by name) it is read for
+    cost_number: tuple[NumberInfo, tuple[str, ...]] | None = None
 
     def param(self, name: str) -> ParamInfo | None:
         return next((p for p in self.params if p.name == name), None)
@@ -349,6 +360,8 @@ class Model:
     relations: dict[str, RelationInfo] = field(default_factory=dict)  # by label
     facts: set[tuple[int, tuple[str, ...]]] = field(default_factory=set)  # (id(rel), paths)
     distinguished: frozenset[str] = frozenset()  # member paths named in an init or a goal
+    numbers: dict[str, NumberInfo] = field(default_factory=dict)
+    number_values: dict[tuple[int, tuple[str, ...]], int] = field(default_factory=dict)
 
     def all_instances(self) -> list[Instance]:
         """Every instance, in declaration order, parents before their parts."""

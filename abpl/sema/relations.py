@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 from abpl.diagnostics import DiagnosticSink, Label
 from abpl.sema.instances import Instantiator
-from abpl.sema.model import Instance, PropertyInfo, RelationInfo, TypeInfo
+from abpl.sema.model import Instance, NumberInfo, PropertyInfo, RelationInfo, TypeInfo
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -33,6 +33,24 @@ def declare_relations(
         info = table.relation_info(item, None)
         if info is not None:
             out[item.name] = info
+    return out
+
+
+def declare_numbers(
+    items: list[ast.Item], table: TypeTable, sink: DiagnosticSink, taken: dict
+) -> dict[str, NumberInfo]:
+    """The `static number` declarations by name (E0208 for a name of a relation or number
+    declared before)."""
+    out: dict[str, NumberInfo] = {}
+    for item in items:
+        if not isinstance(item, ast.NumberDecl):
+            continue
+        if item.name in out or item.name in taken:
+            sink.report("E0208", f"`{item.name}` is declared twice", item.span)
+            continue
+        types = [table.object_type_named(n, sp) for n, sp in zip(item.arg_types, item.arg_spans)]
+        if all(t is not None for t in types):
+            out[item.name] = NumberInfo(item.name, tuple(types), item.span)
     return out
 
 
@@ -77,6 +95,8 @@ class InitBlocks:
     inst: Instantiator
     relations: dict[str, RelationInfo]
     sink: DiagnosticSink
+    numbers: dict[str, NumberInfo] = field(default_factory=dict)
+    number_values: dict[tuple[int, tuple[str, ...]], int] = field(default_factory=dict)
     facts: set[tuple[int, tuple[str, ...]]] = field(default_factory=set)
     distinguished: set[str] = field(default_factory=set)
     _given: dict[tuple[str, str], ast.Init] = field(default_factory=dict)
@@ -87,6 +107,8 @@ class InitBlocks:
                 for entry in item.items:
                     if isinstance(entry, ast.Fact):
                         self.fact(entry.call)
+                    elif isinstance(entry, ast.NumberFact):
+                        self.number(entry)
                     else:
                         self.value(entry)
 
@@ -111,6 +133,41 @@ class InitBlocks:
         for a in args:
             self._note(a)
         self.facts.add((id(rel), tuple(a.path for a in args)))
+
+    def number(self, entry: ast.NumberFact) -> None:
+        call = entry.call
+        num = self.numbers.get(call.target.root) if not call.target.selectors else None
+        if num is None:
+            self.sink.report("E0106", f"undefined number `{call.target}`", call.target.span)
+            return
+        if len(call.args) != len(num.arg_types):
+            self.sink.report(
+                "E0310",
+                f"`{num.name}` takes {len(num.arg_types)} arguments, not {len(call.args)}",
+                call.span,
+            )
+            return
+        paths: list[str] = []
+        for i, a in enumerate(call.args):
+            obj = self.inst.resolve_concrete(a, "object") if isinstance(a, ast.Path) else None
+            if obj is None:
+                if not isinstance(a, ast.Path):
+                    self.sink.report("E0310", f"`{a}` is not an object", a.span)
+                return
+            if not obj.type.is_subtype_of(num.arg_types[i]):
+                self.sink.report(
+                    "E0310",
+                    f"argument {i + 1} of `{num.name}` is a `{num.arg_types[i].name}`, "
+                    f"not a `{obj.type.name}`",
+                    a.span,
+                )
+                return
+            paths.append(obj.path)
+        key = (id(num), tuple(paths))
+        if key in self.number_values:
+            self.sink.report("E0407", f"`{call}` is given two values", entry.span)
+            return
+        self.number_values[key] = entry.value
 
     def relation(self, target: ast.Path) -> tuple[RelationInfo, Instance | None] | None:
         """The relation a call applies, and the object it is applied to (a member relation)."""

@@ -203,6 +203,24 @@ class RelationDecl(Node):
 
 
 @dataclass(frozen=True)
+class NumberDecl(Node):
+    """`static number travel(Floor, Floor);`: a static whole number per tuple of objects,
+    given in `init` blocks (`travel(f0, f1) = 6;`) and read by an action's `cost`."""
+
+    name: str
+    arg_types: tuple[str, ...]
+    arg_spans: tuple[Span, ...] = field(compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class NumberFact(Node):
+    """`travel(f0, f1) = 6;` in an `init` block."""
+
+    call: Call
+    value: int
+
+
+@dataclass(frozen=True)
 class Fact(Node):
     """`road(a, b);` in an `init` block: the relation holds initially."""
 
@@ -213,7 +231,7 @@ class Fact(Node):
 class InitDecl(Node):
     """`init { facts; path = value; }`: initial facts and values, concrete global paths."""
 
-    items: tuple[Init | Fact, ...] = ()
+    items: tuple[Init | Fact | NumberFact, ...] = ()
 
 
 Member = Union[PropertyDecl, ObjectDecl, GroupDecl, RelationDecl]
@@ -248,7 +266,7 @@ class ActionDecl(Node):
     post_span: Span | None = field(default=None, compare=False, repr=False)
     has_pre: bool = False
     has_post: bool = False
-    cost: int | None = None  # `action a(...) cost 13 { ... }`; None means 1
+    cost: int | Call | None = None  # `cost 13` or `cost travel(a, b)`; None means 1
     cost_span: Span | None = field(default=None, compare=False, repr=False)
 
 
@@ -268,7 +286,15 @@ class ImportDecl(Node):
 
 
 Item = Union[
-    ImportDecl, TypeDecl, ObjectDecl, GroupDecl, ActionDecl, GoalDecl, RelationDecl, InitDecl
+    ImportDecl,
+    TypeDecl,
+    ObjectDecl,
+    GroupDecl,
+    ActionDecl,
+    GoalDecl,
+    RelationDecl,
+    NumberDecl,
+    InitDecl,
 ]
 
 

@@ -64,6 +64,7 @@ _KEYWORD_TERMINALS = (
     "IN",
     "INIT",
     "NONE",
+    "NUMBER",
     "OBJECT",
     "POST",
     "PRE",
@@ -476,7 +477,22 @@ class _AstBuilder(Transformer):
         )
 
     def cost(self, meta, children):
-        return ("cost", self._tspan(children[0]), self._int(children[0]))
+        value = children[0]
+        if isinstance(value, ast.Call):
+            return ("cost", value.span, value)
+        return ("cost", self._tspan(value), self._int(value))
+
+    def number_decl(self, meta, children):
+        _, name, *types = children
+        return ast.NumberDecl(
+            self._span(meta),
+            str(name),
+            tuple(str(t) for t in types),
+            tuple(map(self._tspan, types)),
+        )
+
+    def number_fact(self, meta, children):
+        return ast.NumberFact(self._span(meta), children[0], self._int(children[1]))
 
     def init(self, meta, children):
         return ast.Init(self._span(meta), children[0], children[1])

@@ -33,6 +33,8 @@ INSTANCES = [
     ("satellite/p01.abpl", "satellite", "p01-pfile1.pddl"),
     ("satellite/p02.abpl", "satellite", "p02-pfile2.pddl"),
     ("satellite/p03.abpl", "satellite", "p03-pfile3.pddl"),
+    ("elevators/p01.abpl", "elevators-opt08-strips", "p01.pddl"),
+    ("elevators/p02.abpl", "elevators-opt08-strips", "p02.pddl"),
 ]
 
 
