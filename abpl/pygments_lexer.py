@@ -32,20 +32,23 @@ class ABPLLexer(RegexLexer):
             (r'"[^"\n]*"', String),
             # the name a declaration introduces
             (
-                r"(type)(\s+)([A-Za-z_]\w*)",
+                r"(type)(\s+)([A-Za-z_]\w*(?:-\w+)*)",
                 bygroups(Keyword.Declaration, Text.Whitespace, Name.Class),
             ),
             (
-                r"(action|goal|relation)(\s+)([A-Za-z_]\w*)",
+                r"(action|goal|relation)(\s+)([A-Za-z_]\w*(?:-\w+)*)",
                 bygroups(Keyword.Declaration, Text.Whitespace, Name.Function),
             ),
-            (r"(step)(\s+)([A-Za-z_]\w*)", bygroups(Keyword, Text.Whitespace, Name.Function)),
+            (
+                r"(step)(\s+)([A-Za-z_]\w*(?:-\w+)*)",
+                bygroups(Keyword, Text.Whitespace, Name.Function),
+            ),
             (words(DECLARATIONS, suffix=r"\b"), Keyword.Declaration),
             (words(("import",), suffix=r"\b"), Keyword.Namespace),
             (words(KEYWORDS, suffix=r"\b"), Keyword),
             (words(("True", "False", "None"), suffix=r"\b"), Keyword.Constant),
             (words(("bool", "Object"), suffix=r"\b"), Name.Builtin),
-            (r"[A-Za-z_]\w*", Name),
+            (r"[A-Za-z_]\w*(?:-\w+)*", Name),
             (r"[0-9]+", Number.Integer),
             (r"==|!=|&&|\|\||[!=]", Operator),
             (r"[{}()\[\];,.:#]", Punctuation),

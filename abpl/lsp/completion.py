@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from abpl.keywords import RESERVED
 from abpl.lsp.index import Index, Symbol
 
-_NAME = r"[A-Za-z_]\w*"
+_NAME = r"[A-Za-z_]\w*(?:-\w+)*"
 _PATH_BEFORE_DOT = re.compile(rf"({_NAME}(?:\s*(?:\.\s*{_NAME}|\[\s*\d+\s*\]))*)\s*\.\s*(\w*)$")
 _TYPE_PLACES = (
     re.compile(r"\b(?:property|object|group)\s*\(\s*(\w*)$"),  # property(T / object o(T

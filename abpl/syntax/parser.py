@@ -628,5 +628,5 @@ def first_word(text: str) -> str | None:
     import re
 
     stripped = re.sub(r"//[^\n]*|/\*(.|\n)*?\*/", " ", text)
-    match = re.search(r"[A-Za-z_][A-Za-z0-9_]*", stripped)
+    match = re.search(r"[A-Za-z_][A-Za-z0-9_]*(?:-[A-Za-z0-9_]+)*", stripped)
     return match.group(0) if match else None
