@@ -10,6 +10,11 @@ def register(sub) -> None:
     check.add_argument("files", nargs="+", metavar="FILE", help="ABPL files; `-` reads stdin")
     check.add_argument("--format", choices=("text", "json"), default="text")
     check.add_argument("--recipe", metavar="RECIPE", help="also check a recipe against FILE")
+    check.add_argument(
+        "--explain",
+        action="store_true",
+        help="say what was inferred: static relations and properties, costs, named members",
+    )
     check.set_defaults(handler=cmd_check)
 
 
@@ -30,5 +35,10 @@ def cmd_check(args) -> int:
             from abpl.lift.reading import check_recipe_file
 
             check_recipe_file(result.model, args.recipe, sink)
+        if args.explain and result.model is not None and args.format == "text":
+            from abpl.sema.summary import summary
+
+            for line in summary(result.model):
+                print(f"note: {line}")
     print_diagnostics(sink, args.format)
     return EXIT_ERRORS if sink.has_errors or status else EXIT_OK

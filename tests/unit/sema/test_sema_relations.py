@@ -136,3 +136,14 @@ def test_formatting_keeps_the_new_forms() -> None:
     assert format_program(again, once) == once
     for piece in ("static relation connected(Place, Place);", "cost 7", "forall p(Place) {"):
         assert piece in once
+
+
+def test_summary_reports_static_and_costs() -> None:
+    from abpl.sema.summary import summary
+
+    lines = summary(_check(WORLD).model)
+    assert "relation `connected`: declared static" in lines
+    assert "relation `marked`: changed by actions" in lines
+    assert "property `Robot.fast`: declared static" in lines
+    assert "action `move` costs 7" in lines
+    assert any(line.startswith("named group members") for line in lines)
