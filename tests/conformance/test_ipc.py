@@ -35,6 +35,9 @@ INSTANCES = [
     ("satellite/p03.abpl", "satellite", "p03-pfile3.pddl"),
     ("elevators/p01.abpl", "elevators-opt08-strips", "p01.pddl"),
     ("elevators/p02.abpl", "elevators-opt08-strips", "p02.pddl"),
+    ("driverlog/p01.abpl", "driverlog", "p01.pddl"),
+    ("driverlog/p02.abpl", "driverlog", "p02.pddl"),
+    ("driverlog/p03.abpl", "driverlog", "p03.pddl"),
 ]
 
 
