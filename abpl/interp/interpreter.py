@@ -22,6 +22,7 @@ from abpl.lift.recipe import RecipeStep
 from abpl.lower.rewrite import canonical_members, terms_of_cond, terms_of_effect
 from abpl.sema.model import (
     ActionInfo,
+    Deref,
     GoalInfo,
     Instance,
     Member,
@@ -156,10 +157,26 @@ class Interpreter:
 
     # ---- applying ----
     def failing_preconditions(self, state: State, action: ActionInfo, env: Env) -> list:
-        return [c for c in action.pre if not holds(c, state, env, self.model)]
+        failing = [c for c in action.pre if not holds(c, state, env, self.model)]
+        if self._follow_refs(state, action, env) is None:  # `e.to.p = v` with `e.to` None
+            failing += [e for e in action.post if _refs(e.target)]
+        return failing
+
+    def _follow_refs(self, state: State, action: ActionInfo, env: Env) -> Env | None:
+        """`env` with the objects the effects reach through references (`e.to`), as they are
+        before the step; None when one of those references is None."""
+        out = dict(env)
+        for e in action.post:
+            for ref in _refs(e.target):
+                value = state.get(eval_term(ref.base, out), ref.prop.name)
+                if value is None:
+                    return None
+                out[term_str(ref)] = value
+        return out
 
     def apply(self, state: State, action: ActionInfo, env: Env) -> State:
         updates = []
+        env = self._follow_refs(state, action, env) or env
         for e in action.post:
             if isinstance(e.target, RelValue):
                 updates.append((relation_key(e.target, env), e.value.value))
@@ -222,6 +239,17 @@ class Interpreter:
         if not self.goals_hold(state):
             return ReplayResult(False, state, [Failure(0, "the goals do not hold at the end")])
         return ReplayResult(True, state)
+
+
+def _refs(target) -> list[Deref]:
+    """The references an effect's target goes through, innermost first."""
+    out: list[Deref] = []
+    t = getattr(target, "term", None)
+    while t is not None:
+        if isinstance(t, Deref):
+            out.append(t)
+        t = getattr(t, "base", None)
+    return list(reversed(out))
 
 
 def _same_group(symbol: str, m: Member) -> bool:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from abpl.sema.model import (
     Const,
+    Deref,
     Member,
     Model,
     ObjTerm,
@@ -36,6 +37,8 @@ def sub_term(t: ObjTerm, m: dict[ObjTerm, ObjTerm]) -> ObjTerm:
         return Sub(base, t.name, t.type)
     if isinstance(t, Member) and t.base is not None:
         return Member(sub_term(t.base, m), t.group, t.index, t.type, t.size)
+    if isinstance(t, Deref):
+        return Deref(sub_term(t.base, m), t.prop, t.name, t.type)
     return t
 
 
@@ -68,7 +71,7 @@ def sub_effect(e: TAssign, m: dict) -> TAssign:
 
 def terms_of_term(t: ObjTerm) -> set[ObjTerm]:
     out = {t}
-    if isinstance(t, (Sub, Member)) and t.base is not None:
+    if isinstance(t, (Sub, Member, Deref)) and t.base is not None:
         out |= terms_of_term(t.base)
     return out
 

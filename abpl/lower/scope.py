@@ -12,7 +12,7 @@ from itertools import combinations
 from abpl.lower.ir import Atom, Eq, Lit, is_var
 from abpl.lower.names import mangle
 from abpl.lower.vocabulary import Vocabulary
-from abpl.sema.model import Const, Member, ObjTerm, Sub, TypeInfo, Var, term_str
+from abpl.sema.model import Const, Deref, Member, ObjTerm, Sub, TypeInfo, Var, term_str
 
 
 class Scope:
@@ -57,7 +57,12 @@ class Scope:
             return self.vocab.obj(term.instance)
         if term in self._terms:
             return self._terms[term]
-        if isinstance(term, Sub):
+        if isinstance(term, Deref):  # the referred object: a variable tied by the fluent
+            base = self.arg(term.base)
+            var = self.temp("ref", term.type)
+            preds = self.vocab.of(term.prop)
+            self.constraints[var].append(Lit(Atom(preds.value, (base, var))))
+        elif isinstance(term, Sub):
             base = self.arg(term.base)
             if not is_var(base):
                 inst = self._instance(base)

@@ -15,6 +15,7 @@ from abpl.sema.model import (
     ActionInfo,
     BoolConst,
     Const,
+    Deref,
     GoalInfo,
     Member,
     NoneConst,
@@ -66,6 +67,7 @@ class BodyChecker:
         self.numbers: dict = {}  # `static number` declarations, for costs
         self.bound: dict[str, TValue] = {}  # quantified variables in scope
         self.named: set[str] = set()  # members named by a concrete index `g[#i]`
+        self._deref = False  # resolving an effect's target: a reference may be followed
         self._exists = 0
 
     # ---- declarations ----
@@ -240,7 +242,11 @@ class BodyChecker:
         return out if ok else None
 
     def effect(self, stmt: ast.Assign) -> TAssign | None:
-        target = self.value(stmt.target)
+        self._deref = True  # `e.to.visited = True`: through the reference `e.to`
+        try:
+            target = self.value(stmt.target)
+        finally:
+            self._deref = False
         value = self.value(stmt.value)
         if target is None or value is None:
             return None
@@ -512,6 +518,15 @@ class BodyChecker:
                     "E0306", f"`{_prefix(path, i + 1)}` is a property, not a group", sel.span
                 )
                 return None
+            if (
+                isinstance(current, PropValue)
+                and self._deref
+                and not current.prop.is_bool
+                and isinstance(sel, ast.Field)
+            ):
+                current = ObjValue(
+                    Deref(current.term, current.prop, current.prop.name, current.prop.value_type)
+                )
             if isinstance(current, PropValue):
                 self.sink.report(
                     "E0308",

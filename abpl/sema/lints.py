@@ -3,7 +3,18 @@
 from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Span
-from abpl.sema.model import Model, PropValue, RelValue, TAnd, TCompare, TCond, TExists, TNot, TOr
+from abpl.sema.model import (
+    Deref,
+    Model,
+    PropValue,
+    RelValue,
+    TAnd,
+    TCompare,
+    TCond,
+    TExists,
+    TNot,
+    TOr,
+)
 
 
 def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
@@ -58,6 +69,12 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
             useful.add(action.name)
             for c in action.pre:
                 relevant |= props_read(c)
+            for e in action.post:  # `e.to.visited = True` reads `e.to`
+                t = getattr(e.target, "term", None)
+                while t is not None:
+                    if isinstance(t, Deref):
+                        relevant.add((t.prop.owner.name, t.prop.name))
+                    t = getattr(t, "base", None)
             changed = True
     for action in model.actions.values():
         if action.name not in useful and action.span.file == root_file:

@@ -192,7 +192,18 @@ class Member:
         return (self.base, self.group)
 
 
-ObjTerm = Union[Var, Const, Sub, Member]
+@dataclass(frozen=True)
+class Deref:
+    """The object a reference property refers to, `e.to` in the effect `e.to.visited = True`
+    (only in effect targets: the action needs `e.to` set, and affects that object)."""
+
+    base: ObjTerm
+    prop: PropertyInfo = field(compare=False)
+    name: str = ""  # the property's name (equality by name and base)
+    type: TypeInfo = field(compare=False, default=None)
+
+
+ObjTerm = Union[Var, Const, Sub, Member, Deref]
 
 
 def term_str(t: ObjTerm) -> str:
@@ -200,7 +211,7 @@ def term_str(t: ObjTerm) -> str:
         return t.name
     if isinstance(t, Const):
         return t.instance.path
-    if isinstance(t, Sub):
+    if isinstance(t, (Sub, Deref)):
         return f"{term_str(t.base)}.{t.name}"
     prefix = f"{term_str(t.base)}." if t.base is not None else ""
     return f"{prefix}{t.group}[{t.index}]"
