@@ -86,6 +86,12 @@ def describe(sym: Symbol, ref: Ref | None) -> str:
             facts.append("members: " + ", ".join(f"`{m}`" for m in members))
     elif sym.kind == "module":
         facts.append(f"`{sym.span.file}`")
+    elif sym.kind == "relation":
+        if sym.parent is not None:
+            facts.append(f"relation of `{sym.parent.qualified}`: its first argument is the object")
+        else:
+            facts.append("top-level relation")
+        facts.append("static: no action changes it" if "static " in sym.detail else "")
     lines += [f for f in facts if f]
     if sym.doc:
         lines.append(sym.doc)

@@ -314,7 +314,7 @@ class _Builder:
         for m in members:
             if isinstance(m, ast.PropertyDecl):
                 vt = self.table.types.get(m.type_name) if m.type_name != "bool" else None
-                detail = f"property({m.type_name}) {m.name}"
+                detail = f"{'static ' if m.static else ''}property({m.type_name}) {m.name}"
                 if m.default is not None:
                     detail += f" = {m.default}"
                 self.declare("property", m, m.name, detail, owner, vt, keyword=")")
