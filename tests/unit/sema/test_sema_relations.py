@@ -147,3 +147,60 @@ def test_summary_reports_static_and_costs() -> None:
     assert "property `Robot.fast`: declared static" in lines
     assert "action `move` costs 7" in lines
     assert any(line.startswith("named group members") for line in lines)
+
+
+NUMBERS = """
+type Floor {}
+type Lift { property(Floor) at; }
+group floor(Floor)[3]{}
+object lift(Lift){ at = floor[0]; }
+static number travel(Floor, Floor);
+init {
+  travel(floor[0], floor[1]) = 4;
+  travel(floor[1], floor[2]) = 4;
+  travel(floor[0], floor[2]) = 9;
+}
+action go(l(Lift), a(Floor), b(Floor)) cost travel(a, b) {
+  pre { l.at == a; }
+  post { l.at = b; }
+}
+goal top() { lift.at == floor[#2]; }
+"""
+
+
+def test_costs_read_from_a_static_number_lower_to_one_variant_per_value() -> None:
+    model = _check(NUMBERS).model
+    assert model.actions["go"].cost_number[1] == ("a", "b")
+    assert sorted(model.number_values.values()) == [4, 4, 9]
+    lowered = lower_model(model, DiagnosticSink(), LowerOptions())
+    costs = sorted(s.cost for s in lowered.task.schemas if s.source == "go")
+    assert costs == [4, 9]
+    text = task_pddl(lowered.task)
+    assert "(increase (total-cost) 4)" in text.domain and "(increase (total-cost) 9)" in text.domain
+
+
+def test_a_cost_must_read_parameters() -> None:
+    bad = NUMBERS.replace("cost travel(a, b)", "cost travel(a, floor[1])")
+    result = _check(bad)
+    assert [d.code for d in result.diagnostics] == ["E0310"]
+
+
+def test_an_effect_through_a_reference_needs_it_set() -> None:
+    from abpl.lift.recipe import RecipeStep
+
+    text = """
+type Place { property(bool) visited; }
+type Edge { property(Place) to; }
+object a(Place){}
+object e(Edge){ to = a; }
+object f(Edge){}
+action visit(x(Edge)) { post { x.to.visited = True; } }
+goal g() { a.visited; }
+"""
+    model = _check(text).model
+    interp = Interpreter(model)
+    assert interp.replay([RecipeStep("visit", ("e",), ())]).ok
+    assert not interp.replay([RecipeStep("visit", ("f",), ())]).ok
+    lowered = lower_model(model, DiagnosticSink(), LowerOptions())
+    (schema,) = [s for s in lowered.task.schemas if s.source == "visit"]
+    assert any(lit.atom.pred == "to" for lit in schema.pre)
