@@ -8,10 +8,30 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from abpl.interp.state import Env, State, Unbound, eval_term, eval_value, holds, members_of
+from abpl.interp.state import (
+    Env,
+    State,
+    Unbound,
+    eval_term,
+    eval_value,
+    holds,
+    members_of,
+    relation_key,
+)
 from abpl.lift.recipe import RecipeStep
 from abpl.lower.rewrite import canonical_members, terms_of_cond, terms_of_effect
-from abpl.sema.model import ActionInfo, GoalInfo, Instance, Member, Model, ParamInfo, Var, term_str
+from abpl.sema.model import (
+    ActionInfo,
+    Deref,
+    GoalInfo,
+    Instance,
+    Member,
+    Model,
+    ParamInfo,
+    RelValue,
+    Var,
+    term_str,
+)
 
 
 class StepError(Exception):
@@ -137,16 +157,38 @@ class Interpreter:
 
     # ---- applying ----
     def failing_preconditions(self, state: State, action: ActionInfo, env: Env) -> list:
-        return [c for c in action.pre if not holds(c, state, env)]
+        failing = [c for c in action.pre if not holds(c, state, env, self.model)]
+        if self._follow_refs(state, action, env) is None:  # `e.to.p = v` with `e.to` None
+            failing += [e for e in action.post if _refs(e.target)]
+        return failing
+
+    def _follow_refs(self, state: State, action: ActionInfo, env: Env) -> Env | None:
+        """`env` with the objects the effects reach through references (`e.to`), as they are
+        before the step; None when one of those references is None."""
+        out = dict(env)
+        for e in action.post:
+            for ref in _refs(e.target):
+                value = state.get(eval_term(ref.base, out), ref.prop.name)
+                if value is None:
+                    return None
+                out[term_str(ref)] = value
+        return out
 
     def apply(self, state: State, action: ActionInfo, env: Env) -> State:
         updates = []
+        env = self._follow_refs(state, action, env) or env
         for e in action.post:
+            if isinstance(e.target, RelValue):
+                updates.append((relation_key(e.target, env), e.value.value))
+                continue
             target = eval_term(e.target.term, env)
             updates.append(((target.path, e.target.prop.name), eval_value(e.value, state, env)))
         out = state.copy()
         for key, value in updates:
-            out.values[key] = value
+            if key[0].endswith("()") and value is False:  # a relation fact no longer holds
+                out.values.pop(key, None)
+            else:
+                out.values[key] = value
         return out
 
     # ---- goals ----
@@ -197,6 +239,17 @@ class Interpreter:
         if not self.goals_hold(state):
             return ReplayResult(False, state, [Failure(0, "the goals do not hold at the end")])
         return ReplayResult(True, state)
+
+
+def _refs(target) -> list[Deref]:
+    """The references an effect's target goes through, innermost first."""
+    out: list[Deref] = []
+    t = getattr(target, "term", None)
+    while t is not None:
+        if isinstance(t, Deref):
+            out.append(t)
+        t = getattr(t, "base", None)
+    return list(reversed(out))
 
 
 def _same_group(symbol: str, m: Member) -> bool:
@@ -258,7 +311,7 @@ class _Search:
                 return False
         for c in self.conds:
             try:
-                if not holds(c, self.state, env):
+                if not holds(c, self.state, env, self.model):
                     return False
             except Unbound:
                 continue

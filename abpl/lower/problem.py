@@ -8,10 +8,12 @@ from dataclasses import dataclass, field
 from abpl.diagnostics import DiagnosticSink
 from abpl.lower.actions import ActionLowering, TooComplex
 from abpl.lower.analysis import analyse
+from abpl.lower.costs import cost_variants
 from abpl.lower.counting import CountingReport
 from abpl.lower.goals import lower_goals
 from abpl.lower.ir import Atom, Lit, Schema, Task
 from abpl.lower.names import NameTable
+from abpl.lower.relations import declare_relations
 from abpl.lower.rewrite import canonical_members, sub_cond, sub_effect
 from abpl.lower.vocabulary import Vocabulary
 from abpl.sema.model import ActionInfo, Const, Model, PropertyInfo
@@ -84,6 +86,7 @@ def lower_model(
             qualified=counts[prop.name] > 1,
         )
     init = _initial_state(model, vocab)
+    init |= declare_relations(model, vocab)  # relations: predicates and facts (relations.py)
 
     notes: list[str] = []
     schemas: list[Schema] = []
@@ -108,6 +111,7 @@ def lower_model(
             notes.append(f"action `{action.name}` changes nothing: left out of the PDDL")
         # a variant without effects is a no-op, never needed in a plan (and PDDL readers such
         # as Fast Downward's want an `:effect`)
+        made = cost_variants(vocab, model, action, made, fixed[action.name])  # costs.py
         schemas += [v for v in made if v.add or v.delete]
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))

@@ -7,16 +7,19 @@ from __future__ import annotations
 
 from abpl.sema.model import (
     Const,
+    Deref,
     Member,
     Model,
     ObjTerm,
     ObjValue,
     PropValue,
+    RelValue,
     Sub,
     TAnd,
     TAssign,
     TCompare,
     TCond,
+    TExists,
     TNot,
     TValue,
     Var,
@@ -34,6 +37,8 @@ def sub_term(t: ObjTerm, m: dict[ObjTerm, ObjTerm]) -> ObjTerm:
         return Sub(base, t.name, t.type)
     if isinstance(t, Member) and t.base is not None:
         return Member(sub_term(t.base, m), t.group, t.index, t.type, t.size)
+    if isinstance(t, Deref):
+        return Deref(sub_term(t.base, m), t.prop, t.name, t.type)
     return t
 
 
@@ -42,6 +47,8 @@ def sub_value(v: TValue, m: dict) -> TValue:
         return ObjValue(sub_term(v.term, m))
     if isinstance(v, PropValue):
         return PropValue(sub_term(v.term, m), v.prop, v.name)
+    if isinstance(v, RelValue):
+        return RelValue(v.rel, tuple(sub_term(t, m) for t in v.args), v.key)
     return v
 
 
@@ -50,6 +57,8 @@ def sub_cond(c: TCond, m: dict) -> TCond:
         return TCompare(sub_value(c.left, m), c.op, sub_value(c.right, m), c.span)
     if isinstance(c, TNot):
         return TNot(sub_cond(c.operand, m), c.span)
+    if isinstance(c, TExists):
+        return TExists(c.var, sub_cond(c.operand, m), c.span)
     return type(c)(tuple(sub_cond(o, m) for o in c.operands), c.span)
 
 
@@ -62,19 +71,21 @@ def sub_effect(e: TAssign, m: dict) -> TAssign:
 
 def terms_of_term(t: ObjTerm) -> set[ObjTerm]:
     out = {t}
-    if isinstance(t, (Sub, Member)) and t.base is not None:
+    if isinstance(t, (Sub, Member, Deref)) and t.base is not None:
         out |= terms_of_term(t.base)
     return out
 
 
 def terms_of_value(v: TValue) -> set[ObjTerm]:
+    if isinstance(v, RelValue):
+        return set().union(*(terms_of_term(t) for t in v.args))
     return terms_of_term(v.term) if isinstance(v, (ObjValue, PropValue)) else set()
 
 
 def terms_of_cond(c: TCond) -> set[ObjTerm]:
     if isinstance(c, TCompare):
         return terms_of_value(c.left) | terms_of_value(c.right)
-    if isinstance(c, TNot):
+    if isinstance(c, (TNot, TExists)):
         return terms_of_cond(c.operand)
     out: set[ObjTerm] = set()
     for o in c.operands:

@@ -7,6 +7,7 @@ from abpl.sema.bodies import BodyChecker
 from abpl.sema.instances import Instantiator, check_init_blocks
 from abpl.sema.lints import lint
 from abpl.sema.model import GroupInfo, Model
+from abpl.sema.relations import InitBlocks, declare_numbers, declare_relations, member_relations
 from abpl.sema.types import TypeTable
 from abpl.syntax import ast
 
@@ -28,8 +29,14 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
     inst.declare(top_decls)
     check_init_blocks(items, sink)
     inst.assign_values()
+    relations = declare_relations(items, table, sink)
+    numbers = declare_numbers(items, table, sink, relations)
+    init_blocks = InitBlocks(inst, relations, sink, numbers)
+    init_blocks.apply(items)
 
     bodies = BodyChecker(table, inst, sink)
+    bodies.relations = relations
+    bodies.numbers = numbers
     actions, goals = {}, {}
     first: dict[str, ast.Node] = {}
     for item in items:
@@ -69,6 +76,11 @@ def check_items(items: list[ast.Item], sink: DiagnosticSink, root_file: str) -> 
         goals=goals,
         top_order=list(inst.top),
         by_path=dict(inst.by_path),
+        relations={**relations, **member_relations(table)},
+        facts=init_blocks.facts,
+        numbers=numbers,
+        number_values=init_blocks.number_values,
+        distinguished=frozenset(init_blocks.distinguished | _with_owners(inst, bodies.named)),
     )
     lint(model, sink, Span(root_file, 1, 1, 1, 2))
     return model
@@ -83,4 +95,16 @@ def _anonymous_types(table: TypeTable) -> dict:
         while key in table.types or key in out:
             key += "'"
         out[key] = anon
+    return out
+
+
+def _with_owners(inst: Instantiator, paths: set[str]) -> set[str]:
+    """The paths and those of the group members that contain them."""
+    out: set[str] = set()
+    for path in paths:
+        node = inst.by_path.get(path)
+        while node is not None:
+            if node.group is not None:
+                out.add(node.path)
+            node = node.parent
     return out

@@ -3,7 +3,18 @@
 from __future__ import annotations
 
 from abpl.diagnostics import DiagnosticSink, Span
-from abpl.sema.model import Model, PropValue, TAnd, TCompare, TCond, TNot, TOr
+from abpl.sema.model import (
+    Deref,
+    Model,
+    PropValue,
+    RelValue,
+    TAnd,
+    TCompare,
+    TCond,
+    TExists,
+    TNot,
+    TOr,
+)
 
 
 def lint(model: Model, sink: DiagnosticSink, root: Span) -> None:
@@ -58,6 +69,12 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
             useful.add(action.name)
             for c in action.pre:
                 relevant |= props_read(c)
+            for e in action.post:  # `e.to.visited = True` reads `e.to`
+                t = getattr(e.target, "term", None)
+                while t is not None:
+                    if isinstance(t, Deref):
+                        relevant.add((t.prop.owner.name, t.prop.name))
+                    t = getattr(t, "base", None)
             changed = True
     for action in model.actions.values():
         if action.name not in useful and action.span.file == root_file:
@@ -69,14 +86,16 @@ def _unused_actions(model: Model, sink: DiagnosticSink, root_file: str) -> None:
             sink.report("W0002", f"action `{action.name}` is never useful: {why}", action.span)
 
 
-def _prop_key(v: PropValue) -> tuple[str, str]:
+def _prop_key(v: PropValue | RelValue) -> tuple[str, str]:
+    if isinstance(v, RelValue):
+        return ("relation", v.rel.label)
     return (v.prop.owner.name, v.prop.name)
 
 
 def props_read(c: TCond) -> set[tuple[str, str]]:
     if isinstance(c, TCompare):
-        return {_prop_key(v) for v in (c.left, c.right) if isinstance(v, PropValue)}
-    if isinstance(c, TNot):
+        return {_prop_key(v) for v in (c.left, c.right) if isinstance(v, (PropValue, RelValue))}
+    if isinstance(c, (TNot, TExists)):
         return props_read(c.operand)
     if isinstance(c, (TAnd, TOr)):
         out: set[tuple[str, str]] = set()

@@ -24,6 +24,10 @@ class Field(Node):
 @dataclass(frozen=True)
 class Index(Node):
     index: int
+    concrete: bool = False  # `leg[#2]`: that very member, also inside actions and goals
+
+    def __str__(self) -> str:
+        return f"[#{self.index}]" if self.concrete else f"[{self.index}]"
 
 
 Selector = Union[Field, Index]
@@ -39,7 +43,7 @@ class Path(Node):
     def __str__(self) -> str:
         out = [self.root]
         for sel in self.selectors:
-            out.append(f".{sel.name}" if isinstance(sel, Field) else f"[{sel.index}]")
+            out.append(f".{sel.name}" if isinstance(sel, Field) else str(sel))
         return "".join(out)
 
     @property
@@ -67,7 +71,18 @@ class NoneLit(Node):
         return "None"
 
 
-Value = Union[Path, BoolLit, NoneLit]
+@dataclass(frozen=True)
+class Call(Node):
+    """`road(a, b)`: a relation applied to objects; `f.above(g)` for a member relation."""
+
+    target: Path
+    args: tuple[Value, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.target}({', '.join(str(a) for a in self.args)})"
+
+
+Value = Union[Path, Call, BoolLit, NoneLit]
 
 
 # ---- conditions ----
@@ -110,7 +125,7 @@ Cond = Union[Compare, Truth, Not, And, Or]
 
 @dataclass(frozen=True)
 class Assign(Node):
-    target: Path
+    target: Path | Call
     value: Value
 
 
@@ -119,7 +134,20 @@ class CondStmt(Node):
     cond: Cond
 
 
-Statement = Union[Assign, CondStmt]
+@dataclass(frozen=True)
+class Quantified(Node):
+    """`forall x(T) { ... }`, `exists x(T) { ... }` or `forall x in group { ... }`."""
+
+    kind: str  # "forall" or "exists"
+    var: str
+    var_span: Span = field(compare=False, repr=False)
+    type_name: str | None = None  # over every object of a type
+    type_span: Span | None = field(default=None, compare=False, repr=False)
+    group: Path | None = None  # over the members of a group
+    body: tuple[Statement, ...] = ()
+
+
+Statement = Union[Assign, CondStmt, Quantified]
 
 
 # ---- declarations ----
@@ -139,6 +167,7 @@ class PropertyDecl(Node):
     type_name: str
     type_span: Span = field(compare=False, repr=False)
     default: Value | None = None
+    static: bool = False
 
 
 @dataclass(frozen=True)
@@ -162,7 +191,50 @@ class GroupDecl(Node):
     inits: tuple[Init, ...] = ()
 
 
-Member = Union[PropertyDecl, ObjectDecl, GroupDecl]
+@dataclass(frozen=True)
+class RelationDecl(Node):
+    """`relation road(City, City);` (top level) or `relation above(Floor);` in a type, whose
+    first argument is then the object itself; `static` forbids effects on it."""
+
+    name: str
+    arg_types: tuple[str, ...]
+    arg_spans: tuple[Span, ...] = field(compare=False, repr=False)
+    static: bool = False
+
+
+@dataclass(frozen=True)
+class NumberDecl(Node):
+    """`static number travel(Floor, Floor);`: a static whole number per tuple of objects,
+    given in `init` blocks (`travel(f0, f1) = 6;`) and read by an action's `cost`."""
+
+    name: str
+    arg_types: tuple[str, ...]
+    arg_spans: tuple[Span, ...] = field(compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class NumberFact(Node):
+    """`travel(f0, f1) = 6;` in an `init` block."""
+
+    call: Call
+    value: int
+
+
+@dataclass(frozen=True)
+class Fact(Node):
+    """`road(a, b);` in an `init` block: the relation holds initially."""
+
+    call: Call
+
+
+@dataclass(frozen=True)
+class InitDecl(Node):
+    """`init { facts; path = value; }`: initial facts and values, concrete global paths."""
+
+    items: tuple[Init | Fact | NumberFact, ...] = ()
+
+
+Member = Union[PropertyDecl, ObjectDecl, GroupDecl, RelationDecl]
 
 
 @dataclass(frozen=True)
@@ -194,6 +266,8 @@ class ActionDecl(Node):
     post_span: Span | None = field(default=None, compare=False, repr=False)
     has_pre: bool = False
     has_post: bool = False
+    cost: int | Call | None = None  # `cost 13` or `cost travel(a, b)`; None means 1
+    cost_span: Span | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -211,7 +285,17 @@ class ImportDecl(Node):
     is_file: bool
 
 
-Item = Union[ImportDecl, TypeDecl, ObjectDecl, GroupDecl, ActionDecl, GoalDecl]
+Item = Union[
+    ImportDecl,
+    TypeDecl,
+    ObjectDecl,
+    GroupDecl,
+    ActionDecl,
+    GoalDecl,
+    RelationDecl,
+    NumberDecl,
+    InitDecl,
+]
 
 
 @dataclass(frozen=True)
