@@ -22,18 +22,23 @@ class Property:
 
 @dataclass(frozen=True)
 class ObjectDecl:
-    """`object name(Type){}` when `type` is given, else an inline `object name { ... }`."""
+    """`object name(Type){}` when `type` is given, else an inline `object name { ... }`;
+    `inits` are initial values (`hole[0].fits = leg_fit;`) in its body."""
 
     name: str
     type: str | None = None
     members: tuple[Member, ...] = ()
+    inits: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)
 class GroupDecl:
+    """`group name(Type)[count]{}`; `inits` are applied to every member."""
+
     name: str
     type: str
     count: int
+    inits: tuple[tuple[str, str], ...] = ()
 
 
 Member = Property | ObjectDecl | GroupDecl
@@ -136,11 +141,18 @@ def _member(member: Member, depth: int) -> list[str]:
     if isinstance(member, Property):
         return [f"{pad}property({member.kind}) {member.name} = {member.default};"]
     if isinstance(member, GroupDecl):
-        return [f"{pad}group {member.name}({member.type})[{member.count}]{{}}"]
+        return _with_inits(f"{pad}group {member.name}({member.type})[{member.count}]", member, pad)
     if member.type is not None:
-        return [f"{pad}object {member.name}({member.type}){{}}"]
+        return _with_inits(f"{pad}object {member.name}({member.type})", member, pad)
     body = [line for m in member.members for line in _member(m, depth + 1)]
     return [f"{pad}object {member.name} {{", *body, f"{pad}}}"]
+
+
+def _with_inits(head: str, decl: ObjectDecl | GroupDecl, pad: str) -> list[str]:
+    if not decl.inits:
+        return [head + "{}"]
+    body = [f"{pad}{INDENT}{path} = {value};" for path, value in decl.inits]
+    return [head + " {", *body, f"{pad}}}"]
 
 
 def _params(params: tuple[Param, ...]) -> str:

@@ -5,10 +5,12 @@ a type per part type (`type TableTop : Base { group hole(Hole)[4]{} }`, `type Le
 see `structure`), the parts and the robots (`object deliverer(DeliveryRobot){}`, ...), and the
 team action `flip_<first part>` (`flip_table` for a `table_top`) whose preconditions are every
 join found, every placed part fastened and two robots' arms empty; its effect is the goal.
-Inserts are fetched, handed over, placed and screwed by the library's actions. Parts placed
-through several joins at once get the same four actions from the blueprint, in the library's
-style: `pick_up_<part>`, `hand_off_<part>`, `place_<part>_on_<partners>` (one per kind of
-mating found) and `screw_<part>`.
+Every part is fetched and handed over by the library's `pick_up` and `hand_off`. Inserts are
+placed by the library's `place`, held to the holes the blueprint joins them to by a `Fit`
+object the hole and the insert's end share (`leg_fit`), and fastened by `screw` or, for a
+dowel, `press_fit` (`fasteners.fastener_kind`). Parts placed through several joins at once get
+their own actions, in the library's style: `place_<part>_on_<partners>` (one per kind of
+mating found, naming every spot it fills) and `press_fit_<part>` and/or `screw_<part>`.
 The search's placement order is a plan: `witness_recipe` writes it out (Listing 3's form).
 """
 
@@ -31,6 +33,7 @@ from ikeabot.blueprint.abpl_ir import (
     TypeDecl,
     format_blueprint,
 )
+from ikeabot.blueprint.fasteners import FastenerKind, fastener_kind
 from ikeabot.blueprint.robots import (
     ASSEMBLY,
     DEFAULT_ROBOTS,
@@ -46,7 +49,7 @@ from ikeabot.blueprint.structure import (
 )
 from ikeabot.preplan.model import Assembly, HoleRef, Join
 
-HOLE, ROBOT = "Hole", "Robot"
+HOLE, ROBOT, FIT = "Hole", "Robot", "Fit"
 TEAM_ROBOTS = 2  # the flip takes two robots
 
 
@@ -109,6 +112,39 @@ class _Builder:
         self.root_type = self.type_of[self.root]
         self.action_names: set[str] = set(STDLIB_ACTIONS)
         self.kinds: dict[str, str] = {}  # blueprint action -> the library skill it is
+        self.fastening = self._fastening()
+        self.fits = self._fits()
+
+    def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:
+        """Per part type, how the joins placing its parts are fastened (press-fits first);
+        a fastener of unknown kind counts as screwed (the demo refuses it before simulating)."""
+        kit, joins = self.assembly.kit, self.assembly.joins
+        kinds: dict[str, set[FastenerKind]] = {}
+        for mating in self.assembly.matings[1:]:
+            found = kinds.setdefault(self.type_of[mating.part], set())
+            for k in mating.joins:
+                found.add(fastener_kind(kit, joins[k].fastener) or "screw")
+        order: tuple[FastenerKind, ...] = ("press_fit", "screw")
+        return {t: tuple(k for k in order if k in found) for t, found in kinds.items()}
+
+    def _fits(self) -> tuple[dict[str, str], dict[tuple[str, int], str]]:
+        """The `Fit` object of every Insert type, and of every (part type, hole) that takes
+        inserts of one type only: `place` puts an insert into a hole of its own fit."""
+        taken = {p.name for p in self.assembly.kit.parts} | {r.name for r in self.robots}
+        names: dict[str, str] = {}
+        holes: dict[tuple[str, int], set[str]] = {}
+        for join in self.assembly.joins:
+            sym = self.sym(join.b.part)
+            if sym.kind != "insert" or join.b.hole != sym.end:
+                continue
+            if sym.part not in names:
+                name = f"{sym.part}_fit"
+                while name in taken:
+                    name += "_"
+                taken.add(name)
+                names[sym.part] = name
+            holes.setdefault((self.type_of[join.a.part], join.a.hole), set()).add(names[sym.part])
+        return names, {key: next(iter(f)) for key, f in holes.items() if len(f) == 1}
 
     def sym(self, part: str) -> PartSymbols:
         return self.symbols[self.type_of[part]]
@@ -139,19 +175,38 @@ class _Builder:
                 else ObjectDecl(slot.member, HOLE)
                 for slot in sym.slots
             ]
-            if sym.own_actions:  # as the library's Insert has, and its Screw end
-                members.append(Property("bool", "held", "False"))
+            if sym.own_actions:  # as the library's Screw end has
                 members.append(Property("bool", "fastened", "False"))
+                if len(self.fastening.get(sym.part, ())) > 1:  # dowels in, then bolts
+                    members.append(Property("bool", "pressed", "False"))
             decls.append(TypeDecl(sym.type_name, tuple(members), sym.parent))
         return tuple(decls)
 
+    def inits(self, sym: PartSymbols) -> tuple[tuple[str, str], ...]:
+        """Initial values of a part's spots: the fits of its holes and of an insert's end."""
+        ends, hole_fits = self.fits
+        out: list[tuple[str, str]] = []
+        if sym.kind == "insert":
+            out.append((f"{END}.fits", ends[sym.part]))
+            if self.fastening.get(sym.part) == ("press_fit",):
+                out.append((f"{END}.press", "True"))
+        for slot in sym.slots:
+            for rank, hole in enumerate(slot.holes):
+                fit = hole_fits.get((sym.part, hole))
+                if fit is not None:
+                    out.append((f"{slot.ref(rank)}.fits", fit))
+        return tuple(out)
+
     def objects(self) -> tuple[ObjectDecl | GroupDecl, ...]:
         objects: list[ObjectDecl | GroupDecl] = [
-            ObjectDecl(sym.part, sym.type_name)
-            if sym.count == 1
-            else GroupDecl(sym.part, sym.type_name, sym.count)
-            for sym in self.symbols.values()
+            ObjectDecl(name, FIT) for name in dict.fromkeys(self.fits[0].values())
         ]
+        objects.extend(
+            ObjectDecl(sym.part, sym.type_name, inits=self.inits(sym))
+            if sym.count == 1
+            else GroupDecl(sym.part, sym.type_name, sym.count, self.inits(sym))
+            for sym in self.symbols.values()
+        )
         objects.extend(ObjectDecl(robot.name, robot.type) for robot in self.robots)
         return tuple(objects)
 
@@ -172,39 +227,25 @@ class _Builder:
         """The recipe bindings of symbolic spots (those in a group)."""
         return tuple((symbolic, actual) for symbolic, actual in spots if symbolic.endswith("]"))
 
-    def pick_up(self, sym: PartSymbols) -> Action:
-        pre = [Condition("robot.arm.holding", "None"), Condition("part.held", "False")]
-        pre.extend(
-            Condition(f"{spot}.attached_to", "None")
-            for spot, _ in self.end_spots(sym, "part", "part")
-        )
-        return Action(
-            self.unique(f"pick_up_{sym.part}"),
-            (Param("robot", DELIVERY), Param("part", sym.type_name)),
-            tuple(pre),
-            (Assignment("robot.arm.holding", "part"), Assignment("part.held", "True")),
-        )
-
-    def hand_off(self, sym: PartSymbols) -> Action:
-        return Action(
-            self.unique(f"hand_off_{sym.part}"),
-            (Param("giver", DELIVERY), Param("taker", ASSEMBLY), Param("part", sym.type_name)),
-            (Condition("giver.arm.holding", "part"), Condition("taker.arm.holding", "None")),
-            (Assignment("giver.arm.holding", "None"), Assignment("taker.arm.holding", "part")),
-        )
-
-    def screw(self, sym: PartSymbols) -> Action:
-        pre = [Condition("robot.arm.holding", "robot.torq")]
+    def fasten(self, sym: PartSymbols, kind: FastenerKind) -> Action:
+        """`screw_<part>` (holding the tool) or `press_fit_<part>` (hand empty): every end
+        joined, then fastened; with both kinds the dowels are pressed (`pressed`) first."""
+        both = len(self.fastening.get(sym.part, ())) > 1
+        holding = "robot.torq" if kind == "screw" else "None"
+        pre = [Condition("robot.arm.holding", holding)]
         pre.extend(
             Condition(f"{spot}.attached_to", "None", "!=")
             for spot, _ in self.end_spots(sym, "part", "part")
         )
-        pre.append(Condition("part.fastened", "False"))
+        flag = "pressed" if both and kind == "press_fit" else "fastened"
+        if both and kind == "screw":
+            pre.append(Condition("part.pressed", op=""))
+        pre.append(Condition(f"part.{flag}", "False"))
         return Action(
-            self.unique(f"screw_{sym.part}"),
+            self.unique(f"{kind}_{sym.part}"),
             (Param("robot", ASSEMBLY), Param("part", sym.type_name)),
             tuple(pre),
-            (Assignment("part.fastened", "True"),),
+            (Assignment(f"part.{flag}", "True"),),
         )
 
     def scope(self, parts: list[str]) -> _Scope:
@@ -346,9 +387,6 @@ class _Builder:
         for sym in self.symbols.values():
             if not sym.own_actions:
                 continue
-            own[sym.part] = {"pick_up": self.pick_up(sym), "hand_off": self.hand_off(sym)}
-            actions.extend(own[sym.part].values())
-            self.kinds.update((a.name, kind) for kind, a in own[sym.part].items())
             for key, (part_type, place) in kinds.items():
                 if part_type != sym.part:
                     continue
@@ -359,35 +397,45 @@ class _Builder:
                     self.unique(name), place.action.params, place.action.pre, place.action.post
                 )
                 actions.append(named[key])
-                self.kinds[named[key].name] = "place"
-            own[sym.part]["screw"] = self.screw(sym)
-            actions.append(own[sym.part]["screw"])
-            self.kinds[own[sym.part]["screw"].name] = "screw"
+                self.kinds[named[key].name] = "place_joins"
+            own[sym.part] = {k: self.fasten(sym, k) for k in self.fastening.get(sym.part, ())}
+            actions.extend(own[sym.part].values())
+            self.kinds.update((a.name, kind) for kind, a in own[sym.part].items())
         steps: list[RecipeStep] = []
         deliver, assemble = self.deliverer, self.assembler
+
+        def fasten_step(part: str, kind: FastenerKind) -> RecipeStep | None:
+            ref, sym = self.global_ref(part), self.sym(part)
+            if sym.kind == "insert":
+                return (
+                    RecipeStep(kind, (assemble, ref))
+                    if self.fastening[sym.part] == (kind,)
+                    else None
+                )
+            if kind not in own[sym.part]:
+                return None
+            ends = self.grouped(self.end_spots(sym, "part", ref))
+            return RecipeStep(own[sym.part][kind].name, (assemble, ref), ends)
+
         for mating in self.assembly.matings[1:]:
             part = mating.part
             ref, sym = self.global_ref(part), self.sym(part)
+            steps.append(RecipeStep("pick_up", (deliver, ref)))
+            steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
             if sym.kind == "insert":
                 (join,) = (joins[k] for k in mating.joins)
-                steps.append(RecipeStep("pick_up", (deliver, ref)))
-                steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
                 steps.append(RecipeStep("place", (assemble, ref, self.spot(join.a))))
-                continue
-            ends = self.grouped(self.end_spots(sym, "part", ref))
-            steps.append(RecipeStep(own[sym.part]["pick_up"].name, (deliver, ref), ends))
-            steps.append(RecipeStep(own[sym.part]["hand_off"].name, (deliver, assemble, ref)))
-            place = places[part]
-            steps.append(RecipeStep(named[place.key].name, place.args, place.bindings))
-        steps.append(RecipeStep("take_tool", (assemble,)))
-        for part in moved:
-            ref, sym = self.global_ref(part), self.sym(part)
-            if sym.kind == "insert":
-                steps.append(RecipeStep("screw", (assemble, ref)))
             else:
-                ends = self.grouped(self.end_spots(sym, "part", ref))
-                steps.append(RecipeStep(own[sym.part]["screw"].name, (assemble, ref), ends))
-        steps.append(RecipeStep("dock_tool", (assemble,)))
+                place = places[part]
+                steps.append(RecipeStep(named[place.key].name, place.args, place.bindings))
+            pressed = fasten_step(part, "press_fit")
+            if pressed is not None:
+                steps.append(pressed)
+        screwed = [s for s in (fasten_step(part, "screw") for part in moved) if s is not None]
+        if screwed:
+            steps.append(RecipeStep("take_tool", (assemble,)))
+            steps.extend(screwed)
+            steps.append(RecipeStep("dock_tool", (assemble,)))
         team, team_step = self.team()
         actions.append(team)
         self.kinds[team.name] = "team"
@@ -400,7 +448,8 @@ class Generated:
     """The blueprint model, the name of its team action, and what each action does.
 
     `kinds` maps every action a recipe of this blueprint can use to the library skill that
-    performs it (`pick_up_lower_top` -> `pick_up`, the team action -> `team`), so that no one
+    performs it (`place_lower_top_on_upper_leg` -> `place_joins`, `press_fit_lower_top` ->
+    `press_fit`, the team action -> `team`), so that no one
     downstream has to guess an action's meaning from its name.
     """
 

@@ -25,6 +25,7 @@ from ikeabot.preplan.model import Assembly, HoleRef
 
 # What stdlib/assembly.abpl declares (tests/unit/blueprint checks these against the file).
 STDLIB_TYPES = (
+    "Fit",
     "AttachmentSpot",
     "Hole",
     "Screw",
@@ -36,7 +37,15 @@ STDLIB_TYPES = (
     "DeliveryRobot",
     "AssemblyRobot",
 )
-STDLIB_ACTIONS = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool")
+STDLIB_ACTIONS = (
+    "pick_up",
+    "hand_off",
+    "place",
+    "take_tool",
+    "screw",
+    "press_fit",
+    "dock_tool",
+)
 
 PartKind = Literal["base", "insert", "part"]
 PARENT: dict[str, str] = {"base": "Base", "insert": "Insert", "part": "Part"}

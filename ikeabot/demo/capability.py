@@ -1,24 +1,28 @@
 """What the simulated robots can build, checked before any simulation.
 
 `part_model(bp, part)` reads a part's geometry from the kit as the skills need it: one box,
-its long axis, the hole at the centre of one end pointing along that axis, its width across
-the gripper and its mass. `check_buildable(bp, steps)` goes through the blueprint and the
-recipe and stops a kit the robots cannot build with a `BackendError` (exit 3) that names the
-part and the limit it exceeds: a part wider than the gripper opens, heavier than the arm
-lifts, a join no skill performs (a dowel press-fit, a part placed on several partners at
-once), or a recipe action no skill executes.
+its mass, the grasp its shape allows (`choose_grasp`: a bar about its long axis, a panel at
+the middle of its longer edge, pads across its thickness) and, for a bar with a hole at the
+centre of one end, its bar frame. `check_buildable(bp, steps)` goes through the blueprint
+and the recipe and stops a kit the robots cannot build with a `BackendError` (exit 3) that
+names the part and the limit: thinner side wider than the gripper opens, heavier than one
+arm lifts (a two-robot carry is not in this cell), a weight whose moment about the grasp
+the wrist cannot hold, a fastener no skill joins, a join no simulated skill performs yet
+(several holes at once, a press-fit), or a recipe action no skill executes.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
+from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
-from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL
+from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL, YoubotDims
 
 #: The youBot gripper's widest opening between the pads (m).
 GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
@@ -26,16 +30,45 @@ GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
 GRASP_CLEARANCE = 0.024
 #: The youBot arm's rated payload (kg).
 ARM_PAYLOAD = 0.5
+#: The wrist's pitch joint (arm_joint_4) holds at most this torque (N m, published effort):
+#: a part's weight about the grasp point must stay below it.
+WRIST_EFFORT = next(j.effort for j in YoubotDims().arm_joints if j.name == "arm_joint_4")
+GRAVITY = 9.81
 #: Density of the kit's parts when the kit gives no mass (kg/m^3, particle board / pine).
 DENSITY = 450.0
 #: Simulated masses are the kit's times this (as in docs/robots.md: the real table exceeds
 #: the two youBots' payload; the flip's hinge carries the rest, as the paper's platform did).
 MASS_SCALE = 0.1
-#: Fasteners the skills can drive, by the word in the kit's fastener name (the kit format
-#: names fasteners but gives no kind): a screw or bolt turned by the Torq tool.
-SCREW_WORDS = ("screw", "bolt")
-#: Recipe action kinds a skill executes (`team` is the blueprint's flip).
+#: A part is a panel when its thickness is at most this fraction of its face's smaller side,
+#: otherwise a bar (or a block), taken about its long axis.
+PANEL_RATIO = 0.5
+#: Recipe action kinds a skill executes (`team` is the blueprint's flip). `place_joins` (a
+#: part onto several holes at once) and `press_fit` (a dowel pushed home) have ABPL actions
+#: but no simulated skill yet.
 SKILL_KINDS = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool", "team")
+
+GraspKind = Literal["bar", "panel_edge"]
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """How a gripper takes a part: `bar` about its long axis, `panel_edge` at the middle of
+    its longer edge; the pads close across `width`; `reach` is how far the part's centre of
+    mass lies from the pads (its weight's lever arm when carried flat)."""
+
+    kind: GraspKind
+    width: float
+    axis: int  # the part-frame axis the pads close along
+    reach: float
+
+
+def choose_grasp(half: np.ndarray) -> Grasp:
+    """The grasp a box of half extents `half` allows (its shape decides, not its name)."""
+    order = [int(k) for k in np.argsort(half)]  # thinnest, middle, longest
+    thin, mid, long = (2 * float(half[k]) for k in order)
+    if thin > PANEL_RATIO * mid:  # a bar (or a block): pads across its thinner side
+        return Grasp("bar", thin, order[0], 0.0)
+    return Grasp("panel_edge", thin, order[0], mid / 2)
 
 
 @dataclass(frozen=True)
@@ -54,6 +87,7 @@ class PartModel:
     length: float
     width: float  # across the gripper (the smaller cross-section side)
     depth: float
+    grasp: Grasp
 
 
 def cannot_build(message: str, where: str, *notes: str) -> BackendError:
@@ -100,6 +134,7 @@ def part_model(bp: Blueprint, part: str) -> PartModel:
         length,
         2 * float(half[others[0]]),
         2 * float(half[others[1]]),
+        choose_grasp(half),
     )
 
 
@@ -128,55 +163,84 @@ def _joins_of(bp: Blueprint, part: str):
 
 
 def check_part(bp: Blueprint, part: str) -> PartModel:
-    """Why the robots cannot fetch, place and fasten `part` (raised), or its model."""
+    """Why the robots cannot fetch, place and fasten `part` (raised), or its model.
+
+    The limits of the arm and gripper come first (they hold whatever skills are added),
+    then what the joins need of the skills."""
     where = f"part `{part}`"
     joins = _joins_of(bp, part)
-    partners = sorted({j.a_part if j.b_part == part else j.b_part for j in joins})
-    if len(joins) != 1 or partners != [bp.root]:
-        raise cannot_build(
-            f"it joins {', '.join(f'`{p}`' for p in partners)} through {len(joins)} holes; the "
-            f"simulated skills place a part into one hole of the base part `{bp.root}` only",
-            where,
-            "placing a part on several partners at once is not simulated yet (issue 8)",
-        )
-    (join,) = joins
-    if not any(word in join.fastener.lower() for word in SCREW_WORDS):
-        raise cannot_build(
-            f"it is joined to `{bp.root}` by a `{join.fastener}`; the simulated skills turn "
-            f"screws and bolts, and no skill press-fits a `{join.fastener}` yet",
-            where,
-        )
+    for join in joins:
+        if fastener_kind(bp.kit, join.fastener) is None:
+            raise cannot_build(
+                f"it is joined by a `{join.fastener}`, a fastener no skill joins (the skills "
+                "turn screws and bolts and press dowels; a kit may say which in attach_kinds:)",
+                where,
+            )
     model = part_model(bp, part)
-    if model.bar_in_part is None:
-        raise cannot_build(
-            "it is not a bar with its hole at the centre of one end along its length; the "
-            "skills grasp a part about its long axis",
-            where,
-        )
+    grasp = model.grasp
     widest = GRIPPER_OPENING - GRASP_CLEARANCE
-    if model.width > widest + 1e-9:
+    if grasp.width > widest + 1e-9:
+        shape = "across" if grasp.kind == "bar" else "thick"
         raise cannot_build(
-            f"it is {model.width * 1000:.0f} mm across, wider than the youBot gripper takes "
-            f"({GRIPPER_OPENING * 1000:.0f} mm opening less {GRASP_CLEARANCE * 1000:.0f} mm "
-            f"clearance = {widest * 1000:.0f} mm)",
+            f"it is {grasp.width * 1000:.0f} mm {shape} at its thinnest, wider than the youBot "
+            f"gripper takes ({GRIPPER_OPENING * 1000:.0f} mm opening less "
+            f"{GRASP_CLEARANCE * 1000:.0f} mm clearance = {widest * 1000:.0f} mm)",
             where,
         )
     if model.mass > ARM_PAYLOAD:
+        notes = ()
+        if model.mass <= 2 * ARM_PAYLOAD:
+            notes = ("two youBots could carry it together; a two-robot carry is not in this cell",)
         raise cannot_build(
             f"it weighs {model.mass:.2f} kg in simulation, more than the youBot arm's "
             f"{ARM_PAYLOAD:g} kg payload",
+            where,
+            *notes,
+        )
+    moment = model.mass * GRAVITY * grasp.reach
+    if moment > WRIST_EFFORT:
+        raise cannot_build(
+            f"held at an edge its weight pulls {moment:.2f} N m about the gripper, more than "
+            f"the youBot wrist's {WRIST_EFFORT:g} N m",
+            where,
+        )
+    moved_by = [j for j in joins if j.b_part == part]
+    if len(moved_by) != 1 or [j.a_part for j in moved_by] != [bp.root]:
+        raise cannot_build(
+            f"it is placed through {len(moved_by)} holes onto "
+            f"{', '.join(f'`{p}`' for p in sorted({j.a_part for j in moved_by}))}; the "
+            f"simulated skills place a part into one hole of the base part `{bp.root}` only",
+            where,
+            "the blueprint's place action for several holes at once (`place_joins`) has no "
+            "simulated skill yet (issue 8)",
+        )
+    (join,) = moved_by
+    if fastener_kind(bp.kit, join.fastener) != "screw":
+        raise cannot_build(
+            f"it is joined to `{bp.root}` by a `{join.fastener}`, which is pressed home; the "
+            "press-fit skill is not in the simulated cell yet",
+            where,
+        )
+    if model.bar_in_part is None:
+        raise cannot_build(
+            "it is not a bar with its hole at the centre of one end along its length; the "
+            "simulated place skill puts a bar's end into its hole",
             where,
         )
     return model
 
 
 def check_buildable(bp: Blueprint, steps: Iterable) -> dict[str, PartModel]:
-    """Every moved part's model, or a BackendError (exit 3) naming what cannot be built."""
+    """Every moved part's model, or a BackendError (exit 3) naming what cannot be built:
+    first any part beyond the robots (in placement order), then any recipe action no
+    skill executes."""
     steps = list(steps)
+    box_of(bp, bp.root)
+    order = [m.part for m in bp.assembly.matings[1:]]
+    models = {p: check_part(bp, p) for p in order}
     unknown = sorted({s.action for s in steps if bp.kinds.get(s.action) not in SKILL_KINDS})
     if unknown:
         raise cannot_build(
             f"the recipe uses actions no skill executes: {', '.join(unknown)}", "recipe"
         )
-    box_of(bp, bp.root)
-    return {p: check_part(bp, p) for p in bp.parts if p != bp.root}
+    return models

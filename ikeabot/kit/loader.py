@@ -21,7 +21,9 @@ from ikeabot.kit.geometry import load_geometry, resolve_inside
 from ikeabot.kit.model import Fastener, Hole, Kit, PartType
 from ikeabot.problems import ProblemSink, at
 
-TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters")
+TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters", "attach_kinds")
+#: How a fastener joins (`attach_kinds:`, optional): turned in, or pushed home.
+FASTENER_KINDS = ("screw", "press_fit")
 PART_FIELDS = ("file", "center", "holes")
 HOLE_FIELDS = ("diameter", "position", "direction", "pass_through")
 # Names the blueprint itself declares, and ABPL keywords.
@@ -252,6 +254,8 @@ class _KitReader:
         counts = self.part_counts(self.require(top, "parts", ""))
         fastener_counts = self.fastener_counts(self.require(top, "attach_parts", ""))
         fasteners = self.fasteners(self.require(top, "attach_diameters", ""), fastener_counts)
+        if top.get("attach_kinds") is not None:
+            fasteners = self.fastener_kinds(top["attach_kinds"], fasteners)
         hole_diameters = self.hole_diameters(top.get("hole_diameters"))
         parts = tuple(
             self.part(name, count, top, fasteners, hole_diameters) for name, count in counts.items()
@@ -312,6 +316,27 @@ class _KitReader:
                 Fastener(name, count, self.positive(block[name], f"attach_diameters.{name}"))
             )
         return tuple(fasteners)
+
+    def fastener_kinds(
+        self, value: object, fasteners: tuple[Fastener, ...]
+    ) -> tuple[Fastener, ...]:
+        """`attach_kinds: {dowel: press_fit, cam_bolt: screw}`: each fastener's kind."""
+        block = self.mapping(value, "attach_kinds")
+        names = [f.name for f in fasteners]
+        for name, kind in block.items():
+            if name not in names:
+                raise self.fail(
+                    f"attach_kinds.{name}",
+                    f"fastener '{name}' is not listed in attach_parts{_suggest(name, names)}",
+                )
+            if kind not in FASTENER_KINDS:
+                raise self.fail(
+                    f"attach_kinds.{name}",
+                    f"expected one of {', '.join(FASTENER_KINDS)}, got {str(kind)[:MAX_SHOWN]!r}",
+                )
+        return tuple(
+            Fastener(f.name, f.count, f.diameter, block.get(f.name, f.kind)) for f in fasteners
+        )
 
     def hole_diameters(self, value: object) -> tuple[float, ...]:
         if value is None:

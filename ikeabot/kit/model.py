@@ -83,9 +83,12 @@ class Hole:
 
 @dataclass(frozen=True)
 class Fastener:
+    """A fastener type; `kind` (`screw`, `press_fit`) when the kit's `attach_kinds:` says."""
+
     name: str
     count: int
     diameter: float
+    kind: str | None = None
 
 
 @dataclass(frozen=True)

@@ -110,13 +110,9 @@ def test_part_kinds_and_spots_of_the_stool() -> None:
 def test_a_part_on_several_joins_gets_its_own_actions() -> None:
     blueprint = build_blueprint(assemble(STOOL))
     names = [action.name for action in blueprint.actions]
-    assert names == [
-        "pick_up_lower_top",
-        "hand_off_lower_top",
-        "place_lower_top_on_upper_leg",
-        "screw_lower_top",
-        "flip_table",
-    ]
+    # Fetched and handed over by the library's pick_up / hand_off (any Part); its dowels
+    # into the upper legs are pressed home, not screwed.
+    assert names == ["place_lower_top_on_upper_leg", "press_fit_lower_top", "flip_table"]
     place = blueprint.action("place_lower_top_on_upper_leg")
     assert [(p.name, p.type, p.count) for p in place.params] == [
         ("robot", "AssemblyRobot", None),
@@ -199,28 +195,32 @@ def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
     assert solution.status == "solved-optimally" and solution.replayed
     actions = [step.action for step in solution.steps]
     assert len(actions) == 19 and actions[-1] == "flip_table"
-    assert sorted(set(actions)) == sorted([*STDLIB_ACTIONS, "flip_table"])
+    # Every library action but press_fit: the Lack's legs are screwed, not dowelled.
+    assert sorted(set(actions)) == sorted({*STDLIB_ACTIONS, "flip_table"} - {"press_fit"})
 
 
 # Satisficing: a plan is validated (replayed) but may take detours, so only a lower bound on
-# its length: each moved part fetched, handed over, placed and screwed, the tool taken and
-# docked, the flip. (The stool's optimal 39 steps take seconds to prove; these take <1 s.)
+# its length: each moved part fetched, handed over, placed and fastened, the tool taken and
+# docked when something is screwed (dowels are pressed by hand), the flip. (The stool's
+# optimal plan takes seconds to prove; these take <1 s.)
 @pytest.mark.parametrize(
-    ("kit", "moved", "last"),
+    ("kit", "moved", "tool", "last"),
     [
-        (EXAMPLES / "three_leg_stool" / "three_leg_stool.yaml", 3, "flip_seat"),
-        (STOOL, 9, "flip_table"),
-        (EXAMPLES / "bench" / "bench.yaml", 3, "flip_seat"),
-        (EXAMPLES / "bookshelf" / "bookshelf.yaml", 4, "flip_side_panel"),
-        (EXAMPLES / "cube_shelf" / "cube_shelf.yaml", 3, "flip_side"),
+        (EXAMPLES / "three_leg_stool" / "three_leg_stool.yaml", 3, False, "flip_seat"),
+        (STOOL, 9, True, "flip_table"),
+        (EXAMPLES / "bench" / "bench.yaml", 3, True, "flip_seat"),
+        (EXAMPLES / "bookshelf" / "bookshelf.yaml", 4, False, "flip_side_panel"),
+        (EXAMPLES / "cube_shelf" / "cube_shelf.yaml", 3, True, "flip_side"),
     ],
     ids=lambda v: v.stem if isinstance(v, Path) else str(v),
 )
-def test_blueprint_solves(kit: Path, moved: int, last: str) -> None:
+def test_blueprint_solves(kit: Path, moved: int, tool: bool, last: str) -> None:
     solution = solve_text(generate_abpl(assemble(kit)), "blueprint.abpl", ROOT, timeout=60)
     assert solution.status in ("solved", "solved-optimally") and solution.replayed
-    assert len(solution.steps) >= 4 * moved + 3
-    assert solution.steps[-1].action == last
+    actions = [step.action for step in solution.steps]
+    assert len(actions) >= 4 * moved + 1 + 2 * tool
+    assert ("take_tool" in actions) == tool
+    assert actions[-1] == last
 
 
 @pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)

@@ -83,14 +83,16 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
         check_buildable(bp, [])
     assert err.value.exit_code == EXIT_CANNOT_BUILD
     text = err.value.render()
-    assert "part `leg[" in text and "90 mm across" in text
+    assert "part `leg[" in text and "90 mm across at its thinnest" in text
     assert f"{GRIPPER_OPENING * 1000:.0f} mm opening" in text
 
 
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "side_panel[1]", "through 6 holes"),
+        ("bookshelf", "shelf[0]", "through 2 holes"),
+        ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
+        ("bench", "leg_panel[0]", "through 2 holes onto `seat`"),
         ("three_leg_stool", "seat", "kind cylinder"),
     ],
 )
@@ -101,3 +103,30 @@ def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) ->
         plan_layout(bp, CREW)
     assert err.value.exit_code == EXIT_CANNOT_BUILD
     assert f"part `{part}`" in err.value.render() and says in err.value.render()
+
+
+def test_the_grasp_comes_from_the_shape() -> None:
+    """A bar is taken about its long axis, a panel at an edge, pads across its thickness."""
+    from ikeabot.demo.capability import choose_grasp
+
+    leg = choose_grasp(np.array([0.2, 0.025, 0.025]))
+    assert leg.kind == "bar" and leg.width == pytest.approx(0.05) and leg.reach == 0.0
+    shelf = choose_grasp(np.array([0.282, 0.14, 0.009]))
+    assert shelf.kind == "panel_edge" and shelf.axis == 2
+    assert shelf.width == pytest.approx(0.018) and shelf.reach == pytest.approx(0.14)
+    stretcher = choose_grasp(np.array([0.385, 0.02, 0.03]))  # 40 x 60 mm: a bar
+    assert stretcher.kind == "bar" and stretcher.width == pytest.approx(0.04)
+
+
+def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
+    """A 0.49 kg (simulated) 12 mm thick board, 1 x 0.9 m: within the payload, but held at its edge its
+    weight pulls more than the wrist's 2 N m."""
+    from ikeabot.demo.capability import WRIST_EFFORT
+
+    kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
+    bp = make_blueprint(kit, tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        check_buildable(bp, [])
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
+    assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text

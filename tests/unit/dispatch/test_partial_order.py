@@ -13,12 +13,14 @@ def test_read_write_sets_come_from_the_bound_action(lack_model, lack_steps) -> N
     assert len(bound) == 19 and len(states) == 20
     place = bound[3]
     assert place.step.action == "place"
-    assert place.reads == {
+    writes = {
         ("assembler.arm", "holding"),
         ("table_top.hole[0]", "attached_to"),
         ("leg[0].end", "attached_to"),
     }
-    assert place.writes == place.reads
+    # The fits of the hole and the leg's end are read (static: they order nothing).
+    assert place.reads == writes | {("table_top.hole[0]", "fits"), ("leg[0].end", "fits")}
+    assert place.writes == writes
     flip = bound[18]
     assert ("leg[3].end", "fastened") in flip.reads
     assert ("deliverer.arm", "holding") in flip.reads
@@ -34,8 +36,8 @@ def test_plan_order_links_and_threats(lack_model, lack_steps) -> None:
     e = po.edges
     assert e[(0, 1)].reason == "causal" and e[(0, 1)].fluent == ("deliverer.arm", "holding")
     assert e[(3, 13)].fluent == ("leg[0].end", "attached_to")  # place(leg0) -> screw(leg0)
-    # pick_up(leg0) reads leg0.end.attached_to == None, which place(leg0) overwrites: a threat
-    assert e[(0, 3)].reason == "threat"
+    # screw(leg0) reads the assembler's arm holding the tool, which dock_tool overwrites
+    assert e[(13, 17)].reason == "threat" and e[(13, 17)].fluent == ("assembler.arm", "holding")
     red = po.reduced()
     assert red.preds(2) == [1]  # the deliverer picks leg1 after handing leg0 over
     assert red.preds(12) == [11]  # take_tool once the last leg is placed
