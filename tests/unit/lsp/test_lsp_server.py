@@ -288,7 +288,7 @@ def test_standard_library_navigation(editor, tmp_path) -> None:
     assert editor.wait_diagnostics(lib_doc) is not None
     line, col = pos(lib_text, "type Insert : Part", offset=15)
     loc = editor.definition(lib_doc, line, col)
-    assert (loc.range.start.line, loc.range.start.character) == pos(lib_text, "Part {}")
+    assert (loc.range.start.line, loc.range.start.character) == pos(lib_text, "Part {\n")
     assert lib_uri.endswith("assembly.abpl")
     names = [s.name for s in editor.symbols(lib_doc)]
     assert {"AttachmentSpot", "Insert", "pick_up", "place", "screw"} <= set(names)
