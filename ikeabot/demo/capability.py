@@ -205,23 +205,25 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
         )
     moved_by = [j for j in joins if j.b_part == part]
-    if len(moved_by) != 1 or [j.a_part for j in moved_by] != [bp.root]:
+    onto = sorted({j.a_part for j in moved_by})
+    several = len(moved_by) != 1 or onto != [bp.root]
+    if several and "place_joins" not in SKILL_KINDS:
         raise cannot_build(
             f"it is placed through {len(moved_by)} holes onto "
-            f"{', '.join(f'`{p}`' for p in sorted({j.a_part for j in moved_by}))}; the "
-            f"simulated skills place a part into one hole of the base part `{bp.root}` only",
+            f"{', '.join(f'`{p}`' for p in onto)}; the simulated skills place a part into "
+            f"one hole of the base part `{bp.root}` only",
             where,
             "the blueprint's place action for several holes at once (`place_joins`) has no "
             "simulated skill yet (issue 8)",
         )
-    (join,) = moved_by
-    if fastener_kind(bp.kit, join.fastener) != "screw":
+    pressed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) == "press_fit"]
+    if pressed and "press_fit" not in SKILL_KINDS:
         raise cannot_build(
-            f"it is joined to `{bp.root}` by a `{join.fastener}`, which is pressed home; the "
-            "press-fit skill is not in the simulated cell yet",
+            f"it is joined to `{pressed[0].a_part}` by a `{pressed[0].fastener}`, which is "
+            "pressed home; the press-fit skill is not in the simulated cell yet",
             where,
         )
-    if model.bar_in_part is None:
+    if not several and model.bar_in_part is None:
         raise cannot_build(
             "it is not a bar with its hole at the centre of one end along its length; the "
             "simulated place skill puts a bar's end into its hole",

@@ -130,3 +130,26 @@ def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
     assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text
+
+
+def _dowelled_lack(tmp_path: Path, extra: str = "") -> Path:
+    path = _lack_variant(tmp_path, (0.2, 0.025, 0.025), "low")
+    text = path.read_text(encoding="utf-8").replace("double_screw", "dowel")
+    path.write_text(text + extra, encoding="utf-8")
+    return path
+
+
+def test_a_dowelled_leg_waits_for_the_press_fit_skill(tmp_path: Path) -> None:
+    """Legs joined by dowels get `press_fit` steps; with no press skill in the cell the
+    kit is refused naming the leg; told by the kit that the fastener is screwed, it is not."""
+    bp = make_blueprint(load_kit(_dowelled_lack(tmp_path)), tuple(CREW))
+    assert bp.kinds["press_fit"] == "press_fit"
+    with pytest.raises(BackendError) as err:
+        check_buildable(bp, [])
+    assert "part `leg[" in err.value.render() and "pressed home" in err.value.render()
+    other = tmp_path / "screwed"
+    other.mkdir()
+    bp = make_blueprint(
+        load_kit(_dowelled_lack(other, "attach_kinds: {dowel: screw}\n")), tuple(CREW)
+    )
+    assert len(check_buildable(bp, [])) == 4
