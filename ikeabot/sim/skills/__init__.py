@@ -1,10 +1,11 @@
-"""Skills as state machines: navigate, pick up, hand off, place, screw, flip."""
+"""Skills as state machines: navigate, pick up (a bar, a panel by its edge), hand off, place
+(a bar into its hole, any part onto several holes), screw, flip."""
 
 from __future__ import annotations
 
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills.base import Chain, Skill, SkillFailure, SkillResult, SkillStatus, run_skills
-from ikeabot.sim.skills.manipulation import LEG, HandOff, PickUp, Place
+from ikeabot.sim.skills.manipulation import LEG, HandOff, PickUp, PickUpEdge, Place, PlaceJoins
 from ikeabot.sim.skills.navigate import Navigate
 from ikeabot.sim.skills.screw import DockTool, Screw, ScrewIn, TakeTool
 from ikeabot.sim.thread import ThreadState
@@ -17,7 +18,9 @@ __all__ = [
     "HandOff",
     "Navigate",
     "PickUp",
+    "PickUpEdge",
     "Place",
+    "PlaceJoins",
     "Screw",
     "ScrewIn",
     "Skill",

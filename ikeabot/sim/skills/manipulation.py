@@ -1,4 +1,4 @@
-"""PickUp, HandOff and Place: the single-part skills of the Lack assembly.
+"""PickUp, HandOff and Place (a bar into one hole), PlaceJoins (any part onto its holes).
 
 Conventions for a leg-like bar: part x is the long axis, the hole end is x = 0, the bar axis
 runs through ``axis_offset`` (its cross-section centre). A picked bar is carried upright,
@@ -14,6 +14,7 @@ import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.joins import HolePair, JoinState, pair_errors
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -356,4 +357,217 @@ class Place(Skill):
                 "tuck",
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
             ),
+        ]
+
+
+class PlaceJoins(Skill):
+    """Bring a held part to its blueprint pose relative to the base part, through one or
+    several joined holes at once: carried to stand off the holes along their common axis,
+    corrected in closed loop on the measured hole pairs, lowered until they meet; every
+    pair must be within `capture` laterally and `seat` along the axis, then the part rests
+    on its holes (`JoinState`) and is let go."""
+
+    name = "place"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        pairs: tuple[HolePair, ...],
+        approach_hint: np.ndarray | None = None,
+        stand_off: float = 0.03,
+        capture: float = 0.003,
+        seat: float = 0.004,
+    ) -> None:
+        super().__init__([robot])
+        if not pairs:
+            raise SkillFailure(f"place: no joined holes given for {part}")
+        self.robot, self.part, self.base_part = robot, part, base_part
+        self.target_in_base = np.asarray(target_in_base, float)
+        self.pairs, self.hint = pairs, approach_hint
+        self.stand_off, self.capture, self.seat = stand_off, capture, seat
+
+    def axis_in_base(self) -> np.ndarray:
+        """The holes' common direction into the base part (SkillFailure if they differ)."""
+        dirs = np.array([p.direction for p in self.pairs], float)
+        d = dirs.mean(axis=0)
+        d /= np.linalg.norm(d)
+        if float(np.min(dirs @ d)) < math.cos(math.radians(2.0)):
+            raise SkillFailure(f"place: the holes {self.part} goes onto are not parallel")
+        return d
+
+    def goal(self, world: World) -> np.ndarray:
+        return world.part_pose(self.base_part) @ self.target_in_base
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        if r.holding != self.part or r.grasp is None:
+            raise SkillFailure(f"place: {r.name} does not hold {self.part}")
+        T_base = world.part_pose(self.base_part)
+        d = T_base[:3, :3] @ self.axis_in_base()  # world direction the part moves to engage
+        T_goal = self.goal(world)
+        T_tp = r.grasp.T_tcp_part
+
+        def tcp_for(T_part: np.ndarray) -> np.ndarray:
+            return T_part @ inv(T_tp)
+
+        T_tcp = tcp_for(T_goal)
+        # A level approach (an edge grasp) decides where the robot stands and reaches as
+        # when carrying; a top-down one comes from where the robot is, at the place reach.
+        level = abs(float(T_tcp[2, 2])) < 0.7
+        if self.hint is not None:
+            hint = np.asarray(self.hint, float)
+        elif level:
+            hint = T_tcp[:3, 2]
+        else:
+            hint = T_tcp[:3, 3] - np.array([*r.base_pose()[:2], 0.0])
+        hint = np.array([hint[0], hint[1], 0.0])
+        if np.linalg.norm(hint) < 1e-6:
+            hint = np.array([1.0, 0.0, 0.0])
+        goal = base_pose_for(T_tcp[:3, 3], hint, CARRY_REACH if level else PLACE_REACH)
+
+        def target(T_part: np.ndarray) -> IkTarget:
+            T = tcp_for(T_part)
+            return IkTarget(T[:3, 3], T[:3, 2], T[:3, 0], roll_symmetric=False, roll_weight=1.0)
+
+        def off(distance: float) -> np.ndarray:
+            return trans(*(-d * distance)) @ T_goal
+
+        def mean_error(w: World) -> np.ndarray:
+            """World offset from where the part's holes are to their partners (mean)."""
+            T_now, T_b = w.part_pose(self.part), w.part_pose(self.base_part)
+            errs = [
+                (T_b @ np.array([*p.on_base, 1.0]))[:3] - (T_now @ np.array([*p.on_part, 1.0]))[:3]
+                for p in self.pairs
+            ]
+            return np.mean(errs, axis=0)
+
+        def fine(w: World) -> TcpMove:
+            # Closed loop: the held part's measured offset, less the stand-off along the axis.
+            err = mean_error(w) - d * self.stand_off
+            if np.linalg.norm(err) > 0.03:
+                raise SkillFailure(
+                    f"place: {self.part}'s holes {np.linalg.norm(err) * 1000:.0f} mm off"
+                )
+            T_cmd = r.fk(r.q_cmd)
+            t = target(off(self.stand_off))
+            return TcpMove(
+                r,
+                IkTarget(
+                    T_cmd[:3, 3] + err, t.approach, t.roll, roll_symmetric=False, roll_weight=1.0
+                ),
+                speed=0.02,
+                name="align_fine",
+                pos_tol=0.0005,
+            )
+
+        def lower(w: World) -> TcpMove:
+            err = mean_error(w)
+            T_cmd = r.fk(r.q_cmd)
+            t = target(T_goal)
+            return TcpMove(
+                r,
+                IkTarget(
+                    T_cmd[:3, 3] + err, t.approach, t.roll, roll_symmetric=False, roll_weight=1.0
+                ),
+                speed=0.02,
+                name="lower",
+                pos_tol=0.0005,
+            )
+
+        def check(w: World) -> JointMove:
+            errors = pair_errors(w, self.part, self.base_part, self.pairs)
+            lateral, axial = max(e[0] for e in errors), max(e[1] for e in errors)
+            if lateral > self.capture or axial > self.seat:
+                raise SkillFailure(
+                    f"place: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
+                    f"axis, {axial * 1000:.1f} mm short"
+                )
+            w.threads[self.part] = JoinState.rest(
+                w, self.part, self.base_part, self.target_in_base, self.pairs
+            )
+            return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
+
+        def back(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            return TcpMove(
+                r,
+                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+                speed=0.15,
+                name="back_off",
+            )
+
+        return [
+            *nav_phases(r, goal),
+            (
+                "pre_place",
+                move_to(r, target(off(self.stand_off + 0.05)), speed=0.9, name="pre_place"),
+            ),
+            (
+                "align",
+                lambda w: TcpMove(
+                    r, target(off(self.stand_off)), speed=0.05, name="align", pos_tol=0.001
+                ),
+            ),
+            ("align_fine", fine),
+            ("lower", lower),
+            ("lower_fine", lower),
+            ("engage", check),
+            ("release", lambda w: Release(r)),
+            ("back_off", back),
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
+        ]
+
+
+class PickUpEdge(Skill):
+    """Take a panel standing in a rack by one of its upright side edges: the gripper comes
+    in level, along the panel's plane, the pads across its thickness `depth` inside the edge
+    (`edge` is the point of the edge to take, `inward` the direction into the panel, both in
+    the part frame); then it lifts the panel straight out of the rack."""
+
+    name = "pick_up"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        edge: tuple[float, float, float],
+        inward: tuple[float, float, float],
+        thickness: float,
+        depth: float = 0.02,
+        lift: float = 0.12,
+    ) -> None:
+        super().__init__([robot])
+        self.robot, self.part = robot, part
+        self.edge, self.inward = np.asarray(edge, float), np.asarray(inward, float)
+        self.thickness, self.depth, self.lift = thickness, depth, lift
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        T = world.part_pose(self.part)
+        a = T[:3, :3] @ self.inward
+        if abs(a[2]) > 1e-3:
+            raise SkillFailure(f"pick_up: {self.part}'s edge is not upright")
+        a /= np.linalg.norm(a)
+        g = (T @ np.array([*self.edge, 1.0]))[:3] + a * self.depth
+        goal = base_pose_for(g, a, CARRY_REACH)
+        at = IkTarget(g, a, UP)
+        pre = IkTarget(g - a * 0.08, a, UP)
+        up = IkTarget(g + UP * self.lift, a, UP)
+        return [
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
+            *nav_phases(r, goal),
+            ("open", lambda w: Fingers(r, self.thickness + 0.024)),
+            ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+            ("approach", lambda w: TcpMove(r, at, speed=0.08, name="approach")),
+            ("close", lambda w: Fingers(r, self.thickness - 0.01, grasp=self.part)),
+            ("lift", lambda w: TcpMove(r, up, speed=0.1, name="lift")),
         ]
