@@ -213,8 +213,8 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             f"{', '.join(f'`{p}`' for p in onto)}; the simulated skills place a part into "
             f"one hole of the base part `{bp.root}` only",
             where,
-            "the blueprint's place action for several holes at once (`place_joins`) has no "
-            "simulated skill yet (issue 8)",
+            "the PlaceJoins skill puts a held part onto several holes at once, but the cell "
+            "does not yet stage panels in a rack, hand them over or fasten them (issue 8)",
         )
     pressed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) == "press_fit"]
     if pressed and "press_fit" not in SKILL_KINDS:

@@ -24,6 +24,7 @@ from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.joins import HolePair
 from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
@@ -263,6 +264,37 @@ class Cell:
                 f"part `{self.root}`",
             )
         return tuple(sorted(near, key=lambda p: holes[p][1]))  # type: ignore[return-value]
+
+
+def hole_pairs(bp: Blueprint, part: str) -> tuple[HolePair, ...]:
+    """The joins that place `part`, as `PlaceJoins` takes them: each hole's centre on the part
+    (its kit frame), and its partner's centre and direction into the partner in the base
+    part's frame, from the blueprint poses (a pass-through hole's exit end points back)."""
+    out = []
+    for js in bp.joins:
+        if js.b_part != part:
+            continue
+        a, b = js.join.a, js.join.b
+        pa, da = _hole_end(bp.part_type(a.part).holes[a.hole], a.end)
+        pb, _ = _hole_end(bp.part_type(b.part).holes[b.hole], b.end)
+        T_a = bp.parts[a.part][1]
+        on_base = (T_a @ np.array([*pa, 1.0]))[:3]
+        direction = T_a[:3, :3] @ np.asarray(da)
+        out.append(
+            HolePair(
+                tuple(float(v) for v in pb),
+                tuple(float(v) for v in on_base),
+                tuple(float(v) for v in direction),
+            )
+        )
+    return tuple(out)
+
+
+def _hole_end(hole, end: str) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    if end == "exit":
+        d = hole.direction
+        return hole.exit_position, (-d[0], -d[1], -d[2])
+    return hole.position, hole.direction
 
 
 def bar_geometry(model: PartModel) -> BarGeometry:

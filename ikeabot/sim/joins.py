@@ -8,6 +8,7 @@ or screw skill drives it to. `pair_errors` measures each hole pair, lateral and 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -30,6 +31,17 @@ class HolePair:
     on_part: tuple[float, float, float]
     on_base: tuple[float, float, float]
     direction: tuple[float, float, float]
+
+
+def common_axis(pairs: tuple[HolePair, ...]) -> np.ndarray | None:
+    """The holes' common direction into the base part, or None if they are not parallel
+    (within 2 degrees): a part goes onto several holes at once only along one axis."""
+    dirs = np.array([p.direction for p in pairs], float)
+    d = dirs.mean(axis=0)
+    d /= np.linalg.norm(d)
+    if float(np.min(dirs @ d)) < math.cos(math.radians(2.0)):
+        return None
+    return d
 
 
 def pair_errors(

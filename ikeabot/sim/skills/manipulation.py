@@ -14,7 +14,7 @@ import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.joins import HolePair, JoinState, pair_errors
+from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -391,10 +391,8 @@ class PlaceJoins(Skill):
 
     def axis_in_base(self) -> np.ndarray:
         """The holes' common direction into the base part (SkillFailure if they differ)."""
-        dirs = np.array([p.direction for p in self.pairs], float)
-        d = dirs.mean(axis=0)
-        d /= np.linalg.norm(d)
-        if float(np.min(dirs @ d)) < math.cos(math.radians(2.0)):
+        d = common_axis(self.pairs)
+        if d is None:
             raise SkillFailure(f"place: the holes {self.part} goes onto are not parallel")
         return d
 

@@ -153,3 +153,24 @@ def test_a_dowelled_leg_waits_for_the_press_fit_skill(tmp_path: Path) -> None:
         load_kit(_dowelled_lack(other, "attach_kinds: {dowel: screw}\n")), tuple(CREW)
     )
     assert len(check_buildable(bp, [])) == 4
+
+
+@pytest.mark.parametrize(
+    ("kit", "part", "n"),
+    [("bench", "leg_panel[0]", 2), ("bookshelf", "side_panel[1]", 6), ("stool", "lower_top", 4)],
+)
+def test_the_hole_pairs_of_a_part_placed_on_several_holes(kit: str, part: str, n: int) -> None:
+    """What PlaceJoins is given, from the blueprint alone: at the part's blueprint pose each
+    of its holes sits on its partner's, and the partners' holes share one axis."""
+    from ikeabot.demo.cell import hole_pairs
+    from ikeabot.sim.joins import common_axis
+
+    bp = make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), tuple(CREW))
+    pairs = hole_pairs(bp, part)
+    assert len(pairs) == n
+    T = bp.parts[part][1]
+    for pair in pairs:
+        here = (T @ np.array([*pair.on_part, 1.0]))[:3]
+        assert np.linalg.norm(here - np.asarray(pair.on_base)) < 1e-3
+    axis = common_axis(pairs)
+    assert axis is not None and all(np.dot(p.direction, axis) > 0.999 for p in pairs)

@@ -5,8 +5,8 @@ for: a coffee table (a long top, legs screwed by their far end) and a side table
 legs of a rectangular section). Each is laid out, fetched, placed, screwed and flipped from
 its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
 blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
-The two unseen kits do not pass yet (strict xfail: the test fails once they do, so the
-marker is taken off): see docs/demo.md, "Which kits it builds".
+The two unseen kits and the shipped non-Lack kits do not pass yet (strict xfail: the test
+fails once they do, so the marker is taken off): see docs/demo.md, "Which kits it builds".
 """
 
 from __future__ import annotations
@@ -53,3 +53,24 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 )
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
+
+
+SHIPPED_NOT_YET = {
+    "stool": "exit 3: the lower top (0.95 kg simulated) needs a two-robot carry",
+    "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
+    "handed over or fastened by the cell",
+    "bookshelf": "exit 3: shelves onto two dowels at once, and no press-fit skill yet",
+    "cube_shelf": "exit 3: panels onto a dowel and a cam bolt at once",
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "kit",
+    [
+        pytest.param(k, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=why))
+        for k, why in SHIPPED_NOT_YET.items()
+    ],
+)
+def test_a_shipped_kit_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
+    _assembled(ROOT / "examples" / "kits" / kit / f"{kit}.yaml", tmp_path)
