@@ -29,7 +29,9 @@ NOT_YET = pytest.mark.xfail(
 
 def _assembled(path: Path, out: Path) -> dict:
     status = main(["demo", str(path), "--out", str(out), "--no-progress"])
-    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    path = out / "report.json"
+    assert path.is_file(), f"exit {status} before simulating: no report.json"
+    report = json.loads(path.read_text(encoding="utf-8"))
     assert status == 0, report.get("aborted") or report["final_pose_error"]
     assert report["success"] and report["upright"]
     assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
