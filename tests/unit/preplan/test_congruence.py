@@ -35,7 +35,7 @@ def test_split_legs_in_another_frame_are_one_class(tmp_path: Path) -> None:
     np.testing.assert_allclose(moved, leg.holes[cls.members[1].holes[0]].position, atol=1e-3)
     assert any(n.message.startswith("merged: part types leg, leg_copy") for n in result.notes)
     assert result.assembly is not None and result.assembly.kit.part("leg").count == 4
-    assert "group leg(Leg)[4]{}" in generate_abpl(result.assembly)
+    assert "group leg(Leg)[4] {\n  end.fits = leg_fit;\n}" in generate_abpl(result.assembly)
 
 
 def test_mirror_images_are_not_congruent(tmp_path: Path) -> None:
