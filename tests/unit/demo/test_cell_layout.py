@@ -83,15 +83,17 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
         check_buildable(bp, [])
     assert err.value.exit_code == EXIT_CANNOT_BUILD
     text = err.value.render()
-    assert "part `leg[" in text and "90 mm across" in text
+    assert "part `leg[" in text and "90 mm across at its thinnest" in text
     assert f"{GRIPPER_OPENING * 1000:.0f} mm opening" in text
 
 
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "side_panel[1]", "through 6 holes"),
-        ("three_leg_stool", "leg[0]", "no skill press-fits a `dowel`"),
+        ("bookshelf", "shelf[0]", "through 2 holes"),
+        ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
+        ("bench", "leg_panel[0]", "through 2 holes onto `seat`"),
+        ("three_leg_stool", "leg[0]", "the press-fit skill is not in the simulated cell yet"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:
@@ -101,3 +103,74 @@ def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) ->
         plan_layout(bp, CREW)
     assert err.value.exit_code == EXIT_CANNOT_BUILD
     assert f"part `{part}`" in err.value.render() and says in err.value.render()
+
+
+def test_the_grasp_comes_from_the_shape() -> None:
+    """A bar is taken about its long axis, a panel at an edge, pads across its thickness."""
+    from ikeabot.demo.capability import choose_grasp
+
+    leg = choose_grasp(np.array([0.2, 0.025, 0.025]))
+    assert leg.kind == "bar" and leg.width == pytest.approx(0.05) and leg.reach == 0.0
+    shelf = choose_grasp(np.array([0.282, 0.14, 0.009]))
+    assert shelf.kind == "panel_edge" and shelf.axis == 2
+    assert shelf.width == pytest.approx(0.018) and shelf.reach == pytest.approx(0.14)
+    stretcher = choose_grasp(np.array([0.385, 0.02, 0.03]))  # 40 x 60 mm: a bar
+    assert stretcher.kind == "bar" and stretcher.width == pytest.approx(0.04)
+
+
+def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
+    """A 0.49 kg (simulated) 12 mm thick board, 1 x 0.9 m: within the payload, but held at its edge its
+    weight pulls more than the wrist's 2 N m."""
+    from ikeabot.demo.capability import WRIST_EFFORT
+
+    kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
+    bp = make_blueprint(kit, tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        check_buildable(bp, [])
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
+    assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text
+
+
+def _dowelled_lack(tmp_path: Path, extra: str = "") -> Path:
+    path = _lack_variant(tmp_path, (0.2, 0.025, 0.025), "low")
+    text = path.read_text(encoding="utf-8").replace("double_screw", "dowel")
+    path.write_text(text + extra, encoding="utf-8")
+    return path
+
+
+def test_a_dowelled_leg_waits_for_the_press_fit_skill(tmp_path: Path) -> None:
+    """Legs joined by dowels get `press_fit` steps; with no press skill in the cell the
+    kit is refused naming the leg; told by the kit that the fastener is screwed, it is not."""
+    bp = make_blueprint(load_kit(_dowelled_lack(tmp_path)), tuple(CREW))
+    assert bp.kinds["press_fit"] == "press_fit"
+    with pytest.raises(BackendError) as err:
+        check_buildable(bp, [])
+    assert "part `leg[" in err.value.render() and "pressed home" in err.value.render()
+    other = tmp_path / "screwed"
+    other.mkdir()
+    bp = make_blueprint(
+        load_kit(_dowelled_lack(other, "attach_kinds: {dowel: screw}\n")), tuple(CREW)
+    )
+    assert len(check_buildable(bp, [])) == 4
+
+
+@pytest.mark.parametrize(
+    ("kit", "part", "n"),
+    [("bench", "leg_panel[0]", 2), ("bookshelf", "side_panel[1]", 6), ("stool", "lower_top", 4)],
+)
+def test_the_hole_pairs_of_a_part_placed_on_several_holes(kit: str, part: str, n: int) -> None:
+    """What PlaceJoins is given, from the blueprint alone: at the part's blueprint pose each
+    of its holes sits on its partner's, and the partners' holes share one axis."""
+    from ikeabot.demo.cell import hole_pairs
+    from ikeabot.sim.joins import common_axis
+
+    bp = make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), tuple(CREW))
+    pairs = hole_pairs(bp, part)
+    assert len(pairs) == n
+    T = bp.parts[part][1]
+    for pair in pairs:
+        here = (T @ np.array([*pair.on_part, 1.0]))[:3]
+        assert np.linalg.norm(here - np.asarray(pair.on_base)) < 1e-3
+    axis = common_axis(pairs)
+    assert axis is not None and all(np.dot(p.direction, axis) > 0.999 for p in pairs)
