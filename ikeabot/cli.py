@@ -63,6 +63,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     demo.add_argument("--no-gif", action="store_true", help="skip the animation (faster)")
     demo.add_argument("--no-progress", action="store_true", help="no progress bar")
+    demo.add_argument(
+        "--faults",
+        default="",
+        metavar="SPEC",
+        help="inject faults, e.g. drop=0.1,jam=0.1,breakdown=assembler@120 (docs/faults.md)",
+    )
+    from ikeabot.trials.cli import register as register_trials
+
+    register_trials(sub)
     blueprint = sub.add_parser(
         "blueprint", add_help=False, help="the geometric preplanner: KIT.yaml -o DIR"
     )
@@ -119,6 +128,10 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as stop:
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     try:
+        if args.command == "trials":
+            from ikeabot.trials.cli import cmd_trials
+
+            return cmd_trials(args)
         return cmd_demo(args)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
@@ -209,9 +222,18 @@ def cmd_demo(args) -> int:
     if problem is not None:
         print(f"ikeabot demo: error: argument --robots: {problem}", file=sys.stderr)
         return EXIT_USAGE
+    from ikeabot.faults import FaultSpecError, parse_faults
+
+    try:
+        faults = parse_faults(args.faults)
+        faults.check_robots(r.split(":")[0].strip() for r in robots)
+    except FaultSpecError as err:
+        print(Problem(err.message, f"--faults: {err.where}").render(), file=sys.stderr)
+        return EXIT_USAGE
     try:
         kit = resolve_kit(text)
         opts = DemoOptions(
+            faults=faults,
             kit=kit,
             out=Path(args.out),
             seed=args.seed,
@@ -240,6 +262,11 @@ def cmd_demo(args) -> int:
         f"{worst['position_m'] * 1000:.2f} mm, {'upright' if r['upright'] else 'not upright'}"
         f"; wall {r['wall_s']['total_s']:.1f} s; wrote {result.out / 'report.json'}"
     )
+    if result.verdict is not None:
+        from ikeabot.recovery import EXIT_CREW_CANNOT_FINISH
+
+        print(f"  = verdict: the crew cannot finish: {result.verdict}", file=sys.stderr)
+        return EXIT_CREW_CANNOT_FINISH
     if not r["success"] and r.get("aborted"):
         print(f"  = note: {r['aborted']}", file=sys.stderr)
     return EXIT_OK if r["success"] else EXIT_FAILED

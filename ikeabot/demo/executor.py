@@ -5,6 +5,11 @@ station, hand_off -> HandOff, place -> Place, take_tool -> TakeTool, screw -> Sc
 dock_tool -> DockTool, and the blueprint's flip action -> Flip. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
 top is upside down), so the dispatcher checks every step against the world.
+
+With a fault injector (ikeabot/faults/) the executor tells it when step attempts start and
+lets it act on the world every control period; a monitor `Watch` looks at the robots meanwhile
+and a divergence aborts the step it concerns where it happens. A failed attempt gets its local
+recovery (ikeabot/recovery/local.py) before the dispatcher retries it.
 """
 
 from __future__ import annotations
@@ -13,12 +18,14 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-import numpy as np
-
 from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
-from ikeabot.dispatch.effects import Fluent
+from ikeabot.faults.inject import Injector
+from ikeabot.monitor.mapping import hole_of as _hole_of
+from ikeabot.monitor.mapping import observe
+from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.recovery.local import LocalRecovery, recover
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -28,6 +35,7 @@ from ikeabot.sim.skills import (
     Place,
     ScrewIn,
     Skill,
+    SkillFailure,
     SkillResult,
     SkillStatus,
     TakeTool,
@@ -42,16 +50,35 @@ class _Active:
     skill: Skill
 
 
+class _Refused(Skill):
+    """A step given to a robot that broke down: it fails at once."""
+
+    name = "refused"
+
+    def __init__(self, robots, message: str) -> None:
+        super().__init__(robots)
+        self.message = message
+
+    def plan(self, world):
+        raise SkillFailure(self.message)
+
+
 class SimExecutor:
     """Starts a skill per step; `tick` drives every running skill for one control period."""
 
-    def __init__(self, cell: Cell) -> None:
+    def __init__(self, cell: Cell, injector: Injector | None = None) -> None:
         self.cell = cell
         self.world = cell.world
         self.kinds = cell.blueprint.kinds
         self.active: dict[int, _Active] = {}
         self.results: list[tuple[StepRun, SkillResult]] = []
         self.parking: dict[str, Skill] = {}
+        self.injector = injector
+        self.watch = Watch(dict(cell.robots))
+        self.broken: set[str] = set()
+        self.divergences: list[Divergence] = []
+        self.recoveries: list[LocalRecovery] = []
+        self._attempt = 1
         self._next = 0
 
     def skill_for(self, run: StepRun) -> Skill:
@@ -67,11 +94,14 @@ class SimExecutor:
             return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
         if kind == "place":
             spot = a["hole"]
+            target = c.target_in_root(spot)
+            if self.injector is not None:
+                target = self.injector.place_target(run, self._attempt, target, self.world.time)
             return Place(
                 r[a["robot"]],
                 a["part"],
                 c.root,
-                c.target_in_root(spot),
+                target,
                 c.approach(spot),
                 c.bars[a["part"]],
             )
@@ -114,6 +144,8 @@ class SimExecutor:
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
         """Send robots that have nothing to do to their waiting spots (out of the way)."""
         for name in idle:
+            if name in self.broken:
+                continue
             rb = self.cell.robots[name]
             x, y, _ = rb.base_pose()
             spot = self.cell.park_spot(name, at_rest)
@@ -132,17 +164,73 @@ class SimExecutor:
         self._unpark(run.robots)
         h = self._next
         self._next += 1
-        skill = self.skill_for(run)
+        kind = self.kinds.get(run.action, "")
+        down = [r for r in run.robots if r in self.broken]
+        if down:
+            skill: Skill = _Refused(
+                [self.cell.robots[r] for r in run.robots], f"{', '.join(down)} broke down"
+            )
+        else:
+            if self.injector is not None:
+                self._attempt = self.injector.begin(run, kind, now)
+            skill = self.skill_for(run)
         skill.start(self.world)
         self.active[h] = _Active(run, skill)
+        if self.injector is not None and not down:
+            self.injector.arm(h, run, kind, self._attempt, self.world)
         return h
 
     def tick(self) -> None:
+        if self.injector is not None:
+            for name in self.injector.tick(self.world):
+                self.break_down(name)
         for act in self.active.values():
             act.skill.tick(self.world)
         for name, sk in list(self.parking.items()):
             if sk.tick(self.world) is not SkillStatus.RUNNING:
                 del self.parking[name]
+        spinning = {
+            str(a.run.args.get("part")): a.run.robots[0]
+            for a in self.active.values()
+            if self.kinds.get(a.run.action) == "screw" and a.skill.state.endswith("spin")
+        }
+        for d in self.watch.check(self.world, spinning):
+            self.divergences.append(d)
+            self.abort_with(d.robot, d.message)
+
+    def break_down(self, name: str) -> None:
+        """Robot `name` stops for good: its step fails, it lets go, its motors hold still."""
+        self.broken.add(name)
+        msg = f"{name} broke down"
+        self.divergences.append(Divergence("breakdown", name, "", self.world.time, msg))
+        self.abort_with(name, msg)
+        self.parking.pop(name, None)
+        rb = self.cell.robots[name]
+        if rb.holding is not None and not rb.tool_held:
+            rb.release()
+        rb.hold_current()
+
+    def abort_with(self, robot: str, message: str) -> None:
+        """Abort the running step (if any) that `robot` takes part in."""
+        for act in self.active.values():
+            if robot in act.run.robots:
+                act.skill.abort(self.world, message)
+
+    def drain(self) -> None:
+        """Forget the (aborted) running steps of a dispatch that is being replaced."""
+        for h, act in list(self.active.items()):
+            if act.skill.result is not None:
+                self.results.append((act.run, act.skill.result))
+            if self.injector is not None:
+                self.injector.end(h)
+        self.active.clear()
+
+    def abort_all(self, message: str) -> None:
+        """Stop every running step and parking move (before a re-plan)."""
+        for act in self.active.values():
+            act.skill.abort(self.world, message)
+        for name in list(self.parking):
+            self._unpark([name])
 
     def poll(self, handle: object, now: float) -> Outcome | None:
         act = self.active[handle]  # type: ignore[index]
@@ -152,57 +240,13 @@ class SimExecutor:
         res = act.skill.result
         assert res is not None
         self.results.append((act.run, res))
+        if self.injector is not None:
+            self.injector.end(handle)
+        if not res.ok:
+            rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
+            if rec is not None:
+                self.recoveries.append(rec)
         return Outcome(res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes))
 
     def running(self) -> list[tuple[StepRun, str]]:
         return [(a.run, a.skill.state) for a in self.active.values()]
-
-
-def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
-    """What the simulated world shows for these fluents (those it can see)."""
-    w = cell.world
-    out: dict[Fluent, object] = {}
-    holders = {rb.holding: name for name, rb in cell.robots.items() if rb.holding}
-    for path, prop in fluents:
-        value: object = _UNSEEN
-        owner = path.split(".")[0]
-        if prop == "holding" and path.endswith(".arm") and owner in cell.robots:
-            rb = cell.robots[owner]
-            value = (
-                None if rb.holding is None else (f"{owner}.torq" if rb.tool_held else rb.holding)
-            )
-        elif prop == "tool_docked" and path in cell.robots:
-            value = not cell.robots[path].tool_held
-        elif prop == "held" and path in w.parts:
-            value = path in holders
-        elif prop == "attached_to" and path.endswith(".end") and path[:-4] in w.parts:
-            th = w.threads.get(path[:-4])
-            value = None if th is None else _hole_of(cell, th)
-        elif prop == "attached_to" and path in cell.blueprint.spots:
-            part = next(
-                (
-                    p
-                    for p, th in w.threads.items()
-                    if isinstance(th, ThreadState) and _hole_of(cell, th) == path
-                ),
-                None,
-            )
-            value = None if part is None else f"{part}.end"
-        elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
-            th = w.threads.get(path[:-4])
-            value = bool(isinstance(th, ThreadState) and th.seated)
-        elif prop == "upside_down" and path == cell.root:
-            value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
-        if value is not _UNSEEN:
-            out[(path, prop)] = value
-    return out
-
-
-def _hole_of(cell: Cell, th: ThreadState) -> str | None:
-    for spot in cell.blueprint.spots:
-        if np.allclose(cell.target_in_root(spot), th.target_in_base):
-            return spot
-    return None
-
-
-_UNSEEN = object()

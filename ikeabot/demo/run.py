@@ -23,7 +23,12 @@ from ikeabot.demo.blueprint import Blueprint, make_blueprint
 from ikeabot.demo.capability import check_buildable
 from ikeabot.demo.cell import Cell, build_cell
 from ikeabot.demo.executor import SimExecutor
+from ikeabot.faults import FaultPlan, FaultSpec
+from ikeabot.faults.inject import Injector
+from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
+from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
 
 PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
@@ -42,6 +47,9 @@ class DemoOptions:
     frame_period: float = 1.0  # simulated seconds between GIF frames
     gif_fps: float = 12.0
     progress: bool = True
+    stepping: Stepping = DEFAULT_STEPPING
+    faults: FaultSpec = field(default_factory=FaultSpec)
+    max_replans: int = 6
 
 
 @dataclass
@@ -50,6 +58,17 @@ class DemoResult:
     report: dict
     out: Path
     messages: list[str] = field(default_factory=list)
+    verdict: str | None = None  # set when the robots still working cannot finish
+
+
+@dataclass
+class _Segment:
+    """One dispatch of a recipe: the first plan, then one per re-plan."""
+
+    plan: object
+    crew: object
+    results: list = field(default_factory=list)
+    reason: str = ""
 
 
 def solve_blueprint(bp: Blueprint, filename: str = "blueprint.abpl"):
@@ -117,6 +136,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     t = time.perf_counter()
     kit = load_kit(opts.kit)
     bp = make_blueprint(kit, opts.robots)
+    _check_faults(opts.faults, [d.name for d in bp.robots])
     bp.write(out / "blueprint")
     wall["preplan_s"] = time.perf_counter() - t
     log(f"preplanner: {len(bp.parts)} parts, {len(bp.joins)} joins -> {out / 'blueprint'}")
@@ -139,7 +159,8 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     from ikeabot.demo.cell import plan_layout
 
     layout = plan_layout(bp, {r: i.type.name for r, i in plan.robots.items()})
-    world = World(
+    world = World.with_stepping(
+        opts.stepping,
         gui=opts.gui,
         frame_period=None if opts.frame_period <= 0 else opts.frame_period,
         camera=layout.camera,
@@ -147,15 +168,73 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     try:
         cell = build_cell(world, bp, layout, opts.seed)
         world.step(10)  # let the parts settle on the floor and the platform
-        ex = SimExecutor(cell)
-        crew = Crew(plan, ex)
+        injector = (
+            None
+            if opts.faults.empty
+            else Injector(FaultPlan(opts.faults, opts.seed), dict(cell.robots), world.time)
+        )
+        ex = SimExecutor(cell, injector)
         t = time.perf_counter()
         sim_t0 = world.time
-        interrupted = _loop(world, crew, ex, opts, len(plan.steps))
+        t_end = world.time + opts.max_time
+        segments: list[_Segment] = []
+        replans: list[dict] = []
+        verdict: str | None = None
+        cur_bp, cur_plan, cur_model = bp, plan, model
+        while True:
+            crew = Crew(cur_plan, ex)
+            seg = _Segment(cur_plan, crew)
+            segments.append(seg)
+            ex.results = seg.results
+            interrupted, why = _loop(world, crew, ex, opts, len(cur_plan.steps), t_end)
+            b = crew.observer
+            if interrupted or (b.finished and b.goals_hold()) or world.time >= t_end:
+                break
+            if len(replans) >= opts.max_replans:
+                verdict = f"gave up after {len(replans)} re-plans ({why})"
+                break
+            ex.abort_all(f"re-planning: {why}")
+            ex.drain()
+            world.step(int(round(0.5 / world.dt)))  # what was let go comes to rest
+            observed = world_state(cell, cur_model)
+            working = [r for r in cur_plan.robots if r not in ex.broken]
+            t_plan = time.perf_counter()
+            try:
+                rp = replan(cur_bp, working, observed)
+            except CrewCannotFinish as err:
+                verdict = err.message
+                log(f"re-plan at {world.time - sim_t0:.1f} s ({why}): {verdict}")
+                break
+            cur_bp, sol_r = rp.blueprint, rp.solution
+            cur_model = sol_r.lowered.model
+            cur_plan = DispatchPlan.build(cur_model, sol_r.steps)
+            ex.kinds = cur_bp.kinds
+            replans.append(
+                {
+                    "t": round(world.time - sim_t0, 3),
+                    "reason": why,
+                    "robots": working,
+                    "steps": len(sol_r.steps),
+                    "recipe": [s.text() for s in sol_r.steps],
+                    "observed_changes": [f"{p}.{k} = {v}" for p, k, v in rp.initial],
+                    "solve_s": round(time.perf_counter() - t_plan, 3),
+                }
+            )
+            log(
+                f"re-plan at {world.time - sim_t0:.1f} s ({why}): {len(sol_r.steps)} steps "
+                f"for {', '.join(working)}"
+            )
         wall["simulate_s"] = time.perf_counter() - t
-        board = crew.observer
-        makespan = max((e.end for e in board.events), default=world.time) - sim_t0
-        world.step(int(round(1.0 / world.dt)))  # one second to settle before measuring
+        if verdict is None and not interrupted:
+            world.step(int(round(1.0 / world.dt)))  # one second to settle before measuring
+        else:
+            ex.abort_all("stopped")
+            ex.drain()
+            world.step(int(round(1.0 / world.dt)))  # parts at rest before measuring
+        board = segments[0].crew.observer
+        last = segments[-1].crew.observer
+        events = [e for sg in segments for e in sg.crew.observer.events]
+        makespan = max((e.end for e in events), default=world.time) - sim_t0
         errors = pose_errors(cell)
         upright = bool(world.part_pose(cell.root)[2, 2] < -0.99)
         ok_steps = {e.index: e for e in board.events if e.ok}
@@ -168,8 +247,10 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             v["position_m"] <= POSITION_TOL and v["rotation_deg"] <= ROTATION_TOL_DEG
             for v in errors.values()
         )
-        success = not interrupted and bool(
-            board.finished and board.goals_hold() and upright and within
+        success = (
+            not interrupted
+            and verdict is None
+            and bool(last.finished and last.goals_hold() and upright and within)
         )
         t = time.perf_counter()
         from ikeabot.demo.outputs import write_gantt, write_gif, write_trace
@@ -177,7 +258,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         n_trace = write_trace(out / "trace.csv", world.trace, sim_t0)
         write_gantt(
             out / "gantt.png",
-            board.events,
+            events,
             list(plan.robots),
             {r: i.role for r, i in plan.robots.items()},
             makespan,
@@ -187,13 +268,14 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         )
         n_frames = write_gif(out / "assembly.gif", world.frames, opts.gif_fps)
         (out / "messages.jsonl").write_text(
-            "".join(json.dumps(message_json(m, sim_t0)) + "\n" for m in crew.bus.log),
+            "".join(
+                json.dumps(message_json(m, sim_t0)) + "\n"
+                for sg in segments
+                for m in sg.crew.bus.log
+            ),
             encoding="utf-8",
         )
         wall["outputs_s"] = time.perf_counter() - t
-        results = {}
-        for run, res in ex.results:  # one per attempt, in the order the events were recorded
-            results.setdefault(run.index, []).append(res)
         report = {
             "success": success,
             "interrupted": interrupted,  # stopped by Ctrl-C or SIGTERM: a partial report
@@ -202,14 +284,16 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             "ratio": round(makespan / bound.value, 4) if bound.value else None,
             "bound": bound.as_json(),
             "upright": upright,
-            "goals_hold": board.goals_hold(),
-            "aborted": board.aborted,
+            "goals_hold": last.goals_hold(),
+            "aborted": last.aborted,
+            "verdict": verdict,
             "seed": opts.seed,
             "kit": str(opts.kit),
             "team_action": flip,
             "robots": {r: i.role for r, i in plan.robots.items()},
             "steps": [
                 {
+                    "plan": k,
                     "step": e.index + 1,
                     "action": e.action,
                     "text": e.text,
@@ -220,16 +304,35 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                     "ok": e.ok,
                     "attempt": e.attempt,
                     "message": e.message,
-                    "phases": _phases(results, e),
+                    "phases": _phases(_by_index(sg.results), e),
                 }
-                for e in board.events
+                for k, sg in enumerate(segments)
+                for e in sg.crew.observer.events
             ],
+            "faults": {
+                "spec": opts.faults.text(),
+                "injected": [f.as_json(sim_t0) for f in ex.injector.plan.injected]
+                if ex.injector
+                else [],
+                "divergences": [
+                    {
+                        "kind": d.kind,
+                        "robot": d.robot,
+                        "t": round(d.t - sim_t0, 3),
+                        "message": d.message,
+                    }
+                    for d in ex.divergences
+                ],
+                "local_recoveries": [r.as_json(sim_t0) for r in ex.recoveries],
+                "replans": replans,
+                "broken": sorted(ex.broken),
+            },
             "final_pose_error": {
                 p: {k: (round(v, 6) if isinstance(v, float) else v) for k, v in d.items()}
                 for p, d in errors.items()
             },
             "tolerance": {"position_m": POSITION_TOL, "rotation_deg": ROTATION_TOL_DEG},
-            "durations_by_action": _by_action(board.events, flip),
+            "durations_by_action": _by_action(events, flip),
             "partial_order": plan.order.reduced().as_json(),
             "episodes": [
                 {"robot": e.robot, "steps": [j + 1 for j in e.steps], "group": e.group}
@@ -242,13 +345,34 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             "wall_s": {
                 k: round(v, 2) for k, v in {**wall, "total_s": time.perf_counter() - t_wall}.items()
             },
-            "mismatches": board.mismatches,
+            "mismatches": [m for sg in segments for m in sg.crew.observer.mismatches],
             "robot_contacts_s": _contact_spans(world.robot_contacts, 1.0 / world.trace_hz),
         }
         (out / "report.json").write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
-        return DemoResult(success, report, out)
+        return DemoResult(success, report, out, verdict=verdict)
     finally:
         world.close()
+
+
+def _check_faults(faults: FaultSpec, robots: Sequence[str]) -> None:
+    """A breakdown must name a robot of the crew: exit 2 before simulation."""
+    from ikeabot.faults import FaultSpecError
+    from ikeabot.problems import EXIT_USAGE
+
+    try:
+        faults.check_robots(robots)
+    except FaultSpecError as err:
+        raise BackendError(
+            Problem(err.message, f"--faults: {err.where}", exit_code=EXIT_USAGE)
+        ) from None
+
+
+def _by_index(pairs) -> dict:
+    """Skill results by step index, one per attempt, in the order they were recorded."""
+    out: dict = {}
+    for run, res in pairs:
+        out.setdefault(run.index, []).append(res)
+    return out
 
 
 def _phases(results: dict, e) -> dict[str, float]:
@@ -292,32 +416,40 @@ def _by_action(events, flip: str | None) -> dict:
     return out
 
 
-def _loop(world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int) -> bool:
-    """Tick the agents, drive the skills, step the world, until done, aborted or out of time.
+def _loop(
+    world, crew, ex: SimExecutor, opts: DemoOptions, n_steps: int, t_end: float
+) -> tuple[bool, str]:
+    """Tick the agents, drive the skills, step the world, until done, aborted, out of time
+    or the world has moved away from the recipe (then the reason is returned: re-plan).
 
-    Returns True when Ctrl-C (or SIGTERM, which the CLI turns into it) stopped the run: the
-    crew is aborted and the caller still writes what happened so far."""
-    t_end = world.time + opts.max_time
+    Returns (True, ...) when Ctrl-C (or SIGTERM, which the CLI turns into it) stopped the
+    run: the crew is aborted and the caller still writes what happened so far."""
     progress = _Progress(n_steps, opts.progress)
     try:
-        return _run_until_over(world, crew, ex, opts, t_end, progress)
+        return False, _run_until_over(world, crew, ex, opts, t_end, progress)
     except KeyboardInterrupt:
         from ikeabot.dispatch import Abort
 
         crew.bus.publish(Abort("demo", world.time, "interrupted (Ctrl-C or SIGTERM)"))
         crew.tick(world.time)
-        return True
+        return True, "interrupted"
     finally:
         progress.close(crew)
 
 
-def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, progress) -> bool:
-    """The simulation loop proper; False when it ends by itself (done, aborted, out of time)."""
+def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, progress) -> str:
+    """The simulation loop proper; the reason it stopped when the recipe is not done."""
+    b = crew.observer
+    seen_events, seen_broken = len(b.events), set(ex.broken)
+    why = ""
     while not crew.over and world.time < t_end:
         crew.tick(world.time)
         if crew.over:
             break
-        b = crew.observer
+        why = _replan_reason(crew, ex, seen_events, seen_broken)
+        if why:
+            return why
+        seen_events = len(b.events)
         idle = [r for r in b.plan.robots if b.idle(r) and r not in b.robot_claim]
         ex.park_idle(idle, [r for r in idle if not b.robot_eps[r]])
         ex.tick()
@@ -325,12 +457,33 @@ def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, prog
         if not ex.active and crew.check_stuck(world.time):
             break
         progress.update(world.time, crew, ex)
-    if not crew.over:
+    if b.finished:
+        return ""
+    if b.aborted is not None:
+        return b.aborted
+    if world.time >= t_end:
         from ikeabot.dispatch import Abort
 
         crew.bus.publish(Abort("demo", world.time, f"out of time ({opts.max_time:.0f} s)"))
         crew.tick(world.time)
-    return False
+        return f"out of time ({opts.max_time:.0f} s)"
+    return b.aborted or "no step can start"
+
+
+def _replan_reason(crew, ex: SimExecutor, seen_events: int, seen_broken: set[str]) -> str:
+    """Why the recipe no longer fits the world: a robot of the crew broke down, or a failed
+    step whose preconditions the observed world no longer meets (a retry cannot help)."""
+    b = crew.observer
+    down = sorted((ex.broken - seen_broken) & set(b.plan.robots))
+    if down:
+        return f"{', '.join(down)} broke down"
+    for e in b.events[seen_events:]:
+        if e.ok or b.status[e.index] != "pending":
+            continue
+        mapping = {sl.robot: r for sl, r in zip(b.plan.slots[e.index], e.robots)}
+        if b.failing(e.index, mapping):
+            return f"step {e.index + 1} `{e.text}` failed ({e.message}) and cannot be retried"
+    return ""
 
 
 class _Progress:

@@ -62,17 +62,24 @@ class IkOptions:
     frame: str = TCP_FRAME
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b for 3-vectors (np.cross costs ~30 us a call in its axis handling; this ~2 us)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _perp_basis(a: np.ndarray) -> np.ndarray:
     """Two unit vectors orthogonal to a (as rows)."""
     t = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    b1 = np.cross(a, t)
+    b1 = _cross(a, t)
     b1 /= np.linalg.norm(b1)
-    return np.vstack([b1, np.cross(a, b1)])
+    return np.vstack([b1, _cross(a, b1)])
 
 
 def _axis_error(cur: np.ndarray, des: np.ndarray) -> np.ndarray:
     """Rotation vector (world) that turns axis ``cur`` onto ``des``."""
-    c = np.cross(cur, des)
+    c = _cross(cur, des)
     s = np.linalg.norm(c)
     ang = np.arctan2(s, float(np.dot(cur, des)))
     if s < 1e-12:

@@ -37,6 +37,8 @@ class ThreadState:
     phi: float
     cid: int
     seated: bool = False
+    #: A jammed screw turns no further than this angle (a fault; None: it runs freely).
+    jam_at: float | None = None
 
     def rel(self, phi: float) -> np.ndarray:
         """Pose of the part in the base part's frame at thread angle phi (0 = seated)."""
@@ -82,7 +84,9 @@ class ThreadState:
         return trans(*(-cb)) @ self.rel(phi) @ trans(*cp)
 
     def turn(self, world: World, dphi: float) -> None:
-        self.phi = max(self.phi - dphi, 0.0)
+        """Drive by dphi (backwards when negative); a jam stops the drive where it is."""
+        stop = 0.0 if self.jam_at is None or dphi < 0 else self.jam_at
+        self.phi = max(self.phi - dphi, stop)
         world.move_fixed(self.cid, self._com_rel(world, self.phi))
 
     def quasi_static(self, world: World) -> None:

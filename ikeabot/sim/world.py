@@ -93,13 +93,36 @@ class Attachment:
     child: str
 
 
+@dataclass(frozen=True)
+class Stepping:
+    """How the world advances: physics timestep, physics substeps per control period (one
+    ``step()``, when the robots get new motor commands and the skills tick), and the
+    constraint solver's iterations per physics step."""
+
+    timestep: float
+    substeps: int
+    solver_iterations: int
+
+    @property
+    def control_period(self) -> float:
+        return self.timestep * self.substeps
+
+
+#: The stepping before bench/bench_sim.py measured it (240 Hz physics, 60 Hz control, 80
+#: solver iterations); kept so the bench can run it beside the default in one run.
+BASELINE_STEPPING = Stepping(1.0 / 240.0, 4, 80)
+#: The default: see docs/faults.md ("Speed of the simulation") for the measurements.
+DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80)
+
+
 @dataclass
 class World:
     """One pybullet simulation. Use as a context manager or call ``close()``."""
 
     gui: bool = False
-    timestep: float = 1.0 / 240.0
-    substeps: int = 4
+    timestep: float = DEFAULT_STEPPING.timestep
+    substeps: int = DEFAULT_STEPPING.substeps
+    solver_iterations: int = DEFAULT_STEPPING.solver_iterations
     trace_hz: float = 20.0
     frame_period: float | None = None
     camera: Camera = field(default_factory=Camera)
@@ -128,7 +151,9 @@ class World:
         self.client = p.connect(p.GUI if self.gui else p.DIRECT)
         p.setGravity(0, 0, -9.81, physicsClientId=self.client)
         p.setTimeStep(self.timestep, physicsClientId=self.client)
-        p.setPhysicsEngineParameter(numSolverIterations=80, physicsClientId=self.client)
+        p.setPhysicsEngineParameter(
+            numSolverIterations=self.solver_iterations, physicsClientId=self.client
+        )
         self.kinematics = YoubotModel.build()
         self._tmpdir = tempfile.TemporaryDirectory(prefix="ikeabot_")
         self._urdf_path = Path(self._tmpdir.name) / "youbot.urdf"
@@ -148,6 +173,16 @@ class World:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    @classmethod
+    def with_stepping(cls, stepping: Stepping, **kw) -> World:
+        """A world advancing as ``stepping`` says (other fields as keywords)."""
+        return cls(
+            timestep=stepping.timestep,
+            substeps=stepping.substeps,
+            solver_iterations=stepping.solver_iterations,
+            **kw,
+        )
 
     @property
     def dt(self) -> float:

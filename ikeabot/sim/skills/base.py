@@ -153,6 +153,11 @@ class Skill(ABC):
         )
         self._phase = None
 
+    def abort(self, world: World, message: str) -> None:
+        """Stop now as failed (the monitor saw the world go wrong); cleanups still run."""
+        if self.status is SkillStatus.RUNNING:
+            self._finish(world, False, message)
+
     def tick(self, world: World) -> SkillStatus:
         """Advance by one control period (sets commands; the caller steps the world)."""
         if self.status is not SkillStatus.RUNNING:
@@ -221,6 +226,11 @@ class Chain(Skill):
             if self._k < len(self.skills):
                 self.skills[self._k].start(world)
         self._finish(world, True, "")
+
+    def abort(self, world: World, message: str) -> None:
+        if self.status is SkillStatus.RUNNING and self._k < len(self.skills):
+            self.skills[self._k].abort(world, message)
+        super().abort(world, message)
 
     def tick(self, world: World) -> SkillStatus:
         if self.status is not SkillStatus.RUNNING:

@@ -175,6 +175,11 @@ class Flip(Skill):
         self._hinge: _Hinge | None = None
         self._roll = [1.0, 1.0]
 
+    def _drop_hinge(self, world: World) -> None:
+        if self._hinge is not None:
+            self._hinge.remove()
+            self._hinge = None
+
     def _grasp_world(self, world: World, g: FlipGrasp) -> np.ndarray:
         return world.part_pose(g.part) @ g.T_part_tcp
 
@@ -260,6 +265,7 @@ class Flip(Skill):
 
         def hinge(w: World) -> Phase:
             self._hinge = _Hinge(w, self.body, turn)
+            self.at_end(self._drop_hinge)  # an aborted flip leaves no hinge behind
             return Call(lambda w2: None)
 
         def arc(w: World) -> Phase:

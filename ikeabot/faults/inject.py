@@ -1,0 +1,151 @@
+"""Making the drawn faults happen in the pybullet world (never in the planner's books).
+
+The executor tells the injector when a step attempt starts (`begin`) and calls `tick` every
+control period. Faults act on the simulation only: a grasp constraint removed while the
+fingers stay closed (drop, slip), a thread that stops turning (jam), a placement target
+offset from the hole as the robot perceives it (noise, offhole), a robot whose motors stop
+for good (breakdown). Finding out is the monitor's job.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ikeabot.faults.plan import FaultPlan
+from ikeabot.transforms import trans
+
+if TYPE_CHECKING:
+    from ikeabot.dispatch import StepRun
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+#: Perception noise: standard deviation (m) of the hole position a robot sees, across the axis.
+NOISE_SIGMA = 0.0012
+#: A placement off its hole: this far (m) across the axis, in a random direction.
+OFFHOLE_RANGE = (0.006, 0.012)
+#: A drop happens this long (s) after the robot has the part in its gripper.
+DROP_DELAY = (0.5, 5.0)
+#: A jam stops the screw after this fraction of the turns it had left.
+JAM_FRACTION = (0.2, 0.8)
+
+
+@dataclass
+class _Pending:
+    """A time-triggered fault armed for one running step attempt."""
+
+    kind: str
+    step: str
+    robots: tuple[str, ...]
+    part: str
+    delay: float
+    choice: float
+    since: float | None = None
+
+
+@dataclass
+class Injector:
+    """The fault plan applied to one run's world and robots."""
+
+    plan: FaultPlan
+    robots: dict[str, SimRobot]
+    t0: float = 0.0
+    attempts: dict[str, int] = field(default_factory=dict)
+    pending: dict[object, _Pending] = field(default_factory=dict)
+    broken: set[str] = field(default_factory=set)
+    _breakdowns: list[tuple[str, float]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self._breakdowns = sorted(self.plan.breakdowns(), key=lambda b: b[1])
+
+    # ---- step attempts ----
+    def begin(self, run: StepRun, kind: str, now: float) -> int:
+        """A step attempt starts: count it, return its attempt number."""
+        where = run.step.text()
+        k = self.attempts.get(where, 0) + 1
+        self.attempts[where] = k
+        return k
+
+    def place_target(self, run: StepRun, attempt: int, target: np.ndarray, now: float):
+        """Where the robot believes the part goes: the true target, unless noise or an
+        off-hole placement strikes this attempt (offsets across the part's axis)."""
+        where = run.step.text()
+        offset = np.zeros(3)
+        g = self.plan.fires("offhole", where, attempt)
+        if g is not None:
+            ang = g.uniform(0, 2 * np.pi)
+            r = g.uniform(*OFFHOLE_RANGE)
+            offset += (0.0, r * np.cos(ang), r * np.sin(ang))
+            self.plan.record("offhole", now, where, f"placed {r * 1000:.1f} mm off the hole")
+        g = self.plan.fires("noise", where, attempt)
+        if g is not None:
+            d = g.normal(0.0, NOISE_SIGMA, 2)
+            offset += (0.0, d[0], d[1])
+            self.plan.record(
+                "noise", now, where, f"hole seen {np.hypot(*d) * 1000:.1f} mm from where it is"
+            )
+        return target if not offset.any() else target @ trans(*offset)
+
+    def arm(self, handle: object, run: StepRun, kind: str, attempt: int, world: World) -> None:
+        """Time-triggered faults of this attempt (drop, jam, slip)."""
+        where = run.step.text()
+        part = str(run.args.get("part", ""))
+        if kind in ("pick_up", "hand_off") and part:
+            g = self.plan.fires("drop", where, attempt)
+            if g is not None:
+                self.pending[handle] = _Pending(
+                    "drop", where, run.robots, part, g.uniform(*DROP_DELAY), g.random()
+                )
+        elif kind == "screw" and part:
+            g = self.plan.fires("jam", where, attempt)
+            th = world.threads.get(part)
+            if g is not None and th is not None and hasattr(th, "jam_at"):
+                th.jam_at = th.phi * (1.0 - g.uniform(*JAM_FRACTION))
+                self.plan.record(
+                    "jam", world.time, where, f"jams {th.jam_at / (2 * np.pi):.1f} turns short"
+                )
+        elif kind == "team":
+            g = self.plan.fires("slip", where, attempt)
+            if g is not None:
+                self.pending[handle] = _Pending("slip", where, run.robots, "", 0.0, g.random())
+
+    def end(self, handle: object) -> None:
+        self.pending.pop(handle, None)
+
+    # ---- every control period ----
+    def tick(self, world: World) -> list[str]:
+        """Fire what is due; returns the robots that broke down in this period."""
+        for handle, pend in list(self.pending.items()):
+            if self._fire(pend, world):
+                del self.pending[handle]
+        down = []
+        while self._breakdowns and world.time - self.t0 >= self._breakdowns[0][1]:
+            name, _ = self._breakdowns.pop(0)
+            if name in self.robots and name not in self.broken:
+                self.broken.add(name)
+                down.append(name)
+                self.plan.record("breakdown", world.time, name, "stops for good")
+        return down
+
+    def _fire(self, pend: _Pending, world: World) -> bool:
+        robots = [self.robots[r] for r in pend.robots if r in self.robots]
+        if pend.kind == "drop":
+            holder = next((r for r in robots if r.holding == pend.part), None)
+            if holder is None:
+                return False
+            if pend.since is None:
+                pend.since = world.time
+            if world.time - pend.since < pend.delay:
+                return False
+            holder.release()  # the constraint goes, the fingers stay closed: a slip
+            self.plan.record("drop", world.time, pend.step, f"{holder.name} drops {pend.part}")
+            return True
+        # slip: as soon as every robot of the team has its grip, one of them loses it
+        if robots and all(r.holding is not None for r in robots):
+            r = robots[min(int(pend.choice * len(robots)), len(robots) - 1)]
+            part = r.release()
+            self.plan.record("slip", world.time, pend.step, f"{r.name}'s grip on {part} slips")
+            return True
+        return False

@@ -1,0 +1,66 @@
+"""Seeded draws: which step attempt gets which fault, the same for the same seed.
+
+A draw is keyed by (seed, kind, step text, attempt), not by the order of calls, so two runs
+with one seed inject the same faults into the same step attempts even when re-planning
+changes the recipe around them.
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ikeabot.faults.spec import FaultSpec
+
+
+@dataclass(frozen=True)
+class FaultEvent:
+    """A fault that was injected: kind, simulated time, the step (or robot) and the detail."""
+
+    kind: str
+    t: float
+    where: str
+    detail: str
+
+    def as_json(self, t0: float = 0.0) -> dict:
+        return {
+            "kind": self.kind,
+            "t": round(self.t - t0, 3),
+            "where": self.where,
+            "detail": self.detail,
+        }
+
+
+@dataclass
+class FaultPlan:
+    """The spec with a seed: `fires` says whether a kind strikes a step attempt, `rng` gives
+    the fault's own magnitudes (offsets, times) from the same key."""
+
+    spec: FaultSpec
+    seed: int
+    injected: list[FaultEvent] = field(default_factory=list)
+
+    def rng(self, kind: str, where: str, attempt: int) -> np.random.Generator:
+        key = zlib.crc32(f"{kind}|{where}".encode())
+        return np.random.default_rng([self.seed, key, attempt])
+
+    def fires(self, kind: str, where: str, attempt: int) -> np.random.Generator | None:
+        """A generator for the fault's magnitudes when `kind` strikes, else None."""
+        p = self.spec.rate(kind)
+        if p <= 0.0:
+            return None
+        g = self.rng(kind, where, attempt)
+        return g if g.random() < p else None
+
+    def breakdowns(self) -> list[tuple[str, float]]:
+        """(robot, time) of the breakdowns that happen in this run."""
+        out = []
+        for b in self.spec.breakdowns:
+            if b.p >= 1.0 or self.rng("breakdown", b.robot, 0).random() < b.p:
+                out.append((b.robot, b.at_s))
+        return out
+
+    def record(self, kind: str, t: float, where: str, detail: str) -> None:
+        self.injected.append(FaultEvent(kind, t, where, detail))

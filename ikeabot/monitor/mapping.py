@@ -1,0 +1,86 @@
+"""The one mapping from the simulated world to ABPL fluents."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ikeabot.sim.thread import ThreadState
+
+if TYPE_CHECKING:
+    from abpl.sema.model import Model
+    from ikeabot.demo.cell import Cell
+    from ikeabot.dispatch.effects import Fluent
+
+_UNSEEN = object()
+
+
+def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
+    """What the simulated world shows for these fluents (those it can see). Object values
+    are paths (`leg[0].end`), as the dispatcher's messages carry them."""
+    w = cell.world
+    out: dict[Fluent, object] = {}
+    holders = {rb.holding: name for name, rb in cell.robots.items() if rb.holding}
+    for path, prop in fluents:
+        value: object = _UNSEEN
+        owner = path.split(".")[0]
+        if prop == "holding" and path.endswith(".arm") and owner in cell.robots:
+            rb = cell.robots[owner]
+            value = (
+                None if rb.holding is None else (f"{owner}.torq" if rb.tool_held else rb.holding)
+            )
+        elif prop == "tool_docked" and path in cell.robots:
+            value = not cell.robots[path].tool_held
+        elif prop == "held" and path in w.parts:
+            value = path in holders
+        elif prop == "attached_to" and path.endswith(".end") and path[:-4] in w.parts:
+            th = w.threads.get(path[:-4])
+            value = None if th is None else hole_of(cell, th)
+        elif prop == "attached_to" and path in cell.blueprint.spots:
+            part = next(
+                (
+                    p
+                    for p, th in w.threads.items()
+                    if isinstance(th, ThreadState) and hole_of(cell, th) == path
+                ),
+                None,
+            )
+            value = None if part is None else f"{part}.end"
+        elif prop == "fastened" and path.endswith(".end") and path[:-4] in w.parts:
+            th = w.threads.get(path[:-4])
+            value = bool(isinstance(th, ThreadState) and th.seated)
+        elif prop == "upside_down" and path == cell.root:
+            value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
+        if value is not _UNSEEN:
+            out[(path, prop)] = value
+    return out
+
+
+def world_state(cell: Cell, model: Model) -> dict[Fluent, object]:
+    """Every fluent of `model` the world can see, as the world shows it now."""
+    fluents = [(inst.path, name) for inst in model.all_instances() for name in inst.values]
+    return observe(cell, fluents)
+
+
+def differences(expected: Mapping[Fluent, object], observed: Mapping[Fluent, object]) -> list[str]:
+    """`path.prop is X, expected Y` for each observed fluent that is not as expected
+    (object values compare by path)."""
+    out = []
+    for k, v in sorted(observed.items()):
+        if k not in expected:
+            continue
+        e = expected[k]
+        e = getattr(e, "path", e)
+        if e != v:
+            out.append(f"{k[0]}.{k[1]} is {v}, expected {e}")
+    return out
+
+
+def hole_of(cell: Cell, th: ThreadState) -> str | None:
+    """The root spot a thread's target is at."""
+    for spot in cell.blueprint.spots:
+        if np.allclose(cell.target_in_root(spot), th.target_in_base):
+            return spot
+    return None

@@ -1,0 +1,87 @@
+"""Local recovery: what a failed step attempt leaves is undone so that its retry can work."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ikeabot.sim.thread import ThreadState
+
+if TYPE_CHECKING:
+    from ikeabot.demo.cell import Cell
+    from ikeabot.dispatch import StepRun
+
+#: How far (rad) a jammed screw is backed out before it is driven again, and how fast.
+BACK_OUT = 2 * math.pi
+BACK_OUT_RATE = 4 * math.pi
+
+
+@dataclass(frozen=True)
+class LocalRecovery:
+    """One local recovery: its kind, the step, when, and what was done."""
+
+    kind: str  # back_out | let_go | regrasp | reseat
+    step: str
+    t: float
+    detail: str
+
+    def as_json(self, t0: float = 0.0) -> dict:
+        return {
+            "kind": self.kind,
+            "step": self.step,
+            "t": round(self.t - t0, 3),
+            "detail": self.detail,
+        }
+
+
+def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> LocalRecovery | None:
+    """Prepare the retry of a failed step attempt of library skill `kind`; None when there is
+    nothing local to do (the retry, or a re-plan, decides)."""
+    w = cell.world
+    part = str(run.args.get("part", ""))
+    robots = {n: cell.robots[n] for n in run.robots if n in cell.robots and n not in broken}
+    if kind == "screw":
+        th = w.threads.get(part)
+        if isinstance(th, ThreadState) and not th.seated:
+            th.jam_at = None
+            _back_out(w, th)
+            return LocalRecovery("back_out", run.step.text(), w.time, f"screw of {part} backed out")
+        return None
+    if kind == "team":
+        let_go = []
+        for name, r in robots.items():
+            if r.holding is not None and not r.tool_held:
+                r.release()
+                let_go.append(name)
+            r.open_to(0.076)
+        if let_go:
+            return LocalRecovery(
+                "let_go", run.step.text(), w.time, f"{', '.join(let_go)} let go to grasp again"
+            )
+        return LocalRecovery("regrasp", run.step.text(), w.time, "grasp again")
+    if kind in ("pick_up", "hand_off") and part:
+        if not any(r.holding == part for r in cell.robots.values()):
+            for r in robots.values():
+                if r.holding is None:
+                    r.open_to(0.076)
+            return LocalRecovery("regrasp", run.step.text(), w.time, f"{part} to be grasped again")
+        return None
+    if kind == "place" and part:
+        if any(r.holding == part for r in robots.values()):
+            return LocalRecovery("reseat", run.step.text(), w.time, f"{part} to be placed again")
+    return None
+
+
+def _back_out(world, th: ThreadState) -> None:
+    """Turn the screw back by BACK_OUT in small steps (a jump would drag the base part)."""
+    left = [BACK_OUT]
+
+    def hook(dt: float) -> bool:
+        d = min(BACK_OUT_RATE * dt, left[0])
+        th.turn(world, -d)
+        th.quasi_static(world)
+        left[0] -= d
+        return left[0] > 1e-9
+
+    world.substep_hooks.append(hook)

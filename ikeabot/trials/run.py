@@ -1,0 +1,182 @@
+"""`ikeabot trials KIT --runs N --faults SPEC --seed S [--workers W] [--address ADDR]`.
+
+Every trial is a Ray task (`num_cpus=1`) running `episode.run_trial` in its own worker
+process with its own pybullet client; at most W run at once. A local Ray with W CPUs by
+default, an existing cluster with `--address` (checked to answer before anything runs).
+Writes DIR/trials.json, DIR/makespan.png and each run's demo report in DIR/runs/seed-S/.
+Exit 0 when every trial ran (assembled or not), 1 when one crashed, 2 for bad input.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import sys
+import time
+from pathlib import Path
+
+from ikeabot.problems import EXIT_FAILED, EXIT_OK, EXIT_USAGE, Problem
+
+
+def _usage(message: str, where: str) -> int:
+    print(Problem(message, where).render(), file=sys.stderr)
+    return EXIT_USAGE
+
+
+def address_problem(address: str, timeout: float = 3.0) -> str | None:
+    """Why a Ray address cannot be used (None when its GCS port answers)."""
+    if address in ("auto", "local"):
+        return None
+    text = address.removeprefix("ray://")
+    host, _, port = text.rpartition(":")
+    if not host or not port.isdigit():
+        return f"`{address}` is not HOST:PORT"
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout):
+            return None
+    except OSError as err:
+        return f"nothing answers at {address} ({err.strerror or err})"
+
+
+def cmd_trials(args) -> int:
+    from ikeabot.cli import resolve_kit
+    from ikeabot.demo.run import DEFAULT_ROBOTS
+    from ikeabot.faults import DEFAULT_FAULTS, FaultSpecError, parse_faults
+    from ikeabot.problems import BackendError
+
+    if args.runs < 1:
+        return _usage("must be 1 or more", "--runs")
+    if args.workers < 1:
+        return _usage("must be 1 or more", "--workers")
+    if args.seed < 0:
+        return _usage("must be 0 or more", "--seed")
+    spec_text = DEFAULT_FAULTS if args.faults is None else args.faults
+    try:
+        spec = parse_faults(spec_text)
+        spec.check_robots(DEFAULT_ROBOTS)
+    except FaultSpecError as err:
+        return _usage(err.message, f"--faults: {err.where}")
+    try:
+        kit = resolve_kit(args.kit)
+    except BackendError as err:
+        print(err.render(), file=sys.stderr)
+        return err.exit_code
+    try:
+        import ray
+    except ImportError:
+        return _usage("needs Ray: pip install 'ikeabot[cluster]'", "--workers")
+    if args.address:
+        problem = address_problem(args.address)
+        if problem is not None:
+            return _usage(problem, "--address")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    trials = _run_all(ray, args, kit, spec.text(), out)
+    wall = time.perf_counter() - t0
+    from ikeabot.trials.stats import summarise, write_histogram
+
+    trials.sort(key=lambda t: t["seed"])
+    summary = summarise(trials)
+    doc = {
+        "command": "ikeabot trials " + " ".join(sys.argv[2:])
+        if sys.argv[1:2] == ["trials"]
+        else "",
+        "kit": str(kit),
+        "faults": spec.text(),
+        "seed": args.seed,
+        "runs": args.runs,
+        "workers": args.workers,
+        "address": args.address,
+        "wall_s": round(wall, 2),
+        "summary": summary,
+        "trials": trials,
+    }
+    (out / "trials.json").write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    write_histogram(out / "makespan.png", trials, f"{kit.stem} trials")
+    _table(summary, trials, wall, out)
+    return EXIT_FAILED if summary["crashed"] else EXIT_OK
+
+
+def _run_all(ray, args, kit: Path, faults: str, out: Path) -> list[dict]:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from ikeabot.trials.episode import run_trial
+
+    if args.address:
+        ray.init(address=args.address, include_dashboard=False, log_to_driver=False)
+    else:
+        ray.init(num_cpus=args.workers, include_dashboard=False, log_to_driver=False)
+    try:
+        task = ray.remote(num_cpus=1, max_retries=0)(run_trial)
+        seeds = list(range(args.seed, args.seed + args.runs))
+        pending: dict = {}
+        results: list[dict] = []
+        bar = Progress(
+            TextColumn("[bold]trials"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.description}"),
+            console=Console(stderr=True),
+            disable=args.no_progress,
+        )
+        with bar:
+            tid = bar.add_task("", total=len(seeds))
+            queue = list(seeds)
+            while queue or pending:
+                while queue and len(pending) < args.workers:
+                    s = queue.pop(0)
+                    ref = task.remote(
+                        str(kit), s, faults, str(out / "runs" / f"seed-{s}"), args.max_time
+                    )
+                    pending[ref] = s
+                done, _ = ray.wait(list(pending), num_returns=1)
+                for ref in done:
+                    s = pending.pop(ref)
+                    try:
+                        rec = ray.get(ref)
+                    except Exception as err:  # noqa: BLE001 - a dead worker: recorded, not fatal
+                        rec = {
+                            "seed": s,
+                            "success": False,
+                            "crashed": True,
+                            "why": f"crashed: the worker died ({type(err).__name__})",
+                        }
+                    results.append(rec)
+                    ok = sum(1 for r in results if r.get("success"))
+                    bar.update(tid, advance=1, description=f"{ok} assembled")
+        return results
+    finally:
+        ray.shutdown()
+
+
+def _table(summary: dict, trials: list[dict], wall: float, out: Path) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console(stderr=False)
+    t = Table(title="trials")
+    for col in ("seed", "result", "makespan s", "faults", "recoveries", "re-plans", "worst mm"):
+        t.add_column(col)
+    for r in trials:
+        t.add_row(
+            str(r["seed"]),
+            "assembled" if r.get("success") else ("CRASHED" if r.get("crashed") else "FAILED"),
+            f"{r['makespan_s']:.1f}" if r.get("makespan_s") is not None else "-",
+            ", ".join(f"{k} {v}" for k, v in r.get("faults_by_kind", {}).items()) or "-",
+            ", ".join(f"{k} {v}" for k, v in r.get("recoveries_by_kind", {}).items()) or "-",
+            str(r.get("replans", 0)),
+            f"{r.get('worst_position_mm', 0):.2f}",
+        )
+    con.print(t)
+    lo, hi = summary["wilson_95"]
+    ms = summary["makespan_s"]
+    con.print(
+        f"{summary['assembled']}/{summary['runs']} assembled "
+        f"(rate {summary['success_rate']:.2f}, 95% Wilson [{lo:.3f}, {hi:.3f}]), "
+        f"{summary['crashed']} crashed; makespan median {ms.get('median', '-')} s; "
+        f"recoveries {summary['recoveries_by_kind']}; wall {wall:.1f} s; wrote {out / 'trials.json'}"
+    )
+    for f in summary["failures"]:
+        con.print(f"  seed {f['seed']}: {f['why']}")
