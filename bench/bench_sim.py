@@ -1,6 +1,13 @@
-"""Simulated skill durations of the Lack scenario beside the paper's figures, and wall time.
+"""Simulation speed and skill durations.
 
-Run: python bench/bench_sim.py [--no-flip] [--legs 1,3,2,0]
+Default (`--demo`): the Lack demo headless (no GIF, no progress bar), once with the stepping
+before this bench measured it (`BASELINE_STEPPING`: 240 Hz physics, 60 Hz control, 80 solver
+iterations) and once with the default stepping, side by side in one run: real-time factor
+(simulated s per wall s of the simulation loop), makespan, worst part error, success.
+`--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
+`--scenario`: the sequential Lack script's skill durations beside the paper's figures.
+
+Run: python bench/bench_sim.py [--demo] [--profile] [--scenario [--no-flip] [--legs 1,3,2,0]]
 """
 
 from __future__ import annotations
@@ -12,23 +19,94 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from ikeabot.sim.scenario import PAPER_SECONDS, run_lack_scenario  # noqa: E402
-from ikeabot.sim.world import World  # noqa: E402
+KIT = Path(__file__).resolve().parents[1] / "examples" / "kits" / "lack" / "lack.yaml"
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--legs", default="1,3,2,0")
-    ap.add_argument("--no-flip", action="store_true")
-    ap.add_argument("--log", action="store_true")
-    args = ap.parse_args()
+def demo_row(label: str, stepping, out: Path, profile: bool = False) -> dict:
+    from ikeabot.demo.run import DemoOptions, run_demo
+
+    opts = DemoOptions(kit=KIT, out=out, frame_period=0.0, progress=False, stepping=stepping)
+    prof = None
+    if profile:
+        import cProfile
+
+        prof = cProfile.Profile()
+        prof.enable()
+    res = run_demo(opts, log=lambda s: None)
+    if prof is not None:
+        prof.disable()
+        _print_profile(prof)
+    r = res.report
+    sim_wall = r["wall_s"]["simulate_s"]
+    errs = r["final_pose_error"].values()
+    return {
+        "label": label,
+        "stepping": f"{1 / stepping.timestep:.0f} Hz x{stepping.substeps}, "
+        f"{stepping.solver_iterations} it",
+        "sim_s": r["sim_time_s"],
+        "wall_s": sim_wall,
+        "rtf": r["sim_time_s"] / sim_wall,
+        "makespan": r["makespan_s"],
+        "mm": 1000 * max(e["position_m"] for e in errs),
+        "deg": max(e["rotation_deg"] for e in errs),
+        "ok": res.success,
+    }
+
+
+def _print_profile(prof) -> None:
+    import pstats
+
+    st = pstats.Stats(prof)
+    total = sum(v[2] for v in st.stats.values())  # tottime over all functions
+    groups = {"physics (stepSimulation)": 0.0, "IK (kinematics.ik)": 0.0, "pybullet queries": 0.0}
+    for (file, _line, fn), v in st.stats.items():
+        if fn == "<built-in method pybullet.stepSimulation>":
+            groups["physics (stepSimulation)"] += v[2]
+        elif "kinematics/ik.py" in file:
+            groups["IK (kinematics.ik)"] += v[3] if fn == "solve_ik" else 0.0
+        elif fn.startswith("<built-in method pybullet."):
+            groups["pybullet queries"] += v[2]
+    print(f"profile: {total:.1f} s profiled")
+    for k, v in groups.items():
+        print(f"  {k:28s} {v:7.1f} s  {100 * v / total:5.1f} %")
+    st.sort_stats("tottime").print_stats(12)
+
+
+def run_demo_bench(profile: bool) -> int:
+    import tempfile
+
+    from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING
+
+    with tempfile.TemporaryDirectory(prefix="bench_sim_") as tmp:
+        rows = [
+            demo_row("baseline", BASELINE_STEPPING, Path(tmp) / "a"),
+            demo_row("default", DEFAULT_STEPPING, Path(tmp) / "b", profile),
+        ]
+    print(
+        f"{'':9s} {'stepping':24s} {'sim s':>7s} {'wall s':>7s} {'RTF':>6s} "
+        f"{'makespan':>8s} {'worst mm':>8s} {'deg':>5s} ok"
+    )
+    for r in rows:
+        print(
+            f"{r['label']:9s} {r['stepping']:24s} {r['sim_s']:7.1f} {r['wall_s']:7.1f} "
+            f"{r['rtf']:6.2f} {r['makespan']:8.1f} {r['mm']:8.2f} {r['deg']:5.2f} {r['ok']}"
+        )
+    print(f"real-time factor default / baseline: {rows[1]['rtf'] / rows[0]['rtf']:.2f}x")
+    return 0 if all(r["ok"] for r in rows) else 1
+
+
+def run_scenario(args) -> int:
+    from ikeabot.sim.scenario import PAPER_SECONDS, run_lack_scenario
+    from ikeabot.sim.world import World
+
     legs = tuple(int(s) for s in args.legs.split(",") if s)
     t0 = time.perf_counter()
     with World() as w:
         rep = run_lack_scenario(w, legs=legs, flip=not args.no_flip, log=args.log)
     wall = time.perf_counter() - t0
     print(
-        f"{'skill':10s} {'n':>2s} {'sim mean s':>10s} {'min':>6s} {'max':>6s} {'paper s':>8s} {'ratio':>6s}"
+        f"{'skill':10s} {'n':>2s} {'sim mean s':>10s} {'min':>6s} {'max':>6s} "
+        f"{'paper s':>8s} {'ratio':>6s}"
     )
     for skill, paper in PAPER_SECONDS.items():
         d = rep.durations().get(skill, [])
@@ -37,10 +115,10 @@ def main() -> int:
             continue
         mean = sum(d) / len(d)
         print(
-            f"{skill:10s} {len(d):2d} {mean:10.1f} {min(d):6.1f} {max(d):6.1f} {paper:8.0f} {mean / paper:6.2f}"
+            f"{skill:10s} {len(d):2d} {mean:10.1f} {min(d):6.1f} {max(d):6.1f} "
+            f"{paper:8.0f} {mean / paper:6.2f}"
         )
-    failed = [r for r in rep.results if not r.ok]
-    for r in failed:
+    for r in (r for r in rep.results if not r.ok):
         print(f"FAILED {r.skill}: {r.message}")
     worst_p = max((e[0] for e in rep.pose_errors.values()), default=0.0)
     worst_r = max((e[1] for e in rep.pose_errors.values()), default=0.0)
@@ -50,6 +128,20 @@ def main() -> int:
         f"sim/wall {rep.makespan / wall:.1f}x"
     )
     return 0 if rep.ok else 1
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scenario", action="store_true", help="the sequential Lack script")
+    ap.add_argument("--demo", action="store_true", help="the Lack demo, baseline vs default")
+    ap.add_argument("--profile", action="store_true", help="cProfile the default run")
+    ap.add_argument("--legs", default="1,3,2,0")
+    ap.add_argument("--no-flip", action="store_true")
+    ap.add_argument("--log", action="store_true")
+    args = ap.parse_args()
+    if args.scenario:
+        return run_scenario(args)
+    return run_demo_bench(args.profile)
 
 
 if __name__ == "__main__":

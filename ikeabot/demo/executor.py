@@ -94,14 +94,13 @@ class SimExecutor:
             return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])
         if kind == "place":
             spot = a["hole"]
-            target = c.target_in_root(spot)
             if self.injector is not None:
-                target = self.injector.place_target(run, self._attempt, target, self.world.time)
+                self.injector.perceive(run, self._attempt, self.world.time)
             return Place(
                 r[a["robot"]],
                 a["part"],
                 c.root,
-                target,
+                c.target_in_root(spot),
                 c.approach(spot),
                 c.bars[a["part"]],
             )

@@ -173,6 +173,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             if opts.faults.empty
             else Injector(FaultPlan(opts.faults, opts.seed), dict(cell.robots), world.time)
         )
+        world.faults = injector
         ex = SimExecutor(cell, injector)
         t = time.perf_counter()
         sim_t0 = world.time

@@ -28,6 +28,8 @@ NOISE_SIGMA = 0.0012
 OFFHOLE_RANGE = (0.006, 0.012)
 #: A drop happens this long (s) after the robot has the part in its gripper.
 DROP_DELAY = (0.5, 5.0)
+#: A slipping bar pivots out of the fingers about their closing axis at this rate (rad/s).
+SLIP_SPIN = (2.0, 4.0)
 #: A jam stops the screw after this fraction of the turns it had left.
 JAM_FRACTION = (0.2, 0.8)
 
@@ -55,6 +57,7 @@ class Injector:
     attempts: dict[str, int] = field(default_factory=dict)
     pending: dict[object, _Pending] = field(default_factory=dict)
     broken: set[str] = field(default_factory=set)
+    offsets: dict[tuple[str, str], np.ndarray] = field(default_factory=dict)
     _breakdowns: list[tuple[str, float]] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -68,9 +71,9 @@ class Injector:
         self.attempts[where] = k
         return k
 
-    def place_target(self, run: StepRun, attempt: int, target: np.ndarray, now: float):
-        """Where the robot believes the part goes: the true target, unless noise or an
-        off-hole placement strikes this attempt (offsets across the part's axis)."""
+    def perceive(self, run: StepRun, attempt: int, now: float) -> None:
+        """Draw this place attempt's perception error: noise, or a placement off the hole
+        (offsets across the part's axis, in the part's frame)."""
         where = run.step.text()
         offset = np.zeros(3)
         g = self.plan.fires("offhole", where, attempt)
@@ -86,7 +89,16 @@ class Injector:
             self.plan.record(
                 "noise", now, where, f"hole seen {np.hypot(*d) * 1000:.1f} mm from where it is"
             )
-        return target if not offset.any() else target @ trans(*offset)
+        key = (run.robots[0], str(run.args.get("part", "")))
+        if offset.any():
+            self.offsets[key] = offset
+        else:
+            self.offsets.pop(key, None)
+
+    def seen(self, robot: str, part: str, target: np.ndarray) -> np.ndarray:
+        """`target` as `robot` perceives it while it places `part`."""
+        off = self.offsets.get((robot, part))
+        return target if off is None else target @ trans(*off)
 
     def arm(self, handle: object, run: StepRun, kind: str, attempt: int, world: World) -> None:
         """Time-triggered faults of this attempt (drop, jam, slip)."""
@@ -139,7 +151,11 @@ class Injector:
                 pend.since = world.time
             if world.time - pend.since < pend.delay:
                 return False
+            axis = holder.tcp_pose()[:3, 1]  # the fingers close along the TCP's y axis
             holder.release()  # the constraint goes, the fingers stay closed: a slip
+            _pivot(
+                world, pend.part, axis, SLIP_SPIN[0] + pend.choice * (SLIP_SPIN[1] - SLIP_SPIN[0])
+            )
             self.plan.record("drop", world.time, pend.step, f"{holder.name} drops {pend.part}")
             return True
         # slip: as soon as every robot of the team has its grip, one of them loses it
@@ -149,3 +165,13 @@ class Injector:
             self.plan.record("slip", world.time, pend.step, f"{r.name}'s grip on {part} slips")
             return True
         return False
+
+
+def _pivot(world: World, part: str, axis: np.ndarray, rate: float) -> None:
+    """Give a released part the spin of a bar pivoting out of the fingers about `axis`."""
+    import pybullet as pb
+
+    body = world.part_body(part)
+    v, w = pb.getBaseVelocity(body, physicsClientId=world.client)
+    w = np.asarray(w) + rate * np.asarray(axis) / np.linalg.norm(axis)
+    pb.resetBaseVelocity(body, list(v), list(w), physicsClientId=world.client)

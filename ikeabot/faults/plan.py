@@ -41,6 +41,7 @@ class FaultPlan:
     spec: FaultSpec
     seed: int
     injected: list[FaultEvent] = field(default_factory=list)
+    strikes: dict[str, int] = field(default_factory=dict)  # faults drawn, by kind
 
     def rng(self, kind: str, where: str, attempt: int) -> np.random.Generator:
         key = zlib.crc32(f"{kind}|{where}".encode())
@@ -51,8 +52,14 @@ class FaultPlan:
         p = self.spec.rate(kind)
         if p <= 0.0:
             return None
+        lim = self.spec.limit
+        if lim is not None and self.strikes.get(kind, 0) >= lim:
+            return None
         g = self.rng(kind, where, attempt)
-        return g if g.random() < p else None
+        if g.random() >= p:
+            return None
+        self.strikes[kind] = self.strikes.get(kind, 0) + 1
+        return g
 
     def breakdowns(self) -> list[tuple[str, float]]:
         """(robot, time) of the breakdowns that happen in this run."""

@@ -15,6 +15,7 @@ KINDS: dict[str, tuple[str, ...]] = {
     "slip": ("team",),  # a flip whose grip slips as it takes the load
 }
 BREAKDOWN = "breakdown"
+LIMIT = "max"
 
 #: The default fault model of `ikeabot trials` (docs/faults.md): every kind, and a breakdown
 #: of the second assembler (the crew can do without it) at 60 s in one run of five.
@@ -48,6 +49,8 @@ class FaultSpec:
 
     rates: tuple[tuple[str, float], ...] = ()
     breakdowns: tuple[Breakdown, ...] = field(default=())
+    #: At most this many injections of each kind in a run (`max=1`; None: no limit).
+    limit: int | None = None
 
     def rate(self, kind: str) -> float:
         return dict(self.rates).get(kind, 0.0)
@@ -58,6 +61,8 @@ class FaultSpec:
 
     def text(self) -> str:
         items = [f"{k}={p:g}" for k, p in self.rates] + [b.text() for b in self.breakdowns]
+        if self.limit is not None:
+            items.append(f"{LIMIT}={self.limit}")
         return ",".join(items)
 
     def check_robots(self, robots: Iterable[str]) -> None:
@@ -78,6 +83,7 @@ def parse_faults(text: str) -> FaultSpec:
         return FaultSpec()
     rates: dict[str, float] = {}
     breakdowns: list[Breakdown] = []
+    limit: int | None = None
     for item in (s.strip() for s in text.split(",")):
         if not item:
             continue
@@ -88,13 +94,18 @@ def parse_faults(text: str) -> FaultSpec:
         if kind == BREAKDOWN:
             breakdowns.append(_breakdown(value.strip(), item))
             continue
+        if kind == LIMIT:
+            if not value.strip().isdigit() or int(value) < 1:
+                raise FaultSpecError("`max` is a whole number of injections, 1 or more", item)
+            limit = int(value)
+            continue
         if kind not in KINDS:
-            known = ", ".join([*KINDS, BREAKDOWN])
+            known = ", ".join([*KINDS, BREAKDOWN, LIMIT])
             raise FaultSpecError(f"unknown fault kind `{kind}` (known: {known})", item)
         if kind in rates:
             raise FaultSpecError(f"fault kind `{kind}` given twice", item)
         rates[kind] = _probability(value.strip(), item)
-    return FaultSpec(tuple(rates.items()), tuple(breakdowns))
+    return FaultSpec(tuple(rates.items()), tuple(breakdowns), limit)
 
 
 def _probability(text: str, item: str) -> float:

@@ -141,6 +141,8 @@ class World:
     #: Called before every physics substep with its length; a hook returning False is dropped
     #: (a screw turning in its thread moves in small steps this way).
     substep_hooks: list = field(init=False, default_factory=list)
+    #: The fault injector acting on this world (ikeabot/faults/), None without faults.
+    faults: object | None = field(init=False, default=None)
     kinematics: YoubotModel = field(init=False)
     _tmpdir: tempfile.TemporaryDirectory | None = field(init=False, default=None)
     _next_trace: float = field(init=False, default=0.0)

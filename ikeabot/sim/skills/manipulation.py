@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ikeabot.faults.hooks import seen_target
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.robot import TUCK
@@ -130,7 +131,8 @@ class PickUp(Skill):
         lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
 
         def carry(w: World) -> TcpMove:
-            assert r.grasp is not None
+            if r.grasp is None:  # it slipped out while lifting
+                raise SkillFailure(f"pick_up: {r.name} lost {self.part} before the carry")
             axis_in_tcp = r.grasp.T_tcp_part[:3, 0]
             return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.2, ang_speed=1.5, name="carry")
 
@@ -259,8 +261,11 @@ class Place(Skill):
         """The bar's world pose with its screw tip just in the hole, rotated about its axis
         (a square bar is 90-degree symmetric) to suit the grasp and the approach hint."""
         r = self.robot
-        assert r.grasp is not None
-        T_goal = world.part_pose(self.base_part) @ self.target_in_base
+        if r.grasp is None:
+            raise SkillFailure(f"place: {r.name} does not hold {self.part}")
+        T_goal = world.part_pose(self.base_part) @ seen_target(
+            world, r.name, self.part, self.target_in_base
+        )
         c = self.bar.point(T_goal, 0.0)
         axis = T_goal[:3, 0]
         T_tp = r.grasp.T_tcp_part
@@ -322,7 +327,8 @@ class Place(Skill):
 
         def check(w: World) -> JointMove:
             T_now = w.part_pose(self.part)
-            err = self.bar.point(T_leg, 0.0) - self.bar.point(T_now, 0.0)
+            T_hole = w.part_pose(self.base_part) @ self.target_in_base  # where it really is
+            err = self.bar.point(T_hole, 0.0) - self.bar.point(T_now, 0.0)
             lat = np.linalg.norm(err - T_leg[:3, 0] * float(np.dot(err, T_leg[:3, 0])))
             if lat > self.capture:
                 raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")

@@ -1,0 +1,60 @@
+"""Re-planning from an observed state through the compiler's pipeline (no simulation)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[3]
+KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
+
+pytestmark = pytest.mark.skipif(not KIT.is_file(), reason="the Lack kit is not here")
+
+
+@pytest.fixture(scope="module")
+def bp():
+    from ikeabot.demo import make_blueprint
+    from ikeabot.kit import load_kit
+
+    return make_blueprint(load_kit(KIT), ("deliverer", "assembler", "assembler_2"))
+
+
+def test_replan_starts_from_the_observed_state(bp) -> None:
+    from ikeabot.recovery import replan
+
+    spot = sorted(bp.spots)[0]
+    leg = bp.spots[spot]
+    observed = {
+        (f"{leg}.end", "attached_to"): spot,
+        (spot, "attached_to"): f"{leg}.end",
+        (f"{leg}.end", "fastened"): True,
+        (f"{leg}", "held"): False,
+        ("assembler.arm", "holding"): "assembler.torq",
+        ("assembler", "tool_docked"): False,
+    }
+    rp = replan(bp, ["deliverer", "assembler", "assembler_2"], observed)
+    texts = [s.text() for s in rp.solution.steps]
+    assert not any(f"pick_up(deliverer, {leg})" in t for t in texts)  # it is in its hole
+    assert not any(f"screw(assembler, {leg})" in t for t in texts)  # and fastened
+    assert not any("take_tool(assembler)" in t for t in texts)  # the tool is in its hand
+    assert sum("pick_up" in t for t in texts) == len(bp.spots) - 1
+    assert (f"{leg}.end", "fastened", "True") in rp.initial
+    assert rp.solution.replayed  # the interpreter confirmed it from the new initial state
+
+
+def test_replan_without_a_broken_robot(bp) -> None:
+    from ikeabot.recovery import replan
+
+    rp = replan(bp, ["deliverer", "assembler"], {})
+    robots = {r for s in rp.solution.steps for r in s.text().split("(")[1].split(",")}
+    assert "assembler_2" not in {r.strip(" );") for r in robots}
+    assert [d.name for d in rp.blueprint.robots] == ["deliverer", "assembler"]
+
+
+def test_a_crew_that_cannot_finish_gets_a_verdict(bp) -> None:
+    from ikeabot.recovery import CrewCannotFinish, replan
+
+    with pytest.raises(CrewCannotFinish) as e:
+        replan(bp, ["assembler"], {})
+    assert "assembler" in e.value.message
