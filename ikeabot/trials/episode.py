@@ -18,6 +18,7 @@ def run_trial(kit: str, seed: int, faults: str, out: str, max_time: float) -> di
     try:
         from ikeabot.demo.run import DemoOptions, run_demo
         from ikeabot.faults import parse_faults
+        from ikeabot.problems import BackendError
 
         opts = DemoOptions(
             kit=Path(kit),
@@ -28,7 +29,18 @@ def run_trial(kit: str, seed: int, faults: str, out: str, max_time: float) -> di
             faults=parse_faults(faults),
             max_time=max_time,
         )
-        res = run_demo(opts, log=lambda s: None)
+        try:
+            res = run_demo(opts, log=lambda s: None)
+        except BackendError as err:  # the run stopped with a reason (e.g. exit 3): a failure
+            return {
+                "seed": seed,
+                "success": False,
+                "crashed": False,
+                "why": err.problem.render(),
+                "exit_code": err.exit_code,
+                "rerun": rerun,
+                "wall_s": round(time.perf_counter() - t0, 2),
+            }
         return record(res.report, seed, rerun, time.perf_counter() - t0)
     except BaseException as err:  # noqa: BLE001 - a crashed trial is data, never fatal
         if isinstance(err, KeyboardInterrupt):
