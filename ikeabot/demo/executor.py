@@ -205,7 +205,9 @@ class SimExecutor:
         self.abort_with(name, msg)
         self.parking.pop(name, None)
         rb = self.cell.robots[name]
-        if rb.holding is not None and not rb.tool_held:
+        if self.injector is not None:
+            self.injector.let_fall(rb, self.world)
+        elif rb.holding is not None and not rb.tool_held:
             rb.release()
         rb.hold_current()
 

@@ -141,6 +141,16 @@ class Injector:
                 self.plan.record("breakdown", world.time, name, "stops for good")
         return down
 
+    def let_fall(self, robot: SimRobot, world: World) -> str | None:
+        """A broken-down robot's gripper goes slack: what it held falls, tipping over."""
+        if robot.holding is None or robot.tool_held:
+            return None
+        axis = robot.tcp_pose()[:3, 1]
+        part = robot.release()
+        if part is not None:
+            _pivot(world, part, axis, SLIP_SPIN[0])
+        return part
+
     def _fire(self, pend: _Pending, world: World) -> bool:
         robots = [self.robots[r] for r in pend.robots if r in self.robots]
         if pend.kind == "drop":

@@ -1,0 +1,48 @@
+"""Each fault kind forced once (`KIND=1,max=1`, seed 0) in a full Lack run: the divergence is
+seen where it happens, the recovery path is the expected one, and the table is assembled.
+
+Full simulations (minutes each here): marked slow."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[3]
+KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
+
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(not KIT.is_file(), reason="the Lack kit is not here"),
+]
+
+
+def _run(tmp_path: Path, spec: str, seed: int = 0) -> dict:
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import parse_faults
+
+    opts = DemoOptions(
+        kit=KIT,
+        out=tmp_path / "out",
+        seed=seed,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(spec),
+    )
+    return run_demo(opts, log=lambda s: None).report
+
+
+def _kinds(report: dict, key: str) -> list[str]:
+    return [x["kind"] for x in report["faults"][key]]
+
+
+def test_a_jammed_screw_is_backed_out_and_driven_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "jam=1,max=1")
+    assert _kinds(r, "injected") == ["jam"]
+    assert _kinds(r, "divergences") == ["jam"]  # seen while it spins, not at the end
+    assert _kinds(r, "local_recoveries") == ["back_out"]
+    assert r["faults"]["replans"] == []
+    screw = [s for s in r["steps"] if s["action"] == "screw" and s["attempt"] == 2]
+    assert len(screw) == 1 and screw[0]["ok"]
+    assert r["success"] and r["upright"]
