@@ -25,7 +25,7 @@ from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.mapping import observe
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.local import LocalRecovery, recover
+from ikeabot.recovery.local import LocalRecovery, Settle, recover
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -88,7 +88,12 @@ class SimExecutor:
         if kind == "pick_up":
             robot = r[a["robot"]]
             return Chain(
-                "pick_up", [PickUp(robot, a["part"], c.bars[a["part"]]), Navigate(robot, c.station)]
+                "pick_up",
+                [
+                    Settle(a["part"]),  # a part that fell is picked up once it lies still
+                    PickUp(robot, a["part"], c.bars[a["part"]]),
+                    Navigate(robot, c.station),
+                ],
             )
         if kind == "hand_off":
             return HandOff(r[a["giver"]], r[a["taker"]], a["part"], c.bars[a["part"]])

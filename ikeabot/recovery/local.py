@@ -6,11 +6,15 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numpy as np
+
+from ikeabot.sim.skills.base import Phase, PhaseFactory, Skill
 from ikeabot.sim.thread import ThreadState
 
 if TYPE_CHECKING:
     from ikeabot.demo.cell import Cell
     from ikeabot.dispatch import StepRun
+    from ikeabot.sim.world import World
 
 #: How far (rad) a jammed screw is backed out before it is driven again, and how fast.
 BACK_OUT = 2 * math.pi
@@ -85,3 +89,34 @@ def _back_out(world, th: ThreadState) -> None:
         return left[0] > 1e-9
 
     world.substep_hooks.append(hook)
+
+
+#: A part is at rest below these speeds (m/s, rad/s).
+REST_SPEED, REST_SPIN = 0.01, 0.05
+
+
+class _AtRest(Phase):
+    """Done as soon as the part is at rest (at once when it already is)."""
+
+    name = "settle"
+    timeout = 8.0
+
+    def __init__(self, part: str) -> None:
+        self.part = part
+
+    def update(self, world: World, t: float) -> bool:
+        v, w = world.part_velocity(self.part)
+        return bool(np.linalg.norm(v) < REST_SPEED and np.linalg.norm(w) < REST_SPIN)
+
+
+class Settle(Skill):
+    """Wait until a part lies still (a dropped part is picked up where it came to rest)."""
+
+    name = "settle"
+
+    def __init__(self, part: str) -> None:
+        super().__init__([])
+        self.part = part
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        return [("settle", lambda w: _AtRest(self.part))]
