@@ -45,6 +45,7 @@ class Watch:
     holding: dict[str, str | None] = field(default_factory=dict)
     lost: dict[str, _Lost] = field(default_factory=dict)
     spin: dict[str, tuple[float, float]] = field(default_factory=dict)  # part -> (phi, since)
+    fingers: dict[str, float] = field(default_factory=dict)  # finger command at the last check
 
     def check(self, world: World, spinning: dict[str, str]) -> list[Divergence]:
         """`spinning`: part -> robot for the screw drives running now."""
@@ -53,8 +54,10 @@ class Watch:
             now_holds = r.holding
             before = self.holding.get(name)
             if before is not None and now_holds is None and not r.tool_held:
-                self.lost[name] = _Lost(before, world.time, _fingers(r))
+                # against the finger command while it still held: a release opens them
+                self.lost[name] = _Lost(before, world.time, self.fingers.get(name, _fingers(r)))
             self.holding[name] = now_holds
+            self.fingers[name] = _fingers(r)
             lost = self.lost.get(name)
             if lost is None:
                 continue

@@ -46,3 +46,13 @@ def test_a_jammed_screw_is_backed_out_and_driven_again(tmp_path: Path) -> None:
     screw = [s for s in r["steps"] if s["action"] == "screw" and s["attempt"] == 2]
     assert len(screw) == 1 and screw[0]["ok"]
     assert r["success"] and r["upright"]
+
+
+def test_a_part_dropped_in_transport_is_picked_up_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "drop=1,max=1")
+    assert _kinds(r, "injected") == ["drop"]
+    assert "regrasp" in _kinds(r, "local_recoveries")
+    dropped = r["faults"]["injected"][0]["where"]
+    tries = [s for s in r["steps"] if s["text"] == dropped]
+    assert tries and not tries[0]["ok"] and tries[-1]["ok"]  # failed, then done
+    assert r["success"] and r["upright"]
