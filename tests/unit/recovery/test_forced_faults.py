@@ -56,3 +56,21 @@ def test_a_part_dropped_in_transport_is_picked_up_again(tmp_path: Path) -> None:
     tries = [s for s in r["steps"] if s["text"] == dropped]
     assert tries and not tries[0]["ok"] and tries[-1]["ok"]  # failed, then done
     assert r["success"] and r["upright"]
+
+
+def test_a_part_placed_off_its_hole_is_seated_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "offhole=1,max=1")
+    assert _kinds(r, "injected") == ["offhole"]
+    assert _kinds(r, "local_recoveries") == ["reseat"]
+    where = r["faults"]["injected"][0]["where"]
+    tries = [s for s in r["steps"] if s["text"] == where]
+    assert [t["ok"] for t in tries] == [False, True]
+    assert "off the hole" in tries[0]["message"]
+    assert r["faults"]["replans"] == [] and r["success"]
+
+
+def test_perception_noise_on_every_placement_is_absorbed(tmp_path: Path) -> None:
+    r = _run(tmp_path, "noise=1")
+    assert _kinds(r, "injected").count("noise") >= 4  # every place attempt
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
