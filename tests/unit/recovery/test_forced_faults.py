@@ -74,3 +74,18 @@ def test_perception_noise_on_every_placement_is_absorbed(tmp_path: Path) -> None
     assert _kinds(r, "injected").count("noise") >= 4  # every place attempt
     assert r["success"] and r["upright"]
     assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
+
+
+def test_a_breakdown_re_plans_for_the_robots_still_working(tmp_path: Path) -> None:
+    r = _run(tmp_path, "breakdown=assembler_2@130")
+    f = r["faults"]
+    assert _kinds(r, "injected") == ["breakdown"] and f["broken"] == ["assembler_2"]
+    assert _kinds(r, "divergences") == ["breakdown"]
+    assert len(f["replans"]) >= 1
+    first = f["replans"][0]
+    assert first["reason"] == "assembler_2 broke down"
+    assert first["robots"] == ["deliverer", "assembler"]
+    assert not any("assembler_2" in s for rp in f["replans"] for s in rp["recipe"])
+    late = [s for s in r["steps"] if s["plan"] > 0]
+    assert late and all("assembler_2" not in s["robots"] for s in late)
+    assert r["success"] and r["upright"]
