@@ -1,12 +1,14 @@
 """The `ikeabot` command line: a thin layer over the demo and the preplanner.
 
-    ikeabot demo KIT --out DIR [--seed N] [--gui] [--robots NAME,...]
+    ikeabot demo KIT --out DIR [--seed N] [--gui] [--robots NAME,...] [--faults SPEC]
+    ikeabot trials KIT --runs N [--faults SPEC] [--seed S] [--workers W] [--address ADDR]
     ikeabot blueprint KIT.yaml -o DIR [--robots ...]
 
 KIT is a kit name under examples/kits (`lack`, `stool`, ...) or the path of a kit YAML;
 `--kit KIT` says the same. Problems are rendered here, in one place (`ikeabot.problems`).
 Exit status: 0 success, 1 the run failed or bad input, 2 usage, 3 the kit cannot be built
-(no assembly, no recipe, or beyond what the robots can do), 70 internal error (a bug).
+(no assembly, no recipe, or beyond what the robots can do), 4 the robots still working
+cannot finish (docs/faults.md), 70 internal error (a bug).
 """
 
 from __future__ import annotations
