@@ -229,6 +229,11 @@ class SimExecutor:
                 self.results.append((act.run, act.skill.result))
             if self.injector is not None:
                 self.injector.end(h)
+            # what the aborted step held that only it can hold (a team's grip) is let go
+            if self.kinds.get(act.run.action) == "team":
+                rec = recover(self.cell, act.run, "team", self.broken)
+                if rec is not None:
+                    self.recoveries.append(rec)
         self.active.clear()
 
     def abort_all(self, message: str) -> None:
