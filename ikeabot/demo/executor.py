@@ -25,7 +25,7 @@ from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.mapping import observe
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.local import LocalRecovery, Settle, recover
+from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, recover
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -79,6 +79,7 @@ class SimExecutor:
         self.divergences: list[Divergence] = []
         self.recoveries: list[LocalRecovery] = []
         self._attempt = 1
+        self._attempts: dict[str, int] = {}  # attempts by step text (across re-plans)
         self._next = 0
 
     def skill_for(self, run: StepRun) -> Skill:
@@ -121,7 +122,7 @@ class SimExecutor:
         if kind == "team":
             robots = sorted((r[x] for x in run.robots), key=lambda rb: rb.base_pose()[1])
             near = c.near_hinge()
-            return Flip(
+            flip = Flip(
                 (robots[0], robots[1]),
                 c.root,
                 flip_turns(
@@ -133,6 +134,9 @@ class SimExecutor:
                     tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
                 ),
             )
+            if self._attempt > 1:  # a retry: hands back off the part first
+                return Chain(flip.name, [BackOff(robots), flip])
+            return flip
         raise BackendError(
             Problem(f"no skill executes `{run.action}`", "recipe", exit_code=EXIT_BUG)
         )
@@ -175,8 +179,10 @@ class SimExecutor:
                 [self.cell.robots[r] for r in run.robots], f"{', '.join(down)} broke down"
             )
         else:
+            text = run.step.text()
+            self._attempt = self._attempts[text] = self._attempts.get(text, 0) + 1
             if self.injector is not None:
-                self._attempt = self.injector.begin(run, kind, now)
+                self.injector.begin(run, kind, now)
             skill = self.skill_for(run)
         skill.start(self.world)
         self.active[h] = _Active(run, skill)

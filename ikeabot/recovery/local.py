@@ -120,3 +120,29 @@ class Settle(Skill):
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         return [("settle", lambda w: _AtRest(self.part))]
+
+
+class BackOff(Skill):
+    """Before a failed team action is tried again: each robot draws its open hand back
+    along its approach axis, clear of the part, so that its next approach (which starts by
+    tucking the arm) cannot knock the part it is to grasp."""
+
+    name = "back_off"
+
+    def __init__(self, robots, distance: float = 0.08) -> None:
+        super().__init__(robots)
+        self.distance = distance
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        from ikeabot.kinematics.ik import IkTarget
+        from ikeabot.sim.skills.base import TcpMove
+
+        def back(r) -> PhaseFactory:
+            def make(w: World) -> Phase:
+                T = r.tcp_pose()
+                tgt = IkTarget(T[:3, 3] - T[:3, 2] * self.distance, T[:3, 2], T[:3, 0])
+                return TcpMove(r, tgt, speed=0.12, whole_body=True, name="back_off")
+
+            return make
+
+        return [(f"back_off_{r.name}", back(r)) for r in self.robots]
