@@ -240,6 +240,8 @@ class SimExecutor:
                 rec = recover(self.cell, act.run, "team", self.broken)
                 if rec is not None:
                     self.recoveries.append(rec)
+                    for r in act.run.robots:
+                        self.watch.forget(r)
         self.active.clear()
 
     def abort_all(self, message: str) -> None:
@@ -263,6 +265,8 @@ class SimExecutor:
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:
                 self.recoveries.append(rec)
+                for r in act.run.robots:
+                    self.watch.forget(r)
         return Outcome(res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes))
 
     def running(self) -> list[tuple[StepRun, str]]:

@@ -47,6 +47,11 @@ class Watch:
     spin: dict[str, tuple[float, float]] = field(default_factory=dict)  # part -> (phi, since)
     fingers: dict[str, float] = field(default_factory=dict)  # finger command at the last check
 
+    def forget(self, robot: str) -> None:
+        """The executor let go for `robot` itself (a recovery): no slip to look for."""
+        self.holding.pop(robot, None)
+        self.lost.pop(robot, None)
+
     def check(self, world: World, spinning: dict[str, str]) -> list[Divergence]:
         """`spinning`: part -> robot for the screw drives running now."""
         out = []
