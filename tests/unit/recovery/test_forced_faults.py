@@ -89,3 +89,13 @@ def test_a_breakdown_re_plans_for_the_robots_still_working(tmp_path: Path) -> No
     late = [s for s in r["steps"] if s["plan"] > 0]
     assert late and all("assembler_2" not in s["robots"] for s in late)
     assert r["success"] and r["upright"]
+
+
+def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> None:
+    r = _run(tmp_path, "slip=1,max=1")
+    assert _kinds(r, "injected") == ["slip"]
+    assert _kinds(r, "divergences") == ["grip"]  # seen 0.5 s after it happened
+    assert _kinds(r, "local_recoveries") == ["let_go"]
+    flips = [s for s in r["steps"] if s["action"] == r["team_action"]]
+    assert [s["ok"] for s in flips] == [False, True]
+    assert r["faults"]["replans"] == [] and r["success"] and r["upright"]
