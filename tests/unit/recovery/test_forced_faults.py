@@ -1,0 +1,101 @@
+"""Each fault kind forced once (`KIND=1,max=1`, seed 0) in a full Lack run: the divergence is
+seen where it happens, the recovery path is the expected one, and the table is assembled.
+
+Full simulations (minutes each here): marked slow."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[3]
+KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
+
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(not KIT.is_file(), reason="the Lack kit is not here"),
+]
+
+
+def _run(tmp_path: Path, spec: str, seed: int = 0) -> dict:
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import parse_faults
+
+    opts = DemoOptions(
+        kit=KIT,
+        out=tmp_path / "out",
+        seed=seed,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(spec),
+    )
+    return run_demo(opts, log=lambda s: None).report
+
+
+def _kinds(report: dict, key: str) -> list[str]:
+    return [x["kind"] for x in report["faults"][key]]
+
+
+def test_a_jammed_screw_is_backed_out_and_driven_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "jam=1,max=1")
+    assert _kinds(r, "injected") == ["jam"]
+    assert _kinds(r, "divergences") == ["jam"]  # seen while it spins, not at the end
+    assert _kinds(r, "local_recoveries") == ["back_out"]
+    assert r["faults"]["replans"] == []
+    screw = [s for s in r["steps"] if s["action"] == "screw" and s["attempt"] == 2]
+    assert len(screw) == 1 and screw[0]["ok"]
+    assert r["success"] and r["upright"]
+
+
+def test_a_part_dropped_in_transport_is_picked_up_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "drop=1,max=1")
+    assert _kinds(r, "injected") == ["drop"]
+    assert "regrasp" in _kinds(r, "local_recoveries")
+    dropped = r["faults"]["injected"][0]["where"]
+    tries = [s for s in r["steps"] if s["text"] == dropped]
+    assert tries and not tries[0]["ok"] and tries[-1]["ok"]  # failed, then done
+    assert r["success"] and r["upright"]
+
+
+def test_a_part_placed_off_its_hole_is_seated_again(tmp_path: Path) -> None:
+    r = _run(tmp_path, "offhole=1,max=1")
+    assert _kinds(r, "injected") == ["offhole"]
+    assert _kinds(r, "local_recoveries") == ["reseat"]
+    where = r["faults"]["injected"][0]["where"]
+    tries = [s for s in r["steps"] if s["text"] == where]
+    assert [t["ok"] for t in tries] == [False, True]
+    assert "off the hole" in tries[0]["message"]
+    assert r["faults"]["replans"] == [] and r["success"]
+
+
+def test_perception_noise_on_every_placement_is_absorbed(tmp_path: Path) -> None:
+    r = _run(tmp_path, "noise=1")
+    assert _kinds(r, "injected").count("noise") >= 4  # every place attempt
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
+
+
+def test_a_breakdown_re_plans_for_the_robots_still_working(tmp_path: Path) -> None:
+    r = _run(tmp_path, "breakdown=assembler_2@130")
+    f = r["faults"]
+    assert _kinds(r, "injected") == ["breakdown"] and f["broken"] == ["assembler_2"]
+    assert _kinds(r, "divergences") == ["breakdown"]
+    assert len(f["replans"]) >= 1
+    first = f["replans"][0]
+    assert first["reason"] == "assembler_2 broke down"
+    assert first["robots"] == ["deliverer", "assembler"]
+    assert not any("assembler_2" in s for rp in f["replans"] for s in rp["recipe"])
+    late = [s for s in r["steps"] if s["plan"] > 0]
+    assert late and all("assembler_2" not in s["robots"] for s in late)
+    assert r["success"] and r["upright"]
+
+
+def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> None:
+    r = _run(tmp_path, "slip=1,max=1")
+    assert _kinds(r, "injected") == ["slip"]
+    assert _kinds(r, "divergences") == ["grip"]  # seen 0.5 s after it happened
+    assert _kinds(r, "local_recoveries") == ["let_go"]
+    flips = [s for s in r["steps"] if s["action"] == r["team_action"]]
+    assert [s["ok"] for s in flips] == [False, True]
+    assert r["faults"]["replans"] == [] and r["success"] and r["upright"]
