@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.checks import static_failure
 from ikeabot.preplan.congruence import PartClass, find_classes, hausdorff, merged_kit, shape_points
 from ikeabot.preplan.model import PreplanParams, PreplanResult
+from ikeabot.preplan.refine import refine_poses
 from ikeabot.preplan.search import Progress, _Search, _State
 from ikeabot.problems import EXIT_OK, Problem
 
@@ -44,13 +47,33 @@ def preplan(
         )
     notes += _ambiguities(search, search.best, params)
     return PreplanResult(
-        search.assembly(search.best),
+        search.assembly(_refined(search, search.best)),
         search.stats(),
         None,
         classes,
         tuple(notes),
         not search.exhausted,
     )
+
+
+def _refined(search: _Search, state: _State) -> _State:
+    """The best assembly with every part refitted to all its joins (`refine.refine_poses`)."""
+    joins = [(j.a_owner, j.a_hole, j.a_kind, j.b_owner, j.b_hole, j.b_kind) for j in state.joins]
+    poses = refine_poses(
+        state.instances, state.poses, search.type_of, search.local, search.points, joins
+    )
+    if poses is None:
+        return state
+    where = dict(zip(state.instances, poses, strict=True))
+    refitted = []
+    for join in state.joins:
+        a = search.local[search.type_of[join.a_owner]].moved(where[join.a_owner])
+        b = search.local[search.type_of[join.b_owner]].moved(where[join.b_owner])
+        i = np.flatnonzero((a.holes == join.a_hole) & (a.kinds == join.a_kind))[0]
+        k = np.flatnonzero((b.holes == join.b_hole) & (b.kinds == join.b_kind))[0]
+        error = float(np.linalg.norm(a.positions[i] - b.positions[k]))
+        refitted.append(replace(join, error=error))
+    return replace(state, poses=poses, joins=tuple(refitted))
 
 
 def _ambiguities(search: _Search, state: _State, params: PreplanParams) -> list[Problem]:
