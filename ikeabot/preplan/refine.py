@@ -17,7 +17,9 @@ from scipy.spatial.transform import Rotation
 
 from ikeabot.preplan.matching import Ends
 
-PRIOR_WEIGHT = 0.02  # pull back to the found pose, against a hole residual of weight 1
+PRIOR_WEIGHT = 0.2  # pull back to the found pose (m, and rad x half the part size), against a
+# hole residual of weight 1: strong enough that a spin the holes leave all but free (a leg
+# held at both ends of its axis by holes a millimetre off that axis) is not turned to fit them
 # metres: how far along each joined hole axis the fit matches points. Hole axes of CAD models
 # are drilled square to a face and come out far more accurate than hole positions (placed
 # on the visual mesh, a millimetre or more off), so an axis 1 mrad off weighs like 1 mm.
