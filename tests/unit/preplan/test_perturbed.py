@@ -62,6 +62,14 @@ def test_real_like_kits_are_recovered(seed: int, kit: str) -> None:
     check(kit, "real", seed)
 
 
+@SETTINGS
+@given(seed=st.integers(0, 2**31 - 1))
+def test_real_like_cube_shelves_are_recovered_to_5_mm(seed: int) -> None:
+    """Every hole 1 mm off: fitted part by part the shelves ended 5-7 mm off; the final
+    refit to all joins at once (preplan/refine.py) brings them within 5 mm."""
+    check("cube_shelf", "real", seed)
+
+
 def test_the_unperturbed_kit_is_its_own_truth() -> None:
     check("cube_shelf", "exact", 0)
 
