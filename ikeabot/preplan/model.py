@@ -24,7 +24,7 @@ class PreplanParams:
     pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
     pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
     capture_distance: float = 0.009  # ... or this, once the part is fitted to two pairs
-    join_noise: float = 0.0015  # a join's residual up to this costs nothing (CAD noise)
+    join_noise: float = 0.004  # a join's residual up to this costs nothing (CAD noise)
     angle_noise_deg: float = 1.0  # ... and so does its angle off antiparallel up to this
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
     max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts

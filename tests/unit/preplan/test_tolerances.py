@@ -97,6 +97,9 @@ def test_a_join_a_few_mm_off_is_still_a_join_with_its_residual(tmp_path: Path) -
     assembly = preplan(load_kit(shelf_kit(tmp_path, offset=0.004))).assembly
     assert assembly is not None and len(assembly.joins) == 2
     assert all(j.error == pytest.approx(0.002, abs=2e-4) for j in assembly.joins)
-    params = PreplanParams()  # the residual beyond the noise costs a little
+    assert assembly.penalty == 0.0  # within the default noise (4 mm): CAD noise, free
+    params = PreplanParams(join_noise=0.001)  # the residual beyond the noise costs a little
+    assembly = preplan(load_kit(shelf_kit(tmp_path, offset=0.004)), params).assembly
+    assert assembly is not None and len(assembly.joins) == 2
     expected = 2 * (0.002 - params.join_noise) / params.pair_distance
     assert assembly.penalty == pytest.approx(expected, abs=0.02)
