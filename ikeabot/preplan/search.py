@@ -106,15 +106,17 @@ class _Candidate:
     contact_rank: int = 0  # contact in tenths of the best contact among its ties
     against: int = 0  # its joins at the entry end of a pass-through hole (`_Search.against`)
 
-    def order(self) -> tuple[float, int, int, float, int, int, float, float]:
+    def order(self) -> tuple[float, int, int, int, float, int, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
-        patterns, then more joins, then more face contact, then faces lined up with the
+        patterns, then more joins, then more free holes to build on (a part that carries
+        the build on before one that ends it), then more face contact, then faces lined up with the
         part it joins, then fewer fasteners driven against their hole, then a more compact
         subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
+            -len(self.open_ends),
             -self.contact_rank,
             -self.aligned,
             self.against,
@@ -310,7 +312,7 @@ class _Search:
                             group,
                             *candidate.order()[1:3],
                             -len(child.open_ends),  # a part that brings holes to build on
-                            candidate.order()[3],
+                            candidate.order()[4],
                             -child.aligned,
                             self.against(child),
                             round(self.spread(child.instances, child.poses), 6),
