@@ -70,6 +70,14 @@ def test_real_like_cube_shelves_are_recovered_to_5_mm(seed: int) -> None:
     check("cube_shelf", "real", seed)
 
 
+@SETTINGS
+@given(seed=st.integers(0, 2**31 - 1))
+def test_real_like_two_level_stools_are_recovered(seed: int) -> None:
+    """The lower legs fit the upper table's screws too: tried first, they used up the budget
+    with no assembly; the upper legs (which bring a hole to build on) now go first."""
+    check("stool", "real", seed)
+
+
 def test_the_unperturbed_kit_is_its_own_truth() -> None:
     check("cube_shelf", "exact", 0)
 
