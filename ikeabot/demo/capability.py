@@ -43,10 +43,19 @@ MASS_SCALE = 0.1
 #: A part is a panel when its thickness is at most this fraction of its face's smaller side,
 #: otherwise a bar (or a block), taken about its long axis.
 PANEL_RATIO = 0.5
-#: Recipe action kinds a skill executes (`team` is the blueprint's flip). `place_joins` (a
-#: part onto several holes at once) and `press_fit` (a dowel pushed home) have ABPL actions
-#: but no simulated skill yet.
-SKILL_KINDS = ("pick_up", "hand_off", "place", "take_tool", "screw", "dock_tool", "team")
+#: Recipe action kinds a skill executes (`team` is the blueprint's flip; `press_fit` pushes
+#: a placed dowel home). `place_joins` (a part onto several holes at once) has ABPL actions
+#: but no simulated skill in the cell yet.
+SKILL_KINDS = (
+    "pick_up",
+    "hand_off",
+    "place",
+    "take_tool",
+    "screw",
+    "press_fit",
+    "dock_tool",
+    "team",
+)
 
 GraspKind = Literal["bar", "panel_edge"]
 

@@ -20,11 +20,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.bodies import shapes_in
+from ikeabot.sim.bodies import outline_y, shapes_in
 from ikeabot.sim.joins import HolePair
 from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.manipulation import CARRY_REACH
@@ -74,18 +75,53 @@ class Layout:
     station: Spot
     stand_off: float  # how far the joined parts stand off the base part's joined face
     camera: Camera
+    #: The work frame in the base part's frame: the frame whose +z face is the joined face
+    #: (identity, or a half turn about x through the box centre when the parts join the
+    #: base part's -z face: a seat lies with its underside up, the flip rights it).
+    work: np.ndarray = field(default_factory=lambda: np.eye(4))
 
 
-def _stand_off(bp: Blueprint, models: dict[str, PartModel], root_thick: float) -> float:
-    """Height of the joined parts above the base part's joined face (its z = thickness)."""
+def _stand_off(
+    bp: Blueprint, models: dict[str, PartModel], root_thick: float, work: np.ndarray
+) -> float:
+    """Height of the joined parts above the base part's joined face (its work-frame z =
+    thickness)."""
     top = root_thick
     for part, m in models.items():
-        T = bp.parts[part][1]
+        T = work @ bp.parts[part][1]
         corners = np.array(
             [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
         ) * np.asarray(m.half_extents) + np.asarray(m.centre)
         top = max(top, float((corners @ T[:3, :3].T + T[:3, 3])[:, 2].max()))
     return top - root_thick
+
+
+def _work_frame(bp: Blueprint, half: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """The base part's work frame (see `Layout.work`), or a BackendError when its parts join
+    it on some other face (or on two)."""
+    holes = bp.part_type(bp.root).holes
+    used = {spot: holes[index] for spot, index in bp.holes.items()}
+    top, bottom = centre[2] + half[2], centre[2] - half[2]
+
+    def on(z: float, d: float) -> bool:
+        return all(
+            abs(h.position[2] - z) < 1e-6 and h.direction[2] * d > 0.999 for h in used.values()
+        )
+
+    if on(top, -1.0):
+        return np.eye(4)
+    if on(bottom, 1.0):
+        return trans(*centre) @ rot4((1, 0, 0), math.pi) @ trans(*(-centre))
+    spot = next(
+        s
+        for s, h in used.items()
+        if not (abs(h.position[2] - top) < 1e-6 and h.direction[2] < -0.999)
+    )
+    raise cannot_build(
+        f"`{bp.spots[spot]}` joins it at {spot}, not on its +z or -z face with the others; "
+        "the cell lays the base part with the one face its parts join facing up",
+        f"part `{bp.root}`",
+    )
 
 
 def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
@@ -94,20 +130,13 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     half, centre = box_of(bp, root)
     models = {p: check_part(bp, p) for p in bp.parts if p != root}
     lo = centre - half
-    root_holes = bp.part_type(root).holes
-    for spot, index in bp.holes.items():
-        hole = root_holes[index]
-        if abs(hole.position[2] - (lo[2] + 2 * half[2])) > 1e-6 or hole.direction[2] > -0.999:
-            raise cannot_build(
-                f"`{bp.spots[spot]}` joins it at {spot}, not on its +z face; the cell lays the "
-                "base part upside down with the face its parts join facing up",
-                f"part `{root}`",
-            )
+    work = _work_frame(bp, half, centre)
     sx, sy, sz = (2 * float(h) for h in half)
     f = fixture
-    stand = _stand_off(bp, models, sz)
-    # The base part: its x = 0 edge on the flip hinge, centred on y = 0, on the platform.
-    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2])
+    stand = _stand_off(bp, models, sz, work)
+    # The base part: its x = 0 edge on the flip hinge, centred on y = 0, on the platform
+    # (its work frame lies so; the box is the same in both frames).
+    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ work
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
     x_edge = sx + 0.02
@@ -172,6 +201,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         station,
         stand,
         camera,
+        work,
     )
 
 
@@ -230,6 +260,12 @@ class Cell:
         """The root spot the blueprint joins `part` at."""
         return next(s for s, p in self.blueprint.spots.items() if p == part)
 
+    def fastener_kind(self, part: str) -> str | None:
+        """How the join that places `part` is fastened (`screw`, `press_fit`; fasteners.py)."""
+        bp = self.blueprint
+        join = next((j for j in bp.joins if j.b_part == part), None)
+        return None if join is None else fastener_kind(bp.kit, join.fastener)
+
     def hole_in_root(self, spot: str) -> np.ndarray:
         """The hole's centre on the root part (its frame), from the blueprint pose."""
         part = self.blueprint.spots[spot]
@@ -254,10 +290,36 @@ class Cell:
         out[2] = 0.0
         return out / np.linalg.norm(out)
 
+    def work_pose(self) -> np.ndarray:
+        """The world pose of the base part's work frame (`Layout.work`)."""
+        return self.world.part_pose(self.root) @ self.layout.work
+
+    def upside_down(self) -> bool:
+        """Whether the base part's joined face points up (as it starts)."""
+        return bool(self.work_pose()[2, 2] > 0.0)
+
+    def in_work(self, T: np.ndarray) -> np.ndarray:
+        """A pose (or a homogeneous point) in the base part's frame, in its work frame."""
+        return self.layout.work @ T  # the work frame is its own inverse
+
+    def outline_in_work(self, x: float, z: float) -> tuple[float, float] | None:
+        """The base part's y span at (x, z) of its work frame (see `outline_y`)."""
+        W = self.layout.work
+        p = W @ np.array([x, 0.0, z, 1.0])
+        span = outline_y(self.blueprint.part_type(self.root).shapes, float(p[0]), float(p[2]))
+        if span is None:
+            return None
+        ys = [float((W @ np.array([p[0], y, p[2], 1.0]))[1]) for y in span]
+        return (min(ys), max(ys))
+
     def near_hinge(self) -> tuple[str, str]:
-        """The two parts nearest the root's hinge edge (x = 0), the y = 0 side first."""
+        """The two parts nearest the root's hinge edge (x = 0), the y = 0 side first (in its
+        work frame)."""
         lo = self.layout.root_centre - np.asarray(self.layout.root_half)
-        holes = {p: self.hole_in_root(s) - lo for s, p in self.blueprint.spots.items()}
+        holes = {
+            p: self.in_work(np.array([*self.hole_in_root(s), 1.0]))[:3] - lo
+            for s, p in self.blueprint.spots.items()
+        }
         near = sorted(holes, key=lambda p: holes[p][0])[:2]
         if len(near) != 2 or any(holes[p][0] > self.top_size[0] / 2 for p in near):
             raise cannot_build(

@@ -22,7 +22,6 @@ from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.dispatch.effects import Fluent
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.sim.bodies import outline_y
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -36,7 +35,7 @@ from ikeabot.sim.skills import (
     SkillStatus,
     TakeTool,
 )
-from ikeabot.sim.skills.flip import Flip, flip_turns
+from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
 from ikeabot.sim.skills.press import DowelFit, PressFit
 from ikeabot.sim.thread import ThreadState
 
@@ -72,7 +71,8 @@ class SimExecutor:
         return build(self, run)
 
     def flip(self, robot_names: Iterable[str]) -> Flip:
-        """The two-robot flip of the base part and everything fastened to it."""
+        """The two-robot flip of the base part and everything fastened to it (the turns are
+        laid out in its work frame, `Layout.work`)."""
         c = self.cell
         robots = sorted((c.robots[x] for x in robot_names), key=lambda rb: rb.base_pose()[1])
         near = c.near_hinge()
@@ -82,17 +82,17 @@ class SimExecutor:
             c.layout.stand_off,
             near,
             c.bars[near[0]],
-            tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
+            tuple(c.in_work(c.target_in_root(c.spot_of_part(n))) for n in near),
             clear_y=self._platform_span(),
             corner=c.layout.root_centre - np.asarray(c.layout.root_half),
-            outline=partial(outline_y, c.blueprint.part_type(c.root).shapes),
+            outline=c.outline_in_work,
         )
-        return Flip((robots[0], robots[1]), c.root, turns)
+        return Flip((robots[0], robots[1]), c.root, reframe(turns, c.root, c.layout.work))
 
     def _platform_span(self) -> tuple[float, float]:
         """The y span of the flip platform under the base part, in the base part's frame."""
         _, centre, half = next(b for b in self.cell.layout.platform if b[0] == "platform")
-        T = np.linalg.inv(self.world.part_pose(self.cell.root))
+        T = np.linalg.inv(self.cell.work_pose())
         ys = [
             float((T @ np.array([centre[0], centre[1] + s * half[1], centre[2], 1.0]))[1])
             for s in (-1.0, 1.0)
@@ -170,13 +170,18 @@ def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
 def _place(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
     spot = a["hole"]
+    target = c.target_in_root(spot)
+    engage = None
+    if c.fastener_kind(a["part"]) == "press_fit":  # the dowel's fit takes it, not a thread
+        engage = partial(DowelFit.engage, part=a["part"], base_part=c.root, target_in_base=target)
     return Place(
         c.robots[a["robot"]],
         a["part"],
         c.root,
-        c.target_in_root(spot),
+        target,
         c.approach(spot),
         c.bars[a["part"]],
+        engage=engage,
     )
 
 
@@ -252,7 +257,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
             th = w.threads.get(path[:-4])
             value = bool(isinstance(th, JOINTS) and th.seated)
         elif prop == "upside_down" and path == cell.root:
-            value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
+            value = cell.upside_down()
         if value is not _UNSEEN:
             out[(path, prop)] = value
     return out

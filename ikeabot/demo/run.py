@@ -157,7 +157,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         makespan = max((e.end for e in board.events), default=world.time) - sim_t0
         world.step(int(round(1.0 / world.dt)))  # one second to settle before measuring
         errors = pose_errors(cell)
-        upright = bool(world.part_pose(cell.root)[2, 2] < -0.99)
+        upright = bool(cell.work_pose()[2, 2] < -0.99)
         ok_steps = {e.index: e for e in board.events if e.ok}
         durations = [
             ok_steps[j].end - ok_steps[j].start if j in ok_steps else 0.0

@@ -447,4 +447,26 @@ def flip_turns(
     return (t1, t2)
 
 
-__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "flip_turns", "inv"]
+def reframe(turns: tuple[QuarterTurn, ...], body: str, F: np.ndarray) -> tuple[QuarterTurn, ...]:
+    """Turns laid out in a frame `F` of ``body`` (F: that frame in the body's part frame),
+    in the body's part frame: the hinge points and the body's own grasps move, grasps on
+    other parts (in their frames) stay."""
+
+    def point(p: np.ndarray) -> np.ndarray:
+        return (F @ np.append(p, 1.0))[:3]
+
+    return tuple(
+        QuarterTurn(
+            point(t.p0),
+            point(t.p1),
+            tuple(
+                FlipGrasp(g.part, F @ g.T_part_tcp, g.width) if g.part == body else g
+                for g in t.grasps
+            ),
+            t.angle,
+        )
+        for t in turns
+    )
+
+
+__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "flip_turns", "inv", "reframe"]

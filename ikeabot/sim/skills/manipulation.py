@@ -8,6 +8,7 @@ hole end down, the gripper approaching horizontally (the 5-DOF arm's natural gra
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -235,7 +236,9 @@ class _Swap(Fingers):
 
 class Place(Skill):
     """Bring a carried bar to its hole: its screw tip (``screw_length`` out of the bar end)
-    goes into the hole, within capture tolerance, where the thread takes it (see Screw)."""
+    goes into the hole, within capture tolerance, where the thread takes it (see Screw).
+    ``engage`` puts another joint there instead (a dowel's `DowelFit`, pushed home by
+    PressFit): called with the world once the tip is in the hole's mouth."""
 
     name = "place"
 
@@ -249,12 +252,13 @@ class Place(Skill):
         bar: BarGeometry = LEG,
         screw_length: float = 0.010,
         capture: float = 0.003,
+        engage: Callable[[World], object] | None = None,
     ) -> None:
         super().__init__([robot])
         self.robot, self.part, self.base_part, self.bar = robot, part, base_part, bar
         self.target_in_base = np.asarray(target_in_base, float)
         self.hint = approach_hint
-        self.screw_length, self.capture = screw_length, capture
+        self.screw_length, self.capture, self.engage = screw_length, capture, engage
 
     def leg_target(self, world: World) -> np.ndarray:
         """The bar's world pose with its screw tip just in the hole, rotated about its axis
@@ -327,9 +331,12 @@ class Place(Skill):
             lat = np.linalg.norm(err - T_leg[:3, 0] * float(np.dot(err, T_leg[:3, 0])))
             if lat > self.capture:
                 raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")
-            w.threads[self.part] = ThreadState.engage(
-                w, self.part, self.base_part, self.target_in_base, self.bar
-            )
+            if self.engage is not None:
+                self.engage(w)
+            else:
+                w.threads[self.part] = ThreadState.engage(
+                    w, self.part, self.base_part, self.target_in_base, self.bar
+                )
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
 
         def back(w: World) -> TcpMove:

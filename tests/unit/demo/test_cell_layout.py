@@ -93,7 +93,6 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
         ("bookshelf", "shelf[0]", "through 2 holes"),
         ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
         ("bench", "leg_panel[0]", "through 2 holes onto `seat`"),
-        ("three_leg_stool", "leg[0]", "the press-fit skill is not in the simulated cell yet"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:
@@ -139,20 +138,37 @@ def _dowelled_lack(tmp_path: Path, extra: str = "") -> Path:
     return path
 
 
-def test_a_dowelled_leg_waits_for_the_press_fit_skill(tmp_path: Path) -> None:
-    """Legs joined by dowels get `press_fit` steps; with no press skill in the cell the
-    kit is refused naming the leg; told by the kit that the fastener is screwed, it is not."""
+def test_a_dowelled_leg_is_pressed_home(tmp_path: Path) -> None:
+    """Legs joined by dowels get `press_fit` steps, which a skill executes (PressFit); told
+    by the kit that the fastener is screwed, they are screwed."""
+    from ikeabot.demo.capability import SKILL_KINDS
+
     bp = make_blueprint(load_kit(_dowelled_lack(tmp_path)), tuple(CREW))
-    assert bp.kinds["press_fit"] == "press_fit"
-    with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
-    assert "part `leg[" in err.value.render() and "pressed home" in err.value.render()
+    assert bp.kinds["press_fit"] == "press_fit" and "press_fit" in SKILL_KINDS
+    assert len(check_buildable(bp, [])) == 4
     other = tmp_path / "screwed"
     other.mkdir()
     bp = make_blueprint(
         load_kit(_dowelled_lack(other, "attach_kinds: {dowel: screw}\n")), tuple(CREW)
     )
     assert len(check_buildable(bp, [])) == 4
+
+
+@pytest.mark.parametrize(("kit", "turned"), [("lack", False), ("three_leg_stool", True)])
+def test_a_base_part_joined_on_its_underside_starts_inverted(kit: str, turned: bool) -> None:
+    """The seat's legs join its -z face: the cell lays it with that face up (its work frame a
+    half turn about x), the joined parts standing off it above the platform."""
+    bp = make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), tuple(CREW))
+    layout = plan_layout(bp, CREW)
+    W = layout.work
+    assert np.allclose(W @ W, np.eye(4))  # its own inverse
+    assert bool(W[2, 2] < 0) is turned
+    assert (layout.root_pose @ W)[2, 2] == pytest.approx(1.0)  # the work frame's z is up
+    assert layout.stand_off > 0.3  # the legs stand above the joined face
+    for spot, index in bp.holes.items():
+        hole = bp.part_type(bp.root).holes[index]
+        world_dir = layout.root_pose[:3, :3] @ np.asarray(hole.direction)
+        assert world_dir[2] == pytest.approx(-1.0), spot  # every hole opens upwards
 
 
 @pytest.mark.parametrize(
