@@ -108,12 +108,19 @@ class SimExecutor:
 
     # ---- the Executor protocol ----
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
-        """Send robots that have nothing to do to their waiting spots (out of the way)."""
+        """Send robots that have nothing to do to their waiting spots (out of the way); while
+        a hand-off runs, its taker has the hand-off spot, so the others wait at home."""
+        handing = any(self.kinds.get(a.run.action) == "hand_off" for a in self.active.values())
         for name in idle:
             rb = self.cell.robots[name]
             x, y, _ = rb.base_pose()
-            spot = self.cell.park_spot(name, at_rest)
-            if name in self.parking or math.hypot(x - spot[0], y - spot[1]) < 0.15:
+            spot = self.cell.homes[name] if handing else self.cell.park_spot(name, at_rest)
+            going = self.parking.get(name)
+            if isinstance(going, Navigate) and tuple(going.goal) != tuple(spot):
+                self._unpark([name])
+            elif name in self.parking:
+                continue
+            if math.hypot(x - spot[0], y - spot[1]) < 0.15:
                 continue
             sk = Navigate(rb, spot, tuck=rb.grasp is None)
             sk.start(self.world)
@@ -173,7 +180,13 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
     target = c.target_in_root(spot)
     engage = None
     if c.fastener_kind(a["part"]) == "press_fit":  # the dowel's fit takes it, not a thread
-        engage = partial(DowelFit.engage, part=a["part"], base_part=c.root, target_in_base=target)
+        engage = partial(
+            DowelFit.engage,
+            part=a["part"],
+            base_part=c.root,
+            target_in_base=target,
+            axis=c.bars[a["part"]].axis_offset,
+        )
     return Place(
         c.robots[a["robot"]],
         a["part"],
@@ -197,14 +210,22 @@ def _press_fit(ex: SimExecutor, run: StepRun) -> Skill:
     """Push the part's dowel end home into the hole the blueprint joins it at."""
     c, a = ex.cell, run.args
     spot = c.spot_of_part(a["part"])
-    return PressFit(
-        c.robots[a["robot"]],
+    robot = c.robots[a["robot"]]
+    press = PressFit(
+        robot,
         a["part"],
         c.root,
         c.target_in_root(spot),
         c.bars[a["part"]],
         approach=c.approach(spot, tool=True),
     )
+    # A robot waiting at the hand-off spot leaves it first: the robot that placed the part
+    # stands where this one presses, and takes the next part there (no tool step between).
+    x, y, _ = robot.base_pose()
+    tx, ty, _ = c.taker_spot()
+    if math.hypot(x - tx, y - ty) > 0.3:
+        return press
+    return Chain("press_fit", [Navigate(robot, c.homes[a["robot"]], tuck=True), press])
 
 
 #: The skill that executes each action kind of the standard library (the blueprint's

@@ -15,7 +15,7 @@ part is seated (a jammed dowel). Seated, the fit becomes the final rigid attachm
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -37,7 +37,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     ik_config,
 )
-from ikeabot.transforms import frame_from_axes, inv, trans
+from ikeabot.transforms import frame_from_axes, inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -64,15 +64,18 @@ class DowelFit:
     hold: float  # the fit's holding force (N)
     cid: int
     seated: bool = False
+    #: The part's turn about its own axis as it went in (in its frame; a round dowel goes in
+    #: at any angle and keeps it): identity unless engaged with the axis.
+    turn: np.ndarray = field(default_factory=lambda: np.eye(4))
 
     def rel(self, h: float) -> np.ndarray:
         """The part's pose in the base part's frame at depth h still to go (0 = seated)."""
-        return self.target_in_base @ trans(h, 0.0, 0.0)
+        return self.target_in_base @ trans(h, 0.0, 0.0) @ self.turn
 
     def measured(self, world: World) -> np.ndarray:
         """Where the part is, in the seated pose's frame (x: how far it still has to go)."""
         T_rel = inv(world.part_pose(self.base_part)) @ world.part_pose(self.part)
-        return inv(self.target_in_base) @ T_rel
+        return inv(self.target_in_base @ self.turn) @ T_rel
 
     @staticmethod
     def engage(
@@ -83,10 +86,18 @@ class DowelFit:
         hold: float = DEFAULT_HOLD,
         capture: float = 0.003,
         reach: float = 0.015,
+        axis: tuple[float, float] | None = None,
     ) -> DowelFit:
-        """Take a part whose dowel tip is in the hole's mouth (else a SkillFailure)."""
+        """Take a part whose dowel tip is in the hole's mouth (else a SkillFailure). With
+        ``axis`` (the part's axis, y and z in its frame, along x) the part may be turned
+        about it: the fit keeps the turn."""
         target = np.asarray(target_in_base, float)
         fit = DowelFit(part, base_part, target, 0.0, hold, -1)
+        if axis is not None:
+            E = fit.measured(world)
+            alpha = math.atan2(E[2, 1], E[1, 1])
+            a = np.array([0.0, *axis])
+            fit.turn = trans(*a) @ rot4((1.0, 0.0, 0.0), alpha) @ trans(*(-a))
         E = fit.measured(world)
         lateral = math.hypot(E[1, 3], E[2, 3])
         h = float(E[0, 3])
