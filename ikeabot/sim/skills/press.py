@@ -308,23 +308,20 @@ class PressFit(Skill):
         def push(w: World) -> Push:
             return Push(r, fit, force_limit=self.force_limit)
 
-        def back_off(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r,
-                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                speed=0.15,
-                name="back_off",
-            )
+        pre_q: list[np.ndarray] = []
+
+        def pre_grasp(w: World) -> JointMove:
+            pre_q.append(ik_config(r, self.grasp_target(w, 0.08)))
+            return JointMove(r, pre_q[-1], arm_mask(), name="pre_grasp")
+
+        def back_off(w: World) -> JointMove:
+            # Back to the pre-grasp configuration (reached on the way in; the part has gone
+            # down its hole since, so the gripper comes away clear of it).
+            return JointMove(r, pre_q[-1], arm_mask(), name="back_off")
 
         return [
             *nav_phases(r, goal, ignore=(self.part,)),
-            (
-                "pre_grasp",
-                lambda w: JointMove(
-                    r, ik_config(r, self.grasp_target(w, 0.08)), arm_mask(), name="pre_grasp"
-                ),
-            ),
+            ("pre_grasp", pre_grasp),
             ("open", lambda w: Fingers(r, width + 0.024, name="open")),
             ("reach", lambda w: TcpMove(r, self.grasp_target(w, 0.0), speed=0.05, name="reach")),
             ("grasp", lambda w: Fingers(r, width - 0.012, grasp=self.part, name="grasp")),
