@@ -240,13 +240,7 @@ class Cell:
     def park_spot(self, robot: str, at_rest: list[str]) -> Spot:
         """Where a robot with nothing to do waits: the first assembly robot at rest (empty
         handed) at the hand-off spot, where the next part comes; every other robot at its
-        home (where it started, or for the first assembly robot a spot off the lanes). Once
-        every part is in its hole no part comes any more: a robot waits at the assembly
-        robots' waiting spot nearest it (so the flip finds the crew on both sides)."""
-        if all(p in self.world.threads for p in self.layout.parts):
-            x, y, _ = self.robots[robot].base_pose()
-            spots = [self.homes[r] for r, t in self.roles.items() if t == "AssemblyRobot"]
-            return min(spots, key=lambda s: math.hypot(s[0] - x, s[1] - y))
+        home (where it started, or for the first assembly robot a spot off the lanes)."""
         taker = next(
             (r for r, t in self.roles.items() if t == "AssemblyRobot" and r in at_rest), None
         )

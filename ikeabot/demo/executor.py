@@ -109,8 +109,11 @@ class SimExecutor:
     # ---- the Executor protocol ----
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
         """Send robots that have nothing to do to their waiting spots (out of the way); while
-        a hand-off runs, its taker has the hand-off spot, so the others wait at home."""
-        handing = any(self.kinds.get(a.run.action) == "hand_off" for a in self.active.values())
+        a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
+        comes where the placer stood: the others wait at home."""
+        handing = any(
+            self.kinds.get(a.run.action) in ("hand_off", "press_fit") for a in self.active.values()
+        )
         for name in idle:
             rb = self.cell.robots[name]
             x, y, _ = rb.base_pose()

@@ -23,11 +23,13 @@ SEATED = np.array(
 SEATED[:3, :3] = np.column_stack([(0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0)])
 
 
-def _cell(w: World, short: float, aside: float = 0.0) -> None:
+def _cell(w: World, short: float, aside: float = 0.0, turn: np.ndarray | None = None) -> None:
     w.add_floor()
     w.add_static_box("platform", (0.1, 0.1, HEIGHT / 2), (0.1, 0.1, HEIGHT / 2))
     w.add_part(PartSpec("block", "root", trans(0.0, 0.0, HEIGHT), (0.1, 0.1, 0.02), 0.4))
     T = w.part_pose("block") @ SEATED @ trans(short, aside, 0.0)
+    if turn is not None:
+        T = T @ turn
     half = (0.15, 0.015, 0.015)
     w.add_part(PartSpec("peg", "bar", T, half, 0.03))
 
@@ -82,3 +84,22 @@ def test_press_fit_is_the_skill_of_the_press_fit_action_kind() -> None:
 
     assert set(SKILL_KINDS) <= set(SKILL_BUILDERS)
     assert SKILL_BUILDERS["press_fit"].__name__ == "_press_fit"
+
+
+def test_a_dowel_turned_about_its_axis_is_taken_at_that_turn() -> None:
+    """A quarter-turned square bar (its frame off by the turn about the axis) is in the hole's
+    mouth with the axis given, and the fit holds it at that turn; without it, it is not."""
+    from ikeabot.transforms import rot4
+
+    a = np.array([0.0, *BAR.axis_offset])
+    quarter = rot4((1.0, 0.0, 0.0), math.pi / 2, a)
+    with World() as w:
+        _cell(w, 0.008, turn=quarter)
+        with pytest.raises(SkillFailure, match="off its axis"):
+            DowelFit.engage(w, "peg", "block", SEATED)
+        fit = DowelFit.engage(w, "peg", "block", SEATED, axis=BAR.axis_offset)
+        assert fit.depth == pytest.approx(0.008, abs=1e-6)
+        assert np.allclose(fit.rel(0.0), SEATED @ quarter, atol=1e-6)
+        w.step(30)
+        E = fit.measured(w)
+        assert math.hypot(E[1, 3], E[2, 3]) < 1e-3  # held on its axis, at its turn
