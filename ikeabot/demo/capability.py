@@ -8,7 +8,7 @@ and the recipe and stops a kit the robots cannot build with a `BackendError` (ex
 names the part and the limit: thinner side wider than the gripper opens, heavier than one
 arm lifts (a two-robot carry is not in this cell), a weight whose moment about the grasp
 the wrist cannot hold, a fastener no skill joins, a join no simulated skill performs yet
-(several holes at once, a press-fit), or a recipe action no skill executes.
+(several holes at once), or a recipe action no skill executes.
 """
 
 from __future__ import annotations

@@ -5,9 +5,9 @@
 - `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled.
 - `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
 
-The stool and the shelf need what the standard library and the cell do not do yet (a
-press-fit action in the blueprint, placing a part on two holes at once): strict xfails with
-the message the demo stops with, so the marker comes off once they build.
+The stool and the shelf need what the cell does not do yet (the flip of a round seat,
+placing a part on two holes at once): strict xfails with the reason, so the marker comes off
+once they build.
 """
 
 from __future__ import annotations
@@ -23,10 +23,9 @@ KITS = Path(__file__).resolve().parent / "kits"
 
 NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
     strict=True,
-    reason="exit 3: part `leg[0]`: it is joined to `seat` by a `dowel`; the simulated skills "
-    "turn screws and bolts, and no skill press-fits a `dowel` yet (the blueprint has no "
-    "press_fit action for PressFit to run; then the cell lays the seat with its joined "
-    "face up only if its holes are on its +z face)",
+    reason="the seat lies underside up and its dowelled legs are placed and pressed home, "
+    "but the flip of a round seat does not yet take it (three_leg_stool stops with "
+    "`fingers closed without holding seat`)",
 )
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
