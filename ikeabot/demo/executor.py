@@ -112,7 +112,8 @@ class SimExecutor:
         a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
         comes where the placer stood: the others wait at home."""
         handing = any(
-            self.kinds.get(a.run.action) in ("hand_off", "press_fit") for a in self.active.values()
+            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit")
+            for a in self.active.values()
         )
         for name in idle:
             rb = self.cell.robots[name]
