@@ -31,7 +31,6 @@ from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
 from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, recover
-from ikeabot.sim.bodies import outline_y
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -46,8 +45,8 @@ from ikeabot.sim.skills import (
     SkillStatus,
     TakeTool,
 )
-from ikeabot.sim.skills.flip import Flip, flip_turns
-from ikeabot.sim.skills.press import PressFit
+from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
+from ikeabot.sim.skills.press import DowelFit, PressFit
 
 
 @dataclass
@@ -98,7 +97,8 @@ class SimExecutor:
         return build(self, run)
 
     def flip(self, robot_names: Iterable[str]) -> Flip:
-        """The two-robot flip of the base part and everything fastened to it."""
+        """The two-robot flip of the base part and everything fastened to it (the turns are
+        laid out in its work frame, `Layout.work`)."""
         c = self.cell
         robots = sorted((c.robots[x] for x in robot_names), key=lambda rb: rb.base_pose()[1])
         near = c.near_hinge()
@@ -108,12 +108,12 @@ class SimExecutor:
             c.layout.stand_off,
             near,
             c.bars[near[0]],
-            tuple(c.target_in_root(c.spot_of_part(n)) for n in near),
+            tuple(c.in_work(c.target_in_root(c.spot_of_part(n))) for n in near),
             clear_y=self._platform_span(),
             corner=c.layout.root_centre - np.asarray(c.layout.root_half),
-            outline=partial(outline_y, c.blueprint.part_type(c.root).shapes),
+            outline=c.outline_in_work,
         )
-        flip = Flip((robots[0], robots[1]), c.root, turns)
+        flip = Flip((robots[0], robots[1]), c.root, reframe(turns, c.root, c.layout.work))
         if self._attempt > 1:  # a retry: hands back off the part first
             return Chain(flip.name, [BackOff(robots), flip])
         return flip
@@ -121,7 +121,7 @@ class SimExecutor:
     def _platform_span(self) -> tuple[float, float]:
         """The y span of the flip platform under the base part, in the base part's frame."""
         _, centre, half = next(b for b in self.cell.layout.platform if b[0] == "platform")
-        T = np.linalg.inv(self.world.part_pose(self.cell.root))
+        T = np.linalg.inv(self.cell.work_pose())
         ys = [
             float((T @ np.array([centre[0], centre[1] + s * half[1], centre[2], 1.0]))[1])
             for s in (-1.0, 1.0)
@@ -137,14 +137,25 @@ class SimExecutor:
 
     # ---- the Executor protocol ----
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
-        """Send robots that have nothing to do to their waiting spots (out of the way)."""
+        """Send robots that have nothing to do to their waiting spots (out of the way); while
+        a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
+        comes where the placer stood: the others wait at home."""
+        handing = any(
+            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit")
+            for a in self.active.values()
+        )
         for name in idle:
             if name in self.broken:
                 continue
             rb = self.cell.robots[name]
             x, y, _ = rb.base_pose()
-            spot = self.cell.park_spot(name, at_rest)
-            if name in self.parking or math.hypot(x - spot[0], y - spot[1]) < 0.15:
+            spot = self.cell.homes[name] if handing else self.cell.park_spot(name, at_rest)
+            going = self.parking.get(name)
+            if isinstance(going, Navigate) and tuple(going.goal) != tuple(spot):
+                self._unpark([name])
+            elif name in self.parking:
+                continue
+            if math.hypot(x - spot[0], y - spot[1]) < 0.15:
                 continue
             sk = Navigate(rb, spot, tuck=rb.grasp is None)
             sk.start(self.world)
@@ -283,13 +294,24 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
     spot = a["hole"]
     if ex.injector is not None:
         ex.injector.perceive(run, ex._attempt, ex.world.time)
+    target = c.target_in_root(spot)
+    engage = None
+    if c.fastener_kind(a["part"]) == "press_fit":  # the dowel's fit takes it, not a thread
+        engage = partial(
+            DowelFit.engage,
+            part=a["part"],
+            base_part=c.root,
+            target_in_base=target,
+            axis=c.bars[a["part"]].axis_offset,
+        )
     return Place(
         c.robots[a["robot"]],
         a["part"],
         c.root,
-        c.target_in_root(spot),
+        target,
         c.approach(spot),
         c.bars[a["part"]],
+        engage=engage,
     )
 
 
@@ -305,14 +327,22 @@ def _press_fit(ex: SimExecutor, run: StepRun) -> Skill:
     """Push the part's dowel end home into the hole the blueprint joins it at."""
     c, a = ex.cell, run.args
     spot = c.spot_of_part(a["part"])
-    return PressFit(
-        c.robots[a["robot"]],
+    robot = c.robots[a["robot"]]
+    press = PressFit(
+        robot,
         a["part"],
         c.root,
         c.target_in_root(spot),
         c.bars[a["part"]],
         approach=c.approach(spot, tool=True),
     )
+    # A robot waiting at the hand-off spot leaves it first: the robot that placed the part
+    # stands where this one presses, and takes the next part there (no tool step between).
+    x, y, _ = robot.base_pose()
+    tx, ty, _ = c.taker_spot()
+    if math.hypot(x - tx, y - ty) > 0.3:
+        return press
+    return Chain("press_fit", [Navigate(robot, c.homes[a["robot"]], tuck=True), press])
 
 
 #: The skill that executes each action kind of the standard library (the blueprint's

@@ -56,7 +56,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
             th = w.threads.get(path[:-4])
             value = bool(isinstance(th, JOINTS) and th.seated)
         elif prop == "upside_down" and path == cell.root:
-            value = bool(w.part_pose(cell.root)[2, 2] > 0.0)
+            value = cell.upside_down()
         if value is not _UNSEEN:
             out[(path, prop)] = value
     return out

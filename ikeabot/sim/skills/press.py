@@ -15,7 +15,7 @@ part is seated (a jammed dowel). Seated, the fit becomes the final rigid attachm
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -37,7 +37,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     ik_config,
 )
-from ikeabot.transforms import frame_from_axes, inv, trans
+from ikeabot.transforms import frame_from_axes, inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -64,15 +64,18 @@ class DowelFit:
     hold: float  # the fit's holding force (N)
     cid: int
     seated: bool = False
+    #: The part's turn about its own axis as it went in (in its frame; a round dowel goes in
+    #: at any angle and keeps it): identity unless engaged with the axis.
+    turn: np.ndarray = field(default_factory=lambda: np.eye(4))
 
     def rel(self, h: float) -> np.ndarray:
         """The part's pose in the base part's frame at depth h still to go (0 = seated)."""
-        return self.target_in_base @ trans(h, 0.0, 0.0)
+        return self.target_in_base @ trans(h, 0.0, 0.0) @ self.turn
 
     def measured(self, world: World) -> np.ndarray:
         """Where the part is, in the seated pose's frame (x: how far it still has to go)."""
         T_rel = inv(world.part_pose(self.base_part)) @ world.part_pose(self.part)
-        return inv(self.target_in_base) @ T_rel
+        return inv(self.target_in_base @ self.turn) @ T_rel
 
     @staticmethod
     def engage(
@@ -83,10 +86,18 @@ class DowelFit:
         hold: float = DEFAULT_HOLD,
         capture: float = 0.003,
         reach: float = 0.015,
+        axis: tuple[float, float] | None = None,
     ) -> DowelFit:
-        """Take a part whose dowel tip is in the hole's mouth (else a SkillFailure)."""
+        """Take a part whose dowel tip is in the hole's mouth (else a SkillFailure). With
+        ``axis`` (the part's axis, y and z in its frame, along x) the part may be turned
+        about it: the fit keeps the turn."""
         target = np.asarray(target_in_base, float)
         fit = DowelFit(part, base_part, target, 0.0, hold, -1)
+        if axis is not None:
+            E = fit.measured(world)
+            alpha = math.atan2(E[2, 1], E[1, 1])
+            a = np.array([0.0, *axis])
+            fit.turn = trans(*a) @ rot4((1.0, 0.0, 0.0), alpha) @ trans(*(-a))
         E = fit.measured(world)
         lateral = math.hypot(E[1, 3], E[2, 3])
         h = float(E[0, 3])
@@ -297,23 +308,20 @@ class PressFit(Skill):
         def push(w: World) -> Push:
             return Push(r, fit, force_limit=self.force_limit)
 
-        def back_off(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r,
-                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                speed=0.15,
-                name="back_off",
-            )
+        pre_q: list[np.ndarray] = []
+
+        def pre_grasp(w: World) -> JointMove:
+            pre_q.append(ik_config(r, self.grasp_target(w, 0.08)))
+            return JointMove(r, pre_q[-1], arm_mask(), name="pre_grasp")
+
+        def back_off(w: World) -> JointMove:
+            # Back to the pre-grasp configuration (reached on the way in; the part has gone
+            # down its hole since, so the gripper comes away clear of it).
+            return JointMove(r, pre_q[-1], arm_mask(), name="back_off")
 
         return [
             *nav_phases(r, goal, ignore=(self.part,)),
-            (
-                "pre_grasp",
-                lambda w: JointMove(
-                    r, ik_config(r, self.grasp_target(w, 0.08)), arm_mask(), name="pre_grasp"
-                ),
-            ),
+            ("pre_grasp", pre_grasp),
             ("open", lambda w: Fingers(r, width + 0.024, name="open")),
             ("reach", lambda w: TcpMove(r, self.grasp_target(w, 0.0), speed=0.05, name="reach")),
             ("grasp", lambda w: Fingers(r, width - 0.012, grasp=self.part, name="grasp")),
