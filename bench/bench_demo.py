@@ -63,12 +63,12 @@ def _details(r: dict, out: Path) -> None:
             f"{part:12s} {str(e['spot']):18s} {e['position_m'] * 1000:7.2f} "
             f"{e['rotation_deg']:8.3f}"
         )
-    print(f"{'action':11s} {'n':>2s} {'mean s':>7s} {'min':>6s} {'max':>6s} {'paper s':>8s}")
+    print(f"{'action':11s} {'n':>2s} {'mean s':>7s} {'min':>6s} {'max':>6s} {'planned s':>9s}")
     for action, d in r["durations_by_action"].items():
-        paper = d["paper_s"]
+        planned = d["planned_s"]
         print(
             f"{action:11s} {d['n']:2d} {d['mean_s']:7.1f} {d['min_s']:6.1f} {d['max_s']:6.1f} "
-            f"{paper if paper else '-':>8}"
+            f"{planned:>9}"
         )
     for s in r["steps"]:
         if not s["ok"]:

@@ -96,7 +96,7 @@ def run_demo_bench(profile: bool) -> int:
 
 
 def run_scenario(args) -> int:
-    from ikeabot.sim.scenario import PAPER_SECONDS, run_lack_scenario
+    from ikeabot.sim.scenario import paper_seconds, run_lack_scenario
     from ikeabot.sim.world import World
 
     legs = tuple(int(s) for s in args.legs.split(",") if s)
@@ -108,7 +108,7 @@ def run_scenario(args) -> int:
         f"{'skill':10s} {'n':>2s} {'sim mean s':>10s} {'min':>6s} {'max':>6s} "
         f"{'paper s':>8s} {'ratio':>6s}"
     )
-    for skill, paper in PAPER_SECONDS.items():
+    for skill, paper in paper_seconds().items():
         d = rep.durations().get(skill, [])
         if not d:
             print(f"{skill:10s} {0:2d} {'-':>10s} {'':>6s} {'':>6s} {paper:8.0f}")

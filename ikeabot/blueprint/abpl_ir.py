@@ -84,6 +84,7 @@ class Action:
     params: tuple[Param, ...]
     pre: tuple[Condition, ...]
     post: tuple[Assignment, ...]
+    cost: int = 1  # written as `cost N` when not 1
 
 
 @dataclass(frozen=True)
@@ -162,7 +163,8 @@ def _params(params: tuple[Param, ...]) -> str:
 
 
 def _action(action: Action) -> list[str]:
-    lines = [f"action {action.name}({_params(action.params)}) {{", f"{INDENT}pre {{"]
+    cost = f" cost {action.cost}" if action.cost != 1 else ""
+    lines = [f"action {action.name}({_params(action.params)}){cost} {{", f"{INDENT}pre {{"]
     lines.extend(f"{INDENT * 2}{c.text()}" for c in action.pre)
     lines.extend([f"{INDENT}}}", f"{INDENT}post {{"])
     lines.extend(f"{INDENT * 2}{a.target} = {a.value};" for a in action.post)

@@ -13,12 +13,13 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ikeabot.blueprint.durations import seconds_of_kind
 from ikeabot.demo.blueprint import Blueprint, make_blueprint
 from ikeabot.demo.capability import check_buildable
 from ikeabot.demo.cell import Cell, build_cell
@@ -31,7 +32,6 @@ from ikeabot.recovery import CrewCannotFinish, replan
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
 
-PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
 DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
 POSITION_TOL, ROTATION_TOL_DEG = 0.005, 3.0
 
@@ -333,7 +333,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                 for p, d in errors.items()
             },
             "tolerance": {"position_m": POSITION_TOL, "rotation_deg": ROTATION_TOL_DEG},
-            "durations_by_action": _by_action(events, flip),
+            "durations_by_action": _by_action(events, bp.kinds),
             "partial_order": plan.order.reduced().as_json(),
             "episodes": [
                 {"robot": e.robot, "steps": [j + 1 for j in e.steps], "group": e.group}
@@ -399,20 +399,21 @@ def _contact_spans(contacts, period: float) -> list[dict]:
     ]
 
 
-def _by_action(events, flip: str | None) -> dict:
+def _by_action(events, kinds: Mapping[str, str]) -> dict:
+    """Simulated durations per action beside the planned ones (the actions' costs, the
+    paper's durations: `ikeabot/blueprint/durations.py`)."""
     groups: dict[str, list[float]] = {}
     for e in events:
         if e.ok:
             groups.setdefault(e.action, []).append(e.end - e.start)
     out = {}
     for a, d in sorted(groups.items()):
-        paper = PAPER_SECONDS.get("flip" if a == flip else a)
         out[a] = {
             "n": len(d),
             "mean_s": round(sum(d) / len(d), 2),
             "min_s": round(min(d), 2),
             "max_s": round(max(d), 2),
-            "paper_s": paper,
+            "planned_s": seconds_of_kind(kinds.get(a, a)),
         }
     return out
 

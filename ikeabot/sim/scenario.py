@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ikeabot.blueprint.durations import seconds_of_kind
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills import HandOff, Navigate, PickUp, Place, Screw, SkillResult, run_skills
@@ -36,8 +37,17 @@ TOP_MASS, LEG_MASS = 2.3, 0.45
 #: Hole centres on the top (part frame, from the kit), in the order of its hole group.
 HOLES = ((0.026, 0.026), (0.525, 0.026), (0.026, 0.525), (0.525, 0.525))
 
-#: The paper's task times on the real robots (s).
-PAPER_SECONDS = {"pick_up": 20.0, "place": 13.0, "hand_off": 6.0, "screw": 45.0, "flip": 50.0}
+#: The skills the paper timed on the real robots.
+TIMED_SKILLS = ("pick_up", "place", "hand_off", "screw", "flip")
+
+
+def paper_seconds() -> dict[str, float]:
+    """The paper's task times (s) per skill, as the standard library's action costs give
+    them (`ikeabot/blueprint/durations.py`; the flip is the blueprint's team action)."""
+    return {
+        skill: float(seconds_of_kind("team" if skill == "flip" else skill))
+        for skill in TIMED_SKILLS
+    }
 
 
 def leg_in_top(hole: tuple[float, float]) -> np.ndarray:
@@ -131,7 +141,7 @@ class ScenarioReport:
     def durations(self) -> dict[str, list[float]]:
         out: dict[str, list[float]] = {}
         for r in self.results:
-            if r.ok and r.skill in PAPER_SECONDS:
+            if r.ok and r.skill in TIMED_SKILLS:
                 out.setdefault(r.skill, []).append(r.duration)
         return out
 

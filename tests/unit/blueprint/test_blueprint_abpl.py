@@ -18,6 +18,7 @@ from abpl.lift.reading import check_recipe
 from abpl.pipeline import solve_text
 from abpl.syntax.parser import parse_program
 from ikeabot.blueprint import build_blueprint, generate_abpl, poses_document, witness_recipe
+from ikeabot.blueprint.generate import generate
 from ikeabot.blueprint.robots import RobotDecl
 from ikeabot.blueprint.structure import STDLIB_ACTIONS, STDLIB_TYPES, part_symbols
 from ikeabot.kit import load_kit
@@ -197,6 +198,17 @@ def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
     assert len(actions) == 19 and actions[-1] == "flip_table"
     # Every library action but press_fit: the Lack's legs are screwed, not dowelled.
     assert sorted(set(actions)) == sorted({*STDLIB_ACTIONS, "flip_table"} - {"press_fit"})
+    # It minimises the robots' summed time in the paper's durations: four legs fetched (20 s),
+    # handed over (6 s), placed (13 s) and screwed (45 s), the flip (50 s), the tool taken and
+    # docked (1 each: the paper gives them no time).
+    assert solution.plan_cost == 4 * (20 + 6 + 13 + 45) + 50 + 1 + 1
+
+
+def test_blueprint_actions_cost_their_kinds_duration() -> None:
+    generated = generate(assemble(STOOL))
+    costs = {a.name: a.cost for a in generated.model.actions}
+    seconds = {"team": 50, "place_joins": 13, "screw": 45, "press_fit": 1}
+    assert costs and all(costs[name] == seconds[generated.kinds[name]] for name in costs)
 
 
 # Satisficing: a plan is validated (replayed) but may take detours, so only a lower bound on
