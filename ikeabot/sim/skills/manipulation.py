@@ -106,6 +106,17 @@ def carry_target(
 LEG = BarGeometry()
 
 
+def back_off(robot: SimRobot) -> TcpMove:
+    """Draw the hand 8 cm straight back along the gripper's approach axis."""
+    T = robot.tcp_pose()
+    return TcpMove(
+        robot,
+        IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
+        speed=0.15,
+        name="back_off",
+    )
+
+
 class PickUp(Skill):
     """Drive to a bar lying on the floor, grasp it top-down, lift it upright to carry."""
 
@@ -208,15 +219,6 @@ class HandOff(Skill):
                 name="approach_fine",
             )
 
-        def back(w: World) -> TcpMove:
-            T = g.tcp_pose()
-            return TcpMove(
-                g,
-                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                speed=0.15,
-                name="back_off",
-            )
-
         return [
             *nav_phases(t, goal, standoff=0.25),
             ("open", lambda w: Fingers(t, self.bar.width + 0.024)),
@@ -225,7 +227,7 @@ class HandOff(Skill):
             ("approach_fine", fine),
             ("close", lambda w: _Swap(t, self.part, self.bar.width - 0.03)),
             ("giver_release", lambda w: Release(g)),
-            ("giver_back_off", back),
+            ("giver_back_off", lambda w: back_off(g)),
         ]
 
 
@@ -345,15 +347,6 @@ class Place(Skill):
                 )
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
 
-        def back(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r,
-                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                speed=0.15,
-                name="back_off",
-            )
-
         pre = IkTarget(
             (lift @ T_tcp)[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0
         )
@@ -365,7 +358,7 @@ class Place(Skill):
             ("insert_fine2", insert_fine),
             ("engage", check),
             ("release", lambda w: Release(r)),
-            ("back_off", back),
+            ("back_off", lambda w: back_off(r)),
             (
                 "tuck",
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
@@ -501,15 +494,6 @@ class PlaceJoins(Skill):
             )
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="engaged")
 
-        def back(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            return TcpMove(
-                r,
-                IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-                speed=0.15,
-                name="back_off",
-            )
-
         return [
             *nav_phases(r, goal),
             (
@@ -527,7 +511,7 @@ class PlaceJoins(Skill):
             ("lower_fine", lower),
             ("engage", check),
             ("release", lambda w: Release(r)),
-            ("back_off", back),
+            ("back_off", lambda w: back_off(r)),
             (
                 "tuck",
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
