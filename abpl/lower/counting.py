@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from itertools import product
 
-from abpl.lower.ir import Atom, CountedStep, Eq, Lit, Schema, is_var
+from abpl.lower.ir import Atom, CostTerm, CountedStep, Eq, Lit, Schema, is_var
 from abpl.lower.symmetry import interchangeable_classes
 
 STAR = "*"  # the counted member, inside a member state
@@ -263,12 +263,15 @@ class _Analysis:
         consts = {a for lit in s.pre for a in _args(lit)} | {
             a for atom in s.add + s.delete for a in atom.args
         }
-        named = sorted(consts & self.set)
+        term = s.cost.args if isinstance(s.cost, CostTerm) else ()
+        named = sorted((consts | set(term)) & self.set)
         if named:
             raise _RuledOut(f"{who} names member `{self._path(named[0])}` concretely")
         vs = [v for v, t in s.params if self._binds(t) and self._may_be_member(s, v)]
         if not vs:
             return []
+        if set(vs) & set(term):
+            raise _RuledOut(f"{who} reads its cost from a static number of a member")
         types = dict(s.params)
         if len(vs) > 1 and not self._one_unit(s, vs):
             raise _RuledOut(

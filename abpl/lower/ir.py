@@ -42,6 +42,23 @@ class Lit:
         return str(self.atom) if self.positive else f"(not {self.atom})"
 
 
+@dataclass(frozen=True)
+class CostTerm:
+    """A cost read from a static number: `(travel ?f1 ?f2)` in `(increase (total-cost) ...)`;
+    its values are the task's `numbers`."""
+
+    func: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"({self.func} {' '.join(self.args)})" if self.args else f"({self.func})"
+
+
+def cost_vars(cost: int | CostTerm) -> tuple[str, ...]:
+    """The variables a schema's cost reads (none for a constant)."""
+    return tuple(a for a in cost.args if is_var(a)) if isinstance(cost, CostTerm) else ()
+
+
 def is_var(arg: str) -> bool:
     return arg.startswith("?")
 
@@ -90,7 +107,7 @@ class Schema:
     pre: list[Lit]
     add: list[Atom]
     delete: list[Atom]
-    cost: int = 1
+    cost: int | CostTerm = 1  # a constant, or a static number of the parameters
     symbols: dict[str, str] = field(default_factory=dict)  # ABPL symbol -> variable
     kinds: dict[str, str] = field(default_factory=dict)  # symbol -> param / member / part
     bookkeeping: bool = False  # not a recipe step (goal check)
@@ -117,3 +134,5 @@ class Task:
     static: set[str] = field(default_factory=set)  # predicates no action changes
     provenance: dict[str, str] = field(default_factory=dict)  # object name -> ABPL path
     uses_costs: bool = False
+    functions: dict[str, tuple[str, ...]] = field(default_factory=dict)  # number -> arg types
+    numbers: dict[Atom, int] = field(default_factory=dict)  # `(= (travel f1 f2) 6)` in init

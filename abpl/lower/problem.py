@@ -8,10 +8,10 @@ from dataclasses import dataclass, field
 from abpl.diagnostics import DiagnosticSink
 from abpl.lower.actions import ActionLowering, TooComplex
 from abpl.lower.analysis import analyse
-from abpl.lower.costs import cost_variants
+from abpl.lower.costs import cost_variants, guard_costs
 from abpl.lower.counting import CountingReport
 from abpl.lower.goals import lower_goals
-from abpl.lower.ir import Atom, Lit, Schema, Task
+from abpl.lower.ir import Atom, CostTerm, Lit, Schema, Task
 from abpl.lower.names import NameTable
 from abpl.lower.relations import declare_relations
 from abpl.lower.rewrite import canonical_members, sub_cond, sub_effect
@@ -113,6 +113,7 @@ def lower_model(
         # as Fast Downward's want an `:effect`)
         made = cost_variants(vocab, model, action, made, fixed[action.name])  # costs.py
         schemas += [v for v in made if v.add or v.delete]
+    guard_costs(vocab, schemas, init)  # a binding whose cost has no value cannot apply
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))
     if goal_lits is None:  # no disjunct can hold (an empty goal, in contrast, always holds)
@@ -172,6 +173,10 @@ def _finish(lowered: Lowered) -> None:
     for s in task.schemas:  # action names share the namespace of types, predicates, objects
         s.name = lowered.vocab.names.fresh(s.name)
     task.uses_costs = any(s.cost != 1 for s in task.schemas)
+    read = {s.cost.func for s in task.schemas if isinstance(s.cost, CostTerm)}
+    vocab = lowered.vocab
+    task.functions = {f: ts for f, ts in vocab.functions.items() if f in read}
+    task.numbers = {a: v for a, v in vocab.number_values.items() if a.pred in read}
     changed = {a.pred for s in task.schemas for a in s.add + s.delete}
     task.static = set(task.predicates) - changed
     lowered.schemas = {s.name: s for s in task.schemas}

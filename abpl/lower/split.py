@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from abpl.lower.ir import Atom, Eq, Lit, Schema, is_var
+from abpl.lower.ir import Atom, Eq, Lit, Schema, cost_vars, is_var
 
 GROUNDING_LIMIT = 20_000  # split a schema whose witnesses would ground more bindings than this
 
@@ -126,7 +126,10 @@ def _components(s: Schema, pre: list[Lit]) -> tuple[set[str], list[set[str]]]:
         vs = _vars(lit)
         for a, b in zip(vs, vs[1:]):
             parent[find(a)] = find(b)
-    effect_vars = {x for a in s.add + s.delete for x in a.args if is_var(x)}
+    # the cost term's variables stay with the effects (the last part carries the cost)
+    effect_vars = {x for a in s.add + s.delete for x in a.args if is_var(x)} | set(
+        cost_vars(s.cost)
+    )
     groups: dict[str, set[str]] = {}
     for v, _ in s.params:
         groups.setdefault(find(v), set()).add(v)

@@ -8,7 +8,7 @@ from unified_planning.environment import get_environment
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
 from unified_planning.model.metrics import MinimizeActionCosts, MinimizeSequentialPlanLength
 
-from abpl.lower.ir import Atom, Eq, Lit, Task
+from abpl.lower.ir import Atom, CostTerm, Eq, Lit, Task
 
 
 @dataclass
@@ -26,7 +26,8 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     types: dict = {}
     # PDDL keeps types apart from other names (`hand - hand`); UP wants every name unique,
     # and a type never appears in a plan, so a type that shares a name gets a suffix here
-    symbols = set(task.objects) | set(task.predicates) | {s.name for s in task.schemas}
+    symbols = set(task.objects) | set(task.predicates) | set(task.functions)
+    symbols |= {s.name for s in task.schemas}
 
     def utype(name: str):
         if name not in types:
@@ -42,12 +43,19 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
         f = Fluent(pred, tm.BoolType(), **{f"x{i}": utype(t) for i, t in enumerate(arg_types)})
         fluents[pred] = f
         problem.add_fluent(f, default_initial_value=False)
+    # static numbers read by costs; a tuple without a value is never bound (costs.py guards
+    # it), so the default 0 is never read
+    functions = {}
+    for func, arg_types in task.functions.items():
+        f = Fluent(func, tm.IntType(), **{f"x{i}": utype(t) for i, t in enumerate(arg_types)})
+        functions[func] = f
+        problem.add_fluent(f, default_initial_value=em.Int(0))
     objects = {}
     for name, t in task.objects.items():
         objects[name] = Object(name, utype(t))
     _add_objects(problem, list(objects.values()))
 
-    actions = {}
+    actions, costs = {}, {}
     for s in task.schemas:
         act = InstantaneousAction(s.name, **{v[1:]: utype(t) for v, t in s.params})
         bound = {v: act.parameter(v[1:]) for v, _ in s.params}
@@ -74,9 +82,16 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
             act.add_effect(fluents[atom.pred](*[arg(x) for x in atom.args]), True)
         problem.add_action(act)
         actions[s.name] = act
+        costs[s.name] = (
+            functions[s.cost.func](*[arg(x) for x in s.cost.args])
+            if isinstance(s.cost, CostTerm)
+            else em.Int(s.cost)
+        )
 
     for atom in sorted(task.init, key=str):
         problem.set_initial_value(_ground(fluents, objects, atom), True)
+    for atom, value in sorted(task.numbers.items(), key=lambda item: str(item[0])):
+        problem.set_initial_value(_ground(functions, objects, atom), em.Int(value))
     for lit in task.goal:
         g = (
             em.Equals(objects[lit.atom.left], objects[lit.atom.right])
@@ -87,7 +102,7 @@ def to_up(task: Task, optimal_metric: bool = False) -> UpProblem:
     if task.uses_costs:
         problem.add_quality_metric(
             MinimizeActionCosts(
-                {actions[s.name]: em.Int(s.cost) for s in task.schemas}, default=em.Int(1)
+                {actions[name]: cost for name, cost in costs.items()}, default=em.Int(1)
             )
         )
     elif optimal_metric:

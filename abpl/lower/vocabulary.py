@@ -35,9 +35,12 @@ class Vocabulary:
     static_facts: set[Atom] = field(default_factory=set)
     object_names: dict[int, str] = field(default_factory=dict)
     relations: dict[int, str] = field(default_factory=dict)  # id(RelationInfo) -> predicate
-    costs: dict[int, dict[int, str]] = field(
-        default_factory=dict
-    )  # id(NumberInfo) -> value -> pred
+    # static numbers read by costs (costs.py): id(NumberInfo) -> PDDL function, the
+    # functions' argument types, their values, and those given for every tuple
+    number_functions: dict[int, str] = field(default_factory=dict)
+    functions: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    number_values: dict[Atom, int] = field(default_factory=dict)
+    total_functions: set[str] = field(default_factory=set)
 
     def tname(self, t: TypeInfo) -> str:
         return self.type_names[id(t)]

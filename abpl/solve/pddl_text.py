@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from abpl.lower.ir import Atom, Eq, Lit, Schema, Task, is_var
+from abpl.lower.ir import Atom, CostTerm, Eq, Lit, Schema, Task, is_var
 
 _NAME = re.compile(r"\??[a-z][a-z0-9_-]*\Z")
 
@@ -36,7 +36,9 @@ def task_pddl(
     task: Task, domain_name: str | None = None, problem_name: str | None = None
 ) -> TaskText:
     """Domain and problem text for `task` (named `domain_name` and `problem_name`, by
-    default after the task); costs become `:action-costs` when it uses them."""
+    default after the task); costs become `:action-costs` when it uses them: a constant as
+    `(increase (total-cost) 13)`, a static number as `(increase (total-cost) (travel ?f1
+    ?f2))` with `(= (travel f1 f2) 6)` in the problem's init, as IPC domains write it."""
     task = _root_last(_readable(task))
     constants = _constants(task)
     domain = _domain(task, constants, domain_name or task.name)
@@ -72,7 +74,7 @@ def _root_last(task: Task) -> Task:
     """`task` with every predicate's and schema's root-typed parameters moved last."""
     from dataclasses import replace
 
-    orders = {p: written_order(ts) for p, ts in task.predicates.items()}
+    orders = {p: written_order(ts) for p, ts in {**task.predicates, **task.functions}.items()}
     moved = {p for p, o in orders.items() if o != sorted(o)}
     schemas_moved = [s for s in task.schemas if _moves([t for _, t in s.params])]
     if not moved and not schemas_moved:
@@ -80,6 +82,11 @@ def _root_last(task: Task) -> Task:
 
     def atom(a: Atom) -> Atom:
         return Atom(a.pred, tuple(a.args[i] for i in orders[a.pred])) if a.pred in moved else a
+
+    def cost(c: int | CostTerm) -> int | CostTerm:
+        if isinstance(c, CostTerm) and c.func in moved:
+            return CostTerm(c.func, tuple(c.args[i] for i in orders[c.func]))
+        return c
 
     def lit(x: Lit) -> Lit:
         return Lit(atom(x.atom), x.positive) if isinstance(x.atom, Atom) else x
@@ -91,12 +98,15 @@ def _root_last(task: Task) -> Task:
             pre=[lit(x) for x in s.pre],
             add=[atom(a) for a in s.add],
             delete=[atom(a) for a in s.delete],
+            cost=cost(s.cost),
         )
         for s in task.schemas
     ]
     return replace(
         task,
         predicates={p: tuple(ts[i] for i in orders[p]) for p, ts in task.predicates.items()},
+        functions={f: tuple(ts[i] for i in orders[f]) for f, ts in task.functions.items()},
+        numbers={atom(a): v for a, v in task.numbers.items()},
         init={atom(a) for a in task.init},
         goal=[lit(x) for x in task.goal],
         schemas=schemas,
@@ -138,6 +148,8 @@ def _constants(task: Task) -> set[str]:
             named.update(_args(lit.atom))
         for atom in s.add + s.delete:
             named.update(atom.args)
+        if isinstance(s.cost, CostTerm):
+            named.update(s.cost.args)
     return {a for a in named if not is_var(a) and a in task.objects}
 
 
@@ -177,7 +189,12 @@ def _domain(task: Task, constants: set[str], name: str) -> str:
         out.append(f"    ({_n(pred)}{' ' + params if params else ''})")
     out.append(" )")
     if task.uses_costs:
-        out.append(" (:functions (total-cost) - number)")
+        out.append(" (:functions")
+        for func, arg_types in task.functions.items():
+            params = " ".join(_typed(v, t) for v, t in zip(_param_names(arg_types), arg_types))
+            out.append(f"    ({_n(func)}{' ' + params if params else ''}) - number")
+        out.append("    (total-cost) - number")
+        out.append(" )")
     for s in task.schemas:
         out += _action(s, task.uses_costs)
     out.append(")")
@@ -188,7 +205,8 @@ def _action(s: Schema, costs: bool) -> list[str]:
     params = " ".join(_typed(_n(v), t) for v, t in s.params)
     effects = [f"(not {_atom(a)})" for a in s.delete] + [_atom(a) for a in s.add]
     if costs:
-        effects.append(f"(increase (total-cost) {int(s.cost)})")
+        amount = _atom(Atom(s.cost.func, s.cost.args)) if isinstance(s.cost, CostTerm) else s.cost
+        effects.append(f"(increase (total-cost) {amount})")
     return [
         f" (:action {_n(s.name)}",
         f"  :parameters ({params})",
@@ -207,6 +225,7 @@ def _problem(task: Task, constants: set[str], domain: str, name: str) -> str:
     out.append(" (:init")
     out += [f"    {_atom(a)}" for a in sorted(task.init, key=str)]
     if task.uses_costs:
+        out += [f"    (= {_atom(a)} {v})" for a, v in sorted(task.numbers.items(), key=_by_atom)]
         out.append("    (= (total-cost) 0)")
     out.append(" )")
     out.append(f" (:goal (and {' '.join(_lit(lit) for lit in task.goal)}))")
@@ -214,6 +233,10 @@ def _problem(task: Task, constants: set[str], domain: str, name: str) -> str:
         out.append(" (:metric minimize (total-cost))")
     out.append(")")
     return "\n".join(out) + "\n"
+
+
+def _by_atom(item: tuple[Atom, int]) -> str:
+    return str(item[0])
 
 
 def _typed_objects(task: Task, names: set[str]) -> list[str]:
