@@ -1,7 +1,9 @@
 """IPC domains written in ABPL (examples/abpl/ipc/): each instance solves to the optimal cost
 that Fast Downward's astar(lmcut()) finds on the original IPC PDDL (computed here, from
 ../shared/ipc), its recipe replays in the ABPL interpreter, and the lowered plan passes
-unified-planning's plan validator against the PDDL we emit."""
+unified-planning's plan validator against the PDDL we emit; and the PDDL we emit has at
+most 1.5x the IPC domain's actions as schemas, grounding to as many operators in Fast
+Downward's translator as the original (bench/ipc_domains.py prints both side by side)."""
 
 from __future__ import annotations
 
@@ -39,6 +41,23 @@ INSTANCES = [
     ("driverlog/p02.abpl", "driverlog", "p02.pddl"),
     ("driverlog/p03.abpl", "driverlog", "p03.pddl"),
 ]
+
+
+def _translator_operators(domain: Path, problem: Path, cwd: Path) -> int:
+    """The operators Fast Downward's translator grounds for a task."""
+    import up_fast_downward
+
+    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
+    out = subprocess.run(
+        [sys.executable, str(driver), "--translate", str(domain), str(problem)],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    found = re.search(r"Translator operators: (\d+)", out.stdout)
+    assert found, out.stdout[-2000:] + out.stderr[-2000:]
+    return int(found.group(1))
 
 
 def _ipc_optimum(folder: str, problem: str, tmp: Path) -> int:
@@ -104,3 +123,25 @@ def test_ipc_folder_is_beside_the_suite() -> None:
     if not (SHARED / "ipc").exists():
         pytest.skip("../shared/ipc is absent")
     assert (IPC_ABPL / "visitall" / "domain.abpl").exists()
+
+
+@pytest.mark.parametrize("instance, folder, problem", INSTANCES, ids=[i[0] for i in INSTANCES])
+def test_ipc_instance_schemas_and_operators_match_the_original(
+    instance: str, folder: str, problem: str, tmp_path: Path
+) -> None:
+    from abpl.diagnostics import DiagnosticSink
+    from abpl.lower import lower_model
+    from abpl.solve.pddl_text import task_pddl
+
+    ipc = shared_file("ipc", folder)
+    checked = check_file(IPC_ABPL / instance)
+    assert checked.model is not None, [str(d) for d in checked.diagnostics]
+    lowered = lower_model(checked.model, DiagnosticSink())
+    schemas = [s for s in lowered.task.schemas if not s.bookkeeping]
+    actions = (ipc / "domain.pddl").read_text().lower().count("(:action")
+    assert len(schemas) <= 1.5 * actions, [s.name for s in schemas]
+    text = task_pddl(lowered.task)
+    (tmp_path / "domain.pddl").write_text(text.domain)
+    (tmp_path / "problem.pddl").write_text(text.problem)
+    ours = _translator_operators(tmp_path / "domain.pddl", tmp_path / "problem.pddl", tmp_path)
+    assert ours == _translator_operators(ipc / "domain.pddl", ipc / problem, tmp_path)
