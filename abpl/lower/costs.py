@@ -8,7 +8,8 @@ A binding whose tuple has no value cannot apply. When the number is not given fo
 tuple of its argument types, and no static precondition of the schema already confines the
 binding to tuples that have a value (elevators' `above(f1, f2)`), the schema also gets the
 static precondition `(has_travel ?f1 ?f2)` (Fast Downward's translator, for one, stops on
-an undefined function value)."""
+an undefined function value). A domain for several instances always has the guard: it
+must not depend on which tuples one instance gives."""
 
 from __future__ import annotations
 
@@ -35,9 +36,12 @@ def cost_variants(
     return out
 
 
-def guard_costs(vocab: Vocabulary, schemas: list[Schema], init: set[Atom]) -> None:
+def guard_costs(
+    vocab: Vocabulary, schemas: list[Schema], init: set[Atom], always: bool = False
+) -> None:
     """Give each schema whose cost term may be undefined the `has_<number>` precondition
-    (in place); see the module docstring."""
+    (in place; with `always`, every schema with a cost term: a domain for several
+    instances); see the module docstring."""
     changed = {a.pred for s in schemas for a in s.add + s.delete}
     facts: dict[str, list[tuple[str, ...]]] = {}
     for atom in init | vocab.static_facts:
@@ -49,10 +53,13 @@ def guard_costs(vocab: Vocabulary, schemas: list[Schema], init: set[Atom]) -> No
     guards: dict[str, str] = {}
     for s in schemas:
         term = s.cost
-        if not isinstance(term, CostTerm) or term.func in vocab.total_functions:
+        if not isinstance(term, CostTerm):
             continue
         have = defined.get(term.func, set())
-        if any(_confines(lit, term, facts, have) for lit in s.pre):
+        if not always and (
+            term.func in vocab.total_functions
+            or any(_confines(lit, term, facts, have) for lit in s.pre)
+        ):
             continue
         if term.func not in guards:
             guards[term.func] = vocab.extra(f"has_{term.func}", vocab.functions[term.func])

@@ -9,7 +9,8 @@ pyperplan know no `=` either.
 Plain STRIPS has no action costs either (pyperplan rejects `:functions`), so the zero-cost
 bookkeeping steps (the final goal check, the leading parts of a split action) cost 1 here
 like every action: the goal check adds exactly one step to every plan, and each use of a
-split action counts as its number of parts.
+split action counts as its number of parts. A cost read from a static number is dropped
+too (its `has_<number>` guard stays: a binding without a value still cannot apply).
 """
 
 from __future__ import annotations
@@ -73,8 +74,8 @@ def make_positive(lowered) -> None:
         for s in task.schemas:
             s.cost = 1
         lowered.notes.append(
-            "positive STRIPS has no action costs: goal checks and the parts of "
-            "split actions count as plan steps"
+            "positive STRIPS has no action costs: every action costs 1 (goal checks and "
+            "the parts of split actions count as plan steps, `cost` is dropped)"
         )
 
 

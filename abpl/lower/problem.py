@@ -113,7 +113,9 @@ def lower_model(
         # as Fast Downward's want an `:effect`)
         made = cost_variants(vocab, model, action, made, fixed[action.name])  # costs.py
         schemas += [v for v in made if v.add or v.delete]
-    guard_costs(vocab, schemas, init)  # a binding whose cost has no value cannot apply
+    # a binding whose cost has no value cannot apply; the domain of several instances
+    # (`general`) must not depend on which tuples one instance gives
+    guard_costs(vocab, schemas, init, always=options.general)
 
     goal_lits, goal_schemas, _ = lower_goals(vocab, list(model.goals.values()))
     if goal_lits is None:  # no disjunct can hold (an empty goal, in contrast, always holds)

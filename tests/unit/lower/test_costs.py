@@ -141,3 +141,10 @@ def test_cost_variables_stay_with_the_part_that_pays() -> None:
     s.cost = CostTerm("f", ("?w",))
     core, witnesses = _components(s, pre)
     assert core == {"?x", "?w"} and witnesses == [{"?v"}]
+
+
+def test_a_domain_for_several_instances_always_has_the_guard() -> None:
+    """Its text must not depend on which tuples one instance gives a value."""
+    lowered = _lowered(WALK.replace("ROAD", "road(from, to);"), general=True)
+    (walk,) = _walks(lowered)
+    assert any(lit.atom.pred == "has_dist" for lit in walk.pre)
