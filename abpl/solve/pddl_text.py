@@ -188,7 +188,9 @@ def _domain(task: Task, constants: set[str], name: str) -> str:
         params = " ".join(_typed(v, t) for v, t in zip(_param_names(arg_types), arg_types))
         out.append(f"    ({_n(pred)}{' ' + params if params else ''})")
     out.append(" )")
-    if task.uses_costs:
+    if task.uses_costs and not task.functions:
+        out.append(" (:functions (total-cost) - number)")
+    elif task.uses_costs:
         out.append(" (:functions")
         for func, arg_types in task.functions.items():
             params = " ".join(_typed(v, t) for v, t in zip(_param_names(arg_types), arg_types))
