@@ -141,9 +141,24 @@ def read_with_up(folder: Path):
         env.error_used_name = before
 
 
+def numeric_costs(domain_text: str) -> bool:
+    """Whether a domain reads action costs from a function other than `total-cost` (IPC
+    style, `:action-costs` only): the `pddl` package refuses these without
+    `:numeric-fluents`, IPC's own elevators domain too."""
+    start = domain_text.find("(:functions")
+    if start < 0:
+        return False
+    end = domain_text.find("(:action", start)
+    return domain_text[start:end].count(") - number") > 1
+
+
 def _pddl(folder: Path, timeout: float) -> str:
     from pddl import parse_domain, parse_problem
 
+    if numeric_costs((folder / "domain.pddl").read_text(encoding="utf-8")):
+        raise Unsupported(
+            "the pddl package reads no cost function but total-cost without :numeric-fluents"
+        )
     domain = parse_domain(folder / "domain.pddl")
     problem = parse_problem(folder / "problem.pddl")
     if problem.domain_name != domain.name:

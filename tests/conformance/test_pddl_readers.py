@@ -115,7 +115,11 @@ def _pddl_parse(parser, path: Path):
 
 @pytest.mark.parametrize(("case", "profile"), PAIRS, ids=[_pair_id(*p) for p in PAIRS])
 def test_pddl_parser(case: Case, profile: str, emitted) -> None:
+    from abpl.conformance.readers import numeric_costs
+
     folder = _folder(emitted, case, profile)
+    if numeric_costs((folder / "domain.pddl").read_text(encoding="utf-8")):
+        pytest.skip("the pddl package reads no cost function but total-cost (IPC style)")
     domain_parser, problem_parser = _pddl_parsers()
     domain = _pddl_parse(domain_parser, folder / "domain.pddl")
     problem = _pddl_parse(problem_parser, folder / "problem.pddl")
