@@ -3,6 +3,8 @@ checked model; their lowering and the interpreter's view of them."""
 
 from __future__ import annotations
 
+import re
+
 from abpl.api import action_costs, check_text
 from abpl.diagnostics import DiagnosticSink
 from abpl.interp.interpreter import Interpreter
@@ -168,15 +170,17 @@ goal top() { lift.at == floor[#2]; }
 """
 
 
-def test_costs_read_from_a_static_number_lower_to_one_variant_per_value() -> None:
+def test_costs_read_from_a_static_number_lower_to_a_numeric_cost() -> None:
     model = _check(NUMBERS).model
     assert model.actions["go"].cost_number[1] == ("a", "b")
     assert sorted(model.number_values.values()) == [4, 4, 9]
     lowered = lower_model(model, DiagnosticSink(), LowerOptions())
-    costs = sorted(s.cost for s in lowered.task.schemas if s.source == "go")
-    assert costs == [4, 9]
+    (go,) = [s for s in lowered.task.schemas if s.source == "go"]  # one schema, IPC style
+    assert str(go.cost) == "(travel ?a ?b)"
     text = task_pddl(lowered.task)
-    assert "(increase (total-cost) 4)" in text.domain and "(increase (total-cost) 9)" in text.domain
+    assert "(increase (total-cost) (travel ?a ?b))" in text.domain
+    values = re.findall(r"\(= \(travel [^)]*\) (\d+)\)", text.problem)
+    assert sorted(int(v) for v in values) == [4, 4, 9]
 
 
 def test_a_cost_must_read_parameters() -> None:
