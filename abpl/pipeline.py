@@ -113,6 +113,13 @@ def _solve(checked, planner, optimal, options, memory, deadline, progress: _Prog
         lowered = lower_model(checked.model, checked.sink, replace(options, positive=True))
         progress.phase = "planning"
         result = solve(lowered, planner=planner, optimal=optimal, memory=memory, deadline=deadline)
+        if result.status == "solved-optimally" and _has_costs(checked.model):
+            # optimal in steps, not in the costs the STRIPS compilation dropped
+            result = replace(
+                result,
+                status="solved",
+                detail=f"{result.detail} (costs dropped for a STRIPS planner: fewest steps)".strip(),
+            )
     sol = Solution(
         result.status,
         [],
@@ -138,6 +145,11 @@ def _solve(checked, planner, optimal, options, memory, deadline, progress: _Prog
             )
         sol.replayed = True
     return sol
+
+
+def _has_costs(model) -> bool:
+    """Whether some action costs other than 1 (a constant or a number read)."""
+    return any(a.cost != 1 or a.cost_number is not None for a in model.actions.values())
 
 
 def solve_file(path: str | Path, **kwargs) -> Solution:

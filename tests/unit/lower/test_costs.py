@@ -148,3 +148,18 @@ def test_a_domain_for_several_instances_always_has_the_guard() -> None:
     lowered = _lowered(WALK.replace("ROAD", "road(from, to);"), general=True)
     (walk,) = _walks(lowered)
     assert any(lit.atom.pred == "has_dist" for lit in walk.pre)
+
+
+def test_a_strips_planner_is_not_called_optimal_on_costs_it_dropped() -> None:
+    from abpl.pipeline import solve_text
+
+    sol = solve_text(
+        WALK.replace("ROAD", "road(from, to);"),
+        "walk.abpl",
+        optimal=True,
+        planner="pyperplan-opt",
+    )
+    assert sol.replayed
+    # pyperplan reads positive STRIPS only: the fewest steps (the direct road), not cost 6
+    assert [s.args[1:] for s in sol.steps] == [("a", "d")]
+    assert sol.status == "solved" and "costs dropped" in sol.detail
