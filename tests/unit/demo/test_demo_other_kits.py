@@ -24,8 +24,9 @@ KITS = Path(__file__).resolve().parent / "kits"
 NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
     strict=True,
     reason="the seat lies underside up and its dowelled legs are placed and pressed home, "
-    "but the flip of a round seat does not yet take it (three_leg_stool stops with "
-    "`fingers closed without holding seat`)",
+    "but the flip does not yet take it (three_leg_stool: the idle assembly robot, going to "
+    "the hand-off spot, blocks the delivery robot's base short of its rim grasp: "
+    "`flip: deliverer's approach stopped ... mm short of its grasp on seat`)",
 )
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
