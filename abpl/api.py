@@ -77,3 +77,23 @@ def action_costs(model: Model) -> dict[str, int]:
     """Each action's declared cost (`action place(...) cost 13 { ... }`; 1 when none is
     given): the numbers `abpl solve --optimal` minimises, for a dispatcher to read too."""
     return {name: action.cost for name, action in model.actions.items()}
+
+
+def recipe_cost(model: Model, steps) -> int | None:
+    """What a recipe costs under the program's action costs (`action_costs`, and for
+    `cost travel(a, b)` the number read for the step's arguments): the figure every
+    planner's `plan_cost` reports. None when a step reads a number that has no value
+    (the lowering forbids such steps, so only for a recipe from elsewhere)."""
+    total = 0
+    for step in steps:
+        action = model.actions[step.action]
+        if action.cost_number is None:
+            total += action.cost
+            continue
+        num, names = action.cost_number
+        args = dict(zip((p.name for p in action.params), step.args))
+        value = model.number_values.get((id(num), tuple(args[n] for n in names)))
+        if value is None:
+            return None
+        total += value
+    return total

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from abpl.api import CheckResult, check_file, check_text
+from abpl.api import CheckResult, check_file, check_text, recipe_cost
 from abpl.diagnostics import DiagnosticSink
 from abpl.lift.recipe import RecipeStep
 from abpl.lower import Lowered, LowerOptions, lower_model
@@ -24,7 +24,7 @@ class Solution:
     lowered: Lowered | None = None
     sink: DiagnosticSink | None = None
     via: str = ""  # how the planner ran: "direct" (Fast Downward) or "unified-planning"
-    plan_cost: int | None = None  # as the planner reports it (None: it does not say)
+    plan_cost: int | None = None  # the recipe's cost under the action costs (`recipe_cost`)
 
     def as_json(self) -> dict:
         return {
@@ -131,11 +131,11 @@ def _solve(checked, planner, optimal, options, memory, deadline, progress: _Prog
         lowered,
         checked.sink,
         result.via,
-        result.cost,
     )
     if result.solved:
         progress.phase = "replaying the plan"
         sol.steps = lift_plan(lowered, result.plan)
+        sol.plan_cost = recipe_cost(checked.model, sol.steps)
         replay = Interpreter(checked.model).replay(sol.steps)
         if not replay.ok:
             failure = replay.failures[0]

@@ -7,8 +7,6 @@ Fast Downward's translator grounds for each (nothing is asserted; needs ../share
 
 from __future__ import annotations
 
-import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -20,19 +18,11 @@ sys.path.insert(0, str(ROOT / "tests"))
 SHARED = ROOT.parent / "shared"
 
 
-def translate(domain: Path, problem: Path, cwd: Path) -> int:
-    import up_fast_downward
+def translate(domain: Path, problem: Path) -> int:
+    from abpl.solve.downward import translate as fd_translate
 
-    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
-    out = subprocess.run(
-        [sys.executable, str(driver), "--translate", str(domain), str(problem)],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    found = re.search(r"Translator operators: (\d+)", out.stdout)
-    return int(found.group(1)) if found else -1
+    found = fd_translate(domain, problem, timeout=300).operators
+    return found if found is not None else -1
 
 
 def main() -> None:
@@ -57,8 +47,8 @@ def main() -> None:
             text = task_pddl(lowered.task)
             (work / "domain.pddl").write_text(text.domain)
             (work / "problem.pddl").write_text(text.problem)
-            ours = translate(work / "domain.pddl", work / "problem.pddl", work)
-            theirs = translate(ipc / "domain.pddl", ipc / problem, work)
+            ours = translate(work / "domain.pddl", work / "problem.pddl")
+            theirs = translate(ipc / "domain.pddl", ipc / problem)
             actions = (ipc / "domain.pddl").read_text().lower().count("(:action")
             print(
                 f"{instance:34s} {len(schemas):7d} {actions:4d} {len(schemas) / actions:6.2f} "

@@ -96,8 +96,15 @@ def mutate(text: str, rng: random.Random, words: list[str], token: re.Pattern) -
         elif kind == 6:
             tokens.insert(i, rng.choice(words))
         else:
-            tokens.insert(i, chr(rng.choice([rng.randrange(0x20, 0x7F), rng.randrange(0, 0x3000)])))
+            tokens.insert(i, _random_character(rng))
     return "".join(tokens)
+
+
+def _random_character(rng: random.Random) -> str:
+    """Printable ASCII, a control character, or something from the rest of the BMP's start."""
+    return chr(
+        rng.choice([rng.randrange(0x20, 0x7F), rng.randrange(0, 0x20), rng.randrange(0x80, 0x3000)])
+    )
 
 
 def program_seeds() -> list[tuple[str, str, Path]]:

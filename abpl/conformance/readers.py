@@ -11,8 +11,6 @@ and the run says so.
 from __future__ import annotations
 
 import importlib.util
-import subprocess
-import sys
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -97,16 +95,13 @@ def _actions(folder: Path) -> int:
 
 
 def _fast_downward(folder: Path, timeout: float) -> str:
-    run = subprocess.run(
-        [sys.executable, "-m", "fast_downward.translate", "domain.pddl", "problem.pddl"]
-        + ["--sas-file", "output.sas"],
-        cwd=folder,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
-    if run.returncode != 0:
-        tail = (run.stdout + run.stderr).strip().splitlines()[-1:]
+    from abpl.solve.downward import translate
+
+    run = translate(folder / "domain.pddl", folder / "problem.pddl", timeout=timeout)
+    if run.returncode is None:
+        return f"the translator ran out of time ({timeout:g} s)"
+    if not run.ok:
+        tail = run.output.strip().splitlines()[-1:]
         return f"the translator exits with {run.returncode}: {' '.join(tail)}"
     return ""
 

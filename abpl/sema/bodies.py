@@ -137,12 +137,7 @@ class BodyChecker:
         if num is None:
             self.sink.report("E0106", f"undefined number `{call.target}`", call.target.span)
             return None
-        if len(call.args) != len(num.arg_types):
-            self.sink.report(
-                "E0310",
-                f"`{num.name}` takes {len(num.arg_types)} arguments, not {len(call.args)}",
-                call.span,
-            )
+        if not arity_ok(num, len(call.args), call.span, self.sink):
             return None
         by_name = {p.name: p for p in params}
         names: list[str] = []
@@ -155,15 +150,7 @@ class BodyChecker:
                     a.span,
                 )
                 return None
-            if not p.type.is_subtype_of(num.arg_types[i]) and not num.arg_types[i].is_subtype_of(
-                p.type
-            ):
-                self.sink.report(
-                    "E0310",
-                    f"argument {i + 1} of `{num.name}` is a `{num.arg_types[i].name}`, "
-                    f"not a `{p.type.name}`",
-                    a.span,
-                )
+            if not arg_type_ok(num, i, p.type, a.span, self.sink, either_way=True):
                 return None
             names.append(p.name)
         return (num, tuple(names))
@@ -376,7 +363,7 @@ class BodyChecker:
                 )
                 return None
             terms = [base.term]
-        if not arity_ok(rel, len(c.args), c.span, self.sink, rel.owner is not None):
+        if not arity_ok(rel, len(c.args), c.span, self.sink):
             return None
         for a in c.args:
             v = self.value(a)

@@ -121,6 +121,10 @@ class NumberInfo:
     arg_types: tuple[TypeInfo, ...]
     span: Span
 
+    @property
+    def label(self) -> str:
+        return self.name
+
 
 MemberInfo = Union[PropertyInfo, SubObjectInfo, GroupInfo, RelationInfo]
 

@@ -64,28 +64,50 @@ def member_relations(table: TypeTable) -> dict[str, RelationInfo]:
     return out
 
 
-def arity_ok(rel: RelationInfo, given: int, span, sink: DiagnosticSink, member: bool) -> bool:
-    want = len(rel.arg_types) - (1 if member else 0)
+def arity_ok(rel: RelationInfo | NumberInfo, given: int, span, sink: DiagnosticSink) -> bool:
+    """E0310 unless `given` arguments is what the relation or number takes (a member
+    relation's owner is not an argument of its calls)."""
+    want = len(rel.arg_types) - (1 if _owned(rel) else 0)
     if given == want:
         return True
     sink.report(
         "E0310",
-        f"relation `{rel.label}` takes {want} argument{'s' if want != 1 else ''}, not {given}",
+        f"{_kind(rel)} `{rel.label}` takes {want} argument{'s' if want != 1 else ''}, not {given}",
         span,
     )
     return False
 
 
-def arg_type_ok(rel: RelationInfo, i: int, got: TypeInfo, span, sink: DiagnosticSink) -> bool:
+def arg_type_ok(
+    rel: RelationInfo | NumberInfo,
+    i: int,
+    got: TypeInfo,
+    span,
+    sink: DiagnosticSink,
+    *,
+    either_way: bool = False,
+) -> bool:
+    """E0310 unless argument `i` (counting a member relation's owner) of type `got` fits
+    the declared type; `either_way` also accepts a supertype (a parameter that may be
+    bound to a fitting object, as a cost's)."""
     want = rel.arg_types[i]
-    if got.is_subtype_of(want):
+    if got.is_subtype_of(want) or (either_way and want.is_subtype_of(got)):
         return True
+    shown = i + (0 if _owned(rel) else 1)
     sink.report(
         "E0310",
-        f"argument {i + 1} of relation `{rel.label}` is a `{want.name}`, not a `{got.name}`",
+        f"argument {shown} of {_kind(rel)} `{rel.label}` is a `{want.name}`, not a `{got.name}`",
         span,
     )
     return False
+
+
+def _owned(rel: RelationInfo | NumberInfo) -> bool:
+    return isinstance(rel, RelationInfo) and rel.owner is not None
+
+
+def _kind(rel: RelationInfo | NumberInfo) -> str:
+    return "relation" if isinstance(rel, RelationInfo) else "number"
 
 
 @dataclass
@@ -117,7 +139,7 @@ class InitBlocks:
         if found is None:
             return
         rel, owner = found
-        if not arity_ok(rel, len(call.args), call.span, self.sink, owner is not None):
+        if not arity_ok(rel, len(call.args), call.span, self.sink):
             return
         args: list[Instance] = [owner] if owner is not None else []
         for a in call.args:
@@ -140,12 +162,7 @@ class InitBlocks:
         if num is None:
             self.sink.report("E0106", f"undefined number `{call.target}`", call.target.span)
             return
-        if len(call.args) != len(num.arg_types):
-            self.sink.report(
-                "E0310",
-                f"`{num.name}` takes {len(num.arg_types)} arguments, not {len(call.args)}",
-                call.span,
-            )
+        if not arity_ok(num, len(call.args), call.span, self.sink):
             return
         paths: list[str] = []
         for i, a in enumerate(call.args):
@@ -154,13 +171,7 @@ class InitBlocks:
                 if not isinstance(a, ast.Path):
                     self.sink.report("E0310", f"`{a}` is not an object", a.span)
                 return
-            if not obj.type.is_subtype_of(num.arg_types[i]):
-                self.sink.report(
-                    "E0310",
-                    f"argument {i + 1} of `{num.name}` is a `{num.arg_types[i].name}`, "
-                    f"not a `{obj.type.name}`",
-                    a.span,
-                )
+            if not arg_type_ok(num, i, obj.type, a.span, self.sink):
                 return
             paths.append(obj.path)
         key = (id(num), tuple(paths))

@@ -21,7 +21,7 @@ from pathlib import Path
 from abpl.lower.ir import Task
 from abpl.solve.limits import Deadline
 from abpl.solve.pddl_text import plan_args, task_pddl
-from abpl.solve.processes import run_child, scratch_folder
+from abpl.solve.processes import ChildOutcome, run_child, scratch_folder
 from abpl.solve.result import (
     NO_ANSWER,
     SOLVED,
@@ -119,6 +119,86 @@ def solve_task(
             return SolveResult(NO_ANSWER, name, 0.0, [], None, why)
 
 
+@dataclass(frozen=True)
+class Translation:
+    """What FD's translator made of a PDDL pair."""
+
+    returncode: int | None  # None: killed at the timeout
+    operators: int | None  # its "Translator operators: N" line
+    sas_bytes: int  # size of the SAS file it wrote (0: none)
+    output: str  # its stdout and stderr
+    elapsed_s: float
+
+    @property
+    def ok(self) -> bool:
+        return self.returncode == 0 and self.sas_bytes > 0
+
+
+def translate(
+    domain: Path, problem: Path, *, timeout: float, memory: int | None = None
+) -> Translation:
+    """Run FD's translator alone on PDDL files, in a scratch folder removed afterwards,
+    the child killed at `timeout` seconds (and bounded to `memory` bytes)."""
+    inst = find_installation()
+    with scratch_folder() as scratch:
+        _copy_pair(domain, problem, scratch)
+        log = scratch / "log.txt"
+        outcome = _translate(inst, scratch, log, Deadline(timeout), memory)
+        sas = scratch / "output.sas"
+        output = _read_log(log)
+        return Translation(
+            None if outcome.timed_out else outcome.returncode,
+            _last_int(r"Translator operators: (\d+)", output),
+            sas.stat().st_size if sas.exists() else 0,
+            output,
+            outcome.elapsed_s,
+        )
+
+
+def solve_files(
+    domain: Path,
+    problem: Path,
+    *,
+    optimal: bool,
+    timeout: float,
+    memory: int | None = None,
+) -> SolveResult:
+    """Plan for PDDL files (written by anyone, e.g. IPC's) as `solve_task` does for a task;
+    the plan's steps are as FD prints them."""
+    inst = find_installation()
+    name = OPTIMAL_NAME if optimal else NAME
+    with scratch_folder() as scratch:
+        _copy_pair(domain, problem, scratch)
+        return _run(inst, scratch, name, optimal, Deadline(timeout), memory)
+
+
+def _copy_pair(domain: Path, problem: Path, scratch: Path) -> None:
+    (scratch / "domain.pddl").write_bytes(Path(domain).read_bytes())
+    (scratch / "problem.pddl").write_bytes(Path(problem).read_bytes())
+
+
+def _translate(
+    inst: Installation, scratch: Path, log: Path, deadline: Deadline, memory: int | None
+) -> ChildOutcome:
+    """The translator on scratch/{domain,problem}.pddl, writing scratch/output.sas."""
+    env = {**os.environ, "PYTHONPATH": _path_with(inst.bin)}
+    # -S: the translator needs only the standard library and its own package (on
+    # PYTHONPATH, as the driver sets it); skipping site-packages' .pth files saves start-up
+    return run_child(
+        [sys.executable, "-S", "-m", "fast_downward.translate", "domain.pddl", "problem.pddl"]
+        + ["--sas-file", "output.sas"],
+        cwd=scratch,
+        log=log,
+        deadline=deadline.at,
+        memory=memory,
+        env=env,
+    )
+
+
+def _read_log(log: Path) -> str:
+    return log.read_text(encoding="utf-8", errors="replace") if log.exists() else ""
+
+
 def _run(
     inst: Installation,
     scratch: Path,
@@ -128,18 +208,7 @@ def _run(
     memory: int | None,
 ) -> SolveResult:
     log = scratch / "log.txt"
-    env = {**os.environ, "PYTHONPATH": _path_with(inst.bin)}
-    # -S: the translator needs only the standard library and its own package (on
-    # PYTHONPATH, as the driver sets it); skipping site-packages' .pth files saves start-up
-    translate = run_child(
-        [sys.executable, "-S", "-m", "fast_downward.translate", "domain.pddl", "problem.pddl"]
-        + ["--sas-file", "output.sas"],
-        cwd=scratch,
-        log=log,
-        deadline=deadline.at,
-        memory=memory,
-        env=env,
-    )
+    translate = _translate(inst, scratch, log, deadline, memory)
     elapsed = translate.elapsed_s
     code = None if translate.timed_out else translate.returncode
     if code == 0:
@@ -154,7 +223,7 @@ def _run(
         )
         elapsed += search.elapsed_s
         code = search.returncode
-    output = log.read_text(encoding="utf-8", errors="replace") if log.exists() else ""
+    output = _read_log(log)
     expanded = _last_int(r"Expanded (\d+) state", output)
     if code is None:
         why = f"the planner ran out of time ({deadline.seconds:g} s)"

@@ -7,9 +7,6 @@ Downward's translator as the original (bench/ipc_domains.py prints both side by 
 
 from __future__ import annotations
 
-import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -17,6 +14,7 @@ from reference_material import SHARED, shared_file
 
 from abpl.api import check_file
 from abpl.pipeline import solve_checked
+from abpl.solve import downward
 
 ROOT = Path(__file__).resolve().parents[2]
 IPC_ABPL = ROOT / "examples" / "abpl" / "ipc"
@@ -43,40 +41,19 @@ INSTANCES = [
 ]
 
 
-def _translator_operators(domain: Path, problem: Path, cwd: Path) -> int:
+def _translator_operators(domain: Path, problem: Path) -> int:
     """The operators Fast Downward's translator grounds for a task."""
-    import up_fast_downward
-
-    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
-    out = subprocess.run(
-        [sys.executable, str(driver), "--translate", str(domain), str(problem)],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    found = re.search(r"Translator operators: (\d+)", out.stdout)
-    assert found, out.stdout[-2000:] + out.stderr[-2000:]
-    return int(found.group(1))
+    run = downward.translate(domain, problem, timeout=300)
+    assert run.ok and run.operators is not None, run.output[-2000:]
+    return run.operators
 
 
-def _ipc_optimum(folder: str, problem: str, tmp: Path) -> int:
+def _ipc_optimum(folder: str, problem: str) -> int:
     """The optimal plan cost of the original IPC task, by Fast Downward astar(lmcut())."""
-    import up_fast_downward
-
-    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
     ipc = shared_file("ipc", folder)
-    out = subprocess.run(
-        [sys.executable, str(driver), str(ipc / "domain.pddl"), str(ipc / problem)]
-        + ["--search", "astar(lmcut())"],
-        cwd=tmp,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    found = re.search(r"Plan cost: (\d+)", out.stdout)
-    assert found, out.stdout[-2000:]
-    return int(found.group(1))
+    result = downward.solve_files(ipc / "domain.pddl", ipc / problem, optimal=True, timeout=120)
+    assert result.status == "solved-optimally" and result.cost is not None, result.detail
+    return result.cost
 
 
 @pytest.mark.parametrize("instance, folder, problem", INSTANCES, ids=[i[0] for i in INSTANCES])
@@ -90,7 +67,7 @@ def test_ipc_instance_solves_to_the_ipc_optimum(
     from abpl.lower.to_up import to_up
     from abpl.solve import engine
 
-    want = _ipc_optimum(folder, problem, tmp_path)
+    want = _ipc_optimum(folder, problem)
     checked = check_file(IPC_ABPL / instance)
     assert checked.model is not None, [str(d) for d in checked.diagnostics]
     results: list = []
@@ -143,5 +120,5 @@ def test_ipc_instance_schemas_and_operators_match_the_original(
     text = task_pddl(lowered.task)
     (tmp_path / "domain.pddl").write_text(text.domain)
     (tmp_path / "problem.pddl").write_text(text.problem)
-    ours = _translator_operators(tmp_path / "domain.pddl", tmp_path / "problem.pddl", tmp_path)
-    assert ours == _translator_operators(ipc / "domain.pddl", ipc / problem, tmp_path)
+    ours = _translator_operators(tmp_path / "domain.pddl", tmp_path / "problem.pddl")
+    assert ours == _translator_operators(ipc / "domain.pddl", ipc / problem)

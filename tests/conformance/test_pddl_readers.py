@@ -13,8 +13,6 @@ Fast Downward's translator runs as a subprocess, two at a time (this machine has
 from __future__ import annotations
 
 import functools
-import subprocess
-import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -24,6 +22,7 @@ from abpl.api import check_file
 from abpl.conformance.case import Case, all_cases
 from abpl.lower import LowerOptions, lower_model
 from abpl.lower.pddl import save_pddl, write_pddl
+from abpl.solve.downward import Translation, translate
 
 CASES = [c for c in all_cases() if c.expect == "ok" and c.kind != "recipe"]
 PROFILES = {"default": LowerOptions(), "strips": LowerOptions(positive=True)}
@@ -64,38 +63,23 @@ def _written_actions(folder: Path) -> int:
 
 
 @pytest.fixture(scope="module")
-def translated(emitted) -> dict[tuple[str, str], subprocess.CompletedProcess]:
+def translated(emitted) -> dict[tuple[str, str], Translation]:
     """Fast Downward's translator on every emitted pair, in a pool of two."""
     jobs = {key: folder for key, folder in emitted.items() if isinstance(folder, Path)}
 
-    def translate(folder: Path) -> subprocess.CompletedProcess:
-        return subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "fast_downward.translate",
-                "domain.pddl",
-                "problem.pddl",
-                "--sas-file",
-                "output.sas",
-            ],
-            cwd=folder,
-            capture_output=True,
-            text=True,
-            timeout=300,
-        )
+    def run(folder: Path) -> Translation:
+        return translate(folder / "domain.pddl", folder / "problem.pddl", timeout=300)
 
     with ThreadPoolExecutor(max_workers=2) as pool:
-        done = dict(zip(jobs, pool.map(translate, jobs.values())))
+        done = dict(zip(jobs, pool.map(run, jobs.values())))
     return done
 
 
 @pytest.mark.parametrize(("case", "profile"), PAIRS, ids=[_pair_id(*p) for p in PAIRS])
 def test_fast_downward_translator(case: Case, profile: str, emitted, translated) -> None:
-    folder = _folder(emitted, case, profile)
+    _folder(emitted, case, profile)
     run = translated[case.name, profile]
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    assert (folder / "output.sas").stat().st_size > 0
+    assert run.ok, run.output[-2000:]
 
 
 @functools.cache

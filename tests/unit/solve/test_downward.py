@@ -102,3 +102,44 @@ def test_fd_exit_codes_are_mapped(monkeypatch, code: int, words: str) -> None:
     result = _solve(_lowered(gripper(2)), memory=2**30)
     assert result.status == NO_ANSWER and words in result.detail
     assert len(calls) == 2 and calls[0][1:4] == ["-S", "-m", "fast_downward.translate"]
+
+
+def _pddl_pair(lowered, folder: Path) -> tuple[Path, Path]:
+    from abpl.solve.pddl_text import task_pddl
+
+    text = task_pddl(lowered.task)
+    (folder / "domain.pddl").write_text(text.domain, encoding="utf-8")
+    (folder / "problem.pddl").write_text(text.problem, encoding="utf-8")
+    return folder / "domain.pddl", folder / "problem.pddl"
+
+
+def test_translate_counts_operators_and_leaves_no_scratch(tmp_path: Path, monkeypatch) -> None:
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    monkeypatch.setenv("TMPDIR", str(scratch))
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", None)  # re-read TMPDIR
+    domain, problem = _pddl_pair(_lowered(gripper(2)), tmp_path)
+    run = downward.translate(domain, problem, timeout=60)
+    assert run.ok and run.operators and run.operators > 0, run.output[-1000:]
+    assert run.sas_bytes > 0 and not list(scratch.iterdir())
+    # the same task through the files: FD's plan file's cost, in FD's own names
+    solved = downward.solve_files(domain, problem, optimal=True, timeout=60)
+    assert solved.status == SOLVED_OPTIMALLY and solved.cost == len(solved.plan) > 0
+    assert not list(scratch.iterdir())
+
+
+def test_translate_is_killed_at_its_timeout(tmp_path: Path) -> None:
+    domain, problem = _pddl_pair(_lowered(gripper(14)), tmp_path)
+    start = time.monotonic()
+    run = downward.translate(domain, problem, timeout=0.02)  # Python starts slower
+    assert run.returncode is None and not run.ok
+    assert time.monotonic() - start < 10
+
+
+def test_translate_reports_a_broken_file(tmp_path: Path) -> None:
+    (tmp_path / "domain.pddl").write_text("(define (domain d) (:action", encoding="utf-8")
+    (tmp_path / "problem.pddl").write_text("(define (problem p))", encoding="utf-8")
+    run = downward.translate(tmp_path / "domain.pddl", tmp_path / "problem.pddl", timeout=60)
+    assert run.returncode not in (0, None) and not run.ok and run.output

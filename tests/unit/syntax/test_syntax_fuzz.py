@@ -11,12 +11,12 @@ from __future__ import annotations
 import json
 import os
 import random
-import re
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from fuzzing import TOKEN, mutate
 from reference_material import SHARED
 
 from abpl.api import check_text, parse
@@ -26,7 +26,6 @@ ROOT = Path(__file__).resolve().parents[3]
 DATA = SHARED / "paper"  # Listing 2 seeds the fuzz when ../shared is here
 FRONTEND = ROOT / "conformance" / "frontend"
 
-TOKEN = re.compile(r'//[^\n]*|/\*.*?\*/|"[^"\n]*"|[A-Za-z_]\w*|\d+|==|!=|&&|\|\||\s+|.', re.S)
 EXTRA_VOCABULARY = [
     "relation",
     "static",
@@ -117,51 +116,12 @@ VOCABULARY = sorted(
 )
 
 
-def mutate(text: str, rng: random.Random) -> str:
-    """One random damage to `text`: a truncation, or 1-4 token edits or random characters."""
-    tokens = TOKEN.findall(text)
-    kind = rng.randrange(8)
-    if kind == 0:
-        return text[: rng.randrange(len(text) + 1)]
-    if kind == 1:
-        return "".join(tokens[: rng.randrange(len(tokens) + 1)])
-    for _ in range(rng.randint(1, 4)):
-        if not tokens:
-            break
-        i = rng.randrange(len(tokens))
-        if kind == 2:
-            del tokens[i]
-        elif kind == 3:
-            tokens.insert(i, tokens[i])
-        elif kind == 4:
-            j = rng.randrange(len(tokens))
-            tokens[i], tokens[j] = tokens[j], tokens[i]
-        elif kind == 5:
-            tokens[i] = rng.choice(VOCABULARY)
-        elif kind == 6:
-            tokens.insert(i, rng.choice(VOCABULARY))
-        else:
-            tokens.insert(
-                i,
-                chr(
-                    rng.choice(
-                        [
-                            rng.randrange(0x20, 0x7F),
-                            rng.randrange(0, 0x20),
-                            rng.randrange(0x80, 0x3000),
-                        ]
-                    )
-                ),
-            )
-    return "".join(tokens)
-
-
 def mutants(count: int, seed: int) -> list[tuple[str, str, Path]]:
     rng = random.Random(seed)
     out = []
     for n in range(count):
         name, text, base = SEEDS[n % len(SEEDS)]
-        out.append((f"{name}#{n}", mutate(text, rng), base))
+        out.append((f"{name}#{n}", mutate(text, rng, VOCABULARY, TOKEN), base))
     return out
 
 
