@@ -437,15 +437,17 @@ class _Analysis:
         task, vocab = self.task, self.vocab
         nums = numbers.upto(len(self.members))
         tag = self.name.replace(".", "_")
-        stype = vocab.names.fresh(f"state_{tag}", kind="type")
+        # the domain's names follow the members' type (`count_ball`), not the group
+        kind = task.objects[self.members[0]]
+        stype = vocab.names.fresh(f"state_{kind}", kind="type")
         task.types[stype] = None
         names = [vocab.names.fresh(f"{tag}_s{i}") for i in range(len(self.states))]
         descriptions = [_describe(s) for s in self.states]
         for obj, text in zip(names, descriptions):
             task.objects[obj] = stype
             task.provenance[obj] = f"<{self.name} in state {text}>"
-        count = vocab.extra(f"count_{tag}", (stype, numbers.type))
-        fits = vocab.extra(f"fits_{tag}", (stype, numbers.type))
+        count = vocab.extra(f"count_{kind}", (stype, numbers.type))
+        fits = vocab.extra(f"fits_{kind}", (stype, numbers.type))
         for i, st in enumerate(self.states):
             task.init |= {Atom(fits, (names[i], n)) for n in nums[: self.capacity(st) + 1]}
         tally = [self.initial.count(i) for i in range(len(self.states))]

@@ -56,7 +56,7 @@ def pair_classes(lowered, classes: list[ClassInfo], static) -> set[str]:
             seconds.add(b.group)
             # the variables may have supertypes of the members' types: take any object
             root = lowered.vocab.tname(lowered.model.object_type)
-            pred = lowered.vocab.extra(f"pair_{a.group}_{b.group}".replace(".", "_"), (root, root))
+            pred = lowered.vocab.extra(f"pair_{a.type_name}_{b.type_name}", (root, root))
             task.init |= {Atom(pred, (x, y)) for x, y in zip(a.members, b.members)}
             for s, x, y in joined:
                 s.pre.append(Lit(Atom(pred, (x, y))))

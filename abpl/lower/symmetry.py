@@ -7,8 +7,9 @@ length. We therefore may require that they are *first used in index order*: a sc
 binds a fresh member `c_k` needs `c_{k-1}` used already. Any plan can be renamed to meet
 that, so solvability and the optimal plan length are kept.
 
-Encoding (STRIPS, positive preconditions): `ready_C(x)` (dynamic; initially the first
-member only) and `succ_C(x, y)`, `last_C(x)`, `outside_C(x)` (static). Binding a member
+Encoding (STRIPS, positive preconditions): `ready_T(x)` (dynamic; initially the first
+member only) and `succ_T(x, y)`, `last_T(x)`, `outside_T(x)` (static), T the members' type:
+classes of one type share the predicates, a chain each, so the domain names no group. Binding a member
 needs it ready and makes its successor ready, so member k can be bound only after member
 k-1 was. A schema with a variable `v` that can bind a member of class C becomes up to three
 variants: v outside C; v ready with a successor; v ready and last. Each binding of the
@@ -110,11 +111,9 @@ def break_symmetry(lowered, skip: frozenset[str] = frozenset(), pairing: bool = 
         if cls.group not in skip
     ]
     paired = pair_classes(lowered, [info for _, info in classes], static) if pairing else set()
-    for cls, _ in classes:
-        if cls.group in paired:
-            continue
-        # the variants made for earlier classes are new schemas: look again
-        info = _class_info(task, vocab, by_name, static_facts(task), cls)
+    for kind in _by_type(vocab, [cls for cls, _ in classes if cls.group not in paired]):
+        # the variants made for earlier kinds are new schemas: look again
+        info = _class_info(task, vocab, by_name, static_facts(task), kind.merged)
         members = set(info.members)
         binders = {
             name: [v for v, objs in cands.items() if objs & members]
@@ -122,13 +121,35 @@ def break_symmetry(lowered, skip: frozenset[str] = frozenset(), pairing: bool = 
         }
         if not any(len(vs) == 1 and _trackable(s) for s, vs in zip(task.schemas, binders.values())):
             continue
-        _apply(lowered, cls, members, binders, info.candidates)
-        applied.append(
+        _apply(lowered, kind, members, binders, info.candidates)
+        applied += [
             f"{cls.group}: {len(cls.members)} interchangeable members "
             f"({cls.members[0].path} ... {cls.members[-1].path})"
-        )
+            for cls in kind.classes
+        ]
     if applied:
         lowered.notes.append("symmetry broken (first use in index order) for " + "; ".join(applied))
+
+
+@dataclass
+class _Kind:
+    """The classes whose members share a type: one set of order predicates, named after the
+    type (`ready_gripper`), with one chain per class, so the domain names no instance."""
+
+    type_name: str
+    classes: list[MemberClass]
+
+    @property
+    def merged(self) -> MemberClass:
+        return MemberClass(self.type_name, [m for c in self.classes for m in c.members])
+
+
+def _by_type(vocab, classes: list[MemberClass]) -> list[_Kind]:
+    kinds: dict[str, _Kind] = {}
+    for cls in classes:
+        name = vocab.tname(_common_type(cls.members))
+        kinds.setdefault(name, _Kind(name, [])).classes.append(cls)
+    return list(kinds.values())
 
 
 def _class_info(task, vocab, by_name, static, cls: MemberClass) -> ClassInfo:
@@ -153,19 +174,19 @@ def _trackable(s: Schema) -> bool:
     return s.completes and not s.bookkeeping
 
 
-def _apply(lowered, cls: MemberClass, members: set[str], binders, candidates) -> None:
+def _apply(lowered, kind: _Kind, members: set[str], binders, candidates) -> None:
     vocab, task = lowered.vocab, lowered.task
-    tname = vocab.tname(_common_type(cls.members))
+    tname = kind.type_name
     # the binding variable may have a supertype of the members' (`part(Insert)` binding a
     # `Leg`), so the predicates it appears in take any object
     root = vocab.tname(lowered.model.object_type)
-    tag = cls.group.replace(".", "_")
-    ready = vocab.extra(f"ready_{tag}", (root,))
-    succ = vocab.extra(f"succ_{tag}", (root, tname))
-    last = vocab.extra(f"last_{tag}", (root,))
-    names = [vocab.obj(m) for m in cls.members]
-    task.init |= {Atom(ready, (names[0],)), Atom(last, (names[-1],))}
-    task.init |= {Atom(succ, (a, b)) for a, b in zip(names, names[1:])}
+    ready = vocab.extra(f"ready_{tname}", (root,))
+    succ = vocab.extra(f"succ_{tname}", (root, tname))
+    last = vocab.extra(f"last_{tname}", (root,))
+    for cls in kind.classes:  # one chain a class: each is ordered on its own
+        names = [vocab.obj(m) for m in cls.members]
+        task.init |= {Atom(ready, (names[0],)), Atom(last, (names[-1],))}
+        task.init |= {Atom(succ, (a, b)) for a, b in zip(names, names[1:])}
     outside = None
     outsiders: set[str] = set()
     out: list[Schema] = []
@@ -178,7 +199,7 @@ def _apply(lowered, cls: MemberClass, members: set[str], binders, candidates) ->
         others = candidates[s.name][v] - members
         if others:
             if outside is None:
-                outside = vocab.extra(f"outside_{tag}", (root,))
+                outside = vocab.extra(f"outside_{tname}", (root,))
             outsiders |= others
             out.append(_variant(s, "o", [Lit(Atom(outside, (v,)))]))
         nxt = _fresh_var(s, "?next")

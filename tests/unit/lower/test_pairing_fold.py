@@ -27,14 +27,14 @@ def _lowered(n: int, options: LowerOptions = NO_COUNTING):
 def test_holes_paired_with_legs_by_index() -> None:
     lowered = _lowered(16)
     assert any("table_top.hole paired with leg" in n for n in lowered.notes), lowered.notes
-    pairs = sorted(a.args for a in lowered.task.init if a.pred == "pair_leg_table_top_hole")
+    pairs = sorted(a.args for a in lowered.task.init if a.pred == "pair_leg_attachmentspot")
     assert pairs == sorted((f"leg_{i}", f"table_top_hole_{i}") for i in range(16))
     attach = [s for s in lowered.task.schemas if s.source == "attach_leg_to_top"]
     assert attach and all(
-        any(lit.atom.pred == "pair_leg_table_top_hole" for lit in s.pre) for s in attach
+        any(lit.atom.pred == "pair_leg_attachmentspot" for lit in s.pre) for s in attach
     )
     # the holes are paired, so they get no first-use order of their own
-    assert "ready_table_top_hole" not in lowered.task.predicates
+    assert "ready_attachmentspot" not in lowered.task.predicates
 
 
 def test_no_pairing_when_a_member_is_not_used_up() -> None:
