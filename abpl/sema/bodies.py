@@ -291,7 +291,9 @@ class BodyChecker:
     # ---- quantifiers ----
     def quantified(self, q: ast.Quantified, where: str) -> TCond | None:
         """`forall` over a type or a group: the conjunction over its (known, finite) objects;
-        `exists` over a type: a fresh variable."""
+        `exists` over a type: a fresh variable; `exists` over a group: the disjunction over
+        its members (a group parameter's members are symbolic, so no variable could range
+        over them)."""
         if q.var in self.params or q.var in self.bound:
             self.sink.report(
                 "E0205", f"`{q.var}` is already a parameter or quantified variable", q.var_span
@@ -316,11 +318,15 @@ class BodyChecker:
         if objs is None:
             return None
         parts: list[TCond] = []
+        options: list[TCond] = []
         for obj in objs:
             body = self._with(q.var, obj, q.body, where)
             if body is None:
                 return None
             parts += body
+            options.append(TAnd(tuple(body), q.span))
+        if q.kind == "exists":
+            return TOr(tuple(options), q.span)
         return TAnd(tuple(parts), q.span)
 
     def _with(self, name: str, value: TValue, body, where: str) -> list[TCond] | None:
