@@ -36,18 +36,29 @@ sys.path.insert(0, str(ROOT / "bench"))
 from lack_like import lack_like  # noqa: E402
 
 
-def _cold(args: list[str]) -> tuple[float, float]:
+def _cold(args: list[str], env: dict[str, str] | None = None) -> tuple[float, float]:
     """Wall time and CPU time (user + system, the whole process tree) of one fresh
     `abpl ARGS` process. CPU time does not grow with other load on the machine."""
     import resource
 
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "abpl", *args], cwd=ROOT, check=True, capture_output=True, env=env
+    )
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return wall, cpu
+
+
+def _bytecode_env(prefix: Path) -> dict[str, str]:
+    """The environment with compiled bytecode kept (in `prefix`, not in the tree), as an
+    installed package has it: PYTHONDONTWRITEBYTECODE (set on some machines) makes every
+    run compile abpl from source, about 0.1 s of CPU (`python -X importtime`, cProfile)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPYCACHEPREFIX"] = str(prefix)
+    return env
 
 
 def cold_start(runs: int) -> None:
@@ -65,27 +76,45 @@ def cold_start(runs: int) -> None:
             None,
         ),
     ]
-    walls: dict[str, list[float]] = {label: [] for label, _, _ in rows}
-    cpus: dict[str, list[float]] = {label: [] for label, _, _ in rows}
-    for _ in range(runs):  # interleaved, so that load on the machine hits every row alike
-        for label, args, _ in rows:
-            wall, cpu = _cold(args)
-            walls[label].append(wall)
-            cpus[label].append(cpu)
+    import tempfile
+
+    load_before = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory(prefix="abpl-pyc-") as pyc:
+        modes = {"as this shell runs it": None, "bytecode kept": _bytecode_env(Path(pyc))}
+        if "PYTHONDONTWRITEBYTECODE" not in os.environ:
+            modes = {"bytecode kept": None}
+        for _, args, _ in rows[:2]:  # fill the bytecode cache
+            _cold(args, modes.get("bytecode kept"))
+        walls = {(m, label): [] for m in modes for label, _, _ in rows}
+        cpus = {(m, label): [] for m in modes for label, _, _ in rows}
+        for _ in range(runs):  # interleaved, so that load on the machine hits every row alike
+            for mode, env in modes.items():
+                for label, args, _ in rows:
+                    wall, cpu = _cold(args, env)
+                    walls[mode, label].append(wall)
+                    cpus[mode, label].append(cpu)
     print(f"Cold start, Listing 2, median of {runs} fresh processes (measured in this run):")
-    print(f"  {'':38} {'wall s':>7} {'CPU s':>7}")
-    for label, _, target in rows:
-        med, cpu = statistics.median(walls[label]), statistics.median(cpus[label])
-        verdict = (
-            ""
-            if target is None
-            else (f"  target < {target} s: {'met' if med < target else 'MISSED'}")
-        )
-        print(f"  {label:38} {med:7.2f} {cpu:7.2f}{verdict}")
+    for mode in modes:
+        print(f"  {mode}:")
+        print(f"    {'':38} {'wall s':>7} {'CPU s':>7}")
+        for label, _, target in rows:
+            med = statistics.median(walls[mode, label])
+            cpu = statistics.median(cpus[mode, label])
+            verdict = (
+                ""
+                if target is None
+                else (f"  target < {target} s: {'met' if med < target else 'MISSED'}")
+            )
+            print(f"    {label:38} {med:7.2f} {cpu:7.2f}{verdict}")
+    mode = next(iter(modes))
+    walls = {label: walls[mode, label] for label, _, _ in rows}
     direct = statistics.median(walls["abpl solve (FD direct)"])
     via_up = statistics.median(walls["abpl solve --planner fast-downward"])
     print(f"  ratio via unified-planning / direct (wall): {via_up / direct:.1f}x")
-    print(f"  (load average during the run: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs)")
+    print(
+        f"  (load average {load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, "
+        f"on {os.cpu_count()} CPUs)"
+    )
 
 
 def lack_scaling(sizes: list[int]) -> None:
