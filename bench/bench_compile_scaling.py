@@ -18,19 +18,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
 
-PROGRAM = """
-type Room {{}}
-type Ball {{ property(bool) carried; property(Room) at; }}
-object left(Room){{}}
-object right(Room){{}}
-group ball(Ball)[{n}]{{ at = left; }}
-action carry(b(Ball), to(Room)) {{
-  pre {{ !b.carried; }}
-  post {{ b.at = to; b.carried = True; }}
-}}
-goal moved() {{ ball[0].at == right; }}
-"""
+from one_group import one_group  # noqa: E402
 
 
 def compile_once(n: int, symmetry: bool) -> tuple[float, float, float, int]:
@@ -40,7 +30,7 @@ def compile_once(n: int, symmetry: bool) -> tuple[float, float, float, int]:
     from abpl.lower.pddl import write_pddl
 
     t0 = time.perf_counter()
-    checked = check_text(PROGRAM.format(n=n), f"group-{n}.abpl")
+    checked = check_text(one_group(n), f"group-{n}.abpl")
     if not checked.ok:
         raise SystemExit(f"the generated program does not check: {checked.diagnostics}")
     t1 = time.perf_counter()

@@ -98,26 +98,12 @@ def count_groups(lowered) -> CountingReport:
 
 
 def _groups(model) -> list[tuple[str, list]]:
-    out = list(model.groups.items())
-    for inst in model.all_instances():
-        out += [(f"{inst.path}.{g}", ms) for g, ms in inst.groups.items()]
-    return [(n, ms) for n, ms in out if len(ms) > 1]
+    return [(n, ms) for n, ms in model.all_groups() if len(ms) > 1]
 
 
 def _args(lit: Lit) -> tuple[str, ...]:
     a = lit.atom
     return a.args if isinstance(a, Atom) else (a.left, a.right)
-
-
-def _subtree(inst) -> list:
-    """An instance and its parts (sub-objects and group members), parents first."""
-    out = [inst]
-    for c in inst.children.values():
-        out += _subtree(c)
-    for ms in inst.groups.values():
-        for m in ms:
-            out += _subtree(m)
-    return out
 
 
 def _is_place(arg: str) -> bool:
@@ -177,7 +163,7 @@ class _Analysis:
         self.place: dict[str, str] = {}
         for i, m in enumerate(members):
             unit = {}
-            for part in _subtree(m):
+            for part in m.subtree():
                 obj, place = self.vocab.obj(part), STAR + part.path[len(m.path) :]
                 unit[place] = obj
                 self.owner[obj], self.place[obj] = i, place

@@ -43,11 +43,8 @@ def interchangeable_classes(model) -> list[MemberClass]:
     referenced = _referenced_from_outside(model)
     # members named in an `init` block or by a concrete index (`leg[#2]`) in a body
     referenced |= {id(i) for i in model.all_instances() if i.path in model.distinguished}
-    groups: list[tuple[str, list[Instance]]] = list(model.groups.items())
-    for inst in model.all_instances():
-        groups += [(f"{inst.path}.{g}", ms) for g, ms in inst.groups.items()]
     out: list[MemberClass] = []
-    for name, members in groups:
+    for name, members in model.all_groups():
         by_sig: dict[tuple, list[Instance]] = {}
         for m in members:
             if id(m) in referenced:
@@ -57,20 +54,10 @@ def interchangeable_classes(model) -> list[MemberClass]:
     return out
 
 
-def _subtree(inst: Instance) -> list[Instance]:
-    out = [inst]
-    for c in inst.children.values():
-        out += _subtree(c)
-    for ms in inst.groups.values():
-        for m in ms:
-            out += _subtree(m)
-    return out
-
-
 def _signature(m: Instance) -> tuple:
-    inside = {id(i): i.path[len(m.path) :] for i in _subtree(m)}
+    inside = {id(i): i.path[len(m.path) :] for i in m.subtree()}
     sig = []
-    for i in _subtree(m):
+    for i in m.subtree():
         rel = i.path[len(m.path) :]
         for prop, value in sorted(i.values.items()):
             if isinstance(value, Instance):
@@ -84,14 +71,14 @@ def _referenced_from_outside(model) -> set[int]:
     owner: dict[int, Instance] = {}
     for inst in model.all_instances():
         if inst.group is not None:
-            for part in _subtree(inst):
+            for part in inst.subtree():
                 owner[id(part)] = inst
     out: set[int] = set()
     for inst in model.all_instances():
         for value in inst.values.values():
             if isinstance(value, Instance) and id(value) in owner:
                 m = owner[id(value)]
-                if not any(p is inst for p in _subtree(m)):
+                if not any(p is inst for p in m.subtree()):
                     out.add(id(m))
     return out
 

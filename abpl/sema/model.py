@@ -145,6 +145,17 @@ class Instance:
     def __repr__(self) -> str:
         return f"<{self.path}>"
 
+    def subtree(self) -> list[Instance]:
+        """This instance and its parts (sub-objects and group members), parents first."""
+        out: list[Instance] = []
+        todo: list[Instance] = [self]
+        while todo:  # depth first, children before group members, as declared
+            inst = todo.pop()
+            out.append(inst)
+            below = list(inst.children.values()) + [m for ms in inst.groups.values() for m in ms]
+            todo.extend(reversed(below))
+        return out
+
 
 InitialValue = Union[bool, Instance, None]
 
@@ -381,21 +392,17 @@ class Model:
     def all_instances(self) -> list[Instance]:
         """Every instance, in declaration order, parents before their parts."""
         out: list[Instance] = []
-
-        def walk(inst: Instance) -> None:
-            out.append(inst)
-            for child in inst.children.values():
-                walk(child)
-            for members in inst.groups.values():
-                for m in members:
-                    walk(m)
-
         for name in self._top_order():
-            if name in self.objects:
-                walk(self.objects[name])
-            else:
-                for m in self.groups[name]:
-                    walk(m)
+            tops = [self.objects[name]] if name in self.objects else self.groups[name]
+            for inst in tops:
+                out += inst.subtree()
+        return out
+
+    def all_groups(self) -> list[tuple[str, list[Instance]]]:
+        """Every group by its path (`ball`, `robby.gripper`) with its members."""
+        out = list(self.groups.items())
+        for inst in self.all_instances():
+            out += [(f"{inst.path}.{g}", ms) for g, ms in inst.groups.items()]
         return out
 
     def _top_order(self) -> list[str]:

@@ -7,32 +7,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from cost_programs import WALK, WALKERS
+
 from abpl.api import check_text
 from abpl.conformance.readers import read_with_up
 from abpl.lower import LowerOptions, lower_model
 from abpl.lower.ir import CostTerm
 from abpl.lower.pddl import save_pddl, write_pddl
-
-WALK = """
-type Spot {}
-type Walker { property(Spot) at; }
-static relation road(Spot, Spot);
-static number dist(Spot, Spot);
-object a(Spot) {}
-object b(Spot) {}
-object c(Spot) {}
-object d(Spot) {}
-object w(Walker) { at = a; }
-init {
-  road(a, b); road(b, c); road(c, d); road(a, d);
-  dist(a, b) = 2; dist(b, c) = 2; dist(c, d) = 2; dist(a, d) = 10;
-}
-action walk(x(Walker), from(Spot), to(Spot)) cost dist(from, to) {
-  pre { x.at == from; ROAD }
-  post { x.at = to; }
-}
-goal there() { w.at == d; }
-"""
 
 
 def _lowered(text: str, **options):
@@ -105,22 +86,7 @@ def test_strips_profile_drops_the_costs_but_keeps_the_guard() -> None:
 def test_counted_groups_keep_the_cost_term() -> None:
     from abpl.pipeline import solve_text
 
-    text = """
-type Spot {}
-type Walker { property(Spot) at; }
-static relation road(Spot, Spot);
-static number dist(Spot, Spot);
-object a(Spot) {}
-object b(Spot) {}
-object c(Spot) {}
-group walkers(Walker)[3] { at = a; }
-init { road(a, b); road(b, c); road(a, c); dist(a, b) = 1; dist(b, c) = 1; dist(a, c) = 5; }
-action walk(x(Walker), from(Spot), to(Spot)) cost dist(from, to) {
-  pre { x.at == from; road(from, to); }
-  post { x.at = to; }
-}
-goal there() { forall w in walkers { w.at == c; } }
-"""
+    text = WALKERS
     lowered = _lowered(text)
     assert lowered.counted_groups() == ["walkers"]
     (walk,) = _walks(lowered)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import re
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -10,22 +12,12 @@ from abpl.api import check_text
 from abpl.lower import LowerOptions, lower_model
 from abpl.lower.pddl import write_pddl
 
-PROGRAM = """
-type Room {{}}
-type Ball {{ property(bool) carried; property(Room) at; }}
-object left(Room){{}}
-object right(Room){{}}
-group ball(Ball)[{n}]{{ at = left; }}
-action carry(b(Ball), to(Room)) {{
-  pre {{ !b.carried; }}
-  post {{ b.at = to; b.carried = True; }}
-}}
-goal moved() {{ ball[0].at == right; }}
-"""
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "bench"))
+from one_group import one_group  # noqa: E402
 
 
 def _lowered(n: int):
-    checked = check_text(PROGRAM.format(n=n))
+    checked = check_text(one_group(n))
     assert checked.ok, checked.diagnostics
     # the symmetry encoding is what grows with n: the balls are not counted here
     return lower_model(checked.model, checked.sink, LowerOptions(counting=False))
