@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from abpl.diagnostics import DiagnosticSink, Label
 from abpl.sema.instances import Instantiator
 from abpl.sema.model import Instance, NumberInfo, PropertyInfo, RelationInfo, TypeInfo
-from abpl.sema.types import TypeTable
+from abpl.sema.types import TypeTable, first_of_each
 from abpl.syntax import ast
 
 
@@ -17,19 +17,8 @@ def declare_relations(
 ) -> dict[str, RelationInfo]:
     """The top-level relations by name (E0208 for a name declared twice)."""
     out: dict[str, RelationInfo] = {}
-    first: dict[str, ast.RelationDecl] = {}
-    for item in items:
-        if not isinstance(item, ast.RelationDecl):
-            continue
-        if item.name in first:
-            sink.report(
-                "E0208",
-                f"relation `{item.name}` is declared twice",
-                item.span,
-                labels=(Label(first[item.name].span, "first declared here"),),
-            )
-            continue
-        first[item.name] = item
+    decls = [item for item in items if isinstance(item, ast.RelationDecl)]
+    for item in first_of_each(decls, sink, "E0208", _twice):
         info = table.relation_info(item, None)
         if info is not None:
             out[item.name] = info
@@ -42,16 +31,18 @@ def declare_numbers(
     """The `static number` declarations by name (E0208 for a name of a relation or number
     declared before)."""
     out: dict[str, NumberInfo] = {}
-    for item in items:
-        if not isinstance(item, ast.NumberDecl):
-            continue
-        if item.name in out or item.name in taken:
-            sink.report("E0208", f"`{item.name}` is declared twice", item.span)
-            continue
+    decls = [item for item in items if isinstance(item, ast.NumberDecl)]
+    first = {name: rel for name, rel in taken.items()}  # a relation's name is taken too
+    for item in first_of_each(decls, sink, "E0208", _twice, first):
         types = [table.object_type_named(n, sp) for n, sp in zip(item.arg_types, item.arg_spans)]
         if all(t is not None for t in types):
             out[item.name] = NumberInfo(item.name, tuple(types), item.span)
     return out
+
+
+def _twice(decl) -> str:
+    kind = "relation" if isinstance(decl, ast.RelationDecl) else "number"
+    return f"{kind} `{decl.name}` is declared twice"
 
 
 def member_relations(table: TypeTable) -> dict[str, RelationInfo]:

@@ -18,6 +18,28 @@ OBJECT = "Object"
 MAX_NESTING = 64  # levels of sub-objects and groups inside one another
 
 
+def first_of_each(
+    decls, sink: DiagnosticSink, code: str, message, first: dict | None = None
+) -> list:
+    """The declarations whose name was not declared before (in `first`, name -> the first
+    declaration, which it fills); each repeat is `code` with `message(decl)`, labelled at
+    the first."""
+    first = {} if first is None else first
+    out = []
+    for decl in decls:
+        if decl.name in first:
+            sink.report(
+                code,
+                message(decl),
+                decl.span,
+                labels=(Label(first[decl.name].span, "first declared here"),),
+            )
+            continue
+        first[decl.name] = decl
+        out.append(decl)
+    return out
+
+
 class TypeTable:
     """All object types of a program, with `Object` at the root."""
 
@@ -99,17 +121,10 @@ class TypeTable:
         self._check_inherited()
 
     def add_members(self, owner: TypeInfo, members: tuple) -> None:
-        seen: dict[str, ast.Node] = {}
-        for m in members:
-            if m.name in seen:
-                self.sink.report(
-                    "E0203",
-                    f"member `{m.name}` is declared twice in `{owner.name}`",
-                    m.span,
-                    labels=(Label(seen[m.name].span, "first declared here"),),
-                )
-                continue
-            seen[m.name] = m
+        def twice(m) -> str:
+            return f"member `{m.name}` is declared twice in `{owner.name}`"
+
+        for m in first_of_each(members, self.sink, "E0203", twice):
             info = self.member_info(owner, m)
             if info is not None:
                 owner.members[m.name] = info
