@@ -111,22 +111,19 @@ class Editor:
 
     def change(self, uri: str, text: str) -> None:
         """Replace the whole text (what most fuzzing needs)."""
-        self.versions[uri] += 1
-        self.diagnostics.pop(uri, None)
-        self._published.clear()
-        self.client.text_document_did_change(
-            types.DidChangeTextDocumentParams(
-                text_document=types.VersionedTextDocumentIdentifier(
-                    uri=uri, version=self.versions[uri]
-                ),
-                content_changes=[types.TextDocumentContentChangeWholeDocument(text=text)],
-            )
-        )
+        self._did_change(uri, types.TextDocumentContentChangeWholeDocument(text=text))
 
     def edit(
         self, uri: str, line: int, character: int, end_line: int, end_character: int, new: str
     ) -> None:
         """An incremental edit (0-based positions), as editors send when one types."""
+        span = types.Range(
+            start=types.Position(line=line, character=character),
+            end=types.Position(line=end_line, character=end_character),
+        )
+        self._did_change(uri, types.TextDocumentContentChangePartial(range=span, text=new))
+
+    def _did_change(self, uri: str, content) -> None:
         self.versions[uri] += 1
         self.diagnostics.pop(uri, None)
         self._published.clear()
@@ -135,15 +132,7 @@ class Editor:
                 text_document=types.VersionedTextDocumentIdentifier(
                     uri=uri, version=self.versions[uri]
                 ),
-                content_changes=[
-                    types.TextDocumentContentChangePartial(
-                        range=types.Range(
-                            start=types.Position(line=line, character=character),
-                            end=types.Position(line=end_line, character=end_character),
-                        ),
-                        text=new,
-                    )
-                ],
+                content_changes=[content],
             )
         )
 
