@@ -5,25 +5,16 @@ blueprint)."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import pytest
 from lsprotocol import types
 
 from abpl.api import check_file, check_text
+from abpl.conformance.case import suite_dir
 from abpl.lift.reading import check_recipe
 from abpl.lsp.documents import is_recipe
 
-ROOT = Path(__file__).resolve().parents[3]
-# the front-end cases: conformance/frontend/ at the root (tests/conformance/ in older layouts)
-FRONTEND = next(
-    (
-        d
-        for d in (ROOT / "conformance" / "frontend", ROOT / "tests" / "conformance" / "frontend")
-        if d.is_dir()
-    ),
-    ROOT / "conformance" / "frontend",
-)
+FRONTEND = suite_dir() / "frontend"  # the front-end conformance cases
 CASES = sorted(FRONTEND.glob("*.abpl"))
 
 
@@ -70,7 +61,7 @@ PROGRAM_LINE = re.compile(r"^//! program: (\S+)", re.M)
 
 
 def test_every_recipe_case_matches_abpl_check_recipe(editor) -> None:
-    cases = sorted(RECIPES.glob("*.recipe")) if RECIPES.is_dir() else []
+    cases = sorted(RECIPES.rglob("*.recipe")) if RECIPES.is_dir() else []  # accepted/, rejected/
     if not cases:
         pytest.skip(f"no recipe cases in this checkout ({RECIPES} is absent)")
     for case in cases:

@@ -9,18 +9,10 @@ from pathlib import Path
 
 import pytest
 
+from abpl.conformance.case import suite_dir
 from abpl.lsp.client import Editor
 
-ROOT = Path(__file__).resolve().parents[3]
-# the front-end cases: conformance/frontend/ at the root (tests/conformance/ in older layouts)
-FRONTEND = next(
-    (
-        d
-        for d in (ROOT / "conformance" / "frontend", ROOT / "tests" / "conformance" / "frontend")
-        if d.is_dir()
-    ),
-    ROOT / "conformance" / "frontend",
-)
+FRONTEND = suite_dir() / "frontend"  # the front-end conformance cases
 CASES = sorted(FRONTEND.glob("*.abpl"))
 DEADLINE = 10.0  # seconds for any one answer; far above the ~10 ms a request takes
 
