@@ -105,19 +105,22 @@ class _Candidate:
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
     contact_rank: int = 0  # contact in tenths of the best contact among its ties
     against: int = 0  # its joins at the entry end of a pass-through hole (`_Search.against`)
+    outward: int = 0  # its free holes facing away from the subassembly (`_outward`)
 
-    def order(self) -> tuple[float, int, int, int, float, int, int, float, float]:
+    def order(self) -> tuple[float, int, int, int, float, int, int, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
         patterns, then more joins, then more free holes to build on (a part that carries
-        the build on before one that ends it), then more face contact, then faces lined up with the
-        part it joins, then fewer fasteners driven against their hole, then a more compact
-        subassembly."""
+        the build on before one that ends it), then more face contact, then fewer free holes
+        facing out of the subassembly (a leg turned so its rail holes face the other legs),
+        then faces lined up with the part it joins, then fewer fasteners driven against their
+        hole, then a more compact subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
             -len(self.open_ends),
             -self.contact_rank,
+            self.outward,
             -self.aligned,
             self.against,
             round(self.spread, 6),
@@ -313,6 +316,7 @@ class _Search:
                             *candidate.order()[1:3],
                             -len(child.open_ends),  # a part that brings holes to build on
                             candidate.order()[4],
+                            candidate.outward,
                             -child.aligned,
                             self.against(child),
                             round(self.spread(child.instances, child.poses), 6),
@@ -632,6 +636,7 @@ class _Search:
             self.signature(type_index, used, open_b, bounds),
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
             against=self.against_joins(joins),
+            outward=_outward(open_b, np.concatenate([state.bounds, bounds[None]])),
         )
 
     def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
@@ -870,6 +875,16 @@ def natural_axes(points: np.ndarray) -> np.ndarray:
     except Exception:  # noqa: BLE001 - too few or degenerate points: keep the part's frame
         return np.eye(3)
     return np.asarray(to_origin, dtype=float)[:3, :3]
+
+
+def _outward(free: Ends, bounds: np.ndarray) -> int:
+    """How many of the free ends face away from the centre of the subassembly's bounding
+    box (`bounds`, (n, 2, 3)): a part attached there would grow the build outward."""
+    if len(free) == 0:
+        return 0
+    centre = (bounds[:, 0].min(axis=0) + bounds[:, 1].max(axis=0)) / 2
+    facing = np.einsum("ij,ij->i", -free.directions, centre - free.positions)
+    return int(np.count_nonzero(facing < 0.0))
 
 
 def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:
