@@ -142,3 +142,28 @@ def aligning_spins(
     cosines = n_perp @ t_perp.T
     angles = np.arctan2(sines[ok], cosines[ok])
     return [float(a) for a in np.unique(np.round(angles, 9))]
+
+
+END, BROAD = 1, 2  # `face_kinds`: a hole in an end face, in a broad face (0: neither)
+
+
+def face_kinds(
+    part: PartType, axes: np.ndarray, points: np.ndarray, fraction: float
+) -> tuple[int, ...]:
+    """Per hole of `part`, the kind of face of the part's tightest box it lies in (`axes`,
+    3x3, part frame to that box's; `points` sampled on its solids): `END`, a face at most
+    `fraction` of the largest face's area (the end of a board, rail or leg); `BROAD`, at least
+    half of it, in a part that has end faces (a board's or panel's side, a leg's side);
+    0 otherwise (any face of a cube-like part)."""
+    extents = np.ptp(points @ axes.T, axis=0)
+    areas = np.array([extents[1] * extents[2], extents[0] * extents[2], extents[0] * extents[1]])
+    largest = float(areas.max())
+    if largest <= 0.0:
+        return tuple(0 for _ in part.holes)
+    ratios = areas / largest
+    kinds = np.where(ratios <= fraction, END, np.where(ratios >= 0.5, BROAD, 0))
+    if not (ratios <= fraction).any():
+        kinds[:] = 0
+    return tuple(
+        int(kinds[int(np.argmax(np.abs(axes @ np.asarray(hole.direction))))]) for hole in part.holes
+    )

@@ -48,6 +48,8 @@ class PreplanParams:
     weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)
     weight_join_penetration: float = 0.0  # ... for an overlap at a join, along its axis
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)
+    weight_odd_join: float = 0.25  # per join of two end faces or of two broad faces
+    end_face_fraction: float = 0.2  # a face at most this fraction of the largest is an end
 
 
 End = Literal["entry", "exit"]

@@ -30,7 +30,7 @@ from scipy.optimize import linear_sum_assignment
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
 from ikeabot.preplan.congruence import hausdorff, shape_points
-from ikeabot.preplan.contact import aligning_spins, contact_area, part_faces
+from ikeabot.preplan.contact import aligning_spins, contact_area, face_kinds, part_faces
 from ikeabot.preplan.matching import (
     EMPTY_ENDS,
     Ends,
@@ -230,6 +230,10 @@ class _Search:
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
         self.axes = natural_axes(self.points[0])
+        self.face_kinds = [
+            face_kinds(part, natural_axes(points), points, params.end_face_fraction)
+            for part, points in zip(kit.parts, self.points, strict=True)
+        ]
         self.through = [
             tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
         ]
@@ -622,7 +626,9 @@ class _Search:
         if near_b is None:
             return None
         used = sorted({(int(ends.owners[i]), int(ends.holes[i])) for i in paired_a})
-        penalty = self.alignment_penalty(pairing) + collision + near_a + near_b
+        penalty = (
+            self.alignment_penalty(pairing) + collision + near_a + near_b + self.odd_joins(joins)
+        )
         return _Candidate(
             instance,
             type_index,
@@ -730,6 +736,16 @@ class _Search:
                 )
             )
         return tuple(joins)
+
+    def odd_joins(self, joins: tuple[_Join, ...]) -> float:
+        """Penalty for joins of two end faces (boards butted end to end, held by nothing but
+        their dowels) or of two broad faces (two panels doubled face to face): furniture
+        joins an end into a face (`contact.face_kinds`)."""
+        count = 0
+        for j in joins:
+            kind = self.face_kinds[self.type_of[j.a_owner]][j.a_hole]
+            count += kind != 0 and kind == self.face_kinds[self.type_of[j.b_owner]][j.b_hole]
+        return self.params.weight_odd_join * count
 
     def alignment_penalty(self, pairing: Pairing) -> float:
         p = self.params

@@ -18,23 +18,11 @@ from tests.unit.preplan.perturb import LEVELS, perturb, pose_errors, recovered
 LEVEL = {level.name: level for level in LEVELS}
 
 
-UNSOLVED = {
-    "apron_table": "legs held by one screw whose turn only the aprons placed later decide: "
-    "the search fixes each leg's turn when it places it, and the budget runs out",
-    "wide_shelf": "11 parts, 32 dowels: the budget runs out with a side on the wrong side",
-}
-
-
-@pytest.mark.parametrize(
-    "family",
-    [
-        pytest.param(f, marks=pytest.mark.xfail(strict=True, reason=UNSOLVED[f]))
-        if f in UNSOLVED
-        else f
-        for f in sorted(FAMILIES)
-    ],
-)
+@pytest.mark.parametrize("family", sorted(FAMILIES))
 def test_the_drawn_family_assembles_as_designed(family: str, tmp_path: Path) -> None:
+    """The apron table's legs, each held by one screw, are turned so their rail holes face
+    the other legs (free holes facing into the build); the wide shelf's divider is not
+    doubled against a side, which would leave boards butted end to end (odd joins)."""
     path, truth = write(FAMILIES[family](), tmp_path / family)
     case = perturb(load_kit(path), truth, LEVEL["exact"], 0, tmp_path / "copy")
     result = preplan(load_kit(case.path))
