@@ -121,9 +121,11 @@ def contact_area(a: Faces, b: Faces, gap: float) -> float:
 
 
 def aligning_spins(
-    axis: np.ndarray, moving_normals: np.ndarray, fixed_normals: np.ndarray
+    axis: np.ndarray, moving_normals: np.ndarray, fixed_normals: np.ndarray, tilt_deg: float = 1.0
 ) -> list[float]:
-    """Spins about `axis` that make a face of the moving part parallel to a fixed face.
+    """Spins about `axis` that make a face of the moving part parallel to a fixed face, or
+    as nearly as a tilt of up to `tilt_deg` off the axis allows (a hole axis a few degrees
+    off: the fit is then squared, `square.py`).
 
     `moving_normals` are already turned by the base rotation; both are in the assembly frame.
     Returns each distinct spin once (to 1e-9 rad), smallest first.
@@ -132,7 +134,10 @@ def aligning_spins(
     targets = np.vstack([fixed_normals, -fixed_normals])
     t_perp = targets - np.outer(targets @ axis, axis)
     ok = (
-        (np.abs((moving_normals @ axis)[:, None] - (targets @ axis)[None, :]) <= 0.02)
+        (
+            np.abs((moving_normals @ axis)[:, None] - (targets @ axis)[None, :])
+            <= max(0.02, math.sin(math.radians(tilt_deg)))
+        )
         & (np.linalg.norm(n_perp, axis=1) >= 0.1)[:, None]
         & (np.linalg.norm(t_perp, axis=1) >= 0.1)[None, :]
     )

@@ -10,6 +10,7 @@ refits the transform to all pairs (trimesh's Procrustes fit, rigid).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -307,15 +308,28 @@ def _refit(anchor: Ends, local: Ends, pairs: list[tuple[int, int]]) -> np.ndarra
     return np.asarray(matrix, dtype=float)
 
 
+Settle = Callable[[np.ndarray, np.ndarray], np.ndarray]  # (pose, pivot in part) -> pose
+
+
 def pair_holes(
-    anchor: Ends, local: Ends, pose: np.ndarray, a: int, params: PreplanParams
+    anchor: Ends,
+    local: Ends,
+    pose: np.ndarray,
+    a: int,
+    params: PreplanParams,
+    b: int = 0,
+    settle: Settle | None = None,
 ) -> Pairing | None:
     """Pair the moving part's ends with the anchor's under `pose`, refitting by ICP: pairs
     within `pair_distance` first, then, fitted to those, within `capture_distance`.
+    `settle` (the part squared to its neighbour, `square.py`) adjusts the pose before the
+    first pairing, about the part's end `b`, and every refit, about the paired ends' centre.
 
     Returns None unless the hole of anchor end `a` ends up paired.
     """
     required = (int(anchor.owners[a]), int(anchor.holes[a]))
+    if settle is not None:
+        pose = settle(pose, local.positions[b])
     pairs, gaps, dots = _pairs(anchor, local.moved(pose), params, params.pair_distance)
     for _ in range(params.icp_iterations):
         if len(pairs) < 2:
@@ -323,6 +337,8 @@ def pair_holes(
         refit = _refit(anchor, local, pairs)
         if refit is None:
             break
+        if settle is not None:
+            refit = settle(refit, local.positions[[j for _, j in pairs]].mean(axis=0))
         # Once fitted to two or more pairs, a hole a little farther off is still a join: the
         # error of parts placed before adds up along a chain (a shelf held at one end).
         new_pairs, new_gaps, new_dots = _pairs(

@@ -22,10 +22,11 @@ class PreplanParams:
     """
 
     pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
-    pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
+    pair_angle_deg: float = 8.0  # ... when their directions are antiparallel within this
     capture_distance: float = 0.009  # ... or this, once the part is fitted to two pairs
     join_noise: float = 0.004  # a join's residual up to this costs nothing (CAD noise)
-    angle_noise_deg: float = 1.0  # ... and so does its angle off antiparallel up to this
+    angle_noise_deg: float = 6.0  # ... and so does its angle off antiparallel up to this
+    square_angle_deg: float = 6.0  # a part this close to square with the part it joins is squared
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
     max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts
     penetration_fraction: float = 0.1  # ... or this fraction of the thinner part's thickness

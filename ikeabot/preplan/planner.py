@@ -10,7 +10,7 @@ from ikeabot.kit.model import Kit
 from ikeabot.preplan.checks import static_failure
 from ikeabot.preplan.congruence import PartClass, find_classes, hausdorff, merged_kit, shape_points
 from ikeabot.preplan.model import PreplanParams, PreplanResult
-from ikeabot.preplan.refine import refine_poses
+from ikeabot.preplan.refine import axes_off_square, refine_poses
 from ikeabot.preplan.search import Progress, _Search, _State
 from ikeabot.problems import EXIT_OK, Problem
 
@@ -59,8 +59,13 @@ def preplan(
 def _refined(search: _Search, state: _State) -> _State:
     """The best assembly with every part refitted to all its joins (`refine.refine_poses`)."""
     joins = [(j.a_owner, j.a_hole, j.a_kind, j.b_owner, j.b_hole, j.b_kind) for j in state.joins]
+    off = axes_off_square(
+        [ends.directions for ends in search.local],
+        search.box_axes,
+        np.radians(search.params.square_angle_deg),
+    )
     poses = refine_poses(
-        state.instances, state.poses, search.type_of, search.local, search.points, joins
+        state.instances, state.poses, search.type_of, search.local, search.points, joins, not off
     )
     if poses is None:
         return state

@@ -24,6 +24,29 @@ PRIOR_WEIGHT = 0.2  # pull back to the found pose (m, and rad x half the part si
 # are drilled square to a face and come out far more accurate than hole positions (placed
 # on the visual mesh, a millimetre or more off), so an axis 1 mrad off weighs like 1 mm.
 AXIS_LEVER = 1.0
+# ... unless the kit's hole axes are drilled a few degrees off (`axes_off_square`), and fitting them would tilt the squared parts (a leg 3
+# degrees off is 38 mm off at its foot); its axes then weigh only as in the search's own fit,
+# and the parts are only shifted, not turned (the search squared them to their neighbours: a
+# leg's holes, all within 9 cm of its top, each 1 mm off, would tilt it 10 mm at the foot).
+NOISY_AXIS_LEVER = 0.01
+
+
+def axes_off_square(
+    directions: list[np.ndarray], box_axes: list[np.ndarray], square: float
+) -> bool:
+    """Whether some hole axis is a little off its part's box axes: more than 1 degree, at most
+    `square` (rad; farther off, it is angled by design, like a splayed leg's). `directions`
+    per part type (n x 3), `box_axes` its tightest box's (3x3, part frame to box)."""
+    low = np.cos(np.radians(1.0))
+    for dirs, axes in zip(directions, box_axes, strict=True):
+        if len(dirs) == 0:
+            continue
+        cosine = np.abs(dirs @ axes.T).max(axis=1)
+        if np.any((cosine < low) & (cosine >= np.cos(square))):
+            return True
+    return False
+
+
 MIN_RESIDUAL = 1e-6  # metres: joins all closer than this leave the poses as found
 
 
@@ -38,23 +61,24 @@ def refine_poses(
     local: list[Ends],
     points: list[np.ndarray],
     joins: list[tuple[int, int, int, int, int, int]],
+    trust_axes: bool = True,
 ) -> tuple[np.ndarray, ...] | None:
     """Poses (in `instances` order, the first fixed) refitted to every join, or None when
     the joins already fit (within `MIN_RESIDUAL`) or the fit does not lower the residual.
 
     `joins` are (owner a, hole a, end kind a, owner b, hole b, end kind b); `local` and
-    `points` are per part type, in the part's own frame.
+    `points` are per part type, in the part's own frame. Without `trust_axes` the axes weigh
+    little and the parts are only shifted (`NOISY_AXIS_LEVER`).
     """
     slot = {instance: k for k, instance in enumerate(instances)}
+    lever = AXIS_LEVER if trust_axes else NOISY_AXIS_LEVER
     rows = []  # per join: (slot a, local point a, local lever a, slot b, point b, lever b)
     for a_owner, a_hole, a_kind, b_owner, b_hole, b_kind in joins:
         ends_a, ends_b = local[type_of[a_owner]], local[type_of[b_owner]]
         i, j = _end(ends_a, a_hole, a_kind), _end(ends_b, b_hole, b_kind)
         pa, da = ends_a.positions[i], ends_a.directions[i]
         pb, db = ends_b.positions[j], ends_b.directions[j]
-        rows.append(
-            (slot[a_owner], pa, pa - AXIS_LEVER * da, slot[b_owner], pb, pb + AXIS_LEVER * db)
-        )
+        rows.append((slot[a_owner], pa, pa - lever * da, slot[b_owner], pb, pb + lever * db))
     if not rows or len(instances) < 2:
         return None
     moving = len(instances) - 1
@@ -71,8 +95,10 @@ def refine_poses(
     centre = np.array(centres)
     size = np.array(sizes)
 
+    free = np.array([1.0] * 6 if lever == AXIS_LEVER else [0.0] * 3 + [1.0] * 3)
+
     def moved(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        deltas = x.reshape(moving, 6)
+        deltas = x.reshape(moving, 6) * free
         turn = np.concatenate([np.eye(3)[None], Rotation.from_rotvec(deltas[:, :3]).as_matrix()])
         shift = np.concatenate([np.zeros((1, 3)), deltas[:, 3:]])
         rotation = turn @ base[:, :3, :3]

@@ -51,6 +51,7 @@ from ikeabot.preplan.model import (
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
+from ikeabot.preplan.square import square_axes, square_pose
 from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
 EPSILON = 1e-9
@@ -230,9 +231,13 @@ class _Search:
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
         self.axes = natural_axes(self.points[0])
+        natural = [natural_axes(points) for points in self.points]
+        self.box_axes = [
+            square_axes(part, axes) for part, axes in zip(kit.parts, natural, strict=True)
+        ]
         self.face_kinds = [
-            face_kinds(part, natural_axes(points), points, params.end_face_fraction)
-            for part, points in zip(kit.parts, self.points, strict=True)
+            face_kinds(part, axes, points, params.end_face_fraction)
+            for part, axes, points in zip(kit.parts, natural, self.points, strict=True)
         ]
         self.through = [
             tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
@@ -546,13 +551,13 @@ class _Search:
         anchor = state.instances.index(int(ends.owners[a]))
         fixed = self.faces[self.type_of[state.instances[anchor]]].moved(state.poses[anchor])
         moving = self.faces[type_index].normals @ base.T
-        flush = aligning_spins(axis, moving, fixed.normals)
+        flush = aligning_spins(axis, moving, fixed.normals, self.params.square_angle_deg)
         first, fallback = candidate_spins(ends, a, local, b, base, self.params, flush)
         results: list[_Candidate] = []
         for spins in (first, fallback):
             for spin in spins:
                 pose = pose_for_spin(ends.positions[a], axis, base, local.positions[b], spin)
-                candidate = self.evaluate(state, a, type_index, instance, pose)
+                candidate = self.evaluate(state, a, type_index, instance, pose, b)
                 if candidate is not None:
                     results.append(candidate)
             if results:
@@ -562,7 +567,7 @@ class _Search:
     # ---- validation ----
 
     def evaluate(
-        self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray
+        self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray, b: int
     ) -> _Candidate | None:
         """Fit, validate and score one proposed pose of `instance`; None when it is rejected."""
         self.evaluated += 1
@@ -584,7 +589,15 @@ class _Search:
         anchor = (JoinPoint(int(ends.owners[a]), ends.positions[a], ends.directions[a]),)
         if self.collision_penalty(state, name, pose, anchor, slack) is None:
             return None
-        pairing = pair_holes(ends, local, pose, a, p)
+        owner = int(ends.owners[a])
+        anchor_pose = state.poses[state.instances.index(owner)]
+        anchor_axes, axes = self.box_axes[self.type_of[owner]], self.box_axes[type_index]
+        max_angle = math.radians(p.square_angle_deg)
+
+        def settle(moving: np.ndarray, pivot: np.ndarray) -> np.ndarray:
+            return square_pose(moving, anchor_pose, anchor_axes, axes, pivot, max_angle)
+
+        pairing = pair_holes(ends, local, pose, a, p, b, settle)
         if pairing is None:
             return None
         joins = self.new_joins(ends, local, instance, pairing)

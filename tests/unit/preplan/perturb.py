@@ -13,7 +13,11 @@ Real models converted to kits differ from hand-drawn ones in five ways, each a k
   with its holes in a shuffled order;
 - parts drawn in arbitrary frames (`turn_frames`): every type's frame is a random rigid motion
   of the original, so nothing lines up with the axes and a part held by a single hole must be
-  turned by its geometry, not by its axes.
+  turned by its geometry, not by its axes;
+- hole axes drilled a few degrees off (`axis_error_deg`), and holes moved along their axis
+  (`axial_offset`), so two holes that meet are neither coaxial nor coincident;
+- a leg drawn as a box and a cylinder (`cylinders`): a long thin box is cut across, and one
+  piece becomes the cylinder inscribed in it, overlapping the other by 3 mm.
 
 Holes stay where the true assembly has them, so the unperturbed kit's assembly is the truth.
 `recovered` compares a found assembly with it as the issue measures real models: every part
@@ -47,6 +51,9 @@ class Level:
     split: bool = False
     turn_frames: bool = False
     pieces: int = 1  # a long box becomes up to this many boxes, each resized on its own
+    axis_error_deg: float = 0.0  # each hole's axis turned by up to this
+    axial_offset: float = 0.0  # each hole moved along its axis by up to this, either way
+    cylinders: bool = False  # a leg-like box becomes a box and a cylinder
 
 
 LEVELS = (
@@ -57,6 +64,17 @@ LEVELS = (
     ),
     Level(
         "rough", resize=(-0.031, 0.004), hole_jitter=0.0015, split=True, turn_frames=True, pieces=3
+    ),
+    Level(
+        "skewed",
+        resize=(-0.012, 0.0035),
+        hole_jitter=0.001,
+        split=True,
+        turn_frames=True,
+        pieces=2,
+        axis_error_deg=3.0,
+        axial_offset=0.002,
+        cylinders=True,
     ),
 )
 
@@ -143,9 +161,48 @@ def _resized(shape: Shape, rng: np.random.Generator, level: Level) -> Shape:
     return Shape("box", pose, half_extents=tuple(float(v) for v in new_half))
 
 
+def _leg_pieces(shape: Shape, rng: np.random.Generator, level: Level) -> list[Shape] | None:
+    """A leg-like box (its length at least 4 times its thickness, its section within a
+    factor 2 square) as a box and the cylinder inscribed in the rest, 3 mm into the box."""
+    half = np.asarray(shape.half_extents)
+    axis = int(np.argmax(half))
+    section = np.delete(half, axis)
+    if half[axis] < 4 * section.max() or section.max() > 2 * section.min():
+        return None
+    cut = rng.uniform(0.3, 0.7) * 2 * half[axis] - half[axis]
+    side = 1.0 if rng.random() < 0.5 else -1.0  # the cylinder on the + or the - end
+    pose = np.array(shape.transform)
+    rotation = pose[:3, :3]
+    box_low, box_high = (-half[axis], cut) if side > 0 else (cut, half[axis])
+    cyl_low, cyl_high = (cut - 0.003, half[axis]) if side > 0 else (-half[axis], cut + 0.003)
+    box_half = half.copy()
+    box_half[axis] = (box_high - box_low) / 2
+    shift = np.zeros(3)
+    shift[axis] = (box_high + box_low) / 2
+    box_pose = pose.copy()
+    box_pose[:3, 3] = pose[:3, 3] + rotation @ shift
+    box = _resized(
+        Shape("box", box_pose, half_extents=tuple(float(v) for v in box_half)), rng, level
+    )
+    shift = np.zeros(3)
+    shift[axis] = (cyl_high + cyl_low) / 2
+    cyl_pose = np.eye(4)
+    cyl_pose[:3, :3] = rotation[:, [(axis + 1) % 3, (axis + 2) % 3, axis]]  # z along the leg
+    cyl_pose[:3, 3] = pose[:3, 3] + rotation @ shift
+    cylinder = Shape(
+        "cylinder", cyl_pose, radius=float(section.min()), height=float(cyl_high - cyl_low)
+    )
+    return [box, cylinder]
+
+
 def _pieces(shape: Shape, rng: np.random.Generator, level: Level) -> list[Shape]:
     """A box longer than 20 cm cut across its longest axis into up to `level.pieces` boxes
-    (real models draw a panel as several primitives), each then resized on its own."""
+    (real models draw a panel as several primitives), each then resized on its own; with
+    `level.cylinders`, a leg as a box and a cylinder (`_leg_pieces`)."""
+    if shape.kind == "box" and level.cylinders:
+        legs = _leg_pieces(shape, rng, level)
+        if legs is not None:
+            return legs
     if shape.kind != "box" or level.pieces < 2:
         return [_resized(shape, rng, level)]
     half = np.asarray(shape.half_extents)
@@ -168,6 +225,16 @@ def _pieces(shape: Shape, rng: np.random.Generator, level: Level) -> list[Shape]
     return out
 
 
+def _tilt(rng: np.random.Generator, direction: tuple[float, ...], degrees: float) -> np.ndarray:
+    """A rotation turning `direction` by up to `degrees`, about a random perpendicular."""
+    if degrees <= 0.0:
+        return np.eye(3)
+    axis = np.cross(np.asarray(direction), rng.normal(size=3))
+    axis /= np.linalg.norm(axis)
+    angle = math.radians(rng.uniform(0.0, degrees))
+    return Rotation.from_rotvec(axis * angle).as_matrix()
+
+
 def _random_motion(rng: np.random.Generator) -> np.ndarray:
     motion = np.eye(4)
     motion[:3, :3] = Rotation.random(random_state=rng).as_matrix()
@@ -175,10 +242,14 @@ def _random_motion(rng: np.random.Generator) -> np.ndarray:
     return motion
 
 
-def _hole_text(part: PartType, index: int, motion: np.ndarray, jitter: np.ndarray) -> str:
+def _hole_text(
+    part: PartType, index: int, motion: np.ndarray, jitter: np.ndarray, tilt: np.ndarray
+) -> str:
+    """A hole moved by `jitter` and its axis turned by `tilt` (3x3), both in the part frame,
+    written in the frame `motion` takes the part to."""
     hole = part.holes[index]
-    position = motion[:3, :3] @ np.asarray(hole.position) + motion[:3, 3] + jitter
-    direction = motion[:3, :3] @ np.asarray(hole.direction)
+    position = motion[:3, :3] @ (np.asarray(hole.position) + jitter) + motion[:3, 3]
+    direction = motion[:3, :3] @ tilt @ np.asarray(hole.direction)
     diameter = hole.fastener if hole.fastener is not None else f"{hole.diameter:.12g}"
     text = (
         f"{{ diameter: {diameter}, position: [{', '.join(f'{v:.12g}' for v in position)}], "
@@ -212,6 +283,12 @@ def perturb(kit: Kit, truth: Assembly, level: Level, seed: int, folder: Path) ->
             else j * level.hole_jitter / np.linalg.norm(j)
             for j in jitter
         ]
+        if level.axial_offset:  # (only then drawn: the other levels' cases stay as they were)
+            jitter = [
+                j + rng.uniform(-1.0, 1.0) * level.axial_offset * np.asarray(hole.direction)
+                for j, hole in zip(jitter, part.holes, strict=True)
+            ]
+        tilts = [_tilt(rng, hole.direction, level.axis_error_deg) for hole in part.holes]
         chunks = [(part.name, part.count, 0)]
         if level.split and part.count >= 2:
             first = (part.count + 1) // 2
@@ -224,9 +301,7 @@ def perturb(kit: Kit, truth: Assembly, level: Level, seed: int, folder: Path) ->
             placed = [(shape, motion @ np.asarray(shape.transform)) for shape in shapes]
             (folder / f"{name}.xml").write_text(_geometry_xml(name, placed, folder))
             center = motion[:3, :3] @ np.asarray(part.center) + motion[:3, 3]
-            holes = ",\n  ".join(
-                _hole_text(part, i, motion, motion[:3, :3] @ jitter[i]) for i in order
-            )
+            holes = ",\n  ".join(_hole_text(part, i, motion, jitter[i], tilts[i]) for i in order)
             block = (
                 f"{name}: {{ file: {name}.xml, center: [{', '.join(f'{v:.12g}' for v in center)}], "
                 f"holes: [\n  {holes}\n] }}\n"

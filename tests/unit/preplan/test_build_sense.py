@@ -1,12 +1,16 @@
 """Builds whose holes all fit but that no furniture maker would draw: odd joins (an end butted
-onto an end, a panel doubled face to face) cost a penalty, and free holes that face out of
-the build are tried after those that face into it."""
+onto an end, a panel doubled face to face) cost a penalty, free holes that face out of the
+build are tried after those that face into it, and a part fitted to holes drilled a few
+degrees off is squared to the part it joins."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
 
 from ikeabot.kit import load_kit
 from ikeabot.kit.model import Hole, PartType, Shape
@@ -15,7 +19,9 @@ from ikeabot.preplan.congruence import shape_points
 from ikeabot.preplan.contact import BROAD, END, face_kinds
 from ikeabot.preplan.matching import Ends
 from ikeabot.preplan.search import _outward, natural_axes
+from ikeabot.preplan.square import nearest_square
 from tests.unit.preplan.families import FAMILIES, write
+from tests.unit.preplan.perturb import Level, perturb, pose_errors
 
 
 def board(size: tuple[float, float, float], holes: list[tuple[tuple, tuple]]) -> PartType:
@@ -76,3 +82,25 @@ def test_the_wide_shelf_is_not_built_from_a_doubled_panel(tmp_path: Path) -> Non
 
     found = centre(result.assembly.part("divider").transform)
     assert np.allclose(found, centre(truth.part("divider").transform), atol=1e-6)
+
+
+def test_a_leg_on_a_hole_drilled_3_degrees_off_stands_square(tmp_path: Path) -> None:
+    """The Lack's holes each turned up to 3 degrees: fitted to its screw alone, a 40 cm leg
+    would be up to 4 cm off at its foot; squared to the top, every leg is within 1 mm."""
+    lack = load_kit(
+        Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
+    )
+    truth = preplan(lack).assembly
+    assert truth is not None
+    level = Level("tilted", axis_error_deg=3.0)
+    case = perturb(lack, truth, level, 3, tmp_path / "lack")
+    result = preplan(load_kit(case.path))
+    assert result.assembly is not None
+    assert max(pose_errors(case, result)) < 1e-3
+
+
+def test_the_nearest_square_turn() -> None:
+    turn = Rotation.from_euler("xyz", [2.0, -1.0, 91.0], degrees=True).as_matrix()
+    square, angle = nearest_square(turn)
+    assert np.allclose(square, Rotation.from_euler("z", 90, degrees=True).as_matrix(), atol=1e-12)
+    assert math.degrees(angle) == pytest.approx(2.45, abs=0.05)
