@@ -4,10 +4,11 @@ Run: .venv/bin/python bench/bench_preplan.py [--max-parts N] [--seeds N] [--kits
      [--perturbed-only] [--families chair,tall_shelf | all] [--timeout S] [--budget N]
 
 Then, per perturbation level of tests/unit/preplan/perturb.py (primitives grown, shrunk and
-cut in pieces, holes jittered, congruent parts split under other names, frames turned), the
+cut in pieces, holes jittered, congruent parts split under other names, frames turned; hole
+axes a few degrees off, holes off along their axes and legs of a box and a cylinder), the
 fraction of perturbed example kits (and generated families, tests/unit/preplan/families.py)
 whose shape is recovered (every part within 5 mm of its true pose) and the preplan time,
-median and worst. The search stops on its mating budget (PreplanParams.max_matings, the
+median and worst, in all and per kit and family. The search stops on its mating budget (PreplanParams.max_matings, the
 same on any machine); --timeout (default 10 s) is only a safety net: a row that reaches it
 depends on the machine's load.
 
@@ -148,10 +149,12 @@ def perturbed_rows(
             path, truth = write(FAMILIES[family](), Path(tmp) / "designs" / family)
             kits = [*kits, path]
             truths[path] = truth
+        per_kit: dict[tuple[str, str], tuple[int, list[float]]] = {}
         for level in LEVELS:
             good, times = 0, []
             failed: list[str] = []
             for path in kits:
+                kit_good, kit_times = 0, []
                 for seed in range(seeds):
                     folder = Path(tmp) / level.name / f"{path.stem}{seed}"
                     case = perturb(load_kit(path), truths[path], level, seed, folder)
@@ -160,17 +163,32 @@ def perturbed_rows(
                         load_kit(case.path, ProblemSink()),
                         PreplanParams(timeout=timeout, max_matings=budget or default_budget),
                     )
-                    times.append(time.perf_counter() - start)
+                    kit_times.append(time.perf_counter() - start)
                     if recovered(case, result):
-                        good += 1
+                        kit_good += 1
                     else:
                         failed.append(f"{path.stem}#{seed}")
+                per_kit[(path.stem, level.name)] = (kit_good, kit_times)
+                good += kit_good
+                times += kit_times
             total = len(kits) * seeds
             print(
                 f"{level.name:<8} {good:>4} of {total:<3} {good / total:>9.2f} "
                 f"{statistics.median(times):>9.2f} {max(times):>7.2f}"
-                + (f"   not recovered: {', '.join(failed)}" if failed else "")
+                + (f"   not recovered: {', '.join(failed)}" if failed else ""),
+                flush=True,
             )
+    names = [level.name for level in LEVELS]
+    print(f"\nper kit: recovered of {seeds}, median / worst seconds")
+    print(f"{'kit':<18}" + "".join(f"{n:>20}" for n in names))
+    for path in kits:
+        cells = []
+        for name in names:
+            kit_good, kit_times = per_kit[(path.stem, name)]
+            cells.append(
+                f"{kit_good}/{seeds} {statistics.median(kit_times):5.2f}/{max(kit_times):5.2f}"
+            )
+        print(f"{path.stem:<18}" + "".join(f"{c:>20}" for c in cells))
 
 
 def main() -> int:

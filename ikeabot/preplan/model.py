@@ -44,6 +44,7 @@ class PreplanParams:
     # contact, then a smaller bounding box decide between them
     tie_fraction: float = 0.25  # ... or less than this fraction of the larger penalty
     beam_width: int = 4  # states kept per step by the beam search run before the exact search
+    beam_matings: int = 6_000  # budget of matings the beam search may evaluate
     timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
     weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)

@@ -243,7 +243,7 @@ class _Search:
             tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
         ]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
-        self.budget = params.max_matings
+        self.budget = params.beam_matings if params.beam_width > 0 else params.max_matings
         self.beam_states = 0
         self.tiebreaks: dict[int, tuple[_State, tuple[float, float]]] = {}
         self.instances = kit.instances()
@@ -256,6 +256,10 @@ class _Search:
         self.fastener_bits = {f.name: 1 << k for k, f in enumerate(kit.fasteners)}
         self.counts = [f.count for f in kit.fasteners]
         self.local = [part_ends(part, self.fastener_bits) for part in kit.parts]
+        self.hole_masks = [
+            tuple(int(m) for m in np.unique(np.stack([ends.holes, ends.masks]), axis=1)[1])
+            for ends in self.local
+        ]
         self.collider = Collider(kit, params.flush_margin)
         self.best: _State | None = None
         self.best_penalty = math.inf
@@ -302,19 +306,21 @@ class _Search:
                 self.cache[state.key] = candidates
                 for candidate in candidates:
                     children.append((candidate, self.apply(state, candidate)))
-            # Rank by the subassembly's score (joins less penalty: one mating that closes a
-            # cycle of six joins beats one of two), ties (within the margin) by the keys below. A subassembly with no free hole left, but parts left over, is dead.
+            # Rank by the subassembly's penalty (a bound on its assembly's: penalties only add,
+            # and every assembly has the same joins, one per two holes), ties (within the
+            # margin) by more joins (one mating that closes a cycle of six joins beats one
+            # of two), then by the keys below. A subassembly with no free hole left, but
+            # parts left over, is dead.
             children = [
                 (c, child)
                 for c, child in children
                 if len(child.open_ends) or len(child.instances) == len(self.instances)
             ]
-            children.sort(key=lambda item: round(item[1].penalty - len(item[1].joins), 9))
+            children.sort(key=lambda item: (round(item[1].penalty, 9), -len(item[1].joins)))
             ranked, group, start = [], -1, -math.inf
             for candidate, child in children:
-                cost = child.penalty - len(child.joins)
-                if cost > start + self.margin(child.penalty):
-                    group, start = group + 1, cost
+                if child.penalty > start + self.margin(child.penalty):
+                    group, start = group + 1, child.penalty
                 # The mating's own keys, then the whole subassembly's: squareness, fastener
                 # direction and compactness summed over every mating, so that a child of a
                 # better parent comes first among equal last steps.
@@ -322,7 +328,9 @@ class _Search:
                     (
                         (
                             group,
-                            *candidate.order()[1:3],
+                            candidate.orphans,
+                            -len(child.joins),
+                            -len(candidate.joins),
                             -len(child.open_ends),  # a part that brings holes to build on
                             candidate.order()[4],
                             candidate.outward,
@@ -487,9 +495,37 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        grouped = _tie_groups(list(found.values()), self.margin)
+        kept = [c for c in found.values() if self.completable(state, c)]
+        grouped = _tie_groups(kept, self.margin)
         measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
+
+    def completable(self, state: _State, candidate: _Candidate) -> bool:
+        """Whether the parts left have holes enough to fill every free hole after the mating:
+        a free hole can only be filled by a part placed later (two placed parts' holes that
+        meet were joined when the second came), so for every fastener set M, the free holes
+        taking only fasteners in M are at most the holes left that take one of M. (A side
+        joined by its end across the other side's face, its shelf holes then free, fails.)"""
+        ends = candidate.open_ends
+        free: dict[tuple[int, int], int] = {}
+        for owner, hole, mask in zip(ends.owners, ends.holes, ends.masks, strict=True):
+            free[(int(owner), int(hole))] = int(mask)
+        left = [
+            part.count - state.next_index[t] - (t == candidate.type_index)
+            for t, part in enumerate(self.kit.parts)
+        ]
+        masks = list(free.values())
+        if len(masks) > sum(n * len(h) for n, h in zip(left, self.hole_masks, strict=True)):
+            return False
+        for group in set(masks):
+            needed = sum(1 for m in masks if m & ~group == 0)
+            available = sum(
+                n * sum(1 for h in holes if h & group)
+                for n, holes in zip(left, self.hole_masks, strict=True)
+            )
+            if needed > available:
+                return False
+        return True
 
     def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
         """Drop matings that leave the same shape as a better one, within CAD noise.

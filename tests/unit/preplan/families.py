@@ -11,7 +11,11 @@ writes the kit, and returns it with its truth (the designed poses), so a perturb
   every hole 40 mm lower (7 parts);
 - `apron_table`: a top, four legs on one screw each, long and short aprons doweled into the
   legs' inner faces, two dowels at each end (9 parts);
-- `wide_shelf`: two sides, a middle divider and eight half-width boards (11 parts).
+- `wide_shelf`: two sides, a middle divider and eight half-width boards (11 parts);
+- `rail_chair`: a seat on four legs (one screw each), four rails doweled into the legs' inner
+  faces under the seat, and a back on two dowels (10 parts);
+- `bookcase`: two sides, a top sitting on them (doweled into their upper ends), four shelves
+  between them and a front and a back plinth, each on one dowel at either end (9 parts).
 """
 
 from __future__ import annotations
@@ -159,7 +163,89 @@ def apron_table() -> Design:
     return Design("apron_table", types, tuple(parts), {"screw": SCREW, "dowel": DOWEL})
 
 
-FAMILIES = {f.__name__: f for f in (chair, tall_shelf, apron_table, wide_shelf)}
+def _rail(name: str, length: float, height: float = 0.08) -> BoxType:
+    """A rail (or apron) `length` long, 2 cm thick, two dowels in each end."""
+    ends = [Hole((0.0, 0.01, z), (1, 0, 0)) for z in (0.02, height - 0.02)]
+    ends += [Hole((length, 0.01, z), (-1, 0, 0)) for z in (0.02, height - 0.02)]
+    return BoxType(name, (length, 0.02, height), tuple(ends))
+
+
+def rail_chair() -> Design:
+    seat = (0.42, 0.40, 0.02)
+    side, height = 0.035, 0.43
+    leg = (side, side, height)
+    corners = [(0.0375, 0.0375), (0.3825, 0.0375), (0.3825, 0.3625), (0.0375, 0.3625)]
+    seat_holes = [Hole((x, y, 0.0), (0, 0, 1), "screw") for x, y in corners]
+    seat_holes += [Hole((x, 0.39, 0.02), (0, 0, -1)) for x in (0.1, 0.32)]
+    rail_z = (height - 0.09, height - 0.05)  # the rails' dowels, in the leg's frame
+    leg_holes = (Hole((side / 2, side / 2, height), (0, 0, -1), "screw"),)
+    leg_holes += tuple(Hole((side, side / 2, z), (-1, 0, 0)) for z in rail_z)
+    leg_holes += tuple(Hole((side / 2, side, z), (0, -1, 0)) for z in rail_z)
+    front = corners[1][0] - corners[0][0] - side  # between the legs' inner faces
+    depth = corners[2][1] - corners[1][1] - side
+    types = (
+        BoxType("seat", seat, tuple(seat_holes)),
+        BoxType("leg", leg, leg_holes),
+        _rail("front_rail", front),
+        _rail("side_rail", depth),
+        BoxType(
+            "back",
+            (0.42, 0.02, 0.40),
+            (Hole((0.1, 0.01, 0.0), (0, 0, 1)), Hole((0.32, 0.01, 0.0), (0, 0, 1))),
+        ),
+    )
+    turns = (0, 90, 180, 270)
+    parts = [("seat", np.eye(4))]
+    parts += [
+        ("leg", centred(leg, turn, np.array([x, y, -height / 2])))
+        for (x, y), turn in zip(corners, turns, strict=True)
+    ]
+    low, high, z = 0.0375 + side / 2, 0.3825 - side / 2, -0.11
+    parts += [("front_rail", pose(0, (low, 0.0375 - 0.01, z)))]
+    parts += [("front_rail", pose(180, (high, 0.3625 + 0.01, z)))]
+    parts += [("side_rail", pose(90, (0.3825 + 0.01, low, z)))]
+    parts += [("side_rail", pose(270, (0.0375 - 0.01, 0.3625 - side / 2, z)))]
+    parts += [("back", pose(0, (0.0, 0.38, 0.02)))]
+    return Design("rail_chair", types, tuple(parts), {"screw": SCREW, "dowel": DOWEL})
+
+
+def bookcase() -> Design:
+    width, depth, height, board = 0.6, 0.28, 1.0, 0.018
+    inner = width - 2 * board
+    shelf_z = [0.079, 0.329, 0.579, 0.829]  # dowel heights; the lowest shelf sits on the plinths
+    plinth_h = 0.07
+    side_holes = [Hole((board, y, z), (-1, 0, 0)) for z in shelf_z for y in (0.06, depth - 0.06)]
+    side_holes += [Hole((board / 2, y, height), (0, 0, -1)) for y in (0.06, depth - 0.06)]
+    side_holes += [Hole((board, y, plinth_h / 2), (-1, 0, 0)) for y in (0.009, depth - 0.009)]
+    top_holes = [
+        Hole((x, y, 0.0), (0, 0, 1)) for x in (board / 2, width - board / 2) for y in (0.06, 0.22)
+    ]
+    plinth = BoxType(
+        "plinth",
+        (inner, board, plinth_h),
+        (
+            Hole((0.0, board / 2, plinth_h / 2), (1, 0, 0)),
+            Hole((inner, board / 2, plinth_h / 2), (-1, 0, 0)),
+        ),
+    )
+    _, shelf = _side_and_boards("side", height, shelf_z, inner, depth)
+    types = (
+        BoxType("side", (board, depth, height), tuple(side_holes)),
+        BoxType("top", (width, depth, board), tuple(top_holes)),
+        shelf,
+        plinth,
+    )
+    parts = [("side", np.eye(4)), ("side", pose(180, (width, depth, 0.0)))]
+    parts += [("top", pose(0, (0.0, 0.0, height)))]
+    parts += [("side_board", pose(0, (board, 0.0, z - board / 2))) for z in shelf_z]
+    parts += [("plinth", pose(0, (board, 0.0, 0.0)))]
+    parts += [("plinth", pose(180, (width - board, depth, 0.0)))]
+    return Design("bookcase", types, tuple(parts), {"dowel": DOWEL})
+
+
+FAMILIES = {
+    f.__name__: f for f in (chair, tall_shelf, apron_table, wide_shelf, rail_chair, bookcase)
+}
 
 
 # ---- writing a design ----

@@ -167,7 +167,7 @@ def test_odd_hole_count_fails_before_searching(tmp_path: Path) -> None:
 
 def test_search_budget(tmp_path: Path) -> None:
     kit = lack_with(tmp_path, "direction: [1, 0, 0]", "direction: [-1, 0, 0]")
-    result = preplan(load_kit(kit), PreplanParams(max_matings=3))
+    result = preplan(load_kit(kit), PreplanParams(max_matings=3, beam_matings=3))
     assert result.assembly is None and result.stats.budget_exhausted
     assert "within the search budget (3 matings)" in (result.failure or "")
 
