@@ -630,8 +630,10 @@ class _Search:
         anchor_axes, axes = self.box_axes[self.type_of[owner]], self.box_axes[type_index]
         max_angle = math.radians(p.square_angle_deg)
 
+        hole_axes = (ends.directions[a], local.directions[b])
+
         def settle(moving: np.ndarray, pivot: np.ndarray) -> np.ndarray:
-            return square_pose(moving, anchor_pose, anchor_axes, axes, pivot, max_angle)
+            return square_pose(moving, anchor_pose, anchor_axes, axes, pivot, max_angle, hole_axes)
 
         pairing = pair_holes(ends, local, pose, a, p, b, settle)
         if pairing is None:

@@ -16,7 +16,7 @@ from itertools import permutations, product
 import numpy as np
 
 from ikeabot.kit.model import PartType
-from ikeabot.preplan.rigid import transform
+from ikeabot.preplan.rigid import align, transform
 
 _SIGNED_PERMUTATIONS = tuple(
     np.array([[signs[i] * (perm[i] == j) for j in range(3)] for i in range(3)], dtype=float)
@@ -57,16 +57,32 @@ def square_pose(
     axes: np.ndarray,
     pivot: np.ndarray,
     max_angle: float,
+    hole_axes: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
     """`pose` (of the part placed) turned about `pivot` (a point in the part's frame) to lie
     square to the anchor part's box, when it is within `max_angle` (rad) of it; else `pose`.
-    `anchor_axes`, `axes`: 3x3, part frame to its tightest box, of the anchor and the part."""
+    `anchor_axes`, `axes`: 3x3, part frame to its tightest box, of the anchor and the part.
+
+    With `hole_axes` (the anchor's joined hole's direction in the assembly frame, the part's
+    in its own), the part is first tilted so that its box axis nearest its hole's lines up
+    with the anchor's box axis nearest the anchor's hole, when within `max_angle`: a round
+    leg in a round seat, whose other axes mean nothing, still stands square to it."""
     rotation = pose[:3, :3]
     anchor_box = anchor_pose[:3, :3] @ anchor_axes.T  # columns: the anchor box's axes
+    if hole_axes is not None:
+        anchor_dir, local_dir = hole_axes
+        target = anchor_box[:, int(np.argmax(np.abs(anchor_box.T @ anchor_dir)))]
+        mine = rotation @ axes[int(np.argmax(np.abs(axes @ local_dir)))]
+        if float(mine @ target) < 0:
+            target = -target
+        tilt = math.acos(max(-1.0, min(1.0, float(mine @ target))))
+        if 1e-9 < tilt <= max_angle:
+            rotation = align(mine, target) @ rotation
     relative = anchor_box.T @ rotation @ axes.T
     square, angle = nearest_square(relative)
-    if np.abs(square - relative).max() < 1e-9 or angle > max_angle:  # square already, or not near
+    if np.abs(square - relative).max() >= 1e-9 and angle <= max_angle:
+        rotation = anchor_box @ square @ axes
+    if rotation is pose[:3, :3]:
         return pose
-    new_rotation = anchor_box @ square @ axes
-    centre = rotation @ pivot + pose[:3, 3]
-    return transform(new_rotation, centre - new_rotation @ pivot)
+    centre = pose[:3, :3] @ pivot + pose[:3, 3]
+    return transform(rotation, centre - rotation @ pivot)
