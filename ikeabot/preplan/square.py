@@ -24,6 +24,7 @@ _SIGNED_PERMUTATIONS = tuple(
     for signs in product((1.0, -1.0), repeat=3)
 )
 _ROTATIONS = tuple(p for p in _SIGNED_PERMUTATIONS if np.linalg.det(p) > 0)
+_STACK = np.stack(_ROTATIONS)
 
 
 def square_axes(part: PartType, natural: np.ndarray) -> np.ndarray:
@@ -41,13 +42,10 @@ def square_axes(part: PartType, natural: np.ndarray) -> np.ndarray:
 def nearest_square(relative: np.ndarray) -> tuple[np.ndarray, float]:
     """The proper signed permutation nearest the rotation `relative`, and the angle (rad)
     between them."""
-    best, best_angle = _ROTATIONS[0], math.inf
-    for candidate in _ROTATIONS:
-        cosine = (float(np.trace(candidate.T @ relative)) - 1.0) / 2.0
-        angle = math.acos(max(-1.0, min(1.0, cosine)))
-        if angle < best_angle:
-            best, best_angle = candidate, angle
-    return best, best_angle
+    traces = np.einsum("kij,ij->k", _STACK, relative)  # trace(P^T R) for every P
+    best = int(np.argmax(traces))
+    cosine = (float(traces[best]) - 1.0) / 2.0
+    return _ROTATIONS[best], math.acos(max(-1.0, min(1.0, cosine)))
 
 
 def square_pose(

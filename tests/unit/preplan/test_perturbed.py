@@ -78,6 +78,14 @@ def test_real_like_two_level_stools_are_recovered(seed: int) -> None:
     check("stool", "real", seed)
 
 
+@SETTINGS
+@given(seed=st.integers(0, 2**31 - 1), kit=st.sampled_from(["lack", "three_leg_stool"]))
+def test_skewed_kits_are_recovered(seed: int, kit: str) -> None:
+    """Real-like, and every hole's axis up to 3 degrees off and up to 2 mm along it, legs of
+    a box and a cylinder: each leg, held by one screw, is squared to its top."""
+    check(kit, "skewed", seed)
+
+
 def test_the_unperturbed_kit_is_its_own_truth() -> None:
     check("cube_shelf", "exact", 0)
 
