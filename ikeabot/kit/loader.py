@@ -18,7 +18,7 @@ import yaml
 from abpl.keywords import RESERVED
 from ikeabot.kit.errors import KitError
 from ikeabot.kit.geometry import load_geometry, resolve_inside
-from ikeabot.kit.model import Fastener, Hole, Kit, PartType
+from ikeabot.kit.model import Fastener, Hole, Kit, PartType, Shape
 from ikeabot.problems import ProblemSink, at
 
 TOP_FIELDS = ("parts", "attach_parts", "hole_diameters", "attach_diameters", "attach_kinds")
@@ -38,6 +38,7 @@ MAX_NUMBER_CHARS = 30  # an integer or float literal; Python refuses ints past 4
 MAX_SHOWN = 60  # characters of a value echoed in a message
 DIAMETER_TOLERANCE = 1e-4  # meters: two diameters closer than this are the same size
 BOUNDS_SLACK = 0.005  # meters: holes and centres may sit this far outside the part's bounds
+MAX_PART_SIZE = 10.0  # meters: a part larger than this across is a kit drawn in millimetres
 # A hole farther outside than the slack is a warning (real models place holes on the visual
 # mesh, off the collision primitives), unless it is this fraction of the part's diagonal away.
 HOLE_ABSURD_FRACTION = 0.5
@@ -365,6 +366,7 @@ class _KitReader:
         )
         display = str(self.folder / block["file"].strip())
         shapes = load_geometry(geometry_path, display, self.folder, self.file, file_field)
+        self.check_scale(shapes, file_field)
         center = self.vector(self.require(block, "center", name), f"{name}.center")
         holes_value = self.require(block, "holes", name)
         if not isinstance(holes_value, list):
@@ -376,6 +378,17 @@ class _KitReader:
         part = PartType(name, count, geometry_path, center, holes, shapes)
         self.check_inside(part)
         return part
+
+    def check_scale(self, shapes: tuple[Shape, ...], field: str) -> None:
+        """Refuse geometry too large to be furniture in meters: a model in millimetres."""
+        boxes = np.array([shape.bounds() for shape in shapes])
+        size = float(np.max(boxes[:, 1].max(axis=0) - boxes[:, 0].min(axis=0)))
+        if size > MAX_PART_SIZE:
+            raise self.fail(
+                field,
+                f"the part's geometry is {size:g} m across: lengths are meters, and this "
+                f"looks like a model in millimetres (divide every length by 1000)",
+            )
 
     def hole(
         self,

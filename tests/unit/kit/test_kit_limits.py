@@ -157,3 +157,17 @@ def test_good_meshes_still_load(tmp_path: Path) -> None:
     kit.write_text(kit.read_text().replace("file: leg.xml", "file: leg.obj"))
     parts = load_kit(kit).parts
     assert parts[1].shapes[0].kind == "mesh"
+
+
+def test_a_kit_drawn_in_millimetres_is_refused_with_the_reason(tmp_path: Path) -> None:
+    kit = lack_copy(tmp_path)
+    top = kit.parent / "table_top.xml"
+    text = top.read_text()
+    assert "<Extents>" in text
+    start = text.index("<Extents>") + len("<Extents>")
+    end = text.index("</Extents>")
+    extents = " ".join(str(float(v) * 1000) for v in text[start:end].split())
+    top.write_text(text[:start] + extents + text[end:])
+    error = error_of(kit)
+    assert error.field == "table_top.file"
+    assert "millimetres" in error.message and "m across" in error.message
