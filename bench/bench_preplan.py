@@ -8,7 +8,8 @@ cut in pieces, holes jittered, congruent parts split under other names, frames t
 axes a few degrees off, holes off along their axes and legs of a box and a cylinder), the
 fraction of perturbed example kits (and generated families, tests/unit/preplan/families.py)
 whose shape is recovered (every part within 5 mm of its true pose) and the preplan time,
-median and worst, in all and per kit and family. The search stops on its mating budget (PreplanParams.max_matings, the
+median and worst (wall clock and CPU time: on a loaded machine the CPU time is what
+the machine would take idle), in all and per kit and family. The search stops on its mating budget (PreplanParams.max_matings, the
 same on any machine); --timeout (default 10 s) is only a safety net: a row that reaches it
 depends on the machine's load.
 
@@ -141,7 +142,10 @@ def perturbed_rows(
     `families` (tests/unit/preplan/families.py) are judged against their design."""
     if seeds <= 0 or not (kits or families):
         return
-    print(f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}")
+    print(
+        f"\n{'level':<8} {'recovered':>10} {'fraction':>9} {'median s':>9} {'max s':>7}"
+        f" {'cpu med':>9} {'cpu max':>7}"
+    )
     truths = {path: preplan(load_kit(path)).assembly for path in kits}
     default_budget = PreplanParams().max_matings
     with tempfile.TemporaryDirectory() as tmp:
@@ -151,35 +155,38 @@ def perturbed_rows(
             truths[path] = truth
         per_kit: dict[tuple[str, str], tuple[int, list[float]]] = {}
         for level in LEVELS:
-            good, times = 0, []
+            good, times, cpus = 0, [], []
             failed: list[str] = []
             for path in kits:
-                kit_good, kit_times = 0, []
+                kit_good, kit_times, kit_cpu = 0, [], []
                 for seed in range(seeds):
                     folder = Path(tmp) / level.name / f"{path.stem}{seed}"
                     case = perturb(load_kit(path), truths[path], level, seed, folder)
-                    start = time.perf_counter()
+                    start, cpu = time.perf_counter(), time.process_time()
                     result = preplan(
                         load_kit(case.path, ProblemSink()),
                         PreplanParams(timeout=timeout, max_matings=budget or default_budget),
                     )
                     kit_times.append(time.perf_counter() - start)
+                    kit_cpu.append(time.process_time() - cpu)
                     if recovered(case, result):
                         kit_good += 1
                     else:
                         failed.append(f"{path.stem}#{seed}")
-                per_kit[(path.stem, level.name)] = (kit_good, kit_times)
+                per_kit[(path.stem, level.name)] = (kit_good, kit_cpu)
                 good += kit_good
                 times += kit_times
+                cpus += kit_cpu
             total = len(kits) * seeds
             print(
                 f"{level.name:<8} {good:>4} of {total:<3} {good / total:>9.2f} "
                 f"{statistics.median(times):>9.2f} {max(times):>7.2f}"
+                f" {statistics.median(cpus):>9.2f} {max(cpus):>7.2f}"
                 + (f"   not recovered: {', '.join(failed)}" if failed else ""),
                 flush=True,
             )
     names = [level.name for level in LEVELS]
-    print(f"\nper kit: recovered of {seeds}, median / worst seconds")
+    print(f"\nper kit: recovered of {seeds}, median / worst CPU seconds")
     print(f"{'kit':<18}" + "".join(f"{n:>20}" for n in names))
     for path in kits:
         cells = []

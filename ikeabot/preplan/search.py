@@ -328,8 +328,8 @@ class _Search:
                     (
                         (
                             group,
-                            candidate.orphans,
                             -len(child.joins),
+                            candidate.orphans,
                             -len(candidate.joins),
                             -len(child.open_ends),  # a part that brings holes to build on
                             candidate.order()[4],
