@@ -40,14 +40,14 @@ def test_a_misdrawn_family_is_refused() -> None:
 
 @pytest.mark.slow
 @settings(
-    max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+    max_examples=6, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
 )
 @given(
     seed=st.integers(0, 2**31 - 1),
-    case=st.sampled_from([("chair", "real"), ("tall_shelf", "mild")]),
+    case=st.sampled_from([("chair", "real"), ("tall_shelf", "mild"), ("apron_table", "real")]),
 )
 def test_perturbed_families_are_recovered(seed: int, case: tuple[str, str]) -> None:
-    """The chair real-like, the tall shelf mildly perturbed. (The real-like tall shelf is
+    """The chair and the apron table real-like, the tall shelf mildly perturbed. (The real-like tall shelf is
     recovered in 4 of 6 cases: bench/bench_preplan.py --families tall_shelf counts.)"""
     family, level = case
     with tempfile.TemporaryDirectory() as tmp:
