@@ -121,9 +121,11 @@ def contact_area(a: Faces, b: Faces, gap: float) -> float:
 
 
 def aligning_spins(
-    axis: np.ndarray, moving_normals: np.ndarray, fixed_normals: np.ndarray
+    axis: np.ndarray, moving_normals: np.ndarray, fixed_normals: np.ndarray, tilt_deg: float = 1.0
 ) -> list[float]:
-    """Spins about `axis` that make a face of the moving part parallel to a fixed face.
+    """Spins about `axis` that make a face of the moving part parallel to a fixed face, or
+    as nearly as a tilt of up to `tilt_deg` off the axis allows (a hole axis a few degrees
+    off: the fit is then squared, `square.py`).
 
     `moving_normals` are already turned by the base rotation; both are in the assembly frame.
     Returns each distinct spin once (to 1e-9 rad), smallest first.
@@ -132,7 +134,10 @@ def aligning_spins(
     targets = np.vstack([fixed_normals, -fixed_normals])
     t_perp = targets - np.outer(targets @ axis, axis)
     ok = (
-        (np.abs((moving_normals @ axis)[:, None] - (targets @ axis)[None, :]) <= 0.02)
+        (
+            np.abs((moving_normals @ axis)[:, None] - (targets @ axis)[None, :])
+            <= max(0.02, math.sin(math.radians(tilt_deg)))
+        )
         & (np.linalg.norm(n_perp, axis=1) >= 0.1)[:, None]
         & (np.linalg.norm(t_perp, axis=1) >= 0.1)[None, :]
     )
@@ -142,3 +147,28 @@ def aligning_spins(
     cosines = n_perp @ t_perp.T
     angles = np.arctan2(sines[ok], cosines[ok])
     return [float(a) for a in np.unique(np.round(angles, 9))]
+
+
+END, BROAD = 1, 2  # `face_kinds`: a hole in an end face, in a broad face (0: neither)
+
+
+def face_kinds(
+    part: PartType, axes: np.ndarray, points: np.ndarray, fraction: float
+) -> tuple[int, ...]:
+    """Per hole of `part`, the kind of face of the part's tightest box it lies in (`axes`,
+    3x3, part frame to that box's; `points` sampled on its solids): `END`, a face at most
+    `fraction` of the largest face's area (the end of a board, rail or leg); `BROAD`, at least
+    half of it, in a part that has end faces (a board's or panel's side, a leg's side);
+    0 otherwise (any face of a cube-like part)."""
+    extents = np.ptp(points @ axes.T, axis=0)
+    areas = np.array([extents[1] * extents[2], extents[0] * extents[2], extents[0] * extents[1]])
+    largest = float(areas.max())
+    if largest <= 0.0:
+        return tuple(0 for _ in part.holes)
+    ratios = areas / largest
+    kinds = np.where(ratios <= fraction, END, np.where(ratios >= 0.5, BROAD, 0))
+    if not (ratios <= fraction).any():
+        kinds[:] = 0
+    return tuple(
+        int(kinds[int(np.argmax(np.abs(axes @ np.asarray(hole.direction))))]) for hole in part.holes
+    )

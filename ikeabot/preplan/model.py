@@ -22,10 +22,11 @@ class PreplanParams:
     """
 
     pair_distance: float = 0.005  # two hole centres closer than this after fitting are a join
-    pair_angle_deg: float = 5.0  # ... when their directions are antiparallel within this
+    pair_angle_deg: float = 8.0  # ... when their directions are antiparallel within this
     capture_distance: float = 0.009  # ... or this, once the part is fitted to two pairs
     join_noise: float = 0.004  # a join's residual up to this costs nothing (CAD noise)
-    angle_noise_deg: float = 1.0  # ... and so does its angle off antiparallel up to this
+    angle_noise_deg: float = 6.0  # ... and so does its angle off antiparallel up to this
+    square_angle_deg: float = 6.0  # a part this close to square with the part it joins is squared
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
     max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts
     penetration_fraction: float = 0.1  # ... or this fraction of the thinner part's thickness
@@ -43,11 +44,14 @@ class PreplanParams:
     # contact, then a smaller bounding box decide between them
     tie_fraction: float = 0.25  # ... or less than this fraction of the larger penalty
     beam_width: int = 4  # states kept per step by the beam search run before the exact search
+    beam_matings: int = 6_000  # budget of matings the beam search may evaluate
     timeout: float | None = None  # seconds; then the best assembly found so far is returned
     weight_alignment: float = 1.0  # per pair, times (error / pair tolerance)
     weight_penetration: float = 1.0  # per overlapping pair of parts, times (depth / its allowance)
     weight_join_penetration: float = 0.0  # ... for an overlap at a join, along its axis
     weight_near: float = 0.25  # per free hole, times (1 - clearance / near_distance)
+    weight_odd_join: float = 0.25  # per join of two end faces or of two broad faces
+    end_face_fraction: float = 0.2  # a face at most this fraction of the largest is an end
 
 
 End = Literal["entry", "exit"]

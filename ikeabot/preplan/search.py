@@ -30,7 +30,7 @@ from scipy.optimize import linear_sum_assignment
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.collision import Collider
 from ikeabot.preplan.congruence import hausdorff, shape_points
-from ikeabot.preplan.contact import aligning_spins, contact_area, part_faces
+from ikeabot.preplan.contact import aligning_spins, contact_area, face_kinds, part_faces
 from ikeabot.preplan.matching import (
     EMPTY_ENDS,
     Ends,
@@ -51,6 +51,7 @@ from ikeabot.preplan.model import (
     SearchStats,
 )
 from ikeabot.preplan.rigid import clean
+from ikeabot.preplan.square import square_axes, square_pose
 from ikeabot.preplan.tolerance import JoinPoint, allowance, overlap_penalty
 
 EPSILON = 1e-9
@@ -105,19 +106,22 @@ class _Candidate:
     aligned: int = 0  # faces parallel to a face of the part it joins (squarely built)
     contact_rank: int = 0  # contact in tenths of the best contact among its ties
     against: int = 0  # its joins at the entry end of a pass-through hole (`_Search.against`)
+    outward: int = 0  # its free holes facing away from the subassembly (`_outward`)
 
-    def order(self) -> tuple[float, int, int, int, float, int, int, float, float]:
+    def order(self) -> tuple[float, int, int, int, float, int, int, int, float, float]:
         """Search order: lower penalty first (to within the tie margin), then whole hole
         patterns, then more joins, then more free holes to build on (a part that carries
-        the build on before one that ends it), then more face contact, then faces lined up with the
-        part it joins, then fewer fasteners driven against their hole, then a more compact
-        subassembly."""
+        the build on before one that ends it), then more face contact, then fewer free holes
+        facing out of the subassembly (a leg turned so its rail holes face the other legs),
+        then faces lined up with the part it joins, then fewer fasteners driven against their
+        hole, then a more compact subassembly."""
         return (
             self.bucket,
             self.orphans,
             -len(self.joins),
             -len(self.open_ends),
             -self.contact_rank,
+            self.outward,
             -self.aligned,
             self.against,
             round(self.spread, 6),
@@ -227,11 +231,19 @@ class _Search:
         self.faces = [part_faces(part) for part in kit.parts]
         self.points = [shape_points(part) for part in kit.parts]
         self.axes = natural_axes(self.points[0])
+        natural = [natural_axes(points) for points in self.points]
+        self.box_axes = [
+            square_axes(part, axes) for part, axes in zip(kit.parts, natural, strict=True)
+        ]
+        self.face_kinds = [
+            face_kinds(part, axes, points, params.end_face_fraction)
+            for part, axes, points in zip(kit.parts, natural, self.points, strict=True)
+        ]
         self.through = [
             tuple(hole.pass_through is not None for hole in part.holes) for part in kit.parts
         ]
         self.cache: dict[tuple[object, ...], list[_Candidate]] = {}
-        self.budget = params.max_matings
+        self.budget = params.beam_matings if params.beam_width > 0 else params.max_matings
         self.beam_states = 0
         self.tiebreaks: dict[int, tuple[_State, tuple[float, float]]] = {}
         self.instances = kit.instances()
@@ -244,6 +256,10 @@ class _Search:
         self.fastener_bits = {f.name: 1 << k for k, f in enumerate(kit.fasteners)}
         self.counts = [f.count for f in kit.fasteners]
         self.local = [part_ends(part, self.fastener_bits) for part in kit.parts]
+        self.hole_masks = [
+            tuple(int(m) for m in np.unique(np.stack([ends.holes, ends.masks]), axis=1)[1])
+            for ends in self.local
+        ]
         self.collider = Collider(kit, params.flush_margin)
         self.best: _State | None = None
         self.best_penalty = math.inf
@@ -290,19 +306,21 @@ class _Search:
                 self.cache[state.key] = candidates
                 for candidate in candidates:
                     children.append((candidate, self.apply(state, candidate)))
-            # Rank by the subassembly's score (joins less penalty: one mating that closes a
-            # cycle of six joins beats one of two), ties (within the margin) by the keys below. A subassembly with no free hole left, but parts left over, is dead.
+            # Rank by the subassembly's penalty (a bound on its assembly's: penalties only add,
+            # and every assembly has the same joins, one per two holes), ties (within the
+            # margin) by more joins (one mating that closes a cycle of six joins beats one
+            # of two), then by the keys below. A subassembly with no free hole left, but
+            # parts left over, is dead.
             children = [
                 (c, child)
                 for c, child in children
                 if len(child.open_ends) or len(child.instances) == len(self.instances)
             ]
-            children.sort(key=lambda item: round(item[1].penalty - len(item[1].joins), 9))
+            children.sort(key=lambda item: (round(item[1].penalty, 9), -len(item[1].joins)))
             ranked, group, start = [], -1, -math.inf
             for candidate, child in children:
-                cost = child.penalty - len(child.joins)
-                if cost > start + self.margin(child.penalty):
-                    group, start = group + 1, cost
+                if child.penalty > start + self.margin(child.penalty):
+                    group, start = group + 1, child.penalty
                 # The mating's own keys, then the whole subassembly's: squareness, fastener
                 # direction and compactness summed over every mating, so that a child of a
                 # better parent comes first among equal last steps.
@@ -310,9 +328,12 @@ class _Search:
                     (
                         (
                             group,
-                            *candidate.order()[1:3],
+                            -len(child.joins),
+                            candidate.orphans,
+                            -len(candidate.joins),
                             -len(child.open_ends),  # a part that brings holes to build on
                             candidate.order()[4],
+                            candidate.outward,
                             -child.aligned,
                             self.against(child),
                             round(self.spread(child.instances, child.poses), 6),
@@ -474,9 +495,37 @@ class _Search:
                         kept = found.get(candidate.signature)
                         if kept is None or candidate.penalty < kept.penalty - EPSILON:
                             found[candidate.signature] = candidate
-        grouped = _tie_groups(list(found.values()), self.margin)
+        kept = [c for c in found.values() if self.completable(state, c)]
+        grouped = _tie_groups(kept, self.margin)
         measured = self.break_ties(state, grouped)
         return _with_ties(self.distinct(sorted(measured, key=_Candidate.order)))
+
+    def completable(self, state: _State, candidate: _Candidate) -> bool:
+        """Whether the parts left have holes enough to fill every free hole after the mating:
+        a free hole can only be filled by a part placed later (two placed parts' holes that
+        meet were joined when the second came), so for every fastener set M, the free holes
+        taking only fasteners in M are at most the holes left that take one of M. (A side
+        joined by its end across the other side's face, its shelf holes then free, fails.)"""
+        ends = candidate.open_ends
+        free: dict[tuple[int, int], int] = {}
+        for owner, hole, mask in zip(ends.owners, ends.holes, ends.masks, strict=True):
+            free[(int(owner), int(hole))] = int(mask)
+        left = [
+            part.count - state.next_index[t] - (t == candidate.type_index)
+            for t, part in enumerate(self.kit.parts)
+        ]
+        masks = list(free.values())
+        if len(masks) > sum(n * len(h) for n, h in zip(left, self.hole_masks, strict=True)):
+            return False
+        for group in set(masks):
+            needed = sum(1 for m in masks if m & ~group == 0)
+            available = sum(
+                n * sum(1 for h in holes if h & group)
+                for n, holes in zip(left, self.hole_masks, strict=True)
+            )
+            if needed > available:
+                return False
+        return True
 
     def distinct(self, candidates: list[_Candidate]) -> list[_Candidate]:
         """Drop matings that leave the same shape as a better one, within CAD noise.
@@ -538,13 +587,13 @@ class _Search:
         anchor = state.instances.index(int(ends.owners[a]))
         fixed = self.faces[self.type_of[state.instances[anchor]]].moved(state.poses[anchor])
         moving = self.faces[type_index].normals @ base.T
-        flush = aligning_spins(axis, moving, fixed.normals)
+        flush = aligning_spins(axis, moving, fixed.normals, self.params.square_angle_deg)
         first, fallback = candidate_spins(ends, a, local, b, base, self.params, flush)
         results: list[_Candidate] = []
         for spins in (first, fallback):
             for spin in spins:
                 pose = pose_for_spin(ends.positions[a], axis, base, local.positions[b], spin)
-                candidate = self.evaluate(state, a, type_index, instance, pose)
+                candidate = self.evaluate(state, a, type_index, instance, pose, b)
                 if candidate is not None:
                     results.append(candidate)
             if results:
@@ -554,7 +603,7 @@ class _Search:
     # ---- validation ----
 
     def evaluate(
-        self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray
+        self, state: _State, a: int, type_index: int, instance: int, pose: np.ndarray, b: int
     ) -> _Candidate | None:
         """Fit, validate and score one proposed pose of `instance`; None when it is rejected."""
         self.evaluated += 1
@@ -576,7 +625,17 @@ class _Search:
         anchor = (JoinPoint(int(ends.owners[a]), ends.positions[a], ends.directions[a]),)
         if self.collision_penalty(state, name, pose, anchor, slack) is None:
             return None
-        pairing = pair_holes(ends, local, pose, a, p)
+        owner = int(ends.owners[a])
+        anchor_pose = state.poses[state.instances.index(owner)]
+        anchor_axes, axes = self.box_axes[self.type_of[owner]], self.box_axes[type_index]
+        max_angle = math.radians(p.square_angle_deg)
+
+        hole_axes = (ends.directions[a], local.directions[b])
+
+        def settle(moving: np.ndarray, pivot: np.ndarray) -> np.ndarray:
+            return square_pose(moving, anchor_pose, anchor_axes, axes, pivot, max_angle, hole_axes)
+
+        pairing = pair_holes(ends, local, pose, a, p, b, settle)
         if pairing is None:
             return None
         joins = self.new_joins(ends, local, instance, pairing)
@@ -618,7 +677,9 @@ class _Search:
         if near_b is None:
             return None
         used = sorted({(int(ends.owners[i]), int(ends.holes[i])) for i in paired_a})
-        penalty = self.alignment_penalty(pairing) + collision + near_a + near_b
+        penalty = (
+            self.alignment_penalty(pairing) + collision + near_a + near_b + self.odd_joins(joins)
+        )
         return _Candidate(
             instance,
             type_index,
@@ -632,6 +693,7 @@ class _Search:
             self.signature(type_index, used, open_b, bounds),
             aligned=self.aligned(state, int(ends.owners[a]), type_index, pose),
             against=self.against_joins(joins),
+            outward=_outward(open_b, np.concatenate([state.bounds, bounds[None]])),
         )
 
     def aligned(self, state: _State, owner: int, type_index: int, pose: np.ndarray) -> int:
@@ -725,6 +787,16 @@ class _Search:
                 )
             )
         return tuple(joins)
+
+    def odd_joins(self, joins: tuple[_Join, ...]) -> float:
+        """Penalty for joins of two end faces (boards butted end to end, held by nothing but
+        their dowels) or of two broad faces (two panels doubled face to face): furniture
+        joins an end into a face (`contact.face_kinds`)."""
+        count = 0
+        for j in joins:
+            kind = self.face_kinds[self.type_of[j.a_owner]][j.a_hole]
+            count += kind != 0 and kind == self.face_kinds[self.type_of[j.b_owner]][j.b_hole]
+        return self.params.weight_odd_join * count
 
     def alignment_penalty(self, pairing: Pairing) -> float:
         p = self.params
@@ -870,6 +942,16 @@ def natural_axes(points: np.ndarray) -> np.ndarray:
     except Exception:  # noqa: BLE001 - too few or degenerate points: keep the part's frame
         return np.eye(3)
     return np.asarray(to_origin, dtype=float)[:3, :3]
+
+
+def _outward(free: Ends, bounds: np.ndarray) -> int:
+    """How many of the free ends face away from the centre of the subassembly's bounding
+    box (`bounds`, (n, 2, 3)): a part attached there would grow the build outward."""
+    if len(free) == 0:
+        return 0
+    centre = (bounds[:, 0].min(axis=0) + bounds[:, 1].max(axis=0)) / 2
+    facing = np.einsum("ij,ij->i", -free.directions, centre - free.positions)
+    return int(np.count_nonzero(facing < 0.0))
 
 
 def _orphans(free: Ends, paired: Ends, params: PreplanParams) -> int:

@@ -18,23 +18,11 @@ from tests.unit.preplan.perturb import LEVELS, perturb, pose_errors, recovered
 LEVEL = {level.name: level for level in LEVELS}
 
 
-UNSOLVED = {
-    "apron_table": "legs held by one screw whose turn only the aprons placed later decide: "
-    "the search fixes each leg's turn when it places it, and the budget runs out",
-    "wide_shelf": "11 parts, 32 dowels: the budget runs out with a side on the wrong side",
-}
-
-
-@pytest.mark.parametrize(
-    "family",
-    [
-        pytest.param(f, marks=pytest.mark.xfail(strict=True, reason=UNSOLVED[f]))
-        if f in UNSOLVED
-        else f
-        for f in sorted(FAMILIES)
-    ],
-)
+@pytest.mark.parametrize("family", sorted(FAMILIES))
 def test_the_drawn_family_assembles_as_designed(family: str, tmp_path: Path) -> None:
+    """The apron table's legs, each held by one screw, are turned so their rail holes face
+    the other legs (free holes facing into the build); the wide shelf's divider is not
+    doubled against a side, which would leave boards butted end to end (odd joins)."""
     path, truth = write(FAMILIES[family](), tmp_path / family)
     case = perturb(load_kit(path), truth, LEVEL["exact"], 0, tmp_path / "copy")
     result = preplan(load_kit(case.path))
@@ -52,14 +40,14 @@ def test_a_misdrawn_family_is_refused() -> None:
 
 @pytest.mark.slow
 @settings(
-    max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+    max_examples=6, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
 )
 @given(
     seed=st.integers(0, 2**31 - 1),
-    case=st.sampled_from([("chair", "real"), ("tall_shelf", "mild")]),
+    case=st.sampled_from([("chair", "real"), ("tall_shelf", "mild"), ("apron_table", "real")]),
 )
 def test_perturbed_families_are_recovered(seed: int, case: tuple[str, str]) -> None:
-    """The chair real-like, the tall shelf mildly perturbed. (The real-like tall shelf is
+    """The chair and the apron table real-like, the tall shelf mildly perturbed. (The real-like tall shelf is
     recovered in 4 of 6 cases: bench/bench_preplan.py --families tall_shelf counts.)"""
     family, level = case
     with tempfile.TemporaryDirectory() as tmp:
