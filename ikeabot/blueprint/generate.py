@@ -48,6 +48,7 @@ from ikeabot.blueprint.structure import (
     PartSymbols,
     part_symbols,
 )
+from ikeabot.blueprint.upright import turned_over
 from ikeabot.preplan.model import Assembly, HoleRef, Join
 
 HOLE, ROBOT, FIT = "Hole", "Robot", "Fit"
@@ -341,10 +342,7 @@ class _Builder:
                 sym = self.sym(end.part)
                 if end.hole != sym.end and sym.slot_of(end.hole)[0].grouped:
                     bindings.append((text, text))
-        for mating in self.assembly.matings[1:]:
-            ref = self.global_ref(mating.part)
-            insert = self.sym(mating.part).kind == "insert"
-            pre.append(Condition(f"{ref}.{END}.fastened" if insert else f"{ref}.fastened", op=""))
+        pre.extend(self.fastened_conditions())
         pre.extend(Condition(f"robot[{k}].arm.holding", "None") for k in range(TEAM_ROBOTS))
         root = self.global_ref(self.root)
         pre.append(Condition(f"{root}.upside_down", op=""))
@@ -357,13 +355,33 @@ class _Builder:
         args = ("robot", *(sym.part for sym in ordered))
         return action, RecipeStep(action.name, args, tuple(bindings))
 
+    def root_turned(self) -> bool:
+        """Whether the team action turns the built assembly over (`upright.turned_over`)."""
+        return turned_over(self.assembly)
+
     def goal(self) -> Goal:
         sym = self.symbols[self.root_type]
-        return Goal(
-            "assembled",
-            (Param(sym.part, sym.type_name),),
-            (Condition(f"{sym.part}.upside_down", "False"),),
+        if self.root_turned():
+            return Goal(
+                "assembled",
+                (Param(sym.part, sym.type_name),),
+                (Condition(f"{sym.part}.upside_down", "False"),),
+            )
+        # Nothing to turn over: assembled when every moved part is fastened.
+        ordered = [s for s in self.symbols.values() if s is not sym]
+        params = tuple(
+            Param(s.part, s.type_name, s.count if s.count > 1 else None) for s in ordered
         )
+        return Goal("assembled", params, tuple(self.fastened_conditions()))
+
+    def fastened_conditions(self) -> list[Condition]:
+        """`<part>.fastened` (an Insert's `<part>.end.fastened`) for every moved part."""
+        out = []
+        for mating in self.assembly.matings[1:]:
+            ref = self.global_ref(mating.part)
+            insert = self.sym(mating.part).kind == "insert"
+            out.append(Condition(f"{ref}.{END}.fastened" if insert else f"{ref}.fastened", op=""))
+        return out
 
     # ---- everything ----
 
@@ -437,16 +455,18 @@ class _Builder:
             steps.append(RecipeStep("take_tool", (assemble,)))
             steps.extend(screwed)
             steps.append(RecipeStep("dock_tool", (assemble,)))
-        team, team_step = self.team()
-        actions.append(team)
-        self.kinds[team.name] = "team"
-        steps.append(team_step)
+        if self.root_turned():
+            team, team_step = self.team()
+            actions.append(team)
+            self.kinds[team.name] = "team"
+            steps.append(team_step)
         return tuple(actions), tuple(steps)
 
 
 @dataclass(frozen=True)
 class Generated:
-    """The blueprint model, the name of its team action, and what each action does.
+    """The blueprint model, the name of its team action ("" when nothing is turned over),
+    and what each action does.
 
     `kinds` maps every action a recipe of this blueprint can use to the library skill that
     performs it (`place_lower_top_on_upper_leg` -> `place_joins`, `press_fit_lower_top` ->
@@ -480,7 +500,8 @@ def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
     )
     kinds = {name: name for name in STDLIB_ACTIONS}
     kinds.update(builder.kinds)
-    return Generated(model, actions[-1].name, kinds, steps)
+    team = next((name for name, kind in builder.kinds.items() if kind == "team"), "")
+    return Generated(model, team, kinds, steps)
 
 
 def _with_costs(actions: tuple[Action, ...], kinds: dict[str, str]) -> tuple[Action, ...]:

@@ -14,13 +14,14 @@ the wrist cannot hold, a fastener no skill joins, a join no simulated skill perf
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL, YoubotDims
 from ikeabot.sim.bodies import mass_properties
@@ -44,12 +45,12 @@ MASS_SCALE = 0.1
 #: otherwise a bar (or a block), taken about its long axis.
 PANEL_RATIO = 0.5
 #: Recipe action kinds a skill executes (`team` is the blueprint's flip; `press_fit` pushes
-#: a placed dowel home). `place_joins` (a part onto several holes at once) has ABPL actions
-#: but no simulated skill in the cell yet.
+#: a placed dowel home; `place_joins` puts a panel onto several holes at once).
 SKILL_KINDS = (
     "pick_up",
     "hand_off",
     "place",
+    "place_joins",
     "take_tool",
     "screw",
     "press_fit",
@@ -98,6 +99,36 @@ class PartModel:
     width: float  # across the gripper (the smaller cross-section side)
     depth: float
     grasp: Grasp
+    #: For a panel placed through several holes at once: its edges and grasp (`panel.py`).
+    panel: PanelGrasp | None = None
+
+
+def level_wrist_load() -> tuple[float, float]:
+    """The gravity torque (N m) on the youBot's wrist pitch (arm_joint_4) from the hand alone
+    when the gripper points level, and how far (m) ahead of that joint the TCP is then: a
+    part held level adds its weight times that distance and its own lever (pinocchio, from
+    the model's published masses)."""
+    import pinocchio as pin
+    from scipy.optimize import brentq
+
+    from ikeabot.kinematics.model import YoubotModel, frame_pose, joint_index
+
+    ym = YoubotModel.build()
+    data = ym.new_data()
+    j4 = joint_index("arm_joint_4")
+    q = ym.neutral()
+
+    def tilt(x: float) -> float:  # the approach axis's z: 0 when level
+        q[j4] = x
+        return float(frame_pose(ym, data, q)[2, 2])
+
+    xs = np.linspace(ym.lower[j4], ym.upper[j4], 50)
+    zs = [tilt(float(x)) for x in xs]
+    k = next(i for i in range(len(xs) - 1) if zs[i] * zs[i + 1] <= 0.0)
+    tilt(brentq(tilt, float(xs[k]), float(xs[k + 1])))
+    tau = pin.computeGeneralizedGravity(ym.model, data, q)
+    reach = frame_pose(ym, data, q)[:3, 3] - frame_pose(ym, data, q, "arm_link_4")[:3, 3]
+    return abs(float(tau[j4])), float(np.linalg.norm(reach[:2]))
 
 
 def cannot_build(message: str, where: str, *notes: str) -> BackendError:
@@ -206,24 +237,33 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
             *notes,
         )
-    moment = model.mass * GRAVITY * grasp.reach
-    if moment > WRIST_EFFORT:
-        raise cannot_build(
-            f"held at an edge its weight pulls {moment:.2f} N m about the gripper, more than "
-            f"the youBot wrist's {WRIST_EFFORT:g} N m",
-            where,
-        )
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
     several = len(moved_by) != 1 or onto != [bp.root]
-    if several and "place_joins" not in SKILL_KINDS:
+    lever = grasp.reach
+    if several:
+        model = _panel_model(bp, part, model, where)
+        assert model.panel is not None
+        lever = model.panel.lever
+    hand, tcp = level_wrist_load()
+    part_moment = model.mass * GRAVITY * (tcp + lever)
+    if hand + part_moment > WRIST_EFFORT:
+        held = "at an edge" if grasp.kind == "panel_edge" else "level"
         raise cannot_build(
-            f"it is placed through {len(moved_by)} holes onto "
-            f"{', '.join(f'`{p}`' for p in onto)}; the simulated skills place a part into "
-            f"one hole of the base part `{bp.root}` only",
+            f"held {held}, {lever * 1000:.0f} mm from its centre of mass, its weight pulls "
+            f"{part_moment:.2f} N m about the youBot's wrist pitch (arm_joint_4, "
+            f"{tcp * 1000:.0f} mm behind the gripper), which already holds the hand's own "
+            f"{hand:.2f} N m when level: more than the youBot wrist's {WRIST_EFFORT:g} N m",
             where,
-            "the PlaceJoins skill puts a held part onto several holes at once, but the cell "
-            "does not yet stage panels in a rack, hand them over or fasten them (issue 8)",
+            "two youBots could carry it together (a two-robot carry)",
+        )
+    screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
+    if several and screwed:
+        raise cannot_build(
+            f"it is joined to `{screwed[0].a_part}` by a `{screwed[0].fastener}` among "
+            f"{len(moved_by)} joins placed at once; the cell presses a panel's dowels home "
+            "but has no skill that screws a panel's holes",
+            where,
         )
     pressed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) == "press_fit"]
     if pressed and "press_fit" not in SKILL_KINDS:
@@ -239,6 +279,30 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
         )
     return model
+
+
+def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> PartModel:
+    """The model of a part placed through several holes at once, with its panel grasp, or
+    why the cell cannot place it (raised)."""
+    half, centre = box_of(bp, part)
+    if model.grasp.kind != "panel_edge":
+        raise cannot_build(
+            "it is a bar placed through several holes at once; the cell places a bar into "
+            "one hole and takes a panel by its edge to place it onto several",
+            where,
+        )
+    root_half, root_centre = box_of(bp, bp.root)
+    work = work_frame(bp, root_centre)
+    if work is None:
+        raise cannot_build(
+            "its parts join it on a face other than its top or its underside; the cell lays "
+            "the base part flat, the face its parts join facing up",
+            f"part `{bp.root}`",
+        )
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
+    if isinstance(grasp, str):
+        raise cannot_build(grasp, where)
+    return replace(model, panel=grasp)
 
 
 def check_buildable(bp: Blueprint, steps: Iterable) -> dict[str, PartModel]:

@@ -23,10 +23,18 @@ import numpy as np
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
+from ikeabot.demo.panel import (
+    EDGE_DEPTH,
+    WALL_CLEARANCE,
+    WALL_HEIGHT,
+    WALL_THICKNESS,
+    PanelGrasp,
+    hole_pairs,  # noqa: F401 - re-exported
+    rack_pose,
+)
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
-from ikeabot.sim.joins import HolePair
 from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
@@ -79,6 +87,11 @@ class Layout:
     #: (identity, or a half turn about x through the box centre when the parts join the
     #: base part's -z face: a seat lies with its underside up, the flip rights it).
     work: np.ndarray = field(default_factory=lambda: np.eye(4))
+    #: The racks panels stand in (static boxes, as `platform`).
+    racks: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...] = ()
+    #: Between the giver's base centre at the station and the taker's in a hand-off: two
+    #: carry reaches, and a panel's width between the edges they hold.
+    hand_off_gap: float = 2 * CARRY_REACH
 
 
 def _stand_off(
@@ -154,12 +167,23 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     )
     lane_y = -(sy / 2 + f.lane_gap)
     taker_x = x_edge + f.station_gap
-    station = (taker_x + 2 * f.reach, lane_y, math.pi)
+    gap = max(
+        [2 * f.reach]
+        + [2 * f.reach + m.panel.width - 2 * EDGE_DEPTH for m in models.values() if m.panel]
+    )
+    station = (taker_x + gap, lane_y, math.pi)
     parts: dict[str, np.ndarray] = {}
+    racks = []
     for i, name in enumerate(sorted(models)):
         m = models[name]
+        row = (station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i)
+        if m.panel is not None:
+            final = root_pose[:3, :3] @ bp.parts[name][1][:3, :3]
+            parts[name], boxes = _rack(name, m, final, row)
+            racks.extend(boxes)
+            continue
         # The bar frame lies along -x, hole end towards the lane, its side on the floor.
-        bar_pose = trans(station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i, 0.0)
+        bar_pose = trans(*row, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
     wait_x = (x_end + x_far) / 2
     waits = [
@@ -202,7 +226,38 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         stand,
         camera,
         work,
+        tuple(racks),
+        gap,
     )
+
+
+def _rack(name: str, m: PartModel, final: np.ndarray, row: tuple[float, float]):
+    """A panel standing in its rack at `row` (its pick grasp there: x, y), as it stands in
+    the built assembly but turned about the vertical, its pick edge towards +x; and the
+    rack's boxes: a pedestal under it (the grasp at `RACK_GRASP_HEIGHT`) and two low walls
+    either side of it holding it upright."""
+    g = m.panel
+    assert g is not None
+    half, centre = np.asarray(m.half_extents), np.asarray(m.centre)
+    R, low = rack_pose(g, final, half, centre)
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = np.array([row[0], row[1], low + g.rise]) - R @ g.pick
+    c = T[:3, :3] @ centre + T[:3, 3]
+    boxes = []
+    along = g.width / 2
+    if low > 0.01:
+        boxes.append((f"rack_{name}", (c[0], c[1], low / 2), (along - 0.03, 0.06, low / 2)))
+    off = g.thickness / 2 + WALL_CLEARANCE + WALL_THICKNESS / 2
+    for k, side in enumerate((-1.0, 1.0)):
+        boxes.append(
+            (
+                f"rack_{name}_wall_{k}",
+                (c[0], c[1] + side * off, low + WALL_HEIGHT / 2),
+                (along - 0.05, WALL_THICKNESS / 2, WALL_HEIGHT / 2),
+            )
+        )
+    return T, boxes
 
 
 @dataclass
@@ -234,7 +289,7 @@ class Cell:
     def taker_spot(self) -> Spot:
         """Where an assembly robot stands to take a part at the station (face to face)."""
         x, y, yaw = self.station
-        d = 2 * CARRY_REACH
+        d = self.layout.hand_off_gap
         return (x + d * math.cos(yaw), y + d * math.sin(yaw), yaw + math.pi)
 
     def park_spot(self, robot: str, at_rest: list[str]) -> Spot:
@@ -249,7 +304,20 @@ class Cell:
         return self.homes[robot]
 
     def bar_in_part(self, part: str) -> np.ndarray:
-        return self.layout.models[part].bar_in_part
+        """The skills' frame of a bar in its kit frame (a panel's is its kit frame)."""
+        T = self.layout.models[part].bar_in_part
+        return np.eye(4) if T is None else T
+
+    def panel(self, part: str) -> PanelGrasp | None:
+        """The grasp of a part placed through several holes at once (None: a bar, the base)."""
+        m = self.layout.models.get(part)
+        return None if m is None else m.panel
+
+    def finished(self) -> bool:
+        """Whether the base part lies as the finished assembly stands: turned over by the
+        team action, or, when the blueprint has none, as it was built (`upright.py`)."""
+        z = self.work_pose()[2, 2]
+        return bool(z < -0.99) if self.blueprint.team_action else bool(z > 0.99)
 
     def target_in_root(self, spot: str) -> np.ndarray:
         """The sim frame (bar frame) of the part placed at `spot`, in the root's frame."""
@@ -329,37 +397,6 @@ class Cell:
         return tuple(sorted(near, key=lambda p: holes[p][1]))  # type: ignore[return-value]
 
 
-def hole_pairs(bp: Blueprint, part: str) -> tuple[HolePair, ...]:
-    """The joins that place `part`, as `PlaceJoins` takes them: each hole's centre on the part
-    (its kit frame), and its partner's centre and direction into the partner in the base
-    part's frame, from the blueprint poses (a pass-through hole's exit end points back)."""
-    out = []
-    for js in bp.joins:
-        if js.b_part != part:
-            continue
-        a, b = js.join.a, js.join.b
-        pa, da = _hole_end(bp.part_type(a.part).holes[a.hole], a.end)
-        pb, _ = _hole_end(bp.part_type(b.part).holes[b.hole], b.end)
-        T_a = bp.parts[a.part][1]
-        on_base = (T_a @ np.array([*pa, 1.0]))[:3]
-        direction = T_a[:3, :3] @ np.asarray(da)
-        out.append(
-            HolePair(
-                tuple(float(v) for v in pb),
-                tuple(float(v) for v in on_base),
-                tuple(float(v) for v in direction),
-            )
-        )
-    return tuple(out)
-
-
-def _hole_end(hole, end: str) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    if end == "exit":
-        d = hole.direction
-        return hole.exit_position, (-d[0], -d[1], -d[2])
-    return hole.position, hole.direction
-
-
 def bar_geometry(model: PartModel) -> BarGeometry:
     """The skills' view of a bar: length, axis (y, z) in its bar frame, grasp width."""
     return BarGeometry(model.length, (model.width / 2, model.depth / 2), model.width)
@@ -370,7 +407,7 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     rng = np.random.default_rng(seed)
     jitter = seed != 0
     world.add_floor()
-    for name, c, h in layout.platform:
+    for name, c, h in (*layout.platform, *layout.racks):
         world.add_static_box(name, c, h)
     root_model = part_model(bp, bp.root)
     top_pose = layout.root_pose
@@ -392,6 +429,22 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     for name, pose in layout.parts.items():
         m = layout.models[name]
         bars[name] = bar_geometry(m)
+        if m.panel is not None:  # in its rack, its kit frame the world part's frame
+            if jitter:
+                pose = trans(rng.uniform(-0.01, 0.01), 0.0, 0.0) @ pose
+            starts[name] = pose
+            world.add_part(
+                PartSpec(
+                    name,
+                    "panel",
+                    pose,
+                    m.half_extents,
+                    m.mass,
+                    center_in_part=tuple(m.centre),
+                    shapes=shapes_in(bp.part_type(name).shapes, np.eye(4)),
+                )
+            )
+            continue
         sim_pose = pose @ m.bar_in_part  # the world part is in its bar frame
         if jitter:
             dx, dy = rng.uniform(-0.015, 0.015, 2)

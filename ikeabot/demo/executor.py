@@ -23,7 +23,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ikeabot.demo.cell import Cell
+from ikeabot.demo.cell import Cell, hole_pairs
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor.mapping import JOINTS, observe
@@ -46,7 +46,8 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
-from ikeabot.sim.skills.press import DowelFit, PressFit
+from ikeabot.sim.skills.manipulation import HandOffEdge, PickUpEdge, PlaceJoins
+from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
 
 
 @dataclass
@@ -141,7 +142,7 @@ class SimExecutor:
         a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
         comes where the placer stood: the others wait at home."""
         handing = any(
-            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit")
+            self.kinds.get(a.run.action) in ("hand_off", "place", "place_joins", "press_fit")
             for a in self.active.values()
         )
         for name in idle:
@@ -274,11 +275,17 @@ class SimExecutor:
 def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
     robot = c.robots[a["robot"]]
+    g = c.panel(a["part"])
+    take: Skill = (
+        PickUpEdge(robot, a["part"], tuple(g.pick), tuple(g.pick_in), g.thickness)
+        if g is not None
+        else PickUp(robot, a["part"], c.bars[a["part"]])
+    )
     return Chain(
         "pick_up",
         [
             Settle(a["part"]),  # a part that fell is picked up once it lies still
-            PickUp(robot, a["part"], c.bars[a["part"]]),
+            take,
             Navigate(robot, c.station),
         ],
     )
@@ -286,7 +293,23 @@ def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
 
 def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
-    return HandOff(c.robots[a["giver"]], c.robots[a["taker"]], a["part"], c.bars[a["part"]])
+    giver, taker = c.robots[a["giver"]], c.robots[a["taker"]]
+    g = c.panel(a["part"])
+    if g is not None:  # the taker takes the edge it will place the panel by
+        return HandOffEdge(giver, taker, a["part"], tuple(g.place), tuple(g.place_in), g.thickness)
+    return HandOff(giver, taker, a["part"], c.bars[a["part"]])
+
+
+def _place_joins(ex: SimExecutor, run: StepRun) -> Skill:
+    """A held part onto every hole its place action joins, at its blueprint pose."""
+    c = ex.cell
+    robot = c.robots[run.args["robot"]]
+    part = robot.holding or next(
+        (str(v) for v in run.args.values() if str(v) in c.blueprint.parts), ""
+    )
+    return PlaceJoins(
+        robot, part, c.root, c.blueprint.parts[part][1], hole_pairs(c.blueprint, part)
+    )
 
 
 def _place(ex: SimExecutor, run: StepRun) -> Skill:
@@ -326,8 +349,11 @@ def _screw(ex: SimExecutor, run: StepRun) -> Skill:
 def _press_fit(ex: SimExecutor, run: StepRun) -> Skill:
     """Push the part's dowel end home into the hole the blueprint joins it at."""
     c, a = ex.cell, run.args
-    spot = c.spot_of_part(a["part"])
     robot = c.robots[a["robot"]]
+    g = c.panel(a["part"])
+    if g is not None:  # a panel on its dowels: by the edge it was placed by
+        return PressJoins(robot, a["part"], tuple(g.place), tuple(g.place_in), g.thickness)
+    spot = c.spot_of_part(a["part"])
     press = PressFit(
         robot,
         a["part"],
@@ -352,6 +378,7 @@ SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingP
         "pick_up": _pick_up,
         "hand_off": _hand_off,
         "place": _place,
+        "place_joins": _place_joins,
         "take_tool": lambda ex, run: TakeTool(ex.cell.robots[run.args["robot"]]),
         "dock_tool": lambda ex, run: DockTool(ex.cell.robots[run.args["robot"]]),
         "screw": _screw,

@@ -119,6 +119,15 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
             "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
             "spot": spot,
         }
+    for part, (_type, planned_pose) in sorted(cell.blueprint.parts.items()):
+        if part in out:
+            continue  # a part not on the base part: against its blueprint pose
+        T = inv(T_root) @ w.part_pose(part) @ inv(cell.bar_in_part(part))
+        out[part] = {
+            "position_m": float(np.linalg.norm(T[:3, 3] - planned_pose[:3, 3])),
+            "rotation_deg": math.degrees(angle_between(T[:3, :3], planned_pose[:3, :3])),
+            "spot": None,
+        }
     return out
 
 
@@ -237,7 +246,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         events = [e for sg in segments for e in sg.crew.observer.events]
         makespan = max((e.end for e in events), default=world.time) - sim_t0
         errors = pose_errors(cell)
-        upright = bool(cell.work_pose()[2, 2] < -0.99)
+        upright = cell.finished()
         ok_steps = {e.index: e for e in board.events if e.ok}
         durations = [
             ok_steps[j].end - ok_steps[j].start if j in ok_steps else 0.0

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ikeabot.sim.joins import JoinState
 from ikeabot.sim.skills.press import DowelFit
 from ikeabot.sim.thread import ThreadState
 
@@ -42,6 +43,11 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
         elif prop == "attached_to" and path.endswith(".end") and path[:-4] in w.parts:
             th = w.threads.get(path[:-4])
             value = None if th is None else hole_of(cell, th)
+        elif prop == "attached_to" and (joined := _panel_spot(cell, path)) is not _UNSEEN:
+            value = joined
+        elif prop == "fastened" and path in w.parts and cell.panel(path) is not None:
+            th = w.threads.get(path)
+            value = bool(isinstance(th, JoinState) and th.fastened)
         elif prop == "attached_to" and path in cell.blueprint.spots:
             part = next(
                 (
@@ -60,6 +66,20 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
         if value is not _UNSEEN:
             out[(path, prop)] = value
     return out
+
+
+def _panel_spot(cell: Cell, path: str) -> object:
+    """A spot of a join a part placed through several holes makes (`PlaceJoins`): the spot
+    it is joined to once the part rests on its holes, else None; `_UNSEEN` for other spots."""
+    for j in cell.blueprint.joins:
+        if path not in (j.a_spot, j.b_spot):
+            continue
+        if cell.panel(j.b_part) is None:
+            return _UNSEEN
+        if not isinstance(cell.world.threads.get(j.b_part), JoinState):
+            return None
+        return j.b_spot if path == j.a_spot else j.a_spot
+    return _UNSEEN
 
 
 def world_state(cell: Cell, model: Model) -> dict[Fluent, object]:

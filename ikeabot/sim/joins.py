@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+import pybullet as pb
 
 from ikeabot.transforms import inv, trans
 
@@ -21,6 +22,8 @@ if TYPE_CHECKING:
 
 #: Most force (N) the joint of a placed, unfastened part exerts (it sits on its dowels).
 RESTING_FORCE = 50.0
+#: The fit slips once its constraint carries this share of its holding force.
+SLIP_FRACTION = 0.95
 
 
 @dataclass(frozen=True)
@@ -69,6 +72,8 @@ class JoinState:
     pairs: tuple[HolePair, ...]
     cid: int
     fastened: bool = False
+    depth: float = 0.0  # still to go along the axis once pressing began (m)
+    hold: float = RESTING_FORCE
 
     @staticmethod
     def rest(
@@ -94,3 +99,80 @@ class JoinState:
             part,
         )
         return JoinState(part, base_part, np.asarray(target_in_base, float), pairs, cid)
+
+    # ---- pressed home (`PressJoins`): the fit gives only to a push along the axis ----
+
+    @property
+    def seated(self) -> bool:
+        return self.fastened
+
+    def axis(self) -> np.ndarray:
+        """The holes' common direction into the base part (its frame)."""
+        d = common_axis(self.pairs)
+        if d is None:  # PlaceJoins refused such holes
+            raise ValueError(f"the holes of {self.part} are not parallel")
+        return d
+
+    def into(self, world: World) -> np.ndarray:
+        """The world direction the part goes in along."""
+        return world.part_pose(self.base_part)[:3, :3] @ self.axis()
+
+    def rel(self, h: float) -> np.ndarray:
+        """The part's pose in the base part's frame `h` short of seated, on the holes' axis."""
+        return trans(*(-self.axis() * h)) @ self.target_in_base
+
+    def measured_depth(self, world: World) -> float:
+        """How far (m) the part's holes still are from their partners along the axis (mean)."""
+        T_rel = inv(world.part_pose(self.base_part)) @ world.part_pose(self.part)
+        d = self.axis()
+        ax = [
+            float(np.dot((T_rel @ np.array([*p.on_part, 1.0]))[:3] - np.asarray(p.on_base), d))
+            for p in self.pairs
+        ]
+        return -float(np.mean(ax))
+
+    def _com_rel(self, world: World, h: float) -> np.ndarray:
+        cb = world.parts[self.base_part].center_in_part
+        cp = world.parts[self.part].center_in_part
+        return trans(*(-cb)) @ self.rel(h) @ trans(*cp)
+
+    def begin_press(self, world: World, hold: float) -> None:
+        """From resting where it came to rest to a fit on the holes' axis, at the depth it
+        still has to go, that holds with at most `hold` N (the dowels' friction)."""
+        self.depth = max(self.measured_depth(world), 0.0)
+        self.hold = hold
+        world.remove(self.cid)
+        self.cid = world.create_fixed(
+            "fit",
+            (world.parts[self.base_part].body, -1),
+            (world.parts[self.part].body, -1),
+            self._com_rel(world, self.depth),
+            hold,
+            self.base_part,
+            self.part,
+        )
+
+    def follow(self, world: World) -> None:
+        """Let the fit give where the part was pushed deeper (as `DowelFit.follow`)."""
+        force = pb.getConstraintState(self.cid, physicsClientId=world.client)[:3]
+        if float(np.linalg.norm(force)) < SLIP_FRACTION * self.hold:
+            return
+        h = self.measured_depth(world)
+        if h < self.depth - 1e-5:
+            self.depth = max(h, 0.0)
+            world.move_fixed(self.cid, self._com_rel(world, self.depth))
+
+    def seat(self, world: World, force: float) -> None:
+        """The final rigid attachment at the blueprint pose (every pair seated)."""
+        world.remove(self.cid)
+        self.depth = 0.0
+        self.cid = world.create_fixed(
+            "attached",
+            (world.parts[self.base_part].body, -1),
+            (world.parts[self.part].body, -1),
+            self._com_rel(world, 0.0),
+            force,
+            self.base_part,
+            self.part,
+        )
+        self.fastened = True

@@ -106,6 +106,19 @@ def carry_target(
 LEG = BarGeometry()
 
 
+def level_back_off(robot: SimRobot, distance: float = 0.08) -> TcpMove:
+    """Draw a level hand straight back along its approach, the base backing with it (at a
+    panel's edge the arm alone cannot fold back at that height)."""
+    T = robot.tcp_pose()
+    return TcpMove(
+        robot,
+        IkTarget(T[:3, 3] - T[:3, 2] * distance, T[:3, 2], T[:3, 0]),
+        speed=0.15,
+        whole_body=True,
+        name="back_off",
+    )
+
+
 def back_off(robot: SimRobot) -> TcpMove:
     """Draw the hand 8 cm straight back along the gripper's approach axis."""
     T = robot.tcp_pose()
@@ -511,7 +524,7 @@ class PlaceJoins(Skill):
             ("lower_fine", lower),
             ("engage", check),
             ("release", lambda w: Release(r)),
-            ("back_off", lambda w: back_off(r)),
+            ("back_off", lambda w: level_back_off(r) if level else back_off(r)),
             (
                 "tuck",
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
@@ -565,4 +578,68 @@ class PickUpEdge(Skill):
             ("approach", lambda w: TcpMove(r, at, speed=0.08, name="approach")),
             ("close", lambda w: Fingers(r, self.thickness - 0.01, grasp=self.part)),
             ("lift", lambda w: TcpMove(r, up, speed=0.1, name="lift")),
+        ]
+
+
+class HandOffEdge(Skill):
+    """The giver holds a panel level by one side edge; the taker comes face to face at the
+    opposite edge (`edge`, `inward` in the part frame), takes it there, the giver lets go
+    and backs off. The taker's grasp is corrected in closed loop on the edge's measured
+    position."""
+
+    name = "hand_off"
+
+    def __init__(
+        self,
+        giver: SimRobot,
+        taker: SimRobot,
+        part: str,
+        edge: tuple[float, float, float],
+        inward: tuple[float, float, float],
+        thickness: float,
+    ) -> None:
+        super().__init__([giver, taker])
+        self.giver, self.taker, self.part = giver, taker, part
+        self.edge, self.inward = np.asarray(edge, float), np.asarray(inward, float)
+        self.thickness = thickness
+
+    def edge_point(self, world: World) -> tuple[np.ndarray, np.ndarray]:
+        """The taker's grasp point and approach (level), as the world shows the panel now."""
+        T = world.part_pose(self.part)
+        a = T[:3, :3] @ self.inward
+        a = np.array([a[0], a[1], 0.0])
+        a /= np.linalg.norm(a)
+        return (T @ np.array([*self.edge, 1.0]))[:3], a
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        g, t = self.giver, self.taker
+        if g.holding != self.part:
+            raise SkillFailure(f"hand_off: {g.name} does not hold {self.part}")
+        point, a = self.edge_point(world)
+        goal = base_pose_for(point, a, CARRY_REACH)
+        pre = IkTarget(point - a * 0.08, a, UP)
+        at = IkTarget(point, a, UP)
+
+        def fine(w: World) -> TcpMove:
+            p, _ = self.edge_point(w)
+            err = p - t.tcp_pose()[:3, 3]
+            if np.linalg.norm(err) > 0.03:
+                raise SkillFailure(f"hand_off: edge {np.linalg.norm(err) * 1000:.0f} mm off")
+            return TcpMove(
+                t,
+                IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP),
+                speed=0.03,
+                pos_tol=0.001,
+                name="approach_fine",
+            )
+
+        return [
+            *nav_phases(t, goal, standoff=0.25),
+            ("open", lambda w: Fingers(t, self.thickness + 0.024)),
+            ("pre_grasp", move_to(t, pre, speed=0.9, name="pre_grasp")),
+            ("approach", lambda w: TcpMove(t, at, speed=0.08, name="approach")),
+            ("approach_fine", fine),
+            ("close", lambda w: _Swap(t, self.part, self.thickness - 0.01)),
+            ("giver_release", lambda w: Release(g)),
+            ("giver_back_off", lambda w: back_off(g)),
         ]

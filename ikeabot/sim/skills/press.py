@@ -22,6 +22,7 @@ import numpy as np
 import pybullet as pb
 
 from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.joins import JoinState
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Call,
@@ -36,6 +37,7 @@ from ikeabot.sim.skills.base import (
     arm_mask,
     arm_target,
     ik_config,
+    move_to,
 )
 from ikeabot.transforms import frame_from_axes, inv, rot4, trans
 
@@ -71,6 +73,10 @@ class DowelFit:
     def rel(self, h: float) -> np.ndarray:
         """The part's pose in the base part's frame at depth h still to go (0 = seated)."""
         return self.target_in_base @ trans(h, 0.0, 0.0) @ self.turn
+
+    def into(self, world: World) -> np.ndarray:
+        """The world direction the part goes in along (its -x)."""
+        return -world.part_pose(self.part)[:3, 0]
 
     def measured(self, world: World) -> np.ndarray:
         """Where the part is, in the seated pose's frame (x: how far it still has to go)."""
@@ -164,7 +170,7 @@ class Push(Phase):
     youBot's published efforts give about 26 N down the axis there)."""
 
     robot: SimRobot
-    fit: DowelFit
+    fit: DowelFit | JoinState
     speed: float = 0.01
     overshoot: float = 0.004
     force_limit: float = 40.0
@@ -188,8 +194,7 @@ class Push(Phase):
             return True
 
         world.substep_hooks.append(slip)
-        T_part = world.part_pose(fit.part)
-        down = -T_part[:3, 0]  # into the hole
+        down = fit.into(world)  # into the hole(s)
         T = r.tcp_pose()
         self.move = TcpMove(
             r,
@@ -333,4 +338,77 @@ class PressFit(Skill):
         ]
 
 
-__all__ = ["DowelFit", "PressFit", "Push"]
+class PressJoins(Skill):
+    """Press a panel resting on its dowels (`JoinState`) home: take it again by the edge it
+    was placed by (`edge`, `inward` in its frame), push it along the holes' axis until every
+    pair is seated, let go. The fit gives only to a push harder than its holding force."""
+
+    name = "press_fit"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        edge: tuple[float, float, float],
+        inward: tuple[float, float, float],
+        thickness: float,
+        hold: float = DEFAULT_HOLD,
+        force_limit: float = 40.0,
+    ) -> None:
+        super().__init__([robot])
+        self.robot, self.part = robot, part
+        self.edge, self.inward = np.asarray(edge, float), np.asarray(inward, float)
+        self.thickness, self.hold, self.force_limit = thickness, hold, force_limit
+
+    def joins(self, world: World) -> JoinState:
+        state = world.threads.get(self.part)
+        if not isinstance(state, JoinState):
+            raise SkillFailure(f"press: {self.part} is not resting on its holes")
+        return state
+
+    def grasp_target(self, world: World, back: float) -> IkTarget:
+        T = world.part_pose(self.part)
+        a = T[:3, :3] @ self.inward
+        a = np.array([a[0], a[1], 0.0]) / max(float(np.linalg.norm(a[:2])), 1e-9)
+        g = (T @ np.array([*self.edge, 1.0]))[:3]
+        return IkTarget(g - a * back, a, UP)
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        from ikeabot.sim.skills.manipulation import (
+            CARRY_REACH,
+            base_pose_for,
+            level_back_off,
+            nav_phases,
+        )
+
+        r = self.robot
+        if r.grasp is not None or r.tool_held:
+            raise SkillFailure(f"press: {r.name}'s gripper is not free")
+        state = self.joins(world)
+        if state.fastened:
+            raise SkillFailure(f"press: {self.part} is already pressed home")
+        t = self.grasp_target(world, 0.0)
+        goal = base_pose_for(t.position, t.approach, CARRY_REACH)  # type: ignore[arg-type]
+
+        def push(w: World) -> Push:
+            state.begin_press(w, self.hold)
+            return Push(r, state, force_limit=self.force_limit)
+
+        def reach(w: World) -> TcpMove:
+            return TcpMove(r, self.grasp_target(w, 0.0), speed=0.05, whole_body=True, name="reach")
+
+        return [
+            *nav_phases(r, goal, ignore=(self.part,)),
+            ("open", lambda w: Fingers(r, self.thickness + 0.024, name="open")),
+            ("pre_grasp", move_to(r, self.grasp_target(world, 0.08), whole_body=True)),
+            ("reach", reach),
+            ("grasp", lambda w: Fingers(r, self.thickness - 0.01, grasp=self.part, name="grasp")),
+            ("push", push),
+            ("seat", lambda w: Call(lambda w2: state.seat(w2, SEATED_FORCE), name="seat")),
+            ("release", lambda w: Release(r)),
+            ("back_off", lambda w: level_back_off(r)),
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+        ]
+
+
+__all__ = ["DowelFit", "PressFit", "PressJoins", "Push"]

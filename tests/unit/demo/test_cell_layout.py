@@ -90,9 +90,9 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "shelf[0]", "through 2 holes"),
+        ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
         ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
-        ("bench", "leg_panel[0]", "through 2 holes onto `seat`"),
+        ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:

@@ -5,9 +5,9 @@
 - `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled.
 - `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
 
-The stool and the shelf need what the cell does not do yet (the flip of a round seat,
-placing a part on two holes at once): strict xfails with the reason, so the marker comes off
-once they build.
+The stool and the shelf need what the cell does not do yet (the flip of a round seat; the
+shelf's back board is beyond one youBot's wrist held at its edge, a two-robot carry): strict
+xfails with the reason, so the marker comes off once they build.
 """
 
 from __future__ import annotations
@@ -29,8 +29,9 @@ NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
 )
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
-    reason="exit 3: part `back`: it joins `bottom` through 2 holes; the simulated skills "
-    "place a part into one hole of the base part `bottom` only (and a board is no bar)",
+    reason="exit 3: part `back`: held level at its edge (280 mm from its centre of mass), "
+    "its weight and the hand pull 2.45 N m about the youBot's wrist pitch, more than its "
+    "2 N m: a two-robot carry's case",
 )
 
 

@@ -1,0 +1,93 @@
+"""Whether the built assembly is turned over at the end (the blueprint's team action).
+
+The cell builds an assembly on its base part lying with the face its parts join facing up
+(the Lack's top upside down, legs up). The paper's robots then turn it over onto its legs.
+That is right when the assembly, turned over, stands: its centre of mass above the
+footprint it would stand on. When it would topple (a shelf's bottom board with the back
+board standing on its rear edge: turned over, it would rest on that edge with the board
+overhanging), it is finished as built and nothing is turned over.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from ikeabot.preplan.model import Assembly
+
+Face = Literal["top", "bottom"]
+#: Points this close (m) to the lowest one make up the footprint an assembly stands on.
+FOOTPRINT_TOL = 0.002
+#: The centre of mass must lie this far (m) inside the footprint's edge.
+STABILITY_MARGIN = 0.005
+
+
+def joined_face(assembly: Assembly) -> Face | None:
+    """The base part's face (in its frame, `top` = +z) that every join on it enters, or
+    None when they enter other faces, or several."""
+    root = assembly.frame
+    ptype = assembly.kit.part(next(p.type for p in assembly.parts if p.name == root))
+    lo, hi = ptype.bounds()
+    faces = set()
+    for join in assembly.joins:
+        for end in (join.a, join.b):
+            if end.part != root:
+                continue
+            hole = ptype.holes[end.hole]
+            if end.end == "exit":
+                pos, d = hole.exit_position, tuple(-v for v in hole.direction)
+            else:
+                pos, d = hole.position, hole.direction
+            if abs(pos[2] - hi[2]) < 1e-6 and d[2] < -0.999:
+                faces.add("top")
+            elif abs(pos[2] - lo[2]) < 1e-6 and d[2] > 0.999:
+                faces.add("bottom")
+            else:
+                return None
+    return faces.pop() if len(faces) == 1 else None
+
+
+def _corners_and_mass(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, float]:
+    """Every part's bounding-box corners in the base part's frame, the assembly's centre of
+    mass (uniform density over the boxes) and its volume."""
+    corners, weighted, total = [], np.zeros(3), 0.0
+    for placed in assembly.parts:
+        lo, hi = assembly.kit.part(placed.type).bounds()
+        box = np.array(
+            [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        )
+        T = np.asarray(placed.transform, float)
+        pts = box @ T[:3, :3].T + T[:3, 3]
+        corners.append(pts)
+        volume = float(np.prod(hi - lo))
+        weighted += volume * pts.mean(axis=0)
+        total += volume
+    return np.vstack(corners), weighted / total, total
+
+
+def stands(points: np.ndarray, com: np.ndarray) -> bool:
+    """Whether a body with these points (z up) and centre of mass stands on its lowest ones."""
+    low = points[points[:, 2] <= points[:, 2].min() + FOOTPRINT_TOL][:, :2]
+    try:
+        hull = ConvexHull(low)
+    except (QhullError, ValueError):  # a line or a point: no area to stand on
+        return False
+    # hull.equations: n . p + c <= 0 inside, n a unit normal
+    return bool(np.all(hull.equations[:, :2] @ com[:2] + hull.equations[:, 2] <= -STABILITY_MARGIN))
+
+
+def turned_over(assembly: Assembly) -> bool:
+    """Whether the team action turns the built assembly over (see the module docstring).
+
+    Built on its joined face up, the assembly is turned over unless, turned over, it would
+    not stand while as built it does. A base part joined on other faces keeps the turn."""
+    face = joined_face(assembly)
+    if face is None:
+        return True
+    points, com, _ = _corners_and_mass(assembly)
+    if face == "bottom":  # built with the base part's -z face up
+        points, com = points * [1, -1, -1], com * [1, -1, -1]
+    flipped_points, flipped_com = points * [1, -1, -1], com * [1, -1, -1]
+    return stands(flipped_points, flipped_com) or not stands(points, com)
