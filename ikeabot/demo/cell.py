@@ -25,6 +25,7 @@ from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.panel import (
     EDGE_DEPTH,
+    PAD_CLEARANCE,
     WALL_CLEARANCE,
     WALL_HEIGHT,
     WALL_THICKNESS,
@@ -249,12 +250,13 @@ def _rack(name: str, m: PartModel, final: np.ndarray, row: tuple[float, float]):
     if low > 0.01:
         boxes.append((f"rack_{name}", (c[0], c[1], low / 2), (along - 0.03, 0.06, low / 2)))
     off = g.thickness / 2 + WALL_CLEARANCE + WALL_THICKNESS / 2
+    high = min(WALL_HEIGHT, g.rise - PAD_CLEARANCE)  # the walls stay below the pads
     for k, side in enumerate((-1.0, 1.0)):
         boxes.append(
             (
                 f"rack_{name}_wall_{k}",
-                (c[0], c[1] + side * off, low + WALL_HEIGHT / 2),
-                (along - 0.05, WALL_THICKNESS / 2, WALL_HEIGHT / 2),
+                (c[0], c[1] + side * off, low + high / 2),
+                (along - 0.05, WALL_THICKNESS / 2, high / 2),
             )
         )
     return T, boxes

@@ -34,6 +34,8 @@ RACK_GRASP_HEIGHT = 0.35
 WALL_HEIGHT = 0.08
 WALL_THICKNESS = 0.02
 WALL_CLEARANCE = 0.001
+#: The walls' tops stay this far below the grasp point (the pads' half length and a margin).
+PAD_CLEARANCE = 0.04
 
 
 @dataclass(frozen=True)

@@ -1,9 +1,0 @@
-<!-- Letter rack base board: a 0.300 x 0.160 x 0.018 m box, corner at the part origin. -->
-<KinBody name="base">
-  <Body name="base" type="dynamic">
-    <Geom type="box">
-      <Extents>0.150 0.080 0.009</Extents>
-      <Translation>0.150 0.080 0.009</Translation>
-    </Geom>
-  </Body>
-</KinBody>
