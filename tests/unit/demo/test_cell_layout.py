@@ -190,3 +190,48 @@ def test_the_hole_pairs_of_a_part_placed_on_several_holes(kit: str, part: str, n
         assert np.linalg.norm(here - np.asarray(pair.on_base)) < 1e-3
     axis = common_axis(pairs)
     assert axis is not None and all(np.dot(p.direction, axis) > 0.999 for p in pairs)
+
+
+TEST_KITS = ROOT / "tests" / "unit" / "demo" / "kits"
+
+
+def test_a_panel_beyond_the_wrist_held_at_its_edge_is_refused() -> None:
+    """The shelf's back board (0.15 kg simulated) held level at its edge, 280 mm from its
+    centre of mass: the hand alone loads the wrist pitch with 1.76 N m of its 2 N m."""
+    from ikeabot.demo.capability import level_wrist_load
+
+    hand, tcp = level_wrist_load()
+    assert hand == pytest.approx(1.76, abs=0.01) and tcp == pytest.approx(0.201, abs=0.002)
+    bp = make_blueprint(load_kit(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        check_buildable(bp, [])
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `back`" in text
+    assert "280 mm from its centre of mass" in text and "wrist pitch" in text
+
+
+def test_a_panel_stands_in_a_rack_as_it_stands_built() -> None:
+    """The bookend's upright: in its rack it stands as on the base (turned about the
+    vertical), its pick edge towards +x, the pick grasp at the rack's grasp height above a
+    pedestal, the walls below the pads; the station leaves room for the panel between the
+    giver's and the taker's grasps."""
+    from ikeabot.demo.panel import EDGE_DEPTH, PAD_CLEARANCE, RACK_GRASP_HEIGHT
+    from ikeabot.sim.skills.manipulation import CARRY_REACH
+
+    bp = make_blueprint(load_kit(TEST_KITS / "bookend" / "bookend.yaml"), tuple(CREW))
+    models = check_buildable(bp, [])
+    g = models["upright"].panel
+    assert g is not None and g.thickness == pytest.approx(0.018)
+    layout = plan_layout(bp, CREW)
+    T = layout.parts["upright"]
+    final = layout.root_pose[:3, :3] @ bp.parts["upright"][1][:3, :3]
+    assert final @ g.up == pytest.approx([0.0, 0.0, 1.0])
+    assert T[:3, :3] @ g.up == pytest.approx([0.0, 0.0, 1.0])
+    assert (T[:3, :3] @ -g.pick_in) == pytest.approx([1.0, 0.0, 0.0], abs=1e-9)
+    pick = T @ np.array([*g.pick, 1.0])
+    assert pick[2] == pytest.approx(RACK_GRASP_HEIGHT)
+    walls = [b for b in layout.racks if "wall" in b[0]]
+    assert len(walls) == 2
+    assert all(c[2] + h[2] <= pick[2] - PAD_CLEARANCE + 1e-9 for _, c, h in walls)
+    assert layout.hand_off_gap == pytest.approx(2 * CARRY_REACH + g.width - 2 * EDGE_DEPTH)
+    assert layout.station[0] - layout.robots["assembler"][0] == pytest.approx(layout.hand_off_gap)
