@@ -6,9 +6,11 @@ the middle of its longer edge, pads across its thickness) and, for a bar with a 
 centre of one end, its bar frame. `check_buildable(bp, steps)` goes through the blueprint
 and the recipe and stops a kit the robots cannot build with a `BackendError` (exit 3) that
 names the part and the limit: thinner side wider than the gripper opens, heavier than one
-arm lifts (a two-robot carry is not in this cell), a weight whose moment about the grasp
-the wrist cannot hold, a fastener no skill joins, a join no simulated skill performs yet
-(several holes at once), or a recipe action no skill executes.
+arm lifts (a two-robot carry is not in this cell), a weight whose moment the wrist cannot
+hold with the hand's own (`level_wrist_load`), a fastener no skill joins, a join no
+simulated skill performs (a bar or a screwed panel through several holes, a panel that is not
+standing on parallel holes from above: `ikeabot/demo/panel.py`), or a recipe action no skill
+executes.
 """
 
 from __future__ import annotations

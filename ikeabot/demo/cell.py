@@ -4,8 +4,9 @@
 down on a flip platform sized from its footprint, its rims overhanging for the grippers, the
 joined face up), the platform's far end where the assembly ends up standing (from the base
 part's size and how far the parts stand off it), the staging row of loose parts beside the
-delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart),
-the hand-off station at the head of the row, and the robots' starts and waiting spots off the
+delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart;
+a panel placed through several holes standing in a rack, `ikeabot/demo/panel.py`), the
+hand-off station at the head of the row, and the robots' starts and waiting spots off the
 lanes. Distances come from the youBot's footprint and reach (`Fixture`). `build_cell` puts the
 layout into a pybullet world. `seed` moves the loose parts and robots a little.
 

@@ -1,9 +1,10 @@
 """Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
 
 The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
-then carry to the hand-off station, hand_off -> HandOff, place -> Place, take_tool ->
-TakeTool, screw -> ScrewIn, dock_tool -> DockTool, press_fit -> PressFit, and the
-blueprint's flip action (team) -> Flip. `observe` reads the
+(a panel: PickUpEdge) then carry to the hand-off station, hand_off -> HandOff (HandOffEdge),
+place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn,
+dock_tool -> DockTool, press_fit -> PressFit (a panel: PressJoins), and the blueprint's flip
+action (team) -> Flip. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
 top is upside down), so the dispatcher checks every step against the world.
 
@@ -307,8 +308,10 @@ def _place_joins(ex: SimExecutor, run: StepRun) -> Skill:
     part = robot.holding or next(
         (str(v) for v in run.args.values() if str(v) in c.blueprint.parts), ""
     )
+    # Dowels go into their holes' mouths, 3 mm short of seated: the press-fit pushes them home.
+    short = 0.003 if c.fastener_kind(part) == "press_fit" else 0.0
     return PlaceJoins(
-        robot, part, c.root, c.blueprint.parts[part][1], hole_pairs(c.blueprint, part)
+        robot, part, c.root, c.blueprint.parts[part][1], hole_pairs(c.blueprint, part), short=short
     )
 
 

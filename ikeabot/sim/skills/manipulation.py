@@ -384,7 +384,8 @@ class PlaceJoins(Skill):
     several joined holes at once: carried to stand off the holes along their common axis,
     corrected in closed loop on the measured hole pairs, lowered until they meet; every
     pair must be within `capture` laterally and `seat` along the axis, then the part rests
-    on its holes (`JoinState`) and is let go."""
+    on its holes (`JoinState`) and is let go. With `short` > 0 it is lowered only until its
+    dowels are that far into their holes' mouths (a press-fit pushes them home)."""
 
     name = "place"
 
@@ -399,6 +400,7 @@ class PlaceJoins(Skill):
         stand_off: float = 0.03,
         capture: float = 0.003,
         seat: float = 0.004,
+        short: float = 0.0,
     ) -> None:
         super().__init__([robot])
         if not pairs:
@@ -407,6 +409,7 @@ class PlaceJoins(Skill):
         self.target_in_base = np.asarray(target_in_base, float)
         self.pairs, self.hint = pairs, approach_hint
         self.stand_off, self.capture, self.seat = stand_off, capture, seat
+        self.short = short
 
     def axis_in_base(self) -> np.ndarray:
         """The holes' common direction into the base part (SkillFailure if they differ)."""
@@ -481,9 +484,9 @@ class PlaceJoins(Skill):
             )
 
         def lower(w: World) -> TcpMove:
-            err = mean_error(w)
+            err = mean_error(w) - d * self.short
             T_cmd = r.fk(r.q_cmd)
-            t = target(T_goal)
+            t = target(off(self.short))
             return TcpMove(
                 r,
                 IkTarget(
