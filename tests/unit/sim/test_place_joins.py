@@ -79,3 +79,34 @@ def test_holes_that_cannot_all_meet_fail_the_place() -> None:
         (res,) = run_skills(w, [PlaceJoins(r, "board", "seat", TARGET, off)], max_time=120.0)
         assert not res.ok and "mm off its axis" in res.message
         assert "board" not in w.threads and r.holding == "board"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("hold", "seated"), [(15.0, True), (400.0, False)])
+def test_a_panel_resting_on_its_dowels_is_pressed_home(hold: float, seated: bool) -> None:
+    """Placed with its dowels 3 mm into their holes' mouths, the board is taken again by its
+    edge and pushed down the axis: home against a 15 N fit; against a 400 N one (more than the
+    youBot arm pushes) the press fails short of seated and the board stays where it rests."""
+    from ikeabot.sim.skills.press import PressJoins
+
+    with World() as w:
+        r = _cell(w)
+        w.step(20)
+        edge, inward = (0.01, 0.0, 0.15), (0.0, 1.0, 0.0)
+        (res,) = run_skills(w, [PickUpEdge(r, "board", edge, inward, 0.02)], max_time=90.0)
+        assert res.ok, res.message
+        place = PlaceJoins(r, "board", "seat", TARGET, PAIRS, short=0.003)
+        (res,) = run_skills(w, [place], max_time=120.0)
+        assert res.ok, res.message
+        state = w.threads["board"]
+        assert isinstance(state, JoinState) and state.measured_depth(w) > 0.002
+        press = PressJoins(r, "board", edge, inward, 0.02, hold=hold)
+        (res,) = run_skills(w, [press], max_time=120.0)
+        assert res.ok is seated, res.message
+        if seated:
+            assert (
+                state.fastened and max(e[1] for e in pair_errors(w, "board", "seat", PAIRS)) < 5e-4
+            )
+        else:
+            assert "short of seated" in res.message and not state.fastened
+            assert state.measured_depth(w) > 0.002
