@@ -79,12 +79,13 @@ def test_kits_are_named_or_given_by_path(tmp_path: Path) -> None:
 def test_a_kit_the_robots_cannot_build_ends_before_simulation_with_exit_3(
     tmp_path: Path, capsys
 ) -> None:
-    """The bookshelf's first shelf goes onto the side panel through two dowels at once: no
-    simulated skill does that yet, so the run stops after planning, naming the part and
-    the limit, with exit 3 and no simulation."""
+    """The bookshelf's shelves join its base side panel on a side face; the cell lays a base
+    part flat with its top or underside up, so the run stops after planning, naming the part
+    and the limit, with exit 3 and no simulation."""
     status = main(["demo", "bookshelf", "--out", str(tmp_path), "--no-progress", "--no-gif"])
     err = capsys.readouterr().err
     assert status == 3, err
-    assert "part `shelf[0]`" in err and "through 2 holes" in err and "Traceback" not in err
+    assert "part `side_panel[0]`" in err and "other than its top or its underside" in err
+    assert "Traceback" not in err
     assert (tmp_path / "blueprint" / "blueprint.abpl").is_file()
     assert not (tmp_path / "report.json").exists()
