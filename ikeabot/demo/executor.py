@@ -1,6 +1,6 @@
 """Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
 
-The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
+The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUpAsItLies
 then carry to the hand-off station, hand_off -> HandOff, place -> Place, take_tool ->
 TakeTool, screw -> ScrewIn, dock_tool -> DockTool, press_fit -> PressFit, and the
 blueprint's flip action (team) -> Flip. `observe` reads the
@@ -36,7 +36,6 @@ from ikeabot.sim.skills import (
     DockTool,
     HandOff,
     Navigate,
-    PickUp,
     Place,
     ScrewIn,
     Skill,
@@ -47,6 +46,7 @@ from ikeabot.sim.skills import (
 )
 from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
 from ikeabot.sim.skills.press import DowelFit, PressFit
+from ikeabot.sim.skills.recover import PickUpAsItLies
 
 
 @dataclass
@@ -278,7 +278,7 @@ def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
         "pick_up",
         [
             Settle(a["part"]),  # a part that fell is picked up once it lies still
-            PickUp(robot, a["part"], c.bars[a["part"]]),
+            PickUpAsItLies(robot, a["part"], c.bars[a["part"]]),  # grasp from its stance
             Navigate(robot, c.station),
         ],
     )

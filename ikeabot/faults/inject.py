@@ -30,6 +30,8 @@ OFFHOLE_RANGE = (0.006, 0.012)
 DROP_DELAY = (0.5, 5.0)
 #: A slipping bar pivots out of the fingers about their closing axis at this rate (rad/s).
 SLIP_SPIN = (2.0, 4.0)
+#: A broken-down robot's fingers fall open this wide (m).
+SLACK_OPENING = 0.076
 #: A jam stops the screw after this fraction of the turns it had left.
 JAM_FRACTION = (0.2, 0.8)
 
@@ -142,11 +144,13 @@ class Injector:
         return down
 
     def let_fall(self, robot: SimRobot, world: World) -> str | None:
-        """A broken-down robot's gripper goes slack: what it held falls, tipping over."""
+        """A broken-down robot's gripper goes slack: its fingers open and what it held falls
+        where it falls, tipping over (a sudden stop: nobody puts it down)."""
         if robot.holding is None or robot.tool_held:
             return None
         axis = robot.tcp_pose()[:3, 1]
         part = robot.release()
+        robot.open_to(SLACK_OPENING)  # else friction of closed pads holds the part up
         if part is not None:
             _pivot(world, part, axis, SLIP_SPIN[0])
         return part

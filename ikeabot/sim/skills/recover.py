@@ -1,0 +1,330 @@
+"""Picking up a bar as it lies: the grasp chosen from the part's observed pose.
+
+A part that fell (a slipped grasp, a robot that broke down holding it) comes to rest where
+it comes to rest: lying on the floor, standing on an end, leaning on something, next to a
+robot that no longer moves. `PickUpAsItLies` reads the part's stance when it starts
+(`ikeabot.monitor.stance`) and chooses
+
+- a bar **lying**: the usual top-down grasp (`PickUp`) when its base pose is free, else the
+  same grasp from another free side (the other end, across the bar);
+- a bar **standing** or **leaning**: a side grasp, the hand approaching horizontally with
+  its fingers round the bar's axis, which leaves the bar held as it is carried (upright,
+  hand horizontal), from the first side whose base pose is free and reachable.
+
+A side is free when the base rectangle there keeps clear of the static boxes, the other
+parts and every other robot's outline (a broken-down robot is an obstacle like any other),
+and reachable when the grasp has an IK solution from that base pose. General for any bar
+(`BarGeometry`), nothing named.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.monitor.stance import Stance, stance_of
+from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.robot import TUCK
+from ikeabot.sim.skills.base import (
+    Fingers,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Release,
+    Skill,
+    SkillFailure,
+    SkillStatus,
+    TcpMove,
+    Wait,
+    arm_mask,
+    arm_target,
+    ik_config,
+    move_to,
+)
+from ikeabot.sim.skills.manipulation import (
+    DOWN,
+    LEG,
+    PICK_REACH,
+    UP,
+    PickUp,
+    carry_target,
+    nav_phases,
+)
+from ikeabot.sim.skills.navigate import BASE_HALF, footprint, outlines_clear, place_outline
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+#: Headings tried around the part, relative to the preferred one (rad).
+SIDES = (0.0, math.pi, math.pi / 2, -math.pi / 2, math.pi / 4, -math.pi / 4, 0.75 * math.pi)
+#: Distances (m) of the base centre from a side grasp, and how far the hand starts back.
+SIDE_REACHES = (0.62, 0.60, 0.64)
+SIDE_PRE = 0.06
+#: A side grasp is taken this far (m) from the bar's ends at least, in steps of SIDE_STEP.
+END_MARGIN, SIDE_STEP = 0.05, 0.02
+#: The base keeps this clear (m) of obstacles at a chosen side.
+CLEARANCE = 0.04
+#: A bar laid down flat is let go with the hand this high (m; the lowest horizontal reach).
+LAY_HEIGHT = 0.16
+#: A side-grasped bar is lifted this far (m) off what it stands on before it is carried.
+SIDE_LIFT = 0.06
+
+
+def base_clear(
+    world: World,
+    robot: SimRobot,
+    pose: tuple[float, float, float],
+    skip: tuple[str, ...] = (),
+    near: str | None = None,
+) -> bool:
+    """The robot's base rectangle at `pose` keeps CLEARANCE from the static boxes, the parts
+    (but `skip`) and the other robots' outlines; from part `near` (the one it is to grasp)
+    it need only not overlap."""
+    h = BASE_HALF
+    rect = place_outline(
+        np.array([[-h[0], -h[1]], [h[0], -h[1]], [h[0], h[1]], [-h[0], h[1]]]), pose
+    )
+    boxes = [
+        (world.parts[n].body, 0.0 if n == near else CLEARANCE)
+        for n in world.parts
+        if n not in skip and n != robot.holding
+    ]
+    boxes += [(b, CLEARANCE) for n, b in world.statics.items() if n != "floor"]
+    for body, margin in boxes:
+        lo, hi = pb.getAABB(body, physicsClientId=world.client)
+        box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+        if not outlines_clear(rect, box, margin):
+            return False
+    for other in world.robots.values():
+        if other is robot:
+            continue
+        theirs = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
+        if not outlines_clear(rect, theirs, CLEARANCE):
+            return False
+    return True
+
+
+def _reaches(robot: SimRobot, base: tuple[float, float, float], target: IkTarget) -> bool:
+    q = robot.q_cmd.copy()
+    q[0:3] = base
+    try:
+        ik_config(robot, target, q)
+    except SkillFailure:
+        return False
+    return True
+
+
+def _heading(d: np.ndarray) -> float:
+    return math.atan2(float(d[1]), float(d[0]))
+
+
+def _dir(yaw: float) -> np.ndarray:
+    return np.array([math.cos(yaw), math.sin(yaw), 0.0])
+
+
+class _Then(Phase):
+    """Run a whole skill as one phase (a pick-up planned once the part lies anew)."""
+
+    name = "then"
+    timeout = 180.0
+
+    def __init__(self, skill: Skill) -> None:
+        self.skill = skill
+
+    def enter(self, world: World) -> None:
+        self.skill.start(world)
+
+    def update(self, world: World, t: float) -> bool:
+        status = self.skill.tick(world)
+        if status is SkillStatus.FAILED:
+            raise SkillFailure(self.skill.result.message if self.skill.result else "failed")
+        return status is SkillStatus.SUCCEEDED
+
+
+class PickUpAsItLies(Skill):
+    """Pick a bar up from wherever it came to rest, the grasp chosen from its stance; then
+    hold it upright to carry, like `PickUp`."""
+
+    name = "pick_up"
+
+    def __init__(
+        self, robot: SimRobot, part: str, bar: BarGeometry = LEG, grasp_at: float = 0.12
+    ) -> None:
+        super().__init__([robot])
+        self.robot, self.part, self.bar, self.grasp_at = robot, part, bar, grasp_at
+        self.stance: Stance | None = None
+        self.how = ""  # the grasp chosen: top_down | top_down_side | side
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        self.stance = st = stance_of(world, self.part)
+        if st.kind == "lying":
+            return self._lying(world)
+        return self._side(world, st)
+
+    # ---- a bar lying down: top-down ----
+    def _lying(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r, bar = self.robot, self.bar
+        T = world.part_pose(self.part)
+        u = T[:3, 0].copy()
+        u[2] = 0.0
+        u /= np.linalg.norm(u)
+        g = bar.point(T, self.grasp_at)
+        usual = _heading(u)
+        goal = (*(g - u * PICK_REACH)[:2], usual)
+        # the usual side unless a robot or a fixture is there (it drives up to other parts
+        # lying on the floor as it always did)
+        if base_clear(world, r, goal, skip=tuple(world.parts)):
+            self.how = "top_down"
+            return PickUp(r, self.part, bar, self.grasp_at).plan(world)
+        top = g[2] + bar.width / 2
+        at = IkTarget(np.array([g[0], g[1], top - bar.width / 2 + 0.008]), DOWN, u)
+        for d in SIDES[1:]:
+            yaw = usual + d
+            base = (*(g - _dir(yaw) * PICK_REACH)[:2], yaw)
+            if base_clear(world, r, base, near=self.part) and _reaches(r, base, at):
+                self.how = "top_down_side"
+                pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
+                lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
+                return self._phases(
+                    base,
+                    [
+                        ("open", lambda w: Fingers(r, bar.width + 0.024)),
+                        ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+                        ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
+                        ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
+                        ("lift", lambda w, lift=lift: TcpMove(r, lift, speed=0.2, name="lift")),
+                    ],
+                )
+        raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+
+    # ---- a bar standing or leaning: from the side ----
+    def _side(self, world: World, st: Stance) -> list[tuple[str, PhaseFactory]]:
+        r, bar = self.robot, self.bar
+        T = world.part_pose(self.part)
+        u = T[:3, 0]
+        flat = u.copy()
+        flat[2] = 0.0
+        x, y, _ = r.base_pose()
+        c = bar.point(T, bar.length / 2)
+        toward = np.array([c[0] - x, c[1] - y, 0.0])
+        if st.kind == "leaning" and np.linalg.norm(flat) > 1e-6:
+            # across the lean: the fingers close on the axis, the hand rolls with it
+            side = np.array([-flat[1], flat[0], 0.0])
+            usual = _heading(side if np.dot(side, toward) >= 0 else -side)
+        else:
+            usual = _heading(toward) if np.linalg.norm(toward) > 1e-6 else 0.0
+        # along the bar from its near-normal grasp point, kept off the ends
+        ss = np.arange(END_MARGIN, bar.length - END_MARGIN + 1e-9, SIDE_STEP)
+        ss = sorted(ss, key=lambda s: abs(s - self.grasp_at))
+        for d in SIDES:
+            a = _dir(usual + d)
+            roll = u - np.dot(u, a) * a
+            if np.linalg.norm(roll) < 0.3:
+                continue  # the axis would run along the approach: no grasp across it
+            roll /= np.linalg.norm(roll)
+            for s in ss:
+                p = bar.point(T, float(s))
+                at, pre = IkTarget(p, a, roll), IkTarget(p - a * SIDE_PRE, a, roll)
+                for reach in SIDE_REACHES:
+                    base = (*(p - a * reach)[:2], usual + d)
+                    if (
+                        base_clear(world, r, base, near=self.part)
+                        and _reaches(r, base, at)
+                        and _reaches(r, base, pre)
+                    ):
+                        if st.end_up:
+                            self.how = "lay_down"
+                            return self._lay_down_phases(base, p, a, roll)
+                        self.how = "side"
+                        return self._side_phases(base, p, a, roll)
+        raise SkillFailure(f"pick_up: no side from which to grasp {self.part} ({st.text()})")
+
+    def _side_phases(
+        self, base: tuple[float, float, float], p: np.ndarray, a: np.ndarray, roll: np.ndarray
+    ) -> list[tuple[str, PhaseFactory]]:
+        r, bar = self.robot, self.bar
+        pre = IkTarget(p - a * SIDE_PRE, a, roll)
+        at = IkTarget(p, a, roll)
+        lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
+        return self._phases(
+            base,
+            [
+                ("open", lambda w: Fingers(r, bar.width + 0.024)),
+                ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+                ("approach", lambda w: TcpMove(r, at, speed=0.12, name="approach")),
+                ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
+                ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
+            ],
+            standoff=0.25,
+        )
+
+    def _lay_down_phases(
+        self, base: tuple[float, float, float], p: np.ndarray, a: np.ndarray, roll: np.ndarray
+    ) -> list[tuple[str, PhaseFactory]]:
+        """A bar standing on its far end would be carried upside down (the hand cannot roll
+        it over while it approaches horizontally): grasp it from the side, lay it down flat,
+        let go, and pick it up from the floor."""
+        r, bar = self.robot, self.bar
+        pre = IkTarget(p - a * SIDE_PRE, a, roll)
+        at = IkTarget(p, a, roll)
+        lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
+        across = np.cross(UP, a)
+        low = np.array([p[0], p[1], LAY_HEIGHT])
+        flat = IkTarget(low + UP * 0.10, a, across, roll_symmetric=True)
+        down = IkTarget(low, a, across, roll_symmetric=True)
+
+        def away(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0])
+            return TcpMove(r, tgt, speed=0.15, name="back_off")
+
+        again = PickUpAsItLies(r, self.part, bar, self.grasp_at)
+        return [
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
+            *nav_phases(r, base, standoff=0.25),
+            ("open", lambda w: Fingers(r, bar.width + 0.024)),
+            ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+            ("approach", lambda w: TcpMove(r, at, speed=0.12, name="approach")),
+            ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
+            ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
+            ("lay", lambda w: TcpMove(r, flat, speed=0.15, ang_speed=0.8, name="lay")),
+            ("lower", lambda w: TcpMove(r, down, speed=0.1, name="lower")),
+            ("let_go", lambda w: Release(r)),
+            ("back_off", away),
+            ("settle", lambda w: Wait(1.0, name="settle")),
+            ("pick_up_again", lambda w: _Then(again)),
+        ]
+
+    def _phases(
+        self,
+        base: tuple[float, float, float],
+        grasp: list[tuple[str, PhaseFactory]],
+        standoff: float = 0.15,
+    ) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+
+        def held() -> IkTarget:
+            if r.grasp is None:  # it slipped out while lifting
+                raise SkillFailure(f"pick_up: {r.name} lost {self.part} before the carry")
+            return carry_target(r, r.grasp.T_tcp_part[:3, 0])
+
+        def carry(w: World) -> TcpMove:
+            return TcpMove(r, held(), speed=0.2, ang_speed=1.5, name="carry")
+
+        return [
+            (
+                "tuck",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
+            ),
+            *nav_phases(r, base, standoff=standoff),
+            *grasp,
+            ("carry", carry),
+        ]
