@@ -67,6 +67,7 @@ def record(report: dict, seed: int, rerun: str, wall: float) -> dict:
     errors = report.get("final_pose_error", {})
     return {
         "seed": seed,
+        "not_in_place": not_in_place(report),
         "success": bool(report.get("success")),
         "crashed": False,
         "why": "" if report.get("success") else _why(report),
@@ -89,6 +90,27 @@ def record(report: dict, seed: int, rerun: str, wall: float) -> dict:
         "wall_s": round(wall, 2),
         "rerun": rerun,
     }
+
+
+def not_in_place(report: dict) -> list[dict]:
+    """The parts the goal puts in a spot that are not there at the end (out of tolerance):
+    what a failed run left loose, and how far from its spot."""
+    tol = report.get("tolerance", {})
+    out = []
+    for part, e in sorted(report.get("final_pose_error", {}).items()):
+        if e.get("spot") and (
+            e["position_m"] > tol.get("position_m", 0.005)
+            or e["rotation_deg"] > tol.get("rotation_deg", 3.0)
+        ):
+            out.append(
+                {
+                    "part": part,
+                    "spot": e["spot"],
+                    "position_mm": round(e["position_m"] * 1000, 1),
+                    "rotation_deg": round(e["rotation_deg"], 1),
+                }
+            )
+    return out
 
 
 def _why(report: dict) -> str:

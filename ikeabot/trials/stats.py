@@ -41,8 +41,20 @@ def summarise(trials: Sequence[dict]) -> dict:
         "faults_by_kind": dict(sorted(faults.items())),
         "replans": sum(t.get("replans", 0) for t in trials),
         "failures": [
-            {"seed": t["seed"], "why": t.get("why", "")} for t in trials if not t.get("success")
+            {
+                "seed": t["seed"],
+                "why": t.get("why", ""),
+                "not_in_place": [x["part"] for x in t.get("not_in_place", [])],
+            }
+            for t in trials
+            if not t.get("success")
         ],
+        # nothing lost: a failure without a reason, or an assembled run with a part out of
+        # its spot, would be counted here
+        "unexplained": sum(1 for t in trials if not t.get("success") and not t.get("why")),
+        "assembled_with_parts_not_in_place": sum(
+            1 for t in trials if t.get("success") and t.get("not_in_place")
+        ),
     }
 
 
