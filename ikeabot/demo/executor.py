@@ -30,7 +30,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, recover
+from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, grasp_choice, recover
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -259,6 +259,9 @@ class SimExecutor:
         self.results.append((act.run, res))
         if self.injector is not None:
             self.injector.end(handle)
+        took = grasp_choice(act.run, act.skill, res.start)
+        if took is not None:  # a fallen part taken from its stance or another side
+            self.recoveries.append(took)
         if not res.ok:
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:

@@ -8,7 +8,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ikeabot.sim.skills.base import Phase, PhaseFactory, Skill
+from ikeabot.sim.skills.base import Chain, Phase, PhaseFactory, Skill
+from ikeabot.sim.skills.recover import PickUpAsItLies
 from ikeabot.sim.thread import ThreadState
 
 if TYPE_CHECKING:
@@ -25,7 +26,7 @@ BACK_OUT_RATE = 4 * math.pi
 class LocalRecovery:
     """One local recovery: its kind, the step, when, and what was done."""
 
-    kind: str  # back_out | let_go | regrasp | reseat
+    kind: str  # back_out | let_go | regrasp | reseat | side_grasp | lay_down | other_side
     step: str
     t: float
     detail: str
@@ -74,6 +75,23 @@ def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> Loc
     if kind == "place" and part:
         if any(r.holding == part for r in robots.values()):
             return LocalRecovery("reseat", run.step.text(), w.time, f"{part} to be placed again")
+    return None
+
+
+#: How a pick-up took its part, when not the usual way, as the recovery kind it counts as.
+GRASP_KINDS = {"side": "side_grasp", "lay_down": "lay_down", "top_down_side": "other_side"}
+
+
+def grasp_choice(run: StepRun, skill: Skill, t: float) -> LocalRecovery | None:
+    """A pick-up that took a fallen part another way than the usual top-down grasp (from
+    its stance, from a free side): recorded as a local recovery of its kind."""
+    parts = skill.skills if isinstance(skill, Chain) else [skill]
+    for sk in parts:
+        if isinstance(sk, PickUpAsItLies) and sk.how in GRASP_KINDS:
+            st = sk.stance.text() if sk.stance is not None else ""
+            return LocalRecovery(
+                GRASP_KINDS[sk.how], run.step.text(), t, f"{sk.part} {st}: {sk.how}"
+            )
     return None
 
 
