@@ -92,3 +92,21 @@ def test_a_lying_bar_whose_usual_side_is_taken_is_grasped_from_another() -> None
         x, y, _ = r.base_pose()
         ox, oy, _ = other.base_pose()
         assert np.hypot(x - ox, y - oy) > 0.5  # it did not drive into the broken robot
+
+
+def test_a_broken_down_robot_lets_what_it_holds_fall_where_it_falls() -> None:
+    from ikeabot.faults import FaultPlan, parse_faults
+    from ikeabot.faults.inject import Injector
+    from ikeabot.sim.skills import PickUp
+
+    with _world(trans(1.2, -1.6, 0.0)) as w:
+        r = add_robot(w, "r0", (0.5, -1.2, np.pi / 2))
+        (res,) = run_skills(w, [PickUp(r, "bar")], max_time=60.0)
+        assert res.ok and r.holding == "bar"
+        inj = Injector(FaultPlan(parse_faults("breakdown=r0@0"), 0), {"r0": r})
+        assert inj.let_fall(r, w) == "bar"
+        r.hold_current()  # what the executor does next: the motors hold still
+        w.step(240)
+        assert r.holding is None
+        assert r.finger_q() > 0.02  # the fingers fell open: friction holds nothing up
+        assert w.part_pose("bar")[2, 3] < 0.06  # on the floor, however it landed
