@@ -54,7 +54,14 @@ from ikeabot.sim.skills.manipulation import (
     carry_target,
     nav_phases,
 )
-from ikeabot.sim.skills.navigate import BASE_HALF, footprint, outlines_clear, place_outline
+from ikeabot.sim.skills.navigate import (
+    BASE_HALF,
+    astar,
+    footprint,
+    occupancy,
+    outlines_clear,
+    place_outline,
+)
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -63,8 +70,11 @@ if TYPE_CHECKING:
 #: Headings tried around the part, relative to the preferred one (rad).
 SIDES = (0.0, math.pi, math.pi / 2, -math.pi / 2, math.pi / 4, -math.pi / 4, 0.75 * math.pi)
 #: Distances (m) of the base centre from a side grasp, and how far the hand starts back.
-SIDE_REACHES = (0.62, 0.60, 0.64)
-SIDE_PRE = 0.06
+SIDE_REACHES = (0.62, 0.64, 0.60)
+SIDE_PRE = 0.12
+#: A side grasp is made as near this height (m) as the bar allows: mid-window of the
+#: youBot's horizontal reach (0.48-0.68 m out at 0.2-0.3 m high; 0.54-0.64 m at 0.14 m).
+SIDE_HEIGHT = 0.24
 #: A side grasp is taken this far (m) from the bar's ends at least, in steps of SIDE_STEP.
 END_MARGIN, SIDE_STEP = 0.05, 0.02
 #: The base keeps this clear (m) of obstacles at a chosen side.
@@ -107,6 +117,29 @@ def base_clear(
         if not outlines_clear(rect, theirs, CLEARANCE):
             return False
     return True
+
+
+class _Paths:
+    """Whether the navigation finds a path to a base pose's stand-off (the grid of the
+    coarse stage, its disc-inflated form: one grid for every side tried)."""
+
+    def __init__(self, world: World, robot: SimRobot) -> None:
+        self.robot = robot
+        self.grid = occupancy(world, robot)
+
+    def ok(self, base: tuple[float, float, float], standoff: float) -> bool:
+        back = _dir(base[2])[:2]
+        g = np.array(base[:2], float) - back * standoff
+        for _ in range(30):  # a stand-off inside an obstacle backs off, as the stage does
+            if not self.grid.occ[self.grid.cell(g)]:
+                break
+            g = g - back * 0.05
+        x, y, _ = self.robot.base_pose()
+        try:
+            astar(self.grid, np.array([x, y]), g)
+        except SkillFailure:
+            return False
+        return True
 
 
 def _reaches(robot: SimRobot, base: tuple[float, float, float], target: IkTarget) -> bool:
@@ -177,30 +210,40 @@ class PickUpAsItLies(Skill):
         usual = _heading(u)
         goal = (*(g - u * PICK_REACH)[:2], usual)
         # the usual side unless a robot or a fixture is there (it drives up to other parts
-        # lying on the floor as it always did)
-        if base_clear(world, r, goal, skip=tuple(world.parts)):
+        # lying on the floor as it always did), or no path leads there
+        paths = _Paths(world, r)
+        usual_free = base_clear(world, r, goal, skip=tuple(world.parts))
+        if usual_free and paths.ok(goal, 0.15):
             self.how = "top_down"
             return PickUp(r, self.part, bar, self.grasp_at).plan(world)
         top = g[2] + bar.width / 2
         at = IkTarget(np.array([g[0], g[1], top - bar.width / 2 + 0.008]), DOWN, u)
-        for d in SIDES[1:]:
-            yaw = usual + d
-            base = (*(g - _dir(yaw) * PICK_REACH)[:2], yaw)
-            if base_clear(world, r, base, near=self.part) and _reaches(r, base, at):
-                self.how = "top_down_side"
-                pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
-                lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
-                return self._phases(
-                    base,
-                    [
-                        ("open", lambda w: Fingers(r, bar.width + 0.024)),
-                        ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
-                        ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
-                        ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-                        ("lift", lambda w, lift=lift: TcpMove(r, lift, speed=0.2, name="lift")),
-                    ],
-                )
-        raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+        sides = [
+            base
+            for base in ((*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d) for d in SIDES[1:])
+            if base_clear(world, r, base, near=self.part) and _reaches(r, base, at)
+        ]
+        base = next((b for b in sides if paths.ok(b, 0.15)), None)
+        if base is None and usual_free:
+            self.how = "top_down"
+            return PickUp(r, self.part, bar, self.grasp_at).plan(world)
+        if base is None and sides:
+            base = sides[0]
+        if base is None:
+            raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+        self.how = "top_down_side"
+        pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
+        lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
+        return self._phases(
+            base,
+            [
+                ("open", lambda w: Fingers(r, bar.width + 0.024)),
+                ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+                ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
+                ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
+                ("lift", lambda w: TcpMove(r, lift, speed=0.2, name="lift")),
+            ],
+        )
 
     # ---- a bar standing or leaning: from the side ----
     def _side(self, world: World, st: Stance) -> list[tuple[str, PhaseFactory]]:
@@ -218,30 +261,33 @@ class PickUpAsItLies(Skill):
             usual = _heading(side if np.dot(side, toward) >= 0 else -side)
         else:
             usual = _heading(toward) if np.linalg.norm(toward) > 1e-6 else 0.0
-        # along the bar from its near-normal grasp point, kept off the ends
+        # along the bar from the height the arm reaches best, kept off the ends
         ss = np.arange(END_MARGIN, bar.length - END_MARGIN + 1e-9, SIDE_STEP)
-        ss = sorted(ss, key=lambda s: abs(s - self.grasp_at))
-        for d in SIDES:
-            a = _dir(usual + d)
-            roll = u - np.dot(u, a) * a
-            if np.linalg.norm(roll) < 0.3:
-                continue  # the axis would run along the approach: no grasp across it
-            roll /= np.linalg.norm(roll)
-            for s in ss:
-                p = bar.point(T, float(s))
-                at, pre = IkTarget(p, a, roll), IkTarget(p - a * SIDE_PRE, a, roll)
-                for reach in SIDE_REACHES:
-                    base = (*(p - a * reach)[:2], usual + d)
-                    if (
-                        base_clear(world, r, base, near=self.part)
-                        and _reaches(r, base, at)
-                        and _reaches(r, base, pre)
-                    ):
-                        if st.end_up:
-                            self.how = "lay_down"
-                            return self._lay_down_phases(base, p, a, roll)
-                        self.how = "side"
-                        return self._side_phases(base, p, a, roll)
+        ss = sorted(ss, key=lambda s: abs(bar.point(T, float(s))[2] - SIDE_HEIGHT))
+        paths = _Paths(world, r)
+        for need_path in (True, False):  # a side with a path first, else any free side
+            for d in SIDES:
+                a = _dir(usual + d)
+                roll = u - np.dot(u, a) * a
+                if np.linalg.norm(roll) < 0.3:
+                    continue  # the axis would run along the approach: no grasp across it
+                roll /= np.linalg.norm(roll)
+                for s in ss:
+                    p = bar.point(T, float(s))
+                    at, pre = IkTarget(p, a, roll), IkTarget(p - a * SIDE_PRE, a, roll)
+                    for reach in SIDE_REACHES:
+                        base = (*(p - a * reach)[:2], usual + d)
+                        if (
+                            base_clear(world, r, base, near=self.part)
+                            and (not need_path or paths.ok(base, 0.25))
+                            and _reaches(r, base, at)
+                            and _reaches(r, base, pre)
+                        ):
+                            if st.end_up:
+                                self.how = "lay_down"
+                                return self._lay_down_phases(base, p, a, roll)
+                            self.how = "side"
+                            return self._side_phases(base, p, a, roll)
         raise SkillFailure(f"pick_up: no side from which to grasp {self.part} ({st.text()})")
 
     def _side_phases(
@@ -249,18 +295,32 @@ class PickUpAsItLies(Skill):
     ) -> list[tuple[str, PhaseFactory]]:
         r, bar = self.robot, self.bar
         pre = IkTarget(p - a * SIDE_PRE, a, roll)
-        at = IkTarget(p, a, roll)
+        near = IkTarget(p - a * 0.03, a, roll)
         lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
         return self._phases(
             base,
             [
                 ("open", lambda w: Fingers(r, bar.width + 0.024)),
                 ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
-                ("approach", lambda w: TcpMove(r, at, speed=0.12, name="approach")),
+                ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
+                ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
                 ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
                 ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
             ],
             standoff=0.25,
+        )
+
+    def _onto_axis(self, world: World, a: np.ndarray, roll: np.ndarray) -> TcpMove:
+        """Closed loop: the hand onto the bar's axis where it is now (it may have moved)."""
+        r = self.robot
+        tcp = r.tcp_pose()[:3, 3]
+        c = self.bar.axis_point(world.part_pose(self.part), tcp)
+        err = c - tcp
+        err -= np.dot(err, roll) * roll  # along the axis it may grasp anywhere
+        if np.linalg.norm(err) > 0.08:
+            raise SkillFailure(f"pick_up: {self.part} moved {np.linalg.norm(err) * 1000:.0f} mm")
+        return TcpMove(
+            r, IkTarget(tcp + err, a, roll), speed=0.03, pos_tol=0.001, name="approach_fine"
         )
 
     def _lay_down_phases(
@@ -271,7 +331,7 @@ class PickUpAsItLies(Skill):
         let go, and pick it up from the floor."""
         r, bar = self.robot, self.bar
         pre = IkTarget(p - a * SIDE_PRE, a, roll)
-        at = IkTarget(p, a, roll)
+        near = IkTarget(p - a * 0.03, a, roll)
         lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
         across = np.cross(UP, a)
         low = np.array([p[0], p[1], LAY_HEIGHT])
@@ -292,7 +352,8 @@ class PickUpAsItLies(Skill):
             *nav_phases(r, base, standoff=0.25),
             ("open", lambda w: Fingers(r, bar.width + 0.024)),
             ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
-            ("approach", lambda w: TcpMove(r, at, speed=0.12, name="approach")),
+            ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
+            ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
             ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
             ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
             ("lay", lambda w: TcpMove(r, flat, speed=0.15, ang_speed=0.8, name="lay")),
