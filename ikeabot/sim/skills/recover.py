@@ -75,6 +75,9 @@ SIDE_PRE = 0.12
 #: A side grasp is made as near this height (m) as the bar allows: mid-window of the
 #: youBot's horizontal reach (0.48-0.68 m out at 0.2-0.3 m high; 0.54-0.64 m at 0.14 m).
 SIDE_HEIGHT = 0.24
+#: The hand swings in this high (m) above the side pre-grasp and comes down to it in a
+#: straight line (a joint-space swing straight to it can knock a standing bar over).
+SIDE_HIGH = 0.12
 #: A side grasp is taken this far (m) from the bar's ends at least, in steps of SIDE_STEP.
 END_MARGIN, SIDE_STEP = 0.05, 0.02
 #: The base keeps this clear (m) of obstacles at a chosen side.
@@ -275,6 +278,7 @@ class PickUpAsItLies(Skill):
                 for s in ss:
                     p = bar.point(T, float(s))
                     at, pre = IkTarget(p, a, roll), IkTarget(p - a * SIDE_PRE, a, roll)
+                    high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)
                     for reach in SIDE_REACHES:
                         base = (*(p - a * reach)[:2], usual + d)
                         if (
@@ -282,6 +286,7 @@ class PickUpAsItLies(Skill):
                             and (not need_path or paths.ok(base, 0.25))
                             and _reaches(r, base, at)
                             and _reaches(r, base, pre)
+                            and _reaches(r, base, high)
                         ):
                             if st.end_up:
                                 self.how = "lay_down"
@@ -295,13 +300,15 @@ class PickUpAsItLies(Skill):
     ) -> list[tuple[str, PhaseFactory]]:
         r, bar = self.robot, self.bar
         pre = IkTarget(p - a * SIDE_PRE, a, roll)
+        high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)  # swung in from above
         near = IkTarget(p - a * 0.03, a, roll)
         lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
         return self._phases(
             base,
             [
                 ("open", lambda w: Fingers(r, bar.width + 0.024)),
-                ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+                ("pre_grasp_high", move_to(r, high, speed=0.9, name="pre_grasp_high")),
+                ("pre_grasp", lambda w: TcpMove(r, pre, speed=0.15, name="pre_grasp")),
                 ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
                 ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
                 ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
@@ -331,6 +338,7 @@ class PickUpAsItLies(Skill):
         let go, and pick it up from the floor."""
         r, bar = self.robot, self.bar
         pre = IkTarget(p - a * SIDE_PRE, a, roll)
+        high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)  # swung in from above
         near = IkTarget(p - a * 0.03, a, roll)
         lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
         across = np.cross(UP, a)
@@ -351,7 +359,8 @@ class PickUpAsItLies(Skill):
             ),
             *nav_phases(r, base, standoff=0.25),
             ("open", lambda w: Fingers(r, bar.width + 0.024)),
-            ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
+            ("pre_grasp_high", move_to(r, high, speed=0.9, name="pre_grasp_high")),
+            ("pre_grasp", lambda w: TcpMove(r, pre, speed=0.15, name="pre_grasp")),
             ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
             ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
             ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
