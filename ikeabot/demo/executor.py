@@ -30,7 +30,14 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, grasp_choice, recover
+from ikeabot.recovery.local import (
+    SETTLE_HOLD,
+    BackOff,
+    LocalRecovery,
+    Settle,
+    grasp_choice,
+    recover,
+)
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
@@ -280,7 +287,8 @@ def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
     return Chain(
         "pick_up",
         [
-            Settle(a["part"]),  # a part that fell is picked up once it lies still
+            # a part that fell is picked up once it lies still (a retry: still for a while)
+            Settle(a["part"], hold=SETTLE_HOLD if ex._attempt > 1 else 0.0),
             PickUpAsItLies(robot, a["part"], c.bars[a["part"]]),  # grasp from its stance
             Navigate(robot, c.station),
         ],

@@ -113,31 +113,46 @@ def _back_out(world, th: ThreadState) -> None:
 REST_SPEED, REST_SPIN = 0.01, 0.05
 
 
+#: A part picked up again (a retry) must have lain still this long (s): a bar that landed on
+#: its end can rest for a moment before it topples.
+SETTLE_HOLD = 0.6
+
+
 class _AtRest(Phase):
-    """Done as soon as the part is at rest (at once when it already is)."""
+    """Done once the part has been at rest for `hold` seconds (at once when `hold` is 0 and
+    it already is)."""
 
     name = "settle"
     timeout = 8.0
 
-    def __init__(self, part: str) -> None:
+    def __init__(self, part: str, hold: float = 0.0) -> None:
         self.part = part
+        self.hold = hold
+        self.since: float | None = None
 
     def update(self, world: World, t: float) -> bool:
         v, w = world.part_velocity(self.part)
-        return bool(np.linalg.norm(v) < REST_SPEED and np.linalg.norm(w) < REST_SPIN)
+        if not (np.linalg.norm(v) < REST_SPEED and np.linalg.norm(w) < REST_SPIN):
+            self.since = None
+            return False
+        if self.since is None:
+            self.since = t
+        return t - self.since >= self.hold
 
 
 class Settle(Skill):
-    """Wait until a part lies still (a dropped part is picked up where it came to rest)."""
+    """Wait until a part lies still (a dropped part is picked up where it came to rest);
+    with `hold`, still for that long."""
 
     name = "settle"
 
-    def __init__(self, part: str) -> None:
+    def __init__(self, part: str, hold: float = 0.0) -> None:
         super().__init__([])
         self.part = part
+        self.hold = hold
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        return [("settle", lambda w: _AtRest(self.part))]
+        return [("settle", lambda w: _AtRest(self.part, self.hold))]
 
 
 class BackOff(Skill):

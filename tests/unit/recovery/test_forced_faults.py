@@ -99,3 +99,19 @@ def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> 
     flips = [s for s in r["steps"] if s["action"] == r["team_action"]]
     assert [s["ok"] for s in flips] == [False, True]
     assert r["faults"]["replans"] == [] and r["success"] and r["upright"]
+
+
+def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Path) -> None:
+    # seed 11: the deliverer's grasp slips 4.7 s after it has the first leg, as it carries it
+    # upright; the leg lands standing on its hole end
+    r = _run(tmp_path, "drop=1,max=1", seed=11)
+    assert _kinds(r, "injected") == ["drop"]
+    kinds = _kinds(r, "local_recoveries")
+    assert kinds[0] == "regrasp" and "side_grasp" in kinds
+    took = next(x for x in r["faults"]["local_recoveries"] if x["kind"] == "side_grasp")
+    assert "standing" in took["detail"]
+    dropped = r["faults"]["injected"][0]["where"]
+    tries = [s for s in r["steps"] if s["text"] == dropped]
+    assert tries[-1]["ok"] or r["faults"]["replans"]
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())

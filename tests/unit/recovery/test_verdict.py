@@ -40,3 +40,25 @@ def test_both_assemblers_broken_is_a_verdict_with_parts_at_rest(tmp_path: Path, 
     lines = (out / "trace.csv").read_text().splitlines()
     a, b = ([float(v) for v in ln.split(",")[1:]] for ln in lines[-2:])
     assert max(abs(x - y) for x, y in zip(a, b)) < 1e-3
+
+
+@pytest.mark.slow
+def test_a_robot_breaking_down_as_it_places_drops_the_part(tmp_path: Path, capsys) -> None:
+    """Its fingers fall open: the leg falls where it falls (onto the base part, beside the
+    broken robot, where no free side is left to grasp it from): a verdict, not a hang."""
+    from ikeabot.cli import main
+
+    out = tmp_path / "out"
+    rc = main(
+        ["demo", str(KIT), "--out", str(out), "--no-gif", "--no-progress"]
+        + ["--faults", "breakdown=assembler_2@60"]
+    )
+    err = capsys.readouterr().err
+    assert rc == 4, err
+    r = json.loads((out / "report.json").read_text())
+    assert r["faults"]["broken"] == ["assembler_2"]
+    assert "no free side to take" in r["verdict"]
+    held = [s for s in r["steps"] if s["message"] == "assembler_2 broke down"]
+    assert held and held[0]["action"] == "place"
+    part = held[0]["text"].split(",")[1].strip()
+    assert r["final_pose_error"][part]["position_m"] > 0.005  # it fell: not in its hole
