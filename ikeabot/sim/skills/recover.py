@@ -71,9 +71,10 @@ if TYPE_CHECKING:
 SIDES = (0.0, math.pi, math.pi / 2, -math.pi / 2, math.pi / 4, -math.pi / 4, 0.75 * math.pi)
 #: Distances (m) of the base centre from a side grasp, and how far the hand starts back.
 SIDE_REACHES = (0.62, 0.64, 0.60)
-SIDE_PRE = 0.12
-#: A side grasp is made as near this height (m) as the bar allows: mid-window of the
-#: youBot's horizontal reach (0.48-0.68 m out at 0.2-0.3 m high; 0.54-0.64 m at 0.14 m).
+SIDE_PRE = 0.06
+#: Between grasp points as near the usual one, the one nearer this height (m): mid-window of
+#: the youBot's horizontal reach (0.48-0.68 m out at 0.2-0.3 m high; 0.54-0.64 m at 0.14 m,
+#: none lower).
 SIDE_HEIGHT = 0.24
 #: The hand swings in this high (m) above the side pre-grasp and comes down to it in a
 #: straight line (a joint-space swing straight to it can knock a standing bar over).
@@ -264,9 +265,12 @@ class PickUpAsItLies(Skill):
             usual = _heading(side if np.dot(side, toward) >= 0 else -side)
         else:
             usual = _heading(toward) if np.linalg.norm(toward) > 1e-6 else 0.0
-        # along the bar from the height the arm reaches best, kept off the ends
         ss = np.arange(END_MARGIN, bar.length - END_MARGIN + 1e-9, SIDE_STEP)
-        ss = sorted(ss, key=lambda s: abs(bar.point(T, float(s))[2] - SIDE_HEIGHT))
+        # nearest the usual grasp point first: the hand-off and the placement that follow
+        # expect the bar held there (the hand-off's taker grasps `rise` above it)
+        ss = sorted(
+            ss, key=lambda s: (abs(s - self.grasp_at), abs(bar.point(T, s)[2] - SIDE_HEIGHT))
+        )
         paths = _Paths(world, r)
         for need_path in (True, False):  # a side with a path first, else any free side
             for d in SIDES:
