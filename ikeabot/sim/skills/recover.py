@@ -7,14 +7,18 @@ robot that no longer moves. `PickUpAsItLies` reads the part's stance when it sta
 
 - a bar **lying**: the usual top-down grasp (`PickUp`) when its base pose is free, else the
   same grasp from another free side (the other end, across the bar);
-- a bar **standing** or **leaning**: a side grasp, the hand approaching horizontally with
-  its fingers round the bar's axis, which leaves the bar held as it is carried (upright,
-  hand horizontal), from the first side whose base pose is free and reachable.
+- a bar **standing** or **leaning** on its x = 0 end: a side grasp at the usual grasp
+  point, the hand swinging in from above and approaching horizontally with its fingers
+  round the bar's axis (closed loop onto the axis where it is), which leaves the bar held
+  as it is carried (upright, hand horizontal);
+- a bar standing on its other end: the same side grasp, then it is laid down flat, let go
+  and picked up from the floor (the 5-DOF wrist cannot roll it over with the hand
+  horizontal).
 
 A side is free when the base rectangle there keeps clear of the static boxes, the other
 parts and every other robot's outline (a broken-down robot is an obstacle like any other),
-and reachable when the grasp has an IK solution from that base pose. General for any bar
-(`BarGeometry`), nothing named.
+and reachable when the grasp has an IK solution from that base pose; sides the navigation
+has a path to come first. General for any bar (`BarGeometry`), nothing named.
 """
 
 from __future__ import annotations
