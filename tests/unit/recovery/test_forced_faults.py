@@ -112,6 +112,7 @@ def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Pat
     assert "standing" in took["detail"]
     dropped = r["faults"]["injected"][0]["where"]
     tries = [s for s in r["steps"] if s["text"] == dropped]
-    assert tries[-1]["ok"] or r["faults"]["replans"]
+    assert [t["ok"] for t in tries] == [False, True]  # dropped, then taken standing
+    assert r["faults"]["replans"] == []
     assert r["success"] and r["upright"]
     assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
