@@ -1,6 +1,6 @@
 """Recipe steps as simulation skills, and what the simulated world shows in ABPL terms.
 
-The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
+The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUpAsItLies
 (a panel: PickUpEdge) then carry to the hand-off station, hand_off -> HandOff (HandOffEdge),
 place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn,
 dock_tool -> DockTool, press_fit -> PressFit (a panel: PressJoins), and the blueprint's flip
@@ -31,13 +31,19 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.local import BackOff, LocalRecovery, Settle, recover
+from ikeabot.recovery.local import (
+    SETTLE_HOLD,
+    BackOff,
+    LocalRecovery,
+    Settle,
+    grasp_choice,
+    recover,
+)
 from ikeabot.sim.skills import (
     Chain,
     DockTool,
     HandOff,
     Navigate,
-    PickUp,
     Place,
     ScrewIn,
     Skill,
@@ -49,6 +55,7 @@ from ikeabot.sim.skills import (
 from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
 from ikeabot.sim.skills.manipulation import HandOffEdge, PickUpEdge, PlaceJoins
 from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
+from ikeabot.sim.skills.recover import PickUpAsItLies
 
 
 @dataclass
@@ -261,6 +268,9 @@ class SimExecutor:
         self.results.append((act.run, res))
         if self.injector is not None:
             self.injector.end(handle)
+        took = grasp_choice(act.run, act.skill, res.start)
+        if took is not None:  # a fallen part taken from its stance or another side
+            self.recoveries.append(took)
         if not res.ok:
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:
@@ -280,12 +290,13 @@ def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:
     take: Skill = (
         PickUpEdge(robot, a["part"], tuple(g.pick), tuple(g.pick_in), g.thickness)
         if g is not None
-        else PickUp(robot, a["part"], c.bars[a["part"]])
+        else PickUpAsItLies(robot, a["part"], c.bars[a["part"]])  # grasp from its stance
     )
     return Chain(
         "pick_up",
         [
-            Settle(a["part"]),  # a part that fell is picked up once it lies still
+            # a part that fell is picked up once it lies still (a retry: still for a while)
+            Settle(a["part"], hold=SETTLE_HOLD if ex._attempt > 1 else 0.0),
             take,
             Navigate(robot, c.station),
         ],

@@ -8,7 +8,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ikeabot.sim.skills.base import Phase, PhaseFactory, Skill
+from ikeabot.sim.skills.base import Chain, Phase, PhaseFactory, Skill
+from ikeabot.sim.skills.recover import PickUpAsItLies
 from ikeabot.sim.thread import ThreadState
 
 if TYPE_CHECKING:
@@ -25,7 +26,7 @@ BACK_OUT_RATE = 4 * math.pi
 class LocalRecovery:
     """One local recovery: its kind, the step, when, and what was done."""
 
-    kind: str  # back_out | let_go | regrasp | reseat
+    kind: str  # back_out | let_go | regrasp | reseat | side_grasp | lay_down | other_side
     step: str
     t: float
     detail: str
@@ -77,6 +78,23 @@ def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> Loc
     return None
 
 
+#: How a pick-up took its part, when not the usual way, as the recovery kind it counts as.
+GRASP_KINDS = {"side": "side_grasp", "lay_down": "lay_down", "top_down_side": "other_side"}
+
+
+def grasp_choice(run: StepRun, skill: Skill, t: float) -> LocalRecovery | None:
+    """A pick-up that took a fallen part another way than the usual top-down grasp (from
+    its stance, from a free side): recorded as a local recovery of its kind."""
+    parts = skill.skills if isinstance(skill, Chain) else [skill]
+    for sk in parts:
+        if isinstance(sk, PickUpAsItLies) and sk.how in GRASP_KINDS:
+            st = sk.stance.text() if sk.stance is not None else ""
+            return LocalRecovery(
+                GRASP_KINDS[sk.how], run.step.text(), t, f"{sk.part} {st}: {sk.how}"
+            )
+    return None
+
+
 def _back_out(world, th: ThreadState) -> None:
     """Turn the screw back by BACK_OUT in small steps (a jump would drag the base part)."""
     left = [BACK_OUT]
@@ -95,31 +113,46 @@ def _back_out(world, th: ThreadState) -> None:
 REST_SPEED, REST_SPIN = 0.01, 0.05
 
 
+#: A part picked up again (a retry) must have lain still this long (s): a bar that landed on
+#: its end can rest for a moment before it topples.
+SETTLE_HOLD = 0.6
+
+
 class _AtRest(Phase):
-    """Done as soon as the part is at rest (at once when it already is)."""
+    """Done once the part has been at rest for `hold` seconds (at once when `hold` is 0 and
+    it already is)."""
 
     name = "settle"
     timeout = 8.0
 
-    def __init__(self, part: str) -> None:
+    def __init__(self, part: str, hold: float = 0.0) -> None:
         self.part = part
+        self.hold = hold
+        self.since: float | None = None
 
     def update(self, world: World, t: float) -> bool:
         v, w = world.part_velocity(self.part)
-        return bool(np.linalg.norm(v) < REST_SPEED and np.linalg.norm(w) < REST_SPIN)
+        if not (np.linalg.norm(v) < REST_SPEED and np.linalg.norm(w) < REST_SPIN):
+            self.since = None
+            return False
+        if self.since is None:
+            self.since = t
+        return t - self.since >= self.hold
 
 
 class Settle(Skill):
-    """Wait until a part lies still (a dropped part is picked up where it came to rest)."""
+    """Wait until a part lies still (a dropped part is picked up where it came to rest);
+    with `hold`, still for that long."""
 
     name = "settle"
 
-    def __init__(self, part: str) -> None:
+    def __init__(self, part: str, hold: float = 0.0) -> None:
         super().__init__([])
         self.part = part
+        self.hold = hold
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        return [("settle", lambda w: _AtRest(self.part))]
+        return [("settle", lambda w: _AtRest(self.part, self.hold))]
 
 
 class BackOff(Skill):
