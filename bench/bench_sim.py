@@ -30,7 +30,7 @@ def demo_row(label: str, stepping, out: Path, profile: bool = False) -> dict:
     if profile:
         import cProfile
 
-        prof = cProfile.Profile()
+        prof = cProfile.Profile(time.process_time)  # CPU time: the machine may be shared
         prof.enable()
     res = run_demo(opts, log=lambda s: None)
     if prof is not None:
@@ -38,14 +38,17 @@ def demo_row(label: str, stepping, out: Path, profile: bool = False) -> dict:
         _print_profile(prof)
     r = res.report
     sim_wall = r["wall_s"]["simulate_s"]
+    sim_cpu = r["wall_s"]["simulate_cpu_s"]
     errs = r["final_pose_error"].values()
     return {
         "label": label,
         "stepping": f"{1 / stepping.timestep:.0f} Hz x{stepping.substeps}, "
-        f"{stepping.solver_iterations} it",
+        f"{stepping.solver_iterations} it{', sleep' if stepping.sleep else ''}",
         "sim_s": r["sim_time_s"],
         "wall_s": sim_wall,
         "rtf": r["sim_time_s"] / sim_wall,
+        "cpu_s": sim_cpu,
+        "rtf_cpu": r["sim_time_s"] / sim_cpu,
         "makespan": r["makespan_s"],
         "mm": 1000 * max(e["position_m"] for e in errs),
         "deg": max(e["rotation_deg"] for e in errs),
@@ -66,10 +69,16 @@ def _print_profile(prof) -> None:
             groups["IK (kinematics.ik)"] += v[3] if fn == "solve_ik" else 0.0
         elif fn.startswith("<built-in method pybullet."):
             groups["pybullet queries"] += v[2]
-    print(f"profile: {total:.1f} s profiled")
+    print(f"profile: {total:.1f} s CPU profiled")
     for k, v in groups.items():
         print(f"  {k:28s} {v:7.1f} s  {100 * v / total:5.1f} %")
     st.sort_stats("tottime").print_stats(12)
+
+
+def _load() -> str:
+    import os
+
+    return " ".join(f"{v:.1f}" for v in os.getloadavg())
 
 
 def run_demo_bench(profile: bool) -> int:
@@ -83,15 +92,20 @@ def run_demo_bench(profile: bool) -> int:
             demo_row("default", DEFAULT_STEPPING, Path(tmp) / "b", profile),
         ]
     print(
-        f"{'':9s} {'stepping':24s} {'sim s':>7s} {'wall s':>7s} {'RTF':>6s} "
-        f"{'makespan':>8s} {'worst mm':>8s} {'deg':>5s} ok"
+        f"{'':9s} {'stepping':31s} {'sim s':>6s} {'wall s':>6s} {'RTF':>5s} {'cpu s':>6s} "
+        f"{'RTFcpu':>6s} {'makespan':>8s} {'worst mm':>8s} {'deg':>5s} ok"
     )
     for r in rows:
         print(
-            f"{r['label']:9s} {r['stepping']:24s} {r['sim_s']:7.1f} {r['wall_s']:7.1f} "
-            f"{r['rtf']:6.2f} {r['makespan']:8.1f} {r['mm']:8.2f} {r['deg']:5.2f} {r['ok']}"
+            f"{r['label']:9s} {r['stepping']:31s} {r['sim_s']:6.1f} {r['wall_s']:6.1f} "
+            f"{r['rtf']:5.2f} {r['cpu_s']:6.1f} {r['rtf_cpu']:6.2f} {r['makespan']:8.1f} "
+            f"{r['mm']:8.2f} {r['deg']:5.2f} {r['ok']}"
         )
-    print(f"real-time factor default / baseline: {rows[1]['rtf'] / rows[0]['rtf']:.2f}x")
+    a, b = rows
+    print(
+        f"real-time factor default / baseline: {b['rtf'] / a['rtf']:.2f}x wall, "
+        f"{b['rtf_cpu'] / a['rtf_cpu']:.2f}x CPU (load average {_load()})"
+    )
     return 0 if all(r["ok"] for r in rows) else 1
 
 

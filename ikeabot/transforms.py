@@ -38,8 +38,20 @@ def inv(T: np.ndarray) -> np.ndarray:
 
 def rot_axis(axis: Vector, angle: float) -> np.ndarray:
     """3x3 rotation by `angle` (rad) about `axis` (any length but zero)."""
-    a = np.asarray(axis, float)
-    return Rotation.from_rotvec(a / np.linalg.norm(a) * angle).as_matrix()
+    x, y, z = (float(v) for v in axis)
+    n = math.sqrt(x * x + y * y + z * z)
+    if n == 0.0:
+        raise ValueError("rotation about a zero axis")
+    x, y, z = x / n, y / n, z / n
+    c, s = math.cos(angle), math.sin(angle)
+    t = 1.0 - c
+    return np.array(
+        [
+            [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+            [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+            [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+        ]
+    )
 
 
 def rot4(axis: Vector, angle: float, about: Vector | None = None) -> np.ndarray:
@@ -54,13 +66,46 @@ def rot_z(yaw: float) -> np.ndarray:
 
 
 def quat_to_rot(quat: Vector) -> np.ndarray:
-    """3x3 rotation of an (x, y, z, w) quaternion."""
-    return Rotation.from_quat(np.asarray(quat, float)).as_matrix()
+    """3x3 rotation of an (x, y, z, w) quaternion (normalised first, as scipy does; plain
+    arithmetic: this runs for every pose read back from pybullet)."""
+    x, y, z, w = (float(v) for v in quat)
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    x, y, z, w = x / n, y / n, z / n, w / n
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def rot_to_quat(R: np.ndarray) -> list[float]:
-    """(x, y, z, w) unit quaternion of a rotation matrix."""
-    return [float(v) for v in Rotation.from_matrix(np.asarray(R, float)).as_quat()]
+    """(x, y, z, w) unit quaternion of a rotation matrix: scipy's method (Markley's) in
+    plain arithmetic for orthonormal R; scipy (which orthonormalises first) otherwise."""
+    m = np.asarray(R, float)
+    rows = m.tolist()
+    for a in range(3):
+        for b in range(a, 3):
+            g = sum(rows[a][c] * rows[b][c] for c in range(3))
+            if abs(g - (a == b)) > 1e-12:
+                return [float(v) for v in Rotation.from_matrix(m).as_quat()]
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = rows
+    tr = m00 + m11 + m22
+    decision = (m00, m11, m22, tr)
+    choice = decision.index(max(decision))
+    if choice == 3:
+        q = [m21 - m12, m02 - m20, m10 - m01, 1 + tr]
+    else:
+        i = choice
+        j, k = (i + 1) % 3, (i + 2) % 3
+        q = [0.0, 0.0, 0.0, 0.0]
+        q[i] = 1 - tr + 2 * rows[i][i]
+        q[j] = rows[j][i] + rows[i][j]
+        q[k] = rows[k][i] + rows[i][k]
+        q[3] = rows[k][j] - rows[j][k]
+    n = math.sqrt(sum(v * v for v in q))
+    return [v / n for v in q]
 
 
 def pq_to_pose(pos: Vector, quat: Vector) -> np.ndarray:

@@ -175,7 +175,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         )
         world.faults = injector
         ex = SimExecutor(cell, injector)
-        t = time.perf_counter()
+        t, cpu = time.perf_counter(), time.process_time()
         sim_t0 = world.time
         t_end = world.time + opts.max_time
         segments: list[_Segment] = []
@@ -226,6 +226,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                 f"for {', '.join(working)}"
             )
         wall["simulate_s"] = time.perf_counter() - t
+        wall["simulate_cpu_s"] = time.process_time() - cpu  # this process's CPU (bench/)
         if verdict is None and not interrupted:
             world.step(int(round(1.0 / world.dt)))  # one second to settle before measuring
         else:

@@ -7,6 +7,7 @@ IK adds the planar base joints (x, y, yaw) when the arm alone cannot reach.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -62,69 +63,90 @@ class IkOptions:
     frame: str = TCP_FRAME
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b for 3-vectors (np.cross costs ~30 us a call in its axis handling; this ~2 us)."""
-    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
-    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+Vec3 = tuple[float, float, float]
 
 
-def _perp_basis(a: np.ndarray) -> np.ndarray:
-    """Two unit vectors orthogonal to a (as rows)."""
-    t = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    b1 = _cross(a, t)
-    b1 /= np.linalg.norm(b1)
-    return np.vstack([b1, _cross(a, b1)])
+def _cross(a: Vec3, b: Vec3) -> Vec3:
+    """a x b for 3-vectors as float tuples (np.cross costs ~30 us a call; this < 1 us)."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _axis_error(cur: np.ndarray, des: np.ndarray) -> np.ndarray:
+def _dot(a: Vec3, b: Vec3) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _norm(a: Vec3) -> float:
+    return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+
+
+def _perp_basis(a: Vec3) -> tuple[Vec3, Vec3]:
+    """Two unit vectors orthogonal to a."""
+    t = (1.0, 0.0, 0.0) if abs(a[0]) < 0.9 else (0.0, 1.0, 0.0)
+    c = _cross(a, t)
+    n = _norm(c)
+    b1 = (c[0] / n, c[1] / n, c[2] / n)
+    return b1, _cross(a, b1)
+
+
+def _axis_error(cur: Vec3, des: Vec3) -> Vec3:
     """Rotation vector (world) that turns axis ``cur`` onto ``des``."""
     c = _cross(cur, des)
-    s = np.linalg.norm(c)
-    ang = np.arctan2(s, float(np.dot(cur, des)))
+    s = _norm(c)
+    ang = math.atan2(s, _dot(cur, des))
     if s < 1e-12:
         if ang < 1e-6:
-            return np.zeros(3)
-        return _perp_basis(cur)[0] * ang
-    return c / s * ang
+            return (0.0, 0.0, 0.0)
+        b = _perp_basis(cur)[0]
+        return (b[0] * ang, b[1] * ang, b[2] * ang)
+    k = ang / s
+    return (c[0] * k, c[1] * k, c[2] * k)
+
+
+def _unit(v: np.ndarray | tuple) -> Vec3:
+    x, y, z = (float(c) for c in v)
+    n = math.sqrt(x * x + y * y + z * z)
+    return (x / n, y / n, z / n)
 
 
 def task_error(T: np.ndarray, target: IkTarget) -> tuple[np.ndarray, np.ndarray, float, float]:
-    """Error vector, the matrix that maps a world twist (v, w) to its rate, pos and axis error."""
-    R = T[:3, :3]
-    ep = np.asarray(target.position, float) - T[:3, 3]
-    rows_err = [ep]
-    rows_map = [np.hstack([np.eye(3), np.zeros((3, 3))])]
+    """Error vector, the matrix that maps a world twist (v, w) to its rate, pos and axis error.
+
+    Plain float arithmetic on the 3-vectors: this runs at every IK iteration."""
+    rows = T[:3, :4].tolist()
+    cx = (rows[0][0], rows[1][0], rows[2][0])
+    cz = (rows[0][2], rows[1][2], rows[2][2])
+    px, py, pz = (float(c) for c in target.position)
+    ep = (px - rows[0][3], py - rows[1][3], pz - rows[2][3])
+    err = [ep[0], ep[1], ep[2]]
+    M = [[1.0, 0, 0, 0, 0, 0], [0, 1.0, 0, 0, 0, 0], [0, 0, 1.0, 0, 0, 0]]
     axis_err = 0.0
     if target.rotation is not None:
+        R = T[:3, :3]
         er = R @ pin.log3(R.T @ np.asarray(target.rotation, float))
-        rows_err.append(er)
-        rows_map.append(np.hstack([np.zeros((3, 3)), np.eye(3)]))
+        err.extend(float(v) for v in er)
+        M += [[0, 0, 0, 1.0, 0, 0], [0, 0, 0, 0, 1.0, 0], [0, 0, 0, 0, 0, 1.0]]
         axis_err = float(np.linalg.norm(er))
     else:
         if target.approach is not None:
-            a_des = np.asarray(target.approach, float)
-            a_des = a_des / np.linalg.norm(a_des)
-            z = R[:, 2]
-            ea = _axis_error(z, a_des)
-            B = _perp_basis(z)
-            rows_err.append(B @ ea)
-            rows_map.append(np.hstack([np.zeros((2, 3)), B]))
-            axis_err = float(np.linalg.norm(ea))
+            ea = _axis_error(cz, _unit(target.approach))
+            b1, b2 = _perp_basis(cz)
+            err += [_dot(b1, ea), _dot(b2, ea)]
+            M += [[0, 0, 0, *b1], [0, 0, 0, *b2]]
+            axis_err = _norm(ea)
         if target.roll is not None:
-            z = R[:, 2]
-            x_des = np.asarray(target.roll, float)
-            x_des = x_des - z * float(np.dot(x_des, z))
-            n = np.linalg.norm(x_des)
+            r = tuple(float(c) for c in target.roll)
+            d = _dot(r, cz)
+            x_des = (r[0] - cz[0] * d, r[1] - cz[1] * d, r[2] - cz[2] * d)
+            n = _norm(x_des)
             if n > 1e-9:
-                x_des = x_des / n
-                if target.roll_symmetric and float(np.dot(x_des, R[:, 0])) < 0.0:
-                    x_des = -x_des
-                er = _axis_error(R[:, 0], x_des)
+                x_des = (x_des[0] / n, x_des[1] / n, x_des[2] / n)
+                if target.roll_symmetric and _dot(x_des, cx) < 0.0:
+                    x_des = (-x_des[0], -x_des[1], -x_des[2])
+                er = _axis_error(cx, x_des)
                 w = target.roll_weight
-                rows_err.append(np.array([w * float(np.dot(er, z))]))
-                rows_map.append(w * np.hstack([np.zeros(3), z])[None, :])
-    return np.concatenate(rows_err), np.vstack(rows_map), float(np.linalg.norm(ep)), axis_err
+                err.append(w * _dot(er, cz))
+                M.append([0, 0, 0, w * cz[0], w * cz[1], w * cz[2]])
+    return np.array(err), np.array(M, float), _norm(ep), axis_err
 
 
 def solve_ik(
@@ -140,6 +162,7 @@ def solve_ik(
     fid = ym.frame_id(opts.frame)
     dofs = np.array(opts.dofs)
     cost = np.array([opts.joint_cost.get(int(i), 1.0) for i in dofs])
+    damp = np.diag(opts.damping * cost**2)
     q = ym.clip(np.array(q0, float))
     qp = q.copy() if q_posture is None else np.asarray(q_posture, float)
     pe = ae = np.inf
@@ -151,7 +174,7 @@ def solve_ik(
         if pe < opts.pos_tol and ae < opts.axis_tol:
             return IkResult(q, True, pe, ae, it)
         J = M @ pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:, dofs]
-        H = J.T @ J + np.diag(opts.damping * cost**2)
+        H = J.T @ J + damp
         Jp = np.linalg.solve(H, J.T)
         dq = Jp @ err * opts.step
         if opts.posture_weight > 0.0:

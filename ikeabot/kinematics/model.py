@@ -7,7 +7,7 @@ order: ``[base_x, base_y, base_yaw, arm_joint_1..5, finger_l, finger_r]`` (nq ==
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
@@ -29,6 +29,18 @@ class YoubotModel:
     model: pin.Model
     urdf: str
     dims: YoubotDims
+    #: The joint limits as arrays (pinocchio builds a new array at every attribute read).
+    _lower: np.ndarray = field(init=False, repr=False)
+    _upper: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        for name, v in (
+            ("_lower", self.model.lowerPositionLimit),
+            ("_upper", self.model.upperPositionLimit),
+        ):
+            a = np.array(v, float)
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
 
     @staticmethod
     def build(dims: YoubotDims | None = None) -> YoubotModel:
@@ -63,7 +75,7 @@ class YoubotModel:
 
     def clip(self, q: np.ndarray) -> np.ndarray:
         """Clip to the joint limits (arm and fingers; the base limits are just large)."""
-        return np.clip(q, self.model.lowerPositionLimit, self.model.upperPositionLimit)
+        return np.clip(q, self._lower, self._upper)
 
     def neutral(self, base: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> np.ndarray:
         q = np.zeros(self.nq)

@@ -89,6 +89,8 @@ class SimRobot:
             p.changeDynamics(body, j, lateralFriction=1.0, physicsClientId=cid)
         self.q_cmd = q0.copy()
         self.qd_cmd = np.zeros_like(q0)
+        #: The targets last sent to the motors (pybullet keeps them until the next send).
+        self._sent: tuple[np.ndarray, np.ndarray] | None = None
         self.grasp: GraspInfo | None = None
         self.tool_body, self.tool_dock_cid = self._make_tool()
         self.tool_held = False
@@ -143,7 +145,17 @@ class SimRobot:
         self.command(q)
 
     def apply(self) -> None:
-        """Send this period's motor commands (called by ``World.step``)."""
+        """Send this period's motor commands (called by ``World.step``): only when they
+        changed (the motors keep their targets), waking the robot if it slept."""
+        sent = self._sent
+        if (
+            sent is not None
+            and np.array_equal(sent[0], self.q_cmd)
+            and np.array_equal(sent[1], self.qd_cmd)
+        ):
+            return
+        self._sent = (self.q_cmd.copy(), self.qd_cmd.copy())
+        self.world.wake(self.body)
         kp = [0.4] * 3 + [0.3] * 5 + [0.2] * 2
         p.setJointMotorControlArray(
             self.body,
@@ -243,6 +255,7 @@ class SimRobot:
 
         pos, quat = pose_to_pq(T_tool)
         tool = p.createMultiBody(TOOL_MASS, cs, vs, pos, quat, physicsClientId=c)
+        w.allow_sleep(tool)
         # The tool touches only the fingers of its own robot (no parts, no other links).
         for j in range(-1, p.getNumJoints(self.body, physicsClientId=c)):
             if j not in self.finger_links:

@@ -99,6 +99,7 @@ class ThreadState:
         cb = world.body_com_pose(base)[:3, 3]
         cp = world.body_com_pose(part)[:3, 3]
         vp = np.asarray(v) + np.cross(np.asarray(om), cp - cb)
+        world.wake(part)
         pb.resetBaseVelocity(part, list(vp), list(om), physicsClientId=world.client)
 
     def seat(self, world: World) -> None:

@@ -105,6 +105,9 @@ class Attachment:
     child: str
     #: Fixed constraints: the pivot (the child's COM when made) in the parent's COM frame.
     pivot: np.ndarray | None = None
+    #: The constrained bodies (-1: the world), woken when the constraint changes.
+    parent_body: int = -1
+    child_body: int = -1
 
 
 @dataclass(frozen=True)
@@ -116,6 +119,9 @@ class Stepping:
     timestep: float
     substeps: int
     solver_iterations: int
+    #: Let bodies at rest sleep (Bullet's deactivation): a sleeping island costs no solver
+    #: work; contact with a moving body, a motor command or a constraint change wakes it.
+    sleep: bool = False
 
     @property
     def control_period(self) -> float:
@@ -126,7 +132,7 @@ class Stepping:
 #: solver iterations); kept so the bench can run it beside the default in one run.
 BASELINE_STEPPING = Stepping(1.0 / 240.0, 4, 80)
 #: The default: see docs/faults.md ("Speed of the simulation") for the measurements.
-DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80)
+DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80, sleep=True)
 
 
 @dataclass
@@ -137,6 +143,7 @@ class World:
     timestep: float = DEFAULT_STEPPING.timestep
     substeps: int = DEFAULT_STEPPING.substeps
     solver_iterations: int = DEFAULT_STEPPING.solver_iterations
+    sleep: bool = DEFAULT_STEPPING.sleep
     trace_hz: float = 20.0
     frame_period: float | None = None
     camera: Camera = field(default_factory=Camera)
@@ -197,6 +204,7 @@ class World:
             timestep=stepping.timestep,
             substeps=stepping.substeps,
             solver_iterations=stepping.solver_iterations,
+            sleep=stepping.sleep,
             **kw,
         )
 
@@ -265,6 +273,7 @@ class World:
             rollingFriction=0.0,
             physicsClientId=self.client,
         )
+        self.allow_sleep(body)
         self.parts[spec.name] = _Part(spec, body, center)
         for r in self.robots.values():
             p.setCollisionFilterPair(body, r.tool_body, -1, -1, 0, physicsClientId=self.client)
@@ -272,13 +281,39 @@ class World:
 
     def load_robot_body(self) -> int:
         """A youBot body (URDF) at the origin; `ikeabot.sim.robot.add_robot` drives it."""
-        return p.loadURDF(
+        body = p.loadURDF(
             str(self._urdf_path),
             [0, 0, 0],
             useFixedBase=True,
             flags=p.URDF_USE_INERTIA_FROM_FILE,
             physicsClientId=self.client,
         )
+        self.allow_sleep(body)
+        return body
+
+    # -- sleeping -------------------------------------------------------------------------
+    def allow_sleep(self, body: int) -> None:
+        """Let ``body`` sleep when at rest (if this world's stepping lets bodies sleep)."""
+        if self.sleep:
+            p.changeDynamics(
+                body,
+                -1,
+                activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING,
+                physicsClientId=self.client,
+            )
+
+    def wake(self, *bodies: int) -> None:
+        """Wake sleeping bodies (their island) before something moves them: a new motor
+        target, a constraint made, moved or removed, a velocity set from outside."""
+        if self.sleep:
+            for b in bodies:
+                if b >= 0:
+                    p.changeDynamics(
+                        b,
+                        -1,
+                        activationState=p.ACTIVATION_STATE_WAKE_UP,
+                        physicsClientId=self.client,
+                    )
 
     def register_robot(self, robot: RobotLike) -> None:
         self.robots[robot.name] = robot
@@ -341,15 +376,18 @@ class World:
             childFrameOrientation=[0, 0, 0, 1],
             physicsClientId=self.client,
         )
-        self.attachments[cid] = Attachment(cid, kind, parent_name, child_name, pivot)
+        self.attachments[cid] = Attachment(
+            cid, kind, parent_name, child_name, pivot, parent[0], child[0]
+        )
         self.move_fixed(cid, T_parent_child, max_force)
         return cid
 
     def move_fixed(
         self, cid: int, T_parent_child: np.ndarray, max_force: float | None = None
     ) -> None:
-        pivot = self.attachments[cid].pivot
-        pos, quat = pose_to_pq(inv(T_parent_child) @ trans(*pivot))
+        att = self.attachments[cid]
+        self.wake(att.parent_body, att.child_body)
+        pos, quat = pose_to_pq(inv(T_parent_child) @ trans(*att.pivot))
         kw = {} if max_force is None else {"maxForce": max_force}
         p.changeConstraint(
             cid,
@@ -381,12 +419,15 @@ class World:
             physicsClientId=self.client,
         )
         p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
-        self.attachments[cid] = Attachment(cid, kind, name, "world")
+        self.attachments[cid] = Attachment(cid, kind, name, "world", None, body, -1)
+        self.wake(body)
         return cid
 
     def remove(self, cid: int) -> None:
+        att = self.attachments.pop(cid, None)
+        if att is not None:
+            self.wake(att.parent_body, att.child_body)
         p.removeConstraint(cid, physicsClientId=self.client)
-        self.attachments.pop(cid, None)
 
     def set_collision(
         self, body_a: int, body_b: int, enable: bool, link_a: int = -1, link_b: int = -1
