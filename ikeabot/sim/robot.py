@@ -38,6 +38,21 @@ class GraspInfo:
     T_tcp_part: np.ndarray
 
 
+#: Position gains of the motors (base, arm, fingers) at the reference physics rate: pybullet's
+#: position motor removes this fraction of the position error per physics step.
+MOTOR_GAINS = (0.4,) * 3 + (0.3,) * 5 + (0.2,) * 2
+GAIN_TIMESTEP = 1.0 / 240.0
+
+
+def motor_gains(timestep: float) -> list[float]:
+    """Per-step position gains that remove the same error per second at ``timestep`` as
+    `MOTOR_GAINS` do at `GAIN_TIMESTEP` (the same tracking at a coarser physics step)."""
+    if abs(timestep - GAIN_TIMESTEP) < 1e-12:
+        return list(MOTOR_GAINS)
+    k = timestep / GAIN_TIMESTEP
+    return [1.0 - (1.0 - g) ** k for g in MOTOR_GAINS]
+
+
 class SimRobot:
     """A youBot body in a world; skills drive it by setting ``q_cmd``."""
 
@@ -89,6 +104,7 @@ class SimRobot:
             p.changeDynamics(body, j, lateralFriction=1.0, physicsClientId=cid)
         self.q_cmd = q0.copy()
         self.qd_cmd = np.zeros_like(q0)
+        self.gains = motor_gains(world.timestep)
         #: The targets last sent to the motors (pybullet keeps them until the next send).
         self._sent: tuple[np.ndarray, np.ndarray] | None = None
         self.grasp: GraspInfo | None = None
@@ -156,7 +172,6 @@ class SimRobot:
             return
         self._sent = (self.q_cmd.copy(), self.qd_cmd.copy())
         self.world.wake(self.body)
-        kp = [0.4] * 3 + [0.3] * 5 + [0.2] * 2
         p.setJointMotorControlArray(
             self.body,
             self.joints,
@@ -164,7 +179,7 @@ class SimRobot:
             targetPositions=list(self.q_cmd),
             targetVelocities=list(self.qd_cmd),
             forces=list(self.forces),
-            positionGains=kp,
+            positionGains=self.gains,
             velocityGains=[1.0] * 10,
             physicsClientId=self.world.client,
         )

@@ -1,0 +1,77 @@
+"""Sleeping bodies wake when something moves them; the speed-ups keep the arithmetic."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from ikeabot.sim.robot import MOTOR_GAINS, add_robot, motor_gains
+from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING, PartSpec, World
+from ikeabot.transforms import quat_to_rot, rot_axis, rot_to_quat, trans
+
+
+def _world(sleep: bool) -> World:
+    w = World(sleep=sleep)
+    w.add_floor()
+    return w
+
+
+@pytest.mark.parametrize("sleep", [False, True])
+def test_a_part_held_still_falls_when_its_constraint_goes(sleep: bool) -> None:
+    """Held in the air long enough to fall asleep, a part falls once it is let go."""
+    with _world(sleep) as w:
+        w.add_part(PartSpec("bar", "bar", trans(0.0, 0.0, 0.5), (0.1, 0.02, 0.02), 0.1))
+        body = w.part_body("bar")
+        z0 = w.part_pose("bar")[2, 3]
+        cid = w.create_point("pin", body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
+        w.step(int(3.0 / w.dt))  # past Bullet's 2 s deactivation time
+        assert abs(w.part_pose("bar")[2, 3] - z0) < 0.01
+        w.remove(cid)
+        w.step(int(0.5 / w.dt))
+        assert w.part_pose("bar")[2, 3] < z0 - 0.3
+
+
+@pytest.mark.parametrize("sleep", [False, True])
+def test_a_robot_at_rest_follows_a_new_command(sleep: bool) -> None:
+    with _world(sleep) as w:
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.step(int(3.0 / w.dt))  # at rest long enough to sleep
+        q = r.q()
+        goal = q.copy()
+        goal[0] += 0.2
+        goal[4] += 0.3
+        r.command(goal)
+        w.step(int(3.0 / w.dt))
+        assert abs(r.q()[0] - goal[0]) < 0.01
+        assert abs(r.q()[4] - goal[4]) < 0.02
+
+
+def test_the_default_stepping_lets_bodies_sleep_and_the_baseline_does_not() -> None:
+    assert DEFAULT_STEPPING.sleep and not BASELINE_STEPPING.sleep
+    assert DEFAULT_STEPPING.control_period == pytest.approx(1.0 / 60.0)
+
+
+def test_motor_gains_remove_the_same_error_per_second_at_any_physics_step() -> None:
+    assert motor_gains(1.0 / 240.0) == list(MOTOR_GAINS)
+    for g, g2 in zip(MOTOR_GAINS, motor_gains(1.0 / 120.0), strict=True):
+        assert (1 - g2) == pytest.approx((1 - g) ** 2)
+
+
+def test_plain_rotations_match_scipy() -> None:
+    rng = np.random.default_rng(3)
+    for i in range(300):
+        R = Rotation.random(random_state=i)
+        q = Rotation.from_matrix(R.as_matrix()).as_quat()  # scipy's sign for the matrix
+        np.testing.assert_allclose(rot_to_quat(R.as_matrix()), q, atol=1e-12)
+        np.testing.assert_allclose(quat_to_rot(q * 2.5), R.as_matrix(), atol=1e-12)
+        axis, angle = rng.normal(size=3), rng.uniform(-2 * math.pi, 2 * math.pi)
+        ref = Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle).as_matrix()
+        np.testing.assert_allclose(rot_axis(axis, angle), ref, atol=1e-12)
+    # a matrix off orthonormal: scipy's nearest rotation
+    M = Rotation.random(random_state=7).as_matrix() + 1e-4
+    np.testing.assert_allclose(rot_to_quat(M), Rotation.from_matrix(M).as_quat(), atol=1e-12)
+    with pytest.raises(ValueError):
+        rot_axis((0.0, 0.0, 0.0), 1.0)
