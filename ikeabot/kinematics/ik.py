@@ -61,6 +61,10 @@ class IkOptions:
     #: Relative cost of moving a joint (e.g. make the base dearer than the arm).
     joint_cost: dict[int, float] = field(default_factory=dict)
     frame: str = TCP_FRAME
+    #: Stop when no joint moves more than this (rad or m) in an iteration, after clipping
+    #: to the limits: a least-squares optimum, a local minimum or a joint on its limit that
+    #: misses the tolerances, where further iterations would not move q either.
+    stall_step: float = 1e-7
 
 
 Vec3 = tuple[float, float, float]
@@ -182,12 +186,15 @@ def solve_ik(
             # It fades out near the goal, where the damped projector leaks into the task.
             fade = min(1.0, float(np.linalg.norm(err)) / 0.05)
             dq += (np.eye(len(dofs)) - Jp @ J) @ (opts.posture_weight * fade * (qp[dofs] - q[dofs]))
-        n = np.max(np.abs(dq))
+        n = float(np.max(np.abs(dq)))
         if n > opts.max_step:
             dq *= opts.max_step / n
+        q_prev = q
         q = q.copy()
         q[dofs] += dq
         q = ym.clip(q)
+        if float(np.max(np.abs(q - q_prev))) < opts.stall_step:
+            break  # stalled (often on a joint limit): more iterations would not move q
     pin.forwardKinematics(model, data, q)
     T = pin.updateFramePlacement(model, data, fid).homogeneous
     _, _, pe, ae = task_error(T, target)
@@ -234,6 +241,7 @@ def whole_body_ik(
         posture_weight=max(opts.posture_weight, 0.05),
         joint_cost={0: base_cost, 1: base_cost, 2: base_cost},
         frame=opts.frame,
+        stall_step=opts.stall_step,
     )
     return solve_ik(ym, q0, target, wb, q_posture=ym.neutral(tuple(q0[BASE_SLICE])))
 
