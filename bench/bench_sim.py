@@ -7,7 +7,12 @@ iterations) and once with the default stepping, side by side in one run: real-ti
 `--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
 `--scenario`: the sequential Lack script's skill durations beside the paper's figures.
 
+`--tree DIR [DIR...]`: one Lack demo with the code of each source tree (e.g. an older commit,
+`git archive COMMIT | tar -x -C DIR`), run side by side as child processes: the CPU s of the
+whole demo (solve, simulate, outputs) and its real-time factor per CPU s.
+
 Run: python bench/bench_sim.py [--demo] [--profile] [--scenario [--no-flip] [--legs 1,3,2,0]]
+     python bench/bench_sim.py --tree DIR [DIR...]
 """
 
 from __future__ import annotations
@@ -109,6 +114,45 @@ def run_demo_bench(profile: bool) -> int:
     return 0 if all(r["ok"] for r in rows) else 1
 
 
+_TREE_RUN = """
+import sys, tempfile, time
+from pathlib import Path
+sys.path.insert(0, sys.argv[1])
+from ikeabot.demo.run import DemoOptions, run_demo
+with tempfile.TemporaryDirectory(prefix="bench_tree_") as out:
+    kit = Path(sys.argv[1]) / "examples" / "kits" / "lack" / "lack.yaml"
+    opts = DemoOptions(kit=kit, out=Path(out), frame_period=0.0, progress=False)
+    c0 = time.process_time()
+    res = run_demo(opts, log=lambda s: None)
+    cpu = time.process_time() - c0
+r = res.report
+print(f"{sys.argv[1]}: cpu {cpu:.1f} s, sim {r['sim_time_s']:.1f} s, "
+      f"RTF per CPU s {r['sim_time_s'] / cpu:.2f}, makespan {r['makespan_s']:.1f}, ok {res.success}")
+"""
+
+
+def run_trees(trees: list[str]) -> int:
+    """One demo per source tree, all at once (the same load), each in its own process."""
+    import subprocess
+
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", _TREE_RUN, str(Path(t).resolve())],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            text=True,
+        )
+        for t in trees
+    ]
+    rc = 0
+    for pr in procs:
+        out, _ = pr.communicate()
+        print(out.strip() or f"failed (exit {pr.returncode})")
+        rc |= pr.returncode
+    print(f"load average {_load()}")
+    return 1 if rc else 0
+
+
 def run_scenario(args) -> int:
     from ikeabot.sim.scenario import paper_seconds, run_lack_scenario
     from ikeabot.sim.world import World
@@ -152,7 +196,10 @@ def main() -> int:
     ap.add_argument("--legs", default="1,3,2,0")
     ap.add_argument("--no-flip", action="store_true")
     ap.add_argument("--log", action="store_true")
+    ap.add_argument("--tree", nargs="+", metavar="DIR", help="demo CPU of other source trees")
     args = ap.parse_args()
+    if args.tree:
+        return run_trees(args.tree)
     if args.scenario:
         return run_scenario(args)
     return run_demo_bench(args.profile)
