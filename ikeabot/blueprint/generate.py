@@ -35,6 +35,7 @@ from ikeabot.blueprint.abpl_ir import (
 )
 from ikeabot.blueprint.durations import seconds_of_kind
 from ikeabot.blueprint.fasteners import FastenerKind, fastener_kind
+from ikeabot.blueprint.lift import team_carried
 from ikeabot.blueprint.robots import (
     ASSEMBLY,
     DEFAULT_ROBOTS,
@@ -48,6 +49,7 @@ from ikeabot.blueprint.structure import (
     PartSymbols,
     part_symbols,
 )
+from ikeabot.blueprint.team_carry import carry_action, carry_name, team_bindings
 from ikeabot.preplan.model import Assembly, HoleRef, Join
 
 HOLE, ROBOT, FIT = "Hole", "Robot", "Fit"
@@ -77,6 +79,7 @@ class _Place:
     detail: str
     args: tuple[str, ...]
     bindings: tuple[tuple[str, str], ...]
+    refs: tuple[tuple[str, str], ...] = ()  # part -> its symbol in the action
 
     @property
     def key(self) -> tuple[object, ...]:
@@ -115,6 +118,10 @@ class _Builder:
         self.kinds: dict[str, str] = {}  # blueprint action -> the library skill it is
         self.fastening = self._fastening()
         self.fits = self._fits()
+        # Part types one arm cannot lift (their simulated mass and grasp, ikeabot.blueprint.lift)
+        moved = {self.type_of[m.part] for m in assembly.matings[1:]}
+        self.heavy = team_carried([t for t in assembly.kit.parts if t.name in moved])
+        self.pair = (self.deliverer, self.assembler)  # the robots of a team step
 
     def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:
         """Per part type, how the joins placing its parts are fastened (press-fits first);
@@ -186,7 +193,7 @@ class _Builder:
     def inits(self, sym: PartSymbols) -> tuple[tuple[str, str], ...]:
         """Initial values of a part's spots: the fits of its holes and of an insert's end."""
         ends, hole_fits = self.fits
-        out: list[tuple[str, str]] = []
+        out: list[tuple[str, str]] = [("heavy", "True")] if sym.part in self.heavy else []
         if sym.kind == "insert":
             out.append((f"{END}.fits", ends[sym.part]))
             if self.fastening.get(sym.part) == ("press_fit",):
@@ -315,7 +322,74 @@ class _Builder:
             else:
                 args.append(param.name)
         action = Action(name, scope.params, tuple(pre), tuple(post))
-        return _Place(action, detail, tuple(args), tuple(members + bindings))
+        refs = tuple(scope.refs.items())
+        return _Place(action, detail, tuple(args), tuple(members + bindings), refs)
+
+    # ---- the team carry of a heavy part ----
+
+    def ready(self, partners: Sequence[tuple[str, str]]) -> list[Condition]:
+        """`partner.end.fastened` (or `partner.fastened`) for every partner that is fastened
+        in its turn: a heavy part is set down onto parts already fastened."""
+        out = []
+        for part, symbol in partners:
+            sym = self.sym(part)
+            if part == self.root:
+                continue
+            if sym.kind == "insert":
+                out.append(Condition(f"{symbol}.{END}.fastened", op=""))
+            elif self.fastening.get(sym.part):
+                out.append(Condition(f"{symbol}.fastened", op=""))
+        return out
+
+    def joined_later(self, part: str, symbol: str) -> list[tuple[str, str]]:
+        """(symbolic spot, the spot of `part`) for each of its holes that later parts join."""
+        sym = self.sym(part)
+        ranks: Counter[str] = Counter()
+        out = []
+        for join in self.assembly.joins:
+            if join.a.part != part:
+                continue
+            slot, own_rank = sym.slot_of(join.a.hole)
+            rank = ranks[slot.member]
+            ranks[slot.member] += 1
+            out.append(
+                (f"{symbol}.{slot.ref(rank)}", f"{self.global_ref(part)}.{slot.ref(own_rank)}")
+            )
+        return out
+
+    def carry(self, place: _Place, name: str) -> Action:
+        """The team carry made from the place action of one mating (`team_carry`)."""
+        refs = dict(place.refs)
+        moved = next(iter(refs))
+        both = len(self.fastening.get(self.type_of[moved], ())) > 1
+        kinds = self.fastening.get(self.type_of[moved], ())
+        seated = None if "press_fit" not in kinds else ("pressed" if both else "fastened")
+        partners = [(p, s) for p, s in refs.items() if p != moved]
+        free = [spot for spot, _ in self.joined_later(moved, refs[moved])]
+        return carry_action(
+            self.unique(carry_name(replace(place.action, name=name))),
+            place.action,
+            self.ready(partners),
+            free,
+            seated,
+        )
+
+    def carry_step(
+        self, part: str, mating, place: _Place | None, named: dict[tuple[object, ...], Action]
+    ) -> RecipeStep:
+        """The recipe step that carries the heavy `part` (its insert into one hole by the
+        library's `carry_place`)."""
+        team = team_bindings(self.pair)
+        if place is None:
+            (join,) = (self.assembly.joins[k] for k in mating.joins)
+            return RecipeStep(
+                "carry_place", ("robot", self.global_ref(part), self.spot(join.a)), team
+            )
+        symbol = dict(place.refs)[part]
+        later = [b for b in self.joined_later(part, symbol) if b[0].endswith("]")]
+        return RecipeStep(
+            named[place.key].name, ("robot", *place.args[1:]), (*team, *place.bindings, *later)
+        )
 
     # ---- the team action and the goal ----
 
@@ -371,7 +445,6 @@ class _Builder:
         """Every action the blueprint declares, and a recipe reaching the goal with all of
         the blueprint's and the library's actions: the parts in placement order."""
         joins = self.assembly.joins
-        moved = [m.part for m in self.assembly.matings[1:]]
         places = {
             m.part: self.place(m.part, [joins[k] for k in m.joins])
             for m in self.assembly.matings[1:]
@@ -394,12 +467,19 @@ class _Builder:
                 name = place.action.name
                 if base_names[name] > 1:
                     name = f"{name}_at_{place.detail}"
-                named[key] = Action(
-                    self.unique(name), place.action.params, place.action.pre, place.action.post
-                )
+                if part_type in self.heavy:
+                    named[key] = self.carry(place, name)
+                    self.kinds[named[key].name] = "carry_place"
+                else:
+                    named[key] = Action(
+                        self.unique(name), place.action.params, place.action.pre, place.action.post
+                    )
+                    self.kinds[named[key].name] = "place_joins"
                 actions.append(named[key])
-                self.kinds[named[key].name] = "place_joins"
-            own[sym.part] = {k: self.fasten(sym, k) for k in self.fastening.get(sym.part, ())}
+            kinds_of = self.fastening.get(sym.part, ())
+            if sym.part in self.heavy:  # the team carry pushes its dowels home
+                kinds_of = tuple(k for k in kinds_of if k != "press_fit")
+            own[sym.part] = {k: self.fasten(sym, k) for k in kinds_of}
             actions.extend(own[sym.part].values())
             self.kinds.update((a.name, kind) for kind, a in own[sym.part].items())
         steps: list[RecipeStep] = []
@@ -418,25 +498,37 @@ class _Builder:
             ends = self.grouped(self.end_spots(sym, "part", ref))
             return RecipeStep(own[sym.part][kind].name, (assemble, ref), ends)
 
+        screwed: list[RecipeStep] = []
+
+        def screw_pending() -> None:
+            if screwed:
+                steps.extend([RecipeStep("take_tool", (assemble,)), *screwed])
+                steps.append(RecipeStep("dock_tool", (assemble,)))
+                screwed.clear()
+
         for mating in self.assembly.matings[1:]:
             part = mating.part
             ref, sym = self.global_ref(part), self.sym(part)
-            steps.append(RecipeStep("pick_up", (deliver, ref)))
-            steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
-            if sym.kind == "insert":
+            if sym.part in self.heavy:  # what it goes onto is fastened first
+                screw_pending()
+                steps.append(self.carry_step(part, mating, places.get(part), named))
+            elif sym.kind == "insert":
                 (join,) = (joins[k] for k in mating.joins)
+                steps.append(RecipeStep("pick_up", (deliver, ref)))
+                steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
                 steps.append(RecipeStep("place", (assemble, ref, self.spot(join.a))))
             else:
                 place = places[part]
+                steps.append(RecipeStep("pick_up", (deliver, ref)))
+                steps.append(RecipeStep("hand_off", (deliver, assemble, ref)))
                 steps.append(RecipeStep(named[place.key].name, place.args, place.bindings))
             pressed = fasten_step(part, "press_fit")
             if pressed is not None:
                 steps.append(pressed)
-        screwed = [s for s in (fasten_step(part, "screw") for part in moved) if s is not None]
-        if screwed:
-            steps.append(RecipeStep("take_tool", (assemble,)))
-            steps.extend(screwed)
-            steps.append(RecipeStep("dock_tool", (assemble,)))
+            screw = fasten_step(part, "screw")
+            if screw is not None:
+                screwed.append(screw)
+        screw_pending()
         team, team_step = self.team()
         actions.append(team)
         self.kinds[team.name] = "team"
@@ -458,6 +550,7 @@ class Generated:
     team_action: str
     kinds: dict[str, str]
     witness: tuple[RecipeStep, ...]
+    carried: frozenset[str] = frozenset()  # the parts two robots carry (one arm cannot)
 
 
 def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS) -> Generated:
@@ -480,7 +573,8 @@ def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
     )
     kinds = {name: name for name in STDLIB_ACTIONS}
     kinds.update(builder.kinds)
-    return Generated(model, actions[-1].name, kinds, steps)
+    carried = frozenset(p.name for p in assembly.parts if p.type in builder.heavy)
+    return Generated(model, actions[-1].name, kinds, steps, carried)
 
 
 def _with_costs(actions: tuple[Action, ...], kinds: dict[str, str]) -> tuple[Action, ...]:

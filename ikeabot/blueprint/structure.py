@@ -45,6 +45,7 @@ STDLIB_ACTIONS = (
     "screw",
     "press_fit",
     "dock_tool",
+    "carry_place",
 )
 
 PartKind = Literal["base", "insert", "part"]

@@ -53,6 +53,7 @@ class Blueprint:
     joins: tuple[JoinSpots, ...]
     spots: Mapping[str, str]  # root spot (`table_top.hole[0]`) -> part joined there (`leg[0]`)
     holes: Mapping[str, int]  # root spot -> the root part's hole index
+    carried: frozenset[str] = frozenset()  # parts two robots carry together (team carry)
 
     def target(self, spot: str) -> np.ndarray:
         """Pose (in the root's frame) of the part that a step puts at `spot`."""
@@ -145,4 +146,5 @@ def make_blueprint(kit: Kit, robots: Sequence[str | RobotDecl]) -> Blueprint:
         joins,
         spots,
         holes,
+        gen.carried,
     )

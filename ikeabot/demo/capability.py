@@ -6,7 +6,8 @@ the middle of its longer edge, pads across its thickness) and, for a bar with a 
 centre of one end, its bar frame. `check_buildable(bp, steps)` goes through the blueprint
 and the recipe and stops a kit the robots cannot build with a `BackendError` (exit 3) that
 names the part and the limit: thinner side wider than the gripper opens, heavier than one
-arm lifts (a two-robot carry is not in this cell), a weight whose moment about the grasp
+arm lifts (or, for a part the blueprint gives a team carry, than two arms: each takes
+half), a weight whose moment about the grasp
 the wrist cannot hold, a fastener no skill joins, a join no simulated skill performs yet
 (several holes at once), or a recipe action no skill executes.
 """
@@ -15,36 +16,33 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.blueprint.lift import (  # noqa: F401  (the limits, re-exported)
+    ARM_PAYLOAD,
+    DENSITY,
+    GRAVITY,
+    MASS_SCALE,
+    PANEL_RATIO,
+    TEAM_ARMS,
+    WRIST_EFFORT,
+    Grasp,
+    Load,
+    choose_grasp,
+    simulated_mass,
+)
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
-from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL, YoubotDims
-from ikeabot.sim.bodies import mass_properties
+from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL
 
 #: The youBot gripper's widest opening between the pads (m).
 GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
 #: The skills open the pads this much wider than the part before they close on it (m).
 GRASP_CLEARANCE = 0.024
-#: The youBot arm's rated payload (kg).
-ARM_PAYLOAD = 0.5
-#: The wrist's pitch joint (arm_joint_4) holds at most this torque (N m, published effort):
-#: a part's weight about the grasp point must stay below it.
-WRIST_EFFORT = next(j.effort for j in YoubotDims().arm_joints if j.name == "arm_joint_4")
-GRAVITY = 9.81
-#: Density of the kit's parts when the kit gives no mass (kg/m^3, particle board / pine).
-DENSITY = 450.0
-#: Simulated masses are the kit's times this (as in docs/robots.md: the real table exceeds
-#: the two youBots' payload; the flip's hinge carries the rest, as the paper's platform did).
-MASS_SCALE = 0.1
-#: A part is a panel when its thickness is at most this fraction of its face's smaller side,
-#: otherwise a bar (or a block), taken about its long axis.
-PANEL_RATIO = 0.5
 #: Recipe action kinds a skill executes (`team` is the blueprint's flip; `press_fit` pushes
-#: a placed dowel home). `place_joins` (a part onto several holes at once) has ABPL actions
+#: a placed dowel home; `carry_place` is two robots carrying a heavy panel onto its holes). `place_joins` (a part onto several holes at once) has ABPL actions
 #: but no simulated skill in the cell yet.
 SKILL_KINDS = (
     "pick_up",
@@ -55,30 +53,8 @@ SKILL_KINDS = (
     "press_fit",
     "dock_tool",
     "team",
+    "carry_place",
 )
-
-GraspKind = Literal["bar", "panel_edge"]
-
-
-@dataclass(frozen=True)
-class Grasp:
-    """How a gripper takes a part: `bar` about its long axis, `panel_edge` at the middle of
-    its longer edge; the pads close across `width`; `reach` is how far the part's centre of
-    mass lies from the pads (its weight's lever arm when carried flat)."""
-
-    kind: GraspKind
-    width: float
-    axis: int  # the part-frame axis the pads close along
-    reach: float
-
-
-def choose_grasp(half: np.ndarray) -> Grasp:
-    """The grasp a box of half extents `half` allows (its shape decides, not its name)."""
-    order = [int(k) for k in np.argsort(half)]  # thinnest, middle, longest
-    thin, mid, long = (2 * float(half[k]) for k in order)
-    if thin > PANEL_RATIO * mid:  # a bar (or a block): pads across its thinner side
-        return Grasp("bar", thin, order[0], 0.0)
-    return Grasp("panel_edge", thin, order[0], mid / 2)
 
 
 @dataclass(frozen=True)
@@ -125,7 +101,7 @@ def box_of(bp: Blueprint, part: str) -> tuple[np.ndarray, np.ndarray]:
 def part_model(bp: Blueprint, part: str) -> PartModel:
     """The part's box, mass and, for a bar with a hole at the centre of an end, its bar frame."""
     half, centre = box_of(bp, part)
-    mass = mass_properties(bp.part_type(part).shapes).volume * DENSITY * MASS_SCALE
+    mass = simulated_mass(bp.part_type(part).shapes)
     axis = int(np.argmax(half))
     others = sorted((k for k in range(3) if k != axis), key=lambda k: half[k])
     length = 2 * float(half[axis])
@@ -196,27 +172,14 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             f"{GRASP_CLEARANCE * 1000:.0f} mm clearance = {widest * 1000:.0f} mm)",
             where,
         )
-    if model.mass > ARM_PAYLOAD:
-        notes = ()
-        if model.mass <= 2 * ARM_PAYLOAD:
-            notes = ("two youBots could carry it together; a two-robot carry is not in this cell",)
-        raise cannot_build(
-            f"it weighs {model.mass:.2f} kg in simulation, more than the youBot arm's "
-            f"{ARM_PAYLOAD:g} kg payload",
-            where,
-            *notes,
-        )
-    moment = model.mass * GRAVITY * grasp.reach
-    if moment > WRIST_EFFORT:
-        raise cannot_build(
-            f"held at an edge its weight pulls {moment:.2f} N m about the gripper, more than "
-            f"the youBot wrist's {WRIST_EFFORT:g} N m",
-            where,
-        )
+    carried = part in bp.carried
+    if carried:
+        _check_carried_flat(bp, part, model, where)
+    _check_load(model, where, carried)
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
     several = len(moved_by) != 1 or onto != [bp.root]
-    if several and "place_joins" not in SKILL_KINDS:
+    if several and not carried and "place_joins" not in SKILL_KINDS:
         raise cannot_build(
             f"it is placed through {len(moved_by)} holes onto "
             f"{', '.join(f'`{p}`' for p in onto)}; the simulated skills place a part into "
@@ -232,13 +195,62 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             "pressed home; the press-fit skill is not in the simulated cell yet",
             where,
         )
-    if not several and model.bar_in_part is None:
+    if not several and not carried and model.bar_in_part is None:
         raise cannot_build(
             "it is not a bar with its hole at the centre of one end along its length; the "
             "simulated place skill puts a bar's end into its hole",
             where,
         )
     return model
+
+
+def _check_carried_flat(bp: Blueprint, part: str, model: PartModel, where: str) -> None:
+    """A team carry holds a panel flat at two opposite edges and lowers it along its face's
+    normal: the holes it is placed by must go in along that normal (raised otherwise)."""
+    holes = bp.part_type(part).holes
+    axis = model.grasp.axis
+    for join in bp.joins:
+        if join.b_part != part:
+            continue
+        d = np.asarray(holes[join.join.b.hole].direction, float)
+        if model.grasp.kind != "panel_edge" or abs(d[axis]) < 0.999 * np.linalg.norm(d):
+            single = Load(model.mass, model.grasp, 1)
+            raise cannot_build(
+                f"one arm cannot lift it ({model.mass:.2f} kg in simulation, "
+                f"{single.moment():.2f} N m about the gripper held at an edge; the youBot arm's "
+                f"{ARM_PAYLOAD:g} kg payload, the youBot wrist's {WRIST_EFFORT:g} N m), and "
+                "two robots carry only a panel, flat, lowered onto holes along its face's normal",
+                where,
+            )
+
+
+def _check_load(model: PartModel, where: str, carried: bool) -> None:
+    """Why the arms cannot lift the part (raised): one arm, or for a part the blueprint gives
+    a team carry (`Blueprint.carried`) two arms at opposite edges of a panel, each taking half
+    its weight."""
+    grasp = model.grasp
+    arms = TEAM_ARMS if carried else 1
+    if model.mass > arms * ARM_PAYLOAD + 1e-9:
+        notes = ()
+        if not carried and model.mass <= TEAM_ARMS * ARM_PAYLOAD:
+            notes = ("two youBots could carry it together; the blueprint gives it no team carry",)
+        limit = (
+            f"{TEAM_ARMS} youBot arms' {TEAM_ARMS * ARM_PAYLOAD:g} kg payload "
+            f"({ARM_PAYLOAD:g} kg each)"
+            if carried
+            else f"the youBot arm's {ARM_PAYLOAD:g} kg payload"
+        )
+        raise cannot_build(
+            f"it weighs {model.mass:.2f} kg in simulation, more than {limit}", where, *notes
+        )
+    load = Load(model.mass, grasp, arms)
+    if load.moment() > WRIST_EFFORT:
+        held = "held at an edge" if arms == 1 else f"shared by {arms} arms at opposite edges"
+        raise cannot_build(
+            f"{held} its weight pulls {load.moment():.2f} N m about the gripper, more than "
+            f"the youBot wrist's {WRIST_EFFORT:g} N m",
+            where,
+        )
 
 
 def check_buildable(bp: Blueprint, steps: Iterable) -> dict[str, PartModel]:

@@ -111,12 +111,12 @@ def test_part_kinds_and_spots_of_the_stool() -> None:
 def test_a_part_on_several_joins_gets_its_own_actions() -> None:
     blueprint = build_blueprint(assemble(STOOL))
     names = [action.name for action in blueprint.actions]
-    # Fetched and handed over by the library's pick_up / hand_off (any Part); its dowels
-    # into the upper legs are pressed home, not screwed.
-    assert names == ["place_lower_top_on_upper_leg", "press_fit_lower_top", "flip_table"]
-    place = blueprint.action("place_lower_top_on_upper_leg")
+    # Too heavy for one arm (0.95 kg in simulation): two robots carry it onto the upper legs
+    # and push its dowels home (tests/unit/blueprint/test_team_carry.py).
+    assert names == ["carry_lower_top_on_upper_leg", "flip_table"]
+    place = blueprint.action("carry_lower_top_on_upper_leg")
     assert [(p.name, p.type, p.count) for p in place.params] == [
-        ("robot", "AssemblyRobot", None),
+        ("robot", "Robot", 2),
         ("lower_top", "LowerTop", None),
         ("upper_leg", "UpperLeg", 4),
     ]
@@ -196,8 +196,10 @@ def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
     assert solution.status == "solved-optimally" and solution.replayed
     actions = [step.action for step in solution.steps]
     assert len(actions) == 19 and actions[-1] == "flip_table"
-    # Every library action but press_fit: the Lack's legs are screwed, not dowelled.
-    assert sorted(set(actions)) == sorted({*STDLIB_ACTIONS, "flip_table"} - {"press_fit"})
+    # Every library action but press_fit and carry_place: the Lack's legs are screwed, not
+    # dowelled, and light enough for one arm.
+    light = {*STDLIB_ACTIONS, "flip_table"} - {"press_fit", "carry_place"}
+    assert sorted(set(actions)) == sorted(light)
     # It minimises the robots' summed time in the paper's durations: four legs fetched (20 s),
     # handed over (6 s), placed (13 s) and screwed (45 s), the flip (50 s), the tool taken and
     # docked (1 each: the paper gives them no time).
@@ -207,7 +209,7 @@ def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
 def test_blueprint_actions_cost_their_kinds_duration() -> None:
     generated = generate(assemble(STOOL))
     costs = {a.name: a.cost for a in generated.model.actions}
-    seconds = {"team": 50, "place_joins": 13, "screw": 45, "press_fit": 1}
+    seconds = {"team": 50, "place_joins": 13, "screw": 45, "press_fit": 1, "carry_place": 40}
     assert costs and all(costs[name] == seconds[generated.kinds[name]] for name in costs)
 
 

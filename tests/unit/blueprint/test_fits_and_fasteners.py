@@ -86,8 +86,9 @@ def test_dowelled_legs_are_pressed_and_cannot_be_screwed() -> None:
 
 def test_action_kinds_name_the_skills() -> None:
     stool = generate(assemble(STOOL)).kinds
-    assert stool["place_lower_top_on_upper_leg"] == "place_joins"
-    assert stool["press_fit_lower_top"] == "press_fit"
+    # the lower top is carried by two robots, who push its dowels home as they set it down
+    assert stool["carry_lower_top_on_upper_leg"] == "carry_place"
+    assert "press_fit_lower_top" not in stool
     assert stool["press_fit"] == "press_fit" and stool["pick_up"] == "pick_up"
     cube = generate(assemble(EXAMPLES / "cube_shelf" / "cube_shelf.yaml"))
     # Dowels and cam bolts: the dowels are pressed first, then the bolts turned.

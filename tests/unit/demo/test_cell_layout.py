@@ -91,7 +91,7 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
     ("kit", "part", "says"),
     [
         ("bookshelf", "shelf[0]", "through 2 holes"),
-        ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
+        ("stool", "lower_leg[0]", "through 1 holes onto `lower_top`"),
         ("bench", "leg_panel[0]", "through 2 holes onto `seat`"),
     ],
 )
