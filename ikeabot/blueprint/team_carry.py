@@ -2,10 +2,11 @@
 
 A part one arm cannot lift (`ikeabot.blueprint.lift`) is neither picked up nor handed over;
 the blueprint places it with `carry_<part>_on_<partners>`, made from the single-robot place
-action of its mating: two robots with empty hands, the part not lifted yet, the parts it goes
-onto fastened (it rests on them), its own spots that later parts join still free (they are
-joined once it is in place), then what the place makes true and the part `held`. When its
-joins are dowels the team pushes them home as it sets the part down (`seated`).
+action of its mating: two robots with empty hands, the parts it goes onto fastened (it rests
+on them), its own spots that later parts join still free (they are joined once it is in
+place), then what the place makes true, both hands empty again. When its joins are dowels the
+team pushes them home as it sets the part down (`seated`). Its spots, once joined, keep it
+from being carried twice; `heavy` keeps it from being picked up alone.
 """
 
 from __future__ import annotations
@@ -41,12 +42,10 @@ def carry_action(
     part = moved_ref(place)
     params = (Param("robot", ROBOT, TEAM_ARMS), *place.params[1:])
     pre = [Condition(f"robot[{k}].arm.holding", "None") for k in range(TEAM_ARMS)]
-    pre.append(Condition(f"{part}.held", "False"))
     pre.extend(c for c in place.pre if c.left != HOLDING)
     pre.extend(ready)
     pre.extend(Condition(f"{spot}.attached_to", "None") for spot in free)
-    post = [Assignment(f"{part}.held", "True")]
-    post.extend(a for a in place.post if a.target != HOLDING)
+    post = [a for a in place.post if a.target != HOLDING]
     if seated is not None:
         post.append(Assignment(f"{part}.{seated}", "True"))
     return Action(name, params, tuple(pre), tuple(post))

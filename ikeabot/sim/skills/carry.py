@@ -1,0 +1,344 @@
+"""Carry: two robots take a heavy panel at opposite edges, carry it in step and set it down
+onto its holes (the blueprint's team carry, kind `carry_place`).
+
+The panel lies flat (its thin axis vertical). The robots stand on either side of the line
+it travels along and grasp the middle of the two edges across that line, pads closing across
+its thickness (the grippers' fixed constraints, as for any grasp). Lifted, each arm's share
+of the weight is read off its grasp constraint and checked against the arm's payload (the
+load is shared, not assumed). Both bases then make the same straight move at the same time
+(the same min-jerk profile), so the panel is carried rigidly. Over its holes the placement is
+closed loop, as `PlaceJoins` does for one robot: the measured panel pose is corrected to its
+blueprint pose a stand-off above the holes (both hands move by the same rigid correction),
+then lowered until every hole pair meets (`pair_errors` within the capture and seat
+tolerances). The panel then rests on its holes (`JoinState`); with dowels the fit is made the
+final attachment (`seat`), and both robots let go, back off and tuck.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+
+from ikeabot.blueprint.lift import ARM_PAYLOAD, GRAVITY, PAD_INSET
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
+from ikeabot.sim.robot import TUCK
+from ikeabot.sim.skills.base import (
+    Fingers,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Release,
+    SeqPhase,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    move_to,
+)
+from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
+from ikeabot.sim.skills.navigate import BaseMove
+from ikeabot.sim.skills.press import SEATED_FORCE
+from ikeabot.transforms import angle_between, inv, trans
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+UP = np.array([0.0, 0.0, 1.0])
+#: How high the panel is lifted off its stand before the robots drive (m).
+LIFT = 0.04
+#: The bases' speed while carrying (m/s).
+CARRY_SPEED = 0.3
+#: Dynamic allowance on the payload while the share is read (the panel settles in the hands).
+LOAD_MARGIN = 1.05
+
+
+@dataclass(frozen=True)
+class EdgeGrasp:
+    """One robot's grasp: the TCP point (world), the approach into the panel, the roll."""
+
+    point: np.ndarray
+    approach: np.ndarray
+    roll: np.ndarray
+
+    def target(self, back: float = 0.0, up: float = 0.0) -> IkTarget:
+        return IkTarget(
+            self.point - self.approach * back + UP * up, self.approach, self.roll, roll_weight=1.0
+        )
+
+
+def edge_grasps(
+    T_part: np.ndarray,
+    half: Sequence[float],
+    centre: Sequence[float],
+    travel: np.ndarray,
+    inset: float = PAD_INSET,
+) -> tuple[EdgeGrasp, EdgeGrasp]:
+    """The two grasps of a flat panel (box `half`, `centre` in its frame, world pose `T_part`)
+    at the middles of its edges across the horizontal `travel` direction; SkillFailure when
+    the panel does not lie flat."""
+    R = T_part[:3, :3]
+    thin = int(np.argmin(half))
+    if abs(float(R[:, thin] @ UP)) < math.cos(math.radians(5.0)):
+        raise SkillFailure("carry: the panel does not lie flat")
+    c = (T_part @ np.array([*centre, 1.0]))[:3]
+    t = np.array([travel[0], travel[1], 0.0])
+    t = t / np.linalg.norm(t) if np.linalg.norm(t) > 1e-6 else np.array([1.0, 0.0, 0.0])
+    side = [k for k in range(3) if k != thin]
+    # the panel axis most across the travel: its edges are taken
+    k = max(side, key=lambda j: abs(float(np.cross(t, R[:, j]) @ UP)))
+    u = R[:, k] * (1.0 if float(np.cross(t, R[:, k]) @ UP) > 0 else -1.0)
+    u[2] = 0.0
+    u /= np.linalg.norm(u)
+    roll = np.cross(UP, u)
+    reach = float(half[k]) - inset
+    return (
+        EdgeGrasp(c - u * reach, u, roll),  # stands on the -u side, reaches along +u
+        EdgeGrasp(c + u * reach, -u, roll),
+    )
+
+
+@dataclass
+class Together(Phase):
+    """One phase per robot side by side; done when all are."""
+
+    phases: list[Phase]
+    name: str = "together"
+    timeout: float = 120.0
+
+    def enter(self, world: World) -> None:
+        for ph in self.phases:
+            ph.enter(world)
+        self.done = [False] * len(self.phases)
+
+    def update(self, world: World, t: float) -> bool:
+        for i, ph in enumerate(self.phases):
+            if not self.done[i]:
+                if t > ph.timeout:
+                    raise SkillFailure(f"{ph.name}: timed out")
+                self.done[i] = ph.update(world, t)
+        return all(self.done)
+
+
+def support(world: World, robot: SimRobot, part: str) -> np.ndarray:
+    """The force (N, world frame) `robot` exerts on `part` now: through its grasp constraint
+    and through its links' contacts (pads and palm). pybullet reports a constraint's force
+    and a contact's normal as the reaction on the part's side, hence the sign."""
+    force = np.zeros(3)
+    if robot.grasp is not None and robot.grasp.part == part:
+        force -= np.asarray(
+            pb.getConstraintState(robot.grasp.cid, physicsClientId=world.client)[:3]
+        )
+    body = world.part_body(part)
+    for c in pb.getContactPoints(robot.body, body, physicsClientId=world.client):
+        force -= c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
+    return force
+
+
+@dataclass
+class ShareLoad(Phase):
+    """Hold still, then read the weight each arm holds up (the vertical part of its
+    `support`, mean over `window` seconds); SkillFailure when one holds more than the arm's
+    payload."""
+
+    robots: tuple[SimRobot, ...]
+    part: str
+    payload: float = ARM_PAYLOAD
+    settle: float = 0.6
+    window: float = 0.4
+    name: str = "share_load"
+    timeout: float = 10.0
+    loads: list[float] = field(default_factory=list)
+
+    def enter(self, world: World) -> None:
+        self.sums = [0.0] * len(self.robots)
+        self.n = 0
+
+    def update(self, world: World, t: float) -> bool:
+        if t < self.settle:
+            return False
+        for i, r in enumerate(self.robots):
+            if r.grasp is None or r.grasp.part != self.part:
+                raise SkillFailure(f"carry: {r.name} lost its grasp of {self.part}")
+            self.sums[i] += float(support(world, r, self.part)[2])
+        self.n += 1
+        if t < self.settle + self.window:
+            return False
+        self.loads[:] = [s / self.n / GRAVITY for s in self.sums]
+        for r, kg in zip(self.robots, self.loads, strict=True):
+            if kg > self.payload * LOAD_MARGIN:
+                raise SkillFailure(
+                    f"carry: {r.name} holds {kg:.2f} kg of {self.part}, more than the youBot "
+                    f"arm's {self.payload:g} kg payload"
+                )
+        return True
+
+
+class CarryPlace(Skill):
+    """Two robots carry `part` to its blueprint pose on `base_part` through `pairs` (see the
+    module's docstring); `seat`: its joins are dowels, pushed home as it is set down."""
+
+    name = "carry_place"
+
+    def __init__(
+        self,
+        robots: tuple[SimRobot, SimRobot],
+        part: str,
+        base_part: str,
+        target_in_base: np.ndarray,
+        pairs: tuple[HolePair, ...],
+        *,
+        seat: bool = False,
+        stand_off: float = 0.03,
+        capture: float = 0.003,
+        axial: float = 0.004,
+        payload: float = ARM_PAYLOAD,
+    ) -> None:
+        super().__init__(robots)
+        if not pairs:
+            raise SkillFailure(f"carry: no joined holes given for {part}")
+        self.part, self.base_part = part, base_part
+        self.target_in_base = np.asarray(target_in_base, float)
+        self.pairs, self.seat = pairs, seat
+        self.stand_off, self.capture, self.axial = stand_off, capture, axial
+        self.share = ShareLoad(tuple(robots), part, payload)
+
+    def goal(self, world: World) -> np.ndarray:
+        return world.part_pose(self.base_part) @ self.target_in_base
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        d_base = common_axis(self.pairs)
+        if d_base is None:
+            raise SkillFailure(f"carry: the holes {self.part} goes onto are not parallel")
+        T_base = world.part_pose(self.base_part)
+        d = T_base[:3, :3] @ d_base  # world direction the panel moves to engage
+        if float(d @ UP) > -math.cos(math.radians(5.0)):
+            raise SkillFailure(f"carry: {self.part}'s holes do not go in straight down")
+        T_part = world.part_pose(self.part)
+        T_goal = self.goal(world)
+        spec = world.parts[self.part]
+        half, centre = spec.spec.half_extents, spec.center_in_part
+        travel = T_goal[:3, 3] - T_part[:3, 3]
+        grasps = edge_grasps(T_part, half, centre, travel)
+        robots = self._sides(grasps)
+        thickness = 2 * float(min(half))
+        above = trans(*(-d * self.stand_off)) @ T_goal
+
+        def approach(r: SimRobot, g: EdgeGrasp) -> Phase:
+            goal = base_pose_for(g.point, g.approach, CARRY_REACH)
+            nav = [f for _, f in nav_phases(r, goal, ignore=(self.part,))]
+            return SeqPhase(
+                [
+                    lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
+                    *nav,
+                    lambda w: Fingers(r, thickness + 0.024),
+                    # whole body: the pads' roll across the thickness puts the TCP a few
+                    # millimetres to the side of the arm's plane; the base makes up for it
+                    move_to(r, g.target(back=0.08), speed=0.9, name="pre_grasp", whole_body=True),
+                    lambda w: TcpMove(r, g.target(), speed=0.06, whole_body=True, name="approach"),
+                    lambda w: Fingers(r, thickness - 0.012, grasp=self.part),
+                ],
+                name="approach",
+                timeout=120.0,
+            )
+
+        def both(make) -> PhaseFactory:
+            return lambda w: Together([make(w, r) for r in robots])
+
+        def lift(w: World, r: SimRobot) -> Phase:
+            T = r.fk(r.q_cmd)
+            tgt = IkTarget(T[:3, 3] + UP * LIFT, T[:3, 2], T[:3, 0], roll_symmetric=False)
+            return TcpMove(r, tgt, speed=0.05, name="lift")
+
+        def drive(w: World, r: SimRobot) -> Phase:
+            # the same base displacement for both: the panel's, from where it is to above
+            # its holes (the hands keep their reach; no turn)
+            T_now = w.part_pose(self.part)
+            if angle_between(T_now[:3, :3], above[:3, :3]) > math.radians(10.0):
+                raise SkillFailure(f"carry: {self.part} would have to turn on the way")
+            delta = above[:3, 3] - T_now[:3, 3]
+            x, y, yaw = (float(v) for v in r.q_cmd[:3])
+            return BaseMove(r, (x + delta[0], y + delta[1], yaw), CARRY_SPEED, name="drive")
+
+        def correct(to: np.ndarray, name: str):
+            """Both hands by the rigid correction taking the measured panel to `to`."""
+
+            def make(w: World, r: SimRobot) -> Phase:
+                T_now = w.part_pose(self.part)
+                if np.linalg.norm(to[:3, 3] - T_now[:3, 3]) > 0.1:
+                    raise SkillFailure(f"carry: {self.part} is far off its holes")
+                T_fix = to @ inv(T_now)
+                T = T_fix @ r.fk(r.q_cmd)
+                tgt = IkTarget(T[:3, 3], T[:3, 2], T[:3, 0], roll_symmetric=False, roll_weight=1.0)
+                return TcpMove(r, tgt, speed=0.02, name=name, pos_tol=0.0005)
+
+            return make
+
+        def engage(w: World) -> Phase:
+            errors = pair_errors(w, self.part, self.base_part, self.pairs)
+            lateral, axial = max(e[0] for e in errors), max(e[1] for e in errors)
+            if lateral > self.capture or axial > self.axial:
+                raise SkillFailure(
+                    f"carry: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
+                    f"axis, {axial * 1000:.1f} mm short"
+                )
+            state = JoinState.rest(w, self.part, self.base_part, self.target_in_base, self.pairs)
+            if self.seat:  # the dowels are home: the fit holds the panel for good
+                w.move_fixed(state.cid, _com_rel(w, self.base_part, self.part), SEATED_FORCE)
+                state.fastened = True
+            w.threads[self.part] = state
+            return Together([JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold") for r in robots])
+
+        def back_off(w: World, r: SimRobot) -> Phase:
+            T = r.tcp_pose()
+            tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0])
+            return TcpMove(r, tgt, speed=0.15, whole_body=True, name="back_off")
+
+        return [
+            ("approach", lambda w: Together([approach(r, g) for r, g in zip(robots, grasps)])),
+            ("lift", both(lift)),
+            ("share_load", lambda w: self.share),
+            ("drive", both(drive)),
+            ("align", both(correct(above, "align"))),
+            ("align_fine", both(correct(above, "align_fine"))),
+            ("lower", both(correct(T_goal, "lower"))),
+            ("lower_fine", both(correct(T_goal, "lower_fine"))),
+            ("engage", engage),
+            ("release", lambda w: Together([Release(r, thickness + 0.016) for r in robots])),
+            ("back_off", both(back_off)),
+            (
+                "tuck",
+                both(lambda w, r: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9)),
+            ),
+        ]
+
+    def _sides(self, grasps: tuple[EdgeGrasp, EdgeGrasp]) -> tuple[SimRobot, SimRobot]:
+        """The robots in the grasps' order: the pairing with the shorter total drive."""
+        a, b = self.robots
+
+        def dist(r: SimRobot, g: EdgeGrasp) -> float:
+            x, y, _ = r.base_pose()
+            return math.hypot(g.point[0] - x, g.point[1] - y)
+
+        straight = dist(a, grasps[0]) + dist(b, grasps[1])
+        crossed = dist(b, grasps[0]) + dist(a, grasps[1])
+        return (a, b) if straight <= crossed else (b, a)
+
+    @property
+    def loads(self) -> list[float]:
+        """Each arm's share of the weight (kg) as read off its grasp, once lifted."""
+        return list(self.share.loads)
+
+
+def _com_rel(world: World, base: str, part: str) -> np.ndarray:
+    """The part's COM frame in the base part's COM frame, where the part is now."""
+    b, p = world.parts[base], world.parts[part]
+    T_rel = inv(world.part_pose(base)) @ world.part_pose(part)
+    return trans(*(-b.center_in_part)) @ T_rel @ trans(*p.center_in_part)

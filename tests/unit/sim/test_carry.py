@@ -1,0 +1,95 @@
+"""Two robots carry a 0.95 kg panel (more than one youBot arm's 0.5 kg payload) from a stand
+onto four holes at once: each arm holds about half its weight, read off its grasp; the panel
+ends on its holes within the capture tolerance and a few millimetres of its blueprint pose."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from ikeabot.blueprint.lift import ARM_PAYLOAD
+from ikeabot.sim.bodies import box_shape
+from ikeabot.sim.joins import HolePair, JoinState, pair_errors
+from ikeabot.sim.robot import add_robot
+from ikeabot.sim.skills import run_skills
+from ikeabot.sim.skills.carry import CarryPlace, edge_grasps
+from ikeabot.sim.world import PartSpec, World
+from ikeabot.transforms import angle_between, trans
+
+PANEL = (0.3255, 0.3255, 0.025)  # the stool's lower top: 0.651 x 0.651 x 0.05 m
+MASS = 0.95
+#: The base: a 0.551 m square plate with four 0.2 m posts at its corners (an upper table
+#: with its legs up), the posts' tops 0.43 m above the floor.
+PLATE = (0.2755, 0.2755, 0.025)
+BASE = (
+    box_shape(PLATE, PLATE),
+    *(box_shape((0.025, 0.025, 0.1), (x, y, 0.15)) for x in (0.026, 0.525) for y in (0.026, 0.525)),
+)
+#: The panel's four underside holes onto the base's four top-face holes.
+PAIRS = tuple(
+    HolePair((0.076 + dx, 0.076 + dy, 0.0), (0.026 + dx, 0.026 + dy, 0.25), (0.0, 0.0, -1.0))
+    for dx in (0.0, 0.499)
+    for dy in (0.0, 0.499)
+)
+TARGET = trans(-0.05, -0.05, 0.25)  # the panel's frame in the base's (the blueprint pose)
+
+
+def _cell(w: World):
+    w.add_floor()
+    w.add_static_box("platform", (0.0, 0.0, 0.09), (0.25, 0.25, 0.09))
+    w.add_part(PartSpec("base", "root", trans(-0.2755, -0.2755, 0.18), PLATE, 0.7, shapes=BASE))
+    w.add_static_box("stand", (1.8, 0.0, 0.22), (0.2, 0.2, 0.22))
+    w.add_part(PartSpec("panel", "panel", trans(1.8 - 0.3255, -0.3255, 0.4405), PANEL, MASS))
+    return (
+        add_robot(w, "r0", (1.8, -1.35, math.pi / 2)),
+        add_robot(w, "r1", (1.8, 1.35, -math.pi / 2)),
+    )
+
+
+def test_the_grasps_are_at_the_edges_across_the_travel() -> None:
+    T = trans(1.8 - 0.3255, -0.3255, 0.44)
+    a, b = sorted(
+        edge_grasps(T, PANEL, PANEL, np.array([-1.0, 0.0, 0.0])), key=lambda g: g.point[1]
+    )
+    assert np.allclose(a.point, [1.8, -0.2995, 0.465]) and np.allclose(a.approach, [0, 1, 0])
+    assert np.allclose(b.point, [1.8, 0.2995, 0.465]) and np.allclose(b.approach, [0, -1, 0])
+
+
+@pytest.mark.slow
+def test_two_robots_carry_a_heavy_panel_onto_four_holes() -> None:
+    with World() as w:
+        r0, r1 = _cell(w)
+        w.step(20)
+        carry = CarryPlace((r0, r1), "panel", "base", TARGET, PAIRS, seat=True)
+        (res,) = run_skills(w, [carry], max_time=150.0)
+        assert res.ok, res.message
+        # each arm took about half the weight, within its payload
+        assert len(carry.loads) == 2
+        for kg in carry.loads:
+            assert 0.4 * MASS <= kg <= 0.6 * MASS and kg <= ARM_PAYLOAD * 1.05
+        assert sum(carry.loads) == pytest.approx(MASS, rel=0.05)
+        state = w.threads["panel"]
+        assert isinstance(state, JoinState) and state.fastened
+        assert r0.holding is None and r1.holding is None
+        w.step(60)  # a second after letting go
+        errors = pair_errors(w, "panel", "base", PAIRS)
+        assert max(e[0] for e in errors) <= 0.003 and max(e[1] for e in errors) <= 0.004
+        T = np.linalg.inv(w.part_pose("base")) @ w.part_pose("panel")
+        assert np.linalg.norm(T[:3, 3] - TARGET[:3, 3]) <= 0.005
+        assert math.degrees(angle_between(T[:3, :3], TARGET[:3, :3])) <= 3.0
+        print(f"carry: {res.duration:.1f} s simulated, loads {carry.loads}")
+
+
+@pytest.mark.slow
+def test_a_share_over_the_payload_stops_the_carry_before_it_drives() -> None:
+    """Arms of 0.4 kg payload: half of 0.95 kg is more; the carry stops once lifted."""
+    with World() as w:
+        r0, r1 = _cell(w)
+        w.step(20)
+        carry = CarryPlace((r0, r1), "panel", "base", TARGET, PAIRS, payload=0.4)
+        (res,) = run_skills(w, [carry], max_time=60.0)
+        assert not res.ok and "more than the youBot arm's 0.4 kg payload" in res.message
+        assert [p.name for p in res.phases][-1] == "share_load"
+        assert "panel" not in w.threads
