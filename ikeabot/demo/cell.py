@@ -23,6 +23,7 @@ import numpy as np
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
+from ikeabot.demo.carry_stage import stage_carried
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
@@ -156,11 +157,15 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     taker_x = x_edge + f.station_gap
     station = (taker_x + 2 * f.reach, lane_y, math.pi)
     parts: dict[str, np.ndarray] = {}
-    for i, name in enumerate(sorted(models)):
+    for i, name in enumerate(sorted(n for n in models if n not in bp.carried)):
         m = models[name]
         # The bar frame lies along -x, hole end towards the lane, its side on the floor.
         bar_pose = trans(station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
+    # parts two robots carry wait on stands beyond the free end (ikeabot/demo/carry_stage.py)
+    staged = stage_carried(bp, models, bp.carried, root_pose, x_edge, lane_y, f.base_width, f.reach)
+    parts.update(staged.poses)
+    platform = (*platform, *staged.stands)
     wait_x = (x_end + x_far) / 2
     waits = [
         (wait_x, -(sy / 2 + f.wait_gap), 0.0),
@@ -392,6 +397,15 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     for name, pose in layout.parts.items():
         m = layout.models[name]
         bars[name] = bar_geometry(m)
+        if name in bp.carried:  # a panel lying on its stand as it will on the base part
+            shapes = shapes_in(bp.part_type(name).shapes, np.eye(4))
+            world.add_part(
+                PartSpec(
+                    name, "panel", pose, m.half_extents, m.mass, tuple(m.centre), shapes=shapes
+                )
+            )
+            starts[name] = pose
+            continue
         sim_pose = pose @ m.bar_in_part  # the world part is in its bar frame
         if jitter:
             dx, dy = rng.uniform(-0.015, 0.015, 2)

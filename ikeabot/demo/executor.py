@@ -3,7 +3,7 @@
 The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUp
 then carry to the hand-off station, hand_off -> HandOff, place -> Place, take_tool ->
 TakeTool, screw -> ScrewIn, dock_tool -> DockTool, press_fit -> PressFit, and the
-blueprint's flip action (team) -> Flip. `observe` reads the
+blueprint's flip action (team) -> Flip, a team carry (carry_place) -> CarryPlace. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
 top is upside down), so the dispatcher checks every step against the world.
 
@@ -23,6 +23,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from ikeabot.demo.carry_skill import carry_place
 from ikeabot.demo.cell import Cell
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.faults.inject import Injector
@@ -141,7 +142,7 @@ class SimExecutor:
         a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
         comes where the placer stood: the others wait at home."""
         handing = any(
-            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit")
+            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit", "carry_place")
             for a in self.active.values()
         )
         for name in idle:
@@ -357,5 +358,6 @@ SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingP
         "screw": _screw,
         "press_fit": _press_fit,
         "team": lambda ex, run: ex.flip(run.robots),
+        "carry_place": carry_place,
     }
 )

@@ -1,0 +1,39 @@
+"""The executor's side of the team carry: a `carry_place` step as a `CarryPlace` skill.
+
+The step's robots carry the heavy part it names (the blueprint's `carried`) from its stand
+(`ikeabot.demo.carry_stage`) to its blueprint pose on the base part, through the hole pairs
+the blueprint joins it by (`hole_pairs`); dowels are seated as it is set down.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.demo.cell import hole_pairs
+from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.sim.skills.carry import CarryPlace
+
+if TYPE_CHECKING:
+    from ikeabot.demo.executor import SimExecutor
+    from ikeabot.dispatch import StepRun
+
+
+def carry_place(ex: SimExecutor, run: StepRun) -> CarryPlace:
+    """The two-robot carry of the step's heavy part."""
+    c = ex.cell
+    bp = c.blueprint
+    part = next((v for v in run.args.values() if v in bp.carried), None)
+    if part is None or len(run.robots) != 2:
+        raise BackendError(
+            Problem(
+                f"`{run.action}` carries no heavy part with two robots",
+                "recipe",
+                exit_code=EXIT_BUG,
+            )
+        )
+    robots = (c.robots[run.robots[0]], c.robots[run.robots[1]])
+    kinds = {fastener_kind(bp.kit, j.fastener) for j in bp.joins if j.b_part == part}
+    # the part's sim frame is its kit frame, as is the base part's
+    target = bp.parts[part][1]
+    return CarryPlace(robots, part, c.root, target, hole_pairs(bp, part), seat="press_fit" in kinds)
