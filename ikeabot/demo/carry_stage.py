@@ -1,10 +1,11 @@
 """Where a part two robots carry waits: on a stand beyond the base part's free end.
 
 A carried part (`Blueprint.carried`, a panel one arm cannot lift) is staged as it will lie
-on the base part, turned as it ends up, only moved along the cell's x axis to beyond the
-robots that work at the base part's free end, and lifted a little above its final height:
-the two robots take it at the edges across that axis, lift it off, drive straight to the
-base part and lower it onto its holes (`ikeabot.sim.skills.carry`). The stand is narrower
+on the base part, turned as it ends up, moved (along the cell's x and +y axes) beyond the
+robots that work at the base part's free end and out of their lanes, and lifted a little
+above its final height: the two robots take it at the edges across the way it travels, lift
+it off, drive straight to the base part and lower it onto its holes
+(`ikeabot.sim.skills.carry`). The stand is narrower
 than the panel, so its edges overhang for the grippers. All from the blueprint poses and the
 youBot's footprint and reach, no per-kit numbers.
 """
@@ -16,7 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ikeabot.blueprint.lift import PAD_INSET
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel
 from ikeabot.transforms import trans
@@ -60,16 +60,16 @@ def stage_carried(
     carried: Iterable[str],
     root_pose: np.ndarray,
     x_edge: float,
-    lane_y: float,
+    side_y: float,
     robot_width: float,
     reach: float,
 ) -> Staged:
     """Stands for the `carried` parts, the first beyond the room a robot needs to work at
     the base part's free end (its platform edge at `x_edge`; the robot stands `reach` beyond
     the holes there and, holding a part, the navigation keeps as much again clear around
-    it), each part as it lies at its blueprint pose; moved towards +y as far as the robot
-    holding its -y edge (`reach` ahead of its base) needs to keep clear of robots on the
-    delivery lane at `lane_y`."""
+    it), each part as it lies at its blueprint pose; moved towards +y until it is clear of
+    the lanes of the robots working at the free end (the base part's sides at y = +-`side_y`
+    and a robot's width), away from the delivery lane at -y."""
     poses: dict[str, np.ndarray] = {}
     stands: list[Box] = []
     x = x_edge + 2 * reach + HAND_CLEARANCE + STAND_GAP
@@ -79,8 +79,7 @@ def stage_carried(
         half = (hi - lo) / 2
         stand_half = np.array([min(STAND_DEPTH / 2, half[0]), max(half[1] - OVERHANG, 0.05)])
         cx = x + half[0]
-        clear = lane_y + robot_width + STAND_GAP + reach + half[1] - PAD_INSET
-        cy = max(float(lo[1] + half[1]), clear)
+        cy = max(float(lo[1] + half[1]), side_y + robot_width + STAND_GAP + half[1])
         top = float(lo[2]) + STAND_CLEARANCE
         shift = trans(cx - float(lo[0] + half[0]), cy - float(lo[1] + half[1]), STAND_CLEARANCE)
         poses[part] = shift @ final

@@ -163,7 +163,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         bar_pose = trans(station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
     # parts two robots carry wait on stands beyond the free end (ikeabot/demo/carry_stage.py)
-    staged = stage_carried(bp, models, bp.carried, root_pose, x_edge, lane_y, f.base_width, f.reach)
+    staged = stage_carried(bp, models, bp.carried, root_pose, x_edge, sy / 2, f.base_width, f.reach)
     parts.update(staged.poses)
     platform = (*platform, *staged.stands)
     wait_x = (x_end + x_far) / 2

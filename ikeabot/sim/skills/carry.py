@@ -25,7 +25,7 @@ import numpy as np
 import pybullet as pb
 
 from ikeabot.blueprint.lift import ARM_PAYLOAD, GRAVITY, PAD_INSET
-from ikeabot.kinematics.ik import IkTarget
+from ikeabot.kinematics.ik import ARM_DOFS, IkOptions, IkTarget, solve_ik
 from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
@@ -145,40 +145,65 @@ def support(world: World, robot: SimRobot, part: str) -> np.ndarray:
 @dataclass
 class ShareLoad(Phase):
     """Hold still, then read the weight each arm holds up (the vertical part of its
-    `support`, mean over `window` seconds); SkillFailure when one holds more than the arm's
-    payload."""
+    `support`, mean over `window` seconds). Two rigid grasps share a panel as their hands'
+    heights decide (the arms sag under load): while one arm holds more than its payload, the
+    hands are levelled, the heavier one lowered and the lighter one raised by `step`, up to
+    `rounds` times; SkillFailure when a share stays over the payload."""
 
     robots: tuple[SimRobot, ...]
     part: str
     payload: float = ARM_PAYLOAD
     settle: float = 0.6
     window: float = 0.4
+    step: float = 0.0015
+    rounds: int = 10
     name: str = "share_load"
-    timeout: float = 10.0
+    timeout: float = 20.0
     loads: list[float] = field(default_factory=list)
 
     def enter(self, world: World) -> None:
+        self._restart(0.0)
+        self.round = 0
+
+    def _restart(self, t: float) -> None:
         self.sums = [0.0] * len(self.robots)
         self.n = 0
+        self.t0 = t
 
     def update(self, world: World, t: float) -> bool:
-        if t < self.settle:
+        if t - self.t0 < self.settle:
             return False
         for i, r in enumerate(self.robots):
             if r.grasp is None or r.grasp.part != self.part:
                 raise SkillFailure(f"carry: {r.name} lost its grasp of {self.part}")
             self.sums[i] += float(support(world, r, self.part)[2])
         self.n += 1
-        if t < self.settle + self.window:
+        if t - self.t0 < self.settle + self.window:
             return False
         self.loads[:] = [s / self.n / GRAVITY for s in self.sums]
-        for r, kg in zip(self.robots, self.loads, strict=True):
-            if kg > self.payload * LOAD_MARGIN:
-                raise SkillFailure(
-                    f"carry: {r.name} holds {kg:.2f} kg of {self.part}, more than the youBot "
-                    f"arm's {self.payload:g} kg payload"
-                )
-        return True
+        over = [k for k, kg in enumerate(self.loads) if kg > self.payload * LOAD_MARGIN]
+        if not over:
+            return True
+        fair = sum(self.loads) <= len(self.robots) * self.payload
+        if not fair or self.round >= self.rounds:
+            r, kg = self.robots[over[0]], self.loads[over[0]]
+            raise SkillFailure(
+                f"carry: {r.name} holds {kg:.2f} kg of {self.part}, more than the youBot "
+                f"arm's {self.payload:g} kg payload"
+            )
+        heavy = int(np.argmax(self.loads))
+        light = int(np.argmin(self.loads))
+        for k, dz in ((heavy, -self.step), (light, self.step)):
+            r = self.robots[k]
+            T = r.fk(r.q_cmd)
+            tgt = IkTarget(T[:3, 3] + UP * dz, T[:3, 2], T[:3, 0], roll_symmetric=False)
+            res = solve_ik(r.model, r.q_cmd, tgt, IkOptions(dofs=ARM_DOFS, max_iter=100))
+            if res.position_error > 0.001:
+                raise SkillFailure(f"carry: {r.name} cannot level its hand")
+            r.command(res.q)  # from where it is: a millimetre step, no other arm pose
+        self.round += 1
+        self._restart(t)
+        return False
 
 
 class CarryPlace(Skill):
