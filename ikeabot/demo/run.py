@@ -119,6 +119,13 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
             "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
             "spot": spot,
         }
+    for part in sorted(cell.blueprint.carried):  # carried by two: its sim frame is its kit frame
+        T, goal = inv(T_root) @ w.part_pose(part), cell.blueprint.parts[part][1]
+        out[part] = {
+            "position_m": float(np.linalg.norm(T[:3, 3] - goal[:3, 3])),
+            "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
+            "spot": None,
+        }
     return out
 
 

@@ -209,7 +209,7 @@ def test_lack_solves_optimally_in_19_steps_with_the_flip_last() -> None:
 def test_blueprint_actions_cost_their_kinds_duration() -> None:
     generated = generate(assemble(STOOL))
     costs = {a.name: a.cost for a in generated.model.actions}
-    seconds = {"team": 50, "place_joins": 13, "screw": 45, "press_fit": 1, "carry_place": 40}
+    seconds = {"team": 50, "place_joins": 13, "screw": 45, "press_fit": 1, "carry_place": 50}
     assert costs and all(costs[name] == seconds[generated.kinds[name]] for name in costs)
 
 

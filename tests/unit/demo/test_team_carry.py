@@ -89,3 +89,22 @@ def test_a_part_over_two_arms_payload_is_refused_naming_part_and_limit(tmp_path:
     text = err.value.render()
     assert "part `lower_top`" in text and "2.03 kg in simulation" in text
     assert "more than 2 youBot arms' 1 kg payload (0.5 kg each)" in text
+
+
+@pytest.mark.slow
+def test_a_heavy_top_is_carried_by_two_robots_in_the_demo(tmp_path: Path) -> None:
+    """The stool without its lower legs (tests/unit/demo/kits/carried_top): the four upper
+    legs are fetched, placed and screwed, then two robots carry the 0.95 kg lower top from
+    its stand onto their dowels, each arm within its payload; the carry succeeds."""
+    import json
+
+    from ikeabot.cli import main
+
+    kit = Path(__file__).resolve().parent / "kits" / "carried_top" / "carried_top.yaml"
+    main(["demo", str(kit), "--out", str(tmp_path), "--no-progress"])
+    report = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
+    carries = [s for s in report["steps"] if s["action"] == "carry_lower_top_on_upper_leg"]
+    assert carries and carries[-1]["ok"], carries and carries[-1]["message"]
+    assert len(carries[-1]["robots"]) == 2
+    err = report["final_pose_error"].get("lower_top")
+    assert err is None or (err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0)
