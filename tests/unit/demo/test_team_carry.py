@@ -95,7 +95,8 @@ def test_a_part_over_two_arms_payload_is_refused_naming_part_and_limit(tmp_path:
 def test_a_heavy_top_is_carried_by_two_robots_in_the_demo(tmp_path: Path) -> None:
     """The stool without its lower legs (tests/unit/demo/kits/carried_top): the four upper
     legs are fetched, placed and screwed, then two robots carry the 0.95 kg lower top from
-    its stand onto their dowels, each arm within its payload; the carry succeeds."""
+    its stand onto their dowels, each arm within its payload; the carry succeeds. (The flip
+    that follows is the flip skill's and fails today, docs/demo.md; so does the re-plan.)"""
     import json
 
     from ikeabot.cli import main
@@ -104,7 +105,9 @@ def test_a_heavy_top_is_carried_by_two_robots_in_the_demo(tmp_path: Path) -> Non
     main(["demo", str(kit), "--out", str(tmp_path), "--no-progress"])
     report = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
     carries = [s for s in report["steps"] if s["action"] == "carry_lower_top_on_upper_leg"]
-    assert carries and carries[-1]["ok"], carries and carries[-1]["message"]
-    assert len(carries[-1]["robots"]) == 2
+    assert carries and carries[0]["ok"], carries and carries[0]["message"]
+    assert len(carries[0]["robots"]) == 2
+    screwed = [s["end"] for s in report["steps"] if s["action"] == "screw" and s["ok"]]
+    assert len(screwed) == 4 and max(screwed) <= carries[0]["start"]
     err = report["final_pose_error"].get("lower_top")
     assert err is None or (err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0)
