@@ -150,7 +150,7 @@ def test_unpacked_wheel_runs_conformance_without_extras(wheel: Path, tmp_path: P
         "sym_interchangeable",
     )
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "17 cases: 17 passed, 0 failed, 0 skipped" in run.stdout
+    assert "18 cases: 18 passed, 0 failed, 0 skipped" in run.stdout
 
 
 def test_unpacked_wheel_says_which_readers_it_skipped(wheel: Path, tmp_path: Path) -> None:
