@@ -24,6 +24,7 @@ import numpy as np
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
+from ikeabot.demo.carry_stage import stage_carried
 from ikeabot.demo.panel import (
     EDGE_DEPTH,
     PAD_CLEARANCE,
@@ -176,7 +177,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     station = (taker_x + gap, lane_y, math.pi)
     parts: dict[str, np.ndarray] = {}
     racks = []
-    for i, name in enumerate(sorted(models)):
+    for i, name in enumerate(sorted(n for n in models if n not in bp.carried)):
         m = models[name]
         row = (station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i)
         if m.panel is not None:
@@ -187,6 +188,10 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         # The bar frame lies along -x, hole end towards the lane, its side on the floor.
         bar_pose = trans(*row, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
+    # parts two robots carry wait on stands beyond the free end (ikeabot/demo/carry_stage.py)
+    staged = stage_carried(bp, models, bp.carried, root_pose, x_edge, sy / 2, f.base_width, f.reach)
+    parts.update(staged.poses)
+    platform = (*platform, *staged.stands)
     wait_x = (x_end + x_far) / 2
     waits = [
         (wait_x, -(sy / 2 + f.wait_gap), 0.0),
@@ -432,8 +437,10 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     for name, pose in layout.parts.items():
         m = layout.models[name]
         bars[name] = bar_geometry(m)
-        if m.panel is not None:  # in its rack, its kit frame the world part's frame
-            if jitter:
+        if (
+            m.panel is not None or name in bp.carried
+        ):  # in its rack / on its stand, in its kit frame
+            if jitter and m.panel is not None:
                 pose = trans(rng.uniform(-0.01, 0.01), 0.0, 0.0) @ pose
             starts[name] = pose
             world.add_part(

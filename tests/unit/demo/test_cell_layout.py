@@ -91,7 +91,7 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
     ("kit", "part", "says"),
     [
         ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
-        ("stool", "lower_top", "0.95 kg in simulation, more than the youBot arm's 0.5 kg"),
+        ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
         ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
     ],
 )
