@@ -11,7 +11,8 @@ from ikeabot.preplan.checks import static_failure
 from ikeabot.preplan.congruence import PartClass, find_classes, hausdorff, merged_kit, shape_points
 from ikeabot.preplan.model import PreplanParams, PreplanResult
 from ikeabot.preplan.refine import axes_off_square, refine_poses
-from ikeabot.preplan.search import Progress, _Search, _State
+from ikeabot.preplan.search import _Search
+from ikeabot.preplan.state import Progress, _State
 from ikeabot.problems import EXIT_OK, Problem
 
 

@@ -10,7 +10,7 @@ from contextlib import contextmanager
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from ikeabot.preplan.search import Progress as ProgressCallback
+from ikeabot.preplan.state import Progress as ProgressCallback
 
 DELAY = 1.0  # seconds of searching before the bar appears
 

@@ -84,3 +84,15 @@ def square_pose(
         return pose
     centre = pose[:3, :3] @ pivot + pose[:3, 3]
     return transform(rotation, centre - rotation @ pivot)
+
+
+def natural_axes(points: np.ndarray) -> np.ndarray:
+    """The rotation (3x3) taking a part's frame to the axes of its tightest box (trimesh's
+    oriented bounds): the axes the furniture is built square to, whatever frame it was drawn in."""
+    from trimesh.bounds import oriented_bounds  # trimesh is slow to import
+
+    try:
+        to_origin, _extents = oriented_bounds(points)
+    except Exception:  # noqa: BLE001 - too few or degenerate points: keep the part's frame
+        return np.eye(3)
+    return np.asarray(to_origin, dtype=float)[:3, :3]

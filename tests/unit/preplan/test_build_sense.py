@@ -18,8 +18,8 @@ from ikeabot.preplan import PreplanParams, preplan
 from ikeabot.preplan.congruence import shape_points
 from ikeabot.preplan.contact import BROAD, END, face_kinds
 from ikeabot.preplan.matching import Ends
-from ikeabot.preplan.search import _outward, natural_axes
-from ikeabot.preplan.square import nearest_square
+from ikeabot.preplan.ordering import _outward
+from ikeabot.preplan.square import natural_axes, nearest_square
 from tests.unit.preplan.families import FAMILIES, write
 from tests.unit.preplan.perturb import Level, perturb, pose_errors
 

@@ -11,6 +11,7 @@ import pytest
 
 from ikeabot.kit import load_kit
 from ikeabot.preplan import PreplanParams, preplan
+from ikeabot.preplan.fasteners import assign_fasteners
 from ikeabot.preplan.matching import (
     base_rotation,
     candidate_spins,
@@ -18,7 +19,6 @@ from ikeabot.preplan.matching import (
     part_ends,
     pose_for_spin,
 )
-from ikeabot.preplan.search import assign_fasteners
 
 ROOT = Path(__file__).resolve().parents[3]
 LACK_DIR = ROOT / "examples" / "kits" / "lack"
