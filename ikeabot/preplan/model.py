@@ -29,7 +29,8 @@ class PreplanParams:
     square_angle_deg: float = 6.0  # a part this close to square with the part it joins is squared
     flush_margin: float = 1e-4  # overlap up to this is touching, not a collision
     max_penetration: float = 0.002  # overlap always tolerated (as a penalty) between two parts
-    penetration_fraction: float = 0.1  # ... or this fraction of the thinner part's thickness
+    penetration_fraction: float = 0.25  # ... or this fraction of the thinner part's thickness
+    penetration_cap: float = 0.004  # ... at most this (unless `max_penetration` is more)
     join_penetration_fraction: float = 0.45  # near a join of the two parts: this fraction
     join_penetration_cap: float = 0.008  # ... of the thinner part's thickness, at most this
     join_reach: float = 0.05  # an overlap is near a join within this of its hole, or along its axis

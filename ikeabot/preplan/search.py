@@ -6,8 +6,8 @@ tries every way a not-yet-placed part can fill it. Identical parts are interchan
 only the first unplaced part of each type is tried; matings that leave the same geometry
 (a symmetric part turned about its hole) are tried once. Each mating is validated:
 
-- collision (coal): touching is fine, overlap up to `max_penetration` costs a penalty,
-  deeper overlap rejects the mating;
+- collision (coal): touching is fine, overlap up to its allowance (`tolerance.allowance`) costs
+  a penalty, deeper overlap rejects the mating;
 - a free hole covered by another part rejects it, a free hole near another part costs a
   penalty; the open end of a used pass-through hole counts as a free hole here;
 - every join needs a fastener that fits both holes, within the kit's counts.

@@ -44,7 +44,7 @@ def allowance(
 ) -> Allowance:
     """The overlap depth tolerated (as a penalty) between two parts; `joins` are theirs."""
     p = params
-    base = max(p.max_penetration, p.penetration_fraction * thinner)
+    base = max(p.max_penetration, min(p.penetration_fraction * thinner, p.penetration_cap))
     for join in joins:
         near = float(np.linalg.norm(overlap.point - join.position)) <= p.join_reach
         along = abs(float(np.dot(overlap.normal, join.axis))) >= AXIS_COSINE

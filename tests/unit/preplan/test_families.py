@@ -55,3 +55,16 @@ def test_perturbed_families_are_recovered(seed: int, case: tuple[str, str]) -> N
         case_kit = perturb(load_kit(path), truth, LEVEL[level], seed, Path(tmp) / "copy")
         result = preplan(load_kit(case_kit.path, ProblemSink()), PreplanParams(timeout=60))
         assert recovered(case_kit, result), [round(e, 4) for e in pose_errors(case_kit, result)]
+
+
+@pytest.mark.slow
+def test_a_bookcase_whose_plinths_overlap_the_lowest_shelf_is_recovered() -> None:
+    """Mildly perturbed (primitives grown up to 2 mm), the bookcase's plinths overlap the
+    lowest shelf, which rests on them unjoined, by more than 2 mm: the allowance between
+    unjoined parts, relative to the thinner part (at most 4 mm), lets the plinth stand
+    upright instead of turning flat about its dowels."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path, truth = write(FAMILIES["bookcase"](), Path(tmp) / "bookcase")
+        case_kit = perturb(load_kit(path), truth, LEVEL["mild"], 0, Path(tmp) / "copy")
+        result = preplan(load_kit(case_kit.path, ProblemSink()), PreplanParams(timeout=60))
+        assert recovered(case_kit, result), [round(e, 4) for e in pose_errors(case_kit, result)]

@@ -77,13 +77,16 @@ def test_overlap_at_a_join_is_forgiven(tmp_path: Path, depth: float) -> None:
 
 
 def test_overlap_far_from_any_join_is_judged_strictly() -> None:
-    """The default allowance away from a join is 10 % of the thinner part, at least 2 mm."""
+    """The default allowance away from a join is 25 % of the thinner part, at most 4 mm and
+    at least 2 mm."""
     params = PreplanParams()
     overlap = Overlap(0.004, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
-    assert allowance(params, 0.018, overlap, ()).limit == pytest.approx(0.002)
-    assert allowance(params, 0.05, overlap, ()).limit == pytest.approx(0.005)
+    assert allowance(params, 0.006, overlap, ()).limit == pytest.approx(0.002)
+    assert allowance(params, 0.012, overlap, ()).limit == pytest.approx(0.003)
+    assert allowance(params, 0.018, overlap, ()).limit == pytest.approx(0.004)
+    assert allowance(params, 0.05, overlap, ()).limit == pytest.approx(0.004)
     far = JoinPoint(0, np.zeros(3), np.array([0.0, 0.0, 1.0]))
-    assert allowance(params, 0.018, overlap, (far,)).limit == pytest.approx(0.002)
+    assert allowance(params, 0.018, overlap, (far,)).limit == pytest.approx(0.004)
     along = JoinPoint(0, np.zeros(3), np.array([0.0, 1.0, 0.0]))
     assert allowance(params, 0.012, overlap, (along,)).limit == pytest.approx(0.0054)
     near = JoinPoint(0, np.array([0.98, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
