@@ -138,10 +138,11 @@ class SimExecutor:
     # ---- the Executor protocol ----
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
         """Send robots that have nothing to do to their waiting spots (out of the way); while
-        a hand-off runs its taker has the hand-off spot, and while a press-fit runs its robot
-        comes where the placer stood: the others wait at home."""
+        a hand-off runs its taker has the hand-off spot, while a press-fit runs its robot
+        comes where the placer stood, and while a flip (team) runs its robots come to the base
+        part's sides, across the hand-off lane: the others wait at home."""
         handing = any(
-            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit")
+            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit", "team")
             for a in self.active.values()
         )
         for name in idle:

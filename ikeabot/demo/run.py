@@ -29,6 +29,7 @@ from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
 
@@ -93,6 +94,29 @@ def solve_blueprint(bp: Blueprint, filename: str = "blueprint.abpl"):
     return sol
 
 
+def _pose_error(
+    T: np.ndarray, goal: np.ndarray, axis: tuple[np.ndarray, np.ndarray] | None
+) -> dict[str, float]:
+    """Position and rotation error of a part frame `T` against `goal`; for a part that is a
+    solid of revolution about `axis` (point, direction; part frame) a turn about that axis
+    is no error: the rotation error is the axis's tilt and the position is that of the
+    axis point nearest the part frame's origin."""
+    if axis is None:
+        return {
+            "position_m": float(np.linalg.norm(T[:3, 3] - goal[:3, 3])),
+            "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
+        }
+    p, a = axis
+    c = p - float(np.dot(p, a)) * a
+    cos = float(np.clip(np.dot(T[:3, :3] @ a, goal[:3, :3] @ a), -1.0, 1.0))
+    return {
+        "position_m": float(
+            np.linalg.norm(T[:3, :3] @ c + T[:3, 3] - goal[:3, :3] @ c - goal[:3, 3])
+        ),
+        "rotation_deg": math.degrees(math.acos(cos)),
+    }
+
+
 def pose_errors(cell: Cell) -> dict[str, dict]:
     """Every part's kit frame against its blueprint pose, in the base part's frame (the part
     placed at a spot is compared with the pose the blueprint gives that spot)."""
@@ -115,8 +139,7 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
         T = inv(T_root) @ w.part_pose(part) @ kit_frame
         goal = target @ kit_frame
         out[part] = {
-            "position_m": float(np.linalg.norm(T[:3, 3] - goal[:3, 3])),
-            "rotation_deg": math.degrees(angle_between(T[:3, :3], goal[:3, :3])),
+            **_pose_error(T, goal, spin_axis(cell.blueprint.part_type(part))),
             "spot": spot,
         }
     return out

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
-from ikeabot.kit.model import Shape, frozen_array
+from ikeabot.kit.model import PartType, Shape, frozen_array
 from ikeabot.transforms import pose_to_pq
 
 
@@ -268,3 +268,83 @@ __all__ = [
     "outline_y",
     "shapes_in",
 ]
+
+
+def _on_axis(point: np.ndarray, p: np.ndarray, a: np.ndarray, tol: float) -> bool:
+    d = point - p
+    return bool(np.linalg.norm(d - np.dot(d, a) * a) <= tol)
+
+
+def _mesh_is_revolved(shape: Shape, p: np.ndarray, a: np.ndarray, tol: float) -> bool:
+    """Whether a mesh's vertices lie on rings about the axis that are fine enough that the
+    faceted ring differs from its circle by at most `tol` (a 64-gon leg is round, a square
+    leg is not): per height, every vertex at one radius, no angular gap too wide."""
+    T = np.asarray(shape.transform, float)
+    pts = np.asarray(shape.vertices, float) @ T[:3, :3].T + T[:3, 3] - p
+    h = pts @ a
+    radial = pts - np.outer(h, a)
+    r = np.linalg.norm(radial, axis=1)
+    u = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(a, u)
+    phi = np.arctan2(radial @ v, radial @ u)
+    for level in np.unique(np.round(h / tol)):
+        ring = (np.round(h / tol) == level) & (r > tol)
+        if not ring.any():
+            continue
+        rr = r[ring]
+        if rr.max() - rr.min() > tol:
+            return False
+        angles = np.sort(phi[ring])
+        gap = np.max(np.diff(np.concatenate([angles, [angles[0] + 2.0 * math.pi]])))
+        if rr.max() * (1.0 - math.cos(gap / 2.0)) > tol:
+            return False
+    return True
+
+
+def is_solid_of_revolution(
+    shapes: Sequence[Shape], point: Sequence[float], direction: Sequence[float], tol: float = 5e-4
+) -> bool:
+    """Whether every shape (part frame) is unchanged, within `tol` metres, by any turn about
+    the axis through `point` along `direction`: spheres centred on it, cylinders along it,
+    meshes revolved about it (boxes never)."""
+    p = np.asarray(point, float)
+    a = np.asarray(direction, float)
+    a = a / np.linalg.norm(a)
+    for s in shapes:
+        T = np.asarray(s.transform, float)
+        if s.kind == "sphere":
+            ok = _on_axis(T[:3, 3], p, a, tol)
+        elif s.kind == "cylinder":
+            ok = _on_axis(T[:3, 3], p, a, tol) and abs(abs(float(T[:3, 2] @ a)) - 1.0) < 1e-6
+        elif s.kind == "mesh":
+            ok = _mesh_is_revolved(s, p, a, tol)
+        else:
+            ok = False
+        if not ok:
+            return False
+    return bool(shapes)
+
+
+def spin_axis(part_type: PartType) -> tuple[np.ndarray, np.ndarray] | None:
+    """The axis (point, unit direction; part frame) of one of the part's holes about which the
+    whole part -- its shapes and all its holes -- is a solid of revolution, so that a turn
+    about it changes nothing (a round leg on its dowel); None when there is none."""
+    holes = part_type.holes
+    for hole in holes:
+        p = np.asarray(hole.position, float)
+        a = np.asarray(hole.direction, float)
+        a = a / np.linalg.norm(a)
+        if not is_solid_of_revolution(part_type.shapes, p, a):
+            continue
+        if all(
+            _on_axis(np.asarray(h.position, float), p, a, 5e-4)
+            and abs(
+                abs(float(np.dot(np.asarray(h.direction, float), a)))
+                - float(np.linalg.norm(h.direction))
+            )
+            < 1e-6
+            for h in holes
+        ):
+            return p, a
+    return None

@@ -52,6 +52,8 @@ if TYPE_CHECKING:
 PAD_REACH = FINGER_SIZE[2] / 2
 #: The pads' inner ends stop this much short of the platform's edge.
 PAD_CLEARANCE = 0.004
+#: How far short of its grasp an approach may end before the flip says it did not get there.
+APPROACH_TOL = 0.015
 
 
 @dataclass(frozen=True)
@@ -256,6 +258,17 @@ class Flip(Skill):
                     )
                     return TcpMove(r, tgt, speed=0.06, whole_body=True, name="approach")
 
+                def reached(w2: World) -> None:
+                    # The approach ends after its settle time even short of the grasp (a base
+                    # blocked by another robot): say so rather than close on nothing.
+                    miss = float(np.linalg.norm(r.tcp_pose()[:3, 3] - T[:3, 3]))
+                    if miss > APPROACH_TOL:
+                        x, y, _ = r.base_pose()
+                        raise SkillFailure(
+                            f"flip: {r.name}'s approach stopped {miss * 1000:.0f} mm short of its "
+                            f"grasp on {g.part} (base at {x:.2f}, {y:.2f}: blocked?)"
+                        )
+
                 return SeqPhase(
                     [
                         lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
@@ -263,6 +276,7 @@ class Flip(Skill):
                         lambda w2: Fingers(r, g.width + 0.024),
                         pre_q,
                         at,
+                        lambda w2: Call(reached, name="reached"),
                         lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
                     ],
                     name="approach",

@@ -24,8 +24,10 @@ KITS = Path(__file__).resolve().parent / "kits"
 NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
     strict=True,
     reason="the seat lies underside up and its dowelled legs are placed and pressed home, "
-    "but the flip of a round seat does not yet take it (three_leg_stool stops with "
-    "`fingers closed without holding seat`)",
+    "but the flip does not yet take it (three_leg_stool: with the delivery robot the first "
+    "turn's approach stops short, `flip: deliverer's approach stopped ... mm short of its "
+    "grasp on seat`; re-planned with both assembly robots the first turn goes through and "
+    "the second turn's grasp on a leg stops short)",
 )
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
