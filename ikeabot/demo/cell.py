@@ -28,6 +28,7 @@ from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
 from ikeabot.sim.joins import HolePair
 from ikeabot.sim.robot import SimRobot, add_robot
+from ikeabot.sim.skills.flip import FLIP_REACH, FLIP_STAND_OFF
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
 from ikeabot.transforms import inv, rot4, trans
@@ -79,6 +80,20 @@ class Layout:
     #: (identity, or a half turn about x through the box centre when the parts join the
     #: base part's -z face: a seat lies with its underside up, the flip rights it).
     work: np.ndarray = field(default_factory=lambda: np.eye(4))
+    #: Where the two flipping robots work (x_lo, x_hi, y_lo, y_hi; world): the assembly's
+    #: footprint through the turns, grown by the flip's grasp distance and a base: a robot
+    #: that waits during a flip waits outside it.
+    flip_zone: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+
+    def flip_wait_spot(self, at: Spot) -> Spot:
+        """Where a robot at `at` with nothing to do waits while the others flip the assembly:
+        where it is if that is outside `flip_zone`, else straight out of the zone across the
+        hinges (on its side), facing along them."""
+        x_lo, x_hi, y_lo, y_hi = self.flip_zone
+        x, y, _ = at
+        if not (x_lo < x < x_hi and y_lo < y < y_hi):
+            return at
+        return (x, y_lo if y < (y_lo + y_hi) / 2 else y_hi, 0.0)
 
 
 def _stand_off(
@@ -94,6 +109,19 @@ def _stand_off(
         ) * np.asarray(m.half_extents) + np.asarray(m.centre)
         top = max(top, float((corners @ T[:3, :3].T + T[:3, 3])[:, 2].max()))
     return top - root_thick
+
+
+def _half_width(bp: Blueprint, models: dict[str, PartModel], centre: np.ndarray, half) -> float:
+    """Half the assembly's width across the flip hinges (the base part's y), about its centre."""
+    out = float(half[1])
+    for part, m in models.items():
+        T = bp.parts[part][1]
+        corners = np.array(
+            [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        ) * np.asarray(m.half_extents) + np.asarray(m.centre)
+        ys = (corners @ T[:3, :3].T + T[:3, 3])[:, 1] - float(centre[1])
+        out = max(out, float(np.abs(ys).max()))
+    return out
 
 
 def _work_frame(bp: Blueprint, half: np.ndarray, centre: np.ndarray) -> np.ndarray:
@@ -161,6 +189,13 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         # The bar frame lies along -x, hole end towards the lane, its side on the floor.
         bar_pose = trans(station[0] - f.stage_reach, lane_y - f.row_gap - f.row_pitch * i, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
+    # A flipping robot's base centre stands FLIP_REACH off its grasp and drives its last
+    # FLIP_STAND_OFF straight in; another robot keeps half its own diagonal and a margin
+    # beyond that robot's far end.
+    diag = math.hypot(f.base_length, f.base_width) / 2
+    grow = FLIP_REACH + FLIP_STAND_OFF + f.base_length / 2 + diag + 0.1
+    y_half = _half_width(bp, models, centre, half)
+    flip_zone = (x_end - grow, x_edge + grow, -(y_half + grow), y_half + grow)
     wait_x = (x_end + x_far) / 2
     waits = [
         (wait_x, -(sy / 2 + f.wait_gap), 0.0),
@@ -202,6 +237,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         stand,
         camera,
         work,
+        flip_zone,
     )
 
 

@@ -45,7 +45,7 @@ from ikeabot.sim.skills import (
     SkillStatus,
     TakeTool,
 )
-from ikeabot.sim.skills.flip import Flip, flip_turns, reframe
+from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe
 from ikeabot.sim.skills.press import DowelFit, PressFit
 
 
@@ -86,6 +86,7 @@ class SimExecutor:
         self._attempt = 1
         self._attempts: dict[str, int] = {}  # attempts by step text (across re-plans)
         self._next = 0
+        self._flip_waits: dict[str, tuple[float, float, float]] = {}
 
     def skill_for(self, run: StepRun) -> Skill:
         """The skill of the step's action kind (`SKILL_BUILDERS`)."""
@@ -100,7 +101,7 @@ class SimExecutor:
         """The two-robot flip of the base part and everything fastened to it (the turns are
         laid out in its work frame, `Layout.work`)."""
         c = self.cell
-        robots = sorted((c.robots[x] for x in robot_names), key=lambda rb: rb.base_pose()[1])
+        robots = [c.robots[x] for x in robot_names]
         near = c.near_hinge()
         turns = flip_turns(
             c.root,
@@ -113,7 +114,8 @@ class SimExecutor:
             corner=c.layout.root_centre - np.asarray(c.layout.root_half),
             outline=c.outline_in_work,
         )
-        flip = Flip((robots[0], robots[1]), c.root, reframe(turns, c.root, c.layout.work))
+        turns = reframe(turns, c.root, c.layout.work)
+        flip = Flip(assign_sides(self.world, robots, c.root, turns[0]), c.root, turns)
         if self._attempt > 1:  # a retry: hands back off the part first
             return Chain(flip.name, [BackOff(robots), flip])
         return flip
@@ -138,19 +140,24 @@ class SimExecutor:
     # ---- the Executor protocol ----
     def park_idle(self, idle: Iterable[str], at_rest: list[str]) -> None:
         """Send robots that have nothing to do to their waiting spots (out of the way); while
-        a hand-off runs its taker has the hand-off spot, while a press-fit runs its robot
-        comes where the placer stood, and while a flip (team) runs its robots come to the base
-        part's sides, across the hand-off lane: the others wait at home."""
-        handing = any(
-            self.kinds.get(a.run.action) in ("hand_off", "place", "press_fit", "team")
-            for a in self.active.values()
-        )
+        a hand-off runs its taker has the hand-off spot and while a press-fit runs its robot
+        comes where the placer stood: the others wait at home. While a flip (team) runs, its
+        robots work all round the assembly: the others wait outside the flip's zone
+        (`Layout.flip_wait_spot`, from where each was when the flip began)."""
+        kinds = {self.kinds.get(a.run.action) for a in self.active.values()}
+        handing = bool(kinds & {"hand_off", "place", "press_fit"})
+        if "team" not in kinds:
+            self._flip_waits.clear()
         for name in idle:
             if name in self.broken:
                 continue
             rb = self.cell.robots[name]
             x, y, _ = rb.base_pose()
             spot = self.cell.homes[name] if handing else self.cell.park_spot(name, at_rest)
+            if "team" in kinds:  # out of the flip's way, from where the flip found it
+                spot = self._flip_waits.setdefault(
+                    name, self.cell.layout.flip_wait_spot(rb.base_pose())
+                )
             going = self.parking.get(name)
             if isinstance(going, Navigate) and tuple(going.goal) != tuple(spot):
                 self._unpark([name])

@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from ikeabot.kinematics.ik import IkTarget, twist_to_qdot
-from ikeabot.kinematics.model import TCP_FRAME, frame_jacobian
+from ikeabot.kinematics.model import BASE_SLICE, TCP_FRAME, frame_jacobian
 from ikeabot.robot.youbot import FINGER_SIZE
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
@@ -40,7 +40,7 @@ from ikeabot.sim.skills.base import (
 )
 from ikeabot.sim.skills.manipulation import base_pose_for
 from ikeabot.sim.skills.navigate import BaseMove
-from ikeabot.transforms import inv, rot4, trans
+from ikeabot.transforms import inv, rot4, rot_axis, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -52,8 +52,17 @@ if TYPE_CHECKING:
 PAD_REACH = FINGER_SIZE[2] / 2
 #: The pads' inner ends stop this much short of the platform's edge.
 PAD_CLEARANCE = 0.004
-#: How far short of its grasp an approach may end before the flip says it did not get there.
-APPROACH_TOL = 0.015
+#: How far the TCP may end from its grasp, in the grasp frame (x along the pads' width, y
+#: across them, z along the approach), for the pads still to close on the part as planned:
+#: a third of the pads' width, the fingers' opening margin (they open 24 mm wider than the
+#: part) less a few millimetres, and a quarter of the pads' length.
+GRASP_TOL = (FINGER_SIZE[0] / 3, 0.010, FINGER_SIZE[2] / 4)
+#: How far ahead of its base centre a flipping robot's TCP is when it grasps.
+FLIP_REACH = 0.6
+#: The straight last stretch of a flipping robot's drive to its grasp.
+FLIP_STAND_OFF = 0.2
+#: How many times an approach is re-planned from where the robot stopped.
+REAPPROACHES = 2
 
 
 @dataclass(frozen=True)
@@ -184,16 +193,26 @@ class Flip(Skill):
         self.body, self.turns, self.rate = body, turns, rate
         self._hinge: _Hinge | None = None
         self._roll = [1.0, 1.0]
+        self._R_goal = np.eye(3)  # the body's world rotation once every turn is made
 
     def _drop_hinge(self, world: World) -> None:
         if self._hinge is not None:
             self._hinge.remove()
             self._hinge = None
 
+    def _remaining(self, world: World, turn: QuarterTurn) -> float:
+        R = world.part_pose(self.body)[:3, :3]
+        theta = angle_to_goal(R, turn.p1 - turn.p0, self._R_goal)
+        return float(np.clip(theta, 0.0, turn.angle + math.radians(30.0)))
+
     def _grasp_world(self, world: World, g: FlipGrasp) -> np.ndarray:
         return world.part_pose(g.part) @ g.T_part_tcp
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        R = world.part_pose(self.body)[:3, :3]
+        for t in self.turns:  # a turn about a body axis b: R -> R rot(b, angle)
+            R = R @ rot_axis(t.p1 - t.p0, t.angle)
+        self._R_goal = R
         steps: list[tuple[str, PhaseFactory]] = []
         for k, turn in enumerate(self.turns):
             steps += self._turn_steps(k, turn)
@@ -219,7 +238,7 @@ class Flip(Skill):
             def make(w: World) -> Phase:
                 T = self._grasp_world(w, g)
                 a = T[:3, 2]
-                goal = base_pose_for(T[:3, 3], a, 0.6)
+                goal = base_pose_for(T[:3, 3], a, FLIP_REACH)
                 # The arc rolls the gripper about its approach axis, which only joint 5 can do:
                 # pick the (symmetric) roll that leaves joint 5 room for the whole turn.
                 Tb = w.part_pose(self.body)
@@ -231,6 +250,7 @@ class Flip(Skill):
                 def pre_q(w2: World) -> Phase:
                     q_base = r.q_cmd.copy()
                     best = None
+                    why = ""
                     for sgn in (1.0, -1.0):
                         tgt = IkTarget(
                             T[:3, 3] - a * 0.07,
@@ -241,13 +261,18 @@ class Flip(Skill):
                         )
                         try:
                             q = ik_config(r, tgt, q_base, whole_body=True)
-                        except SkillFailure:
+                        except SkillFailure as err:
+                            why = str(err)
                             continue
                         room = min(q[7] + d5 - 0.05, 5.8 - (q[7] + d5))
                         if best is None or room > best[0]:
                             best = (room, q, sgn)
                     if best is None:
-                        raise SkillFailure("flip: pre-grasp out of reach")
+                        x, y, z = (float(v) for v in T[:3, 3])
+                        raise SkillFailure(
+                            f"flip: {r.name}'s pre-grasp on {g.part} (TCP at {x:.2f}, {y:.2f}, "
+                            f"{z:.2f}) is out of reach: {why}"
+                        )
                     self._roll[i] = best[2]
                     m = arm_mask() | base_mask()
                     return JointMove(r, best[1], m, name="pre_grasp")
@@ -256,18 +281,11 @@ class Flip(Skill):
                     tgt = IkTarget(
                         T[:3, 3], a, self._roll[i] * x_roll, roll_symmetric=False, roll_weight=1.0
                     )
-                    return TcpMove(r, tgt, speed=0.06, whole_body=True, name="approach")
 
-                def reached(w2: World) -> None:
-                    # The approach ends after its settle time even short of the grasp (a base
-                    # blocked by another robot): say so rather than close on nothing.
-                    miss = float(np.linalg.norm(r.tcp_pose()[:3, 3] - T[:3, 3]))
-                    if miss > APPROACH_TOL:
-                        x, y, _ = r.base_pose()
-                        raise SkillFailure(
-                            f"flip: {r.name}'s approach stopped {miss * 1000:.0f} mm short of its "
-                            f"grasp on {g.part} (base at {x:.2f}, {y:.2f}: blocked?)"
-                        )
+                    def move() -> Phase:
+                        return TcpMove(r, tgt, speed=0.06, whole_body=True, name="approach")
+
+                    return Reach(r, T, move, g.part)
 
                 return SeqPhase(
                     [
@@ -276,7 +294,6 @@ class Flip(Skill):
                         lambda w2: Fingers(r, g.width + 0.024),
                         pre_q,
                         at,
-                        lambda w2: Call(reached, name="reached"),
                         lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
                     ],
                     name="approach",
@@ -285,8 +302,14 @@ class Flip(Skill):
 
             return make
 
+        last = k == len(self.turns) - 1
+
         def hinge(w: World) -> Phase:
-            self._hinge = _Hinge(w, self.body, turn)
+            self._drop_hinge(w)  # the last turn's hinge held the body while it was regrasped
+            t = turn
+            if last and k > 0:  # what is left to turn, however the body settled before
+                t = replace(turn, angle=self._remaining(w, turn))
+            self._hinge = _Hinge(w, self.body, t)
             self.at_end(self._drop_hinge)  # an aborted flip leaves no hinge behind
             return Call(lambda w2: None)
 
@@ -295,9 +318,11 @@ class Flip(Skill):
             return ArcTrack(rs, self._hinge, rate=self.rate)
 
         def release(w: World) -> Phase:
-            assert self._hinge is not None
-            self._hinge.remove()
-            self._hinge = None
+            # Between turns the hinge stays: a body that does not rest on its new support
+            # (a round seat on its rim, legs clear of the platform) cannot roll away while
+            # the robots regrasp; it only turns on about the hinge onto that support.
+            if last:
+                self._drop_hinge(w)
             return _Both([Release(r) for r in rs])
 
         def back(w: World) -> Phase:
@@ -324,6 +349,97 @@ class Flip(Skill):
         ]
 
 
+def assign_sides(
+    world: World, robots: Sequence[SimRobot], body: str, turn: QuarterTurn
+) -> tuple[SimRobot, SimRobot]:
+    """The two robots in the order of ``turn``'s grasps (grasps on ``body``): the pairing
+    with the shorter total drive from where they stand to their stances, so that their
+    paths do not cross (a shortest pairing never has crossing straight paths)."""
+    T = world.part_pose(body)
+    stance = []
+    for g in turn.grasps:
+        G = T @ g.T_part_tcp
+        stance.append(np.array(base_pose_for(G[:3, 3], G[:3, 2], FLIP_REACH)[:2]))
+    at = [np.array(r.base_pose()[:2]) for r in robots]
+
+    def cost(order: tuple[int, int]) -> float:
+        return sum(float(np.linalg.norm(at[i] - stance[k])) for k, i in enumerate(order))
+
+    i, j = min(((0, 1), (1, 0)), key=cost)
+    return robots[i], robots[j]
+
+
+def angle_to_goal(R: np.ndarray, axis_in_body: np.ndarray, R_goal: np.ndarray) -> float:
+    """The turn about a body axis (world axis R @ axis_in_body) that brings a body at world
+    rotation R nearest R_goal: theta maximising trace(R_goal^T rot(a, theta) R), which is
+    A cos(theta) + B sin(theta) + const, so theta = atan2(B, A)."""
+    a = R @ np.asarray(axis_in_body, float)
+    a = a / np.linalg.norm(a)
+    M = R @ R_goal.T
+    ax = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+    return math.atan2(float(np.trace(ax @ M)), float(np.trace(M) - a @ M @ a))
+
+
+def grasp_miss(T_goal: np.ndarray, T_tcp: np.ndarray) -> np.ndarray:
+    """Where the TCP is from its goal, in the goal's frame (x, y, z as in `GRASP_TOL`)."""
+    return T_goal[:3, :3].T @ (T_tcp[:3, 3] - T_goal[:3, 3])
+
+
+@dataclass
+class Reach(Phase):
+    """Move to a grasp and check the TCP got there, within what the pads need (`GRASP_TOL`).
+
+    A move ends after its settle time even short of its goal (a base that slipped or was
+    pushed, an arm at its limit): the approach is then planned again from where the robot
+    stopped (its commanded base set to the measured one, so the arm makes up what the base
+    did not), at most `REAPPROACHES` times, before the flip says why it cannot grasp."""
+
+    robot: SimRobot
+    goal: np.ndarray
+    move: Callable[[], Phase]
+    part: str
+    tol: tuple[float, float, float] = GRASP_TOL
+    tries: int = 1 + REAPPROACHES
+    name: str = "reach"
+    timeout: float = 90.0
+
+    def enter(self, world: World) -> None:
+        self.k = 1
+        self.cur = self.move()
+        self.cur.enter(world)
+        self.t0 = 0.0
+
+    def _within(self) -> tuple[bool, np.ndarray]:
+        miss = grasp_miss(self.goal, self.robot.tcp_pose())
+        return bool(np.all(np.abs(miss) <= np.asarray(self.tol))), miss
+
+    def update(self, world: World, t: float) -> bool:
+        if t - self.t0 > self.cur.timeout:
+            raise SkillFailure(f"{self.cur.name}: timed out")
+        if not self.cur.update(world, t - self.t0):
+            return False
+        ok, miss = self._within()
+        if ok:
+            return True
+        r = self.robot
+        if self.k >= self.tries:
+            x, y, _ = r.base_pose()
+            raise SkillFailure(
+                f"flip: {r.name} cannot reach its grasp on {self.part}: after {self.k} "
+                f"approaches the TCP is {np.linalg.norm(miss) * 1000:.0f} mm off "
+                f"(x {miss[0] * 1000:+.0f}, y {miss[1] * 1000:+.0f}, z {miss[2] * 1000:+.0f} mm "
+                f"in the grasp frame; base at {x:.2f}, {y:.2f})"
+            )
+        q = r.q_cmd.copy()
+        q[BASE_SLICE] = r.q()[BASE_SLICE]
+        r.command(q)
+        self.k += 1
+        self.cur = self.move()
+        self.cur.enter(world)
+        self.t0 = t
+        return False
+
+
 def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
     from ikeabot.sim.skills.navigate import _Coarse, precise
 
@@ -334,7 +450,11 @@ def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
         [
             lambda w: _Coarse(
                 r,
-                (goal[0] - 0.2 * math.cos(goal[2]), goal[1] - 0.2 * math.sin(goal[2]), goal[2]),
+                (
+                    goal[0] - FLIP_STAND_OFF * math.cos(goal[2]),
+                    goal[1] - FLIP_STAND_OFF * math.sin(goal[2]),
+                    goal[2],
+                ),
                 0.4,
                 final=(goal[0], goal[1]),
             ),
@@ -489,4 +609,17 @@ def reframe(turns: tuple[QuarterTurn, ...], body: str, F: np.ndarray) -> tuple[Q
     )
 
 
-__all__ = ["Flip", "FlipGrasp", "QuarterTurn", "flip_turns", "inv", "reframe"]
+__all__ = [
+    "FLIP_REACH",
+    "FLIP_STAND_OFF",
+    "Flip",
+    "FlipGrasp",
+    "QuarterTurn",
+    "Reach",
+    "angle_to_goal",
+    "assign_sides",
+    "flip_turns",
+    "grasp_miss",
+    "inv",
+    "reframe",
+]

@@ -51,14 +51,25 @@ def _flipped(kit_file: Path) -> tuple[object, dict, bool]:
         skill = SimExecutor(cell).flip(crew)
         (result,) = run_skills(w, [skill], 300.0)
         w.step(int(round(1.0 / w.dt)))
-        upright = bool(w.part_pose(cell.root)[2, 2] < -0.99)
+        upright = bool(cell.work_pose()[2, 2] < -0.99)
         return result, pose_errors(cell), upright
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kit", ["coffee_table", "side_table"])
-def test_an_assembled_kit_is_flipped_without_moving_its_parts(kit: str) -> None:
-    result, errors, upright = _flipped(KITS / kit / f"{kit}.yaml")
+@pytest.mark.parametrize(
+    "kit",
+    [
+        KITS / "coffee_table" / "coffee_table.yaml",
+        KITS / "side_table" / "side_table.yaml",
+        # A round seat on three legs: after the first turn it rests on its rim with the legs
+        # clear of the platform; the hinge holds it while the robots regrasp.
+        KITS / "mesh_stool" / "mesh_stool.yaml",
+        ROOT / "examples" / "kits" / "three_leg_stool" / "three_leg_stool.yaml",
+    ],
+    ids=lambda p: p.stem,
+)
+def test_an_assembled_kit_is_flipped_without_moving_its_parts(kit: Path) -> None:
+    result, errors, upright = _flipped(kit)
     assert result.ok, result.message
     assert upright
     for part, err in errors.items():
