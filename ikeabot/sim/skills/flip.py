@@ -287,14 +287,22 @@ class Flip(Skill):
 
                     return Reach(r, T, move, g.part)
 
+                def tuck(w2: World) -> Phase:
+                    # Plan from where the robot is: during an arc the base may lag its
+                    # command (whole-body tracking), and the drive starts from the command.
+                    r.hold_current()
+                    return JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")
+
                 return SeqPhase(
                     [
-                        lambda w2: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck"),
+                        tuck,
                         lambda w2: _nav(r, goal),
                         lambda w2: Fingers(r, g.width + 0.024),
                         pre_q,
                         at,
-                        lambda w2: Fingers(r, g.width - 0.012, grasp=g.part),
+                        lambda w2: Fingers(
+                            r, g.width - 0.012, grasp=g.part, name=f"{r.name}'s fingers"
+                        ),
                     ],
                     name="approach",
                     timeout=90.0,
@@ -323,7 +331,7 @@ class Flip(Skill):
             # the robots regrasp; it only turns on about the hinge onto that support.
             if last:
                 self._drop_hinge(w)
-            return _Both([Release(r) for r in rs])
+            return _Both([_Open(r) for r in rs])
 
         def back(w: World) -> Phase:
             moves = []
@@ -462,6 +470,25 @@ def _nav(r: SimRobot, goal: tuple[float, float, float]) -> Phase:
         ],
         name="navigate",
     )
+
+
+@dataclass
+class _Open(Phase):
+    """Let go: drop the grasp and open the fingers, done once open or after `settle` (a pad
+    that rests against the body it let go of need not open all the way: the back-off
+    takes it off)."""
+
+    robot: SimRobot
+    settle: float = 1.5
+    name: str = "release"
+    timeout: float = 10.0
+
+    def enter(self, world: World) -> None:
+        self.inner = Release(self.robot)
+        self.inner.enter(world)
+
+    def update(self, world: World, t: float) -> bool:
+        return self.inner.update(world, t) or t > self.settle
 
 
 @dataclass

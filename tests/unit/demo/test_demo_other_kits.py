@@ -2,12 +2,12 @@
 
 - `round_leg_table`: a box top on four round legs (KinBody cylinders), screwed: the world
   builds the legs as cylinders, the skills take them as bars about their axis.
-- `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled.
+- `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled (run end
+  to end with `three_leg_stool` in `test_demo_stools.py`).
 - `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
 
-The stool and the shelf need what the cell does not do yet (the flip of a round seat,
-placing a part on two holes at once): strict xfails with the reason, so the marker comes off
-once they build.
+The shelf needs what the cell does not do yet (placing a part on two holes at once): a
+strict xfail with the reason, so the marker comes off once it builds.
 """
 
 from __future__ import annotations
@@ -21,14 +21,6 @@ from ikeabot.cli import main
 
 KITS = Path(__file__).resolve().parent / "kits"
 
-NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
-    strict=True,
-    reason="the seat lies underside up and its dowelled legs are placed and pressed home, "
-    "but the flip does not yet take it (three_leg_stool: with the delivery robot the first "
-    "turn's approach stops short, `flip: deliverer's approach stopped ... mm short of its "
-    "grasp on seat`; re-planned with both assembly robots the first turn goes through and "
-    "the second turn's grasp on a leg stops short)",
-)
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
     reason="exit 3: part `back`: it joins `bottom` through 2 holes; the simulated skills "
@@ -54,7 +46,7 @@ def _assembled(kit: str, out: Path) -> dict:
     "kit",
     [
         "round_leg_table",
-        pytest.param("mesh_stool", marks=NEEDS_PRESS_FIT_ACTION),
+        # mesh_stool: tests/unit/demo/test_demo_stools.py
         pytest.param("dowel_shelf", marks=NEEDS_MULTI_HOLE_PLACE),
     ],
 )
