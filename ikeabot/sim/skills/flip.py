@@ -72,6 +72,10 @@ class FlipGrasp:
     part: str
     T_part_tcp: np.ndarray
     width: float = 0.05
+    #: The same TCP pose in the flipped body's frame, for a part fastened to it at a known
+    #: pose: the grasp is placed from the body (a round leg's turn about its own axis, which
+    #: no join fixes, must not turn the grasp round the leg with it).
+    T_body_tcp: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -206,6 +210,8 @@ class Flip(Skill):
         return float(np.clip(theta, 0.0, turn.angle + math.radians(30.0)))
 
     def _grasp_world(self, world: World, g: FlipGrasp) -> np.ndarray:
+        if g.T_body_tcp is not None:
+            return world.part_pose(self.body) @ g.T_body_tcp
         return world.part_pose(g.part) @ g.T_part_tcp
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
@@ -598,7 +604,9 @@ def flip_turns(
             li = depth(face_y, side, li)
         pos[a] = li if approach[a] > 0 else extent[a] - li
         # the pads close across the other side (the TCP's y)
-        return FlipGrasp(part, tcp(pos, approach, (1, 0, 0)), float(extent[b]))
+        T_tcp = tcp(pos, approach, (1, 0, 0))
+        in_body = None if T_bar is None else trans(*c) @ T_bar @ T_tcp
+        return FlipGrasp(part, T_tcp, float(extent[b]), in_body)
 
     ins = near_in_top or (None, None)
     h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
@@ -627,7 +635,9 @@ def reframe(turns: tuple[QuarterTurn, ...], body: str, F: np.ndarray) -> tuple[Q
             point(t.p0),
             point(t.p1),
             tuple(
-                FlipGrasp(g.part, F @ g.T_part_tcp, g.width) if g.part == body else g
+                FlipGrasp(g.part, F @ g.T_part_tcp, g.width)
+                if g.part == body
+                else replace(g, T_body_tcp=None if g.T_body_tcp is None else F @ g.T_body_tcp)
                 for g in t.grasps
             ),
             t.angle,
