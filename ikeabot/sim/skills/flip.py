@@ -284,14 +284,18 @@ class Flip(Skill):
                     return JointMove(r, best[1], m, name="pre_grasp")
 
                 def at(w2: World) -> Phase:
-                    tgt = IkTarget(
-                        T[:3, 3], a, self._roll[i] * x_roll, roll_symmetric=False, roll_weight=1.0
-                    )
-
-                    def move() -> Phase:
+                    def move(G: np.ndarray) -> Phase:
+                        tgt = IkTarget(
+                            G[:3, 3],
+                            G[:3, 2],
+                            self._roll[i] * G[:3, 0],
+                            roll_symmetric=False,
+                            roll_weight=1.0,
+                        )
                         return TcpMove(r, tgt, speed=0.06, whole_body=True, name="approach")
 
-                    return Reach(r, T, move, g.part)
+                    # The grasp where the body is now (it may have settled on since).
+                    return Reach(r, lambda w3: self._grasp_world(w3, g), move, g.part)
 
                 def tuck(w2: World) -> Phase:
                     # Plan from where the robot is: during an arc the base may lag its
@@ -306,8 +310,10 @@ class Flip(Skill):
                         lambda w2: Fingers(r, g.width + 0.024),
                         pre_q,
                         at,
+                        # Close as far past the part as they opened (12 mm a side): the
+                        # pads still both meet it with the TCP up to `GRASP_TOL` off.
                         lambda w2: Fingers(
-                            r, g.width - 0.012, grasp=g.part, name=f"{r.name}'s fingers"
+                            r, g.width - 0.024, grasp=g.part, name=f"{r.name}'s fingers"
                         ),
                     ],
                     name="approach",
@@ -409,8 +415,8 @@ class Reach(Phase):
     did not), at most `REAPPROACHES` times, before the flip says why it cannot grasp."""
 
     robot: SimRobot
-    goal: np.ndarray
-    move: Callable[[], Phase]
+    goal: Callable[[World], np.ndarray]  # the grasp's world pose, as the body lies now
+    move: Callable[[np.ndarray], Phase]  # a move to a grasp pose
     part: str
     tol: tuple[float, float, float] = GRASP_TOL
     tries: int = 1 + REAPPROACHES
@@ -419,12 +425,12 @@ class Reach(Phase):
 
     def enter(self, world: World) -> None:
         self.k = 1
-        self.cur = self.move()
+        self.cur = self.move(self.goal(world))
         self.cur.enter(world)
         self.t0 = 0.0
 
-    def _within(self) -> tuple[bool, np.ndarray]:
-        miss = grasp_miss(self.goal, self.robot.tcp_pose())
+    def _within(self, world: World) -> tuple[bool, np.ndarray]:
+        miss = grasp_miss(self.goal(world), self.robot.tcp_pose())
         return bool(np.all(np.abs(miss) <= np.asarray(self.tol))), miss
 
     def update(self, world: World, t: float) -> bool:
@@ -432,7 +438,7 @@ class Reach(Phase):
             raise SkillFailure(f"{self.cur.name}: timed out")
         if not self.cur.update(world, t - self.t0):
             return False
-        ok, miss = self._within()
+        ok, miss = self._within(world)
         if ok:
             return True
         r = self.robot
@@ -448,7 +454,7 @@ class Reach(Phase):
         q[BASE_SLICE] = r.q()[BASE_SLICE]
         r.command(q)
         self.k += 1
-        self.cur = self.move()
+        self.cur = self.move(self.goal(world))
         self.cur.enter(world)
         self.t0 = t
         return False

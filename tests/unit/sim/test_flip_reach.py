@@ -45,14 +45,14 @@ def test_a_move_that_ends_short_is_planned_again_from_where_the_robot_stopped() 
         goal = _goal(r)
         moves: list[str] = []
 
-        def move() -> Phase:
+        def move(G: np.ndarray) -> Phase:
             if not moves:  # the first attempt gets nowhere (as if the base were blocked)
                 moves.append("stalled")
                 return Wait(0.1)
             moves.append("tcp")
-            return TcpMove(r, IkTarget(goal[:3, 3], goal[:3, 2], goal[:3, 0]), whole_body=True)
+            return TcpMove(r, IkTarget(G[:3, 3], G[:3, 2], G[:3, 0]), whole_body=True)
 
-        reach = Reach(r, goal, move, "leg")
+        reach = Reach(r, lambda w: goal, move, "leg")
         _run(w, reach, 30.0)
         assert moves == ["stalled", "tcp"]
         miss = grasp_miss(goal, r.tcp_pose())
@@ -65,7 +65,7 @@ def test_a_grasp_never_reached_fails_with_the_miss() -> None:
         r = add_robot(w, "r0", (0.0, 0.0, 0.0))
         w.step(20)
         goal = _goal(r)
-        reach = Reach(r, goal, lambda: Wait(0.1), "leg", tries=2)
+        reach = Reach(r, lambda w: goal, lambda G: Wait(0.1), "leg", tries=2)
         with pytest.raises(
             SkillFailure, match=r"r0 cannot reach its grasp on leg: after 2 approaches"
         ):
