@@ -607,7 +607,13 @@ def flip_turns(
             face = np.zeros(3)
             face[a] = 0.0 if approach[a] > 0 else extent[a]
             face_y = float((T_bar @ np.append(face, 1.0))[1])
-            li = depth(face_y, side, li)
+            # After turn 1 the platform is the plane x = 0 of this frame: only a bar lying
+            # low enough for its opened lower pad to reach it needs the shallower grasp (a
+            # round seat's legs stand well in from its edge and lie clear above it).
+            centre = np.array([bar.length / 2, extent[1] / 2, extent[2] / 2, 1.0])
+            low = float((T_bar @ centre)[0]) - extent[b] / 2 - 0.012 - FINGER_SIZE[1]
+            if low <= PAD_CLEARANCE:
+                li = depth(face_y, side, li)
         pos[a] = li if approach[a] > 0 else extent[a] - li
         # the pads close across the other side (the TCP's y)
         T_tcp = tcp(pos, approach, (1, 0, 0))
