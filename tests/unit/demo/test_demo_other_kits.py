@@ -2,12 +2,13 @@
 
 - `round_leg_table`: a box top on four round legs (KinBody cylinders), screwed: the world
   builds the legs as cylinders, the skills take them as bars about their axis.
-- `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled.
+- `mesh_stool`: a three-legged stool whose seat and legs are STL meshes, dowelled (run end
+  to end with `three_leg_stool` in `test_demo_stools.py`).
 - `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
 
-The stool and the shelf need what the cell does not do yet (the flip of a round seat; the
-shelf's back board is beyond one youBot's wrist held at its edge, a two-robot carry): strict
-xfails with the reason, so the marker comes off once they build.
+The shelf needs what the cell does not do yet (its back board is beyond one youBot's wrist
+held at its edge, a two-robot carry of a standing panel): a strict xfail with the reason, so
+the marker comes off once it builds.
 """
 
 from __future__ import annotations
@@ -21,12 +22,6 @@ from ikeabot.cli import main
 
 KITS = Path(__file__).resolve().parent / "kits"
 
-NEEDS_PRESS_FIT_ACTION = pytest.mark.xfail(
-    strict=True,
-    reason="the seat lies underside up and its dowelled legs are placed and pressed home, "
-    "but the flip of a round seat does not yet take it (three_leg_stool stops with "
-    "`fingers closed without holding seat`)",
-)
 NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
     strict=True,
     reason="exit 3: part `back`: held level at its edge (280 mm from its centre of mass), "
@@ -53,7 +48,7 @@ def _assembled(kit: str, out: Path) -> dict:
     "kit",
     [
         "round_leg_table",
-        pytest.param("mesh_stool", marks=NEEDS_PRESS_FIT_ACTION),
+        # mesh_stool: tests/unit/demo/test_demo_stools.py
         pytest.param("dowel_shelf", marks=NEEDS_MULTI_HOLE_PLACE),
     ],
 )
