@@ -55,6 +55,7 @@ from ikeabot.sim.skills import (
 )
 from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe
 from ikeabot.sim.skills.manipulation import HandOffEdge, PickUpEdge, PlaceJoins
+from ikeabot.sim.skills.navigate import robots_blocking
 from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
 from ikeabot.sim.skills.recover import PickUpAsItLies
 
@@ -280,13 +281,23 @@ class SimExecutor:
         took = grasp_choice(act.run, act.skill, res.start)
         if took is not None:  # a fallen part taken from its stance or another side
             self.recoveries.append(took)
-        if not res.ok:
+        # Robots busy with other steps in the way: the dispatcher holds the step until those
+        # end (no attempt burned), and nothing was done to recover from.
+        blocked = () if res.ok else self._busy_blockers(act.run, res.message)
+        if not res.ok and not blocked:
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:
                 self.recoveries.append(rec)
                 for r in act.run.robots:
                     self.watch.forget(r)
-        return Outcome(res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes))
+        return Outcome(
+            res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes), blocked
+        )
+
+    def _busy_blockers(self, run: StepRun, message: str) -> tuple[str, ...]:
+        """The robots a failed step gave up on as in its way that are running other steps."""
+        busy = {r for a in self.active.values() for r in a.run.robots} - set(run.robots)
+        return tuple(r for r in robots_blocking(message, self.cell.robots) if r in busy)
 
     def running(self) -> list[tuple[StepRun, str]]:
         return [(a.run, a.skill.state) for a in self.active.values()]

@@ -24,6 +24,7 @@ class Outcome:
     ok: bool
     message: str = ""
     observed: dict[Fluent, Value] = field(default_factory=dict)
+    blocked_by: tuple[str, ...] = ()  # robots in the way that made the step give up
 
 
 class Executor(Protocol):
@@ -67,6 +68,7 @@ class RobotAgent:
                         now,
                         out.message,
                         tuple(sorted(out.observed.items())),
+                        out.blocked_by,
                     )
                 )
         self._sync()
@@ -165,14 +167,15 @@ class Crew:
 def run_timed(
     plan: DispatchPlan,
     duration: Callable[[StepRun], float],
-    fail: Callable[[StepRun, int], str | None] | None = None,
+    fail: Callable[[StepRun, int], str | Outcome | None] | None = None,
     max_time: float = 1e6,
+    max_attempts: int = 3,
 ) -> Crew:
     """Discrete-event run with fixed step durations (no simulation): tests and estimates.
 
-    `fail(run, attempt)` may return a message to make that attempt fail."""
+    `fail(run, attempt)` may return a message to make that attempt fail (or an `Outcome`)."""
     ex = TimedExecutor(duration, fail)
-    crew = Crew(plan, ex)
+    crew = Crew(plan, ex, max_attempts=max_attempts)
     now = 0.0
     crew.tick(now)
     while not crew.over and now <= max_time:
@@ -195,7 +198,7 @@ class TimedExecutor:
     def __init__(
         self,
         duration: Callable[[StepRun], float],
-        fail: Callable[[StepRun, int], str | None] | None = None,
+        fail: Callable[[StepRun, int], str | Outcome | None] | None = None,
     ) -> None:
         self.duration, self.fail = duration, fail
         self.pending: dict[int, tuple[float, StepRun, int]] = {}
@@ -216,7 +219,7 @@ class TimedExecutor:
             return None
         del self.pending[handle]  # type: ignore[arg-type]
         msg = self.fail(run, k) if self.fail else None
-        return Outcome(msg is None, msg or "")
+        return msg if isinstance(msg, Outcome) else Outcome(msg is None, msg or "")
 
 
 __all__ = ["Claim", "Crew", "Executor", "Outcome", "RobotAgent", "TimedExecutor", "run_timed"]

@@ -13,7 +13,10 @@ and the world's observations build up. `choose` is the greedy rule of section VI
 4. a team step may also reserve a robot that is finishing the last step of its episode:
    it finishes and then joins (and takes nothing else meanwhile);
 5. a robot is not bound to an episode that waits for episodes nobody else could do
-   (so a lone assembly robot does not take the tool while legs still need placing).
+   (so a lone assembly robot does not take the tool while legs still need placing);
+6. a step that gave up because robots busy with other steps were in its way (`Done.blocked_by`)
+   costs no attempt: it is held until those steps end, then retried (its robots wait meanwhile,
+   so two steps whose work spots block each other run one after the other, not into a deadlock).
 """
 
 from __future__ import annotations
@@ -77,6 +80,7 @@ class Board:
     aborted: str | None = field(init=False, default=None)
     version: int = field(init=False, default=0)
     mismatches: list[str] = field(init=False, default_factory=list)
+    held: dict[int, frozenset[int]] = field(init=False, default_factory=dict)  # rule 6
 
     def __post_init__(self) -> None:
         self.interp = self.plan.interp
@@ -95,7 +99,11 @@ class Board:
         return all(s == DONE for s in self.status)
 
     def ready(self, j: int) -> bool:
-        return self.status[j] == PENDING and all(self.status[i] == DONE for i in self._preds[j])
+        return (
+            self.status[j] == PENDING
+            and j not in self.held
+            and all(self.status[i] == DONE for i in self._preds[j])
+        )
 
     def idle(self, r: str) -> bool:
         return r not in self.robot_step
@@ -314,7 +322,19 @@ class Board:
         ok, message = d.ok, d.message
         action, env = self._bind(j, m)
         observed = {k: self._value(v) for k, v in d.observed}
-        self.attempts[j] += 1
+        for i in list(self.held):  # steps that waited for this one to end may go again
+            self.held[i] -= {j}
+            if not self.held[i]:
+                del self.held[i]
+        busy = frozenset(
+            self.robot_step[r] for r in d.blocked_by if not ok and self.robot_step.get(r, j) != j
+        )
+        if not busy:
+            self.attempts[j] += 1
+        else:
+            message = (
+                f"{message} (held until step {', '.join(str(i + 1) for i in sorted(busy))} ends)"
+            )
         if ok:
             predicted = self.interp.apply(self.state, action, env)
             wrong = [
@@ -360,7 +380,10 @@ class Board:
         for i, other in sorted(self.claims.items()):
             if any(r in robots for _, r in other.robots):
                 self._cancel(i)
-        if self.attempts[j] >= self.max_attempts:
+        if busy:
+            self.status[j] = PENDING
+            self.held[j] = busy
+        elif self.attempts[j] >= self.max_attempts:
             self.status[j] = FAILED
             self.aborted = (
                 f"step {j + 1} `{self.plan.steps[j].text()}` failed "

@@ -37,7 +37,8 @@ class Start:
 
 @dataclass(frozen=True)
 class Done:
-    """A step ended. `observed` is what the world shows for the fluents the step touches."""
+    """A step ended. `observed` is what the world shows for the fluents the step touches;
+    `blocked_by` names the robots whose being in the way made a failed step give up."""
 
     step: int
     lead: str
@@ -45,6 +46,7 @@ class Done:
     t: float
     message: str = ""
     observed: tuple[tuple[tuple[str, str], Value], ...] = ()
+    blocked_by: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -450,6 +451,19 @@ class PathMove(Phase):
         return bool(np.all(err < self.tol)) or t > self.T + self.settle
 
 
+#: How a navigation that gave up on robots in its way says so (`robots_blocking` reads it).
+IN_THE_WAY = "in the way of the final approach"
+
+
+def robots_blocking(message: str, names: Iterable[str]) -> tuple[str, ...]:
+    """The robots (of `names`) a failure message says were in the way of a final approach."""
+    if IN_THE_WAY not in message:
+        return ()
+    head = message.split(IN_THE_WAY)[0].rsplit(": ", 1)[-1]
+    said = {w.strip() for w in head.split(",")}
+    return tuple(n for n in names if n in said)
+
+
 def _round_corners(path: list[np.ndarray], cut: float) -> list[np.ndarray]:
     """Replace each inner corner by a short chamfer (a gentler turn for the base)."""
     if len(path) <= 2:
@@ -558,7 +572,7 @@ class _Coarse(Phase):
             poses = [(*(g + s * (end - g)), goal[2]) for s in np.linspace(0.0, 1.0, 8)]
             who = robots_in_the_way(world, r, poses)
             if who:
-                self.blocked = f"{', '.join(who)} in the way of the final approach"
+                self.blocked = f"{', '.join(who)} {IN_THE_WAY}"
                 return False
             try:
                 path = astar(grid, np.array([x, y]), g)
