@@ -3,7 +3,8 @@
 Once Place has put the screw tip into the hole (within the capture tolerance), the screw
 holds the bar on a helix about the hole axis: a fixed constraint whose relative pose is
 ``target @ S(phi)``, S = advance pitch*phi/2pi along the axis and turn phi about it. phi = 0
-is the seated (blueprint) pose; `seat` replaces the thread by the final rigid attachment.
+is the seated (blueprint) pose; `seat` replaces the thread by the final rigid attachment
+(`ikeabot.sim.seat`: the thread is that model's screw variant).
 """
 
 from __future__ import annotations
@@ -13,21 +14,20 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+import pybullet as pb
 
+from ikeabot.sim.seat import RESTING_FORCE, Seat, pose_in_base
 from ikeabot.transforms import inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.world import World
 
-#: Most force (N) the seated joint of a screw exerts to hold its part: the joint carries the
-#: base part's weight and the robots' pull while a flip hinges on the parts.
-SEATED_FORCE = 500.0
-
 
 @dataclass
-class ThreadState:
-    """A screw engaged in a hole: the constraint and the turns left until seated."""
+class ThreadState(Seat):
+    """A screw engaged in a hole: the constraint and the turns left until seated (the seat
+    model's thread variant: ``x`` is the thread angle)."""
 
     part: str
     base_part: str
@@ -40,11 +40,11 @@ class ThreadState:
     #: A jammed screw turns no further than this angle (a fault; None: it runs freely).
     jam_at: float | None = None
 
-    def rel(self, phi: float) -> np.ndarray:
-        """Pose of the part in the base part's frame at thread angle phi (0 = seated)."""
+    def rel(self, x: float) -> np.ndarray:
+        """Pose of the part in the base part's frame at thread angle `x` (0 = seated)."""
         a = self.axis_point
-        turn = trans(*a) @ rot4((1, 0, 0), phi) @ trans(*(-a))
-        return self.target_in_base @ trans(self.pitch * phi / (2 * math.pi), 0, 0) @ turn
+        turn = trans(*a) @ rot4((1, 0, 0), x) @ trans(*(-a))
+        return self.target_in_base @ trans(self.pitch * x / (2 * math.pi), 0, 0) @ turn
 
     @staticmethod
     def engage(
@@ -55,8 +55,7 @@ class ThreadState:
         bar: BarGeometry,
         pitch: float = 0.001,
     ) -> ThreadState:
-        T_rel = inv(world.part_pose(base_part)) @ world.part_pose(part)
-        E = inv(target_in_base) @ T_rel
+        E = inv(target_in_base) @ pose_in_base(world, base_part, part)
         h = float(E[0, 3])
         alpha = math.atan2(E[2, 1], E[1, 1])
         k = round((2 * math.pi * max(h, 0.0) / pitch - alpha) / (2 * math.pi))
@@ -65,23 +64,8 @@ class ThreadState:
         st = ThreadState(
             part, base_part, np.asarray(target_in_base, float), a, pitch, max(phi, 0.0), -1
         )
-        base_pt, part_pt = world.parts[base_part], world.parts[part]
-        world.set_collision(base_pt.body, part_pt.body, False)
-        st.cid = world.create_fixed(
-            "thread",
-            (base_pt.body, -1),
-            (part_pt.body, -1),
-            st._com_rel(world, st.phi),
-            50.0,
-            base_part,
-            part,
-        )
+        st._hold(world, "thread", st.rel(st.phi), RESTING_FORCE)
         return st
-
-    def _com_rel(self, world: World, phi: float) -> np.ndarray:
-        cb = world.parts[self.base_part].center_in_part
-        cp = world.parts[self.part].center_in_part
-        return trans(*(-cb)) @ self.rel(phi) @ trans(*cp)
 
     def turn(self, world: World, dphi: float) -> None:
         """Drive by dphi (backwards when negative); a jam stops the drive where it is."""
@@ -92,8 +76,6 @@ class ThreadState:
     def quasi_static(self, world: World) -> None:
         """Give the bar the base part's rigid motion: it turns by the thread, not by momentum
         (a spinning bar's momentum would otherwise drag the light top round)."""
-        import pybullet as pb
-
         base, part = world.parts[self.base_part].body, world.parts[self.part].body
         v, om = pb.getBaseVelocity(base, physicsClientId=world.client)
         cb = world.body_com_pose(base)[:3, 3]
@@ -101,17 +83,3 @@ class ThreadState:
         vp = np.asarray(v) + np.cross(np.asarray(om), cp - cb)
         world.wake(part)
         pb.resetBaseVelocity(part, list(vp), list(om), physicsClientId=world.client)
-
-    def seat(self, world: World) -> None:
-        """Replace the thread by the final rigid attachment at the seated pose."""
-        world.remove(self.cid)
-        self.cid = world.create_fixed(
-            "attached",
-            (world.parts[self.base_part].body, -1),
-            (world.parts[self.part].body, -1),
-            self._com_rel(world, 0.0),
-            SEATED_FORCE,
-            self.base_part,
-            self.part,
-        )
-        self.seated = True

@@ -24,6 +24,7 @@ import pybullet as pb
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.joins import JoinState
 from ikeabot.sim.robot import TUCK
+from ikeabot.sim.seat import DEFAULT_HOLD, SEATED_FORCE, PressSeat, pose_in_base
 from ikeabot.sim.skills.base import (
     Call,
     Fingers,
@@ -46,18 +47,13 @@ if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-#: Most force (N) a seated dowel's joint exerts to hold its part (as a seated screw's).
-SEATED_FORCE = 500.0
 UP = np.array([0.0, 0.0, 1.0])
-#: The fit's holding force (N): what a push along the axis must exceed to drive it deeper.
-DEFAULT_HOLD = 15.0
-#: The fit slips once the constraint carries this share of its holding force (it is capped at it).
-SLIP_FRACTION = 0.95
 
 
 @dataclass
-class DowelFit:
-    """A part's dowel end in its hole: the constraint, the depth to go, seated or not."""
+class DowelFit(PressSeat):
+    """A part's dowel end in its hole (the press-fit along the part's own axis, its -x):
+    the constraint, the depth to go, seated or not."""
 
     part: str
     base_part: str
@@ -70,9 +66,9 @@ class DowelFit:
     #: at any angle and keeps it): identity unless engaged with the axis.
     turn: np.ndarray = field(default_factory=lambda: np.eye(4))
 
-    def rel(self, h: float) -> np.ndarray:
-        """The part's pose in the base part's frame at depth h still to go (0 = seated)."""
-        return self.target_in_base @ trans(h, 0.0, 0.0) @ self.turn
+    def rel(self, x: float) -> np.ndarray:
+        """The part's pose in the base part's frame at depth `x` still to go (0 = seated)."""
+        return self.target_in_base @ trans(x, 0.0, 0.0) @ self.turn
 
     def into(self, world: World) -> np.ndarray:
         """The world direction the part goes in along (its -x)."""
@@ -80,8 +76,11 @@ class DowelFit:
 
     def measured(self, world: World) -> np.ndarray:
         """Where the part is, in the seated pose's frame (x: how far it still has to go)."""
-        T_rel = inv(world.part_pose(self.base_part)) @ world.part_pose(self.part)
+        T_rel = pose_in_base(world, self.base_part, self.part)
         return inv(self.target_in_base @ self.turn) @ T_rel
+
+    def measured_depth(self, world: World) -> float:
+        return float(self.measured(world)[0, 3])
 
     @staticmethod
     def engage(
@@ -113,51 +112,9 @@ class DowelFit:
                 f"off its axis, {h * 1000:.1f} mm from seated)"
             )
         fit.depth = max(h, 0.0)
-        base_pt, part_pt = world.parts[base_part], world.parts[part]
-        world.set_collision(base_pt.body, part_pt.body, False)
-        fit.cid = world.create_fixed(
-            "fit",
-            (base_pt.body, -1),
-            (part_pt.body, -1),
-            fit._com_rel(world),
-            hold,
-            base_part,
-            part,
-        )
+        fit._hold(world, "fit", fit.rel(fit.depth), hold)
         world.threads[part] = fit
         return fit
-
-    def _com_rel(self, world: World, h: float | None = None) -> np.ndarray:
-        cb = world.parts[self.base_part].center_in_part
-        cp = world.parts[self.part].center_in_part
-        return trans(*(-cb)) @ self.rel(self.depth if h is None else h) @ trans(*cp)
-
-    def follow(self, world: World) -> None:
-        """Let the fit give where the part was pushed deeper, when the push is at least the
-        fit's holding force (a physics substep's slip; below it the fit sticks: the
-        constraint's own small give is not taken for a slip)."""
-        force = pb.getConstraintState(self.cid, physicsClientId=world.client)[:3]
-        if float(np.linalg.norm(force)) < SLIP_FRACTION * self.hold:
-            return
-        h = float(self.measured(world)[0, 3])
-        if h < self.depth - 1e-5:
-            self.depth = max(h, 0.0)
-            world.move_fixed(self.cid, self._com_rel(world))
-
-    def seat(self, world: World) -> None:
-        """The final rigid attachment at the seated pose."""
-        world.remove(self.cid)
-        self.depth = 0.0
-        self.cid = world.create_fixed(
-            "attached",
-            (world.parts[self.base_part].body, -1),
-            (world.parts[self.part].body, -1),
-            self._com_rel(world, 0.0),
-            SEATED_FORCE,
-            self.base_part,
-            self.part,
-        )
-        self.seated = True
 
 
 @dataclass
@@ -170,7 +127,7 @@ class Push(Phase):
     youBot's published efforts give about 26 N down the axis there)."""
 
     robot: SimRobot
-    fit: DowelFit | JoinState
+    fit: PressSeat
     speed: float = 0.01
     overshoot: float = 0.004
     force_limit: float = 40.0
