@@ -1,15 +1,16 @@
 """Press-fit: push a part's dowel end into its hole along the hole's axis until it is seated.
 
-The fit model: once the dowel's tip is in the hole's mouth (within the capture tolerance,
-at most ``reach`` short of seated), the hole holds the part on its axis with a fixed
-constraint at ``target @ Trans(h along the part's x)``, h >= 0 the depth still to go. The
-constraint's force is capped at the fit's holding force: the hole's friction. A push along
-the axis harder than that makes the part slip deeper, and every physics substep the
-constraint is moved to where the part now is (never back out, never past h = 0): the fit
-gives only to a real push, as a dowel in a tight hole does. The robot grasps the part about
-its axis and drives its TCP down the axis; the push it needs is read off the grasp
-constraint, and the skill stops with a failure when it exceeds ``force_limit`` before the
-part is seated (a jammed dowel). Seated, the fit becomes the final rigid attachment.
+The fit model (`DowelFit`, the press-fit variant `PressSeat` of `ikeabot.sim.seat`): once the
+dowel's tip is in the hole's mouth (within the capture tolerance, at most ``reach`` short of
+seated), the hole holds the part on its axis with a fixed constraint at
+``target @ Trans(h along the part's x)``, h >= 0 the depth still to go. The constraint's force
+is capped at the fit's holding force: the hole's friction. A push along the axis harder than
+that makes the part slip deeper, and every physics substep the constraint is moved to where
+the part now is (never back out, never past h = 0). The robot grasps the part about its axis
+and drives its TCP down the axis; the push it needs is read off the grasp constraint, and the
+skill stops with a failure when it exceeds ``force_limit`` before the part is seated (a jammed
+dowel). Seated, the fit becomes the final rigid attachment. `PressJoins` does the same for a
+panel resting on several dowels (`JoinState`).
 """
 
 from __future__ import annotations
@@ -260,8 +261,7 @@ class PressFit(Skill):
         from ikeabot.sim.skills.manipulation import base_pose_for, nav_phases
 
         r = self.robot
-        if r.grasp is not None or r.tool_held:
-            raise SkillFailure(f"press: {r.name}'s gripper is not free")
+        _gripper_free(r)
         fit = self.fit(world)
         t = self.grasp_target(world, 0.0)
         goal = base_pose_for(t.position, t.approach, 0.48)  # type: ignore[arg-type]
@@ -287,11 +287,7 @@ class PressFit(Skill):
             ("open", lambda w: Fingers(r, width + 0.024, name="open")),
             ("reach", lambda w: TcpMove(r, self.grasp_target(w, 0.0), speed=0.05, name="reach")),
             ("grasp", lambda w: Fingers(r, width - 0.012, grasp=self.part, name="grasp")),
-            ("push", push),
-            ("seat", lambda w: Call(lambda w2: fit.seat(w2), name="seat")),
-            ("release", lambda w: Release(r)),
-            ("back_off", back_off),
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+            *_home(r, fit, push, back_off),
         ]
 
 
@@ -339,8 +335,7 @@ class PressJoins(Skill):
         )
 
         r = self.robot
-        if r.grasp is not None or r.tool_held:
-            raise SkillFailure(f"press: {r.name}'s gripper is not free")
+        _gripper_free(r)
         state = self.joins(world)
         if state.fastened:
             raise SkillFailure(f"press: {self.part} is already pressed home")
@@ -360,12 +355,26 @@ class PressJoins(Skill):
             ("pre_grasp", move_to(r, self.grasp_target(world, 0.08), whole_body=True)),
             ("reach", reach),
             ("grasp", lambda w: Fingers(r, self.thickness - 0.01, grasp=self.part, name="grasp")),
-            ("push", push),
-            ("seat", lambda w: Call(lambda w2: state.seat(w2, SEATED_FORCE), name="seat")),
-            ("release", lambda w: Release(r)),
-            ("back_off", lambda w: level_back_off(r)),
-            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+            *_home(r, state, push, lambda w: level_back_off(r)),
         ]
 
 
-__all__ = ["DowelFit", "PressFit", "PressJoins", "Push"]
+def _gripper_free(r: SimRobot) -> None:
+    if r.grasp is not None or r.tool_held:
+        raise SkillFailure(f"press: {r.name}'s gripper is not free")
+
+
+def _home(
+    r: SimRobot, fit: PressSeat, push: PhaseFactory, back_off: PhaseFactory
+) -> list[tuple[str, PhaseFactory]]:
+    """A press's last phases: push the part home, seat it, let go, back off, tuck."""
+    return [
+        ("push", push),
+        ("seat", lambda w: Call(lambda w2: fit.seat(w2), name="seat")),
+        ("release", lambda w: Release(r)),
+        ("back_off", back_off),
+        ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+    ]
+
+
+__all__ = ["SEATED_FORCE", "DowelFit", "PressFit", "PressJoins", "Push"]
