@@ -42,8 +42,7 @@ class ThreadState(Seat):
 
     def rel(self, x: float) -> np.ndarray:
         """Pose of the part in the base part's frame at thread angle `x` (0 = seated)."""
-        a = self.axis_point
-        turn = trans(*a) @ rot4((1, 0, 0), x) @ trans(*(-a))
+        turn = rot4((1.0, 0.0, 0.0), x, self.axis_point)
         return self.target_in_base @ trans(self.pitch * x / (2 * math.pi), 0, 0) @ turn
 
     @staticmethod

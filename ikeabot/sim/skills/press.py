@@ -102,8 +102,7 @@ class DowelFit(PressSeat):
         if axis is not None:
             E = fit.measured(world)
             alpha = math.atan2(E[2, 1], E[1, 1])
-            a = np.array([0.0, *axis])
-            fit.turn = trans(*a) @ rot4((1.0, 0.0, 0.0), alpha) @ trans(*(-a))
+            fit.turn = rot4((1.0, 0.0, 0.0), alpha, (0.0, *axis))
         E = fit.measured(world)
         lateral = math.hypot(E[1, 3], E[2, 3])
         h = float(E[0, 3])
