@@ -1,23 +1,37 @@
 """Whether the built assembly is turned over at the end (the blueprint's team action).
 
 The cell builds an assembly on its base part lying with the face its parts join facing up
-(the Lack's top upside down, legs up). The paper's robots then turn it over onto its legs.
-That is right when the assembly, turned over, stands: its centre of mass above the
-footprint it would stand on. When it would topple (a shelf's bottom board with the back
-board standing on its rear edge: turned over, it would rest on that edge with the board
-overhanging), it is finished as built and nothing is turned over.
+(the Lack's top upside down, legs up; a bookshelf's side panel lying on its outer face,
+`work_frame`). The paper's robots then turn it over onto its legs. That is right when the
+assembly, turned over, stands: its centre of mass above the footprint it would stand on.
+When it would topple (a shelf's bottom board with the back board standing on its rear edge:
+turned over, it would rest on that edge with the board overhanging), it is finished as
+built and nothing is turned over. A base part joined on a side face (+-x, +-y) is finished
+lying on it, as built: the flip turns an assembly over about a hinge, not onto its side.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from ikeabot.preplan.model import Assembly
+from ikeabot.transforms import pose, rot4, trans
 
-Face = Literal["top", "bottom"]
+#: A face of the base part's box by its outward normal in its frame: `top` = +z,
+#: `bottom` = -z, the side faces by axis and sign.
+Face = Literal["top", "bottom", "+x", "-x", "+y", "-y"]
+NORMALS: dict[str, tuple[float, float, float]] = {
+    "top": (0.0, 0.0, 1.0),
+    "bottom": (0.0, 0.0, -1.0),
+    "+x": (1.0, 0.0, 0.0),
+    "-x": (-1.0, 0.0, 0.0),
+    "+y": (0.0, 1.0, 0.0),
+    "-y": (0.0, -1.0, 0.0),
+}
 #: Points this close (m) to the lowest one make up the footprint an assembly stands on.
 FOOTPRINT_TOL = 0.002
 #: The centre of mass must lie this far (m) inside the footprint's edge.
@@ -26,7 +40,7 @@ STABILITY_MARGIN = 0.005
 
 def joined_face(assembly: Assembly) -> Face | None:
     """The base part's face (in its frame, `top` = +z) that every join on it enters, or
-    None when they enter other faces, or several."""
+    None when they enter several faces, or none of its box's faces."""
     root = assembly.frame
     ptype = assembly.kit.part(next(p.type for p in assembly.parts if p.name == root))
     lo, hi = ptype.bounds()
@@ -40,13 +54,46 @@ def joined_face(assembly: Assembly) -> Face | None:
                 pos, d = hole.exit_position, tuple(-v for v in hole.direction)
             else:
                 pos, d = hole.position, hole.direction
-            if abs(pos[2] - hi[2]) < 1e-6 and d[2] < -0.999:
-                faces.add("top")
-            elif abs(pos[2] - lo[2]) < 1e-6 and d[2] > 0.999:
-                faces.add("bottom")
-            else:
+            face = _face_of(pos, d, lo, hi)
+            if face is None:
                 return None
+            faces.add(face)
     return faces.pop() if len(faces) == 1 else None
+
+
+def _face_of(pos, d, lo: np.ndarray, hi: np.ndarray) -> Face | None:
+    """The box face a hole at `pos` opens on, going in along `d` (against the face's
+    outward normal), or None."""
+    for face, n in NORMALS.items():
+        k = int(np.argmax(np.abs(n)))
+        side = hi[k] if n[k] > 0 else lo[k]
+        if abs(pos[k] - side) < 1e-6 and d[k] * n[k] < -0.999:
+            return face  # type: ignore[return-value]
+    return None
+
+
+def face_up(face: Face, centre: np.ndarray) -> np.ndarray:
+    """The work frame of a base part joined on `face` (in its part frame): a rotation about
+    its box centre that turns the face's normal to +z, so the part rests on the opposite
+    face. Identity for `top`; a half turn about x for `bottom` (its own inverse); a quarter
+    turn about y or x for a side face."""
+    c = np.asarray(centre, float)
+    if face == "top":
+        return np.eye(4)
+    if face == "bottom":
+        return trans(*c) @ rot4((1, 0, 0), math.pi) @ trans(*(-c))
+    n = np.asarray(NORMALS[face])
+    axis = np.cross(n, (0.0, 0.0, 1.0))  # turns n to +z by a quarter turn
+    # the work frame's axes in the part frame: its z is the normal
+    R = rot4(axis, -math.pi / 2)[:3, :3]
+    return trans(*c) @ pose(R) @ trans(*(-c))
+
+
+def work_frame(assembly: Assembly, centre: np.ndarray) -> np.ndarray | None:
+    """The base part's work frame (`face_up` of `joined_face`), None when its parts join
+    several faces."""
+    face = joined_face(assembly)
+    return None if face is None else face_up(face, centre)
 
 
 def _corners_and_mass(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, float]:
@@ -82,10 +129,13 @@ def turned_over(assembly: Assembly) -> bool:
     """Whether the team action turns the built assembly over (see the module docstring).
 
     Built on its joined face up, the assembly is turned over unless, turned over, it would
-    not stand while as built it does. A base part joined on other faces keeps the turn."""
+    not stand while as built it does. A base part joined on a side face is not turned; one
+    joined on several faces keeps the turn (the cell stops it: no work frame)."""
     face = joined_face(assembly)
     if face is None:
         return True
+    if face not in ("top", "bottom"):
+        return False
     points, com, _ = _corners_and_mass(assembly)
     if face == "bottom":  # built with the base part's -z face up
         points, com = points * [1, -1, -1], com * [1, -1, -1]

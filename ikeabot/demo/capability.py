@@ -283,8 +283,8 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
     work = work_frame(bp, root_centre)
     if work is None:
         raise cannot_build(
-            "its parts join it on a face other than its top or its underside; the cell lays "
-            "the base part flat, the face its parts join facing up",
+            "its parts join it on several faces; the cell lays the base part with the one "
+            "face its parts join facing up",
             f"part `{bp.root}`",
         )
     grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)

@@ -1,8 +1,9 @@
 """The work cell, laid out from the blueprint, the kit and the robots' reach.
 
-`plan_layout(bp, robots)` computes, with no per-kit numbers: where the base part lies (upside
-down on a flip platform sized from its footprint, its rims overhanging for the grippers, the
-joined face up), the platform's far end where the assembly ends up standing (from the base
+`plan_layout(bp, robots)` computes, with no per-kit numbers: where the base part lies (on a
+flip platform sized from its footprint, its rims overhanging for the grippers, the face its
+parts join up: the Lack's top upside down, a bookshelf's side panel lying flat on its outer
+face; `Layout.work`), the platform's far end where the assembly ends up standing (from the base
 part's size and how far the parts stand off it), the staging row of loose parts beside the
 delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart;
 a panel placed through several holes standing in a rack, `ikeabot/demo/panel.py`), the
@@ -22,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.blueprint.upright import work_frame
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
@@ -77,6 +79,9 @@ class Layout:
 
     root: str
     root_pose: np.ndarray
+    #: The base part's box in its work frame (`work`): half extents along the work frame's
+    #: axes (its footprint x, y and its height), and its centre (the same point in both
+    #: frames: the work frame turns about it).
     root_half: tuple[float, float, float]
     root_centre: np.ndarray
     platform: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...]
@@ -87,9 +92,12 @@ class Layout:
     station: Spot
     stand_off: float  # how far the joined parts stand off the base part's joined face
     camera: Camera
-    #: The work frame in the base part's frame: the frame whose +z face is the joined face
-    #: (identity, or a half turn about x through the box centre when the parts join the
-    #: base part's -z face: a seat lies with its underside up, the flip rights it).
+    #: The work frame in the base part's frame: the frame whose +z face is the joined face,
+    #: turned about the box centre (`ikeabot.blueprint.upright.face_up`): identity, a half
+    #: turn about x when the parts join the base part's -z face (a seat lies with its
+    #: underside up, the flip rights it), a quarter turn when they join a side face (a side
+    #: panel lies flat). The base part lies with this frame axis-aligned with the world's;
+    #: every pose relative to the base part goes through it (`Cell.in_work`).
     work: np.ndarray = field(default_factory=lambda: np.eye(4))
     #: The racks panels stand in (static boxes, as `platform`).
     racks: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...] = ()
@@ -113,25 +121,30 @@ class Layout:
 
 
 def _stand_off(
-    bp: Blueprint, models: dict[str, PartModel], root_thick: float, work: np.ndarray
+    bp: Blueprint, models: dict[str, PartModel], face_z: float, work: np.ndarray
 ) -> float:
-    """Height of the joined parts above the base part's joined face (its work-frame z =
-    thickness)."""
-    top = root_thick
+    """Height of the joined parts above the base part's joined face (at work-frame z =
+    `face_z`)."""
+    top = face_z
+    to_work = inv(work)
     for part, m in models.items():
-        T = work @ bp.parts[part][1]
+        T = to_work @ bp.parts[part][1]
         corners = np.array(
             [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
         ) * np.asarray(m.half_extents) + np.asarray(m.centre)
         top = max(top, float((corners @ T[:3, :3].T + T[:3, 3])[:, 2].max()))
-    return top - root_thick
+    return top - face_z
 
 
-def _half_width(bp: Blueprint, models: dict[str, PartModel], centre: np.ndarray, half) -> float:
-    """Half the assembly's width across the flip hinges (the base part's y), about its centre."""
+def _half_width(
+    bp: Blueprint, models: dict[str, PartModel], centre: np.ndarray, half, work: np.ndarray
+) -> float:
+    """Half the assembly's width across the flip hinges (the work frame's y), about its
+    centre (`half`: the base part's, in the work frame)."""
     out = float(half[1])
+    to_work = inv(work)
     for part, m in models.items():
-        T = bp.parts[part][1]
+        T = to_work @ bp.parts[part][1]
         corners = np.array(
             [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
         ) * np.asarray(m.half_extents) + np.asarray(m.centre)
@@ -140,47 +153,33 @@ def _half_width(bp: Blueprint, models: dict[str, PartModel], centre: np.ndarray,
     return out
 
 
-def _work_frame(bp: Blueprint, half: np.ndarray, centre: np.ndarray) -> np.ndarray:
+def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     """The base part's work frame (see `Layout.work`), or a BackendError when its parts join
-    it on some other face (or on two)."""
-    holes = bp.part_type(bp.root).holes
-    used = {spot: holes[index] for spot, index in bp.holes.items()}
-    top, bottom = centre[2] + half[2], centre[2] - half[2]
-
-    def on(z: float, d: float) -> bool:
-        return all(
-            abs(h.position[2] - z) < 1e-6 and h.direction[2] * d > 0.999 for h in used.values()
+    it on several faces (or on none of its box's)."""
+    work = work_frame(bp.assembly, centre)
+    if work is None:
+        raise cannot_build(
+            "its parts join it on several faces; the cell lays the base part with the one "
+            "face its parts join facing up",
+            f"part `{bp.root}`",
         )
-
-    if on(top, -1.0):
-        return np.eye(4)
-    if on(bottom, 1.0):
-        return trans(*centre) @ rot4((1, 0, 0), math.pi) @ trans(*(-centre))
-    spot = next(
-        s
-        for s, h in used.items()
-        if not (abs(h.position[2] - top) < 1e-6 and h.direction[2] < -0.999)
-    )
-    raise cannot_build(
-        f"`{bp.spots[spot]}` joins it at {spot}, not on its +z or -z face with the others; "
-        "the cell lays the base part with the one face its parts join facing up",
-        f"part `{bp.root}`",
-    )
+    return work
 
 
 def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
     """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
     root = bp.root
-    half, centre = box_of(bp, root)
+    part_half, centre = box_of(bp, root)
     models = {p: check_part(bp, p) for p in bp.parts if p != root}
+    work = _work_frame(bp, centre)
+    half = np.abs(work[:3, :3].T) @ part_half  # the box in the work frame
     lo = centre - half
-    work = _work_frame(bp, half, centre)
     sx, sy, sz = (2 * float(h) for h in half)
     f = fixture
-    stand = _stand_off(bp, models, sz, work)
-    # The base part: its x = 0 edge on the flip hinge, centred on y = 0, on the platform
-    # (its work frame lies so; the box is the same in both frames).
-    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ work
+    stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
+    # The base part: its work frame axis-aligned with the world's, its low x edge on the
+    # flip hinge, centred on y = 0, on the platform.
+    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ inv(work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
     x_edge = sx + 0.02
@@ -225,7 +224,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     # beyond that robot's far end.
     diag = math.hypot(f.base_length, f.base_width) / 2
     grow = FLIP_REACH + FLIP_STAND_OFF + f.base_length / 2 + diag + 0.1
-    y_half = _half_width(bp, models, centre, half)
+    y_half = _half_width(bp, models, centre, half, work)
     flip_zone = (x_end - grow, x_edge + grow, -(y_half + grow), y_half + grow)
     wait_x = (x_end + x_far) / 2
     waits = [
@@ -392,8 +391,9 @@ class Cell:
         from the platform) for the holes there; they are screwed from the sides, so the
         robot that screws one part is never where the next one is being placed."""
         sx, sy, _ = self.top_size
-        h = self.hole_in_root(spot) - (self.layout.root_centre - np.asarray(self.layout.root_half))
-        R = self.world.part_pose(self.root)[:3, :3]
+        lo = self.layout.root_centre - np.asarray(self.layout.root_half)
+        h = self.in_work(np.array([*self.hole_in_root(spot), 1.0]))[:3] - lo
+        R = self.work_pose()[:3, :3]
         if h[0] > sx / 2 and not tool:
             a = np.array([-1.0, 0.0, 0.0])
         else:
@@ -412,7 +412,7 @@ class Cell:
 
     def in_work(self, T: np.ndarray) -> np.ndarray:
         """A pose (or a homogeneous point) in the base part's frame, in its work frame."""
-        return self.layout.work @ T  # the work frame is its own inverse
+        return inv(self.layout.work) @ T
 
     def outline_in_work(self, x: float, z: float) -> tuple[float, float] | None:
         """The base part's y span at (x, z) of its work frame (see `outline_y`)."""
@@ -421,7 +421,8 @@ class Cell:
         span = outline_y(self.blueprint.part_type(self.root).shapes, float(p[0]), float(p[2]))
         if span is None:
             return None
-        ys = [float((W @ np.array([p[0], y, p[2], 1.0]))[1]) for y in span]
+        to_work = inv(W)
+        ys = [float((to_work @ np.array([p[0], y, p[2], 1.0]))[1]) for y in span]
         return (min(ys), max(ys))
 
     def near_hinge(self) -> tuple[str, str]:

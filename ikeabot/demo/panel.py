@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ikeabot.blueprint.upright import joined_face
+from ikeabot.blueprint import upright
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.sim.joins import HolePair, common_axis
-from ikeabot.transforms import rot4, trans
+from ikeabot.transforms import inv
 
 #: How far inside its edge the pads take a panel (m; PickUpEdge's default).
 EDGE_DEPTH = 0.02
@@ -74,8 +74,8 @@ def panel_grasp(
     d = common_axis(pairs)
     if d is None:
         return "the holes it goes onto point different ways; a part goes onto several holes along one axis only"
-    T = work @ bp.parts[part][1]  # the part in the base part's work frame
-    d_work = work[:3, :3] @ d
+    T = inv(work) @ bp.parts[part][1]  # the part in the base part's work frame
+    d_work = work[:3, :3].T @ d
     if d_work[2] > -0.999:
         return (
             "it goes onto its holes sideways or upwards; the cell places parts onto holes "
@@ -175,10 +175,5 @@ def _hole_end(hole, end: str) -> tuple[tuple[float, float, float], tuple[float, 
 
 def work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray | None:
     """The base part's work frame (`Layout.work`) from the face its parts join, or None when
-    they join other faces."""
-    face = joined_face(bp.assembly)
-    if face == "top":
-        return np.eye(4)
-    if face == "bottom":
-        return trans(*centre) @ rot4((1, 0, 0), math.pi) @ trans(*(-centre))
-    return None
+    they join several faces (`ikeabot.blueprint.upright.work_frame`)."""
+    return upright.work_frame(bp.assembly, centre)

@@ -3,6 +3,8 @@
 The Lack is built on its top, legs up, and turned over onto its legs (the paper's team
 action); a shelf's bottom board with its back board standing on its rear edge would topple
 turned over, so it is finished as built: no team action, the goal is every part fastened.
+A base part joined on a side face (a bookshelf's side panel) lies on its back and is
+finished as built too.
 """
 
 from __future__ import annotations
@@ -34,7 +36,9 @@ def _assembly(path: Path):
         (KITS / "lack" / "lack.yaml", "top", True),
         (KITS / "three_leg_stool" / "three_leg_stool.yaml", "bottom", True),
         (KITS / "bench" / "bench.yaml", "bottom", True),
-        (KITS / "cube_shelf" / "cube_shelf.yaml", None, True),
+        (KITS / "cube_shelf" / "cube_shelf.yaml", "+x", False),
+        (KITS / "bookshelf" / "bookshelf.yaml", "+x", False),
+        (TEST_KITS / "peg_board" / "peg_board.yaml", "+x", False),
         (TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml", "top", False),
         (TEST_KITS / "bookend" / "bookend.yaml", "top", False),
     ],

@@ -90,7 +90,6 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
         ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
         ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
     ],
@@ -169,6 +168,99 @@ def test_a_base_part_joined_on_its_underside_starts_inverted(kit: str, turned: b
         hole = bp.part_type(bp.root).holes[index]
         world_dir = layout.root_pose[:3, :3] @ np.asarray(hole.direction)
         assert world_dir[2] == pytest.approx(-1.0), spot  # every hole opens upwards
+
+
+#: The peg board's board (0.030 x 0.400 x 0.500 m, the pegs join its +x face) turned so that
+#: its +x face becomes the named one.
+FACE_TURNS = {
+    "+x": np.eye(3),
+    "-x": np.diag([-1.0, -1.0, 1.0]),
+    "+y": np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+    "-y": np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+    "top": np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]),
+    "bottom": np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]),
+}
+
+
+def _peg_board_on(face: str, tmp_path: Path) -> Path:
+    """The peg board test kit with its board described so that the pegs join its `face`."""
+    Q = FACE_TURNS[face]
+    size = np.array([0.030, 0.400, 0.500])
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * size
+    shift = -(corners @ Q.T).min(axis=0)
+    half = np.abs(Q) @ (size / 2)
+    centre = Q @ (size / 2) + shift
+    kit = tmp_path / face
+    shutil.copytree(TEST_KITS / "peg_board", kit)
+    (kit / "board.xml").write_text(
+        f"""<KinBody name="board"><Body name="board" type="dynamic"><Geom type="box">
+<Extents>{half[0]:.4f} {half[1]:.4f} {half[2]:.4f}</Extents>
+<Translation>{centre[0]:.4f} {centre[1]:.4f} {centre[2]:.4f}</Translation>
+</Geom></Body></KinBody>""",
+        encoding="utf-8",
+    )
+
+    def vec(v: np.ndarray) -> str:
+        return "[" + ", ".join(f"{float(x):.4f}" for x in v) + "]"
+
+    holes = ",\n".join(
+        f"    {{ diameter: double_screw, position: {vec(Q @ np.array([0.030, y, z]) + shift)}, "
+        f"direction: {vec(Q @ np.array([-1.0, 0.0, 0.0]))} }}"
+        for y in (0.040, 0.360)
+        for z in (0.040, 0.460)
+    )
+    text = (kit / "peg_board.yaml").read_text(encoding="utf-8")
+    start, end = text.index("board: {"), text.index("peg: {")
+    board = (
+        f"board: {{\n  file: board.xml,\n  center: {vec(centre)},\n  holes: [\n{holes}\n  ]\n}}\n"
+    )
+    (kit / "peg_board.yaml").write_text(text[:start] + board + text[end:], encoding="utf-8")
+    return kit / "peg_board.yaml"
+
+
+@pytest.mark.parametrize("face", list(FACE_TURNS))
+def test_the_base_part_lies_with_the_face_its_parts_join_up(face: str, tmp_path: Path) -> None:
+    """Whichever face of the board the pegs join, the cell lays the board on the opposite
+    one (its work frame's z the joined face's normal, axis-aligned with the world): the same
+    footprint on the platform, the pegs standing 0.30 m off it, every hole opening upwards
+    at the face's height. Only a board joined on its top or underside is turned over at the
+    end; joined on a side face it is finished as built (the poses are relative to it)."""
+    from ikeabot.blueprint.upright import NORMALS, joined_face
+
+    bp = make_blueprint(load_kit(_peg_board_on(face, tmp_path)), tuple(CREW))
+    assert joined_face(bp.assembly) == face
+    layout = plan_layout(bp, CREW)
+    W = layout.work
+    assert np.allclose(W[:3, :3] @ [0, 0, 1], NORMALS[face])
+    assert np.allclose((layout.root_pose @ W)[:3, :3], np.eye(3))
+    assert layout.root_half[2] == pytest.approx(0.015)  # lying on its back
+    assert sorted(layout.root_half[:2]) == pytest.approx([0.2, 0.25])
+    assert layout.stand_off == pytest.approx(0.3)
+    (_, c, h), _ = layout.platform[:2]
+    assert h[1] == pytest.approx(layout.root_half[1] - 0.04)  # the rims overhang it
+    assert c[0] + h[0] == pytest.approx(2 * layout.root_half[0] + 0.02)
+    face_z = 0.18 + 0.03
+    for spot, index in bp.holes.items():
+        hole = bp.part_type(bp.root).holes[index]
+        d = layout.root_pose[:3, :3] @ np.asarray(hole.direction)
+        at = layout.root_pose @ np.array([*hole.position, 1.0])
+        assert d[2] == pytest.approx(-1.0) and at[2] == pytest.approx(face_z), spot
+        assert 0.0 < at[0] < 2 * layout.root_half[0] and abs(at[1]) < layout.root_half[1]
+    assert bool(bp.team_action) is (face in ("top", "bottom"))
+
+
+def test_a_bookshelf_side_panel_lies_flat() -> None:
+    """The bookshelf's base side panel (0.018 x 0.28 x 1.0 m, its shelves join its +x face)
+    lies flat, 1.0 m along the platform, the shelves standing 0.564 m off it."""
+    from ikeabot.blueprint.upright import work_frame
+    from ikeabot.demo.capability import box_of
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    half, centre = box_of(bp, bp.root)
+    W = work_frame(bp.assembly, centre)
+    assert W is not None
+    assert np.allclose(np.abs(W[:3, :3].T) @ half, [0.5, 0.14, 0.009])
+    assert bp.team_action == ""
 
 
 @pytest.mark.parametrize(

@@ -1,8 +1,9 @@
 """`ikeabot demo` end to end (slow: minutes each on a busy machine).
 
-The Lack from the repository with the default crew, and two kits the demo was not written
-for: a coffee table (a long top, legs screwed by their far end) and a side table (a thin top,
-legs of a rectangular section). Each is laid out, fetched, placed, screwed and flipped from
+The Lack from the repository with the default crew, and kits the demo was not written
+for: a coffee table (a long top, legs screwed by their far end), a side table (a thin top,
+legs of a rectangular section) and a peg board (pegs screwed into the board's +x face: it
+lies on its back). Each is laid out, fetched, placed, screwed and flipped from
 its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
 blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
 The shipped non-Lack kits do not pass yet (strict xfail: the test
@@ -45,7 +46,7 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kit", ["coffee_table", "side_table"])
+@pytest.mark.parametrize("kit", ["coffee_table", "side_table", "peg_board"])
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
 
@@ -56,8 +57,11 @@ SHIPPED_NOT_YET = {
     "the base part only (and that high the youBot's level reach ends)",
     "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
     "handed over or fastened by the cell",
-    "bookshelf": "exit 3: shelves onto two dowels at once, and no press-fit skill yet",
-    "cube_shelf": "exit 3: panels onto a dowel and a cam bolt at once",
+    "bookshelf": "exit 3: the side panel lies flat, but a shelf standing in its dowels, held "
+    "at an edge, puts 0.40 N m on a wrist pitch the hand already loads with 1.76 of its 2 N m",
+    "cube_shelf": "exit 3: the side lies flat, but a panel standing on a dowel and a cam bolt, "
+    "held at an edge, puts 0.29 N m on a wrist pitch the hand already loads with 1.76 of its "
+    "2 N m (and no skill screws a panel's cam bolts)",
 }
 
 

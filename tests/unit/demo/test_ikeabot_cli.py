@@ -79,13 +79,22 @@ def test_kits_are_named_or_given_by_path(tmp_path: Path) -> None:
 def test_a_kit_the_robots_cannot_build_ends_before_simulation_with_exit_3(
     tmp_path: Path, capsys
 ) -> None:
-    """The bookshelf's shelves join its base side panel on a side face; the cell lays a base
-    part flat with its top or underside up, so the run stops after planning, naming the part
-    and the limit, with exit 3 and no simulation."""
-    status = main(["demo", "bookshelf", "--out", str(tmp_path), "--no-progress", "--no-gif"])
+    """The Lack with legs 90 mm across, wider than the gripper opens: the run stops after
+    planning, naming the part and the limit, with exit 3 and no simulation."""
+    kit = tmp_path / "wide"
+    kit.mkdir()
+    (kit / "table_top.xml").write_text(
+        (KIT.parent / "table_top.xml").read_text(encoding="utf-8"), encoding="utf-8"
+    )
+    leg = (KIT.parent / "leg.xml").read_text(encoding="utf-8")
+    (kit / "leg.xml").write_text(leg.replace("0.025 0.025", "0.045 0.045"), encoding="utf-8")
+    (kit / "wide.yaml").write_text(KIT.read_text(encoding="utf-8"), encoding="utf-8")
+    status = main(
+        ["demo", str(kit / "wide.yaml"), "--out", str(tmp_path), "--no-progress", "--no-gif"]
+    )
     err = capsys.readouterr().err
     assert status == 3, err
-    assert "part `side_panel[0]`" in err and "other than its top or its underside" in err
+    assert "part `leg[" in err and "90 mm across at its thinnest" in err
     assert "Traceback" not in err
     assert (tmp_path / "blueprint" / "blueprint.abpl").is_file()
     assert not (tmp_path / "report.json").exists()
