@@ -2,8 +2,9 @@
 
 The Lack from the repository with the default crew, and kits the demo was not written
 for: a coffee table (a long top, legs screwed by their far end), a side table (a thin top,
-legs of a rectangular section) and a peg board (pegs screwed into the board's +x face: it
-lies on its back). Each is laid out, fetched, placed, screwed and flipped from
+legs of a rectangular section), a peg board (pegs screwed into the board's +x face: it
+lies on its back) and a two-board shelf (a shelf dowelled into a side board's face: the
+side lies flat, the shelf goes in standing). Each is laid out, fetched, placed, screwed and flipped from
 its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
 blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
 The shipped non-Lack kits do not pass yet (strict xfail: the test
@@ -46,7 +47,7 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kit", ["coffee_table", "side_table", "peg_board"])
+@pytest.mark.parametrize("kit", ["coffee_table", "side_table", "peg_board", "two_board_shelf"])
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
 
