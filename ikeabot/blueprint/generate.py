@@ -594,7 +594,10 @@ def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
     kinds = {name: name for name in STDLIB_ACTIONS}
     kinds.update(builder.kinds)
     team = next((name for name, kind in builder.kinds.items() if kind == "team"), "")
-    carried = frozenset(p.name for p in assembly.parts if p.type in builder.heavy)
+    # moved parts only: the base part may be of a carried type (a bookshelf's side panels)
+    carried = frozenset(
+        p.name for p in assembly.parts if p.type in builder.heavy and p.name != assembly.frame
+    )
     return Generated(model, team, kinds, steps, carried)
 
 

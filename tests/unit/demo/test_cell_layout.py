@@ -261,6 +261,7 @@ def test_a_bookshelf_side_panel_lies_flat() -> None:
     assert W is not None
     assert np.allclose(np.abs(W[:3, :3].T) @ half, [0.5, 0.14, 0.009])
     assert bp.team_action == ""
+    assert bp.root not in bp.carried  # its type may be carried; the base part is not moved
 
 
 @pytest.mark.parametrize(
