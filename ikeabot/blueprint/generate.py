@@ -441,12 +441,18 @@ class _Builder:
                 (Param(sym.part, sym.type_name),),
                 (Condition(f"{sym.part}.upside_down", "False"),),
             )
-        # Nothing to turn over: assembled when every moved part is fastened.
+        # Nothing to turn over: assembled when every join is made (as the team action's
+        # preconditions say; without them a part of the base part's type could stand in for
+        # it: the bookshelf's shelves put into the second side panel, the base left alone)
+        # and every moved part is fastened.
         ordered = [s for s in self.symbols.values() if s is not sym]
         params = tuple(
             Param(s.part, s.type_name, s.count if s.count > 1 else None) for s in ordered
         )
-        return Goal("assembled", params, tuple(self.fastened_conditions()))
+        joined = [
+            Condition(f"{self.spot(j.b)}.attached_to", self.spot(j.a)) for j in self.assembly.joins
+        ]
+        return Goal("assembled", params, (*joined, *self.fastened_conditions()))
 
     def fastened_conditions(self) -> list[Condition]:
         """`<part>.fastened` (an Insert's `<part>.end.fastened`) for every moved part."""

@@ -223,8 +223,8 @@ def test_blueprint_actions_cost_their_kinds_duration() -> None:
         (EXAMPLES / "three_leg_stool" / "three_leg_stool.yaml", 3, False, "flip_seat"),
         (STOOL, 9, True, "flip_table"),
         (EXAMPLES / "bench" / "bench.yaml", 3, True, "flip_seat"),
-        (EXAMPLES / "bookshelf" / "bookshelf.yaml", 4, False, "flip_side_panel"),
-        (EXAMPLES / "cube_shelf" / "cube_shelf.yaml", 3, True, "flip_side"),
+        (EXAMPLES / "bookshelf" / "bookshelf.yaml", 4, False, "press_fit_side_panel"),
+        (EXAMPLES / "cube_shelf" / "cube_shelf.yaml", 3, True, "screw_side"),
     ],
     ids=lambda v: v.stem if isinstance(v, Path) else str(v),
 )
@@ -232,7 +232,7 @@ def test_blueprint_solves(kit: Path, moved: int, tool: bool, last: str) -> None:
     solution = solve_text(generate_abpl(assemble(kit)), "blueprint.abpl", ROOT, timeout=60)
     assert solution.status in ("solved", "solved-optimally") and solution.replayed
     actions = [step.action for step in solution.steps]
-    assert len(actions) >= 4 * moved + 1 + 2 * tool
+    assert len(actions) >= 4 * moved + last.startswith("flip_") + 2 * tool
     assert ("take_tool" in actions) == tool
     assert actions[-1] == last
 

@@ -51,11 +51,16 @@ def test_what_is_turned_over(kit: Path, face: str | None, turned: bool) -> None:
 
 
 def test_a_shelf_is_finished_as_built() -> None:
-    """No team action; the goal is every moved part fastened (not `upside_down`)."""
+    """No team action; the goal is every join made and every moved part fastened (not
+    `upside_down`)."""
     gen = generate(_assembly(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"))
     assert gen.team_action == "" and "team" not in gen.kinds.values()
     (goal,) = gen.model.goals
-    assert [c.text() for c in goal.conditions] == ["back.fastened;"]
+    assert [c.text() for c in goal.conditions] == [
+        "back.hole_0.attached_to == bottom.hole_0;",
+        "back.hole_1.attached_to == bottom.hole_1;",
+        "back.fastened;",
+    ]
     lack = generate(_assembly(KITS / "lack" / "lack.yaml"))
     assert lack.team_action == "flip_table"
     assert [c.text() for c in lack.model.goals[0].conditions] == ["table_top.upside_down == False;"]
