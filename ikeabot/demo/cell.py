@@ -37,6 +37,7 @@ from ikeabot.demo.panel import (
     hole_pairs,  # noqa: F401 - re-exported
     rack_pose,
 )
+from ikeabot.demo.reach import check_carried_heights
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
@@ -170,16 +171,17 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
     root = bp.root
     part_half, centre = box_of(bp, root)
-    models = {p: check_part(bp, p) for p in bp.parts if p != root}
     work = _work_frame(bp, centre)
     half = np.abs(work[:3, :3].T) @ part_half  # the box in the work frame
     lo = centre - half
     sx, sy, sz = (2 * float(h) for h in half)
     f = fixture
-    stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     # The base part: its work frame axis-aligned with the world's, its low x edge on the
     # flip hinge, centred on y = 0, on the platform.
     root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ inv(work)
+    check_carried_heights(bp, bp.carried, root_pose, f.platform_height)
+    models = {p: check_part(bp, p) for p in bp.parts if p != root}
+    stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
     x_edge = sx + 0.02

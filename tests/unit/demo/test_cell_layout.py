@@ -7,6 +7,7 @@ and `plan_layout` on the shipped kits and on small kits written for the test.
 from __future__ import annotations
 
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -328,3 +329,24 @@ def test_a_panel_stands_in_a_rack_as_it_stands_built() -> None:
     assert all(c[2] + h[2] <= pick[2] - PAD_CLEARANCE + 1e-9 for _, c, h in walls)
     assert layout.hand_off_gap == pytest.approx(2 * CARRY_REACH + g.width - 2 * EDGE_DEPTH)
     assert layout.station[0] - layout.robots["assembler"][0] == pytest.approx(layout.hand_off_gap)
+
+
+def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
+    """The bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
+    above the floor with its base side panel lying on the platform: beyond the 0.53 m a
+    youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
+    within it."""
+    from ikeabot.demo.reach import carried_height, check_carried_heights, level_reach_height
+
+    reach = level_reach_height()
+    assert 0.5 < reach < 0.56
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"})), CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
+    assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
+    top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
+    layout = plan_layout(top, CREW)
+    assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
+    check_carried_heights(top, top.carried, layout.root_pose, 0.18)

@@ -59,7 +59,8 @@ SHIPPED_NOT_YET = {
     "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
     "handed over or fastened by the cell",
     "bookshelf": "exit 3: the side panel lies flat, but a shelf standing in its dowels, held "
-    "at an edge, puts 0.40 N m on a wrist pitch the hand already loads with 1.76 of its 2 N m",
+    "at an edge, puts 0.40 N m on a wrist pitch the hand already loads with 1.76 of its 2 N m; "
+    "then the second side panel goes on flat 0.77 m up, beyond the 0.53 m a level hand reaches",
     "cube_shelf": "exit 3: the side lies flat, but a panel standing on a dowel and a cam bolt, "
     "held at an edge, puts 0.29 N m on a wrist pitch the hand already loads with 1.76 of its "
     "2 N m (and no skill screws a panel's cam bolts)",

@@ -1,0 +1,77 @@
+"""How high a youBot's hand reaches level, and the carried parts that go on higher.
+
+Two robots carry a panel lying flat with their grippers level (`CarryPlace`); a panel whose
+blueprint pose puts it above the highest point a level hand reaches cannot be set down on its
+holes, whatever the cell. `level_reach_height()` computes that height from the youBot model
+(pinocchio, the arm joints' limits, the base on the floor); `check_carried_heights` stops such
+a kit before simulation (exit 3), naming the part, its height and the reach.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.capability import box_of, cannot_build
+
+#: Samples of the shoulder and elbow pitch (arm_joints 2 and 3) and of the wrist pitch.
+GRID = 40
+WRIST_SAMPLES = 24
+
+
+def level_reach_height() -> float:
+    """The highest the youBot's TCP gets above the floor with the gripper's approach axis
+    level (m): over a grid of shoulder and elbow angles within their limits, the wrist pitch
+    that levels the gripper (where there is one)."""
+    from ikeabot.kinematics.model import YoubotModel, frame_pose, joint_index
+
+    ym = YoubotModel.build()
+    data = ym.new_data()
+    j2, j3, j4 = (joint_index(f"arm_joint_{k}") for k in (2, 3, 4))
+    q = ym.neutral()
+
+    def tilt(x: float) -> float:  # the approach axis's z: 0 when level
+        q[j4] = x
+        return float(frame_pose(ym, data, q)[2, 2])
+
+    best = 0.0
+    wrist = np.linspace(ym.lower[j4], ym.upper[j4], WRIST_SAMPLES)
+    for a in np.linspace(ym.lower[j2], ym.upper[j2], GRID):
+        for b in np.linspace(ym.lower[j3], ym.upper[j3], GRID):
+            q[j2], q[j3] = a, b
+            zs = [tilt(float(x)) for x in wrist]
+            for k in range(len(wrist) - 1):
+                if zs[k] * zs[k + 1] <= 0.0:
+                    tilt(brentq(tilt, float(wrist[k]), float(wrist[k + 1])))
+                    best = max(best, float(frame_pose(ym, data, q)[2, 3]))
+    return best
+
+
+def carried_height(bp: Blueprint, part: str, root_pose: np.ndarray) -> float:
+    """The world height (m) of a part's box centre at its blueprint pose, the base part lying
+    at `root_pose`: where the hands hold a flat panel carried onto its holes."""
+    _, centre = box_of(bp, part)
+    return float((root_pose @ bp.parts[part][1] @ np.array([*centre, 1.0]))[2])
+
+
+def check_carried_heights(
+    bp: Blueprint, parts: Iterable[str], root_pose: np.ndarray, platform_height: float
+) -> None:
+    """A BackendError (exit 3) for the first of `parts` (team-carried) that goes on higher
+    than a level hand reaches."""
+    parts = sorted(parts)
+    if not parts:
+        return
+    reach = level_reach_height()
+    for part in parts:
+        z = carried_height(bp, part, root_pose)
+        if z > reach:
+            raise cannot_build(
+                f"two robots carry it flat with their hands level and set it down {z:.2f} m "
+                f"above the floor (the base part lying on the cell's {platform_height:.2f} m "
+                f"platform); the youBot's hand reaches {reach:.2f} m up level",
+                f"part `{part}`",
+            )
