@@ -38,15 +38,15 @@ FOOTPRINT_TOL = 0.002
 STABILITY_MARGIN = 0.005
 
 
-def joined_face(assembly: Assembly) -> Face | None:
-    """The base part's face (in its frame, `top` = +z) that every join on it enters, or
-    None when they enter several faces, or none of its box's faces."""
+def join_faces(assembly: Assembly) -> list[tuple[str, Face | None]]:
+    """For each join end on the base part, the part joined there and the face of the base
+    part's box it enters (None: none of its faces), in the joins' order."""
     root = assembly.frame
     ptype = assembly.kit.part(next(p.type for p in assembly.parts if p.name == root))
     lo, hi = ptype.bounds()
-    faces = set()
+    out: list[tuple[str, Face | None]] = []
     for join in assembly.joins:
-        for end in (join.a, join.b):
+        for end, other in ((join.a, join.b), (join.b, join.a)):
             if end.part != root:
                 continue
             hole = ptype.holes[end.hole]
@@ -54,10 +54,14 @@ def joined_face(assembly: Assembly) -> Face | None:
                 pos, d = hole.exit_position, tuple(-v for v in hole.direction)
             else:
                 pos, d = hole.position, hole.direction
-            face = _face_of(pos, d, lo, hi)
-            if face is None:
-                return None
-            faces.add(face)
+            out.append((other.part, _face_of(pos, d, lo, hi)))
+    return out
+
+
+def joined_face(assembly: Assembly) -> Face | None:
+    """The base part's face (in its frame, `top` = +z) that every join on it enters, or
+    None when they enter several faces, or none of its box's faces."""
+    faces = {face for _, face in join_faces(assembly)}
     return faces.pop() if len(faces) == 1 else None
 
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
-from ikeabot.blueprint.upright import work_frame
+from ikeabot.blueprint.upright import join_faces, work_frame
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
@@ -159,9 +159,16 @@ def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     it on several faces (or on none of its box's)."""
     work = work_frame(bp.assembly, centre)
     if work is None:
+        faces = join_faces(bp.assembly)
+        first_part, first = faces[0]
+        part, face = next(((p, f) for p, f in faces if f != first), faces[0])
+
+        def name(f: str | None) -> str:
+            return "none of its box's faces" if f is None else f"its {f} face"
+
         raise cannot_build(
-            "its parts join it on several faces; the cell lays the base part with the one "
-            "face its parts join facing up",
+            f"`{part}` joins it on {name(face)}, `{first_part}` on {name(first)}; the cell "
+            "lays the base part with the one face its parts join facing up",
             f"part `{bp.root}`",
         )
     return work

@@ -350,3 +350,24 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     layout = plan_layout(top, CREW)
     assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
     check_carried_heights(top, top.carried, layout.root_pose, 0.18)
+
+
+def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:
+    """Pegs into both faces of the board: no one face to lay up; exit 3 names two pegs and
+    the faces they join."""
+    path = _peg_board_on("+x", tmp_path)
+    text = path.read_text(encoding="utf-8")
+    first = "position: [0.0300, 0.0400, 0.0400], direction: [-1.0000, 0.0000, 0.0000]"
+    assert first in text
+    path.write_text(
+        text.replace(
+            first, "position: [0.0000, 0.0400, 0.0400], direction: [1.0000, 0.0000, 0.0000]"
+        ),
+        encoding="utf-8",
+    )
+    bp = make_blueprint(load_kit(path), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `board`" in text
+    assert "on its -x face" in text and "on its +x face" in text and "`peg[" in text
