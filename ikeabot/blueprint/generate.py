@@ -120,8 +120,7 @@ class _Builder:
         self.fastening = self._fastening()
         self.fits = self._fits()
         # Part types one arm cannot lift (their simulated mass and grasp, ikeabot.blueprint.lift)
-        moved = {self.type_of[m.part] for m in assembly.matings[1:]}
-        self.heavy = team_carried([t for t in assembly.kit.parts if t.name in moved])
+        self.heavy = team_carried(assembly)
         self.pair = (self.deliverer, self.assembler)  # the robots of a team step
 
     def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:

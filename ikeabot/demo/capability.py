@@ -26,13 +26,18 @@ from ikeabot.blueprint.lift import (  # noqa: F401  (the limits, re-exported)
     DENSITY,
     GRAVITY,
     MASS_SCALE,
+    PAD_INSET,
     PANEL_RATIO,
     TEAM_ARMS,
     WRIST_EFFORT,
     Grasp,
     Load,
+    Wrist,
     choose_grasp,
+    load_for,
+    placed_axis,
     simulated_mass,
+    wrist_model,
 )
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
@@ -83,30 +88,10 @@ class PartModel:
 
 def level_wrist_load() -> tuple[float, float]:
     """The gravity torque (N m) on the youBot's wrist pitch (arm_joint_4) from the hand alone
-    when the gripper points level, and how far (m) ahead of that joint the TCP is then: a
-    part held level adds its weight times that distance and its own lever (pinocchio, from
-    the model's published masses)."""
-    import pinocchio as pin
-    from scipy.optimize import brentq
-
-    from ikeabot.kinematics.model import YoubotModel, frame_pose, joint_index
-
-    ym = YoubotModel.build()
-    data = ym.new_data()
-    j4 = joint_index("arm_joint_4")
-    q = ym.neutral()
-
-    def tilt(x: float) -> float:  # the approach axis's z: 0 when level
-        q[j4] = x
-        return float(frame_pose(ym, data, q)[2, 2])
-
-    xs = np.linspace(ym.lower[j4], ym.upper[j4], 50)
-    zs = [tilt(float(x)) for x in xs]
-    k = next(i for i in range(len(xs) - 1) if zs[i] * zs[i + 1] <= 0.0)
-    tilt(brentq(tilt, float(xs[k]), float(xs[k + 1])))
-    tau = pin.computeGeneralizedGravity(ym.model, data, q)
-    reach = frame_pose(ym, data, q)[:3, 3] - frame_pose(ym, data, q, "arm_link_4")[:3, 3]
-    return abs(float(tau[j4])), float(np.linalg.norm(reach[:2]))
+    when the gripper points level, and how far (m) ahead of that joint the TCP is then
+    (`ikeabot.blueprint.lift.wrist_model`)."""
+    wrist = wrist_model()
+    return wrist.hand, wrist.tcp
 
 
 def cannot_build(message: str, where: str, *notes: str) -> BackendError:
@@ -206,9 +191,10 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
         )
     carried = part in bp.carried
+    up = placed_axis(bp.part_type(part), [j.join.b.hole for j in joins if j.b_part == part])
     if carried:
-        _check_carried_flat(bp, part, model, where)
-    _check_load(model, where, carried)
+        _check_carried(model, up, where)
+    _check_load(bp, part, model, up, where, carried)
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
     several = len(moved_by) != 1 or onto != [bp.root]
@@ -218,8 +204,8 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             f"into a hole of the base part `{bp.root}` only",
             where,
         )
-    if not carried:
-        model = _check_wrist(bp, part, model, several, where)
+    if several and not carried:
+        model = _panel_model(bp, part, model, where)
     screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
     if several and screwed:
         raise cannot_build(
@@ -240,31 +226,6 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             "it is not a bar with its hole at the centre of one end along its length; the "
             "simulated place skill puts a bar's end into its hole",
             where,
-        )
-    return model
-
-
-def _check_wrist(bp: Blueprint, part: str, model: PartModel, several: bool, where: str):
-    """The part's model (a panel placed through several holes: with its panel grasp), or why
-    one wrist cannot hold it level with the hand's own load (raised)."""
-    grasp = model.grasp
-    lever = grasp.reach
-    if several:
-        model = _panel_model(bp, part, model, where)
-        assert model.panel is not None
-        lever = model.panel.lever
-    hand, tcp = level_wrist_load()
-    part_moment = model.mass * GRAVITY * (tcp + lever)
-    if hand + part_moment > WRIST_EFFORT:
-        held = "at an edge" if grasp.kind == "panel_edge" else "level"
-        raise cannot_build(
-            f"held {held}, {lever * 1000:.0f} mm from its centre of mass, its weight pulls "
-            f"{part_moment:.2f} N m about the youBot's wrist pitch (arm_joint_4, "
-            f"{tcp * 1000:.0f} mm behind the gripper), which already holds the hand's own "
-            f"{hand:.2f} N m when level: more than the youBot wrist's {WRIST_EFFORT:g} N m",
-            where,
-            "two youBots carry only a panel lying flat, lowered onto holes along its face's "
-            "normal (`carry_place`)",
         )
     return model
 
@@ -293,36 +254,34 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
     return replace(model, panel=grasp)
 
 
-def _check_carried_flat(bp: Blueprint, part: str, model: PartModel, where: str) -> None:
-    """A team carry holds a panel flat at two opposite edges and lowers it along its face's
-    normal: the holes it is placed by must go in along that normal (raised otherwise)."""
-    holes = bp.part_type(part).holes
-    axis = model.grasp.axis
-    for join in bp.joins:
-        if join.b_part != part:
-            continue
-        d = np.asarray(holes[join.join.b.hole].direction, float)
-        if model.grasp.kind != "panel_edge" or abs(d[axis]) < 0.999 * np.linalg.norm(d):
-            single = Load(model.mass, model.grasp, 1)
-            raise cannot_build(
-                f"one arm cannot lift it ({model.mass:.2f} kg in simulation, "
-                f"{single.moment():.2f} N m about the gripper held at an edge; the youBot arm's "
-                f"{ARM_PAYLOAD:g} kg payload, the youBot wrist's {WRIST_EFFORT:g} N m), and "
-                "two robots carry only a panel, flat, lowered onto holes along its face's normal",
-                where,
-            )
+def _check_carried(model: PartModel, up: int | None, where: str) -> None:
+    """A team carry holds a panel at two opposite edges, lying flat or standing as it stands
+    built, and lowers it along the holes it is placed by: those must be parallel and along a
+    side of its box (raised otherwise)."""
+    if model.grasp.kind != "panel_edge" or up is None:
+        raise cannot_build(
+            f"one arm cannot lift it ({model.mass:.2f} kg in simulation), and two robots carry "
+            "only a panel, held at two opposite edges and lowered onto holes that run along one "
+            "side of its box",
+            where,
+        )
 
 
-def _check_load(model: PartModel, where: str, carried: bool) -> None:
+def _check_load(
+    bp: Blueprint, part: str, model: PartModel, up: int | None, where: str, carried: bool
+) -> None:
     """Why the arms cannot lift the part (raised): one arm, or for a part the blueprint gives
     a team carry (`Blueprint.carried`) two arms at opposite edges of a panel, each taking half
-    its weight."""
-    grasp = model.grasp
+    its weight. The rule is the blueprint's (`ikeabot.blueprint.lift.Load.fits`): the share
+    within the arm's payload, the hand's and the share's torque within the wrist's effort."""
     arms = TEAM_ARMS if carried else 1
-    if model.mass > arms * ARM_PAYLOAD + 1e-9:
-        notes = ()
-        if not carried and model.mass <= TEAM_ARMS * ARM_PAYLOAD:
-            notes = ("two youBots could carry it together; the blueprint gives it no team carry",)
+    wrist = wrist_model()
+    load = load_for(bp.part_type(part), up, arms, wrist)
+    team = load_for(bp.part_type(part), up, TEAM_ARMS, wrist)
+    notes = ()
+    if not carried and team.fits():
+        notes = ("two youBots could carry it together; the blueprint gives it no team carry",)
+    if load.over_payload():
         limit = (
             f"{TEAM_ARMS} youBot arms' {TEAM_ARMS * ARM_PAYLOAD:g} kg payload "
             f"({ARM_PAYLOAD:g} kg each)"
@@ -332,13 +291,25 @@ def _check_load(model: PartModel, where: str, carried: bool) -> None:
         raise cannot_build(
             f"it weighs {model.mass:.2f} kg in simulation, more than {limit}", where, *notes
         )
-    load = Load(model.mass, grasp, arms)
-    if load.moment() > WRIST_EFFORT:
-        held = "held at an edge" if arms == 1 else f"shared by {arms} arms at opposite edges"
+    if load.over_wrist():
+        if carried:
+            held = (
+                f"shared by {arms} arms at opposite edges, each share pulls "
+                f"{load.moment():.2f} N m about its pads ({PAD_INSET * 1000:.0f} mm in)"
+            )
+        else:
+            held = (
+                f"held {'at an edge' if model.grasp.kind == 'panel_edge' else 'level'}, "
+                f"{load.lever * 1000:.0f} mm from its centre of mass, its weight pulls "
+                f"{load.wrist_torque() - wrist.hand:.2f} N m about the wrist pitch "
+                f"({wrist.tcp * 1000:.0f} mm behind the gripper)"
+            )
         raise cannot_build(
-            f"{held} its weight pulls {load.moment():.2f} N m about the gripper, more than "
-            f"the youBot wrist's {WRIST_EFFORT:g} N m",
+            f"{held}; with the hand's own {wrist.hand:.2f} N m when level that is "
+            f"{load.wrist_torque():.2f} N m, more than the youBot wrist's "
+            f"{wrist.effort:g} N m (arm_joint_4)",
             where,
+            *notes,
         )
 
 

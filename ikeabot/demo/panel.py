@@ -18,13 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ikeabot.blueprint.lift import EDGE_DEPTH
 from ikeabot.blueprint.upright import joined_face
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.sim.joins import HolePair, common_axis
 from ikeabot.transforms import rot4, trans
 
-#: How far inside its edge the pads take a panel (m; PickUpEdge's default).
-EDGE_DEPTH = 0.02
 #: The grasp is at mid-height of the edge, but at most this high above the panel's lowest
 #: point (the level reach of the youBot arm above a rack's pedestal and above the base part).
 MAX_GRASP_RISE = 0.25

@@ -214,8 +214,9 @@ def test_blueprint_actions_cost_their_kinds_duration() -> None:
 
 
 # Satisficing: a plan is validated (replayed) but may take detours, so only a lower bound on
-# its length: each moved part fetched, handed over, placed and fastened, the tool taken and
-# docked when something is screwed (dowels are pressed by hand), the flip. (The stool's
+# its length: each moved part fetched, handed over, placed and fastened (a part two robots
+# carry: one carry, its dowels seated as it is set down), the tool taken and docked when
+# something is screwed (dowels are pressed by hand), the flip. (The stool's
 # optimal plan takes seconds to prove; these take <1 s.)
 @pytest.mark.parametrize(
     ("kit", "moved", "tool", "last"),
@@ -232,7 +233,8 @@ def test_blueprint_solves(kit: Path, moved: int, tool: bool, last: str) -> None:
     solution = solve_text(generate_abpl(assemble(kit)), "blueprint.abpl", ROOT, timeout=60)
     assert solution.status in ("solved", "solved-optimally") and solution.replayed
     actions = [step.action for step in solution.steps]
-    assert len(actions) >= 4 * moved + 1 + 2 * tool
+    carried = len({a for a in actions if a.startswith("carry_")})
+    assert len(actions) >= 4 * (moved - carried) + carried + 1 + 2 * tool
     assert ("take_tool" in actions) == tool
     assert actions[-1] == last
 

@@ -91,8 +91,10 @@ def test_action_kinds_name_the_skills() -> None:
     assert "press_fit_lower_top" not in stool
     assert stool["press_fit"] == "press_fit" and stool["pick_up"] == "pick_up"
     cube = generate(assemble(EXAMPLES / "cube_shelf" / "cube_shelf.yaml"))
-    # Dowels and cam bolts: the dowels are pressed first, then the bolts turned.
-    assert {k for k, v in cube.kinds.items() if v == "press_fit"} >= {"press_fit_panel"}
+    # Dowels and cam bolts: the panels (beyond one wrist standing) are carried by two robots,
+    # who seat the dowels as they set them down; then the bolts are turned.
+    assert "press_fit_panel" not in cube.kinds
+    assert cube.kinds["carry_panel_on_side_at_hole_0_hole_1"] == "carry_place"
     screw_panel = cube.model.action("screw_panel")
     assert "part.pressed;" in [c.text() for c in screw_panel.pre]
 

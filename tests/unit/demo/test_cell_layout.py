@@ -90,9 +90,9 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
+        ("bookshelf", "side_panel[0]", "not on its +z or -z face with the others"),
         ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
-        ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
+        ("bench", "leg_panel[0]", "no skill that screws a panel's holes"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:
@@ -119,13 +119,18 @@ def test_the_grasp_comes_from_the_shape() -> None:
 
 def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
     """A 0.49 kg (simulated) 12 mm thick board, 1 x 0.9 m: within the payload, but held at its edge its
-    weight pulls more than the wrist's 2 N m."""
+    weight pulls more than the wrist's 2 N m: the blueprint gives it a team carry (which the
+    check accepts); one arm alone is refused."""
+    from dataclasses import replace
+
     from ikeabot.demo.capability import WRIST_EFFORT
 
     kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
     bp = make_blueprint(kit, tuple(CREW))
+    assert len(bp.carried) == 4
+    check_buildable(bp, [])
     with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
     assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text
@@ -202,9 +207,11 @@ def test_a_panel_beyond_the_wrist_held_at_its_edge_is_refused() -> None:
 
     hand, tcp = level_wrist_load()
     assert hand == pytest.approx(1.76, abs=0.01) and tcp == pytest.approx(0.201, abs=0.002)
+    from dataclasses import replace
+
     bp = make_blueprint(load_kit(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"), tuple(CREW))
-    with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+    with pytest.raises(BackendError) as err:  # without the team carry the blueprint gives it
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `back`" in text
     assert "280 mm from its centre of mass" in text and "wrist pitch" in text

@@ -13,7 +13,14 @@ from pathlib import Path
 
 import pytest
 
-from ikeabot.blueprint.lift import ARM_PAYLOAD, load_of
+from ikeabot.blueprint.lift import (
+    ARM_PAYLOAD,
+    choose_grasp,
+    load_for,
+    load_of,
+    placed_axis,
+    wrist_model,
+)
 from ikeabot.demo.blueprint import make_blueprint
 from ikeabot.demo.capability import check_part
 from ikeabot.demo.run import solve_blueprint
@@ -21,6 +28,7 @@ from ikeabot.kit import load_kit
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError
 
 KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
+TEST_KITS = Path(__file__).resolve().parent / "kits"
 CREW = ("deliverer", "assembler", "assembler_2")
 
 
@@ -64,17 +72,68 @@ def test_a_part_over_one_arms_payload_gets_the_team_carry() -> None:
 
 
 def test_light_parts_are_not_carried() -> None:
-    """The stool's legs (23 g) and every part of the Lack and the bookshelf are lifted by one
-    arm: no carry action, and the library's carry_place never used."""
+    """The stool's legs (23 g), every part of the Lack and the small bookend board are lifted
+    by one arm: no carry action, and the library's carry_place never used."""
     stool = make_blueprint(load_kit(KITS / "stool" / "stool.yaml"), CREW)
     assert not {p for p in stool.carried if "leg" in p}
-    for name in ("lack", "bookshelf"):
-        bp = make_blueprint(load_kit(KITS / name / f"{name}.yaml"), CREW)
+    lack = make_blueprint(load_kit(KITS / "lack" / "lack.yaml"), CREW)
+    bookend = make_blueprint(load_kit(TEST_KITS / "bookend" / "bookend.yaml"), CREW)
+    for bp in (lack, bookend):
         assert bp.carried == frozenset()
         assert sorted(k for k in bp.kinds.values() if k == "carry_place") == ["carry_place"]
         assert "heavy = True" not in bp.abpl_text
-    lack = make_blueprint(load_kit(KITS / "lack" / "lack.yaml"), CREW)
     assert not [s for s in solve_blueprint(lack).steps if s.action == "carry_place"]
+
+
+@pytest.mark.parametrize(
+    ("kit", "part"),
+    [
+        (TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml", "back"),
+        (KITS / "bench" / "bench.yaml", "leg_panel"),
+        (KITS / "bookshelf" / "bookshelf.yaml", "shelf"),
+    ],
+)
+def test_one_rule_a_standing_panel_beyond_one_wrist_is_carried_by_two(kit: Path, part: str):
+    """A light panel standing on its holes, held by one arm at a side edge, is within the
+    arm's payload but not its wrist once the hand's own torque is counted (the kinematic
+    model's); shared by two arms at its edges it is within both. The blueprint's carry
+    decision and the capability check are the same rule (`Load.fits`)."""
+    kit_ = load_kit(kit)
+    wrist = wrist_model()
+    assert 1.7 < wrist.hand < wrist.effort and 0.15 < wrist.tcp < 0.25
+    bp = make_blueprint(kit_, CREW)
+    name = next(p for p in bp.carried if p.split("[")[0] == part)
+    ptype = bp.part_type(name)
+    up = placed_axis(ptype, [j.join.b.hole for j in bp.joins if j.b_part == name])
+    assert up is not None and up != choose_grasp(_half(ptype)).axis  # standing
+    one, two = load_for(ptype, up, 1, wrist), load_for(ptype, up, 2, wrist)
+    assert one.mass < ARM_PAYLOAD and one.over_wrist() and not one.fits()
+    assert two.fits() and two.wrist_torque() < one.wrist_torque()
+    assert load_of(ptype, up, wrist).arms == 2
+
+
+def test_a_panel_beyond_one_wrist_without_a_carry_is_refused_with_the_wrist_numbers() -> None:
+    """The capability check refuses the shelf's back board for one arm with the rule's
+    numbers (the hand's torque from the kinematic model, the lever, the wrist's effort)."""
+    from dataclasses import replace
+
+    bp = make_blueprint(load_kit(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"), CREW)
+    assert check_part(bp, "back").mass == pytest.approx(0.1458)  # the team carry passes
+    single = replace(bp, carried=frozenset())
+    with pytest.raises(BackendError) as err:
+        check_part(single, "back")
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `back`" in text
+    assert "280 mm from its centre of mass" in text and "hand's own 1.76 N m" in text
+    assert "more than the youBot wrist's 2 N m (arm_joint_4)" in text
+    assert "two youBots could carry it together" in text
+
+
+def _half(ptype):
+    import numpy as np
+
+    lo, hi = ptype.bounds()
+    return (np.asarray(hi) - np.asarray(lo)) / 2
 
 
 def test_a_part_over_two_arms_payload_is_refused_naming_part_and_limit(tmp_path: Path) -> None:
