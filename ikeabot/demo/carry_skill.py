@@ -2,7 +2,8 @@
 
 The step's robots carry the heavy part it names (the blueprint's `carried`) from its stand
 (`ikeabot.demo.carry_stage`) to its blueprint pose on the base part, through the hole pairs
-the blueprint joins it by (`hole_pairs`); dowels are seated as it is set down.
+the blueprint joins it by (`hole_pairs`); dowels are seated as it is set down. A standing
+panel is lifted over its stand's walls before it travels (`lift_of`).
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.demo.carry_stage import lift_of
 from ikeabot.demo.cell import hole_pairs
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
 from ikeabot.sim.skills.carry import CarryPlace
@@ -36,4 +38,8 @@ def carry_place(ex: SimExecutor, run: StepRun) -> CarryPlace:
     kinds = {fastener_kind(bp.kit, j.fastener) for j in bp.joins if j.b_part == part}
     # the part's sim frame is its kit frame, as is the base part's
     target = bp.parts[part][1]
-    return CarryPlace(robots, part, c.root, target, hole_pairs(bp, part), seat="press_fit" in kinds)
+    lift = lift_of(c.layout.parts[part], c.layout.models[part])
+    extra = {} if lift is None else {"lift": lift}
+    return CarryPlace(
+        robots, part, c.root, target, hole_pairs(bp, part), seat="press_fit" in kinds, **extra
+    )

@@ -6,8 +6,13 @@ robots that work at the base part's free end and out of their lanes, and lifted 
 above its final height: the two robots take it at the edges across the way it travels, lift
 it off, drive straight to the base part and lower it onto its holes
 (`ikeabot.sim.skills.carry`). The stand is narrower
-than the panel, so its edges overhang for the grippers. All from the blueprint poses and the
-youBot's footprint and reach, no per-kit numbers.
+than the panel, so its edges overhang for the grippers.
+
+A panel that stands as it ends up (its thin axis horizontal) is taken by its two upright
+side edges, so the robots stand beyond its ends and it travels across its face: its stand is
+beside its final place along its face's normal, away from the base part's centre and clear of
+it, a pedestal under its lower edge (its ends overhanging) between two low walls that hold it
+upright. All from the blueprint poses and the youBot's footprint and reach, no per-kit numbers.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.capability import PartModel
+from ikeabot.demo.capability import PartModel, box_of
 from ikeabot.transforms import trans
 
 #: The panel rests this high above its final height on its stand (m).
@@ -30,6 +35,12 @@ STAND_DEPTH = 0.2
 #: Gaps (m) between the robots working at the base part's free end and the stand, and
 #: between two stands.
 STAND_GAP = 0.1
+#: A standing panel's walls: this high above the pedestal, thick, and clear of its faces (m).
+WALL_HEIGHT = 0.06
+WALL_THICKNESS = 0.02
+WALL_CLEARANCE = 0.001
+#: A panel is lifted this much above its walls before it travels across them (m).
+WALL_LIFT = 0.02
 #: The navigation keeps this much more than its hand's reach clear around a robot holding a
 #: part (`ikeabot.sim.skills.navigate.occupancy`: the hand's distance + 3 cm + 5 cm margin).
 HAND_CLEARANCE = 0.08
@@ -45,13 +56,80 @@ class Staged:
     stands: tuple[Box, ...]
 
 
-def _world_box(T: np.ndarray, model: PartModel) -> tuple[np.ndarray, np.ndarray]:
-    """The world axis-aligned bounds (low, high) of the part's box at pose `T`."""
+def _corners(T: np.ndarray, half, centre) -> np.ndarray:
+    """The world corners of a box (`half`, `centre` in its part frame) at pose `T`."""
     corners = np.array(
         [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float
-    ) * np.asarray(model.half_extents) + np.asarray(model.centre)
-    pts = corners @ T[:3, :3].T + T[:3, 3]
+    ) * np.asarray(half, float) + np.asarray(centre, float)
+    return corners @ T[:3, :3].T + T[:3, 3]
+
+
+def _world_box(T: np.ndarray, model: PartModel) -> tuple[np.ndarray, np.ndarray]:
+    """The world axis-aligned bounds (low, high) of the part's box at pose `T`."""
+    pts = _corners(T, model.half_extents, model.centre)
     return pts.min(axis=0), pts.max(axis=0)
+
+
+def standing_normal(T: np.ndarray, model: PartModel) -> np.ndarray | None:
+    """The horizontal normal of the panel's face at pose `T` when it stands (its thin axis
+    within 5 degrees of horizontal), else None."""
+    n = T[:3, :3][:, int(np.argmin(model.half_extents))]
+    return None if abs(float(n[2])) > np.sin(np.radians(5.0)) else n / np.linalg.norm(n)
+
+
+def lift_of(T: np.ndarray, model: PartModel) -> float | None:
+    """How high the team lifts a panel staged at pose `T` before it travels: over its walls
+    for a standing one, None for one lying flat (the skill's default)."""
+    return None if standing_normal(T, model) is None else WALL_HEIGHT + WALL_LIFT
+
+
+def _stand_beside(
+    bp: Blueprint, part: str, model: PartModel, final: np.ndarray, root_pose: np.ndarray
+) -> tuple[np.ndarray, tuple[Box, ...]]:
+    """A standing panel's start pose beside its final one and its stand (see the module's
+    docstring)."""
+    n = standing_normal(final, model)
+    assert n is not None
+    half = np.asarray(model.half_extents)
+    thin = int(np.argmin(half))
+    c = (final @ np.array([*model.centre, 1.0]))[:3]
+    root_half, root_centre = box_of(bp, bp.root)
+    root = _corners(root_pose, root_half, root_centre)
+    c_root = (root_pose @ np.array([*root_centre, 1.0]))[:3]
+    away = n if float((c - c_root) @ n) >= 0.0 else -n
+    beyond = max(0.0, float(np.max((root - c) @ away)))
+    shift = away * (beyond + float(half[thin]) + WALL_CLEARANCE + WALL_THICKNESS + STAND_GAP)
+    shift[2] = STAND_CLEARANCE
+    start = trans(*shift) @ final
+    lo, _hi = _world_box(start, model)
+    top = float(lo[2])
+    centre = c + shift
+    edge = next(k for k in range(3) if k != thin and abs(float(final[2, k])) < 0.5)
+    w = final[:3, edge] / np.linalg.norm(final[:3, edge])
+    length = max(float(half[edge]) - OVERHANG, 0.05)
+    yaw = float(np.arctan2(w[1], w[0]))
+    # the boxes are axis aligned: the panel's width runs along x or y of the cell
+    along_x = abs(np.cos(yaw)) >= abs(np.sin(yaw))
+    t = float(half[thin])
+
+    def box(name: str, at: np.ndarray, across: float, h: float, z: float) -> Box:
+        hx, hy = (length, across) if along_x else (across, length)
+        return (name, (float(at[0]), float(at[1]), z), (hx, hy, h))
+
+    boxes = [box(f"stand_{part}", centre, t, top / 2, top / 2)]
+    off = t + WALL_CLEARANCE + WALL_THICKNESS / 2
+    for k, side in enumerate((-1.0, 1.0)):
+        at = centre + away * side * off
+        boxes.append(
+            box(
+                f"stand_{part}_wall_{k}",
+                at,
+                WALL_THICKNESS / 2,
+                WALL_HEIGHT / 2,
+                top + WALL_HEIGHT / 2,
+            )
+        )
+    return start, tuple(boxes)
 
 
 def stage_carried(
@@ -75,6 +153,10 @@ def stage_carried(
     x = x_edge + 2 * reach + HAND_CLEARANCE + STAND_GAP
     for part in sorted(carried):
         final = root_pose @ bp.parts[part][1]
+        if standing_normal(final, models[part]) is not None:
+            poses[part], boxes = _stand_beside(bp, part, models[part], final, root_pose)
+            stands.extend(boxes)
+            continue
         lo, hi = _world_box(final, models[part])
         half = (hi - lo) / 2
         stand_half = np.array([min(STAND_DEPTH / 2, half[0]), max(half[1] - OVERHANG, 0.05)])

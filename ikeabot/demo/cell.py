@@ -196,6 +196,15 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
             ((x_far - x_end) / 2, sy / 2 + f.standing_margin, f.platform_height / 2),
         ),
     )
+    if not bp.team_action:  # nothing is turned over: the platform ends with the base part
+        x_lo = -(x_edge - sx)
+        platform = (
+            (
+                "platform",
+                ((x_lo + x_edge) / 2, 0.0, f.platform_height / 2),
+                ((x_edge - x_lo) / 2, sy / 2 - f.rim_margin, f.platform_height / 2),
+            ),
+        )
     lane_y = -(sy / 2 + f.lane_gap)
     taker_x = x_edge + f.station_gap
     gap = max(

@@ -1,9 +1,11 @@
-"""Carry: two robots take a heavy panel at opposite edges, carry it in step and set it down
-onto its holes (the blueprint's team carry, kind `carry_place`).
+"""Carry: two robots take a panel one arm cannot hold at opposite edges, carry it in step and
+set it down onto its holes (the blueprint's team carry, kind `carry_place`).
 
-The panel lies flat (its thin axis vertical). The robots stand on either side of the line
-it travels along and grasp the middle of the two edges across that line, pads closing across
-its thickness (the grippers' fixed constraints, as for any grasp). Lifted, each arm's share
+The panel is carried as it ends up (its blueprint pose): lying flat (its thin axis
+vertical) or standing (its thin axis horizontal, its holes in its lower edge). The robots
+stand on either side of the line it travels along and grasp the middle of the two edges
+across that line (a standing panel: its two upright side edges, at its centre's height),
+pads closing across its thickness (the grippers' fixed constraints, as for any grasp). Lifted, each arm's share
 of the weight is read off its grasp constraint and checked against the arm's payload (the
 load is shared, not assumed). Both bases then make the same straight move at the same time
 (the same min-jerk profile), so the panel is carried rigidly. Over its holes the placement is
@@ -24,7 +26,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pybullet as pb
 
-from ikeabot.blueprint.lift import ARM_PAYLOAD, GRAVITY, PAD_INSET
+from ikeabot.blueprint.lift import ARM_PAYLOAD, EDGE_DEPTH, GRAVITY, PAD_INSET
 from ikeabot.kinematics.ik import ARM_DOFS, IkOptions, IkTarget, solve_ik
 from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
 from ikeabot.sim.robot import TUCK
@@ -52,7 +54,7 @@ if TYPE_CHECKING:
     from ikeabot.sim.world import World
 
 UP = np.array([0.0, 0.0, 1.0])
-#: How high the panel is lifted off its stand before the robots drive (m).
+#: How high the panel is lifted off its stand before the robots drive (m; by default).
 LIFT = 0.04
 #: The bases' speed while carrying (m/s).
 CARRY_SPEED = 0.3
@@ -81,24 +83,37 @@ def edge_grasps(
     travel: np.ndarray,
     inset: float = PAD_INSET,
 ) -> tuple[EdgeGrasp, EdgeGrasp]:
-    """The two grasps of a flat panel (box `half`, `centre` in its frame, world pose `T_part`)
-    at the middles of its edges across the horizontal `travel` direction; SkillFailure when
-    the panel does not lie flat."""
+    """The two grasps of a panel (box `half`, `centre` in its frame, world pose `T_part`) at
+    the middles of its edges across the horizontal `travel` direction, pads across its
+    thickness: a panel lying flat by two of its edges, a standing one (thin axis horizontal)
+    by its two upright side edges at the height of its centre; SkillFailure when it does
+    neither, or when a standing panel's side edges are not across the travel."""
     R = T_part[:3, :3]
     thin = int(np.argmin(half))
-    if abs(float(R[:, thin] @ UP)) < math.cos(math.radians(5.0)):
-        raise SkillFailure("carry: the panel does not lie flat")
+    tilt = abs(float(R[:, thin] @ UP))
+    flat = tilt >= math.cos(math.radians(5.0))
+    if not flat and tilt > math.sin(math.radians(5.0)):
+        raise SkillFailure("carry: the panel neither lies flat nor stands upright")
     c = (T_part @ np.array([*centre, 1.0]))[:3]
     t = np.array([travel[0], travel[1], 0.0])
     t = t / np.linalg.norm(t) if np.linalg.norm(t) > 1e-6 else np.array([1.0, 0.0, 0.0])
     side = [k for k in range(3) if k != thin]
+    if not flat:  # standing: its horizontal side, the edges upright
+        side = [k for k in side if abs(float(R[:, k] @ UP)) < 0.5]
     # the panel axis most across the travel: its edges are taken
     k = max(side, key=lambda j: abs(float(np.cross(t, R[:, j]) @ UP)))
-    u = R[:, k] * (1.0 if float(np.cross(t, R[:, k]) @ UP) > 0 else -1.0)
+    across = float(np.cross(t, R[:, k]) @ UP)
+    if not flat and abs(across) < math.cos(math.radians(30.0)) and np.linalg.norm(travel) > 0.05:
+        raise SkillFailure("carry: a standing panel travels along its width, not across it")
+    u = R[:, k] * (1.0 if across > 0 else -1.0)
     u[2] = 0.0
     u /= np.linalg.norm(u)
-    roll = np.cross(UP, u)
-    reach = float(half[k]) - inset
+    # pads across the thickness: a flat panel's is vertical (the roll horizontal), a
+    # standing one's horizontal (the roll vertical, as `PickUpEdge` takes a standing panel)
+    roll = np.cross(UP, u) if flat else UP.copy()
+    # a standing panel is taken `EDGE_DEPTH` in (as `PickUpEdge` does): the palm stays clear
+    # of its edge, which would push it over on its stand
+    reach = float(half[k]) - (inset if flat else min(inset, EDGE_DEPTH))
     return (
         EdgeGrasp(c - u * reach, u, roll),  # stands on the -u side, reaches along +u
         EdgeGrasp(c + u * reach, -u, roll),
@@ -142,6 +157,12 @@ def support(world: World, robot: SimRobot, part: str) -> np.ndarray:
     return force
 
 
+def wrist_torque(world: World, robot: SimRobot) -> float:
+    """The torque (N m) the wrist pitch's motor (arm_joint_4) applies now."""
+    j = robot.joint_index["arm_joint_4"]
+    return float(pb.getJointState(robot.body, j, physicsClientId=world.client)[3])
+
+
 @dataclass
 class ShareLoad(Phase):
     """Hold still, then read the weight each arm holds up (the vertical part of its
@@ -160,6 +181,8 @@ class ShareLoad(Phase):
     name: str = "share_load"
     timeout: float = 20.0
     loads: list[float] = field(default_factory=list)
+    #: Each arm's wrist pitch (arm_joint_4) motor torque (N m), mean over the window.
+    wrist: list[float] = field(default_factory=list)
 
     def enter(self, world: World) -> None:
         self._restart(0.0)
@@ -167,6 +190,7 @@ class ShareLoad(Phase):
 
     def _restart(self, t: float) -> None:
         self.sums = [0.0] * len(self.robots)
+        self.torques = [0.0] * len(self.robots)
         self.n = 0
         self.t0 = t
 
@@ -177,10 +201,12 @@ class ShareLoad(Phase):
             if r.grasp is None or r.grasp.part != self.part:
                 raise SkillFailure(f"carry: {r.name} lost its grasp of {self.part}")
             self.sums[i] += float(support(world, r, self.part)[2])
+            self.torques[i] += wrist_torque(world, r)
         self.n += 1
         if t - self.t0 < self.settle + self.window:
             return False
         self.loads[:] = [s / self.n / GRAVITY for s in self.sums]
+        self.wrist[:] = [s / self.n for s in self.torques]
         over = [k for k, kg in enumerate(self.loads) if kg > self.payload * LOAD_MARGIN]
         if not over:
             return True
@@ -225,6 +251,7 @@ class CarryPlace(Skill):
         capture: float = 0.003,
         axial: float = 0.004,
         payload: float = ARM_PAYLOAD,
+        lift: float = LIFT,
     ) -> None:
         super().__init__(robots)
         if not pairs:
@@ -233,6 +260,7 @@ class CarryPlace(Skill):
         self.target_in_base = np.asarray(target_in_base, float)
         self.pairs, self.seat = pairs, seat
         self.stand_off, self.capture, self.axial = stand_off, capture, axial
+        self.lift = lift
         self.share = ShareLoad(tuple(robots), part, payload)
 
     def goal(self, world: World) -> np.ndarray:
@@ -268,10 +296,42 @@ class CarryPlace(Skill):
                     # millimetres to the side of the arm's plane; the base makes up for it
                     move_to(r, g.target(back=0.08), speed=0.9, name="pre_grasp", whole_body=True),
                     lambda w: TcpMove(r, g.target(), speed=0.06, whole_body=True, name="approach"),
-                    lambda w: Fingers(r, thickness - 0.012, grasp=self.part),
                 ],
                 name="approach",
                 timeout=120.0,
+            )
+
+        # The grasps close one after the other: once the first holds the panel, the second
+        # takes its edge where it is now (the first's pads may have moved it a millimetre).
+        local = [inv(T_part) @ np.array([*g.point, 1.0]) for g in grasps]
+
+        def grasp(k: int) -> PhaseFactory:
+            r, g = robots[k], grasps[k]
+
+            seen: dict[str, np.ndarray] = {}
+
+            def aim(fine: bool):
+                def target(w: World) -> IkTarget:
+                    if not fine:  # where the edge is as the hand comes to it
+                        seen["point"] = (w.part_pose(self.part) @ local[k])[:3]
+                    point = seen["point"]
+                    if fine:  # closed loop: make up for the measured TCP's offset
+                        point = point - r.tcp_pose()[:3, 3] + r.fk(r.q_cmd)[:3, 3]
+                    return IkTarget(point, g.approach, g.roll, roll_weight=1.0)
+
+                return target
+
+            return lambda w: SeqPhase(
+                [
+                    lambda w: TcpMove(
+                        r, aim(False), speed=0.03, whole_body=True, pos_tol=0.0005, name="aim"
+                    ),
+                    lambda w: TcpMove(
+                        r, aim(True), speed=0.03, whole_body=True, pos_tol=0.0005, name="aim_fine"
+                    ),
+                    lambda w: Fingers(r, thickness - 0.012, grasp=self.part),
+                ],
+                name="grasp",
             )
 
         def both(make) -> PhaseFactory:
@@ -279,7 +339,7 @@ class CarryPlace(Skill):
 
         def lift(w: World, r: SimRobot) -> Phase:
             T = r.fk(r.q_cmd)
-            tgt = IkTarget(T[:3, 3] + UP * LIFT, T[:3, 2], T[:3, 0], roll_symmetric=False)
+            tgt = IkTarget(T[:3, 3] + UP * self.lift, T[:3, 2], T[:3, 0], roll_symmetric=False)
             return TcpMove(r, tgt, speed=0.05, name="lift")
 
         def drive(w: World, r: SimRobot) -> Phase:
@@ -328,6 +388,8 @@ class CarryPlace(Skill):
 
         return [
             ("approach", lambda w: Together([approach(r, g) for r, g in zip(robots, grasps)])),
+            ("grasp", grasp(0)),
+            ("grasp_second", grasp(1)),
             ("lift", both(lift)),
             ("share_load", lambda w: self.share),
             ("drive", both(drive)),
@@ -360,6 +422,11 @@ class CarryPlace(Skill):
     def loads(self) -> list[float]:
         """Each arm's share of the weight (kg) as read off its grasp, once lifted."""
         return list(self.share.loads)
+
+    @property
+    def wrist_torques(self) -> list[float]:
+        """Each arm's wrist pitch motor torque (N m) while its share was read."""
+        return list(self.share.wrist)
 
 
 def _com_rel(world: World, base: str, part: str) -> np.ndarray:

@@ -93,3 +93,92 @@ def test_a_share_over_the_payload_stops_the_carry_before_it_drives() -> None:
         assert not res.ok and "more than the youBot arm's 0.4 kg payload" in res.message
         assert [p.name for p in res.phases][-1] == "share_load"
         assert "panel" not in w.threads
+
+
+#: A standing panel: a shelf's 0.6 x 0.3 m back board, 18 mm thick, standing on two dowel
+#: holes in its lower edge, onto a 0.6 x 0.24 m bottom board lying on a platform.
+BOARD = (0.3, 0.12, 0.009)  # the bottom board
+BACK = (0.3, 0.009, 0.15)
+BACK_MASS = 0.146
+BACK_PAIRS = tuple(
+    HolePair((x, 0.009, 0.0), (x, 0.009, 0.018), (0.0, 0.0, -1.0)) for x in (0.1, 0.5)
+)
+BACK_TARGET = trans(0.0, 0.0, 0.018)
+#: Where it waits: 0.35 m out along its face's normal, 1 cm up, between two low walls
+#: (6 cm high, 1 mm clear of its faces).
+BACK_START = trans(0.0, -0.35, 0.01) @ trans(0.0, -0.12, 0.18) @ BACK_TARGET
+
+
+def _standing_cell(w: World):
+    w.add_floor()
+    w.add_static_box("platform", (0.3, 0.0, 0.09), (0.31, 0.08, 0.09))
+    board = box_shape(BOARD, BOARD)
+    w.add_part(
+        PartSpec(
+            "bottom",
+            "root",
+            trans(0.0, -0.12, 0.18),
+            BOARD,
+            0.12,
+            (0.3, 0.12, 0.009),
+            shapes=(board,),
+        )
+    )
+    c = BACK_START @ np.array([0.3, 0.009, 0.0, 1.0])
+    top = float(c[2])
+    w.add_static_box("stand", (c[0], c[1], top / 2), (0.2, 0.009, top / 2))
+    for k, side in enumerate((-1.0, 1.0)):
+        w.add_static_box(f"wall_{k}", (c[0], c[1] + side * 0.02, top + 0.03), (0.2, 0.01, 0.03))
+    w.add_part(PartSpec("back", "panel", BACK_START, BACK, BACK_MASS, (0.3, 0.009, 0.15)))
+    return (
+        add_robot(w, "r0", (-0.6, -0.9, 0.0)),
+        add_robot(w, "r1", (1.2, -0.9, math.pi)),
+    )
+
+
+def test_a_standing_panel_is_taken_by_its_upright_edges() -> None:
+    """Standing, its thin axis across the travel: the grasps are on its two upright side
+    edges at its centre's height, approaching along its width, the roll vertical."""
+    T = BACK_START
+    a, b = sorted(
+        edge_grasps(T, BACK, (0.3, 0.009, 0.15), np.array([0.0, 1.0, 0.0])),
+        key=lambda g: g.point[0],
+    )
+    c = (T @ np.array([0.3, 0.009, 0.15, 1.0]))[:3]
+    assert np.allclose(a.point, c - [0.3 - 0.02, 0, 0]) and np.allclose(a.approach, [1, 0, 0])
+    assert np.allclose(b.point, c + [0.3 - 0.02, 0, 0]) and np.allclose(b.approach, [-1, 0, 0])
+    assert np.allclose(np.abs(a.roll), [0, 0, 1])
+    from ikeabot.sim.skills.base import SkillFailure
+
+    with pytest.raises(SkillFailure, match="along its width"):
+        edge_grasps(T, BACK, (0.3, 0.009, 0.15), np.array([1.0, 0.0, 0.0]))
+
+
+@pytest.mark.slow
+def test_two_robots_carry_a_standing_panel_onto_its_dowels() -> None:
+    """The back board stands as it ends up through the carry: each robot holds one upright
+    edge (the wrist torques measured), the dowels seated at the blueprint pose."""
+    with World() as w:
+        r0, r1 = _standing_cell(w)
+        w.step(20)
+        carry = CarryPlace(
+            (r0, r1), "back", "bottom", BACK_TARGET, BACK_PAIRS, seat=True, lift=0.08
+        )  # lifted clear of the walls before it travels across them
+        (res,) = run_skills(w, [carry], max_time=150.0)
+        assert res.ok, res.message
+        assert sum(carry.loads) == pytest.approx(BACK_MASS, rel=0.1)
+        # each share (about 75 g) held at the pads; the wrist motors' torques are read (the
+        # hand's own 1.76 N m and the share at the TCP: near the 2 N m effort, docs/robots.md)
+        assert len(carry.wrist_torques) == 2 and all(1.5 < abs(t) for t in carry.wrist_torques)
+        state = w.threads["back"]
+        assert isinstance(state, JoinState) and state.fastened
+        w.step(60)
+        errors = pair_errors(w, "back", "bottom", BACK_PAIRS)
+        assert max(e[0] for e in errors) <= 0.003 and max(e[1] for e in errors) <= 0.004
+        T = np.linalg.inv(w.part_pose("bottom")) @ w.part_pose("back")
+        assert np.linalg.norm(T[:3, 3] - BACK_TARGET[:3, 3]) <= 0.005
+        assert math.degrees(angle_between(T[:3, :3], BACK_TARGET[:3, :3])) <= 3.0
+        print(
+            f"standing carry: {res.duration:.1f} s, loads {carry.loads}, "
+            f"wrist {carry.wrist_torques}"
+        )
