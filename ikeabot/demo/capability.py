@@ -206,6 +206,8 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
         )
     if several and not carried:
         model = _panel_model(bp, part, model, where)
+    elif carried and up is not None and up != model.grasp.axis:
+        model = _standing_carried(bp, part, model)
     screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
     if several and screwed:
         raise cannot_build(
@@ -252,6 +254,17 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
     if isinstance(grasp, str):
         raise cannot_build(grasp, where)
     return replace(model, panel=grasp)
+
+
+def _standing_carried(bp: Blueprint, part: str, model: PartModel) -> PartModel:
+    """A standing panel two robots carry, with its panel grasp where the cell has one (its
+    edges, by which it is pressed or screwed once it is on its holes); else as it is."""
+    half, centre = box_of(bp, part)
+    work = work_frame(bp, box_of(bp, bp.root)[1])
+    if work is None:
+        return model
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
+    return model if isinstance(grasp, str) else replace(model, panel=grasp)
 
 
 def _check_carried(model: PartModel, up: int | None, where: str) -> None:

@@ -6,9 +6,9 @@
   to end with `three_leg_stool` in `test_demo_stools.py`).
 - `dowel_shelf`: a two-board shelf, the back board dowelled onto the bottom by two dowels.
 
-The shelf needs what the cell does not do yet (its back board is beyond one youBot's wrist
-held at its edge, a two-robot carry of a standing panel): a strict xfail with the reason, so
-the marker comes off once it builds.
+The shelf's back board is beyond one youBot's wrist held at its edge (the hand's own torque
+counted, `ikeabot.blueprint.lift`): two robots carry it standing, each by one upright edge,
+onto its dowels (`carry_back_on_bottom`), which are seated as it is set down.
 """
 
 from __future__ import annotations
@@ -21,13 +21,6 @@ import pytest
 from ikeabot.cli import main
 
 KITS = Path(__file__).resolve().parent / "kits"
-
-NEEDS_MULTI_HOLE_PLACE = pytest.mark.xfail(
-    strict=True,
-    reason="exit 3: part `back`: held level at its edge (280 mm from its centre of mass), "
-    "its weight and the hand pull 2.45 N m about the youBot's wrist pitch, more than its "
-    "2 N m: a two-robot carry's case",
-)
 
 
 def _assembled(kit: str, out: Path) -> dict:
@@ -49,11 +42,14 @@ def _assembled(kit: str, out: Path) -> dict:
     [
         "round_leg_table",
         # mesh_stool: tests/unit/demo/test_demo_stools.py
-        pytest.param("dowel_shelf", marks=NEEDS_MULTI_HOLE_PLACE),
+        "dowel_shelf",
     ],
 )
 def test_a_kit_written_elsewhere_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
-    _assembled(kit, tmp_path)
+    report = _assembled(kit, tmp_path)
+    if kit == "dowel_shelf":  # the back board is carried standing by two robots
+        carries = [s for s in report["steps"] if s["action"] == "carry_back_on_bottom"]
+        assert carries and carries[-1]["ok"] and len(carries[-1]["robots"]) == 2
 
 
 def test_the_mesh_stool_is_meshes_and_the_shelf_dowels() -> None:
