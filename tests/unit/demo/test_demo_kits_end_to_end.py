@@ -54,8 +54,9 @@ SHIPPED_NOT_YET = {
     "stool": "exit 3: two robots carry the lower top (0.95 kg) onto the upper legs, but the "
     "lower legs go into its upward face, 0.48 m up: the place skill puts a bar into a hole of "
     "the base part only (and that high the youBot's level reach ends)",
-    "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
-    "handed over or fastened by the cell",
+    "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
+    "a panel's holes (through the seat from its top face, on the platform) nor places the "
+    "stretcher between the two leg panels",
     "bookshelf": "exit 3: shelves onto two dowels at once, and no press-fit skill yet",
     "cube_shelf": "exit 3: panels onto a dowel and a cam bolt at once",
 }
