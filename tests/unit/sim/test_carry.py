@@ -167,9 +167,11 @@ def test_two_robots_carry_a_standing_panel_onto_its_dowels() -> None:
         (res,) = run_skills(w, [carry], max_time=150.0)
         assert res.ok, res.message
         assert sum(carry.loads) == pytest.approx(BACK_MASS, rel=0.1)
-        # each share (about 75 g) held at the pads; the wrist motors' torques are read (the
-        # hand's own 1.76 N m and the share at the TCP: near the 2 N m effort, docs/robots.md)
-        assert len(carry.wrist_torques) == 2 and all(1.5 < abs(t) for t in carry.wrist_torques)
+        # the wrist motors' torques are read while the shares are: the two grasps close a
+        # chain through the board, and neither wrist sits at its 2 N m effort (one hand alone
+        # level needs 1.76 N m; docs/robots.md)
+        assert len(carry.wrist_torques) == 2
+        assert max(abs(t) for t in carry.wrist_torques) < 1.9
         state = w.threads["back"]
         assert isinstance(state, JoinState) and state.fastened
         w.step(60)
