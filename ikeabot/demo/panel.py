@@ -19,12 +19,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ikeabot.blueprint import upright
+from ikeabot.blueprint.lift import EDGE_DEPTH
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.sim.joins import HolePair, common_axis
 from ikeabot.transforms import inv
 
-#: How far inside its edge the pads take a panel (m; PickUpEdge's default).
-EDGE_DEPTH = 0.02
 #: The grasp is at mid-height of the edge, but at most this high above the panel's lowest
 #: point (the level reach of the youBot arm above a rack's pedestal and above the base part).
 MAX_GRASP_RISE = 0.25

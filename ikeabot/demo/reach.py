@@ -1,7 +1,7 @@
 """How high a youBot's hand reaches level, and the carried parts that go on higher.
 
-Two robots carry a panel lying flat with their grippers level (`CarryPlace`); a panel whose
-blueprint pose puts it above the highest point a level hand reaches cannot be set down on its
+Two robots carry a panel lying flat with their grippers level (`CarryPlace`); a flat panel
+whose blueprint pose puts it above the highest point a level hand reaches cannot be set down on its
 holes, whatever the cell. `level_reach_height()` computes that height from the youBot model
 (pinocchio, the arm joints' limits, the base on the floor); `check_carried_heights` stops such
 a kit before simulation (exit 3), naming the part, its height and the reach.
@@ -57,12 +57,21 @@ def carried_height(bp: Blueprint, part: str, root_pose: np.ndarray) -> float:
     return float((root_pose @ bp.parts[part][1] @ np.array([*centre, 1.0]))[2])
 
 
+def lies_flat(bp: Blueprint, part: str, root_pose: np.ndarray) -> bool:
+    """Whether the part's thinnest side is vertical at its blueprint pose (a panel carried
+    flat, held level at two opposite edges; a standing panel is held by its upright edges,
+    at a height the carry chooses)."""
+    half, _ = box_of(bp, part)
+    R = (root_pose @ bp.parts[part][1])[:3, :3]
+    return bool(abs(R[2, int(np.argmin(half))]) > 0.99)
+
+
 def check_carried_heights(
     bp: Blueprint, parts: Iterable[str], root_pose: np.ndarray, platform_height: float
 ) -> None:
-    """A BackendError (exit 3) for the first of `parts` (team-carried) that goes on higher
-    than a level hand reaches."""
-    parts = sorted(parts)
+    """A BackendError (exit 3) for the first of `parts` (team-carried) that lies flat and goes
+    on higher than a level hand reaches."""
+    parts = sorted(p for p in parts if lies_flat(bp, p, root_pose))
     if not parts:
         return
     reach = level_reach_height()

@@ -92,7 +92,7 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
     ("kit", "part", "says"),
     [
         ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
-        ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
+        ("bench", "leg_panel[0]", "no skill that screws a panel's holes"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:
@@ -119,13 +119,18 @@ def test_the_grasp_comes_from_the_shape() -> None:
 
 def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
     """A 0.49 kg (simulated) 12 mm thick board, 1 x 0.9 m: within the payload, but held at its edge its
-    weight pulls more than the wrist's 2 N m."""
+    weight pulls more than the wrist's 2 N m: the blueprint gives it a team carry (which the
+    check accepts); one arm alone is refused."""
+    from dataclasses import replace
+
     from ikeabot.demo.capability import WRIST_EFFORT
 
     kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
     bp = make_blueprint(kit, tuple(CREW))
+    assert len(bp.carried) == 4
+    check_buildable(bp, [])
     with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
     assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text
@@ -237,7 +242,7 @@ def test_the_base_part_lies_with_the_face_its_parts_join_up(face: str, tmp_path:
     assert layout.root_half[2] == pytest.approx(0.015)  # lying on its back
     assert sorted(layout.root_half[:2]) == pytest.approx([0.2, 0.25])
     assert layout.stand_off == pytest.approx(0.3)
-    (_, c, h), _ = layout.platform[:2]
+    _, c, h = layout.platform[0]
     assert h[1] == pytest.approx(layout.root_half[1] - 0.04)  # the rims overhang it
     assert c[0] + h[0] == pytest.approx(2 * layout.root_half[0] + 0.02)
     face_z = 0.18 + 0.03
@@ -296,9 +301,11 @@ def test_a_panel_beyond_the_wrist_held_at_its_edge_is_refused() -> None:
 
     hand, tcp = level_wrist_load()
     assert hand == pytest.approx(1.76, abs=0.01) and tcp == pytest.approx(0.201, abs=0.002)
+    from dataclasses import replace
+
     bp = make_blueprint(load_kit(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"), tuple(CREW))
-    with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+    with pytest.raises(BackendError) as err:  # without the team carry the blueprint gives it
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `back`" in text
     assert "280 mm from its centre of mass" in text and "wrist pitch" in text

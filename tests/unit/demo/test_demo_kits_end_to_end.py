@@ -56,14 +56,15 @@ SHIPPED_NOT_YET = {
     "stool": "exit 3: two robots carry the lower top (0.95 kg) onto the upper legs, but the "
     "lower legs go into its upward face, 0.48 m up: the place skill puts a bar into a hole of "
     "the base part only (and that high the youBot's level reach ends)",
-    "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
-    "handed over or fastened by the cell",
-    "bookshelf": "exit 3: the side panel lies flat, but a shelf standing in its dowels, held "
-    "at an edge, puts 0.40 N m on a wrist pitch the hand already loads with 1.76 of its 2 N m; "
-    "then the second side panel goes on flat 0.77 m up, beyond the 0.53 m a level hand reaches",
-    "cube_shelf": "exit 3: the side lies flat, but a panel standing on a dowel and a cam bolt, "
-    "held at an edge, puts 0.29 N m on a wrist pitch the hand already loads with 1.76 of its "
-    "2 N m (and no skill screws a panel's cam bolts)",
+    "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
+    "a panel's holes (through the seat from its top face, on the platform) nor places the "
+    "stretcher between the two leg panels",
+    "bookshelf": "exit 3: the side panel lies flat and two robots carry the shelves standing, "
+    "but the second side panel goes on flat 0.77 m above the floor, beyond the 0.53 m a "
+    "youBot's level hand reaches",
+    "cube_shelf": "exit 3: the side lies flat and two robots carry the panels standing, but "
+    "each panel is joined by a dowel and a cam bolt at once and no skill screws a panel's "
+    "holes (its second side would go on flat 0.57 m up, beyond the 0.53 m reach, too)",
 }
 
 
