@@ -84,13 +84,12 @@ def face_up(face: Face, centre: np.ndarray) -> np.ndarray:
     c = np.asarray(centre, float)
     if face == "top":
         return np.eye(4)
-    if face == "bottom":
+    if face == "bottom":  # as the cell has always computed it (see `cell._from_base`)
         return trans(*c) @ rot4((1, 0, 0), math.pi) @ trans(*(-c))
     n = np.asarray(NORMALS[face])
     axis = np.cross(n, (0.0, 0.0, 1.0))  # turns n to +z by a quarter turn
-    # the work frame's axes in the part frame: its z is the normal
-    R = rot4(axis, -math.pi / 2)[:3, :3]
-    return trans(*c) @ pose(R) @ trans(*(-c))
+    R = rot4(axis, -math.pi / 2)[:3, :3]  # the work frame's axes in the part frame
+    return trans(*c) @ pose(np.round(R)) @ trans(*(-c))  # an exact signed permutation
 
 
 def work_frame(assembly: Assembly, centre: np.ndarray) -> np.ndarray | None:

@@ -121,13 +121,21 @@ class Layout:
         return (x, y_lo if y < (y_lo + y_hi) / 2 else y_hi, 0.0)
 
 
+def _from_base(work: np.ndarray) -> np.ndarray:
+    """The inverse of a work frame (base part frame -> work frame). Identity and the half
+    turn are their own inverses and are used as they are, bit for bit as the cell always
+    did: the three-legged stool's flip comes out differently (it topples) when its seat
+    starts 1e-16 off that pose."""
+    return work if np.allclose(work @ work, np.eye(4), atol=1e-12) else inv(work)
+
+
 def _stand_off(
     bp: Blueprint, models: dict[str, PartModel], face_z: float, work: np.ndarray
 ) -> float:
     """Height of the joined parts above the base part's joined face (at work-frame z =
     `face_z`)."""
     top = face_z
-    to_work = inv(work)
+    to_work = _from_base(work)
     for part, m in models.items():
         T = to_work @ bp.parts[part][1]
         corners = np.array(
@@ -143,7 +151,7 @@ def _half_width(
     """Half the assembly's width across the flip hinges (the work frame's y), about its
     centre (`half`: the base part's, in the work frame)."""
     out = float(half[1])
-    to_work = inv(work)
+    to_work = _from_base(work)
     for part, m in models.items():
         T = to_work @ bp.parts[part][1]
         corners = np.array(
@@ -179,13 +187,13 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     root = bp.root
     part_half, centre = box_of(bp, root)
     work = _work_frame(bp, centre)
-    half = np.abs(work[:3, :3].T) @ part_half  # the box in the work frame
+    half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
     lo = centre - half
     sx, sy, sz = (2 * float(h) for h in half)
     f = fixture
     # The base part: its work frame axis-aligned with the world's, its low x edge on the
     # flip hinge, centred on y = 0, on the platform.
-    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ inv(work)
+    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ _from_base(work)
     check_carried_heights(bp, bp.carried, root_pose, f.platform_height)
     models = {p: check_part(bp, p) for p in bp.parts if p != root}
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
@@ -430,7 +438,7 @@ class Cell:
 
     def in_work(self, T: np.ndarray) -> np.ndarray:
         """A pose (or a homogeneous point) in the base part's frame, in its work frame."""
-        return inv(self.layout.work) @ T
+        return _from_base(self.layout.work) @ T
 
     def outline_in_work(self, x: float, z: float) -> tuple[float, float] | None:
         """The base part's y span at (x, z) of its work frame (see `outline_y`)."""
@@ -439,7 +447,7 @@ class Cell:
         span = outline_y(self.blueprint.part_type(self.root).shapes, float(p[0]), float(p[2]))
         if span is None:
             return None
-        to_work = inv(W)
+        to_work = _from_base(W)
         ys = [float((to_work @ np.array([p[0], y, p[2], 1.0]))[1]) for y in span]
         return (min(ys), max(ys))
 
