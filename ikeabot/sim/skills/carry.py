@@ -352,10 +352,22 @@ class CarryPlace(Skill):
             x, y, yaw = (float(v) for v in r.q_cmd[:3])
             return BaseMove(r, (x + delta[0], y + delta[1], yaw), CARRY_SPEED, name="drive")
 
-        def correct(to: np.ndarray, name: str):
-            """Both hands by the rigid correction taking the measured panel to `to`."""
+        def goal_now(up: float):
+            """The panel's blueprint pose `up` above its holes on the base part where the
+            base part is now (it may have moved since the carry began)."""
+
+            def at(w: World) -> np.ndarray:
+                T_base_now = w.part_pose(self.base_part)
+                d_now = T_base_now[:3, :3] @ d_base
+                return trans(*(-d_now * up)) @ T_base_now @ self.target_in_base
+
+            return at
+
+        def correct(goal, name: str):
+            """Both hands by the rigid correction taking the measured panel to `goal(w)`."""
 
             def make(w: World, r: SimRobot) -> Phase:
+                to = goal(w)
                 T_now = w.part_pose(self.part)
                 if np.linalg.norm(to[:3, 3] - T_now[:3, 3]) > 0.1:
                     raise SkillFailure(f"carry: {self.part} is far off its holes")
@@ -393,10 +405,10 @@ class CarryPlace(Skill):
             ("lift", both(lift)),
             ("share_load", lambda w: self.share),
             ("drive", both(drive)),
-            ("align", both(correct(above, "align"))),
-            ("align_fine", both(correct(above, "align_fine"))),
-            ("lower", both(correct(T_goal, "lower"))),
-            ("lower_fine", both(correct(T_goal, "lower_fine"))),
+            ("align", both(correct(goal_now(self.stand_off), "align"))),
+            ("align_fine", both(correct(goal_now(self.stand_off), "align_fine"))),
+            ("lower", both(correct(goal_now(0.0), "lower"))),
+            ("lower_fine", both(correct(goal_now(0.0), "lower_fine"))),
             ("engage", engage),
             ("release", lambda w: Together([Release(r, thickness + 0.016) for r in robots])),
             ("back_off", both(back_off)),
