@@ -374,7 +374,9 @@ class CarryPlace(Skill):
                 T_fix = to @ inv(T_now)
                 T = T_fix @ r.fk(r.q_cmd)
                 tgt = IkTarget(T[:3, 3], T[:3, 2], T[:3, 0], roll_symmetric=False, roll_weight=1.0)
-                return TcpMove(r, tgt, speed=0.02, name=name, pos_tol=0.0005)
+                # whole body: a correction across the arm's plane (the pads' roll puts the TCP
+                # beside it) is the base's; the arm alone left one hand 4 mm short sideways
+                return TcpMove(r, tgt, speed=0.02, name=name, pos_tol=0.0005, whole_body=True)
 
             return make
 

@@ -151,17 +151,13 @@ def test_a_part_over_two_arms_payload_is_refused_naming_part_and_limit(tmp_path:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="with the default stepping (bodies at rest sleep) the carry lowers the top 3.3 mm "
-    "off one leg's dowel axis (capture 3 mm): 'carry: a hole pair of lower_top is 3.3 mm off "
-    "its axis'; extra corrections of the panel's pose do not reduce it (measured 2026-12-16)",
-)
 def test_a_heavy_top_is_carried_by_two_robots_in_the_demo(tmp_path: Path) -> None:
     """The stool without its lower legs (tests/unit/demo/kits/carried_top): the four upper
     legs are fetched, placed and screwed, then two robots carry the 0.95 kg lower top from
-    its stand onto their dowels, each arm within its payload; the carry succeeds. (The flip
-    that follows is the flip skill's and fails today, docs/demo.md; so does the re-plan.)"""
+    its stand onto their dowels, each arm within its payload; the carry succeeds under the
+    default stepping (it missed by 3.3 mm while its corrections moved the arms alone: one
+    hand stayed 4 mm short across its arm's plane; now the bases take part). (The flip that
+    follows is the flip skill's and fails today, docs/demo.md; so does the re-plan.)"""
     import json
 
     from ikeabot.cli import main
