@@ -120,8 +120,7 @@ class _Builder:
         self.fastening = self._fastening()
         self.fits = self._fits()
         # Part types one arm cannot lift (their simulated mass and grasp, ikeabot.blueprint.lift)
-        moved = {self.type_of[m.part] for m in assembly.matings[1:]}
-        self.heavy = team_carried([t for t in assembly.kit.parts if t.name in moved])
+        self.heavy = team_carried(assembly)
         self.pair = (self.deliverer, self.assembler)  # the robots of a team step
 
     def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:
@@ -441,12 +440,18 @@ class _Builder:
                 (Param(sym.part, sym.type_name),),
                 (Condition(f"{sym.part}.upside_down", "False"),),
             )
-        # Nothing to turn over: assembled when every moved part is fastened.
+        # Nothing to turn over: assembled when every join is made (as the team action's
+        # preconditions say; without them a part of the base part's type could stand in for
+        # it: the bookshelf's shelves put into the second side panel, the base left alone)
+        # and every moved part is fastened.
         ordered = [s for s in self.symbols.values() if s is not sym]
         params = tuple(
             Param(s.part, s.type_name, s.count if s.count > 1 else None) for s in ordered
         )
-        return Goal("assembled", params, tuple(self.fastened_conditions()))
+        joined = [
+            Condition(f"{self.spot(j.b)}.attached_to", self.spot(j.a)) for j in self.assembly.joins
+        ]
+        return Goal("assembled", params, (*joined, *self.fastened_conditions()))
 
     def fastened_conditions(self) -> list[Condition]:
         """`<part>.fastened` (an Insert's `<part>.end.fastened`) for every moved part."""
@@ -594,7 +599,10 @@ def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
     kinds = {name: name for name in STDLIB_ACTIONS}
     kinds.update(builder.kinds)
     team = next((name for name, kind in builder.kinds.items() if kind == "team"), "")
-    carried = frozenset(p.name for p in assembly.parts if p.type in builder.heavy)
+    # moved parts only: the base part may be of a carried type (a bookshelf's side panels)
+    carried = frozenset(
+        p.name for p in assembly.parts if p.type in builder.heavy and p.name != assembly.frame
+    )
     return Generated(model, team, kinds, steps, carried)
 
 

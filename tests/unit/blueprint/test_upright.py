@@ -3,6 +3,8 @@
 The Lack is built on its top, legs up, and turned over onto its legs (the paper's team
 action); a shelf's bottom board with its back board standing on its rear edge would topple
 turned over, so it is finished as built: no team action, the goal is every part fastened.
+A base part joined on a side face (a bookshelf's side panel) lies on its back and is
+finished as built too.
 """
 
 from __future__ import annotations
@@ -34,7 +36,9 @@ def _assembly(path: Path):
         (KITS / "lack" / "lack.yaml", "top", True),
         (KITS / "three_leg_stool" / "three_leg_stool.yaml", "bottom", True),
         (KITS / "bench" / "bench.yaml", "bottom", True),
-        (KITS / "cube_shelf" / "cube_shelf.yaml", None, True),
+        (KITS / "cube_shelf" / "cube_shelf.yaml", "+x", False),
+        (KITS / "bookshelf" / "bookshelf.yaml", "+x", False),
+        (TEST_KITS / "peg_board" / "peg_board.yaml", "+x", False),
         (TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml", "top", False),
         (TEST_KITS / "bookend" / "bookend.yaml", "top", False),
     ],
@@ -47,11 +51,16 @@ def test_what_is_turned_over(kit: Path, face: str | None, turned: bool) -> None:
 
 
 def test_a_shelf_is_finished_as_built() -> None:
-    """No team action; the goal is every moved part fastened (not `upside_down`)."""
+    """No team action; the goal is every join made and every moved part fastened (not
+    `upside_down`)."""
     gen = generate(_assembly(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"))
     assert gen.team_action == "" and "team" not in gen.kinds.values()
     (goal,) = gen.model.goals
-    assert [c.text() for c in goal.conditions] == ["back.fastened;"]
+    assert [c.text() for c in goal.conditions] == [
+        "back.hole_0.attached_to == bottom.hole_0;",
+        "back.hole_1.attached_to == bottom.hole_1;",
+        "back.fastened;",
+    ]
     lack = generate(_assembly(KITS / "lack" / "lack.yaml"))
     assert lack.team_action == "flip_table"
     assert [c.text() for c in lack.model.goals[0].conditions] == ["table_top.upside_down == False;"]

@@ -7,6 +7,7 @@ and `plan_layout` on the shipped kits and on small kits written for the test.
 from __future__ import annotations
 
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -90,9 +91,8 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
         ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
-        ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
+        ("bench", "leg_panel[0]", "no skill that screws a panel's holes"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:
@@ -119,13 +119,18 @@ def test_the_grasp_comes_from_the_shape() -> None:
 
 def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
     """A 0.49 kg (simulated) 12 mm thick board, 1 x 0.9 m: within the payload, but held at its edge its
-    weight pulls more than the wrist's 2 N m."""
+    weight pulls more than the wrist's 2 N m: the blueprint gives it a team carry (which the
+    check accepts); one arm alone is refused."""
+    from dataclasses import replace
+
     from ikeabot.demo.capability import WRIST_EFFORT
 
     kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
     bp = make_blueprint(kit, tuple(CREW))
+    assert len(bp.carried) == 4
+    check_buildable(bp, [])
     with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `leg[" in text
     assert f"the youBot wrist's {WRIST_EFFORT:g} N m" in text
@@ -171,6 +176,100 @@ def test_a_base_part_joined_on_its_underside_starts_inverted(kit: str, turned: b
         assert world_dir[2] == pytest.approx(-1.0), spot  # every hole opens upwards
 
 
+#: The peg board's board (0.030 x 0.400 x 0.500 m, the pegs join its +x face) turned so that
+#: its +x face becomes the named one.
+FACE_TURNS = {
+    "+x": np.eye(3),
+    "-x": np.diag([-1.0, -1.0, 1.0]),
+    "+y": np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+    "-y": np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]),
+    "top": np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]),
+    "bottom": np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]),
+}
+
+
+def _peg_board_on(face: str, tmp_path: Path) -> Path:
+    """The peg board test kit with its board described so that the pegs join its `face`."""
+    Q = FACE_TURNS[face]
+    size = np.array([0.030, 0.400, 0.500])
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * size
+    shift = -(corners @ Q.T).min(axis=0)
+    half = np.abs(Q) @ (size / 2)
+    centre = Q @ (size / 2) + shift
+    kit = tmp_path / face
+    shutil.copytree(TEST_KITS / "peg_board", kit)
+    (kit / "board.xml").write_text(
+        f"""<KinBody name="board"><Body name="board" type="dynamic"><Geom type="box">
+<Extents>{half[0]:.4f} {half[1]:.4f} {half[2]:.4f}</Extents>
+<Translation>{centre[0]:.4f} {centre[1]:.4f} {centre[2]:.4f}</Translation>
+</Geom></Body></KinBody>""",
+        encoding="utf-8",
+    )
+
+    def vec(v: np.ndarray) -> str:
+        return "[" + ", ".join(f"{float(x):.4f}" for x in v) + "]"
+
+    holes = ",\n".join(
+        f"    {{ diameter: double_screw, position: {vec(Q @ np.array([0.030, y, z]) + shift)}, "
+        f"direction: {vec(Q @ np.array([-1.0, 0.0, 0.0]))} }}"
+        for y in (0.040, 0.360)
+        for z in (0.040, 0.460)
+    )
+    text = (kit / "peg_board.yaml").read_text(encoding="utf-8")
+    start, end = text.index("board: {"), text.index("peg: {")
+    board = (
+        f"board: {{\n  file: board.xml,\n  center: {vec(centre)},\n  holes: [\n{holes}\n  ]\n}}\n"
+    )
+    (kit / "peg_board.yaml").write_text(text[:start] + board + text[end:], encoding="utf-8")
+    return kit / "peg_board.yaml"
+
+
+@pytest.mark.parametrize("face", list(FACE_TURNS))
+def test_the_base_part_lies_with_the_face_its_parts_join_up(face: str, tmp_path: Path) -> None:
+    """Whichever face of the board the pegs join, the cell lays the board on the opposite
+    one (its work frame's z the joined face's normal, axis-aligned with the world): the same
+    footprint on the platform, the pegs standing 0.30 m off it, every hole opening upwards
+    at the face's height. Only a board joined on its top or underside is turned over at the
+    end; joined on a side face it is finished as built (the poses are relative to it)."""
+    from ikeabot.blueprint.upright import NORMALS, joined_face
+
+    bp = make_blueprint(load_kit(_peg_board_on(face, tmp_path)), tuple(CREW))
+    assert joined_face(bp.assembly) == face
+    layout = plan_layout(bp, CREW)
+    W = layout.work
+    assert np.allclose(W[:3, :3] @ [0, 0, 1], NORMALS[face])
+    assert np.allclose((layout.root_pose @ W)[:3, :3], np.eye(3))
+    assert layout.root_half[2] == pytest.approx(0.015)  # lying on its back
+    assert sorted(layout.root_half[:2]) == pytest.approx([0.2, 0.25])
+    assert layout.stand_off == pytest.approx(0.3)
+    _, c, h = layout.platform[0]
+    assert h[1] == pytest.approx(layout.root_half[1] - 0.04)  # the rims overhang it
+    assert c[0] + h[0] == pytest.approx(2 * layout.root_half[0] + 0.02)
+    face_z = 0.18 + 0.03
+    for spot, index in bp.holes.items():
+        hole = bp.part_type(bp.root).holes[index]
+        d = layout.root_pose[:3, :3] @ np.asarray(hole.direction)
+        at = layout.root_pose @ np.array([*hole.position, 1.0])
+        assert d[2] == pytest.approx(-1.0) and at[2] == pytest.approx(face_z), spot
+        assert 0.0 < at[0] < 2 * layout.root_half[0] and abs(at[1]) < layout.root_half[1]
+    assert bool(bp.team_action) is (face in ("top", "bottom"))
+
+
+def test_a_bookshelf_side_panel_lies_flat() -> None:
+    """The bookshelf's base side panel (0.018 x 0.28 x 1.0 m, its shelves join its +x face)
+    lies flat, 1.0 m along the platform, the shelves standing 0.564 m off it."""
+    from ikeabot.blueprint.upright import work_frame
+    from ikeabot.demo.capability import box_of
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    half, centre = box_of(bp, bp.root)
+    W = work_frame(bp.assembly, centre)
+    assert W is not None
+    assert np.allclose(np.abs(W[:3, :3].T) @ half, [0.5, 0.14, 0.009])
+    assert bp.team_action == ""
+    assert bp.root not in bp.carried  # its type may be carried; the base part is not moved
+
+
 @pytest.mark.parametrize(
     ("kit", "part", "n"),
     [("bench", "leg_panel[0]", 2), ("bookshelf", "side_panel[1]", 6), ("stool", "lower_top", 4)],
@@ -202,9 +301,11 @@ def test_a_panel_beyond_the_wrist_held_at_its_edge_is_refused() -> None:
 
     hand, tcp = level_wrist_load()
     assert hand == pytest.approx(1.76, abs=0.01) and tcp == pytest.approx(0.201, abs=0.002)
+    from dataclasses import replace
+
     bp = make_blueprint(load_kit(TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml"), tuple(CREW))
-    with pytest.raises(BackendError) as err:
-        check_buildable(bp, [])
+    with pytest.raises(BackendError) as err:  # without the team carry the blueprint gives it
+        check_buildable(replace(bp, carried=frozenset()), [])
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `back`" in text
     assert "280 mm from its centre of mass" in text and "wrist pitch" in text
@@ -235,3 +336,45 @@ def test_a_panel_stands_in_a_rack_as_it_stands_built() -> None:
     assert all(c[2] + h[2] <= pick[2] - PAD_CLEARANCE + 1e-9 for _, c, h in walls)
     assert layout.hand_off_gap == pytest.approx(2 * CARRY_REACH + g.width - 2 * EDGE_DEPTH)
     assert layout.station[0] - layout.robots["assembler"][0] == pytest.approx(layout.hand_off_gap)
+
+
+def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
+    """The bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
+    above the floor with its base side panel lying on the platform: beyond the 0.53 m a
+    youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
+    within it."""
+    from ikeabot.demo.reach import carried_height, check_carried_heights, level_reach_height
+
+    reach = level_reach_height()
+    assert 0.5 < reach < 0.56
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"})), CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
+    assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
+    top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
+    layout = plan_layout(top, CREW)
+    assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
+    check_carried_heights(top, top.carried, layout.root_pose, 0.18)
+
+
+def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:
+    """Pegs into both faces of the board: no one face to lay up; exit 3 names two pegs and
+    the faces they join."""
+    path = _peg_board_on("+x", tmp_path)
+    text = path.read_text(encoding="utf-8")
+    first = "position: [0.0300, 0.0400, 0.0400], direction: [-1.0000, 0.0000, 0.0000]"
+    assert first in text
+    path.write_text(
+        text.replace(
+            first, "position: [0.0000, 0.0400, 0.0400], direction: [1.0000, 0.0000, 0.0000]"
+        ),
+        encoding="utf-8",
+    )
+    bp = make_blueprint(load_kit(path), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `board`" in text
+    assert "on its -x face" in text and "on its +x face" in text and "`peg[" in text

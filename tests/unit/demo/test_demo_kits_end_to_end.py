@@ -1,8 +1,10 @@
 """`ikeabot demo` end to end (slow: minutes each on a busy machine).
 
-The Lack from the repository with the default crew, and two kits the demo was not written
-for: a coffee table (a long top, legs screwed by their far end) and a side table (a thin top,
-legs of a rectangular section). Each is laid out, fetched, placed, screwed and flipped from
+The Lack from the repository with the default crew, and kits the demo was not written
+for: a coffee table (a long top, legs screwed by their far end), a side table (a thin top,
+legs of a rectangular section), a peg board (pegs screwed into the board's +x face: it
+lies on its back) and a two-board shelf (a shelf dowelled into a side board's face: the
+side lies flat, the shelf goes in standing). Each is laid out, fetched, placed, screwed and flipped from
 its geometry alone and must end upright with every part within 5 mm / 3 degrees of its
 blueprint pose, a makespan within 1.1x of the lower bound, gantt.png and assembly.gif.
 The shipped non-Lack kits do not pass yet (strict xfail: the test
@@ -45,7 +47,7 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kit", ["coffee_table", "side_table"])
+@pytest.mark.parametrize("kit", ["coffee_table", "side_table", "peg_board", "two_board_shelf"])
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
 
@@ -54,10 +56,15 @@ SHIPPED_NOT_YET = {
     "stool": "exit 3: two robots carry the lower top (0.95 kg) onto the upper legs, but the "
     "lower legs go into its upward face, 0.48 m up: the place skill puts a bar into a hole of "
     "the base part only (and that high the youBot's level reach ends)",
-    "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
-    "handed over or fastened by the cell",
-    "bookshelf": "exit 3: shelves onto two dowels at once, and no press-fit skill yet",
-    "cube_shelf": "exit 3: panels onto a dowel and a cam bolt at once",
+    "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
+    "a panel's holes (through the seat from its top face, on the platform) nor places the "
+    "stretcher between the two leg panels",
+    "bookshelf": "exit 3: the side panel lies flat and two robots carry the shelves standing, "
+    "but the second side panel goes on flat 0.77 m above the floor, beyond the 0.53 m a "
+    "youBot's level hand reaches",
+    "cube_shelf": "exit 3: the side lies flat and two robots carry the panels standing, but "
+    "each panel is joined by a dowel and a cam bolt at once and no skill screws a panel's "
+    "holes (its second side would go on flat 0.57 m up, beyond the 0.53 m reach, too)",
 }
 
 
