@@ -410,10 +410,10 @@ def _by_index(pairs) -> dict:
 
 
 def _phases(results: dict, e) -> dict[str, float]:
-    tries = results.get(e.index, [])
-    if len(tries) < e.attempt:
-        return {}
-    return {p.name: round(p.duration, 2) for p in tries[e.attempt - 1].phases}
+    """The phases of the skill run event `e` reports: the one that started when it did (a
+    held retry counts no attempt, so attempt numbers do not index the runs)."""
+    run = next((r for r in results.get(e.index, []) if abs(r.start - e.start) < 1e-9), None)
+    return {} if run is None else {p.name: round(p.duration, 2) for p in run.phases}
 
 
 def _contact_spans(contacts, period: float) -> list[dict]:
