@@ -2,7 +2,7 @@
 
 The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUpAsItLies
 (a panel: PickUpEdge) then carry to the hand-off station, hand_off -> HandOff (HandOffEdge),
-place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn,
+place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn (ScrewAround),
 dock_tool -> DockTool, press_fit -> PressFit (a panel: PressJoins), and the blueprint's flip
 action (team) -> Flip, a team carry (carry_place) -> CarryPlace. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
@@ -32,6 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.recovery.around import ScrewAround
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -46,7 +47,6 @@ from ikeabot.sim.skills import (
     HandOff,
     Navigate,
     Place,
-    ScrewIn,
     Skill,
     SkillFailure,
     SkillResult,
@@ -375,8 +375,12 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
 def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
     spot = ex._spot_of(a["part"])
-    return ScrewIn(
-        c.robots[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+    return ScrewAround(  # ScrewIn, from another spot where a broken robot blocks its own
+        c.robots[a["robot"]],
+        a["part"],
+        c.bars[a["part"]],
+        approach=c.approach(spot, tool=True),
+        broken=[c.robots[b] for b in sorted(ex.broken)],
     )
 
 

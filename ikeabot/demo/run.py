@@ -29,6 +29,7 @@ from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
@@ -225,6 +226,10 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                 break
             if len(replans) >= opts.max_replans:
                 verdict = f"gave up after {len(replans)} re-plans ({why})"
+                break
+            if BLOCKED_FOR_GOOD in why:  # a broken robot never moves: a re-plan cannot help
+                verdict = why
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
                 break
             ex.abort_all(f"re-planning: {why}")
             ex.drain()

@@ -1,0 +1,83 @@
+"""A robot that broke down is a permanent obstacle: a step whose work spot its outline blocks
+works from another approach (the smallest turn that is clear and reachable), or says it is
+blocked for good."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.recovery.around import BLOCKED_FOR_GOOD, TURNS, Blocked, approach_around, clear_of
+from ikeabot.sim.robot import add_robot
+from ikeabot.sim.skills.manipulation import UP, base_pose_for
+from ikeabot.sim.world import World
+
+#: A point worked on horizontally (a screw's ring height is of this order).
+WORK = np.array([0.0, 0.0, 0.24])
+REACH = 0.6
+
+
+def _base_for(a: np.ndarray) -> tuple[float, float, float]:
+    return base_pose_for(WORK, a, REACH)
+
+
+def _targets_for(a: np.ndarray) -> list[IkTarget]:
+    return [IkTarget(WORK - a * 0.05, a, UP), IkTarget(WORK, a, UP)]
+
+
+def _world() -> World:
+    w = World()
+    w.add_floor()
+    return w
+
+
+def test_with_no_robot_broken_the_usual_approach_is_kept() -> None:
+    with _world() as w:
+        r = add_robot(w, "worker", (-1.5, -1.5, 0.0))
+        got = approach_around(
+            w, r, [], np.array([0.0, 1.0, 0.0]), _base_for, _targets_for, "x", "work"
+        )
+        assert got.turn == 0.0 and np.allclose(got.approach, [0.0, 1.0, 0.0])
+
+
+def test_a_broken_robot_on_the_work_spot_turns_the_approach_the_least_that_clears_it() -> None:
+    with _world() as w:
+        a0 = np.array([0.0, 1.0, 0.0])
+        spot = _base_for(a0)
+        r = add_robot(w, "worker", (-1.5, -1.5, 0.0))
+        b = add_robot(w, "broken", (spot[0] + 0.2, spot[1] - 0.1, 0.3))  # where it stopped
+        w.step(30)
+        assert not clear_of(w, r, [b], spot)  # the usual spot is taken
+        got = approach_around(w, r, [b], a0, _base_for, _targets_for, "x", "work")
+        assert got.turn != 0.0
+        assert clear_of(w, r, [b], _base_for(got.approach))
+        # no smaller turn is clear of it
+        c, s = math.cos, math.sin
+        for t in TURNS:
+            if t >= abs(got.turn) - 1e-9:
+                break
+            for turn in (t, -t):
+                a = np.array(
+                    [c(turn) * a0[0] - s(turn) * a0[1], s(turn) * a0[0] + c(turn) * a0[1], 0]
+                )
+                assert not clear_of(w, r, [b], _base_for(a))
+        # the approach is the usual one turned about the vertical
+        assert abs(float(np.dot(got.approach, a0)) - math.cos(got.turn)) < 1e-9
+
+
+def test_no_spot_left_is_blocked_for_good() -> None:
+    with _world() as w:
+        a0 = np.array([0.0, 1.0, 0.0])
+        r = add_robot(w, "worker", (-1.5, -1.5, 0.0))
+        # broken robots all round the work point, facing it
+        ring = [
+            add_robot(w, f"b{k}", (*(-REACH * np.array([math.cos(y), math.sin(y)])), y))
+            for k, y in enumerate(np.linspace(0, 2 * math.pi, 7)[:-1])
+        ]
+        w.step(30)
+        with pytest.raises(Blocked) as err:
+            approach_around(w, r, ring, a0, _base_for, _targets_for, "x", "work")
+        assert BLOCKED_FOR_GOOD in str(err.value) and "b0" in str(err.value)
