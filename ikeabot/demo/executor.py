@@ -32,7 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.around import ScrewAround
+from ikeabot.recovery.around import PlaceAround, ScrewAround
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -46,7 +46,6 @@ from ikeabot.sim.skills import (
     DockTool,
     HandOff,
     Navigate,
-    Place,
     Skill,
     SkillFailure,
     SkillResult,
@@ -361,7 +360,7 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
             target_in_base=target,
             axis=c.bars[a["part"]].axis_offset,
         )
-    return Place(
+    return PlaceAround(  # Place, from another spot where a broken robot blocks its own
         c.robots[a["robot"]],
         a["part"],
         c.root,
@@ -369,6 +368,7 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
         c.approach(spot),
         c.bars[a["part"]],
         engage=engage,
+        broken=[c.robots[b] for b in sorted(ex.broken)],
     )
 
 

@@ -20,19 +20,23 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import SkillFailure
+from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline
 from ikeabot.sim.skills.recover import _Paths, _reaches, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
+from ikeabot.transforms import inv
 
 if TYPE_CHECKING:
-    from ikeabot.kinematics.ik import IkTarget
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.skills.base import PhaseFactory
     from ikeabot.sim.world import World
 
 #: Turns (rad) of the approach about the vertical tried, in this order (each either way).
 TURNS = tuple(math.radians(d) for d in (0, 15, 30, 45, 60, 75, 90, 120, 150, 180))
+#: A bar is placed from one of four approaches (it is square: its grasp turns in quarters).
+QUARTERS = (0.0, math.pi / 2, math.pi)
 #: How close (m) the robot's outline may come to a broken robot's (the navigation's margin).
 MARGIN = 0.04
 #: The final approach checked: from this far (m) back along the heading to the base pose.
@@ -86,6 +90,7 @@ def approach_around(
     targets_for: Callable[[np.ndarray], Sequence[IkTarget]],
     near: str,
     what: str,
+    turns: Sequence[float] = TURNS,
 ) -> Around:
     """The first turn of `approach` (TURNS) from which `robot` can do its work with the
     `broken` robots where they stand; `Blocked` when none is left.
@@ -94,12 +99,12 @@ def approach_around(
     targets it must reach from there, `near` the part worked on (the base may come close to
     it), `what` the work (for the message)."""
     a0 = np.array([approach[0], approach[1], 0.0], float)
+    if not broken or np.linalg.norm(a0) < 1e-6:  # nothing in the way, or from straight above
+        return Around(np.asarray(approach, float), 0.0)
     a0 /= np.linalg.norm(a0)
-    if not broken:
-        return Around(a0, 0.0)
     paths: _Paths | None = None
     tried = 0
-    for t in TURNS:
+    for t in turns:
         for turn in (t, -t) if 0.0 < t < math.pi else (t,):
             a = _turned(a0, turn)
             base = base_for(a)
@@ -117,7 +122,8 @@ def approach_around(
     names = ", ".join(b.name for b in broken)
     raise Blocked(
         f"{what}: {names} (broken down) {BLOCKED_FOR_GOOD}: no spot to work from "
-        f"({len(TURNS) * 2 - 2} approaches tried, {tried} clear of {names}, none reachable)"
+        f"({sum(1 if t in (0.0, math.pi) else 2 for t in turns)} approaches tried, "
+        f"{tried} clear of {names}, none reachable)"
     )
 
 
@@ -166,10 +172,59 @@ class ScrewAround(ScrewIn):
 
     def turned(self) -> str:
         """How the spot was changed ('' when it was not)."""
-        if self.around is None or self.around.turn == 0.0:
-            return ""
-        names = ", ".join(b.name for b in self.broken)
-        return (
-            f"screw of {self.part} from an approach turned {math.degrees(self.around.turn):+.0f} deg, "
-            f"clear of {names} (broken down)"
-        )
+        return _turned_text(self, f"screw of {self.part}")
+
+
+def _turned_text(skill: ScrewAround | PlaceAround, what: str) -> str:
+    if skill.around is None or skill.around.turn == 0.0:
+        return ""
+    names = ", ".join(b.name for b in skill.broken)
+    return (
+        f"{what} from an approach turned {math.degrees(skill.around.turn):+.0f} deg, "
+        f"clear of {names} (broken down)"
+    )
+
+
+def _place_pose(world: World, skill: Place, a: np.ndarray) -> tuple[Pose, IkTarget]:
+    """The base pose and the insert target of `skill` placing from (about) approach `a`."""
+    keep = skill.hint
+    skill.hint = a
+    try:
+        T_tcp = skill.leg_target(world) @ inv(skill.robot.grasp.T_tcp_part)  # type: ignore[union-attr]
+    finally:
+        skill.hint = keep
+    ax = T_tcp[:3, 2]
+    tgt = IkTarget(T_tcp[:3, 3], ax, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0)
+    return base_pose_for(T_tcp[:3, 3], ax, PLACE_REACH), tgt
+
+
+class PlaceAround(Place):
+    """`Place` from the first of its four approaches whose spot keeps clear of the robots that
+    broke down (chosen as it starts); with none broken, exactly `Place`."""
+
+    def __init__(self, *args, broken: Sequence[SimRobot] = (), **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.broken = tuple(broken)
+        self.around: Around | None = None
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        if self.broken and r.holding == self.part and r.grasp is not None:
+            T_tcp = self.leg_target(world) @ inv(r.grasp.T_tcp_part)
+            self.around = approach_around(
+                world,
+                r,
+                self.broken,
+                T_tcp[:3, 2],
+                lambda a: _place_pose(world, self, a)[0],
+                lambda a: [_place_pose(world, self, a)[1]],
+                near=self.base_part,
+                what=f"place: {self.part}",
+                turns=QUARTERS,
+            )
+            self.hint = self.around.approach
+        return super().plan(world)
+
+    def turned(self) -> str:
+        """How the spot was changed ('' when it was not)."""
+        return _turned_text(self, f"place of {self.part}")

@@ -116,3 +116,19 @@ def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Pat
     assert r["faults"]["replans"] == []
     assert r["success"] and r["upright"]
     assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
+
+
+def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None:
+    # assembler_2 stops for good as it draws back from placing the last leg: it stands where
+    # the screw of that leg is driven from (before, every attempt and re-plan waited for it,
+    # "in the way of the final approach", until the verdict)
+    r = _run(tmp_path, "breakdown=assembler_2@124")
+    f = r["faults"]
+    assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
+    around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
+    assert around and "clear of assembler_2 (broken down)" in around[0]["detail"]
+    screw = [s for s in r["steps"] if s["text"] == around[0]["step"]]
+    assert [s["ok"] for s in screw] == [True]  # at the first attempt, from the other spot
+    assert not any("in the way" in s["message"] for s in r["steps"])
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())

@@ -58,3 +58,21 @@ def test_a_crew_that_cannot_finish_gets_a_verdict(bp) -> None:
     with pytest.raises(CrewCannotFinish) as e:
         replan(bp, ["assembler"], {})
     assert "assembler" in e.value.message
+
+
+def test_the_replans_team_step_is_staffed_by_the_robots_still_working(bp) -> None:
+    """The dispatcher gives a team step to whichever robots fit: after a breakdown the
+    re-plan's dispatch plan knows only the robots still working, so the flip cannot go to
+    the broken one (in its text, its slots, or the robots the dispatcher can choose from)."""
+    from ikeabot.dispatch import DispatchPlan
+    from ikeabot.recovery import replan
+
+    rp = replan(bp, ["deliverer", "assembler"], {})
+    plan = DispatchPlan.build(rp.solution.lowered.model, rp.solution.steps)
+    assert set(plan.robots) == {"deliverer", "assembler"}
+    team = [j for j in range(len(plan.steps)) if plan.is_team(j)]  # hand-offs, the flip
+    assert any(plan.steps[j].step.action == rp.blueprint.team_action for j in team)
+    for j in team:
+        assert "assembler_2" not in plan.steps[j].text()
+        assert {sl.robot for sl in plan.slots[j]} <= {"deliverer", "assembler"}
+    assert all("assembler_2" not in s.text() for s in rp.solution.steps)
