@@ -245,7 +245,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                 break
             cur_bp, sol_r = rp.blueprint, rp.solution
             cur_model = sol_r.lowered.model
-            cur_plan = DispatchPlan.build(cur_model, sol_r.steps)
+            cur_plan = DispatchPlan.build(cur_model, sol_r.steps, rest=plan.rest)
             ex.kinds = cur_bp.kinds
             replans.append(
                 {
@@ -499,6 +499,9 @@ def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, prog
         progress.update(world.time, crew, ex)
     if b.finished:
         return ""
+    down = sorted((ex.broken - seen_broken) & set(b.plan.robots))
+    if down:  # its step failed all its attempts at once (refused): the breakdown is why
+        return f"{', '.join(down)} broke down"
     if b.aborted is not None:
         return b.aborted
     if world.time >= t_end:

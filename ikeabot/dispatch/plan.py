@@ -4,7 +4,7 @@
   standard-library type (`DeliveryRobot`, `AssemblyRobot`) or its own type name.
 - The robots a step uses (its slots) are its Robot-typed parameters and member bindings.
 - A robot's steps in the plan split into *episodes*: stretches from its rest state (the
-  robot's own fluents as initially) back to it (pick up then hand off; take the tool, screw
+  robot's own fluents as initially, or as in the first plan for a re-plan) back to it (pick up then hand off; take the tool, screw
   four legs, dock it). Robots of the same role and state are interchangeable, so an episode
   may go to any robot whose type fits every parameter it fills: that is how the dispatcher
   hands steps out by role rather than by the name the planner happened to use.
@@ -173,7 +173,16 @@ class DispatchPlan:
         )
 
     @staticmethod
-    def build(model: Model, recipe: list[RecipeStep], rebinding: bool = True) -> DispatchPlan:
+    def build(
+        model: Model,
+        recipe: list[RecipeStep],
+        rebinding: bool = True,
+        rest: Mapping[str, Mapping[OwnedKey, object]] | None = None,
+    ) -> DispatchPlan:
+        """The plan of `recipe`. `rest`: the robots' rest states when the recipe does not
+        start from them (a re-plan from an observed state: the deliverer may hold a leg,
+        and its episodes still end when its arm is empty again); by default the initial
+        state's own fluents."""
         steps, states = bind_recipe(model, recipe)
         robots = robots_of(model)
         slots = [_slots(s, robots) for s in steps]
@@ -184,7 +193,10 @@ class DispatchPlan:
                     f"(no parameter of a type derived from `{ROBOT_TYPE}`)"
                 )
         rebinding = rebinding and _renamable(steps, states, slots, robots)
-        rest = {r: owned_state(states[0], r, robots) for r in robots}
+        rest = {
+            r: dict(rest[r]) if rest and r in rest else owned_state(states[0], r, robots)
+            for r in robots
+        }
         episodes, slot_ep = _episodes(steps, states, slots, robots, rest)
         groups = _groups(episodes, slot_ep, len(steps))
         episodes = [
