@@ -32,7 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.around import PlaceAround, ScrewAround
+from ikeabot.recovery.around import PlaceAround, ScrewAround, for_good
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -289,9 +289,8 @@ class SimExecutor:
                 self.recoveries.append(rec)
                 for r in act.run.robots:
                     self.watch.forget(r)
-        return Outcome(
-            res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes), blocked
-        )
+        message = res.message if res.ok else for_good(res.message, self.broken)
+        return Outcome(res.ok, message, observe(self.cell, act.run.reads | act.run.writes), blocked)
 
     def _busy_blockers(self, run: StepRun, message: str) -> tuple[str, ...]:
         """The robots a failed step gave up on as in its way that are running other steps."""

@@ -14,7 +14,7 @@ verdict names the broken robot. Nothing in it is particular to a kit or a spot.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -23,7 +23,12 @@ import numpy as np
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import SkillFailure
 from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
-from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline
+from ikeabot.sim.skills.navigate import (
+    footprint,
+    outlines_clear,
+    place_outline,
+    robots_blocking,
+)
 from ikeabot.sim.skills.recover import _Paths, _reaches, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
 from ikeabot.transforms import inv
@@ -45,6 +50,15 @@ FINAL = 0.15
 BLOCKED_FOR_GOOD = "blocked for good"
 
 Pose = tuple[float, float, float]
+
+
+def for_good(message: str, broken: Collection[str]) -> str:
+    """A failure message that names broken robots as in the way (the navigation gave up on
+    them) says they block it for good: they will never move."""
+    who = [r for r in robots_blocking(message, sorted(broken))]
+    if not who or BLOCKED_FOR_GOOD in message:
+        return message
+    return f"{message} ({', '.join(who)} broke down: {BLOCKED_FOR_GOOD})"
 
 
 class Blocked(SkillFailure):

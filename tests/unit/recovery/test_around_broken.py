@@ -81,3 +81,14 @@ def test_no_spot_left_is_blocked_for_good() -> None:
         with pytest.raises(Blocked) as err:
             approach_around(w, r, ring, a0, _base_for, _targets_for, "x", "work")
         assert BLOCKED_FOR_GOOD in str(err.value) and "b0" in str(err.value)
+
+
+def test_a_navigation_given_up_on_a_broken_robot_is_blocked_for_good() -> None:
+    from ikeabot.recovery.around import for_good
+
+    msg = "navigate: assembler_2 in the way of the final approach (waited 41 s)"
+    assert BLOCKED_FOR_GOOD in for_good(msg, {"assembler_2"})
+    assert "assembler_2 broke down" in for_good(msg, {"assembler_2"})
+    assert for_good(msg, set()) == msg  # a working robot moves on: held or retried
+    assert for_good(msg, {"assembler"}) == msg
+    assert for_good("place: screw tip 8.9 mm off the hole", {"assembler_2"}).endswith("hole")
