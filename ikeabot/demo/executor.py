@@ -32,7 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.around import PlaceAround, ScrewAround, for_good
+from ikeabot.recovery.around import GiverTurn, PlaceAround, ScrewAround, for_good
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -327,7 +327,12 @@ def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
     g = c.panel(a["part"])
     if g is not None:  # the taker takes the edge it will place the panel by
         return HandOffEdge(giver, taker, a["part"], tuple(g.place), tuple(g.place_in), g.thickness)
-    return HandOff(giver, taker, a["part"], c.bars[a["part"]])
+    hand = HandOff(giver, taker, a["part"], c.bars[a["part"]])
+    if not ex.broken:
+        return hand
+    # a broken robot on the taker spot: the giver turns first, the spot with it
+    broken = [c.robots[b] for b in sorted(ex.broken)]
+    return Chain("hand_off", [GiverTurn(giver, taker, broken), hand])
 
 
 def _place_joins(ex: SimExecutor, run: StepRun) -> Skill:

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.skills.base import SkillFailure
+from ikeabot.sim.skills.base import Skill, SkillFailure
 from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
 from ikeabot.sim.skills.navigate import (
     footprint,
@@ -242,3 +242,106 @@ class PlaceAround(Place):
     def turned(self) -> str:
         """How the spot was changed ('' when it was not)."""
         return _turned_text(self, f"place of {self.part}")
+
+
+def _boxes(world: World, skip: Collection[str]) -> list[np.ndarray]:
+    """The static boxes and the parts (but `skip`) seen from above, as outlines."""
+    import pybullet as pb
+
+    bodies = [world.parts[n].body for n in world.parts if n not in skip]
+    bodies += [b for n, b in world.statics.items() if n != "floor"]
+    out = []
+    for body in bodies:
+        lo, hi = pb.getAABB(body, physicsClientId=world.client)
+        out.append(np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]))
+    return out
+
+
+class GiverTurn(Skill):
+    """Before a hand-off whose taker spot a broken robot blocks: the giver turns in place,
+    holding the part, by the least turn (`TURNS`, up to 90 deg either way) that moves the
+    taker spot (face to face, `HandOff.taker_base`) clear of the broken robots, of the
+    fixtures and the parts, with a path to it; the hand-off is then planned from there.
+    Nothing to do when the spot is clear; `Blocked` when no turn is."""
+
+    name = "giver_turn"
+
+    def __init__(self, giver: SimRobot, taker: SimRobot, broken: Sequence[SimRobot]) -> None:
+        super().__init__([giver])
+        self.giver, self.taker, self.broken = giver, taker, tuple(broken)
+        self.turn = 0.0
+
+    def taker_at(self, world: World, turn: float) -> Pose:
+        """Where the taker stands if the giver turns by `turn` about its base centre."""
+        from ikeabot.sim.skills.manipulation import HandOff
+
+        x, y, yaw = self.giver.base_pose()
+        tx, ty, tyaw = HandOff.taker_base(world, self.giver)
+        c, s = math.cos(turn), math.sin(turn)
+        dx, dy = tx - x, ty - y
+        return (x + c * dx - s * dy, y + s * dx + c * dy, tyaw + turn)
+
+    def _sweep_clear(self, world: World, turn: float) -> bool:
+        """The giver's outline (the part it holds too) keeps clear while it turns."""
+        x, y, yaw = self.giver.base_pose()
+        mine = footprint(world, self.giver)
+        others = [place_outline(footprint(world, b), b.base_pose()) for b in self.broken]  # type: ignore[arg-type]
+        here = place_outline(mine, (x, y, yaw))
+        # what it stands clear of now (a staged part within reach of the station may not be)
+        boxes = [
+            b for b in _boxes(world, {self.giver.holding or ""}) if outlines_clear(here, b, 0.0)
+        ]
+        for s in np.linspace(0.0, 1.0, 7)[1:]:
+            at = place_outline(mine, (x, y, yaw + s * turn))
+            if not all(outlines_clear(at, o, MARGIN) for o in others):
+                return False
+            if not all(outlines_clear(at, b, 0.0) for b in boxes):
+                return False
+        return True
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        from ikeabot.sim.skills.navigate import BaseMove
+
+        if not self.broken or clear_of(
+            world, self.taker, self.broken, self.taker_at(world, 0.0), 0.25
+        ):
+            return []
+        paths: _Paths | None = None
+        for t in TURNS[1:]:
+            if t > math.pi / 2 + 1e-9:
+                break
+            for turn in (t, -t):
+                at = self.taker_at(world, turn)
+                if not clear_of(world, self.taker, self.broken, at, 0.25):
+                    continue
+                if not base_clear(world, self.taker, at) or not self._sweep_clear(world, turn):
+                    continue
+                paths = paths or _Paths(world, self.taker)
+                if not paths.ok(at, 0.25):
+                    continue
+                self.turn = turn
+                x, y, yaw = self.giver.base_pose()
+                goal = (x, y, yaw + turn)
+                return [
+                    (
+                        "giver_turn",
+                        lambda w, goal=goal: BaseMove(
+                            self.giver, goal, 0.1, 0.3, tol=0.002, name="giver_turn"
+                        ),
+                    )
+                ]
+        names = ", ".join(b.name for b in self.broken)
+        raise Blocked(
+            f"hand_off: {names} (broken down) {BLOCKED_FOR_GOOD}: the taker spot is taken and "
+            f"no turn of {self.giver.name} up to 90 deg frees one"
+        )
+
+    def turned(self) -> str:
+        """How the hand-off spot was changed ('' when it was not)."""
+        if self.turn == 0.0:
+            return ""
+        names = ", ".join(b.name for b in self.broken)
+        return (
+            f"hand-off with {self.giver.name} turned {math.degrees(self.turn):+.0f} deg, "
+            f"the taker spot clear of {names} (broken down)"
+        )

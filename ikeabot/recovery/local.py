@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ikeabot.recovery.around import PlaceAround, ScrewAround
+from ikeabot.recovery.around import GiverTurn, PlaceAround, ScrewAround
 from ikeabot.sim.skills.base import Chain, Phase, PhaseFactory, Skill
 from ikeabot.sim.skills.recover import PickUpAsItLies
 from ikeabot.sim.thread import ThreadState
@@ -85,11 +85,11 @@ GRASP_KINDS = {"side": "side_grasp", "lay_down": "lay_down", "top_down_side": "o
 
 def grasp_choice(run: StepRun, skill: Skill, t: float) -> LocalRecovery | None:
     """A pick-up that took a fallen part another way than the usual top-down grasp (from
-    its stance, from a free side), a screw driven or a part placed from another spot than its own (a broken
+    its stance, from a free side), a screw driven, a part placed or handed over from another spot than its own (a broken
     robot stands there): recorded as a local recovery of its kind."""
     parts = skill.skills if isinstance(skill, Chain) else [skill]
     for sk in parts:
-        if isinstance(sk, (ScrewAround, PlaceAround)) and sk.turned():
+        if isinstance(sk, (ScrewAround, PlaceAround, GiverTurn)) and sk.turned():
             return LocalRecovery("other_spot", run.step.text(), t, sk.turned())
         if isinstance(sk, PickUpAsItLies) and sk.how in GRASP_KINDS:
             st = sk.stance.text() if sk.stance is not None else ""

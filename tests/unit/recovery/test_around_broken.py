@@ -92,3 +92,29 @@ def test_a_navigation_given_up_on_a_broken_robot_is_blocked_for_good() -> None:
     assert for_good(msg, set()) == msg  # a working robot moves on: held or retried
     assert for_good(msg, {"assembler"}) == msg
     assert for_good("place: screw tip 8.9 mm off the hole", {"assembler_2"}).endswith("hole")
+
+
+def test_a_broken_robot_on_the_taker_spot_turns_the_giver_first() -> None:
+    from ikeabot.recovery.around import GiverTurn
+    from ikeabot.sim.skills import run_skills
+    from ikeabot.sim.skills.base import ik_config
+    from ikeabot.sim.skills.manipulation import carry_target
+
+    with _world() as w:
+        giver = add_robot(w, "giver", (0.0, 0.0, math.pi))
+        taker = add_robot(w, "taker", (-1.0, 1.5, 0.0))
+        # the giver's hand where it carries a bar upright to hand it over
+        giver.command(ik_config(giver, carry_target(giver, np.array([1.0, 0.0, 0.0]))))
+        w.step(240)
+        spot = GiverTurn(giver, taker, []).taker_at(w, 0.0)
+        broken = add_robot(w, "broken", spot)  # stopped for good where the taker stands
+        w.step(30)
+        assert GiverTurn(giver, taker, []).plan(w) == []  # nobody broken: nothing to do
+        sk = GiverTurn(giver, taker, [broken])
+        (res,) = run_skills(w, [sk], max_time=30.0)
+        assert res.ok, res.message
+        assert sk.turn != 0.0 and abs(sk.turn) <= math.pi / 2
+        assert abs(math.remainder(giver.base_pose()[2] - (math.pi + sk.turn), 2 * math.pi)) < 0.01
+        now = GiverTurn(giver, taker, [broken])
+        assert clear_of(w, taker, [broken], now.taker_at(w, 0.0), 0.25)
+        assert "turned" in sk.turned() and "broken" in sk.turned()
