@@ -132,3 +132,18 @@ def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None
     assert not any("in the way" in s["message"] for s in r["steps"])
     assert r["success"] and r["upright"]
     assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
+
+
+def test_a_robot_broken_down_on_the_hand_off_spot_is_handed_round(tmp_path: Path) -> None:
+    # assembler_2 stops for good waiting on the taker spot for the last leg: the re-plan
+    # hands it to the assembler, the deliverer turning first so that the taker spot moves
+    # clear of the broken robot
+    r = _run(tmp_path, "breakdown=assembler_2@104")
+    f = r["faults"]
+    assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
+    turned = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
+    assert turned and turned[0]["detail"].startswith("hand-off with deliverer turned")
+    hand = [s for s in r["steps"] if s["text"] == turned[0]["step"]]
+    assert [s["ok"] for s in hand] == [True] and "assembler" in hand[0]["robots"]
+    assert not any("in the way" in s["message"] for s in r["steps"])
+    assert r["success"] and r["upright"]
