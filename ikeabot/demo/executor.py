@@ -283,7 +283,7 @@ class SimExecutor:
         # Robots busy with other steps in the way: the dispatcher holds the step until those
         # end (no attempt burned), and nothing was done to recover from.
         blocked = () if res.ok else self._busy_blockers(act.run, res.message)
-        if not res.ok and not blocked:
+        if not res.ok and not blocked and not isinstance(act.skill, _Refused):
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:
                 self.recoveries.append(rec)
