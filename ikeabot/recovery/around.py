@@ -117,27 +117,32 @@ def approach_around(
         return Around(np.asarray(approach, float), 0.0)
     a0 /= np.linalg.norm(a0)
     paths: _Paths | None = None
-    tried = 0
+    why = {"base on a fixture or part": 0, "no path": 0, "out of reach": 0}
+    clear = 0
     for t in turns:
         for turn in (t, -t) if 0.0 < t < math.pi else (t,):
             a = _turned(a0, turn)
             base = base_for(a)
             if not clear_of(world, robot, broken, base):
                 continue
-            tried += 1
+            clear += 1
             if turn != 0.0:  # the layout's own spot is known to fit the fixtures
                 if not base_clear(world, robot, base, near=near):
+                    why["base on a fixture or part"] += 1
                     continue
                 paths = paths or _Paths(world, robot)
                 if not paths.ok(base, FINAL):
+                    why["no path"] += 1
                     continue
             if all(_reaches(robot, base, tgt) for tgt in targets_for(a)):
                 return Around(a, turn)
+            why["out of reach"] += 1
     names = ", ".join(b.name for b in broken)
+    reasons = ", ".join(f"{n} {k}" for k, n in why.items() if n)
     raise Blocked(
         f"{what}: {names} (broken down) {BLOCKED_FOR_GOOD}: no spot to work from "
         f"({sum(1 if t in (0.0, math.pi) else 2 for t in turns)} approaches tried, "
-        f"{tried} clear of {names}, none reachable)"
+        f"{clear} clear of {names}{': ' + reasons if reasons else ''})"
     )
 
 
