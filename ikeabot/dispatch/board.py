@@ -15,8 +15,10 @@ and the world's observations build up. `choose` is the greedy rule of section VI
 5. a robot is not bound to an episode that waits for episodes nobody else could do
    (so a lone assembly robot does not take the tool while legs still need placing);
 6. a step that gave up because robots busy with other steps were in its way (`Done.blocked_by`)
-   costs no attempt: it is held until those steps end, then retried (its robots wait meanwhile,
-   so two steps whose work spots block each other run one after the other, not into a deadlock).
+   costs no attempt: it is held until those steps are done, then retried (its robots wait
+   meanwhile, so two steps whose work spots block each other run one after the other, not into
+   a deadlock; a blocking step that fails and is retried keeps it held, so two steps that gave
+   up on each other do not start again together).
 """
 
 from __future__ import annotations
@@ -322,10 +324,6 @@ class Board:
         ok, message = d.ok, d.message
         action, env = self._bind(j, m)
         observed = {k: self._value(v) for k, v in d.observed}
-        for i in list(self.held):  # steps that waited for this one to end may go again
-            self.held[i] -= {j}
-            if not self.held[i]:
-                del self.held[i]
         busy = frozenset(
             self.robot_step[r] for r in d.blocked_by if not ok and self.robot_step.get(r, j) != j
         )
@@ -348,6 +346,11 @@ class Board:
                 self.mismatches.append(f"step {j + 1}: {message}")
             else:
                 self.state = predicted
+        if ok:  # steps that waited for this one to be done may go again
+            for i in list(self.held):
+                self.held[i] -= {j}
+                if not self.held[i]:
+                    del self.held[i]
         if not ok:
             for k, v in observed.items():  # the world as it is now
                 if k in self.state.values:

@@ -50,3 +50,28 @@ def test_the_blockers_are_read_from_the_navigation_message() -> None:
     msg = f"navigate: assembler_2, deliverer {IN_THE_WAY} (waited 41 s)"
     assert robots_blocking(msg, names) == ("deliverer", "assembler_2")
     assert robots_blocking("navigate: no path to the goal", names) == ()
+
+
+def test_a_held_step_waits_for_its_blocker_to_be_done_not_just_to_end(
+    lack_model, lack_steps
+) -> None:
+    # place(assembler, leg[0]) (step 4) gives up on the deliverer, busy picking up leg[1]
+    # (step 3), and that pick-up fails once and is retried: the place stays held until the
+    # pick-up is done (two steps that gave up on each other must not start again together:
+    # seed 26 of the default fault model did, four times over)
+    def fail(run, k):
+        if run.index == 3 and k == 1:
+            return Outcome(False, BLOCKED, blocked_by=("deliverer",))
+        if run.index == 2 and k == 1:
+            return "deliverer lost its grip on leg[1] (fingers closed, nothing held)"
+        return None
+
+    plan = DispatchPlan.build(lack_model, lack_steps)
+    crew = run_timed(plan, lambda run: PAPER[run.action], fail=fail, max_attempts=2)
+    b = crew.observer
+    assert b.finished and b.goals_hold() and b.aborted is None
+    picks = [e for e in b.events if e.index == 2]
+    places = [e for e in b.events if e.index == 3]
+    assert [e.ok for e in picks] == [False, True] and [e.ok for e in places] == [False, True]
+    assert places[1].start >= picks[1].end  # not at the failed pick-up's end
+    assert places[1].attempt == 1 and not b.held
