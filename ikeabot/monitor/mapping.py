@@ -62,7 +62,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
             th = w.threads.get(path[:-4])
             value = bool(isinstance(th, JOINTS) and th.seated)
         elif prop == "upside_down" and path == cell.root:
-            value = cell.upside_down()
+            value = upside_down(cell)
         if value is not _UNSEEN:
             out[(path, prop)] = value
     return out
@@ -108,3 +108,16 @@ def hole_of(cell: Cell, th: ThreadState | DowelFit) -> str | None:
         if np.allclose(cell.target_in_root(spot), th.target_in_base):
             return spot
     return None
+
+
+#: The base part reads as turned over once its joined face points this far down (cos of the
+#: angle from straight down: within about 25 deg).
+TURNED_OVER = -0.9
+
+
+def upside_down(cell: Cell) -> bool:
+    """Whether the base part still has to be turned over: its joined face points up as it
+    started, or anywhere but (nearly) down (a flip that failed half-way can leave it on its
+    side; read as turned over, the re-plan had nothing left to do and the run ended with the
+    assembly on its side)."""
+    return bool(cell.work_pose()[2, 2] > TURNED_OVER)

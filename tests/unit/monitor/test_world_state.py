@@ -66,3 +66,27 @@ def test_a_lost_grip_is_named_by_the_watch(cell_and_model) -> None:
         w.step()
         out += watch.check(w, {})
     assert [(d.kind, d.robot, d.part) for d in out] == [("grip", "deliverer", part)]
+
+
+def test_a_base_part_left_on_its_side_still_reads_as_upside_down(cell_and_model) -> None:
+    """A flip that fails half-way can leave the top on its side: that is not turned over
+    (the re-plan must not find the goal met and stop with the table on its side)."""
+    import numpy as np
+    import pybullet as pb
+    from scipy.spatial.transform import Rotation
+
+    from ikeabot.monitor.mapping import observe
+    from ikeabot.transforms import rot4
+
+    cell, _ = cell_and_model
+    w, body = cell.world, cell.world.part_body(cell.root)
+    pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=w.client)
+    key = [(cell.root, "upside_down")]
+    try:
+        for angle, expected in ((90, True), (180 - 40, True), (180 - 10, False), (180, False)):
+            R = rot4([1.0, 0.0, 0.0], np.radians(angle))[:3, :3]
+            turned = (Rotation.from_matrix(R) * Rotation.from_quat(orn)).as_quat()
+            pb.resetBasePositionAndOrientation(body, pos, turned, physicsClientId=w.client)
+            assert observe(cell, key)[key[0]] is expected, angle
+    finally:
+        pb.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=w.client)
