@@ -9,6 +9,10 @@ clear of every broken robot's outline, whose base keeps clear of the fixtures an
 (the one worked on excepted), which the navigation has a path to, and from which the arm
 reaches its target. None of them: `Blocked` (a `SkillFailure`) says so, and the run's
 verdict names the broken robot. Nothing in it is particular to a kit or a spot.
+
+`ScrewAround` and `PlaceAround` are `ScrewIn` and `Place` choosing their approach so;
+`GiverTurn` turns a hand-off's giver in place so that the taker spot moves off a broken
+robot; `for_good` marks a navigation that gave up on a broken robot as blocked for good.
 """
 
 from __future__ import annotations
