@@ -2,7 +2,7 @@
 
 The standard library's action kinds map to skills (`SKILL_BUILDERS`): pick_up -> PickUpAsItLies
 (a panel: PickUpEdge) then carry to the hand-off station, hand_off -> HandOff (HandOffEdge),
-place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn,
+place -> Place, place_joins -> PlaceJoins, take_tool -> TakeTool, screw -> ScrewIn (ScrewAround),
 dock_tool -> DockTool, press_fit -> PressFit (a panel: PressJoins), and the blueprint's flip
 action (team) -> Flip, a team carry (carry_place) -> CarryPlace. `observe` reads the
 world back as fluents (who holds what, which screw is in which hole and seated, whether the
@@ -32,6 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
+from ikeabot.recovery.around import GiverTurn, PlaceAround, ScrewAround, for_good
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -45,8 +46,6 @@ from ikeabot.sim.skills import (
     DockTool,
     HandOff,
     Navigate,
-    Place,
-    ScrewIn,
     Skill,
     SkillFailure,
     SkillResult,
@@ -284,15 +283,14 @@ class SimExecutor:
         # Robots busy with other steps in the way: the dispatcher holds the step until those
         # end (no attempt burned), and nothing was done to recover from.
         blocked = () if res.ok else self._busy_blockers(act.run, res.message)
-        if not res.ok and not blocked:
+        if not res.ok and not blocked and not isinstance(act.skill, _Refused):
             rec = recover(self.cell, act.run, self.kinds.get(act.run.action), self.broken)
             if rec is not None:
                 self.recoveries.append(rec)
                 for r in act.run.robots:
                     self.watch.forget(r)
-        return Outcome(
-            res.ok, res.message, observe(self.cell, act.run.reads | act.run.writes), blocked
-        )
+        message = res.message if res.ok else for_good(res.message, self.broken)
+        return Outcome(res.ok, message, observe(self.cell, act.run.reads | act.run.writes), blocked)
 
     def _busy_blockers(self, run: StepRun, message: str) -> tuple[str, ...]:
         """The robots a failed step gave up on as in its way that are running other steps."""
@@ -329,7 +327,12 @@ def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
     g = c.panel(a["part"])
     if g is not None:  # the taker takes the edge it will place the panel by
         return HandOffEdge(giver, taker, a["part"], tuple(g.place), tuple(g.place_in), g.thickness)
-    return HandOff(giver, taker, a["part"], c.bars[a["part"]])
+    hand = HandOff(giver, taker, a["part"], c.bars[a["part"]])
+    if not ex.broken:
+        return hand
+    # a broken robot on the taker spot: the giver turns first, the spot with it
+    broken = [c.robots[b] for b in sorted(ex.broken)]
+    return Chain("hand_off", [GiverTurn(giver, taker, broken), hand])
 
 
 def _place_joins(ex: SimExecutor, run: StepRun) -> Skill:
@@ -361,7 +364,7 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
             target_in_base=target,
             axis=c.bars[a["part"]].axis_offset,
         )
-    return Place(
+    return PlaceAround(  # Place, from another spot where a broken robot blocks its own
         c.robots[a["robot"]],
         a["part"],
         c.root,
@@ -369,14 +372,19 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
         c.approach(spot),
         c.bars[a["part"]],
         engage=engage,
+        broken=[c.robots[b] for b in sorted(ex.broken)],
     )
 
 
 def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
     spot = ex._spot_of(a["part"])
-    return ScrewIn(
-        c.robots[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+    return ScrewAround(  # ScrewIn, from another spot where a broken robot blocks its own
+        c.robots[a["robot"]],
+        a["part"],
+        c.bars[a["part"]],
+        approach=c.approach(spot, tool=True),
+        broken=[c.robots[b] for b in sorted(ex.broken)],
     )
 
 

@@ -29,6 +29,7 @@ from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
@@ -226,6 +227,10 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             if len(replans) >= opts.max_replans:
                 verdict = f"gave up after {len(replans)} re-plans ({why})"
                 break
+            if BLOCKED_FOR_GOOD in why:  # a broken robot never moves: a re-plan cannot help
+                verdict = why
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
+                break
             ex.abort_all(f"re-planning: {why}")
             ex.drain()
             world.step(int(round(0.5 / world.dt)))  # what was let go comes to rest
@@ -240,7 +245,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
                 break
             cur_bp, sol_r = rp.blueprint, rp.solution
             cur_model = sol_r.lowered.model
-            cur_plan = DispatchPlan.build(cur_model, sol_r.steps)
+            cur_plan = DispatchPlan.build(cur_model, sol_r.steps, rest=plan.rest)
             ex.kinds = cur_bp.kinds
             replans.append(
                 {
@@ -410,10 +415,10 @@ def _by_index(pairs) -> dict:
 
 
 def _phases(results: dict, e) -> dict[str, float]:
-    tries = results.get(e.index, [])
-    if len(tries) < e.attempt:
-        return {}
-    return {p.name: round(p.duration, 2) for p in tries[e.attempt - 1].phases}
+    """The phases of the skill run event `e` reports: the one that started when it did (a
+    held retry counts no attempt, so attempt numbers do not index the runs)."""
+    run = next((r for r in results.get(e.index, []) if abs(r.start - e.start) < 1e-9), None)
+    return {} if run is None else {p.name: round(p.duration, 2) for p in run.phases}
 
 
 def _contact_spans(contacts, period: float) -> list[dict]:
@@ -494,6 +499,9 @@ def _run_until_over(world, crew, ex: SimExecutor, opts: DemoOptions, t_end, prog
         progress.update(world.time, crew, ex)
     if b.finished:
         return ""
+    down = sorted((ex.broken - seen_broken) & set(b.plan.robots))
+    if down:  # its step failed all its attempts at once (refused): the breakdown is why
+        return f"{', '.join(down)} broke down"
     if b.aborted is not None:
         return b.aborted
     if world.time >= t_end:
