@@ -257,12 +257,17 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
 
 
 def _standing_carried(bp: Blueprint, part: str, model: PartModel) -> PartModel:
-    """A standing panel two robots carry, with its panel grasp where the cell has one (its
-    edges, by which it is pressed or screwed once it is on its holes); else as it is."""
+    """A standing panel two robots carry, with its panel grasp (its edges, by which it is
+    pressed or screwed once it is on its holes), or why the cell cannot stand it on the base
+    part (raised); as it is when the cell takes it by no side edge."""
     half, centre = box_of(bp, part)
     work = work_frame(bp, box_of(bp, bp.root)[1])
     if work is None:
-        return model
+        raise cannot_build(
+            "its parts join it on a face other than its top or its underside; the cell lays "
+            "the base part flat, the face its parts join facing up",
+            f"part `{bp.root}`",
+        )
     grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
     return model if isinstance(grasp, str) else replace(model, panel=grasp)
 
