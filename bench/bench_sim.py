@@ -118,7 +118,17 @@ _TREE_RUN = """
 import sys, tempfile, time
 from pathlib import Path
 sys.path.insert(0, sys.argv[1])
+import ikeabot.demo.run as demo_run
 from ikeabot.demo.run import DemoOptions, run_demo
+loop_cpu = [0.0]
+inner = demo_run._loop
+def timed_loop(*a, **k):  # the simulation loop's CPU (both trees have `_loop`)
+    c = time.process_time()
+    try:
+        return inner(*a, **k)
+    finally:
+        loop_cpu[0] += time.process_time() - c
+demo_run._loop = timed_loop
 with tempfile.TemporaryDirectory(prefix="bench_tree_") as out:
     kit = Path(sys.argv[1]) / "examples" / "kits" / "lack" / "lack.yaml"
     opts = DemoOptions(kit=kit, out=Path(out), frame_period=0.0, progress=False)
@@ -126,8 +136,12 @@ with tempfile.TemporaryDirectory(prefix="bench_tree_") as out:
     res = run_demo(opts, log=lambda s: None)
     cpu = time.process_time() - c0
 r = res.report
-print(f"{sys.argv[1]}: cpu {cpu:.1f} s, sim {r['sim_time_s']:.1f} s, "
-      f"RTF per CPU s {r['sim_time_s'] / cpu:.2f}, makespan {r['makespan_s']:.1f}, ok {res.success}")
+errs = r["final_pose_error"].values()
+mm = 1000 * max(e["position_m"] for e in errs)
+print(f"{sys.argv[1]}: cpu {cpu:.1f} s (loop {loop_cpu[0]:.1f} s), sim {r['sim_time_s']:.1f} s, "
+      f"RTF per CPU s {r['sim_time_s'] / cpu:.2f} (loop {r['sim_time_s'] / loop_cpu[0]:.2f}), "
+      f"makespan {r['makespan_s']:.1f}, worst {mm:.2f} mm, ok {res.success}")
+print(f"RATES {r['sim_time_s'] / cpu} {r['sim_time_s'] / loop_cpu[0]}")
 """
 
 
@@ -145,10 +159,22 @@ def run_trees(trees: list[str]) -> int:
         for t in trees
     ]
     rc = 0
+    rates = []
     for pr in procs:
         out, _ = pr.communicate()
-        print(out.strip() or f"failed (exit {pr.returncode})")
+        lines = out.strip().splitlines()
+        print(
+            "\n".join(x for x in lines if not x.startswith("RATES")) or f"failed ({pr.returncode})"
+        )
+        rates += [tuple(map(float, x.split()[1:])) for x in lines if x.startswith("RATES")]
         rc |= pr.returncode
+    if len(rates) == len(trees) > 1:
+        (a, a_loop), *rest = rates
+        for t, (b, b_loop) in zip(trees[1:], rest, strict=True):
+            print(
+                f"{t} / {trees[0]}: RTF per CPU s {b / a:.2f}x whole demo, "
+                f"{b_loop / a_loop:.2f}x simulation loop"
+            )
     print(f"load average {_load()}")
     return 1 if rc else 0
 

@@ -131,8 +131,10 @@ class Stepping:
 #: The stepping before bench/bench_sim.py measured it (240 Hz physics, 60 Hz control, 80
 #: solver iterations); kept so the bench can run it beside the default in one run.
 BASELINE_STEPPING = Stepping(1.0 / 240.0, 4, 80)
-#: The default: see docs/faults.md ("Speed of the simulation") for the measurements.
-DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80, sleep=True)
+#: The default: 120 Hz physics, 2 substeps (the same 60 Hz control), 80 solver iterations,
+#: sleeping bodies; the robots' motor gains are scaled to the step (`motor_gains`). See
+#: docs/faults.md ("Speed of the simulation") for the measurements.
+DEFAULT_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True)
 
 
 @dataclass

@@ -75,3 +75,28 @@ def test_plain_rotations_match_scipy() -> None:
     np.testing.assert_allclose(rot_to_quat(M), Rotation.from_matrix(M).as_quat(), atol=1e-12)
     with pytest.raises(ValueError):
         rot_axis((0.0, 0.0, 0.0), 1.0)
+
+
+def test_a_robot_tracks_a_move_at_the_default_step_as_at_the_baseline() -> None:
+    """The default's coarser physics step with its scaled motor gains lags a joint move as
+    the 240 Hz baseline does (unscaled gains lag about 5x as much more: 5.4 vs 1.1 mm)."""
+    lags = []
+    for stepping in (BASELINE_STEPPING, DEFAULT_STEPPING):
+        with World.with_stepping(stepping) as w:
+            w.add_floor()
+            r = add_robot(w, "r", (0.0, 0.0, 0.0))
+            w.step(int(0.5 / w.dt))
+            q0 = r.q()
+            lag = []
+            for k in range(1, 61):  # a 1 s ramp of the base and two arm joints
+                q = q0.copy()
+                q[0] += 0.3 * k / 60
+                q[3] += 0.5 * k / 60
+                q[5] -= 0.4 * k / 60
+                r.command(q)
+                w.step(int(round((1.0 / 60) / w.dt)))
+                lag.append((r.q() - q)[[0, 3, 5]])
+            lags.append(np.array(lag))
+    base, default = lags
+    assert np.max(np.abs(base)) > 0.002  # the motors do lag the ramp
+    np.testing.assert_allclose(default, base, atol=0.0025)
