@@ -5,11 +5,16 @@ process with its own pybullet client; at most W run at once. A local Ray with W 
 default, an existing cluster with `--address` (checked to answer before anything runs).
 Writes DIR/trials.json, DIR/makespan.png and each run's demo report in DIR/runs/seed-S/.
 Exit 0 when every trial ran (assembled or not), 1 when one crashed, 2 for bad input.
+
+trials.json's `runner` says where the wall time went: Ray's start, each trial's CPU s and
+wall span in its worker, how busy the workers were, and the tail (the last trial running
+while the other workers had nothing left to do). docs/faults.md ("Speed") has the figures.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import socket
 import sys
 import time
@@ -71,9 +76,10 @@ def cmd_trials(args) -> int:
             return _usage(problem, "--address")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    t0 = time.perf_counter()
-    trials = _run_all(ray, args, kit, spec.text(), out)
-    wall = time.perf_counter() - t0
+    t0 = time.time()
+    trials, ray_start = _run_all(ray, args, kit, spec.text(), out)
+    wall = time.time() - t0
+    runner = runner_figures(trials, t0, wall, ray_start, args.workers)
     from ikeabot.trials.stats import summarise, write_histogram
 
     trials.sort(key=lambda t: t["seed"])
@@ -89,27 +95,67 @@ def cmd_trials(args) -> int:
         "workers": args.workers,
         "address": args.address,
         "wall_s": round(wall, 2),
+        "runner": runner,
         "summary": summary,
         "trials": trials,
     }
     (out / "trials.json").write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
     write_histogram(out / "makespan.png", trials, f"{kit.stem} trials")
-    _table(summary, trials, wall, out)
+    _table(summary, trials, wall, out, runner)
     return EXIT_FAILED if summary["crashed"] else EXIT_OK
 
 
-def _run_all(ray, args, kit: Path, faults: str, out: Path) -> list[dict]:
+def timed_trial(kit: str, seed: int, faults: str, out: str, max_time: float) -> dict:
+    """`episode.run_trial` in a worker, with the worker's pid, its CPU s and its wall span
+    (epoch seconds: the workers of a local Ray share the driver's clock)."""
+    from ikeabot.trials.episode import run_trial
+
+    c0, t0 = time.process_time(), time.time()
+    rec = run_trial(kit, seed, faults, out, max_time)
+    rec["runner"] = {
+        "worker": os.getpid(),
+        "cpu_s": round(time.process_time() - c0, 2),
+        "start": round(t0, 3),
+        "end": round(time.time(), 3),
+    }
+    return rec
+
+
+def runner_figures(trials: list[dict], t0: float, wall: float, ray_start: float, w: int) -> dict:
+    """Where the wall time went: Ray's start, the first trial's start, the workers' busy
+    share, the tail, the trials' CPU (crashed workers leave no span: they are skipped)."""
+    spans = [t["runner"] for t in trials if "runner" in t]
+    if not spans:
+        return {"ray_start_s": round(ray_start, 2)}
+    first = min(s["start"] for s in spans) - t0
+    ends = sorted(s["end"] for s in spans)
+    busy = sum(s["end"] - s["start"] for s in spans)
+    # the tail: from the moment a worker found the queue empty to the last trial's end
+    tail = ends[-1] - ends[-min(w, len(ends))] if len(ends) >= w else 0.0
+    return {
+        "ray_start_s": round(ray_start, 2),
+        "first_trial_start_s": round(first, 2),
+        "workers_seen": len({s["worker"] for s in spans}),
+        "busy_share": round(busy / (w * wall), 3) if wall > 0 else 0.0,
+        "tail_s": round(tail, 2),
+        "trial_cpu_s": round(sum(s["cpu_s"] for s in spans), 2),
+        "trial_wall_s": round(busy, 2),
+        "cpu_per_trial_wall": round(sum(s["cpu_s"] for s in spans) / busy, 3) if busy else 0.0,
+    }
+
+
+def _run_all(ray, args, kit: Path, faults: str, out: Path) -> tuple[list[dict], float]:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from ikeabot.trials.episode import run_trial
-
+    t_ray = time.perf_counter()
     if args.address:
         ray.init(address=args.address, include_dashboard=False, log_to_driver=False)
     else:
         ray.init(num_cpus=args.workers, include_dashboard=False, log_to_driver=False)
+    ray_start = time.perf_counter() - t_ray
     try:
-        task = ray.remote(num_cpus=1, max_retries=0)(run_trial)
+        task = ray.remote(num_cpus=1, max_retries=0)(timed_trial)
         seeds = list(range(args.seed, args.seed + args.runs))
         pending: dict = {}
         results: list[dict] = []
@@ -146,12 +192,12 @@ def _run_all(ray, args, kit: Path, faults: str, out: Path) -> list[dict]:
                     results.append(rec)
                     ok = sum(1 for r in results if r.get("success"))
                     bar.update(tid, advance=1, description=f"{ok} assembled")
-        return results
+        return results, ray_start
     finally:
         ray.shutdown()
 
 
-def _table(summary: dict, trials: list[dict], wall: float, out: Path) -> None:
+def _table(summary: dict, trials: list[dict], wall: float, out: Path, runner: dict) -> None:
     from rich.console import Console
     from rich.table import Table
 
@@ -180,3 +226,11 @@ def _table(summary: dict, trials: list[dict], wall: float, out: Path) -> None:
     )
     for f in summary["failures"]:
         con.print(f"  seed {f['seed']}: {f['why']}")
+    if "busy_share" in runner:
+        con.print(
+            f"runner: Ray start {runner['ray_start_s']:.1f} s, first trial at "
+            f"{runner['first_trial_start_s']:.1f} s, workers busy {100 * runner['busy_share']:.0f} %"
+            f" of the wall, tail {runner['tail_s']:.1f} s, trials {runner['trial_cpu_s']:.1f} CPU s"
+            f" in {runner['trial_wall_s']:.1f} worker s ({runner['cpu_per_trial_wall']:.2f} CPU"
+            " per worker s: the rest went to other processes)"
+        )
