@@ -161,6 +161,11 @@ class SimRobot:
         q[FINGER_SLICE] = self.q_cmd[FINGER_SLICE]
         self.command(q)
 
+    def retime(self, timestep: float) -> None:
+        """The world changed its physics step: gains for it, sent with the next command."""
+        self.gains = motor_gains(timestep)
+        self._sent = None
+
     def apply(self) -> None:
         """Send this period's motor commands (called by ``World.step``): only when they
         changed (the motors keep their targets), waking the robot if it slept."""

@@ -32,6 +32,8 @@ class RobotLike(Protocol):
 
     def apply(self) -> None: ...
 
+    def retime(self, timestep: float) -> None: ...
+
     def base_pose(self) -> tuple[float, float, float]: ...
 
 
@@ -122,6 +124,9 @@ class Stepping:
     #: Let bodies at rest sleep (Bullet's deactivation): a sleeping island costs no solver
     #: work; contact with a moving body, a motor command or a constraint change wakes it.
     sleep: bool = False
+    #: Substeps per control period (a finer physics step, the same control period) while a
+    #: press fit seats (an attachment of a kind in `FINE_KINDS`); 0: never finer.
+    fine_substeps: int = 0
 
     @property
     def control_period(self) -> float:
@@ -132,9 +137,15 @@ class Stepping:
 #: solver iterations); kept so the bench can run it beside the default in one run.
 BASELINE_STEPPING = Stepping(1.0 / 240.0, 4, 80)
 #: The default: 120 Hz physics, 2 substeps (the same 60 Hz control), 80 solver iterations,
-#: sleeping bodies; the robots' motor gains are scaled to the step (`motor_gains`). See
-#: docs/faults.md ("Speed of the simulation") for the measurements.
-DEFAULT_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True)
+#: sleeping bodies, 240 Hz while a press fit seats; the robots' motor gains follow the step
+#: (`motor_gains`). See docs/faults.md ("Speed of the simulation") for the measurements.
+DEFAULT_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4)
+
+#: Attachments that need the fine step while they exist: a press fit's slip model
+#: (`ikeabot/sim/skills/press.py`, `ikeabot/sim/joins.py`) reads the fit constraint's force
+#: every substep against the fit's holding force; at 120 Hz a bookend's upright stopped
+#: 3.2 mm short of seated at the end of its push (measured), at 240 Hz it seats.
+FINE_KINDS = frozenset({"fit"})
 
 
 @dataclass
@@ -146,6 +157,7 @@ class World:
     substeps: int = DEFAULT_STEPPING.substeps
     solver_iterations: int = DEFAULT_STEPPING.solver_iterations
     sleep: bool = DEFAULT_STEPPING.sleep
+    fine_substeps: int = DEFAULT_STEPPING.fine_substeps
     trace_hz: float = 20.0
     frame_period: float | None = None
     camera: Camera = field(default_factory=Camera)
@@ -170,9 +182,18 @@ class World:
     _tmpdir: tempfile.TemporaryDirectory | None = field(init=False, default=None)
     _next_trace: float = field(init=False, default=0.0)
     _next_frame: float = field(init=False, default=0.0)
-    _steps: int = field(init=False, default=0)
+    _periods: int = field(init=False, default=0)
+    #: The control period and the coarse substeps (``timestep``/``substeps`` are the
+    #: current ones: finer while a press fit seats).
+    _period: float = field(init=False, default=0.0)
+    _coarse_substeps: int = field(init=False, default=0)
+    #: Physics substeps run, coarse and fine (bench/ reports them).
+    substep_counts: dict[str, int] = field(init=False, default_factory=dict)
 
     def __post_init__(self) -> None:
+        self._period = self.timestep * self.substeps
+        self._coarse_substeps = self.substeps
+        self.substep_counts = {"coarse": 0, "fine": 0}
         self.client = p.connect(p.GUI if self.gui else p.DIRECT)
         p.setGravity(0, 0, -9.81, physicsClientId=self.client)
         p.setTimeStep(self.timestep, physicsClientId=self.client)
@@ -207,13 +228,14 @@ class World:
             substeps=stepping.substeps,
             solver_iterations=stepping.solver_iterations,
             sleep=stepping.sleep,
+            fine_substeps=stepping.fine_substeps,
             **kw,
         )
 
     @property
     def dt(self) -> float:
-        """Control period: one ``step()``."""
-        return self.timestep * self.substeps
+        """Control period: one ``step()`` (the same whether the physics step is fine)."""
+        return self._period
 
     # -- building -------------------------------------------------------------------------
     def add_floor(self, friction: float = 0.8) -> int:
@@ -445,17 +467,38 @@ class World:
         )
 
     # -- stepping -------------------------------------------------------------------------
+    def needs_fine_steps(self) -> bool:
+        """Whether this period needs the fine physics step (a press fit is seating)."""
+        return any(a.kind in FINE_KINDS for a in self.attachments.values())
+
+    def _choose_step(self) -> None:
+        """The fine or the coarse physics step for this control period; on a change the
+        robots' motor gains follow (`SimRobot.retime`), so they track the same."""
+        fine = self.fine_substeps > 0 and self.needs_fine_steps()
+        sub = self.fine_substeps if fine else self._coarse_substeps
+        if sub == self.substeps:
+            return
+        self.substeps = sub
+        self.timestep = self._period / sub
+        p.setTimeStep(self.timestep, physicsClientId=self.client)
+        for r in self.robots.values():
+            r.retime(self.timestep)
+
     def step(self, n: int = 1) -> None:
         """Advance ``n`` control periods: robots send motor commands, physics runs."""
         for _ in range(n):
+            if self.fine_substeps:
+                self._choose_step()
             for r in self.robots.values():
                 r.apply()
             for _ in range(self.substeps):
                 if self.substep_hooks:
                     self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]
                 p.stepSimulation(physicsClientId=self.client)
-                self._steps += 1
-            self.time = self._steps * self.timestep
+            key = "coarse" if self.substeps == self._coarse_substeps else "fine"
+            self.substep_counts[key] += self.substeps
+            self._periods += 1
+            self.time = self._periods * self._period
             if self.time + 1e-9 >= self._next_trace:
                 self.record()
                 self._next_trace += 1.0 / self.trace_hz

@@ -100,3 +100,25 @@ def test_a_robot_tracks_a_move_at_the_default_step_as_at_the_baseline() -> None:
     base, default = lags
     assert np.max(np.abs(base)) > 0.002  # the motors do lag the ramp
     np.testing.assert_allclose(default, base, atol=0.0025)
+
+
+def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
+    """The default steps 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
+    reads its force every substep), the same control period; the motor gains follow."""
+    with World.with_stepping(DEFAULT_STEPPING) as w:
+        w.add_floor()
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.add_part(PartSpec("peg", "peg", trans(1.0, 0.0, 0.3), (0.02, 0.02, 0.05), 0.1))
+        body = w.part_body("peg")
+        w.step(3)
+        assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+        assert w.substep_counts == {"coarse": 6, "fine": 0}
+        cid = w.create_point("fit", body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
+        w.step(3)
+        assert w.timestep == pytest.approx(1 / 240) and r.gains == list(MOTOR_GAINS)
+        assert w.substep_counts == {"coarse": 6, "fine": 12}
+        w.remove(cid)
+        w.step(2)
+        assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+        assert w.substep_counts == {"coarse": 10, "fine": 12}
+        assert w.time == pytest.approx(8 / 60) and w.dt == pytest.approx(1 / 60)
