@@ -9,7 +9,8 @@ iterations) and once with the default stepping, side by side in one run: real-ti
 
 `--tree DIR [DIR...]`: one Lack demo with the code of each source tree (e.g. an older commit,
 `git archive COMMIT | tar -x -C DIR`), run side by side as child processes: the CPU s of the
-whole demo (solve, simulate, outputs) and its real-time factor per CPU s.
+whole demo (solve, simulate, outputs) and of its simulation loop (`ikeabot.demo.run._loop`,
+in both trees), the real-time factors per CPU s, and their ratios to the first tree's.
 
 Run: python bench/bench_sim.py [--demo] [--profile] [--scenario [--no-flip] [--legs 1,3,2,0]]
      python bench/bench_sim.py --tree DIR [DIR...]
@@ -48,7 +49,8 @@ def demo_row(label: str, stepping, out: Path, profile: bool = False) -> dict:
     return {
         "label": label,
         "stepping": f"{1 / stepping.timestep:.0f} Hz x{stepping.substeps}, "
-        f"{stepping.solver_iterations} it{', sleep' if stepping.sleep else ''}",
+        f"{stepping.solver_iterations} it{', sleep' if stepping.sleep else ''}"
+        f"{f', x{stepping.fine_substeps} fits' if stepping.fine_substeps else ''}",
         "sim_s": r["sim_time_s"],
         "wall_s": sim_wall,
         "rtf": r["sim_time_s"] / sim_wall,
