@@ -2,7 +2,8 @@
 
 Default (`--demo`): the Lack demo headless (no GIF, no progress bar), once with the stepping
 before this bench measured it (`BASELINE_STEPPING`: 240 Hz physics, 60 Hz control, 80 solver
-iterations) and once with the default stepping, side by side in one run: real-time factor
+iterations) and once with the default stepping (120 Hz, 240 Hz while a press fit seats,
+sleeping bodies), side by side in one run: real-time factor
 (simulated s per wall s of the simulation loop), makespan, worst part error, success.
 `--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
 `--scenario`: the sequential Lack script's skill durations beside the paper's figures.
