@@ -79,7 +79,7 @@ def test_plain_rotations_match_scipy() -> None:
 
 def test_a_robot_tracks_a_move_at_the_default_step_as_at_the_baseline() -> None:
     """The default's coarser physics step with its scaled motor gains lags a joint move as
-    the 240 Hz baseline does (unscaled gains lag about 5x as much more: 5.4 vs 1.1 mm)."""
+    the 240 Hz baseline does (measured: 0.0011 m or rad from it; unscaled gains 0.0054)."""
     lags = []
     for stepping in (BASELINE_STEPPING, DEFAULT_STEPPING):
         with World.with_stepping(stepping) as w:
