@@ -2,8 +2,8 @@
 
 Default (`--demo`): the Lack demo headless (no GIF, no progress bar), once with the stepping
 before this bench measured it (`BASELINE_STEPPING`: 240 Hz physics, 60 Hz control, 80 solver
-iterations) and once with the default stepping (120 Hz, 240 Hz while a press fit seats,
-sleeping bodies), side by side in one run: real-time factor
+iterations), with the default (the same, sleeping bodies) and with `FAST_STEPPING` (120 Hz,
+240 Hz while a press fit seats, sleeping), side by side in one run: real-time factor
 (simulated s per wall s of the simulation loop), makespan, worst part error, success.
 `--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
 `--scenario`: the sequential Lack script's skill durations beside the paper's figures.
@@ -11,10 +11,11 @@ sleeping bodies), side by side in one run: real-time factor
 `--tree DIR [DIR...]`: one Lack demo with the code of each source tree (e.g. an older commit,
 `git archive COMMIT | tar -x -C DIR`), run side by side as child processes: the CPU s of the
 whole demo (solve, simulate, outputs) and of its simulation loop (`ikeabot.demo.run._loop`,
-in both trees), the real-time factors per CPU s, and their ratios to the first tree's.
+in both trees), the real-time factors per CPU s, and their ratios to the first tree's;
+with `--fast` each tree that has `FAST_STEPPING` runs with it (the others: their default).
 
 Run: python bench/bench_sim.py [--demo] [--profile] [--scenario [--no-flip] [--legs 1,3,2,0]]
-     python bench/bench_sim.py --tree DIR [DIR...]
+     python bench/bench_sim.py --tree DIR [DIR...] [--fast]
 """
 
 from __future__ import annotations
@@ -92,12 +93,13 @@ def _load() -> str:
 def run_demo_bench(profile: bool) -> int:
     import tempfile
 
-    from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING
+    from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING, FAST_STEPPING
 
     with tempfile.TemporaryDirectory(prefix="bench_sim_") as tmp:
         rows = [
             demo_row("baseline", BASELINE_STEPPING, Path(tmp) / "a"),
-            demo_row("default", DEFAULT_STEPPING, Path(tmp) / "b", profile),
+            demo_row("default", DEFAULT_STEPPING, Path(tmp) / "b"),
+            demo_row("fast", FAST_STEPPING, Path(tmp) / "c", profile),
         ]
     print(
         f"{'':9s} {'stepping':31s} {'sim s':>6s} {'wall s':>6s} {'RTF':>5s} {'cpu s':>6s} "
@@ -109,11 +111,13 @@ def run_demo_bench(profile: bool) -> int:
             f"{r['rtf']:5.2f} {r['cpu_s']:6.1f} {r['rtf_cpu']:6.2f} {r['makespan']:8.1f} "
             f"{r['mm']:8.2f} {r['deg']:5.2f} {r['ok']}"
         )
-    a, b = rows
-    print(
-        f"real-time factor default / baseline: {b['rtf'] / a['rtf']:.2f}x wall, "
-        f"{b['rtf_cpu'] / a['rtf_cpu']:.2f}x CPU (load average {_load()})"
-    )
+    a = rows[0]
+    for b in rows[1:]:
+        print(
+            f"real-time factor {b['label']} / baseline: {b['rtf'] / a['rtf']:.2f}x wall, "
+            f"{b['rtf_cpu'] / a['rtf_cpu']:.2f}x CPU"
+        )
+    print(f"load average {_load()}")
     return 0 if all(r["ok"] for r in rows) else 1
 
 
@@ -122,7 +126,10 @@ import sys, tempfile, time
 from pathlib import Path
 sys.path.insert(0, sys.argv[1])
 import ikeabot.demo.run as demo_run
+import ikeabot.sim.world as sim_world
 from ikeabot.demo.run import DemoOptions, run_demo
+fast = sys.argv[2] == "fast" and hasattr(sim_world, "FAST_STEPPING")
+kw = {"stepping": sim_world.FAST_STEPPING} if fast else {}
 loop_cpu = [0.0]
 inner = demo_run._loop
 def timed_loop(*a, **k):  # the simulation loop's CPU (both trees have `_loop`)
@@ -134,27 +141,27 @@ def timed_loop(*a, **k):  # the simulation loop's CPU (both trees have `_loop`)
 demo_run._loop = timed_loop
 with tempfile.TemporaryDirectory(prefix="bench_tree_") as out:
     kit = Path(sys.argv[1]) / "examples" / "kits" / "lack" / "lack.yaml"
-    opts = DemoOptions(kit=kit, out=Path(out), frame_period=0.0, progress=False)
+    opts = DemoOptions(kit=kit, out=Path(out), frame_period=0.0, progress=False, **kw)
     c0 = time.process_time()
     res = run_demo(opts, log=lambda s: None)
     cpu = time.process_time() - c0
 r = res.report
 errs = r["final_pose_error"].values()
 mm = 1000 * max(e["position_m"] for e in errs)
-print(f"{sys.argv[1]}: cpu {cpu:.1f} s (loop {loop_cpu[0]:.1f} s), sim {r['sim_time_s']:.1f} s, "
+print(f"{sys.argv[1]}{' (FAST_STEPPING)' if fast else ''}: cpu {cpu:.1f} s (loop {loop_cpu[0]:.1f} s), sim {r['sim_time_s']:.1f} s, "
       f"RTF per CPU s {r['sim_time_s'] / cpu:.2f} (loop {r['sim_time_s'] / loop_cpu[0]:.2f}), "
       f"makespan {r['makespan_s']:.1f}, worst {mm:.2f} mm, ok {res.success}")
 print(f"RATES {r['sim_time_s'] / cpu} {r['sim_time_s'] / loop_cpu[0]}")
 """
 
 
-def run_trees(trees: list[str]) -> int:
+def run_trees(trees: list[str], fast: bool = False) -> int:
     """One demo per source tree, all at once (the same load), each in its own process."""
     import subprocess
 
     procs = [
         subprocess.Popen(
-            [sys.executable, "-c", _TREE_RUN, str(Path(t).resolve())],
+            [sys.executable, "-c", _TREE_RUN, str(Path(t).resolve()), "fast" if fast else "-"],
             stdout=subprocess.PIPE,
             stderr=subprocess.DEVNULL,
             text=True,
@@ -226,9 +233,10 @@ def main() -> int:
     ap.add_argument("--no-flip", action="store_true")
     ap.add_argument("--log", action="store_true")
     ap.add_argument("--tree", nargs="+", metavar="DIR", help="demo CPU of other source trees")
+    ap.add_argument("--fast", action="store_true", help="--tree: FAST_STEPPING where it exists")
     args = ap.parse_args()
     if args.tree:
-        return run_trees(args.tree)
+        return run_trees(args.tree, args.fast)
     if args.scenario:
         return run_scenario(args)
     return run_demo_bench(args.profile)

@@ -9,7 +9,13 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from ikeabot.sim.robot import MOTOR_GAINS, add_robot, motor_gains
-from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING, PartSpec, World
+from ikeabot.sim.world import (
+    BASELINE_STEPPING,
+    DEFAULT_STEPPING,
+    FAST_STEPPING,
+    PartSpec,
+    World,
+)
 from ikeabot.transforms import quat_to_rot, rot_axis, rot_to_quat, trans
 
 
@@ -77,11 +83,11 @@ def test_plain_rotations_match_scipy() -> None:
         rot_axis((0.0, 0.0, 0.0), 1.0)
 
 
-def test_a_robot_tracks_a_move_at_the_default_step_as_at_the_baseline() -> None:
-    """The default's coarser physics step with its scaled motor gains lags a joint move as
+def test_a_robot_tracks_a_move_at_the_fast_step_as_at_the_baseline() -> None:
+    """The fast stepping's coarser physics step with its scaled motor gains lags a joint move as
     the 240 Hz baseline does (measured: 0.0011 m or rad from it; unscaled gains 0.0054)."""
     lags = []
-    for stepping in (BASELINE_STEPPING, DEFAULT_STEPPING):
+    for stepping in (BASELINE_STEPPING, FAST_STEPPING):
         with World.with_stepping(stepping) as w:
             w.add_floor()
             r = add_robot(w, "r", (0.0, 0.0, 0.0))
@@ -103,9 +109,9 @@ def test_a_robot_tracks_a_move_at_the_default_step_as_at_the_baseline() -> None:
 
 
 def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
-    """The default steps 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
+    """The fast stepping is 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
     reads its force every substep), the same control period; the motor gains follow."""
-    with World.with_stepping(DEFAULT_STEPPING) as w:
+    with World.with_stepping(FAST_STEPPING) as w:
         w.add_floor()
         r = add_robot(w, "r", (0.0, 0.0, 0.0))
         w.add_part(PartSpec("peg", "peg", trans(1.0, 0.0, 0.3), (0.02, 0.02, 0.05), 0.1))
