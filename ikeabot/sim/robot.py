@@ -105,9 +105,8 @@ class SimRobot:
         self.q_cmd = q0.copy()
         self.qd_cmd = np.zeros_like(q0)
         self.gains = motor_gains(world.timestep)
-        #: The targets last sent to the motors, as bytes (pybullet keeps them until the next
-        #: send; comparing bytes costs 0.1 us, `np.array_equal` 2 us).
-        self._sent: tuple[bytes, bytes] | None = None
+        #: The targets last sent to the motors (pybullet keeps them until the next send).
+        self._sent: tuple[np.ndarray, np.ndarray] | None = None
         self.grasp: GraspInfo | None = None
         self.tool_body, self.tool_dock_cid = self._make_tool()
         self.tool_held = False
@@ -169,18 +168,22 @@ class SimRobot:
     def apply(self) -> None:
         """Send this period's motor commands (called by ``World.step``): only when they
         changed (the motors keep their targets), waking the robot if it slept."""
-        key = (self.q_cmd.tobytes(), self.qd_cmd.tobytes())
-        if key == self._sent:
+        sent = self._sent
+        if (
+            sent is not None
+            and np.array_equal(sent[0], self.q_cmd)
+            and np.array_equal(sent[1], self.qd_cmd)
+        ):
             return
-        self._sent = key
+        self._sent = (self.q_cmd.copy(), self.qd_cmd.copy())
         self.world.wake(self.body)
         p.setJointMotorControlArray(
             self.body,
             self.joints,
             p.POSITION_CONTROL,
-            targetPositions=self.q_cmd.tolist(),
-            targetVelocities=self.qd_cmd.tolist(),
-            forces=self.forces.tolist(),
+            targetPositions=list(self.q_cmd),
+            targetVelocities=list(self.qd_cmd),
+            forces=list(self.forces),
             positionGains=self.gains,
             velocityGains=[1.0] * 10,
             physicsClientId=self.world.client,

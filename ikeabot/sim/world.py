@@ -187,17 +187,22 @@ class World:
     _tmpdir: tempfile.TemporaryDirectory | None = field(init=False, default=None)
     _next_trace: float = field(init=False, default=0.0)
     _next_frame: float = field(init=False, default=0.0)
-    _periods: int = field(init=False, default=0)
+    #: Substeps run at the coarse and at the fine step (the time is their sum of steps,
+    #: counted, not accumulated, as before the fine step existed).
+    _steps: int = field(init=False, default=0)
+    _fine_steps: int = field(init=False, default=0)
     #: The control period and the coarse substeps (``timestep``/``substeps`` are the
     #: current ones: finer while a press fit seats).
     _period: float = field(init=False, default=0.0)
     _coarse_substeps: int = field(init=False, default=0)
+    _coarse_dt: float = field(init=False, default=0.0)
     #: Physics substeps run, coarse and fine (bench/ reports them).
     substep_counts: dict[str, int] = field(init=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         self._period = self.timestep * self.substeps
         self._coarse_substeps = self.substeps
+        self._coarse_dt = self.timestep
         self.substep_counts = {"coarse": 0, "fine": 0}
         self.client = p.connect(p.GUI if self.gui else p.DIRECT)
         p.setGravity(0, 0, -9.81, physicsClientId=self.client)
@@ -500,10 +505,15 @@ class World:
                 if self.substep_hooks:
                     self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]
                 p.stepSimulation(physicsClientId=self.client)
-            key = "coarse" if self.substeps == self._coarse_substeps else "fine"
-            self.substep_counts[key] += self.substeps
-            self._periods += 1
-            self.time = self._periods * self._period
+            if self.substeps == self._coarse_substeps:
+                self._steps += self.substeps
+                self.substep_counts["coarse"] += self.substeps
+            else:
+                self._fine_steps += self.substeps
+                self.substep_counts["fine"] += self.substeps
+            self.time = self._steps * self._coarse_dt
+            if self._fine_steps:
+                self.time += self._fine_steps * (self._period / self.fine_substeps)
             if self.time + 1e-9 >= self._next_trace:
                 self.record()
                 self._next_trace += 1.0 / self.trace_hz
