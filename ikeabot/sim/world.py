@@ -142,8 +142,8 @@ DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80, sleep=True)
 #: 120 Hz physics x2 (the same 60 Hz control), 240 Hz while a press fit seats; the robots'
 #: motor gains follow the step (`motor_gains`). The Lack, side_table, coffee_table,
 #: round_leg_table, bookend and tray_stop build with it, 2.3x the Lack's real-time factor
-#: per CPU s of 9d101a2; the three_leg_stool does not (a press fit's IK fails after the
-#: switch to 240 Hz), so it is not the default (docs/faults.md, "Speed").
+#: per CPU s of 9d101a2; the three_leg_stool does not (measured: it ends not upright), so
+#: it is not the default (docs/faults.md, "Speed").
 FAST_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4)
 
 #: Attachments that need the fine step while they exist: a press fit's slip model
