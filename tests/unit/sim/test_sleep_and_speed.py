@@ -9,7 +9,13 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from ikeabot.sim.robot import MOTOR_GAINS, add_robot, motor_gains
-from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING, PartSpec, World
+from ikeabot.sim.world import (
+    BASELINE_STEPPING,
+    DEFAULT_STEPPING,
+    FAST_STEPPING,
+    PartSpec,
+    World,
+)
 from ikeabot.transforms import quat_to_rot, rot_axis, rot_to_quat, trans
 
 
@@ -75,3 +81,50 @@ def test_plain_rotations_match_scipy() -> None:
     np.testing.assert_allclose(rot_to_quat(M), Rotation.from_matrix(M).as_quat(), atol=1e-12)
     with pytest.raises(ValueError):
         rot_axis((0.0, 0.0, 0.0), 1.0)
+
+
+def test_a_robot_tracks_a_move_at_the_fast_step_as_at_the_baseline() -> None:
+    """The fast stepping's coarser physics step with its scaled motor gains lags a joint move as
+    the 240 Hz baseline does (measured: 0.0011 m or rad from it; unscaled gains 0.0054)."""
+    lags = []
+    for stepping in (BASELINE_STEPPING, FAST_STEPPING):
+        with World.with_stepping(stepping) as w:
+            w.add_floor()
+            r = add_robot(w, "r", (0.0, 0.0, 0.0))
+            w.step(int(0.5 / w.dt))
+            q0 = r.q()
+            lag = []
+            for k in range(1, 61):  # a 1 s ramp of the base and two arm joints
+                q = q0.copy()
+                q[0] += 0.3 * k / 60
+                q[3] += 0.5 * k / 60
+                q[5] -= 0.4 * k / 60
+                r.command(q)
+                w.step(int(round((1.0 / 60) / w.dt)))
+                lag.append((r.q() - q)[[0, 3, 5]])
+            lags.append(np.array(lag))
+    base, default = lags
+    assert np.max(np.abs(base)) > 0.002  # the motors do lag the ramp
+    np.testing.assert_allclose(default, base, atol=0.0025)
+
+
+def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
+    """The fast stepping is 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
+    reads its force every substep), the same control period; the motor gains follow."""
+    with World.with_stepping(FAST_STEPPING) as w:
+        w.add_floor()
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.add_part(PartSpec("peg", "peg", trans(1.0, 0.0, 0.3), (0.02, 0.02, 0.05), 0.1))
+        body = w.part_body("peg")
+        w.step(3)
+        assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+        assert w.substep_counts == {"coarse": 6, "fine": 0}
+        cid = w.create_point("fit", body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
+        w.step(3)
+        assert w.timestep == pytest.approx(1 / 240) and r.gains == list(MOTOR_GAINS)
+        assert w.substep_counts == {"coarse": 6, "fine": 12}
+        w.remove(cid)
+        w.step(2)
+        assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+        assert w.substep_counts == {"coarse": 10, "fine": 12}
+        assert w.time == pytest.approx(8 / 60) and w.dt == pytest.approx(1 / 60)
