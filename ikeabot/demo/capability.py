@@ -232,6 +232,19 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
     return model
 
 
+def _base_work_frame(bp: Blueprint):
+    """The base part's work frame (the face its parts join turned up), or why the cell cannot
+    lay it (raised)."""
+    work = work_frame(bp, box_of(bp, bp.root)[1])
+    if work is None:
+        raise cannot_build(
+            "its parts join it on several faces; the cell lays the base part with the one "
+            "face its parts join facing up",
+            f"part `{bp.root}`",
+        )
+    return work
+
+
 def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> PartModel:
     """The model of a part placed through several holes at once, with its panel grasp, or
     why the cell cannot place it (raised)."""
@@ -242,15 +255,7 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
             "one hole and takes a panel by its edge to place it onto several",
             where,
         )
-    root_half, root_centre = box_of(bp, bp.root)
-    work = work_frame(bp, root_centre)
-    if work is None:
-        raise cannot_build(
-            "its parts join it on several faces; the cell lays the base part with the one "
-            "face its parts join facing up",
-            f"part `{bp.root}`",
-        )
-    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, _base_work_frame(bp))
     if isinstance(grasp, str):
         raise cannot_build(grasp, where)
     return replace(model, panel=grasp)
@@ -261,14 +266,7 @@ def _standing_carried(bp: Blueprint, part: str, model: PartModel) -> PartModel:
     pressed or screwed once it is on its holes), or why the cell cannot stand it on the base
     part (raised); as it is when the cell takes it by no side edge."""
     half, centre = box_of(bp, part)
-    work = work_frame(bp, box_of(bp, bp.root)[1])
-    if work is None:
-        raise cannot_build(
-            "its parts join it on a face other than its top or its underside; the cell lays "
-            "the base part flat, the face its parts join facing up",
-            f"part `{bp.root}`",
-        )
-    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, _base_work_frame(bp))
     return model if isinstance(grasp, str) else replace(model, panel=grasp)
 
 
