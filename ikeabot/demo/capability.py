@@ -211,13 +211,11 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
     _check_load(model, where, carried)
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
-    several = len(moved_by) != 1 or onto != [bp.root]
-    if several and len(moved_by) == 1 and model.grasp.kind != "panel_edge":
-        raise cannot_build(
-            f"it goes into a hole of `{onto[0]}`, a part placed before it; the cell places a bar "
-            f"into a hole of the base part `{bp.root}` only",
-            where,
-        )
+    # A panel goes onto its holes whole (PlaceJoins); a bar into one hole, of the base part
+    # or of a part placed before it (read from the world as that part lies).
+    several = len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
+    if not several and onto != [bp.root]:
+        _check_from_above(bp, part, moved_by[0], where)
     if not carried:
         model = _check_wrist(bp, part, model, several, where)
     screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
@@ -242,6 +240,23 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
         )
     return model
+
+
+def _check_from_above(bp: Blueprint, part: str, join, where: str) -> None:
+    """A bar goes into a hole of a part placed before it upright, from above, as the
+    assembly is built (the base part's work frame): the partner hole must point down
+    (raised otherwise)."""
+    _, root_centre = box_of(bp, bp.root)
+    work = work_frame(bp, root_centre)
+    hole = bp.part_type(join.a_part).holes[join.join.a.hole]
+    T = bp.parts[join.a_part][1] if work is None else work @ bp.parts[join.a_part][1]
+    d = T[:3, :3] @ np.asarray(hole.direction, float)
+    if float(d[2]) > -0.999 * float(np.linalg.norm(d)):
+        raise cannot_build(
+            f"it goes into a hole of `{join.a_part}`, a part placed before it, that does not "
+            "open upwards as the assembly is built; the cell puts a bar into a hole from above",
+            where,
+        )
 
 
 def _check_wrist(bp: Blueprint, part: str, model: PartModel, several: bool, where: str):

@@ -365,8 +365,31 @@ class Cell:
 
     def target_in_root(self, spot: str) -> np.ndarray:
         """The sim frame (bar frame) of the part placed at `spot`, in the root's frame."""
-        part = self.blueprint.spots[spot]
-        return self.blueprint.target(spot) @ self.bar_in_part(part)
+        part = self.bar_spots()[spot]
+        return self.blueprint.parts[part][1] @ self.bar_in_part(part)
+
+    def bar_spots(self) -> dict[str, str]:
+        """Every spot a bar is placed into, with the part the blueprint puts there: the base
+        part's (`Blueprint.spots`) and those of parts placed before it (the stool's lower
+        legs go into the lower top)."""
+        bp = self.blueprint
+        out = dict(bp.spots)
+        for j in bp.joins:
+            if j.a_part == bp.root or j.b_part in bp.carried or self.panel(j.b_part) is not None:
+                continue
+            if sum(1 for k in bp.joins if k.b_part == j.b_part) == 1:
+                out[j.a_spot] = j.b_part
+        return out
+
+    def spot_target(self, spot: str) -> tuple[str, np.ndarray]:
+        """The part whose hole `spot` is, and the sim frame of the bar placed there in that
+        part's sim frame (the skills read that part's pose from the world)."""
+        bp = self.blueprint
+        if spot in bp.spots:
+            return self.root, self.target_in_root(spot)
+        partner = next(j.a_part for j in bp.joins if j.a_spot == spot)
+        T = bp.parts[partner][1] @ self.bar_in_part(partner)
+        return partner, inv(T) @ self.target_in_root(spot)
 
     def spot_of_part(self, part: str) -> str:
         """The root spot the blueprint joins `part` at."""

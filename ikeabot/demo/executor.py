@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
-from functools import partial
+from functools import cached_property, partial
 from types import MappingProxyType
 
 import numpy as np
@@ -54,9 +54,10 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe
-from ikeabot.sim.skills.manipulation import HandOffEdge, PickUpEdge, PlaceJoins
+from ikeabot.sim.skills.manipulation import PLACE_REACH, HandOffEdge, PickUpEdge, PlaceJoins
 from ikeabot.sim.skills.navigate import robots_blocking
 from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
+from ikeabot.sim.skills.reach import REACH_MARGIN, level_height
 from ikeabot.sim.skills.recover import PickUpAsItLies
 
 
@@ -98,6 +99,23 @@ class SimExecutor:
         self._attempts: dict[str, int] = {}  # attempts by step text (across re-plans)
         self._next = 0
         self._flip_waits: dict[str, tuple[float, float, float]] = {}
+
+    @cached_property
+    def reach_top(self) -> float:
+        """The highest a level hand places or screws a bar (`level_height`, less a margin)."""
+        return level_height(self.world.kinematics, PLACE_REACH) - REACH_MARGIN
+
+    def hole_height(self, part: str) -> float:
+        """The highest hole (world z) a part of `part`'s type is placed into."""
+        c = self.cell
+        ptype = c.blueprint.parts[part][0]
+        T_root = self.world.part_pose(c.root)
+        bar = c.bars[part]
+        return max(
+            float(bar.point(T_root @ c.target_in_root(spot), 0.0)[2])
+            for spot, p in c.bar_spots().items()
+            if c.blueprint.parts[p][0] == ptype
+        )
 
     def skill_for(self, run: StepRun) -> Skill:
         """The skill of the step's action kind (`SKILL_BUILDERS`)."""
@@ -329,7 +347,8 @@ def _hand_off(ex: SimExecutor, run: StepRun) -> Skill:
     g = c.panel(a["part"])
     if g is not None:  # the taker takes the edge it will place the panel by
         return HandOffEdge(giver, taker, a["part"], tuple(g.place), tuple(g.place_in), g.thickness)
-    return HandOff(giver, taker, a["part"], c.bars[a["part"]])
+    place_at = (ex.reach_top, ex.hole_height(a["part"]))  # the grasp is chosen for it
+    return HandOff(giver, taker, a["part"], c.bars[a["part"]], place_at=place_at)
 
 
 def _place_joins(ex: SimExecutor, run: StepRun) -> Skill:
@@ -351,24 +370,25 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
     spot = a["hole"]
     if ex.injector is not None:
         ex.injector.perceive(run, ex._attempt, ex.world.time)
-    target = c.target_in_root(spot)
+    partner, target = c.spot_target(spot)  # the root or a part placed before it
     engage = None
     if c.fastener_kind(a["part"]) == "press_fit":  # the dowel's fit takes it, not a thread
         engage = partial(
             DowelFit.engage,
             part=a["part"],
-            base_part=c.root,
+            base_part=partner,
             target_in_base=target,
             axis=c.bars[a["part"]].axis_offset,
         )
     return Place(
         c.robots[a["robot"]],
         a["part"],
-        c.root,
+        partner,
         target,
         c.approach(spot),
         c.bars[a["part"]],
         engage=engage,
+        reach_top=ex.reach_top,
     )
 
 
@@ -376,7 +396,11 @@ def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
     spot = ex._spot_of(a["part"])
     return ScrewIn(
-        c.robots[a["robot"]], a["part"], c.bars[a["part"]], approach=c.approach(spot, tool=True)
+        c.robots[a["robot"]],
+        a["part"],
+        c.bars[a["part"]],
+        approach=c.approach(spot, tool=True),
+        reach_top=ex.reach_top,
     )
 
 

@@ -120,18 +120,19 @@ def _pose_error(
 def pose_errors(cell: Cell) -> dict[str, dict]:
     """Every part's kit frame against its blueprint pose, in the base part's frame (the part
     placed at a spot is compared with the pose the blueprint gives that spot)."""
+    from ikeabot.monitor.mapping import hole_of
     from ikeabot.sim.thread import ThreadState
 
     w = cell.world
     T_root = w.part_pose(cell.root)
     out = {cell.root: {"position_m": 0.0, "rotation_deg": 0.0, "spot": None}}
-    for spot, planned in sorted(cell.blueprint.spots.items()):
+    for spot, planned in sorted(cell.bar_spots().items()):
         target = cell.target_in_root(spot)
         part = next(
             (
                 p
                 for p, th in w.threads.items()
-                if isinstance(th, ThreadState) and np.allclose(th.target_in_base, target)
+                if isinstance(th, ThreadState) and hole_of(cell, th) == spot
             ),
             planned,
         )

@@ -48,7 +48,7 @@ def observe(cell: Cell, fluents: Iterable[Fluent]) -> dict[Fluent, object]:
         elif prop == "fastened" and path in w.parts and cell.panel(path) is not None:
             th = w.threads.get(path)
             value = bool(isinstance(th, JoinState) and th.fastened)
-        elif prop == "attached_to" and path in cell.blueprint.spots:
+        elif prop == "attached_to" and path in cell.bar_spots():
             part = next(
                 (
                     p
@@ -103,8 +103,9 @@ def differences(expected: Mapping[Fluent, object], observed: Mapping[Fluent, obj
 
 
 def hole_of(cell: Cell, th: ThreadState | DowelFit) -> str | None:
-    """The root spot a thread's target is at."""
-    for spot in cell.blueprint.spots:
-        if np.allclose(cell.target_in_root(spot), th.target_in_base):
+    """The spot (of the root or of a part placed before) a thread's target is at."""
+    for spot in cell.bar_spots():
+        base, target = cell.spot_target(spot)
+        if base == th.base_part and np.allclose(target, th.target_in_base):
             return spot
     return None

@@ -28,6 +28,7 @@ from ikeabot.sim.skills.base import (
     TcpMove,
     arm_mask,
     arm_target,
+    ik_config,
     move_to,
 )
 from ikeabot.sim.skills.navigate import _Coarse, precise
@@ -47,6 +48,15 @@ CARRY_HEIGHT = 0.40
 PICK_REACH = 0.42
 #: Reach for placing (the TCP is high there, so closer in).
 PLACE_REACH = 0.42
+#: Above the insert pose the placing hand starts (m), when the level hand reaches so high.
+PRE_LIFT = 0.03
+#: The least a bar's screw tip starts above its hole's mouth before going in (m).
+MIN_LIFT = 0.012
+#: The lowest grasp on a bar (m from its hole end to the TCP): the pads are 20 mm tall.
+MIN_GRASP = 0.015
+#: Place puts a bar's end this far above its hole (m) past the screw's length: the tip's
+#: 1 mm clearance.
+TIP_CLEARANCE = 0.001
 
 
 def nav_phases(
@@ -104,6 +114,19 @@ def carry_target(
 
 
 LEG = BarGeometry()
+
+
+def high_grasp(
+    reach_top: float, hole_z: float, default: float, screw_length: float = 0.010
+) -> float:
+    """Where along a bar (m from its hole end) a placer holds it for a hole `hole_z` up: the
+    `default` unless the level hand (at most `reach_top` high, `level_height`) could not
+    then start `PRE_LIFT` above the insert pose; lower down the bar then, so that it starts
+    at least `MIN_LIFT` above (never below `MIN_GRASP`: Place reports what is out of reach)."""
+    insert = hole_z + screw_length + TIP_CLEARANCE
+    if insert + PRE_LIFT + default <= reach_top:
+        return default
+    return max(MIN_GRASP, min(default, reach_top - insert - MIN_LIFT))
 
 
 def level_back_off(robot: SimRobot, distance: float = 0.08) -> TcpMove:
@@ -190,9 +213,13 @@ class HandOff(Skill):
         part: str,
         bar: BarGeometry = LEG,
         rise: float = 0.11,
+        place_at: tuple[float, float] | None = None,
     ) -> None:
         super().__init__([giver, taker])
         self.giver, self.taker, self.part, self.bar, self.rise = giver, taker, part, bar, rise
+        #: (highest level TCP, height of the hole the taker will place the bar in): the
+        #: taker's grasp is then chosen for that hole (`high_grasp`).
+        self.place_at = place_at
 
     @staticmethod
     def taker_base(
@@ -213,14 +240,33 @@ class HandOff(Skill):
         a = -T_tcp_g[:3, 2]
         a[2] = 0.0
         a /= np.linalg.norm(a)
-        # The taker's pads go round the bar's axis (measured), `rise` above the giver's.
-        point = self.bar.axis_point(world.part_pose(self.part), T_tcp_g[:3, 3] + UP * self.rise)
+        # The taker's pads go round the bar's axis (measured), `rise` above the giver's, or
+        # for a hole high up as low down the bar as placing it there needs.
+        T_bar = world.part_pose(self.part)
+        point = self.bar.axis_point(T_bar, T_tcp_g[:3, 3] + UP * self.rise)
+        margin, raised = 0.03, 0.0
+        if self.place_at is not None:
+            end = self.bar.point(T_bar, 0.0)
+            s0 = float(np.dot(point - end, T_bar[:3, 0]))
+            s = high_grasp(*self.place_at, s0)
+            if s < s0:  # lower down the bar: the giver lifts it as far as the taker needs
+                margin = s
+                raised = self.giver_lift(end + T_bar[:3, 0] * s, a, goal)
+                point = end + T_bar[:3, 0] * s + UP * raised
         pre = IkTarget(point - a * 0.08, a, UP)
         at = IkTarget(point, a, UP)
 
+        def lift_giver(w: World) -> TcpMove:
+            return TcpMove(
+                g,
+                IkTarget(T_tcp_g[:3, 3] + UP * raised, T_tcp_g[:3, 2], T_tcp_g[:3, 0]),
+                speed=0.1,
+                name="giver_lift",
+            )
+
         def fine(w: World) -> TcpMove:
             # Closed loop: shift the TCP by the measured offset of the bar's axis.
-            c = self.bar.axis_point(w.part_pose(self.part), t.tcp_pose()[:3, 3])
+            c = self.bar.axis_point(w.part_pose(self.part), t.tcp_pose()[:3, 3], margin)
             err = c - t.tcp_pose()[:3, 3]
             if np.linalg.norm(err) > 0.03:
                 raise SkillFailure(f"hand_off: bar {np.linalg.norm(err) * 1000:.0f} mm off")
@@ -233,6 +279,7 @@ class HandOff(Skill):
             )
 
         return [
+            *([("giver_lift", lift_giver)] if raised > 0.0 else []),
             *nav_phases(t, goal, standoff=0.25),
             ("open", lambda w: Fingers(t, self.bar.width + 0.024)),
             ("pre_grasp", move_to(t, pre, speed=0.9, name="pre_grasp")),
@@ -242,6 +289,41 @@ class HandOff(Skill):
             ("giver_release", lambda w: Release(g)),
             ("giver_back_off", lambda w: back_off(g)),
         ]
+
+    def giver_lift(
+        self, point: np.ndarray, a: np.ndarray, goal: tuple[float, float, float]
+    ) -> float:
+        """How far (m, in 1 cm steps) the giver lifts the bar for the taker's level hand,
+        from its base `goal`, to reach `point` (and 8 cm before it): 0 if it reaches it as
+        it is; SkillFailure if no lift within the giver's own reach does."""
+        g, t = self.giver, self.taker
+        T_g = g.tcp_pose()
+        q_t = t.q_cmd.copy()
+        q_t[:3] = goal
+
+        def reaches(robot: SimRobot, target: IkTarget, q: np.ndarray) -> bool:
+            try:
+                ik_config(robot, target, q)
+            except SkillFailure:
+                return False
+            return True
+
+        for k in range(11):
+            dz = 0.01 * k
+            p = point + UP * dz
+            if (
+                reaches(t, IkTarget(p - a * 0.08, a, UP), q_t)
+                and reaches(t, IkTarget(p, a, UP), q_t)
+                and (
+                    k == 0
+                    or reaches(g, IkTarget(T_g[:3, 3] + UP * dz, T_g[:3, 2], T_g[:3, 0]), g.q_cmd)
+                )
+            ):
+                return dz
+        raise SkillFailure(
+            f"hand_off: {t.name}'s level hand cannot take {self.part} "
+            f"{float(np.dot(point, UP)):.2f} m up, nor {g.name} lift it within its reach"
+        )
 
 
 class _Swap(Fingers):
@@ -270,12 +352,15 @@ class Place(Skill):
         screw_length: float = 0.010,
         capture: float = 0.003,
         engage: Callable[[World], object] | None = None,
+        reach_top: float | None = None,
     ) -> None:
         super().__init__([robot])
         self.robot, self.part, self.base_part, self.bar = robot, part, base_part, bar
         self.target_in_base = np.asarray(target_in_base, float)
         self.hint = approach_hint
         self.screw_length, self.capture, self.engage = screw_length, capture, engage
+        #: The highest the level hand reaches (`level_height`); None: no limit.
+        self.reach_top = reach_top
 
     def leg_target(self, world: World) -> np.ndarray:
         """The bar's world pose with its screw tip just in the hole, rotated about its axis
@@ -300,7 +385,7 @@ class Place(Skill):
         hint /= np.linalg.norm(hint)
         for k in range(4):
             Tk = rot4(axis, k * math.pi / 2, c) @ T_goal
-            Tk = trans(*(axis * (self.screw_length + 0.001))) @ Tk
+            Tk = trans(*(axis * (self.screw_length + TIP_CLEARANCE))) @ Tk
             a = (Tk @ inv(T_tp))[:3, 2]
             score = float(np.dot(a, hint))
             if score > best_score:
@@ -316,7 +401,16 @@ class Place(Skill):
         T_tcp = T_leg @ inv(r.grasp.T_tcp_part)  # type: ignore[union-attr]
         a = T_tcp[:3, 2]
         goal = base_pose_for(T_tcp[:3, 3], a, PLACE_REACH)
-        lift = trans(0, 0, 0.03)
+        rise = PRE_LIFT
+        if self.reach_top is not None:  # a hole high up: as high as the level hand reaches
+            rise = min(PRE_LIFT, self.reach_top - float(T_tcp[2, 3]))
+            if rise < MIN_LIFT - 1e-6:
+                raise SkillFailure(
+                    f"place: {r.name}'s level hand would hold {self.part} "
+                    f"{(MIN_LIFT - rise) * 1000:.0f} mm higher than it reaches "
+                    f"({self.reach_top:.3f} m) to start over its hole"
+                )
+        lift = trans(0, 0, rise)
 
         def insert(w: World) -> TcpMove:
             return TcpMove(
@@ -363,7 +457,26 @@ class Place(Skill):
         pre = IkTarget(
             (lift @ T_tcp)[:3, 3], a, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0
         )
+
+        def raise_bar(w: World) -> TcpMove:
+            # Over a part higher than the bar's lower end: up to the pre-place height before
+            # driving in (the TCP the place reach ahead of the base, as it will be).
+            x, y, yaw = r.base_pose()
+            fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            p = np.array([x, y, 0.0]) + fwd * PLACE_REACH
+            p[2] = float(pre.position[2])
+            T = r.tcp_pose()
+            return TcpMove(
+                r,
+                IkTarget(p, fwd, T[:3, 0], roll_symmetric=False, roll_weight=1.0),
+                speed=0.2,
+                name="raise",
+            )
+
+        low_end = float(self.bar.point(world.part_pose(self.part), 0.0)[2])
+        high = low_end < float(T_leg[2, 3]) + 0.02 and abs(float(T_leg[2, 0])) > 0.99
         return [
+            *([("raise", raise_bar)] if high else []),
             *nav_phases(r, goal),
             ("pre_place", move_to(r, pre, speed=0.9, name="pre_place")),
             ("insert", insert),

@@ -40,6 +40,8 @@ if TYPE_CHECKING:
 
 UP = np.array([0.0, 0.0, 1.0])
 DOWN = -UP
+#: The Torq ring goes round a bar at least this far (m) from its hole end.
+MIN_RING = 0.02
 
 
 @dataclass
@@ -187,6 +189,7 @@ class ScrewIn(Skill):
         spin_rate: float = 4.0 * math.pi,
         approach: np.ndarray | None = None,
         navigate: bool = True,
+        reach_top: float | None = None,
     ) -> None:
         super().__init__([robot])
         from ikeabot.sim.skills.manipulation import LEG
@@ -196,6 +199,25 @@ class ScrewIn(Skill):
         self.ring_height, self.spin_rate = ring_height, spin_rate
         self.approach = None if approach is None else np.asarray(approach, float)
         self.navigate = navigate
+        #: The highest the level hand reaches (`level_height`); None: no limit. A bar
+        #: standing in a hole high up is ringed lower down, nearer its hole end.
+        self.reach_top = reach_top
+
+    def fit_ring(self, world: World) -> None:
+        """Ring the bar low enough for the level hand to reach (never nearer its hole end
+        than `MIN_RING`); SkillFailure if even that is out of reach."""
+        if self.reach_top is None:
+            return
+        over = float(self.ring_target(world, 0.0, self.approach).position[2]) - self.reach_top
+        if over <= 0.0:
+            return
+        if self.ring_height - over < MIN_RING:
+            raise SkillFailure(
+                f"screw: the Torq ring round {self.part} would be "
+                f"{(MIN_RING - self.ring_height + over) * 1000:.0f} mm higher than "
+                f"{self.robot.name}'s level hand reaches ({self.reach_top:.3f} m)"
+            )
+        self.ring_height -= over
 
     def _axis_point(self, world: World) -> np.ndarray:
         return self.bar.point(world.part_pose(self.part), self.ring_height)
@@ -226,6 +248,7 @@ class ScrewIn(Skill):
         th = world.threads.get(self.part)
         if not isinstance(th, ThreadState) or th.seated:
             raise SkillFailure(f"screw: {self.part} is not engaged in a hole")
+        self.fit_ring(world)
 
         def tool_check(w: World) -> Phase:
             if not r.tool_held:

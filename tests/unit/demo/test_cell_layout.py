@@ -91,7 +91,6 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
     ("kit", "part", "says"),
     [
         ("bookshelf", "side_panel[0]", "on a face other than its top or its underside"),
-        ("stool", "lower_leg[0]", "goes into a hole of `lower_top`, a part placed before it"),
         ("bench", "leg_panel[0]", "about the youBot's wrist pitch"),
     ],
 )

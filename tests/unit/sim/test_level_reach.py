@@ -1,0 +1,74 @@
+"""How high a level hand reaches, and the grasp a bar gets for a hole high up.
+
+`level_height` comes from the youBot's kinematic model (pinocchio IK); `high_grasp` holds a
+bar lower down when the hole it goes into is high (the stacked stool's lower top, 0.48 m up)
+and leaves the grasp alone for a hole as low as the Lack's. The stool's lower legs, which go
+into a hole of the lower top (a part placed before them), pass the capability check.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ikeabot.demo.blueprint import make_blueprint
+from ikeabot.demo.capability import check_part
+from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
+from ikeabot.kinematics.model import YoubotModel
+from ikeabot.kit import load_kit
+from ikeabot.sim.skills.manipulation import (
+    MIN_GRASP,
+    MIN_LIFT,
+    PLACE_REACH,
+    PRE_LIFT,
+    TIP_CLEARANCE,
+    high_grasp,
+)
+from ikeabot.sim.skills.reach import level_height, reach_seeds
+
+KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
+
+
+def test_the_level_hand_reaches_to_the_height_found_and_no_higher() -> None:
+    ym = YoubotModel.build()
+    top = level_height(ym, PLACE_REACH)
+    assert 0.45 < top < 0.60
+    level = np.array([1.0, 0.0, 0.0])
+
+    def reached(z: float) -> bool:
+        res = solve_ik_multi(ym, reach_seeds(ym), IkTarget(np.array([PLACE_REACH, 0.0, z]), level))
+        return res.converged
+
+    assert reached(top - 0.002)
+    assert not reached(top + 0.01)
+    # further out the arm is straighter: it reaches less high
+    assert level_height(ym, PLACE_REACH + 0.1) < top
+
+
+def test_a_bar_for_a_low_hole_keeps_its_grasp() -> None:
+    assert high_grasp(0.52, 0.23, 0.23) == 0.23  # the Lack: the top face 0.23 m up
+
+
+def test_a_bar_for_a_high_hole_is_held_nearer_its_hole_end() -> None:
+    top, hole = 0.522, 0.48
+    s = high_grasp(top, hole, 0.17)
+    assert MIN_GRASP <= s < 0.17
+    insert = hole + 0.010 + TIP_CLEARANCE + s  # the TCP with the tip at the hole's mouth
+    assert insert + MIN_LIFT == pytest.approx(top) or s == MIN_GRASP
+    assert insert + PRE_LIFT > top  # the default lift would not have fitted
+
+
+def test_a_hole_out_of_reach_gets_the_lowest_grasp() -> None:
+    assert high_grasp(0.52, 0.60, 0.17) == MIN_GRASP
+
+
+def test_the_stools_lower_legs_go_into_the_lower_top() -> None:
+    bp = make_blueprint(
+        load_kit(KITS / "stool" / "stool.yaml"), ("deliverer", "assembler", "assembler_2")
+    )
+    leg = next(p for p in bp.parts if p.startswith("lower_leg"))
+    assert {j.a_part for j in bp.joins if j.b_part == leg} == {"lower_top"}
+    model = check_part(bp, leg)
+    assert model.bar_in_part is not None and model.panel is None
