@@ -16,7 +16,10 @@ and the world's observations build up. `choose` is the greedy rule of section VI
    (so a lone assembly robot does not take the tool while legs still need placing);
 6. a step that gave up because robots busy with other steps were in its way (`Done.blocked_by`)
    costs no attempt: it is held until those steps end, then retried (its robots wait meanwhile,
-   so two steps whose work spots block each other run one after the other, not into a deadlock).
+   so two steps whose work spots block each other run one after the other, not into a deadlock);
+7. a robot the plan names in a team step still pending that its robots all begin at rest (a
+   carry, a flip) takes no episode the plan puts after that step (it would not be at rest
+   when the team step needs it).
 """
 
 from __future__ import annotations
@@ -171,8 +174,28 @@ class Board:
             for e in pend
         )
 
+    def _kept_for_team(self, ep: Episode, r: str) -> bool:
+        """Rule 7: `r` is named in a team step still pending that the plan puts before `ep`
+        (the team step needs `r` at rest, and `ep` may wait on it: the stool's deliverer
+        fetching a lower leg while the carry of the lower top waits for it)."""
+        first = ep.steps[0]
+        return any(
+            self.status[j] == PENDING
+            and self.plan.is_team(j)
+            and any(sl.robot == r for sl in self.plan.slots[j])
+            and self._from_rest(j)
+            for j in range(first)
+        )
+
+    def _from_rest(self, j: int) -> bool:
+        """Every robot of step j begins an episode with it (a carry or a flip; not a
+        hand-off, whose giver is holding the part it fetched)."""
+        return all(self.plan.episode_of(j, sl.robot).steps[0] == j for sl in self.plan.slots[j])
+
     def can_take(self, ep: Episode, r: str, team: bool, also: set[str]) -> bool:
         if r in self.robot_claim or not self.plan.type_fits(ep, r):
+            return False
+        if not team and self._kept_for_team(ep, r):
             return False
         if self.robot_eps[r] or not self.idle(r):
             if not (team and self.finishing(r)):
