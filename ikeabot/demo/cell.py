@@ -402,8 +402,9 @@ class Cell:
         return None if join is None else fastener_kind(bp.kit, join.fastener)
 
     def hole_in_root(self, spot: str) -> np.ndarray:
-        """The hole's centre on the root part (its frame), from the blueprint pose."""
-        part = self.blueprint.spots[spot]
+        """The hole's centre at `spot` (the root's or a part's placed before) in the root's
+        frame, from the blueprint pose."""
+        part = self.bar_spots()[spot]
         bar = self.bars[part]
         T = self.target_in_root(spot)
         return (T @ np.array([0.0, bar.axis_offset[0], bar.axis_offset[1], 1.0]))[:3]
