@@ -51,9 +51,12 @@ PLACE_REACH = 0.42
 #: Above the insert pose the placing hand starts (m), when the level hand reaches so high.
 PRE_LIFT = 0.03
 #: The least a bar's screw tip starts above its hole's mouth before going in (m).
-MIN_LIFT = 0.012
+MIN_LIFT = 0.008
+#: The lift a grasp for a hole high up is chosen for (m): MIN_LIFT and room for the part
+#: lying a few millimetres higher than its blueprint pose, or the bar slipping in the hand.
+PLANNED_LIFT = 0.016
 #: The lowest grasp on a bar (m from its hole end to the TCP): the pads are 20 mm tall.
-MIN_GRASP = 0.015
+MIN_GRASP = 0.012
 #: Place puts a bar's end this far above its hole (m) past the screw's length: the tip's
 #: 1 mm clearance.
 TIP_CLEARANCE = 0.001
@@ -122,11 +125,11 @@ def high_grasp(
     """Where along a bar (m from its hole end) a placer holds it for a hole `hole_z` up: the
     `default` unless the level hand (at most `reach_top` high, `level_height`) could not
     then start `PRE_LIFT` above the insert pose; lower down the bar then, so that it starts
-    at least `MIN_LIFT` above (never below `MIN_GRASP`: Place reports what is out of reach)."""
+    `PLANNED_LIFT` above (never below `MIN_GRASP`: Place reports what is out of reach)."""
     insert = hole_z + screw_length + TIP_CLEARANCE
     if insert + PRE_LIFT + default <= reach_top:
         return default
-    return max(MIN_GRASP, min(default, reach_top - insert - MIN_LIFT))
+    return max(MIN_GRASP, min(default, reach_top - insert - PLANNED_LIFT))
 
 
 def level_back_off(robot: SimRobot, distance: float = 0.08) -> TcpMove:

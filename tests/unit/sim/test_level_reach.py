@@ -22,6 +22,7 @@ from ikeabot.sim.skills.manipulation import (
     MIN_GRASP,
     MIN_LIFT,
     PLACE_REACH,
+    PLANNED_LIFT,
     PRE_LIFT,
     TIP_CLEARANCE,
     high_grasp,
@@ -56,7 +57,8 @@ def test_a_bar_for_a_high_hole_is_held_nearer_its_hole_end() -> None:
     s = high_grasp(top, hole, 0.17)
     assert MIN_GRASP <= s < 0.17
     insert = hole + 0.010 + TIP_CLEARANCE + s  # the TCP with the tip at the hole's mouth
-    assert insert + MIN_LIFT == pytest.approx(top) or s == MIN_GRASP
+    assert insert + PLANNED_LIFT == pytest.approx(top) or s == MIN_GRASP
+    assert insert + MIN_LIFT < top  # Place's least lift, with room to spare
     assert insert + PRE_LIFT > top  # the default lift would not have fitted
 
 
