@@ -42,6 +42,8 @@ UP = np.array([0.0, 0.0, 1.0])
 DOWN = -UP
 #: The Torq ring goes round a bar at least this far (m) from its hole end.
 MIN_RING = 0.02
+#: How much lower (m) a hand that ringed a bar high up withdraws.
+WITHDRAW_DROP = 0.03
 
 
 @dataclass
@@ -202,6 +204,7 @@ class ScrewIn(Skill):
         #: The highest the level hand reaches (`level_height`); None: no limit. A bar
         #: standing in a hole high up is ringed lower down, nearer its hole end.
         self.reach_top = reach_top
+        self.lowered = False  # the ring went lower down the bar (`fit_ring`)
 
     def fit_ring(self, world: World) -> None:
         """Ring the bar low enough for the level hand to reach (never nearer its hole end
@@ -211,6 +214,7 @@ class ScrewIn(Skill):
         over = float(self.ring_target(world, 0.0, self.approach).position[2]) - self.reach_top
         if over <= 0.0:
             return
+        self.lowered = True
         if self.ring_height - over < MIN_RING:
             raise SkillFailure(
                 f"screw: the Torq ring round {self.part} would be "
@@ -267,8 +271,14 @@ class ScrewIn(Skill):
 
         def withdraw(w: World) -> TcpMove:
             T = r.tcp_pose()
+            # a hand at the top of its level reach comes back a little lower (further out
+            # the level hand reaches less high)
+            drop = UP * (WITHDRAW_DROP if self.lowered else 0.0)
             return TcpMove(
-                r, IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], UP), speed=0.15, name="withdraw"
+                r,
+                IkTarget(T[:3, 3] - T[:3, 2] * 0.1 - drop, T[:3, 2], UP),
+                speed=0.15,
+                name="withdraw",
             )
 
         def ring_in(w: World) -> TcpMove:
