@@ -51,9 +51,9 @@ def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
 
 
 SHIPPED_NOT_YET = {
-    "stool": "exit 3: two robots carry the lower top (0.95 kg) onto the upper legs, but the "
-    "lower legs go into its upward face, 0.48 m up: the place skill puts a bar into a hole of "
-    "the base part only (and that high the youBot's level reach ends)",
+    "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
+    "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
+    "docs/demo.md)",
     "bench": "exit 3: the leg panels go onto two holes at once; panels are not yet staged, "
     "handed over or fastened by the cell",
     "bookshelf": "exit 3: shelves onto two dowels at once, and no press-fit skill yet",
