@@ -53,9 +53,9 @@ def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
 
 
 SHIPPED_NOT_YET = {
-    "stool": "exit 3: two robots carry the lower top (0.95 kg) onto the upper legs, but the "
-    "lower legs go into its upward face, 0.48 m up: the place skill puts a bar into a hole of "
-    "the base part only (and that high the youBot's level reach ends)",
+    "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
+    "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
+    "docs/demo.md)",
     "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
     "a panel's holes (through the seat from its top face, on the platform) nor places the "
     "stretcher between the two leg panels",
