@@ -78,6 +78,30 @@ class Phase(ABC):
         """Advance one control period; True when the phase is done."""
 
 
+@dataclass
+class Together(Phase):
+    """One phase per robot side by side; done when all are. With `inner_timeouts` each
+    phase also fails on its own timeout, otherwise only the whole phase's bounds them."""
+
+    phases: list[Phase]
+    name: str = "together"
+    timeout: float = 120.0
+    inner_timeouts: bool = True
+
+    def enter(self, world: World) -> None:
+        for ph in self.phases:
+            ph.enter(world)
+        self.done = [False] * len(self.phases)
+
+    def update(self, world: World, t: float) -> bool:
+        for i, ph in enumerate(self.phases):
+            if not self.done[i]:
+                if self.inner_timeouts and t > ph.timeout:
+                    raise SkillFailure(f"{ph.name}: timed out")
+                self.done[i] = ph.update(world, t)
+        return all(self.done)
+
+
 PhaseFactory = Callable[["World"], Phase]
 
 

@@ -40,6 +40,7 @@ from ikeabot.sim.skills.base import (
     Skill,
     SkillFailure,
     TcpMove,
+    Together,
     arm_mask,
     arm_target,
     move_to,
@@ -118,28 +119,6 @@ def edge_grasps(
         EdgeGrasp(c - u * reach, u, roll),  # stands on the -u side, reaches along +u
         EdgeGrasp(c + u * reach, -u, roll),
     )
-
-
-@dataclass
-class Together(Phase):
-    """One phase per robot side by side; done when all are."""
-
-    phases: list[Phase]
-    name: str = "together"
-    timeout: float = 120.0
-
-    def enter(self, world: World) -> None:
-        for ph in self.phases:
-            ph.enter(world)
-        self.done = [False] * len(self.phases)
-
-    def update(self, world: World, t: float) -> bool:
-        for i, ph in enumerate(self.phases):
-            if not self.done[i]:
-                if t > ph.timeout:
-                    raise SkillFailure(f"{ph.name}: timed out")
-                self.done[i] = ph.update(world, t)
-        return all(self.done)
 
 
 def support(world: World, robot: SimRobot, part: str) -> np.ndarray:

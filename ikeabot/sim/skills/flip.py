@@ -33,6 +33,7 @@ from ikeabot.sim.skills.base import (
     Skill,
     SkillFailure,
     TcpMove,
+    Together,
     arm_mask,
     arm_target,
     base_mask,
@@ -225,7 +226,7 @@ class Flip(Skill):
         steps.append(
             (
                 "tuck",
-                lambda w: _Both(
+                lambda w: _both(
                     [
                         JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")
                         for r in self.robots
@@ -343,7 +344,7 @@ class Flip(Skill):
             # the robots regrasp; it only turns on about the hinge onto that support.
             if last:
                 self._drop_hinge(w)
-            return _Both([_Open(r) for r in rs])
+            return _both([_Open(r) for r in rs])
 
         def back(w: World) -> Phase:
             moves = []
@@ -358,10 +359,10 @@ class Flip(Skill):
                         name="back_off",
                     )
                 )
-            return _Both(moves)
+            return _both(moves)
 
         return [
-            (f"turn{k}_approach", lambda w: _Both([approach(0)(w), approach(1)(w)])),
+            (f"turn{k}_approach", lambda w: _both([approach(0)(w), approach(1)(w)])),
             (f"turn{k}_hinge", hinge),
             (f"turn{k}_arc", arc),
             (f"turn{k}_release", release),
@@ -503,24 +504,9 @@ class _Open(Phase):
         return self.inner.update(world, t) or t > self.settle
 
 
-@dataclass
-class _Both(Phase):
-    """Run one phase per robot side by side; done when all are."""
-
-    phases: list[Phase]
-    name: str = "both"
-    timeout: float = 120.0
-
-    def enter(self, world: World) -> None:
-        for p in self.phases:
-            p.enter(world)
-        self.done = [False] * len(self.phases)
-
-    def update(self, world: World, t: float) -> bool:
-        for i, p in enumerate(self.phases):
-            if not self.done[i]:
-                self.done[i] = p.update(world, t)
-        return all(self.done)
+def _both(phases: list[Phase]) -> Together:
+    """The two robots' phases side by side, bounded by the whole phase's timeout alone."""
+    return Together(phases, "both", inner_timeouts=False)
 
 
 def flip_turns(
