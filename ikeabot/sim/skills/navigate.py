@@ -549,7 +549,6 @@ class _Coarse(Phase):
         self.blocked = ""
         self._tried = 0.0
         self._goal0 = self.goal
-        self._seen: dict[str, tuple[float, float]] = {}
         self._plan(world)
 
     def _plan(self, world: World) -> bool:
@@ -586,15 +585,14 @@ class _Coarse(Phase):
                 return False
             goal = (float(g[0]), float(g[1]), goal[2])
         self.goal = goal
-        self._seen = {n: o.base_pose()[:2] for n, o in world.robots.items() if o is not r}
         self.legs.append(PathMove(r, [np.asarray(q, float) for q in path], goal[2], self.speed))
         self.legs[0].enter(world)
         self.blocked = ""
         return True
 
     def _cut_off(self, world: World, leg: PathMove) -> bool:
-        """Whether another robot that moved since the path was planned now stands on its
-        next `LOOKAHEAD` (its outline within 2 cm of this robot's there)."""
+        """Whether another robot stands on the next `LOOKAHEAD` of the path (its outline
+        within 2 cm of this robot's there): robots that move after a path is planned."""
         pts = getattr(leg, "pts", None)
         if pts is None or len(pts) < 2:
             return False
@@ -604,14 +602,6 @@ class _Coarse(Phase):
             for i in range(len(pts) - 1)
             for f in np.linspace(0.0, 1.0, max(2, int(np.linalg.norm(pts[i + 1] - pts[i]) / 0.05)))
         ]
-        moved = [
-            n
-            for n, o in world.robots.items()
-            if o is not self.robot
-            and (n not in self._seen or math.dist(o.base_pose()[:2], self._seen[n]) > 0.05)
-        ]
-        if not moved:  # robots standing where they stood at planning are planned round
-            return False
         k = int(np.argmin([np.linalg.norm(q - here) for q in samples]))
         yaw = float(self.robot.q_cmd[2])
         ahead = [
@@ -619,9 +609,7 @@ class _Coarse(Phase):
             for q in samples[k + 1 :]
             if 0.05 < np.linalg.norm(q - here) <= LOOKAHEAD
         ]
-        if not ahead:
-            return False
-        return any(n in moved for n in robots_in_the_way(world, self.robot, ahead, margin=0.02))
+        return bool(ahead) and bool(robots_in_the_way(world, self.robot, ahead, margin=0.02))
 
     def update(self, world: World, t: float) -> bool:
         if not self.legs:
