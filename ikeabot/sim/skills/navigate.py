@@ -524,10 +524,6 @@ class Navigate(Skill):
         return steps
 
 
-#: How far ahead along its path (m) a driving robot looks for robots that came into its way.
-LOOKAHEAD = 0.35
-
-
 @dataclass
 class _Coarse(Phase):
     robot: SimRobot
@@ -590,27 +586,6 @@ class _Coarse(Phase):
         self.blocked = ""
         return True
 
-    def _cut_off(self, world: World, leg: PathMove) -> bool:
-        """Whether another robot stands on the next `LOOKAHEAD` of the path (its outline
-        within 2 cm of this robot's there): robots that move after a path is planned."""
-        pts = getattr(leg, "pts", None)
-        if pts is None or len(pts) < 2:
-            return False
-        here = np.asarray(self.robot.q_cmd[:2], float)
-        samples = [
-            pts[i] + (pts[i + 1] - pts[i]) * f
-            for i in range(len(pts) - 1)
-            for f in np.linspace(0.0, 1.0, max(2, int(np.linalg.norm(pts[i + 1] - pts[i]) / 0.05)))
-        ]
-        k = int(np.argmin([np.linalg.norm(q - here) for q in samples]))
-        yaw = float(self.robot.q_cmd[2])
-        ahead = [
-            (float(q[0]), float(q[1]), yaw)
-            for q in samples[k + 1 :]
-            if 0.05 < np.linalg.norm(q - here) <= LOOKAHEAD
-        ]
-        return bool(ahead) and bool(robots_in_the_way(world, self.robot, ahead, margin=0.02))
-
     def update(self, world: World, t: float) -> bool:
         if not self.legs:
             if t - self._tried < 1.0:
@@ -622,12 +597,6 @@ class _Coarse(Phase):
                 return False
             self.t0 = t
         leg = self.legs[self.k]
-        if isinstance(leg, PathMove) and self._cut_off(world, leg):
-            # Another robot came into the way since the path was planned: stop where the
-            # base is and plan again once the way is clear (as before setting off).
-            self.robot.command(self.robot.q_cmd.copy())  # zero velocity, where it is
-            self.legs, self.k, self._tried = [], 0, t
-            return False
         if not leg.update(world, t - self.t0):
             return False
         self.k += 1
