@@ -203,6 +203,21 @@ class PickUp(Skill):
         ]
 
 
+def _approach_fine(taker: SimRobot, point: np.ndarray, a: np.ndarray, what: str) -> TcpMove:
+    """A hand-off taker's closed-loop last move: its TCP shifted by the measured offset of
+    `point` (the bar's axis, the panel's edge), refused when that is over 3 cm."""
+    err = point - taker.tcp_pose()[:3, 3]
+    if np.linalg.norm(err) > 0.03:
+        raise SkillFailure(f"hand_off: {what} {np.linalg.norm(err) * 1000:.0f} mm off")
+    return TcpMove(
+        taker,
+        IkTarget(taker.fk(taker.q_cmd)[:3, 3] + err, a, UP),
+        speed=0.03,
+        pos_tol=0.001,
+        name="approach_fine",
+    )
+
+
 class HandOff(Skill):
     """The giver holds a bar upright; the taker comes face to face, grasps higher, the giver
     lets go and backs off."""
@@ -270,16 +285,7 @@ class HandOff(Skill):
         def fine(w: World) -> TcpMove:
             # Closed loop: shift the TCP by the measured offset of the bar's axis.
             c = self.bar.axis_point(w.part_pose(self.part), t.tcp_pose()[:3, 3], margin)
-            err = c - t.tcp_pose()[:3, 3]
-            if np.linalg.norm(err) > 0.03:
-                raise SkillFailure(f"hand_off: bar {np.linalg.norm(err) * 1000:.0f} mm off")
-            return TcpMove(
-                t,
-                IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP),
-                speed=0.03,
-                pos_tol=0.001,
-                name="approach_fine",
-            )
+            return _approach_fine(t, c, a, "bar")
 
         return [
             *([("giver_lift", lift_giver)] if raised > 0.0 else []),
@@ -740,17 +746,7 @@ class HandOffEdge(Skill):
         at = IkTarget(point, a, UP)
 
         def fine(w: World) -> TcpMove:
-            p, _ = self.edge_point(w)
-            err = p - t.tcp_pose()[:3, 3]
-            if np.linalg.norm(err) > 0.03:
-                raise SkillFailure(f"hand_off: edge {np.linalg.norm(err) * 1000:.0f} mm off")
-            return TcpMove(
-                t,
-                IkTarget(t.fk(t.q_cmd)[:3, 3] + err, a, UP),
-                speed=0.03,
-                pos_tol=0.001,
-                name="approach_fine",
-            )
+            return _approach_fine(t, self.edge_point(w)[0], a, "edge")
 
         return [
             *nav_phases(t, goal, standoff=0.25),
