@@ -1,0 +1,297 @@
+"""Drive a panel's fasteners: wood screws through a pass-through hole, and cam bolts.
+
+The model (the seat model of `ikeabot.sim.seat`, applied to a panel resting on its holes,
+`JoinState`): the fastener is not a body; it is a travel ``s`` along its axis that the Torq
+tool, its ring centred on the fastener's head and its axis along the fastener's, drives at
+``pitch`` per turn. A wood screw first travels ``free`` (through the clearance hole of the
+part its head is in, into the partner, until the head bears on the face); every further turn
+draws the two parts together by ``pitch`` along the holes' axis (the resting joint becomes
+a fit on that axis, moved each physics substep), until the panel is seated; after its last
+fastener the joint becomes the final rigid attachment. A screw whose gap at the head is wider
+than its bite into the partner does not catch (a failure). A cam bolt is modelled in one
+stage: the bolt is taken to be in the partner already (turned in before the kit is
+assembled, as a person does first) and the panel rests over it; the cam in the panel's face
+draws the bolt's head, and with it the panel, home over half a turn (``draw`` at most).
+The tool's ring axis is the TCP's x: for a fastener driven down (or up) the tool comes in
+level, the ring round the head's axis; for one driven level it comes from above, the hand
+turned so the ring's axis lies along the fastener's (the youBot's level hand cannot roll it
+so: five joints).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Literal
+
+import numpy as np
+
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.joins import JoinState
+from ikeabot.sim.robot import TOOL_RING_CENTER, TUCK
+from ikeabot.sim.seat import SEATED_FORCE
+from ikeabot.sim.skills.base import (
+    Call,
+    JointMove,
+    Phase,
+    PhaseFactory,
+    Skill,
+    SkillFailure,
+    TcpMove,
+    arm_mask,
+    arm_target,
+    ik_config,
+)
+from ikeabot.transforms import frame_from_axes
+
+if TYPE_CHECKING:
+    from ikeabot.sim.robot import SimRobot
+    from ikeabot.sim.world import World
+
+UP = np.array([0.0, 0.0, 1.0])
+#: A wood screw's thread pitch (m per turn) and how far it goes into the partner (m).
+SCREW_PITCH = 0.002
+SCREW_BITE = 0.02
+#: A cam lock's draw (m) over its half turn, and how far in from the panel's end face the
+#: cam sits on the bolt's axis (m).
+CAM_DRAW = 0.004
+CAM_INSET = 0.024
+#: The ring stands this far (m) off the face the head is in.
+RING_STAND_OFF = 0.01
+#: How far ahead of the base (m) the tool coming from above meets a head (the down-pointing
+#: hand reaches 0.30-0.35 m ahead with its TCP up to 0.2 m high).
+DOWN_REACH = 0.33
+#: The ring is taken as on the fastener when its centre is this close (m) to the axis.
+RING_TOL = 0.006
+
+
+@dataclass(frozen=True)
+class Fastener:
+    """One fastener of a panel's join: where the tool meets it and how it draws.
+
+    ``head`` and ``axis`` (the direction it is driven in along) are in the frame of
+    `head_part`; ``free`` is the travel (m) before it draws the parts together."""
+
+    kind: Literal["screw", "cam"]
+    part: str  # the panel resting on its holes (`JoinState`)
+    head_part: str
+    head: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    free: float = 0.0
+
+    def world_head(self, world: World) -> tuple[np.ndarray, np.ndarray]:
+        """The head point and the drive axis in the world, as the parts lie now."""
+        T = world.part_pose(self.head_part)
+        p = (T @ np.array([*self.head, 1.0]))[:3]
+        u = T[:3, :3] @ np.asarray(self.axis, float)
+        return p, u / np.linalg.norm(u)
+
+    def level(self, world: World) -> bool:
+        """Whether the tool comes in level (a fastener driven up or down) or from above (one
+        driven level: the youBot's level hand cannot roll the ring's axis level)."""
+        return abs(float(self.world_head(world)[1][2])) > 0.7
+
+    def approach(self, world: World, robot: SimRobot) -> np.ndarray:
+        """The direction the tool comes in along: level from where the robot is for a
+        fastener driven up or down, else straight down."""
+        if not self.level(world):
+            return -UP
+        p, _ = self.world_head(world)
+        x, y, _ = robot.base_pose()
+        a = np.array([p[0] - x, p[1] - y, 0.0])
+        return a / np.linalg.norm(a)
+
+
+@dataclass
+class Drive(Phase):
+    """Turn the fastener with the tool's ring on it: it travels at `pitch` per turn; past
+    its free travel it draws the panel home along the holes' axis (`JoinState`)."""
+
+    robot: SimRobot
+    fastener: Fastener
+    state: JoinState
+    pitch: float
+    rate: float = 4.0 * math.pi
+    name: str = "drive"
+    timeout: float = 120.0
+
+    def enter(self, world: World) -> None:
+        self.s = 0.0
+        self._seen = world.time
+        self._drawing = False
+        self._failure: str | None = None
+
+        def turn(dt: float) -> bool:
+            if world.time - self._seen > 3 * world.dt or self._failure is not None:
+                return False  # the skill stopped driving the tool
+            if self._done():
+                return False
+            self.s += self.pitch * self.rate * dt / (2 * math.pi)
+            if self.s <= self.fastener.free:
+                return True
+            st = self.state
+            if not self._drawing:
+                gap = st.measured_depth(world)
+                if self.fastener.kind == "screw" and gap > SCREW_BITE - 0.005:
+                    self._failure = (
+                        f"the screw into {st.part} does not catch: the gap at its head is "
+                        f"{gap * 1000:.1f} mm"
+                    )
+                    return False
+                if self.fastener.kind == "cam" and gap > CAM_DRAW:
+                    self._failure = (
+                        f"the cam of {st.part} does not catch its bolt: {gap * 1000:.1f} mm "
+                        f"short, more than its {CAM_DRAW * 1000:.0f} mm draw"
+                    )
+                    return False
+                st.begin_press(world, SEATED_FORCE)
+                self._drawing = True
+            st.depth = max(st.depth - self.pitch * self.rate * dt / (2 * math.pi), 0.0)
+            world.move_fixed(st.cid, st._com_rel(world, st.depth))
+            return True
+
+        world.substep_hooks.append(turn)
+
+    def _done(self) -> bool:
+        return self.s > self.fastener.free and (self._drawing and self.state.depth <= 0.0)
+
+    def update(self, world: World, t: float) -> bool:
+        self._seen = world.time
+        if self._failure is not None:
+            raise SkillFailure(f"fasten: {self._failure}")
+        return self._done()
+
+
+class Fasten(Skill):
+    """With the Torq tool in hand: drive each of a panel's fasteners in turn (ring on the
+    head, turn it home), then fix the panel (the seat's rigid attachment)."""
+
+    name = "screw"
+
+    def __init__(
+        self,
+        robot: SimRobot,
+        part: str,
+        fasteners: tuple[Fastener, ...],
+        rate: float = 4.0 * math.pi,
+        reach: float = 0.48,
+    ) -> None:
+        super().__init__([robot])
+        self.robot, self.part, self.fasteners = robot, part, fasteners
+        self.rate, self.reach = rate, reach
+
+    def ring_target(self, world: World, f: Fastener, back: float) -> IkTarget:
+        """The TCP pose putting the ring's centre `RING_STAND_OFF` off the head, its axis
+        (the TCP's x) along the fastener's, the tool coming in level."""
+        p, u = f.world_head(world)
+        a = f.approach(world, self.robot)
+        c = p - u * RING_STAND_OFF
+        roll = u if float(u[2]) > 0.0 or not f.level(world) else -u  # as ScrewIn: +z
+        R = frame_from_axes(roll, a)
+        ring = TOOL_RING_CENTER.copy()
+        r = self.robot
+        if r.tool_held and r.grasp is not None:
+            ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+        return IkTarget(c - R @ ring - a * back, a, roll, roll_symmetric=False, roll_weight=1.0)
+
+    def base_goal(self, world: World, f: Fastener) -> tuple[float, float, float]:
+        """Where the base stands to drive `f`: the level TCP `reach` ahead of it, or the
+        head `DOWN_REACH` ahead for the tool coming from above."""
+        from ikeabot.sim.skills.manipulation import base_pose_for
+
+        t = self.ring_target(world, f, 0.0)
+        if f.level(world):
+            return base_pose_for(t.position, t.approach, self.reach)  # type: ignore[arg-type]
+        p, _ = f.world_head(world)
+        x, y, _ = self.robot.base_pose()
+        h = np.array([p[0] - x, p[1] - y])
+        h /= np.linalg.norm(h)
+        b = p[:2] - h * DOWN_REACH
+        return (float(b[0]), float(b[1]), math.atan2(h[1], h[0]))
+
+    def joins(self, world: World) -> JoinState:
+        st = world.threads.get(self.part)
+        if not isinstance(st, JoinState):
+            raise SkillFailure(f"fasten: {self.part} is not resting on its holes")
+        if st.fastened:
+            raise SkillFailure(f"fasten: {self.part} is already fastened")
+        return st
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        from ikeabot.sim.skills.manipulation import nav_phases
+
+        r = self.robot
+        if not r.tool_held:
+            raise SkillFailure(f"fasten: {r.name} does not hold its Torq tool")
+        st = self.joins(world)
+
+        def hands_off(w: World) -> Call:
+            # The ring goes round the head as round a Lack leg (ScrewIn): the hand holding the
+            # tool passes the parts the head is in (the skill puts collisions back at its end).
+            names = {f.head_part for f in self.fasteners} | {self.part, st.base_part}
+            bodies = {w.part_body(n) for n in names}
+            for b in bodies:
+                r.hand_collides(b, False)
+            self.at_end(lambda w2: [r.hand_collides(b, True) for b in bodies])
+            return Call(lambda w2: None, name="hands_off")
+
+        phases: list[tuple[str, PhaseFactory]] = [("hands_off", hands_off)]
+        for i, f in enumerate(self.fasteners):
+            goal = self.base_goal(world, f)
+            phases += [(f"{n}_{i}", nav) for n, nav in nav_phases(r, goal, ignore=(self.part,))]
+            phases += self._drive_phases(i, f, st)
+        phases.append(("seat", lambda w: Call(lambda w2: st.seat(w2), name="seat")))
+        return phases
+
+    def _drive_phases(self, i: int, f: Fastener, st: JoinState) -> list[tuple[str, PhaseFactory]]:
+        r = self.robot
+        pitch = SCREW_PITCH if f.kind == "screw" else 2 * CAM_DRAW
+
+        def ring_fine(w: World) -> TcpMove:
+            tgt = self.ring_target(w, f, 0.0)
+            p, u = f.world_head(w)
+            err = (p - u * RING_STAND_OFF) - r.ring_center()
+            goal = IkTarget(
+                r.fk(r.q_cmd)[:3, 3] + err,
+                tgt.approach,
+                tgt.roll,
+                roll_symmetric=False,
+                roll_weight=1.0,
+            )
+            return TcpMove(r, goal, speed=0.02, name="ring_fine", pos_tol=0.001)
+
+        def drive(w: World) -> Drive:
+            p, u = f.world_head(w)
+            d = r.ring_center() - p
+            off = float(np.linalg.norm(d - u * float(np.dot(d, u))))
+            if off > RING_TOL:
+                raise SkillFailure(f"fasten: Torq ring {off * 1000:.1f} mm off the fastener")
+            return Drive(r, f, st, pitch, self.rate)
+
+        def withdraw(w: World) -> TcpMove:
+            T = r.tcp_pose()
+            tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], T[:3, 0], roll_weight=1.0)
+            return TcpMove(r, tgt, speed=0.15, name="withdraw")
+
+        return [
+            (
+                f"ring_pre_{i}",
+                lambda w: JointMove(
+                    r, ik_config(r, self.ring_target(w, f, 0.08)), arm_mask(), name="ring_pre"
+                ),
+            ),
+            (
+                f"ring_in_{i}",
+                lambda w: TcpMove(r, self.ring_target(w, f, 0.0), speed=0.12, name="ring_in"),
+            ),
+            (f"ring_fine_{i}", ring_fine),
+            (f"drive_{i}", drive),
+            (f"withdraw_{i}", withdraw),
+            (
+                f"tuck_{i}",
+                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=1.0, name="tuck"),
+            ),
+        ]
+
+
+__all__ = ["CAM_DRAW", "CAM_INSET", "SCREW_BITE", "SCREW_PITCH", "Drive", "Fasten", "Fastener"]
