@@ -56,8 +56,9 @@ SCREW_BITE = 0.02
 #: cam sits on the bolt's axis (m).
 CAM_DRAW = 0.004
 CAM_INSET = 0.024
-#: The ring stands this far (m) off the face the head is in.
-RING_STAND_OFF = 0.01
+#: The ring stands this far (m) off the face the head is in: it drives the head through a
+#: bit extension, so that the wrist (arm_link_4, below the level hand) clears the face.
+RING_STAND_OFF = 0.04
 #: How far ahead of the base (m) the tool coming from above meets a head (the down-pointing
 #: hand reaches 0.30-0.35 m ahead with its TCP up to 0.2 m high).
 DOWN_REACH = 0.33

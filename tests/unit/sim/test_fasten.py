@@ -16,17 +16,17 @@ from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import inv, trans
 
 PLANK = (0.2, 0.15, 0.015)  # half extents: 0.4 x 0.3 x 0.03 m
-CLEAT = (0.1, 0.05, 0.01)  # 0.2 x 0.1 x 0.02 m, lying flat on the plank
+CLEAT = (0.05, 0.1, 0.01)  # 0.1 x 0.2 x 0.02 m, lying flat on the plank
 TOP = 0.30  # the platform's height (the level hand reaches 0.3 m up and higher)
-TARGET = trans(0.1, 0.1, 0.03)  # the cleat's frame in the plank's (the blueprint pose)
+TARGET = trans(0.1, 0.05, 0.03)  # the cleat's frame in the plank's (the blueprint pose)
 #: The cleat's two pass-through holes, from its upper face down into the plank.
 PAIRS = (
-    HolePair((0.05, 0.05, 0.0), (0.15, 0.15, 0.03), (0.0, 0.0, -1.0)),
-    HolePair((0.15, 0.05, 0.0), (0.25, 0.15, 0.03), (0.0, 0.0, -1.0)),
+    HolePair((0.05, 0.05, 0.0), (0.15, 0.10, 0.03), (0.0, 0.0, -1.0)),
+    HolePair((0.05, 0.15, 0.0), (0.15, 0.20, 0.03), (0.0, 0.0, -1.0)),
 )
 SCREWS = tuple(
-    Fastener("screw", "cleat", "cleat", (x, 0.05, 0.02), (0.0, 0.0, -1.0), free=0.03)
-    for x in (0.05, 0.15)
+    Fastener("screw", "cleat", "cleat", (0.05, y, 0.02), (0.0, 0.0, -1.0), free=0.03)
+    for y in (0.05, 0.15)
 )
 
 
