@@ -208,12 +208,7 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
         model = _standing_carried(bp, part, model)
     screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
     if several and screwed:
-        raise cannot_build(
-            f"it is joined to `{screwed[0].a_part}` by a `{screwed[0].fastener}` among "
-            f"{len(moved_by)} joins placed at once; the cell presses a panel's dowels home "
-            "but has no skill that screws a panel's holes",
-            where,
-        )
+        _check_fasteners(bp, part, where)
     pressed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) == "press_fit"]
     if pressed and "press_fit" not in SKILL_KINDS:
         raise cannot_build(
@@ -228,6 +223,18 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             where,
         )
     return model
+
+
+def _check_fasteners(bp: Blueprint, part: str, where: str) -> None:
+    """A panel's screws and cam bolts are driven by the fasten skill from their head side
+    (`ikeabot.demo.panel_fasteners`): raised when a head has no side to drive it from or
+    faces the platform as the assembly is built."""
+    from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem
+
+    fasteners = panel_fasteners(bp, part)
+    why = fasteners if isinstance(fasteners, str) else reach_problem(bp, fasteners)
+    if why is not None:
+        raise cannot_build(why, where)
 
 
 def _check_from_above(bp: Blueprint, part: str, join, where: str) -> None:

@@ -52,6 +52,7 @@ from ikeabot.sim.skills import (
     SkillStatus,
     TakeTool,
 )
+from ikeabot.sim.skills.fasten import Fasten
 from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe
 from ikeabot.sim.skills.manipulation import PLACE_REACH, HandOffEdge, PickUpEdge, PlaceJoins
 from ikeabot.sim.skills.navigate import robots_blocking
@@ -398,6 +399,12 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
 
 def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
+    if c.panel(a["part"]) is not None:  # a panel's screws or cam bolts (fasten.py)
+        from ikeabot.demo.panel_fasteners import panel_fasteners
+
+        fasteners = panel_fasteners(c.blueprint, a["part"])
+        assert not isinstance(fasteners, str), fasteners  # refused by capability.py
+        return Fasten(c.robots[a["robot"]], a["part"], fasteners)
     spot = ex._spot_of(a["part"])
     return ScrewAround(  # ScrewIn, from another spot where a broken robot blocks its own
         c.robots[a["robot"]],

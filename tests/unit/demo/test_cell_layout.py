@@ -91,7 +91,7 @@ def test_a_leg_wider_than_the_gripper_is_refused_naming_the_limit(tmp_path: Path
 @pytest.mark.parametrize(
     ("kit", "part", "says"),
     [
-        ("bench", "leg_panel[0]", "no skill that screws a panel's holes"),
+        ("bench", "leg_panel[0]", "no robot reaches its head until the assembly is turned"),
     ],
 )
 def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) -> None:

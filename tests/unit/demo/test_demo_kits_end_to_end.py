@@ -56,15 +56,16 @@ SHIPPED_NOT_YET = {
     "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
     "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
     "docs/demo.md)",
-    "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
-    "a panel's holes (through the seat from its top face, on the platform) nor places the "
-    "stretcher between the two leg panels",
+    "bench": "exit 3: the leg panels are carried standing by two robots, but their wood screws "
+    "go in through the seat from its top face, which lies on the platform as the bench is "
+    "built (the fasten skill drives a screw only from its head side); the stretcher between "
+    "the two leg panels has no place skill either",
     "bookshelf": "exit 3: the side panel lies flat and two robots carry the shelves standing, "
     "but the second side panel goes on flat 0.77 m above the floor, beyond the 0.53 m a "
     "youBot's level hand reaches",
-    "cube_shelf": "exit 3: the side lies flat and two robots carry the panels standing, but "
-    "each panel is joined by a dowel and a cam bolt at once and no skill screws a panel's "
-    "holes (its second side would go on flat 0.57 m up, beyond the 0.53 m reach, too)",
+    "cube_shelf": "exit 3: the side lies flat, two robots carry the panels standing and the "
+    "fasten skill turns their cam bolts, but the second side would go on flat 0.57 m up, "
+    "beyond the 0.53 m a youBot's level hand reaches",
 }
 
 

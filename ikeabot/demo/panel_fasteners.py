@@ -1,0 +1,74 @@
+"""A panel's screwed joins as the fasten skill drives them, from the kit's hole geometry.
+
+A wood screw goes in from the side of its pass-through hole (its head on the face that hole
+opens on, driven along the hole's direction into the partner); a cam bolt's cam sits in the
+panel, `CAM_INSET` in from the hole's mouth on the bolt's axis, turned from the panel's face
+that is more nearly up as the assembly is built. `reach_problem` names why no robot reaches a
+head: the head side facing down, onto the platform, until the assembly is turned.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.panel import work_frame
+from ikeabot.sim.skills.fasten import CAM_INSET, SCREW_BITE, Fastener
+
+
+def _work(bp: Blueprint) -> np.ndarray:
+    lo, hi = bp.part_type(bp.root).bounds()
+    work = work_frame(bp, (lo + hi) / 2)
+    return np.eye(4) if work is None else work
+
+
+def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
+    lo, hi = bp.part_type(part).bounds()
+    k = int(np.argmin(hi - lo))  # the panel's thickness: its broad faces' normal
+    R = (work @ bp.parts[part][1])[:3, :3]
+    up = 1.0 if float(R[2, k]) >= 0.0 else -1.0
+    at = np.asarray(hole.position, float) + CAM_INSET * np.asarray(hole.direction, float)
+    at[k] = hi[k] if up > 0 else lo[k]
+    axis = np.zeros(3)
+    axis[k] = -up
+    return Fastener("cam", part, part, tuple(float(v) for v in at), tuple(axis))
+
+
+def panel_fasteners(bp: Blueprint, part: str) -> tuple[Fastener, ...] | str:
+    """The fasteners of the screwed joins that place `part`, or why one cannot be driven."""
+    work = _work(bp)
+    out: list[Fastener] = []
+    for j in bp.joins:
+        if j.b_part != part or fastener_kind(bp.kit, j.fastener) != "screw":
+            continue
+        a = bp.part_type(j.a_part).holes[j.join.a.hole]
+        b = bp.part_type(part).holes[j.join.b.hole]
+        if "cam" in j.fastener.lower():
+            out.append(_cam(bp, part, b, work))
+            continue
+        head = next(((p, h) for p, h in ((j.a_part, a), (part, b)) if h.pass_through), None)
+        if head is None:
+            return (
+                f"its `{j.fastener}` to `{j.a_part}` goes through no pass-through hole: "
+                "a screw's head bears on the face of the part it passes through"
+            )
+        p, h = head
+        free = float(h.pass_through) + SCREW_BITE
+        out.append(Fastener("screw", part, p, tuple(h.position), tuple(h.direction), free))
+    return tuple(out)
+
+
+def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...]) -> str | None:
+    """Why no robot reaches a head as the assembly is built (the base part's work frame), or
+    None: a head whose drive points up lies on a face turned down, onto the platform."""
+    work = _work(bp)
+    for f in fasteners:
+        d = (work @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
+        if float(d[2]) > 0.7:
+            return (
+                f"a {'screw' if f.kind == 'screw' else 'cam'} into it is driven upwards from "
+                f"the face of `{f.head_part}` that faces down as the assembly is built (onto "
+                "the platform): no robot reaches its head until the assembly is turned"
+            )
+    return None

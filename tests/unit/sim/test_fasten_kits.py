@@ -1,0 +1,49 @@
+"""The fasteners of the shipped panel kits, from their hole geometry (no simulation): the
+bench's wood screws are driven through the seat, whose top face lies on the platform as the
+bench is built (refused, naming that); the cube shelf's cam bolts are turned from a panel's
+face (accepted)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from ikeabot.demo.blueprint import make_blueprint
+from ikeabot.demo.capability import check_part
+from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem
+from ikeabot.kit import load_kit
+from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError
+
+KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
+CREW = ("deliverer", "assembler", "assembler_2")
+
+
+def _bp(kit: str):
+    return make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), CREW)
+
+
+def test_the_bench_screws_go_through_the_seat_from_its_face_on_the_platform() -> None:
+    bp = _bp("bench")
+    fasteners = panel_fasteners(bp, "leg_panel[0]")
+    assert not isinstance(fasteners, str)
+    assert [f.head_part for f in fasteners] == ["seat", "seat"]
+    assert all(f.kind == "screw" and f.free == pytest.approx(0.05) for f in fasteners)
+    assert "driven upwards from the face of `seat`" in (reach_problem(bp, fasteners) or "")
+    with pytest.raises(BackendError) as err:
+        check_part(bp, "leg_panel[0]")
+    assert err.value.exit_code == EXIT_CANNOT_BUILD
+    assert "part `leg_panel[0]`" in err.value.render()
+    assert "no robot reaches its head until the assembly is turned" in err.value.render()
+
+
+def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
+    bp = _bp("cube_shelf")
+    for panel in ("panel[0]", "panel[1]"):
+        fasteners = panel_fasteners(bp, panel)
+        assert not isinstance(fasteners, str)
+        (cam,) = fasteners  # the dowel beside it is pressed, not driven
+        assert cam.kind == "cam" and cam.head_part == panel
+        assert abs(sum(cam.axis)) == 1.0 and cam.axis[2] != 0.0  # across the panel's 18 mm
+        assert reach_problem(bp, fasteners) is None
+        check_part(bp, panel)  # no longer refused
