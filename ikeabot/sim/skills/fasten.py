@@ -193,21 +193,21 @@ class Fasten(Skill):
         r = self.robot
         if r.tool_held and r.grasp is not None:
             ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
-        return IkTarget(c - R @ ring - a * back, a, roll, roll_symmetric=False, roll_weight=1.0)
+        # backed off level: along the approach, or (from above) out from the face
+        away = a if f.level(world) else u
+        return IkTarget(c - R @ ring - away * back, a, roll, roll_symmetric=False, roll_weight=1.0)
 
     def base_goal(self, world: World, f: Fastener) -> tuple[float, float, float]:
-        """Where the base stands to drive `f`: the level TCP `reach` ahead of it, or the
-        head `DOWN_REACH` ahead for the tool coming from above."""
+        """Where the base stands to drive `f`: the level TCP `reach` ahead of it, or, for the
+        tool coming from above, the TCP `DOWN_REACH` ahead, facing the face the head is in."""
         from ikeabot.sim.skills.manipulation import base_pose_for
 
         t = self.ring_target(world, f, 0.0)
         if f.level(world):
             return base_pose_for(t.position, t.approach, self.reach)  # type: ignore[arg-type]
-        p, _ = f.world_head(world)
-        x, y, _ = self.robot.base_pose()
-        h = np.array([p[0] - x, p[1] - y])
-        h /= np.linalg.norm(h)
-        b = p[:2] - h * DOWN_REACH
+        _, u = f.world_head(world)
+        h = np.array([u[0], u[1]]) / np.linalg.norm(u[:2])  # facing the face the head is in
+        b = t.position[:2] - h * DOWN_REACH
         return (float(b[0]), float(b[1]), math.atan2(h[1], h[0]))
 
     def joins(self, world: World) -> JoinState:
@@ -270,9 +270,8 @@ class Fasten(Skill):
             return Drive(r, f, st, pitch, self.rate)
 
         def withdraw(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.1, T[:3, 2], T[:3, 0], roll_weight=1.0)
-            return TcpMove(r, tgt, speed=0.15, name="withdraw")
+            # back the way the ring came in, to where it started from
+            return TcpMove(r, self.ring_target(w, f, 0.08), speed=0.15, name="withdraw")
 
         return [
             (

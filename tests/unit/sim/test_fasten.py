@@ -63,3 +63,43 @@ def test_two_screws_draw_a_cleat_home_and_fix_it() -> None:
         assert _error_mm(w) < 0.5
         assert max(e[1] for e in pair_errors(w, "cleat", "plank", PAIRS)) < 5e-4
         assert {a.kind for a in w.attachments.values() if a.child == "cleat"} == {"attached"}
+
+
+#: A panel standing on its end edge on the plank (0.018 m thick), on a cam bolt in the plank:
+#: the cam sits in its outer face 24 mm above the edge, turned about a level axis.
+PANEL = (0.009, 0.15, 0.1)
+LOW = 0.05  # the low platform: the tool comes from above, its ring low beside the face
+PANEL_AT = trans(0.34, 0.0, 0.03)
+CAM_PAIR = (HolePair((0.009, 0.15, 0.0), (0.349, 0.15, 0.03), (0.0, 0.0, -1.0)),)
+CAM = Fastener("cam", "panel", "panel", (0.018, 0.15, 0.024), (-1.0, 0.0, 0.0))
+
+
+def _standing(w: World, gap: float):
+    w.add_floor()
+    w.add_static_box("platform", (0.2, 0.15, LOW / 2), (0.2, 0.15, LOW / 2))
+    w.add_part(PartSpec("plank", "root", trans(0.0, 0.0, LOW), PLANK, 0.3))
+    T = w.part_pose("plank") @ trans(0.0, 0.0, gap) @ PANEL_AT
+    w.add_part(PartSpec("panel", "panel", T, PANEL, 0.1))
+    w.threads["panel"] = JoinState.rest(w, "panel", "plank", PANEL_AT, CAM_PAIR)
+    return add_robot(w, "r0", (1.0, 0.15, math.pi))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("gap", "caught"), [(0.003, True), (0.006, False)])
+def test_a_cam_turned_from_above_draws_a_standing_panel_home(gap: float, caught: bool) -> None:
+    """The cam's axis is level: the tool comes from above. A 3 mm gap is drawn home within
+    the cam's 4 mm draw; a 6 mm one is not caught, and the panel stays where it rests."""
+    with World() as w:
+        r = _standing(w, gap)
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)
+        assert res.ok, res.message
+        (res,) = run_skills(w, [Fasten(r, "panel", (CAM,))], 120.0)
+        state = w.threads["panel"]
+        assert isinstance(state, JoinState)
+        depth = state.measured_depth(w)
+        if caught:
+            assert res.ok, res.message
+            assert state.fastened and abs(depth) < 5e-4
+        else:
+            assert not res.ok and "does not catch its bolt: 6.0 mm short" in res.message
+            assert not state.fastened and depth > 0.005
