@@ -37,6 +37,7 @@ from ikeabot.demo.panel import (
     hole_pairs,  # noqa: F401 - re-exported
     rack_pose,
 )
+from ikeabot.demo.panel_fasteners import check_fastener_heights
 from ikeabot.demo.reach import check_carried_heights
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
@@ -196,6 +197,7 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ _from_base(work)
     check_carried_heights(bp, bp.carried, root_pose, f.platform_height)
     models = {p: check_part(bp, p) for p in bp.parts if p != root}
+    check_fastener_heights(bp, [p for p, m in models.items() if m.panel is not None], root_pose)
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here

@@ -14,7 +14,13 @@ import numpy as np
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.panel import work_frame
-from ikeabot.sim.skills.fasten import CAM_INSET, SCREW_BITE, Fastener
+from ikeabot.sim.skills.fasten import (
+    CAM_INSET,
+    DOWN_REACH,
+    RING_STAND_OFF,
+    SCREW_BITE,
+    Fastener,
+)
 
 
 def _work(bp: Blueprint) -> np.ndarray:
@@ -72,3 +78,54 @@ def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...]) -> str | None:
                 "the platform): no robot reaches its head until the assembly is turned"
             )
     return None
+
+
+def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool:
+    """Whether an arm pose holds the Torq ring on `f` (its head and drive axis in the world):
+    level for a fastener driven down, `Fasten.reach` ahead of the base; from above, the TCP
+    `DOWN_REACH` ahead, for one driven level (the kinematic model's IK; the base turns freely,
+    so only the ring's height matters)."""
+    from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
+    from ikeabot.sim.robot import TOOL_RING_CENTER
+    from ikeabot.sim.skills.reach import reach_seeds
+
+    z = float((head - drive * RING_STAND_OFF)[2])
+    ahead = float(TOOL_RING_CENTER[2])
+    if abs(float(drive[2])) > 0.7:
+        target = IkTarget(np.array([0.48, 0.0, z]), np.array([1.0, 0, 0]), np.array([0, 0, 1.0]))
+    else:
+        target = IkTarget(
+            np.array([DOWN_REACH, 0.0, z + ahead]), np.array([0, 0, -1.0]), np.array([1.0, 0, 0])
+        )
+    return solve_ik_multi(ym, reach_seeds(ym), target).converged
+
+
+def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray) -> None:
+    """A BackendError (exit 3) for the first panel of `parts` (placed through several holes,
+    screwed) whose fastener head, with the base part lying at `root_pose`, is where no arm pose
+    holds the Torq ring on it (`ring_reachable`)."""
+    from ikeabot.demo.capability import cannot_build
+    from ikeabot.kinematics.model import YoubotModel
+
+    ym = None
+    for part in sorted(parts):
+        fasteners = panel_fasteners(bp, part)
+        if isinstance(fasteners, str) or reach_problem(bp, fasteners) is not None:
+            continue  # refused by check_part, naming why
+        for f in fasteners:
+            T = root_pose @ bp.parts[f.head_part][1]
+            head = (T @ np.array([*f.head, 1.0]))[:3]
+            drive = T[:3, :3] @ np.asarray(f.axis, float)
+            ym = ym or YoubotModel.build()
+            if not ring_reachable(ym, f, head, drive):
+                how = (
+                    "driven down, the tool level"
+                    if abs(drive[2]) > 0.7
+                    else ("driven level, the tool from above")
+                )
+                raise cannot_build(
+                    f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
+                    f"{float((head - drive * RING_STAND_OFF)[2]):.2f} m above the floor ({how}), where no "
+                    "youBot arm pose holds it",
+                    f"part `{part}`",
+                )

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ikeabot.demo.blueprint import make_blueprint
@@ -47,3 +48,24 @@ def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
         assert abs(sum(cam.axis)) == 1.0 and cam.axis[2] != 0.0  # across the panel's 18 mm
         assert reach_problem(bp, fasteners) is None
         check_part(bp, panel)  # no longer refused
+
+
+@pytest.mark.parametrize(
+    ("z", "drive", "held"),
+    [
+        (0.40, (0.0, 0.0, -1.0), True),  # driven down: the ring level, 0.36 m up
+        (0.22, (0.0, 0.0, -1.0), False),  # too low for the level hand
+        (0.10, (-1.0, 0.0, 0.0), True),  # driven level: the tool from above, low down
+        (0.22, (-1.0, 0.0, 0.0), False),  # the cube shelf's cams on the 0.18 m platform
+    ],
+)
+def test_the_ring_is_held_only_where_the_arm_reaches(
+    z: float, drive: tuple[float, float, float], held: bool
+) -> None:
+    from ikeabot.demo.panel_fasteners import ring_reachable
+    from ikeabot.kinematics.model import YoubotModel
+    from ikeabot.sim.skills.fasten import Fastener
+
+    f = Fastener("screw", "p", "p", (0.0, 0.0, 0.0), drive)
+    head, u = np.array([0.0, 0.0, z]), np.asarray(drive)
+    assert ring_reachable(YoubotModel.build(), f, head, u) is held
