@@ -1,7 +1,7 @@
 """A panel's screwed joins as the fasten skill drives them, from the kit's hole geometry.
 
-A wood screw goes in from the side of its pass-through hole (its head on the face that hole
-opens on, driven along the hole's direction into the partner); a cam bolt's cam sits in the
+A wood screw goes in through its pass-through hole from the end away from the partner (its
+head on that face, driven through the hole into the partner); a cam bolt's cam sits in the
 panel, `CAM_INSET` in from the hole's mouth on the bolt's axis, turned from the panel's face
 that is more nearly up as the assembly is built. `reach_problem` names why no robot reaches a
 head: the head side facing down, onto the platform, until the assembly is turned.
@@ -41,6 +41,21 @@ def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
     return Fastener("cam", part, part, tuple(float(v) for v in at), tuple(axis))
 
 
+def _screw(bp: Blueprint, part: str, head_part: str, hole, partner: str, partner_hole) -> Fastener:
+    """A wood screw through `hole` of `head_part`: a pass-through hole is open at both ends,
+    and the head is at the end away from the partner (where its hole opens)."""
+    at = bp.parts[partner][1] @ np.array([*partner_hole.position, 1.0])
+    T = bp.parts[head_part][1]
+    mouth, exit_ = (T @ np.array([*q, 1.0]) for q in (hole.position, hole.exit_position))
+    free = float(hole.pass_through) + SCREW_BITE
+    d = tuple(float(v) for v in hole.direction)
+    if np.linalg.norm(mouth - at) < np.linalg.norm(exit_ - at):  # entered from its far end
+        return Fastener(
+            "screw", part, head_part, tuple(hole.exit_position), tuple(-v for v in d), free
+        )
+    return Fastener("screw", part, head_part, tuple(hole.position), d, free)
+
+
 def panel_fasteners(bp: Blueprint, part: str) -> tuple[Fastener, ...] | str:
     """The fasteners of the screwed joins that place `part`, or why one cannot be driven."""
     work = _work(bp)
@@ -60,8 +75,8 @@ def panel_fasteners(bp: Blueprint, part: str) -> tuple[Fastener, ...] | str:
                 "a screw's head bears on the face of the part it passes through"
             )
         p, h = head
-        free = float(h.pass_through) + SCREW_BITE
-        out.append(Fastener("screw", part, p, tuple(h.position), tuple(h.direction), free))
+        partner, ph = (part, b) if p == j.a_part else (j.a_part, a)
+        out.append(_screw(bp, part, p, h, partner, ph))
     return tuple(out)
 
 
