@@ -60,7 +60,7 @@ CAM_INSET = 0.024
 #: bit extension, so that the wrist (arm_link_4, below the level hand) clears the face.
 RING_STAND_OFF = 0.04
 #: How far ahead of the base (m) the tool coming from above meets a head (the down-pointing
-#: hand reaches 0.30-0.35 m ahead with its TCP up to 0.2 m high).
+#: hand reaches 0.30-0.36 m ahead with its TCP up to about 0.22 m high).
 DOWN_REACH = 0.33
 #: The ring is taken as on the fastener when its centre is this close (m) to the axis.
 RING_TOL = 0.006
