@@ -8,11 +8,18 @@ When it would topple (a shelf's bottom board with the back board standing on its
 turned over, it would rest on that edge with the board overhanging), it is finished as
 built and nothing is turned over. A base part joined on a side face (+-x, +-y) is finished
 lying on it, as built: the flip turns an assembly over about a hinge, not onto its side.
+
+`work_frames` lists every way the cell may lay the base part: with its joined face up (the
+work frame above, first), then lying with the joined face's normal level, resting on one of
+the four faces beside it (a bookshelf built lying on its back: every part stands on an edge),
+the lowest assembly first. Which one the cell takes is the demo's choice (reach:
+`ikeabot.demo.orientation`).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -97,6 +104,69 @@ def work_frame(assembly: Assembly, centre: np.ndarray) -> np.ndarray | None:
     several faces."""
     face = joined_face(assembly)
     return None if face is None else face_up(face, centre)
+
+
+@dataclass(frozen=True)
+class WorkFrame:
+    """One way to lay the base part: `frame` is the work frame in the part frame (its +z up
+    in the cell, its +x the joined face's normal when lying, see `face_up` otherwise),
+    `down` the base part's face it rests on, `joined` the face its parts join."""
+
+    frame: np.ndarray
+    down: Face
+    joined: Face
+
+    @property
+    def lying(self) -> bool:
+        """Whether the joined face's normal is level (the assembly built on its back or side)."""
+        return self.down != OPPOSITE[self.joined]
+
+    def describe(self) -> str:
+        """How the base part lies, for messages."""
+        if not self.lying:
+            return f"lying on its {self.down} face, its joined {self.joined} face up"
+        return f"on its {self.down} face, its joined {self.joined} face level"
+
+
+OPPOSITE: dict[str, Face] = {
+    "top": "bottom",
+    "bottom": "top",
+    "+x": "-x",
+    "-x": "+x",
+    "+y": "-y",
+    "-y": "+y",
+}
+
+
+def lying_frame(joined: Face, down: Face, centre: np.ndarray) -> np.ndarray:
+    """The work frame of a base part resting on `down` (a face beside `joined`): +z out of
+    the face opposite `down`, +x the joined face's normal (the parts stand off towards the
+    cell's free end), turned about the box centre."""
+    x = np.asarray(NORMALS[joined], float)
+    z = -np.asarray(NORMALS[down], float)
+    R = np.column_stack([x, np.cross(z, x), z])  # the work frame's axes in the part frame
+    c = np.asarray(centre, float)
+    return trans(*c) @ pose(R) @ trans(*(-c))
+
+
+def work_frames(assembly: Assembly, centre: np.ndarray) -> tuple[WorkFrame, ...]:
+    """The ways the cell may lay the base part (see the module docstring): joined face up
+    first, then lying on each face beside the joined one, the lowest built assembly first
+    (ties in `NORMALS` order); none when its parts join several faces."""
+    joined = joined_face(assembly)
+    if joined is None:
+        return ()
+    first = WorkFrame(face_up(joined, centre), OPPOSITE[joined], joined)
+    points, _, _ = _corners_and_mass(assembly)
+    c = np.asarray(centre, float)
+    lying = []
+    for k, down in enumerate(NORMALS):
+        if down in (joined, OPPOSITE[joined]):
+            continue
+        W = lying_frame(joined, down, c)  # type: ignore[arg-type]
+        z = (points - c) @ W[:3, 2]
+        lying.append((float(z.max() - z.min()), k, WorkFrame(W, down, joined)))  # type: ignore[arg-type]
+    return (first, *(w for _, _, w in sorted(lying, key=lambda t: t[:2])))
 
 
 def _corners_and_mass(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, float]:

@@ -39,10 +39,13 @@ from ikeabot.blueprint.lift import (  # noqa: F401  (the limits, re-exported)
     simulated_mass,
     wrist_model,
 )
+from ikeabot.blueprint.upright import NORMALS, joined_face
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL
+from ikeabot.sim.joins import common_axis
+from ikeabot.transforms import inv
 
 #: The youBot gripper's widest opening between the pads (m).
 GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
@@ -165,11 +168,13 @@ def _joins_of(bp: Blueprint, part: str):
     return [j for j in bp.joins if part in (j.a_part, j.b_part)]
 
 
-def check_part(bp: Blueprint, part: str) -> PartModel:
+def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> PartModel:
     """Why the robots cannot fetch, place and fasten `part` (raised), or its model.
 
     The limits of the arm and gripper come first (they hold whatever skills are added),
-    then what the joins need of the skills."""
+    then what the joins need of the skills. `work` is the base part's work frame in the
+    cell (`ikeabot.demo.orientation`; None: its joined face up)."""
+    work = _base_work_frame(bp) if work is None else work
     where = f"part `{part}`"
     joins = _joins_of(bp, part)
     for join in joins:
@@ -201,11 +206,11 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
     # or of a part placed before it (read from the world as that part lies).
     several = len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
     if not several and onto != [bp.root]:
-        _check_from_above(bp, part, moved_by[0], where)
+        _check_from_above(bp, part, moved_by[0], where, work)
     if several and not carried:
-        model = _panel_model(bp, part, model, where)
+        model = _panel_model(bp, part, model, where, work)
     elif carried and up is not None and up != model.grasp.axis:
-        model = _standing_carried(bp, part, model)
+        model = _standing_carried(bp, part, model, work)
     screwed = [j for j in moved_by if fastener_kind(bp.kit, j.fastener) != "press_fit"]
     if several and screwed:
         raise cannot_build(
@@ -221,6 +226,8 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
             "pressed home; the press-fit skill is not in the simulated cell yet",
             where,
         )
+    if carried or _lying(bp, work):
+        _check_lowered(bp, part, where, work, carried)
     if not several and not carried and model.bar_in_part is None:
         raise cannot_build(
             "it is not a bar with its hole at the centre of one end along its length; the "
@@ -230,14 +237,12 @@ def check_part(bp: Blueprint, part: str) -> PartModel:
     return model
 
 
-def _check_from_above(bp: Blueprint, part: str, join, where: str) -> None:
+def _check_from_above(bp: Blueprint, part: str, join, where: str, work: np.ndarray) -> None:
     """A bar goes into a hole of a part placed before it upright, from above, as the
     assembly is built (the base part's work frame): the partner hole must point down
     (raised otherwise)."""
-    _, root_centre = box_of(bp, bp.root)
-    work = work_frame(bp, root_centre)
     hole = bp.part_type(join.a_part).holes[join.join.a.hole]
-    T = bp.parts[join.a_part][1] if work is None else work @ bp.parts[join.a_part][1]
+    T = work @ bp.parts[join.a_part][1]
     d = T[:3, :3] @ np.asarray(hole.direction, float)
     if float(d[2]) > -0.999 * float(np.linalg.norm(d)):
         raise cannot_build(
@@ -260,7 +265,53 @@ def _base_work_frame(bp: Blueprint):
     return work
 
 
-def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> PartModel:
+def _check_lowered(bp: Blueprint, part: str, where: str, work: np.ndarray, carried: bool) -> None:
+    """Parts go onto their holes from above: two robots lower a carried panel (`CarryPlace`),
+    one robot puts a bar in. The holes a part goes onto must point down as the assembly is
+    built (raised otherwise: a bookshelf's shelf goes onto its dowels sideways with the base
+    side panel lying on its back)."""
+    axis = common_axis(hole_pairs(bp, part))
+    if axis is None:
+        return  # several ways: refused by the carry's and the panel's own checks
+    d = inv(work)[:3, :3] @ np.asarray(axis, float)
+    if float(d[2]) <= -0.999:
+        return
+    way = "sideways" if abs(float(d[2])) < 0.001 else "upwards or at a slant"
+    how = "two robots carry it and lower it" if carried else "the cell puts it"
+    skill = "slides a carried panel" if carried else "puts a part"
+    raise cannot_build(
+        f"{how} onto its holes from above, but it goes onto them {way} with the base part "
+        f"`{bp.root}` {_laid(bp, work)}; the cell has no skill that {skill} onto level holes",
+        where,
+    )
+
+
+def _laid(bp: Blueprint, work: np.ndarray) -> str:
+    """How the base part lies in `work`, for messages."""
+    face = joined_face(bp.assembly)
+    if face is None:
+        return "as laid"
+    n = inv(work)[:3, :3] @ np.asarray(NORMALS[face], float)
+    if abs(float(n[2])) > 0.999:
+        return f"lying with its joined {face} face up"
+    return (
+        f"on its side, its joined {face} face level (the way up in which every panel is "
+        "within the youBot's level reach, `ikeabot.demo.orientation`)"
+    )
+
+
+def _lying(bp: Blueprint, work: np.ndarray) -> bool:
+    """Whether the base part's joined face is level in `work` (built on its back or side)."""
+    face = joined_face(bp.assembly)
+    if face is None:
+        return False
+    n = inv(work)[:3, :3] @ np.asarray(NORMALS[face], float)
+    return abs(float(n[2])) < 0.999
+
+
+def _panel_model(
+    bp: Blueprint, part: str, model: PartModel, where: str, work: np.ndarray
+) -> PartModel:
     """The model of a part placed through several holes at once, with its panel grasp, or
     why the cell cannot place it (raised)."""
     half, centre = box_of(bp, part)
@@ -270,18 +321,18 @@ def _panel_model(bp: Blueprint, part: str, model: PartModel, where: str) -> Part
             "one hole and takes a panel by its edge to place it onto several",
             where,
         )
-    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, _base_work_frame(bp))
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
     if isinstance(grasp, str):
         raise cannot_build(grasp, where)
     return replace(model, panel=grasp)
 
 
-def _standing_carried(bp: Blueprint, part: str, model: PartModel) -> PartModel:
+def _standing_carried(bp: Blueprint, part: str, model: PartModel, work: np.ndarray) -> PartModel:
     """A standing panel two robots carry, with its panel grasp (its edges, by which it is
     pressed or screwed once it is on its holes), or why the cell cannot stand it on the base
     part (raised); as it is when the cell takes it by no side edge."""
     half, centre = box_of(bp, part)
-    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, _base_work_frame(bp))
+    grasp = panel_grasp(bp, part, hole_pairs(bp, part), half, centre, work)
     return model if isinstance(grasp, str) else replace(model, panel=grasp)
 
 
@@ -344,14 +395,16 @@ def _check_load(
         )
 
 
-def check_buildable(bp: Blueprint, steps: Iterable) -> dict[str, PartModel]:
+def check_buildable(
+    bp: Blueprint, steps: Iterable, work: np.ndarray | None = None
+) -> dict[str, PartModel]:
     """Every moved part's model, or a BackendError (exit 3) naming what cannot be built:
     first any part beyond the robots (in placement order), then any recipe action no
-    skill executes."""
+    skill executes. `work`: the base part's work frame (as `check_part`)."""
     steps = list(steps)
     box_of(bp, bp.root)
     order = [m.part for m in bp.assembly.matings[1:]]
-    models = {p: check_part(bp, p) for p in order}
+    models = {p: check_part(bp, p, work) for p in order}
     unknown = sorted({s.action for s in steps if bp.kinds.get(s.action) not in SKILL_KINDS})
     if unknown:
         raise cannot_build(

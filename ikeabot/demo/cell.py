@@ -27,6 +27,7 @@ from ikeabot.blueprint.upright import join_faces, work_frame
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
+from ikeabot.demo.orientation import choose_orientation
 from ikeabot.demo.panel import (
     EDGE_DEPTH,
     PAD_CLEARANCE,
@@ -37,7 +38,6 @@ from ikeabot.demo.panel import (
     hole_pairs,  # noqa: F401 - re-exported
     rack_pose,
 )
-from ikeabot.demo.reach import check_carried_heights
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
@@ -182,20 +182,26 @@ def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     return work
 
 
+def cell_work_frame(bp: Blueprint, fixture: Fixture = Fixture()) -> np.ndarray:
+    """The base part's work frame in this cell: the way up `choose_orientation` takes on the
+    fixture's platform (`Layout.work`)."""
+    return choose_orientation(bp, fixture.platform_height).work
+
+
 def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
     """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
     root = bp.root
     part_half, centre = box_of(bp, root)
-    work = _work_frame(bp, centre)
+    _work_frame(bp, centre)  # refuses a base part joined on several faces, naming them
+    f = fixture
+    work = choose_orientation(bp, f.platform_height).work
     half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
     lo = centre - half
     sx, sy, sz = (2 * float(h) for h in half)
-    f = fixture
     # The base part: its work frame axis-aligned with the world's, its low x edge on the
     # flip hinge, centred on y = 0, on the platform.
     root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ _from_base(work)
-    check_carried_heights(bp, bp.carried, root_pose, f.platform_height)
-    models = {p: check_part(bp, p) for p in bp.parts if p != root}
+    models = {p: check_part(bp, p, work) for p in bp.parts if p != root}
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here

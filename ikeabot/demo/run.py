@@ -22,7 +22,7 @@ import numpy as np
 from ikeabot.blueprint.durations import seconds_of_kind
 from ikeabot.demo.blueprint import Blueprint, make_blueprint
 from ikeabot.demo.capability import check_buildable
-from ikeabot.demo.cell import Cell, build_cell
+from ikeabot.demo.cell import Cell, build_cell, cell_work_frame
 from ikeabot.demo.executor import SimExecutor
 from ikeabot.faults import FaultPlan, FaultSpec
 from ikeabot.faults.inject import Injector
@@ -182,7 +182,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     wall["solve_s"] = time.perf_counter() - t
     log(f"abpl solve: {len(sol.steps)} steps ({sol.planner}, {sol.time_s:.2f} s)")
 
-    check_buildable(bp, sol.steps)
+    check_buildable(bp, sol.steps, cell_work_frame(bp))
     flip = bp.team_action
     plan = DispatchPlan.build(model, sol.steps)
     log(

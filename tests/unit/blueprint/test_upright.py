@@ -72,3 +72,40 @@ def test_standing_needs_the_centre_of_mass_over_the_footprint() -> None:
     assert not stands(square, np.array([1.2, 0.5, 0.3]))
     edge = np.array([[x, 0.0, 0.0] for x in (0, 1)] + [[0.5, 0.5, 1.0]])
     assert not stands(edge, np.array([0.5, 0.0, 0.3]))  # a line has no area to stand on
+
+
+def test_the_ways_to_lay_a_bookshelf_side_panel() -> None:
+    """Joined face up first (resting on its outer face), then lying on each face beside the
+    joined one, the lowest built assembly first: on its back or front (0.28 m tall), then
+    standing on an end (1.0 m). Each frame turns about the box centre; lying, its +x is the
+    joined face's normal and its +z points out of the face opposite the one it rests on."""
+    from ikeabot.blueprint.upright import NORMALS, face_up, work_frames
+
+    assembly = _assembly(KITS / "bookshelf" / "bookshelf.yaml")
+    centre = np.array([0.009, 0.14, 0.5])
+    frames = work_frames(assembly, centre)
+    assert [(w.down, w.lying) for w in frames] == [
+        ("-x", False),
+        ("+y", True),
+        ("-y", True),
+        ("top", True),
+        ("bottom", True),
+    ]
+    assert np.array_equal(frames[0].frame, face_up("+x", centre))
+    for w in frames:
+        R = w.frame[:3, :3]
+        assert np.allclose(R.T @ R, np.eye(3)) and np.linalg.det(R) == pytest.approx(1.0)
+        assert np.allclose(w.frame @ [*centre, 1.0], [*centre, 1.0])
+        assert np.allclose(R[:, 2], -np.asarray(NORMALS[w.down]))
+        if w.lying:
+            assert np.allclose(R[:, 0], NORMALS["+x"])
+
+
+def test_the_lack_top_has_five_ways_to_lie() -> None:
+    """Its legs join its top face: up first, then on each of its four edges."""
+    from ikeabot.blueprint.upright import work_frames
+
+    assembly = _assembly(KITS / "lack" / "lack.yaml")
+    frames = work_frames(assembly, np.zeros(3))
+    assert [w.down for w in frames][0] == "bottom" and len(frames) == 5
+    assert sorted(w.down for w in frames[1:]) == ["+x", "+y", "-x", "-y"]

@@ -338,7 +338,8 @@ def test_a_panel_stands_in_a_rack_as_it_stands_built() -> None:
 
 
 def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
-    """The bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
+    """Built with its joined face up (as an assembly the team action turns over must be),
+    the bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
     above the floor with its base side panel lying on the platform: beyond the 0.53 m a
     youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
     within it."""
@@ -348,14 +349,90 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     assert 0.5 < reach < 0.56
     bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
     with pytest.raises(BackendError) as err:
-        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"})), CREW)
+        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"}), team_action="flip"), CREW)
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
     assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
+    assert "its joined +x face up on the cell's 0.18 m platform" in text
     top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
     layout = plan_layout(top, CREW)
     assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
     check_carried_heights(top, top.carried, layout.root_pose, 0.18)
+
+
+@pytest.mark.parametrize(
+    "kit",
+    [
+        KITS / "lack" / "lack.yaml",
+        KITS / "stool" / "stool.yaml",
+        KITS / "three_leg_stool" / "three_leg_stool.yaml",
+        TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml",
+        TEST_KITS / "carried_top" / "carried_top.yaml",
+        TEST_KITS / "mesh_stool" / "mesh_stool.yaml",
+        TEST_KITS / "two_board_shelf" / "two_board_shelf.yaml",
+        TEST_KITS / "bookend" / "bookend.yaml",
+    ],
+    ids=lambda p: p.stem,
+)
+def test_a_kit_that_fits_joined_face_up_keeps_that_frame(kit: Path) -> None:
+    """Every panel of these kits is held within the level reach with the base part's joined
+    face up, so the cell keeps that frame (the one `upright.work_frame` gives, bit for bit)
+    and the layout it has always had."""
+    from ikeabot.blueprint.upright import work_frame
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.orientation import choose_orientation
+
+    bp = make_blueprint(load_kit(kit), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    assert not chosen.frame.lying and not chosen.over()
+    assert np.array_equal(chosen.work, work_frame(bp.assembly, box_of(bp, bp.root)[1]))
+    assert np.array_equal(plan_layout(bp, CREW).work, chosen.work)
+
+
+def test_the_bookshelf_is_built_on_its_back() -> None:
+    """Joined face up, the second side panel would be carried flat 0.77 m up; lying on its
+    back (its joined +x face level, resting on a long edge) every panel stands 0.28 m tall on
+    the platform and is held at 0.32 m, within the reach: the cell takes that way. There the
+    shelves go onto their dowels sideways, which no skill does yet: exit 3 names the part."""
+    from ikeabot.blueprint.upright import work_frames
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.orientation import choose_orientation, grasp_needs
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    assert chosen.frame.lying and chosen.frame.down in ("+y", "-y")
+    assert chosen.frame.joined == "+x"
+    assert {n.part for n in chosen.needs} == set(bp.parts) - {bp.root}
+    assert all(n.height == pytest.approx(0.18 + 0.14) for n in chosen.needs)
+    first = work_frames(bp.assembly, box_of(bp, bp.root)[1])[0]
+    up = replace(chosen, frame=first, needs=grasp_needs(bp, first, 0.18))
+    assert [(n.part, round(n.height, 2)) for n in up.over()] == [("side_panel[1]", 0.77)]
+    W = chosen.work
+    assert np.allclose(W[:3, :3] @ [1, 0, 0], [1, 0, 0])  # the shelves stand off along +x
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD
+    assert "goes onto them sideways" in text and "its joined +x face level" in text
+    assert "part `side_panel[1]`" in text or "part `shelf[" in text
+
+
+def test_the_cube_shelf_stops_at_its_cam_bolts_not_its_height() -> None:
+    """Joined face up its second side would go on flat 0.57 m up; built on its back the
+    height fits and what stops it is the cam bolt among a panel's joins (no skill screws a
+    panel's holes), both in the layout and in the check before it."""
+    from ikeabot.demo.cell import cell_work_frame
+
+    bp = make_blueprint(load_kit(KITS / "cube_shelf" / "cube_shelf.yaml"), tuple(CREW))
+    for call in (
+        lambda: plan_layout(bp, CREW),
+        lambda: check_buildable(bp, [], cell_work_frame(bp)),
+    ):
+        with pytest.raises(BackendError) as err:
+            call()
+        text = err.value.render()
+        assert err.value.exit_code == EXIT_CANNOT_BUILD
+        assert "`cam_bolt`" in text and "above the floor" not in text
 
 
 def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:

@@ -1,0 +1,141 @@
+"""Which way up the cell builds an assembly: the base part's work frame, from geometry and reach.
+
+The base part may lie with the face its parts join up (as the cell has always built: the
+Lack's top upside down, a shelf's bottom board) or lying with that face level, on one of the
+faces beside it (a bookshelf on its back: the side panels and shelves stand on their long
+edges, 0.28 m tall; `ikeabot.blueprint.upright.work_frames`). For each way, `grasp_needs`
+lists how high a hand must be, level, to carry, place and press each panel at its blueprint
+pose with the base part on the platform: a panel two robots carry at its centre (flat or
+standing, `ikeabot.sim.skills.carry`), a panel one robot places through several holes at its
+grasp on an upright edge (`ikeabot.demo.panel`). `choose_orientation` takes the first way in
+which every such hand is within the youBot's level reach (`ikeabot.demo.reach`, from the
+kinematic model), so a kit that fits joined face up keeps that frame; an assembly the team
+action turns over is built joined face up (the flip turns it about a hinge of that face).
+When no way fits, exit 3 names the part and the height in the first way, and how high the
+others would need. Bars are placed into one hole each and checked by the place skill's own
+reach (the executor's `level_height` at the place reach).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikeabot.blueprint.upright import WorkFrame, work_frames
+from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.capability import box_of, cannot_build, part_model
+from ikeabot.demo.panel import MAX_GRASP_RISE
+from ikeabot.demo.reach import level_reach_height
+
+
+@dataclass(frozen=True)
+class Need:
+    """A level hand the build needs: the part, the hand's height above the floor (m), how it
+    holds the part there (a phrase: "two robots carry it flat ...")."""
+
+    part: str
+    height: float
+    how: str
+
+
+@dataclass(frozen=True)
+class Orientation:
+    """The way the cell lays the base part (`frame`), the level reach (m) it was checked
+    against and the hands it needs (`grasp_needs`)."""
+
+    frame: WorkFrame
+    reach: float
+    needs: tuple[Need, ...]
+
+    @property
+    def work(self) -> np.ndarray:
+        """The work frame in the base part's frame (`ikeabot.demo.cell.Layout.work`)."""
+        return self.frame.frame
+
+    def over(self) -> tuple[Need, ...]:
+        """The needs beyond the reach, highest first."""
+        return tuple(
+            sorted((n for n in self.needs if n.height > self.reach), key=lambda n: -n.height)
+        )
+
+
+def _moved_by(bp: Blueprint, part: str) -> int:
+    return sum(1 for j in bp.joins if j.b_part == part)
+
+
+def grasp_needs(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tuple[Need, ...]:
+    """How high each panel is held, level, with the base part lying as `frame` says on the
+    platform (`platform_height`), in the blueprint's part order."""
+    half, centre = box_of(bp, bp.root)
+    R = frame.frame[:3, :3]
+    z_axis = R[:, 2]  # the cell's up, in the base part's frame
+    lowest = platform_height + float(np.abs(z_axis) @ half)  # the base box's centre height
+
+    def height(points: np.ndarray) -> np.ndarray:
+        return lowest + (points - centre) @ z_axis
+
+    out = []
+    for part, (_, T) in bp.parts.items():
+        if part == bp.root:
+            continue
+        model = part_model(bp, part)
+        if model.grasp.kind != "panel_edge":
+            continue  # a bar: the place skill checks its reach at the hole
+        h, c = np.asarray(model.half_extents), np.asarray(model.centre)
+        corners = (
+            np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float) * h + c
+        )
+        pts = corners @ T[:3, :3].T + T[:3, 3]
+        mid = float(height((T @ np.array([*c, 1.0]))[:3][None])[0])
+        thin_up = abs(float(z_axis @ T[:3, :3][:, int(np.argmin(h))])) > 0.99
+        if part in bp.carried:
+            how = (
+                "two robots carry it flat with their hands level and set it down"
+                if thin_up
+                else "two robots carry it standing, by its upright edges, their hands level"
+            )
+            out.append(Need(part, mid, how))
+        elif _moved_by(bp, part) > 1:
+            zs = height(pts)
+            rise = min(float(zs.max() - zs.min()) / 2, MAX_GRASP_RISE)
+            how = "one robot places it by an upright edge, its hand level"
+            out.append(Need(part, float(zs.min()) + rise, how))
+    return tuple(out)
+
+
+def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
+    """The first of the base part's work frames (`work_frames`) in which every panel is held
+    within the level reach; the joined-face-up one alone when the team action turns the
+    assembly over. A BackendError (exit 3) when none fits, or when its parts join it on
+    several faces (no frame at all)."""
+    _, centre = box_of(bp, bp.root)
+    frames = work_frames(bp.assembly, centre)
+    if not frames:
+        raise cannot_build(
+            "its parts join it on several faces; the cell lays the base part with the one "
+            "face its parts join facing up, or with that face level",
+            f"part `{bp.root}`",
+        )
+    if bp.team_action:
+        frames = frames[:1]
+    reach = level_reach_height()
+    tried = []
+    for frame in frames:
+        o = Orientation(frame, reach, grasp_needs(bp, frame, platform_height))
+        if not o.over():
+            return o
+        tried.append(o)
+    first = tried[0].over()[0]
+    notes = tuple(
+        f"built {o.frame.describe()} instead, `{o.over()[0].part}` would be held "
+        f"{o.over()[0].height:.2f} m up"
+        for o in tried[1:]
+    )
+    raise cannot_build(
+        f"{first.how} {first.height:.2f} m above the floor (the base part "
+        f"{tried[0].frame.describe()} on the cell's {platform_height:.2f} m platform); the "
+        f"youBot's hand reaches {reach:.2f} m up level",
+        f"part `{first.part}`",
+        *notes,
+    )
