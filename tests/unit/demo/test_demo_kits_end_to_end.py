@@ -59,12 +59,10 @@ SHIPPED_NOT_YET = {
     "bench": "exit 3: the leg panels are carried standing by two robots, but no skill screws "
     "a panel's holes (through the seat from its top face, on the platform) nor places the "
     "stretcher between the two leg panels",
-    "bookshelf": "exit 3: the side panel lies flat and two robots carry the shelves standing, "
-    "but the second side panel goes on flat 0.77 m above the floor, beyond the 0.53 m a "
-    "youBot's level hand reaches",
-    "cube_shelf": "exit 3: the side lies flat and two robots carry the panels standing, but "
-    "each panel is joined by a dowel and a cam bolt at once and no skill screws a panel's "
-    "holes (its second side would go on flat 0.57 m up, beyond the 0.53 m reach, too)",
+    "bookshelf": "exit 3: built on its back (every part within the level reach), the shelves "
+    "go onto their dowels sideways and no skill slides a carried panel onto level holes",
+    "cube_shelf": "exit 3: built on its back (within the level reach), each panel is joined by "
+    "a dowel and a cam bolt at once and no skill screws a panel's holes",
 }
 
 
