@@ -27,6 +27,7 @@ from ikeabot.blueprint.upright import join_faces, work_frame
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
+from ikeabot.demo.fence import assembly_box, fence, lying_platform
 from ikeabot.demo.orientation import choose_orientation
 from ikeabot.demo.panel import (
     EDGE_DEPTH,
@@ -182,6 +183,17 @@ def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     return work
 
 
+def root_pose_for(
+    work: np.ndarray, part_half: np.ndarray, centre: np.ndarray, platform_height: float
+) -> np.ndarray:
+    """The base part's world pose: its work frame axis-aligned with the world's, its low x
+    edge on the flip hinge (x = 0), centred on y = 0, on the platform."""
+    half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
+    lo = centre - half
+    sy = 2 * float(half[1])
+    return trans(-lo[0], -lo[1] - sy / 2, platform_height - lo[2]) @ _from_base(work)
+
+
 def cell_work_frame(bp: Blueprint, fixture: Fixture = Fixture()) -> np.ndarray:
     """The base part's work frame in this cell: the way up `choose_orientation` takes on the
     fixture's platform (`Layout.work`)."""
@@ -194,13 +206,11 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     part_half, centre = box_of(bp, root)
     _work_frame(bp, centre)  # refuses a base part joined on several faces, naming them
     f = fixture
-    work = choose_orientation(bp, f.platform_height).work
+    chosen = choose_orientation(bp, f.platform_height)
+    work = chosen.work
     half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
-    lo = centre - half
     sx, sy, sz = (2 * float(h) for h in half)
-    # The base part: its work frame axis-aligned with the world's, its low x edge on the
-    # flip hinge, centred on y = 0, on the platform.
-    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ _from_base(work)
+    root_pose = root_pose_for(work, part_half, centre, f.platform_height)
     models = {p: check_part(bp, p, work) for p in bp.parts if p != root}
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
@@ -227,6 +237,14 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
                 ((x_edge - x_lo) / 2, sy / 2 - f.rim_margin, f.platform_height / 2),
             ),
         )
+    if chosen.frame.lying:  # built on its back or side (ikeabot/demo/fence.py)
+        a_lo, a_hi = assembly_box(bp, root_pose, models)
+        platform = (
+            lying_platform(bp, root_pose, models, f.platform_height),
+            *fence(bp, root_pose, models, f.platform_height),
+        )
+        x_edge = float(a_hi[0]) + 0.02
+        sy = 2 * max(abs(float(a_lo[1])), abs(float(a_hi[1])))
     lane_y = -(sy / 2 + f.lane_gap)
     taker_x = x_edge + f.station_gap
     gap = max(

@@ -454,3 +454,65 @@ def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) 
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `board`" in text
     assert "on its -x face" in text and "on its +x face" in text and "`peg[" in text
+
+
+def test_the_fence_holds_a_base_panel_on_edge_clear_of_its_parts() -> None:
+    """The bookshelf built on its back: its side panel stands on a long edge; two walls on
+    the platform hold it, 1 mm clear of its faces, below its lowest hole, the wall on the
+    shelves' side cut where each shelf comes down to the platform (three cuts, four
+    stretches); no wall meets a part at its blueprint pose, and the platform lies under the
+    whole assembly."""
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.cell import root_pose_for
+    from ikeabot.demo.fence import (
+        FENCE_CLEARANCE,
+        FENCE_THICKNESS,
+        assembly_box,
+        fence,
+        lying_platform,
+    )
+    from ikeabot.demo.orientation import choose_orientation
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    half, centre = box_of(bp, bp.root)
+    root_pose = root_pose_for(chosen.work, half, centre, 0.18)
+    models = {p: part_model(bp, p) for p in bp.parts if p != bp.root}
+    walls = fence(bp, root_pose, models, 0.18)
+    base = [
+        (root_pose @ np.array([x, y, z, 1.0]))[:3]
+        for x in (0, 0.018)
+        for y in (0, 0.28)
+        for z in (0, 1)
+    ]
+    b_lo, b_hi = np.min(base, axis=0), np.max(base, axis=0)
+    assert b_lo[2] == pytest.approx(0.18) and b_hi[2] == pytest.approx(0.46)  # on its edge
+    outer = [w for w in walls if w[1][0] < b_lo[0]]
+    inner = [w for w in walls if w[1][0] > b_hi[0]]
+    assert len(outer) == 1 and len(inner) == 4
+    for _, c, h in walls:
+        near = b_lo[0] if c[0] < b_lo[0] else b_hi[0]
+        assert abs(c[0] - near) - h[0] == pytest.approx(FENCE_CLEARANCE)
+        assert 2 * h[0] == pytest.approx(FENCE_THICKNESS)
+        assert c[2] - h[2] == pytest.approx(0.18)
+        lowest_hole = min(
+            (root_pose @ np.array([*hole.position, 1.0]))[2] for hole in bp.part_type(bp.root).holes
+        )
+        assert c[2] + h[2] < lowest_hole - 0.004
+        for part, m in models.items():
+            T = root_pose @ bp.parts[part][1]
+            pts = (
+                np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+                * np.asarray(m.half_extents)
+                + m.centre
+            ) @ T[:3, :3].T + T[:3, 3]
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            apart = any(
+                lo[k] >= c[k] + h[k] - 1e-9 or hi[k] <= c[k] - h[k] + 1e-9 for k in range(3)
+            )
+            assert apart, (part, c)
+    _, c, h = lying_platform(bp, root_pose, models, 0.18)
+    a_lo, a_hi = assembly_box(bp, root_pose, models)
+    assert c[2] + h[2] == pytest.approx(0.18)
+    assert c[0] - h[0] < a_lo[0] and c[0] + h[0] > a_hi[0]
+    assert c[1] - h[1] < a_lo[1] and c[1] + h[1] > a_hi[1]
