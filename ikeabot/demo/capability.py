@@ -289,10 +289,7 @@ def _check_lowered(bp: Blueprint, part: str, where: str, work: np.ndarray, carri
 def _laid(bp: Blueprint, work: np.ndarray) -> str:
     """How the base part lies in `work`, for messages."""
     face = joined_face(bp.assembly)
-    if face is None:
-        return "as laid"
-    n = inv(work)[:3, :3] @ np.asarray(NORMALS[face], float)
-    if abs(float(n[2])) > 0.999:
+    if not _lying(bp, work):
         return f"lying with its joined {face} face up"
     return (
         f"on its side, its joined {face} face level (the way up in which every panel is "

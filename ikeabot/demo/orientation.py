@@ -134,7 +134,7 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     )
     raise cannot_build(
         f"{first.how} {first.height:.2f} m above the floor (the base part "
-        f"{tried[0].frame.describe()} on the cell's {platform_height:.2f} m platform); the "
+        f"{tried[0].frame.describe()}, on the cell's {platform_height:.2f} m platform); the "
         f"youBot's hand reaches {reach:.2f} m up level",
         f"part `{first.part}`",
         *notes,

@@ -353,7 +353,7 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
     assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
-    assert "its joined +x face up on the cell's 0.18 m platform" in text
+    assert "its joined +x face up, on the cell's 0.18 m platform" in text
     top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
     layout = plan_layout(top, CREW)
     assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
@@ -516,3 +516,32 @@ def test_the_fence_holds_a_base_panel_on_edge_clear_of_its_parts() -> None:
     assert c[2] + h[2] == pytest.approx(0.18)
     assert c[0] - h[0] < a_lo[0] and c[0] + h[0] > a_hi[0]
     assert c[1] - h[1] < a_lo[1] and c[1] + h[1] > a_hi[1]
+
+
+def test_an_assembly_too_tall_every_way_is_refused_naming_each_way(tmp_path: Path) -> None:
+    """A bookshelf 0.78 m deep: joined face up the second side panel goes on flat 0.77 m up;
+    on its back every part stands 0.78 m tall, held at its centre 0.57 m up; on an end 1.0 m
+    tall. No way fits the 0.53 m level reach: exit 3 names the part and height joined face
+    up, and a note for each other way."""
+    src = KITS / "bookshelf"
+    for name, old, new in (
+        ("side_panel.xml", "0.009 0.14 0.5", "0.009 0.39 0.5"),
+        ("shelf.xml", "0.282 0.14 0.009", "0.282 0.39 0.009"),
+    ):
+        text = (src / name).read_text(encoding="utf-8")
+        assert text.count(old) == 2
+        (tmp_path / name).write_text(text.replace(old, new), encoding="utf-8")
+    text = (src / "bookshelf.yaml").read_text(encoding="utf-8")
+    assert text.count("0.220,") == 5 and text.count("0.140,") == 2
+    (tmp_path / "bookshelf.yaml").write_text(
+        text.replace("0.220,", "0.720,").replace("0.140,", "0.390,"), encoding="utf-8"
+    )
+    bp = make_blueprint(load_kit(tmp_path / "bookshelf.yaml"), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
+    assert "0.77 m above the floor" in text
+    assert text.count("= note: built on its +y face") == 1
+    assert "`side_panel[1]` would be held 0.57 m up" in text
+    assert text.count("= note:") == 4
