@@ -5,8 +5,9 @@ flip platform sized from its footprint, its rims overhanging for the grippers, t
 parts join up: the Lack's top upside down, a bookshelf's side panel lying flat on its outer
 face; `Layout.work`; or, when a panel would be held beyond a level hand's reach so, lying
 with that face level on a platform under the whole assembly, its base part held on edge by a
-fence: `ikeabot/demo/orientation.py`, `ikeabot/demo/fence.py`), the platform's far end where the assembly ends up standing (from the base
-part's size and how far the parts stand off it), the staging row of loose parts beside the
+fence: `ikeabot/demo/orientation.py`, `ikeabot/demo/fence.py`), the platform's far end
+where the assembly ends up standing (from the base part's size and how far the parts stand
+off it), the staging row of loose parts beside the
 delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart;
 a panel placed through several holes standing in a rack, `ikeabot/demo/panel.py`), the
 hand-off station at the head of the row, and the robots' starts and waiting spots off the
