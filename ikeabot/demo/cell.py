@@ -3,8 +3,11 @@
 `plan_layout(bp, robots)` computes, with no per-kit numbers: where the base part lies (on a
 flip platform sized from its footprint, its rims overhanging for the grippers, the face its
 parts join up: the Lack's top upside down, a bookshelf's side panel lying flat on its outer
-face; `Layout.work`), the platform's far end where the assembly ends up standing (from the base
-part's size and how far the parts stand off it), the staging row of loose parts beside the
+face; `Layout.work`; or, when a panel would be held beyond a level hand's reach so, lying
+with that face level on a platform under the whole assembly, its base part held on edge by a
+fence: `ikeabot/demo/orientation.py`, `ikeabot/demo/fence.py`), the platform's far end
+where the assembly ends up standing (from the base part's size and how far the parts stand
+off it), the staging row of loose parts beside the
 delivery lane (each bar lying with its hole end towards the lane, rows a robot's width apart;
 a panel placed through several holes standing in a rack, `ikeabot/demo/panel.py`), the
 hand-off station at the head of the row, and the robots' starts and waiting spots off the
@@ -27,6 +30,8 @@ from ikeabot.blueprint.upright import join_faces, work_frame
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
+from ikeabot.demo.fence import assembly_box, fence, lying_platform
+from ikeabot.demo.orientation import choose_orientation
 from ikeabot.demo.panel import (
     EDGE_DEPTH,
     PAD_CLEARANCE,
@@ -38,7 +43,6 @@ from ikeabot.demo.panel import (
     rack_pose,
 )
 from ikeabot.demo.panel_fasteners import check_fastener_heights
-from ikeabot.demo.reach import check_carried_heights
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
@@ -183,21 +187,38 @@ def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     return work
 
 
+def root_pose_for(
+    work: np.ndarray, part_half: np.ndarray, centre: np.ndarray, platform_height: float
+) -> np.ndarray:
+    """The base part's world pose: its work frame axis-aligned with the world's, its low x
+    edge on the flip hinge (x = 0), centred on y = 0, on the platform."""
+    half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
+    lo = centre - half
+    sy = 2 * float(half[1])
+    return trans(-lo[0], -lo[1] - sy / 2, platform_height - lo[2]) @ _from_base(work)
+
+
+def cell_work_frame(bp: Blueprint, fixture: Fixture = Fixture()) -> np.ndarray:
+    """The base part's work frame in this cell: the way up `choose_orientation` takes on the
+    fixture's platform (`Layout.work`)."""
+    return choose_orientation(bp, fixture.platform_height).work
+
+
 def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = Fixture()) -> Layout:
     """The cell for this blueprint and crew (a BackendError, exit 3, if there is none)."""
     root = bp.root
     part_half, centre = box_of(bp, root)
-    work = _work_frame(bp, centre)
-    half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
-    lo = centre - half
-    sx, sy, sz = (2 * float(h) for h in half)
+    _work_frame(bp, centre)  # refuses a base part joined on several faces, naming them
     f = fixture
-    # The base part: its work frame axis-aligned with the world's, its low x edge on the
-    # flip hinge, centred on y = 0, on the platform.
-    root_pose = trans(-lo[0], -lo[1] - sy / 2, f.platform_height - lo[2]) @ _from_base(work)
-    check_carried_heights(bp, bp.carried, root_pose, f.platform_height)
-    models = {p: check_part(bp, p) for p in bp.parts if p != root}
-    check_fastener_heights(bp, [p for p, m in models.items() if m.panel is not None], root_pose)
+    chosen = choose_orientation(bp, f.platform_height)
+    work = chosen.work
+    half = np.abs(np.round(work[:3, :3])).T @ part_half  # the box in the work frame
+    sx, sy, sz = (2 * float(h) for h in half)
+    root_pose = root_pose_for(work, part_half, centre, f.platform_height)
+    models = {p: check_part(bp, p, work) for p in bp.parts if p != root}
+    check_fastener_heights(
+        bp, [p for p, m in models.items() if m.panel is not None], root_pose, work
+    )
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
@@ -223,6 +244,14 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
                 ((x_edge - x_lo) / 2, sy / 2 - f.rim_margin, f.platform_height / 2),
             ),
         )
+    if chosen.frame.lying:  # built on its back or side (ikeabot/demo/fence.py)
+        a_lo, a_hi = assembly_box(bp, root_pose, models)
+        platform = (
+            lying_platform(bp, root_pose, models, f.platform_height),
+            *fence(bp, root_pose, models, f.platform_height),
+        )
+        x_edge = float(a_hi[0]) + 0.02
+        sy = 2 * max(abs(float(a_lo[1])), abs(float(a_hi[1])))
     lane_y = -(sy / 2 + f.lane_gap)
     taker_x = x_edge + f.station_gap
     gap = max(

@@ -402,7 +402,7 @@ def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     if c.panel(a["part"]) is not None:  # a panel's screws or cam bolts (fasten.py)
         from ikeabot.demo.panel_fasteners import panel_fasteners
 
-        fasteners = panel_fasteners(c.blueprint, a["part"])
+        fasteners = panel_fasteners(c.blueprint, a["part"], c.layout.work)
         assert not isinstance(fasteners, str), fasteners  # refused by capability.py
         return Fasten(c.robots[a["robot"]], a["part"], fasteners)
     spot = ex._spot_of(a["part"])

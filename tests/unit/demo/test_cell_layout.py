@@ -338,7 +338,8 @@ def test_a_panel_stands_in_a_rack_as_it_stands_built() -> None:
 
 
 def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
-    """The bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
+    """Built with its joined face up (as an assembly the team action turns over must be),
+    the bookshelf's second side panel goes on flat onto the shelves' upper ends, 0.77 m
     above the floor with its base side panel lying on the platform: beyond the 0.53 m a
     youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
     within it."""
@@ -348,14 +349,90 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     assert 0.5 < reach < 0.56
     bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
     with pytest.raises(BackendError) as err:
-        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"})), CREW)
+        plan_layout(replace(bp, carried=frozenset({"side_panel[1]"}), team_action="flip"), CREW)
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
     assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
+    assert "its joined +x face up, on the cell's 0.18 m platform" in text
     top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
     layout = plan_layout(top, CREW)
     assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
     check_carried_heights(top, top.carried, layout.root_pose, 0.18)
+
+
+@pytest.mark.parametrize(
+    "kit",
+    [
+        KITS / "lack" / "lack.yaml",
+        KITS / "stool" / "stool.yaml",
+        KITS / "three_leg_stool" / "three_leg_stool.yaml",
+        TEST_KITS / "dowel_shelf" / "dowel_shelf.yaml",
+        TEST_KITS / "carried_top" / "carried_top.yaml",
+        TEST_KITS / "mesh_stool" / "mesh_stool.yaml",
+        TEST_KITS / "two_board_shelf" / "two_board_shelf.yaml",
+        TEST_KITS / "bookend" / "bookend.yaml",
+    ],
+    ids=lambda p: p.stem,
+)
+def test_a_kit_that_fits_joined_face_up_keeps_that_frame(kit: Path) -> None:
+    """Every panel of these kits is held within the level reach with the base part's joined
+    face up, so the cell keeps that frame (the one `upright.work_frame` gives, bit for bit)
+    and the layout it has always had."""
+    from ikeabot.blueprint.upright import work_frame
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.orientation import choose_orientation
+
+    bp = make_blueprint(load_kit(kit), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    assert not chosen.frame.lying and not chosen.over()
+    assert np.array_equal(chosen.work, work_frame(bp.assembly, box_of(bp, bp.root)[1]))
+    assert np.array_equal(plan_layout(bp, CREW).work, chosen.work)
+
+
+def test_the_bookshelf_is_built_on_its_back() -> None:
+    """Joined face up, the second side panel would be carried flat 0.77 m up; lying on its
+    back (its joined +x face level, resting on a long edge) every panel stands 0.28 m tall on
+    the platform and is held at 0.32 m, within the reach: the cell takes that way. There the
+    shelves go onto their dowels sideways, which no skill does yet: exit 3 names the part."""
+    from ikeabot.blueprint.upright import work_frames
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.orientation import choose_orientation, grasp_needs
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    assert chosen.frame.lying and chosen.frame.down in ("+y", "-y")
+    assert chosen.frame.joined == "+x"
+    assert {n.part for n in chosen.needs} == set(bp.parts) - {bp.root}
+    assert all(n.height == pytest.approx(0.18 + 0.14) for n in chosen.needs)
+    first = work_frames(bp.assembly, box_of(bp, bp.root)[1])[0]
+    up = replace(chosen, frame=first, needs=grasp_needs(bp, first, 0.18))
+    assert [(n.part, round(n.height, 2)) for n in up.over()] == [("side_panel[1]", 0.77)]
+    W = chosen.work
+    assert np.allclose(W[:3, :3] @ [1, 0, 0], [1, 0, 0])  # the shelves stand off along +x
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD
+    assert "goes onto them sideways" in text and "its joined +x face level" in text
+    assert "part `side_panel[1]`" in text or "part `shelf[" in text
+
+
+def test_the_cube_shelf_stops_at_its_cam_bolts_not_its_height() -> None:
+    """Joined face up its second side would go on flat 0.57 m up; built on its back the
+    height fits and what stops it is the cam bolt among a panel's joins (no skill screws a
+    panel's holes), both in the layout and in the check before it."""
+    from ikeabot.demo.cell import cell_work_frame
+
+    bp = make_blueprint(load_kit(KITS / "cube_shelf" / "cube_shelf.yaml"), tuple(CREW))
+    for call in (
+        lambda: plan_layout(bp, CREW),
+        lambda: check_buildable(bp, [], cell_work_frame(bp)),
+    ):
+        with pytest.raises(BackendError) as err:
+            call()
+        text = err.value.render()
+        assert err.value.exit_code == EXIT_CANNOT_BUILD
+        assert "`cam_bolt`" in text and "above the floor" not in text
 
 
 def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:
@@ -377,3 +454,94 @@ def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) 
     text = err.value.render()
     assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `board`" in text
     assert "on its -x face" in text and "on its +x face" in text and "`peg[" in text
+
+
+def test_the_fence_holds_a_base_panel_on_edge_clear_of_its_parts() -> None:
+    """The bookshelf built on its back: its side panel stands on a long edge; two walls on
+    the platform hold it, 1 mm clear of its faces, below its lowest hole, the wall on the
+    shelves' side cut where each shelf comes down to the platform (three cuts, four
+    stretches); no wall meets a part at its blueprint pose, and the platform lies under the
+    whole assembly."""
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.cell import root_pose_for
+    from ikeabot.demo.fence import (
+        FENCE_CLEARANCE,
+        FENCE_THICKNESS,
+        assembly_box,
+        fence,
+        lying_platform,
+    )
+    from ikeabot.demo.orientation import choose_orientation
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    chosen = choose_orientation(bp, 0.18)
+    half, centre = box_of(bp, bp.root)
+    root_pose = root_pose_for(chosen.work, half, centre, 0.18)
+    models = {p: part_model(bp, p) for p in bp.parts if p != bp.root}
+    walls = fence(bp, root_pose, models, 0.18)
+    base = [
+        (root_pose @ np.array([x, y, z, 1.0]))[:3]
+        for x in (0, 0.018)
+        for y in (0, 0.28)
+        for z in (0, 1)
+    ]
+    b_lo, b_hi = np.min(base, axis=0), np.max(base, axis=0)
+    assert b_lo[2] == pytest.approx(0.18) and b_hi[2] == pytest.approx(0.46)  # on its edge
+    outer = [w for w in walls if w[1][0] < b_lo[0]]
+    inner = [w for w in walls if w[1][0] > b_hi[0]]
+    assert len(outer) == 1 and len(inner) == 4
+    for _, c, h in walls:
+        near = b_lo[0] if c[0] < b_lo[0] else b_hi[0]
+        assert abs(c[0] - near) - h[0] == pytest.approx(FENCE_CLEARANCE)
+        assert 2 * h[0] == pytest.approx(FENCE_THICKNESS)
+        assert c[2] - h[2] == pytest.approx(0.18)
+        lowest_hole = min(
+            (root_pose @ np.array([*hole.position, 1.0]))[2] for hole in bp.part_type(bp.root).holes
+        )
+        assert c[2] + h[2] < lowest_hole - 0.004
+        for part, m in models.items():
+            T = root_pose @ bp.parts[part][1]
+            pts = (
+                np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+                * np.asarray(m.half_extents)
+                + m.centre
+            ) @ T[:3, :3].T + T[:3, 3]
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            apart = any(
+                lo[k] >= c[k] + h[k] - 1e-9 or hi[k] <= c[k] - h[k] + 1e-9 for k in range(3)
+            )
+            assert apart, (part, c)
+    _, c, h = lying_platform(bp, root_pose, models, 0.18)
+    a_lo, a_hi = assembly_box(bp, root_pose, models)
+    assert c[2] + h[2] == pytest.approx(0.18)
+    assert c[0] - h[0] < a_lo[0] and c[0] + h[0] > a_hi[0]
+    assert c[1] - h[1] < a_lo[1] and c[1] + h[1] > a_hi[1]
+
+
+def test_an_assembly_too_tall_every_way_is_refused_naming_each_way(tmp_path: Path) -> None:
+    """A bookshelf 0.78 m deep: joined face up the second side panel goes on flat 0.77 m up;
+    on its back every part stands 0.78 m tall, held at its centre 0.57 m up; on an end 1.0 m
+    tall. No way fits the 0.53 m level reach: exit 3 names the part and height joined face
+    up, and a note for each other way."""
+    src = KITS / "bookshelf"
+    for name, old, new in (
+        ("side_panel.xml", "0.009 0.14 0.5", "0.009 0.39 0.5"),
+        ("shelf.xml", "0.282 0.14 0.009", "0.282 0.39 0.009"),
+    ):
+        text = (src / name).read_text(encoding="utf-8")
+        assert text.count(old) == 2
+        (tmp_path / name).write_text(text.replace(old, new), encoding="utf-8")
+    text = (src / "bookshelf.yaml").read_text(encoding="utf-8")
+    assert text.count("0.220,") == 5 and text.count("0.140,") == 2
+    (tmp_path / "bookshelf.yaml").write_text(
+        text.replace("0.220,", "0.720,").replace("0.140,", "0.390,"), encoding="utf-8"
+    )
+    bp = make_blueprint(load_kit(tmp_path / "bookshelf.yaml"), tuple(CREW))
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, CREW)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD and "part `side_panel[1]`" in text
+    assert "0.77 m above the floor" in text
+    assert text.count("= note: built on its +y face") == 1
+    assert "`side_panel[1]` would be held 0.57 m up" in text
+    assert text.count("= note:") == 4

@@ -62,12 +62,11 @@ SHIPPED_NOT_YET = {
     "go in through the seat from its top face, which lies on the platform as the bench is "
     "built (the fasten skill drives a screw only from its head side); the stretcher between "
     "the two leg panels has no place skill either",
-    "bookshelf": "exit 3: the side panel lies flat and two robots carry the shelves standing, "
-    "but the second side panel goes on flat 0.77 m above the floor, beyond the 0.53 m a "
-    "youBot's level hand reaches",
-    "cube_shelf": "exit 3: the side lies flat, two robots carry the panels standing and the "
-    "fasten skill turns their cam bolts, but the second side would go on flat 0.57 m up, "
-    "beyond the 0.53 m a youBot's level hand reaches",
+    "bookshelf": "exit 3: built on its back (every part within the level reach), the shelves "
+    "go onto their dowels sideways and no skill slides a carried panel onto level holes",
+    "cube_shelf": "exit 3: built on its back (within the level reach), its cam bolts pass, but "
+    "each panel goes onto its dowel and cam bolt sideways and no skill slides a carried "
+    "panel onto level holes",
 }
 
 
