@@ -417,10 +417,11 @@ def test_the_bookshelf_is_built_on_its_back() -> None:
     assert "part `side_panel[1]`" in text or "part `shelf[" in text
 
 
-def test_the_cube_shelf_stops_at_its_cam_bolts_not_its_height() -> None:
+def test_the_cube_shelf_passes_its_cam_bolts_and_stops_at_the_sideways_slide() -> None:
     """Joined face up its second side would go on flat 0.57 m up; built on its back the
-    height fits and what stops it is the cam bolt among a panel's joins (no skill screws a
-    panel's holes), both in the layout and in the check before it."""
+    height fits, the fasten skill's checks pass its cam bolts, and what stops it is the
+    panel going onto its dowel and cam bolt sideways, both in the layout and in the check
+    before it."""
     from ikeabot.demo.cell import cell_work_frame
 
     bp = make_blueprint(load_kit(KITS / "cube_shelf" / "cube_shelf.yaml"), tuple(CREW))
@@ -432,7 +433,8 @@ def test_the_cube_shelf_stops_at_its_cam_bolts_not_its_height() -> None:
             call()
         text = err.value.render()
         assert err.value.exit_code == EXIT_CANNOT_BUILD
-        assert "`cam_bolt`" in text and "above the floor" not in text
+        assert "goes onto them sideways" in text
+        assert "above the floor" not in text and "screws a panel's holes" not in text
 
 
 def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:
