@@ -21,18 +21,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
-from ikeabot.blueprint.lift import (  # noqa: F401  (the limits, re-exported)
+from ikeabot.blueprint.lift import (
     ARM_PAYLOAD,
-    DENSITY,
-    GRAVITY,
-    MASS_SCALE,
     PAD_INSET,
-    PANEL_RATIO,
     TEAM_ARMS,
-    WRIST_EFFORT,
     Grasp,
-    Load,
-    Wrist,
     choose_grasp,
     load_for,
     placed_axis,

@@ -105,7 +105,7 @@ def test_kits_beyond_the_skills_name_the_part(kit: str, part: str, says: str) ->
 
 def test_the_grasp_comes_from_the_shape() -> None:
     """A bar is taken about its long axis, a panel at an edge, pads across its thickness."""
-    from ikeabot.demo.capability import choose_grasp
+    from ikeabot.blueprint.lift import choose_grasp
 
     leg = choose_grasp(np.array([0.2, 0.025, 0.025]))
     assert leg.kind == "bar" and leg.width == pytest.approx(0.05) and leg.reach == 0.0
@@ -122,7 +122,7 @@ def test_a_panel_too_heavy_for_its_wrist_is_refused(tmp_path: Path) -> None:
     check accepts); one arm alone is refused."""
     from dataclasses import replace
 
-    from ikeabot.demo.capability import WRIST_EFFORT
+    from ikeabot.blueprint.lift import WRIST_EFFORT
 
     kit = load_kit(_lack_variant(tmp_path, (0.5, 0.45, 0.006), "low"))
     bp = make_blueprint(kit, tuple(CREW))
