@@ -1,4 +1,5 @@
-"""PickUp, HandOff and Place (a bar into one hole), PlaceJoins (any part onto its holes).
+"""PickUp, HandOff and Place (a bar into one hole), PlaceJoins (any part onto its holes),
+PickUpEdge and HandOffEdge (a panel by an edge; the grasps themselves: `grasp`).
 
 Conventions for a leg-like bar: part x is the long axis, the hole end is x = 0, the bar axis
 runs through ``axis_offset`` (its cross-section centre). A picked bar is carried upright,
@@ -31,6 +32,7 @@ from ikeabot.sim.skills.base import (
     ik_config,
     move_to,
 )
+from ikeabot.sim.skills.grasp import UP, EdgeGrasp, TopDownGrasp
 from ikeabot.sim.skills.navigate import _Coarse, precise
 from ikeabot.sim.thread import ThreadState
 from ikeabot.transforms import inv, rot4, trans
@@ -39,8 +41,6 @@ if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-UP = np.array([0.0, 0.0, 1.0])
-DOWN = -UP
 #: Reach of the TCP ahead of the base centre for a horizontal approach, and its height.
 CARRY_REACH = 0.50
 CARRY_HEIGHT = 0.40
@@ -168,39 +168,39 @@ class PickUp(Skill):
         self.robot, self.part, self.bar, self.grasp_at = robot, part, bar, grasp_at
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        r, bar = self.robot, self.bar
-        T = world.part_pose(self.part)
-        u = T[:3, 0].copy()
-        u[2] = 0.0
-        u /= np.linalg.norm(u)
-        g = bar.point(T, self.grasp_at)
-        goal_xy = g - u * PICK_REACH
+        grasp = TopDownGrasp.of(world.part_pose(self.part), self.bar, self.grasp_at)
+        u = grasp.along
+        goal_xy = grasp.point - u * PICK_REACH
         goal = (float(goal_xy[0]), float(goal_xy[1]), math.atan2(u[1], u[0]))
-        top = g[2] + bar.width / 2
-        grasp_z = top - bar.width / 2 + 0.008
-        pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
-        at = IkTarget(np.array([g[0], g[1], grasp_z]), DOWN, u)
-        lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
+        return pick_up_phases(self.robot, self.part, goal, grasp.phases(self.robot, self.part))
 
-        def carry(w: World) -> TcpMove:
-            if r.grasp is None:  # it slipped out while lifting
-                raise SkillFailure(f"pick_up: {r.name} lost {self.part} before the carry")
-            axis_in_tcp = r.grasp.T_tcp_part[:3, 0]
-            return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.2, ang_speed=1.5, name="carry")
 
-        return [
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
-            *nav_phases(r, goal),
-            ("open", lambda w: Fingers(r, bar.width + 0.024)),
-            ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
-            ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
-            ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-            ("lift", lambda w: TcpMove(r, lift, speed=0.2, name="lift")),
-            ("carry", carry),
-        ]
+def tuck_phase(robot: SimRobot) -> tuple[str, PhaseFactory]:
+    """Fold the arm in (before driving off, after letting go)."""
+    return (
+        "tuck",
+        lambda w: JointMove(robot, arm_target(robot, TUCK), arm_mask(), speed=0.9, name="tuck"),
+    )
+
+
+def pick_up_phases(
+    robot: SimRobot,
+    part: str,
+    base: tuple[float, float, float],
+    grasp: list[tuple[str, PhaseFactory]],
+    standoff: float = 0.15,
+) -> list[tuple[str, PhaseFactory]]:
+    """A pick-up: tuck, drive to `base`, the `grasp`'s phases, then hold the bar upright to
+    carry (SkillFailure if it slipped out while lifting)."""
+    r = robot
+
+    def carry(w: World) -> TcpMove:
+        if r.grasp is None:  # it slipped out while lifting
+            raise SkillFailure(f"pick_up: {r.name} lost {part} before the carry")
+        axis_in_tcp = r.grasp.T_tcp_part[:3, 0]
+        return TcpMove(r, carry_target(r, axis_in_tcp), speed=0.2, ang_speed=1.5, name="carry")
+
+    return [tuck_phase(r), *nav_phases(r, base, standoff=standoff), *grasp, ("carry", carry)]
 
 
 def _approach_fine(taker: SimRobot, point: np.ndarray, a: np.ndarray, what: str) -> TcpMove:
@@ -494,10 +494,7 @@ class Place(Skill):
             ("engage", check),
             ("release", lambda w: Release(r)),
             ("back_off", lambda w: back_off(r)),
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
+            tuck_phase(r),
         ]
 
 
@@ -650,10 +647,7 @@ class PlaceJoins(Skill):
             ("engage", check),
             ("release", lambda w: Release(r)),
             ("back_off", lambda w: level_back_off(r) if level else back_off(r)),
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
+            tuck_phase(r),
         ]
 
 
@@ -682,21 +676,17 @@ class PickUpEdge(Skill):
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
-        T = world.part_pose(self.part)
-        a = T[:3, :3] @ self.inward
-        if abs(a[2]) > 1e-3:
-            raise SkillFailure(f"pick_up: {self.part}'s edge is not upright")
-        a /= np.linalg.norm(a)
-        g = (T @ np.array([*self.edge, 1.0]))[:3] + a * self.depth
-        goal = base_pose_for(g, a, CARRY_REACH)
-        at = IkTarget(g, a, UP)
-        pre = IkTarget(g - a * 0.08, a, UP)
-        up = IkTarget(g + UP * self.lift, a, UP)
+        grasp = EdgeGrasp.of(
+            world.part_pose(self.part),
+            self.edge,
+            self.inward,
+            self.depth,
+            upright=f"pick_up: {self.part}",
+        )
+        goal = base_pose_for(grasp.point, grasp.approach, CARRY_REACH)
+        at, pre, up = grasp.target(), grasp.target(back=0.08), grasp.target(up=self.lift)
         return [
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
+            tuck_phase(r),
             *nav_phases(r, goal),
             ("open", lambda w: Fingers(r, self.thickness + 0.024)),
             ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
@@ -728,25 +718,21 @@ class HandOffEdge(Skill):
         self.edge, self.inward = np.asarray(edge, float), np.asarray(inward, float)
         self.thickness = thickness
 
-    def edge_point(self, world: World) -> tuple[np.ndarray, np.ndarray]:
-        """The taker's grasp point and approach (level), as the world shows the panel now."""
-        T = world.part_pose(self.part)
-        a = T[:3, :3] @ self.inward
-        a = np.array([a[0], a[1], 0.0])
-        a /= np.linalg.norm(a)
-        return (T @ np.array([*self.edge, 1.0]))[:3], a
+    def grasp(self, world: World) -> EdgeGrasp:
+        """The taker's grasp, as the world shows the panel now."""
+        return EdgeGrasp.of(world.part_pose(self.part), self.edge, self.inward)
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         g, t = self.giver, self.taker
         if g.holding != self.part:
             raise SkillFailure(f"hand_off: {g.name} does not hold {self.part}")
-        point, a = self.edge_point(world)
-        goal = base_pose_for(point, a, CARRY_REACH)
-        pre = IkTarget(point - a * 0.08, a, UP)
-        at = IkTarget(point, a, UP)
+        grasp = self.grasp(world)
+        a = grasp.approach
+        goal = base_pose_for(grasp.point, a, CARRY_REACH)
+        pre, at = grasp.target(back=0.08), grasp.target()
 
         def fine(w: World) -> TcpMove:
-            return _approach_fine(t, self.edge_point(w)[0], a, "edge")
+            return _approach_fine(t, self.grasp(w).point, a, "edge")
 
         return [
             *nav_phases(t, goal, standoff=0.25),

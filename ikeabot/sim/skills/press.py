@@ -41,6 +41,7 @@ from ikeabot.sim.skills.base import (
     ik_config,
     move_to,
 )
+from ikeabot.sim.skills.grasp import EdgeGrasp
 from ikeabot.transforms import frame_from_axes, inv, rot4, trans
 
 if TYPE_CHECKING:
@@ -319,11 +320,7 @@ class PressJoins(Skill):
         return state
 
     def grasp_target(self, world: World, back: float) -> IkTarget:
-        T = world.part_pose(self.part)
-        a = T[:3, :3] @ self.inward
-        a = np.array([a[0], a[1], 0.0]) / max(float(np.linalg.norm(a[:2])), 1e-9)
-        g = (T @ np.array([*self.edge, 1.0]))[:3]
-        return IkTarget(g - a * back, a, UP)
+        return EdgeGrasp.of(world.part_pose(self.part), self.edge, self.inward).target(back)
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         from ikeabot.sim.skills.manipulation import (

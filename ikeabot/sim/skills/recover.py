@@ -32,10 +32,7 @@ import pybullet as pb
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.monitor.stance import Stance, stance_of
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
-    Fingers,
-    JointMove,
     Phase,
     PhaseFactory,
     Release,
@@ -44,19 +41,17 @@ from ikeabot.sim.skills.base import (
     SkillStatus,
     TcpMove,
     Wait,
-    arm_mask,
-    arm_target,
     ik_config,
-    move_to,
 )
+from ikeabot.sim.skills.grasp import UP, SideGrasp, TopDownGrasp
 from ikeabot.sim.skills.manipulation import (
-    DOWN,
     LEG,
     PICK_REACH,
-    UP,
     PickUp,
-    carry_target,
+    back_off,
     nav_phases,
+    pick_up_phases,
+    tuck_phase,
 )
 from ikeabot.sim.skills.navigate import (
     BASE_HALF,
@@ -73,24 +68,18 @@ if TYPE_CHECKING:
 
 #: Headings tried around the part, relative to the preferred one (rad).
 SIDES = (0.0, math.pi, math.pi / 2, -math.pi / 2, math.pi / 4, -math.pi / 4, 0.75 * math.pi)
-#: Distances (m) of the base centre from a side grasp, and how far the hand starts back.
+#: Distances (m) of the base centre from a side grasp.
 SIDE_REACHES = (0.62, 0.64, 0.60)
-SIDE_PRE = 0.06
 #: Between grasp points as near the usual one, the one nearer this height (m): mid-window of
 #: the youBot's horizontal reach (0.48-0.68 m out at 0.2-0.3 m high; 0.54-0.64 m at 0.14 m,
 #: none lower).
 SIDE_HEIGHT = 0.24
-#: The hand swings in this high (m) above the side pre-grasp and comes down to it in a
-#: straight line (a joint-space swing straight to it can knock a standing bar over).
-SIDE_HIGH = 0.12
 #: A side grasp is taken this far (m) from the bar's ends at least, in steps of SIDE_STEP.
 END_MARGIN, SIDE_STEP = 0.05, 0.02
 #: The base keeps this clear (m) of obstacles at a chosen side.
 CLEARANCE = 0.04
 #: A bar laid down flat is let go with the hand this high (m; the lowest horizontal reach).
 LAY_HEIGHT = 0.16
-#: A side-grasped bar is lifted this far (m) off what it stands on before it is carried.
-SIDE_LIFT = 0.06
 
 
 def base_clear(
@@ -210,11 +199,8 @@ class PickUpAsItLies(Skill):
     # ---- a bar lying down: top-down ----
     def _lying(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r, bar = self.robot, self.bar
-        T = world.part_pose(self.part)
-        u = T[:3, 0].copy()
-        u[2] = 0.0
-        u /= np.linalg.norm(u)
-        g = bar.point(T, self.grasp_at)
+        grasp = TopDownGrasp.of(world.part_pose(self.part), bar, self.grasp_at)
+        g, u = grasp.point, grasp.along
         usual = _heading(u)
         goal = (*(g - u * PICK_REACH)[:2], usual)
         # the usual side unless a robot or a fixture is there (it drives up to other parts
@@ -224,8 +210,7 @@ class PickUpAsItLies(Skill):
         if usual_free and paths.ok(goal, 0.15):
             self.how = "top_down"
             return PickUp(r, self.part, bar, self.grasp_at).plan(world)
-        top = g[2] + bar.width / 2
-        at = IkTarget(np.array([g[0], g[1], top - bar.width / 2 + 0.008]), DOWN, u)
+        at = grasp.at
         sides = [
             base
             for base in ((*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d) for d in SIDES[1:])
@@ -240,18 +225,7 @@ class PickUpAsItLies(Skill):
         if base is None:
             raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
         self.how = "top_down_side"
-        pre = IkTarget(np.array([g[0], g[1], top + 0.08]), DOWN, u)
-        lift = IkTarget(np.array([g[0], g[1], top + 0.15]), DOWN, u)
-        return self._phases(
-            base,
-            [
-                ("open", lambda w: Fingers(r, bar.width + 0.024)),
-                ("pre_grasp", move_to(r, pre, speed=0.9, name="pre_grasp")),
-                ("descend", lambda w: TcpMove(r, at, speed=0.12, name="descend")),
-                ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-                ("lift", lambda w: TcpMove(r, lift, speed=0.2, name="lift")),
-            ],
-        )
+        return pick_up_phases(r, self.part, base, grasp.phases(r, self.part))
 
     # ---- a bar standing or leaning: from the side ----
     def _side(self, world: World, st: Stance) -> list[tuple[str, PhaseFactory]]:
@@ -285,44 +259,29 @@ class PickUpAsItLies(Skill):
                 roll /= np.linalg.norm(roll)
                 for s in ss:
                     p = bar.point(T, float(s))
-                    at, pre = IkTarget(p, a, roll), IkTarget(p - a * SIDE_PRE, a, roll)
-                    high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)
+                    grasp = SideGrasp(p, a, roll)
                     for reach in SIDE_REACHES:
                         base = (*(p - a * reach)[:2], usual + d)
                         if (
                             base_clear(world, r, base, near=self.part)
                             and (not need_path or paths.ok(base, 0.25))
-                            and _reaches(r, base, at)
-                            and _reaches(r, base, pre)
-                            and _reaches(r, base, high)
+                            and _reaches(r, base, grasp.at)
+                            and _reaches(r, base, grasp.pre)
+                            and _reaches(r, base, grasp.high)
                         ):
                             if st.end_up:
                                 self.how = "lay_down"
-                                return self._lay_down_phases(base, p, a, roll)
+                                return self._lay_down_phases(base, grasp)
                             self.how = "side"
-                            return self._side_phases(base, p, a, roll)
+                            return pick_up_phases(
+                                r, self.part, base, self._side_grasp(grasp), standoff=0.25
+                            )
         raise SkillFailure(f"pick_up: no side from which to grasp {self.part} ({st.text()})")
 
-    def _side_phases(
-        self, base: tuple[float, float, float], p: np.ndarray, a: np.ndarray, roll: np.ndarray
-    ) -> list[tuple[str, PhaseFactory]]:
-        r, bar = self.robot, self.bar
-        pre = IkTarget(p - a * SIDE_PRE, a, roll)
-        high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)  # swung in from above
-        near = IkTarget(p - a * 0.03, a, roll)
-        lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
-        return self._phases(
-            base,
-            [
-                ("open", lambda w: Fingers(r, bar.width + 0.024)),
-                ("pre_grasp_high", move_to(r, high, speed=0.9, name="pre_grasp_high")),
-                ("pre_grasp", lambda w: TcpMove(r, pre, speed=0.15, name="pre_grasp")),
-                ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
-                ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
-                ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-                ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
-            ],
-            standoff=0.25,
+    def _side_grasp(self, grasp: SideGrasp) -> list[tuple[str, PhaseFactory]]:
+        a, roll = grasp.approach, grasp.roll
+        return grasp.phases(
+            self.robot, self.part, self.bar.width, lambda w: self._onto_axis(w, a, roll)
         )
 
     def _onto_axis(self, world: World, a: np.ndarray, roll: np.ndarray) -> TcpMove:
@@ -339,70 +298,25 @@ class PickUpAsItLies(Skill):
         )
 
     def _lay_down_phases(
-        self, base: tuple[float, float, float], p: np.ndarray, a: np.ndarray, roll: np.ndarray
+        self, base: tuple[float, float, float], grasp: SideGrasp
     ) -> list[tuple[str, PhaseFactory]]:
         """A bar standing on its far end would be carried upside down (the hand cannot roll
         it over while it approaches horizontally): grasp it from the side, lay it down flat,
         let go, and pick it up from the floor."""
-        r, bar = self.robot, self.bar
-        pre = IkTarget(p - a * SIDE_PRE, a, roll)
-        high = IkTarget(p - a * SIDE_PRE + UP * SIDE_HIGH, a, roll)  # swung in from above
-        near = IkTarget(p - a * 0.03, a, roll)
-        lift = IkTarget(p + UP * SIDE_LIFT, a, roll)
+        r, p, a = self.robot, grasp.point, grasp.approach
         across = np.cross(UP, a)
         low = np.array([p[0], p[1], LAY_HEIGHT])
         flat = IkTarget(low + UP * 0.10, a, across, roll_symmetric=True)
         down = IkTarget(low, a, across, roll_symmetric=True)
-
-        def away(w: World) -> TcpMove:
-            T = r.tcp_pose()
-            tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0])
-            return TcpMove(r, tgt, speed=0.15, name="back_off")
-
-        again = PickUpAsItLies(r, self.part, bar, self.grasp_at)
+        again = PickUpAsItLies(r, self.part, self.bar, self.grasp_at)
         return [
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
+            tuck_phase(r),
             *nav_phases(r, base, standoff=0.25),
-            ("open", lambda w: Fingers(r, bar.width + 0.024)),
-            ("pre_grasp_high", move_to(r, high, speed=0.9, name="pre_grasp_high")),
-            ("pre_grasp", lambda w: TcpMove(r, pre, speed=0.15, name="pre_grasp")),
-            ("approach", lambda w: TcpMove(r, near, speed=0.12, name="approach")),
-            ("approach_fine", lambda w: self._onto_axis(w, a, roll)),
-            ("close", lambda w: Fingers(r, bar.width - 0.01, grasp=self.part)),
-            ("lift", lambda w: TcpMove(r, lift, speed=0.15, name="lift")),
+            *self._side_grasp(grasp),
             ("lay", lambda w: TcpMove(r, flat, speed=0.15, ang_speed=0.8, name="lay")),
             ("lower", lambda w: TcpMove(r, down, speed=0.1, name="lower")),
             ("let_go", lambda w: Release(r)),
-            ("back_off", away),
+            ("back_off", lambda w: back_off(r)),
             ("settle", lambda w: Wait(1.0, name="settle")),
             ("pick_up_again", lambda w: _Then(again)),
-        ]
-
-    def _phases(
-        self,
-        base: tuple[float, float, float],
-        grasp: list[tuple[str, PhaseFactory]],
-        standoff: float = 0.15,
-    ) -> list[tuple[str, PhaseFactory]]:
-        r = self.robot
-
-        def held() -> IkTarget:
-            if r.grasp is None:  # it slipped out while lifting
-                raise SkillFailure(f"pick_up: {r.name} lost {self.part} before the carry")
-            return carry_target(r, r.grasp.T_tcp_part[:3, 0])
-
-        def carry(w: World) -> TcpMove:
-            return TcpMove(r, held(), speed=0.2, ang_speed=1.5, name="carry")
-
-        return [
-            (
-                "tuck",
-                lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9, name="tuck"),
-            ),
-            *nav_phases(r, base, standoff=standoff),
-            *grasp,
-            ("carry", carry),
         ]
