@@ -1,10 +1,11 @@
 """How high a youBot's hand reaches level, and the carried parts that go on higher.
 
 Two robots carry a panel lying flat with their grippers level (`CarryPlace`); a flat panel
-whose blueprint pose puts it above the highest point a level hand reaches cannot be set down on its
-holes, whatever the cell. `level_reach_height()` computes that height from the youBot model
-(pinocchio, the arm joints' limits, the base on the floor); `check_carried_heights` stops such
-a kit before simulation (exit 3), naming the part, its height and the reach.
+whose blueprint pose puts it above the highest point a level hand reaches cannot be set down
+on its holes, whatever the cell. `level_reach_height()` is that height, from the youBot model
+(`ikeabot.sim.skills.reach.highest_level`: the skills' level-hand IK at its best reach);
+`check_carried_heights` stops such a kit before simulation (exit 3), naming the part, its
+height and the reach.
 """
 
 from __future__ import annotations
@@ -12,42 +13,16 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import box_of, cannot_build
-
-#: Samples of the shoulder and elbow pitch (arm_joints 2 and 3) and of the wrist pitch.
-GRID = 40
-WRIST_SAMPLES = 24
+from ikeabot.sim.skills.reach import highest_level_of
 
 
 def level_reach_height() -> float:
     """The highest the youBot's TCP gets above the floor with the gripper's approach axis
-    level (m): over a grid of shoulder and elbow angles within their limits, the wrist pitch
-    that levels the gripper (where there is one)."""
-    from ikeabot.kinematics.model import YoubotModel, frame_pose, joint_index
-
-    ym = YoubotModel.build()
-    data = ym.new_data()
-    j2, j3, j4 = (joint_index(f"arm_joint_{k}") for k in (2, 3, 4))
-    q = ym.neutral()
-
-    def tilt(x: float) -> float:  # the approach axis's z: 0 when level
-        q[j4] = x
-        return float(frame_pose(ym, data, q)[2, 2])
-
-    best = 0.0
-    wrist = np.linspace(ym.lower[j4], ym.upper[j4], WRIST_SAMPLES)
-    for a in np.linspace(ym.lower[j2], ym.upper[j2], GRID):
-        for b in np.linspace(ym.lower[j3], ym.upper[j3], GRID):
-            q[j2], q[j3] = a, b
-            zs = [tilt(float(x)) for x in wrist]
-            for k in range(len(wrist) - 1):
-                if zs[k] * zs[k + 1] <= 0.0:
-                    tilt(brentq(tilt, float(wrist[k]), float(wrist[k + 1])))
-                    best = max(best, float(frame_pose(ym, data, q)[2, 3]))
-    return best
+    level (m), the base standing where it likes (`highest_level`; computed once)."""
+    return highest_level_of()
 
 
 def carried_height(bp: Blueprint, part: str, root_pose: np.ndarray) -> float:

@@ -3,22 +3,27 @@
 A bar is carried and placed upright with the gripper level (its approach horizontal); the
 highest such TCP, a given distance ahead of the base centre, bounds where the place and
 screw skills may hold a bar that goes into a hole high up (the stacked stool's lower top,
-0.48 m up): `level_height` finds it by bisection on the arm-only IK (pinocchio).
+0.48 m up): `level_height` finds it by bisection on the arm-only IK (pinocchio). The highest
+at any distance (`highest_level`, the base free to stand where it likes: a team carry sets a
+panel down there) is `level_height` at its best reach.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from functools import cache
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
 from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
-
-if TYPE_CHECKING:
-    from ikeabot.kinematics.model import YoubotModel
+from ikeabot.kinematics.model import YoubotModel
+from ikeabot.robot.youbot import YoubotDims
 
 #: Below the highest level TCP the skills keep this much (m): tracking error, the IK's 3 mm.
 REACH_MARGIN = 0.006
+#: The distances ahead of the base centre (m) `highest_level` looks between, and how near
+#: it finds the best one (the top is flat there: 1 cm off it costs well under 1 mm).
+REACH_RANGE, REACH_TOL = (0.30, 0.55), 0.005
 
 
 def reach_seeds(ym: YoubotModel) -> list[np.ndarray]:
@@ -55,3 +60,21 @@ def level_height(ym: YoubotModel, reach: float, tol: float = 0.001) -> float:
         mid = (lo + hi) / 2
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
     return lo
+
+
+def highest_level(ym: YoubotModel, tol: float = 0.001) -> float:
+    """The highest TCP (m above the floor) with the gripper level at any distance ahead of
+    the base centre: `level_height` (to within `tol`) at its best reach in REACH_RANGE."""
+    best = minimize_scalar(
+        lambda reach: -level_height(ym, float(reach), tol),
+        bounds=REACH_RANGE,
+        method="bounded",
+        options={"xatol": REACH_TOL},
+    )
+    return float(-best.fun)
+
+
+@cache
+def highest_level_of(dims: YoubotDims = YoubotDims()) -> float:
+    """`highest_level` of the youBot with these dimensions, computed once a process."""
+    return highest_level(YoubotModel.build(dims))

@@ -74,3 +74,19 @@ def test_the_stools_lower_legs_go_into_the_lower_top() -> None:
     assert {j.a_part for j in bp.joins if j.b_part == leg} == {"lower_top"}
     model = check_part(bp, leg)
     assert model.bar_in_part is not None and model.panel is None
+
+
+def test_the_highest_level_hand_is_the_level_height_at_its_best_reach() -> None:
+    """One computation of the level reach: the capability check's height (the base free to
+    stand anywhere) is `level_height` at its best distance, at least the place reach's and
+    higher than further out; the demo's `level_reach_height` is that number."""
+    from ikeabot.demo.reach import level_reach_height
+    from ikeabot.sim.skills.reach import REACH_TOL, highest_level, highest_level_of
+
+    ym = YoubotModel.build()
+    top = highest_level(ym)
+    at_place = level_height(ym, PLACE_REACH)
+    assert at_place <= top < at_place + 0.005
+    assert level_height(ym, 0.30) < top and level_height(ym, 0.55) < top
+    assert level_reach_height() == highest_level_of() == top
+    assert f"{top:.2f}" == "0.53" and REACH_TOL <= 0.01
