@@ -102,28 +102,11 @@ def build_lack_world(
     for i in range(4):
         pose = lay.top_pose @ lay.leg_targets[i] if preassembled else lay.leg_poses[i]
         world.add_part(PartSpec(f"leg{i}", "Leg", pose, LEG_HALF, LEG_MASS * mass_scale))
-    if preassembled:
+    if preassembled:  # each leg screwed home: its thread seated (`Seat.seat`)
+        axis = np.array([0.0, *BarGeometry().axis_offset])
         for i in range(4):
-            st = ThreadState(
-                f"leg{i}",
-                "table_top",
-                lay.leg_targets[i],
-                np.array([0, 0.025, 0.025]),
-                0.001,
-                0.0,
-                -1,
-            )
-            world.set_collision(world.part_body("table_top"), world.part_body(f"leg{i}"), False)
-            st.cid = world.create_fixed(
-                "attached",
-                (world.part_body("table_top"), -1),
-                (world.part_body(f"leg{i}"), -1),
-                st._com_rel(world, 0.0),
-                500.0,
-                "table_top",
-                f"leg{i}",
-            )
-            st.seated = True
+            st = ThreadState(f"leg{i}", "table_top", lay.leg_targets[i], axis, 0.001, 0.0, -1)
+            st.seat(world)
             world.threads[f"leg{i}"] = st
     add_robot(world, "r0", lay.r0_start)
     add_robot(world, "r1", lay.r1_start)
