@@ -123,8 +123,8 @@ class SideGrasp:
 
 @dataclass(frozen=True)
 class EdgeGrasp:
-    """A level hand's grasp of a panel by one edge: the TCP `point` (world), the level
-    `approach` into the panel, the pads' `roll` (vertical: across a standing panel)."""
+    """A level hand's grasp of a panel by one edge: the TCP `point` (world), the `approach`
+    into the panel (level), the pads' `roll` (vertical: across a standing panel)."""
 
     point: np.ndarray
     approach: np.ndarray
@@ -140,11 +140,15 @@ class EdgeGrasp:
     ) -> EdgeGrasp:
         """The grasp `depth` inside the edge point `edge`, coming in along `inward` (both in
         the part frame) levelled, the part at `T_part`. With `upright` (the skill and part, for
-        the message) the edge must stand upright: SkillFailure if `inward` is not level."""
+        the message) the edge must stand upright, `inward` level within 1 mrad (else a
+        SkillFailure), and the hand comes in along the panel's plane as it stands."""
         a = T_part[:3, :3] @ inward
-        if upright is not None and abs(a[2]) > 1e-3:
-            raise SkillFailure(f"{upright}'s edge is not upright")
-        a = np.array([a[0], a[1], 0.0]) / max(float(np.linalg.norm(a[:2])), 1e-9)
+        if upright is not None:
+            if abs(a[2]) > 1e-3:
+                raise SkillFailure(f"{upright}'s edge is not upright")
+            a = a / np.linalg.norm(a)
+        else:
+            a = np.array([a[0], a[1], 0.0]) / max(float(np.linalg.norm(a[:2])), 1e-9)
         return EdgeGrasp((T_part @ np.array([*edge, 1.0]))[:3] + a * depth, a)
 
     def target(self, back: float = 0.0, up: float = 0.0) -> IkTarget:

@@ -583,38 +583,35 @@ class PlaceJoins(Skill):
             ]
             return np.mean(errs, axis=0)
 
-        def fine(w: World) -> TcpMove:
-            # Closed loop: the held part's measured offset, less the stand-off along the axis.
-            err = mean_error(w) - d * self.stand_off
-            if np.linalg.norm(err) > 0.03:
-                raise SkillFailure(
-                    f"place: {self.part}'s holes {np.linalg.norm(err) * 1000:.0f} mm off"
-                )
-            T_cmd = r.fk(r.q_cmd)
-            t = target(off(self.stand_off))
-            return TcpMove(
-                r,
-                IkTarget(
-                    T_cmd[:3, 3] + err, t.approach, t.roll, roll_symmetric=False, roll_weight=1.0
-                ),
-                speed=0.02,
-                name="align_fine",
-                pos_tol=0.0005,
-            )
+        def closed_loop(distance: float, name: str, limit: float = math.inf) -> PhaseFactory:
+            """Closed loop: move by the held part's measured offset from `distance` short of
+            its goal along the axis (SkillFailure when that is over `limit`)."""
 
-        def lower(w: World) -> TcpMove:
-            err = mean_error(w) - d * self.short
-            T_cmd = r.fk(r.q_cmd)
-            t = target(off(self.short))
-            return TcpMove(
-                r,
-                IkTarget(
-                    T_cmd[:3, 3] + err, t.approach, t.roll, roll_symmetric=False, roll_weight=1.0
-                ),
-                speed=0.02,
-                name="lower",
-                pos_tol=0.0005,
-            )
+            def make(w: World) -> TcpMove:
+                err = mean_error(w) - d * distance
+                if np.linalg.norm(err) > limit:
+                    raise SkillFailure(
+                        f"place: {self.part}'s holes {np.linalg.norm(err) * 1000:.0f} mm off"
+                    )
+                T_cmd = r.fk(r.q_cmd)
+                t = target(off(distance))
+                return TcpMove(
+                    r,
+                    IkTarget(
+                        T_cmd[:3, 3] + err,
+                        t.approach,
+                        t.roll,
+                        roll_symmetric=False,
+                        roll_weight=1.0,
+                    ),
+                    speed=0.02,
+                    name=name,
+                    pos_tol=0.0005,
+                )
+
+            return make
+
+        lower = closed_loop(self.short, "lower")
 
         def check(w: World) -> JointMove:
             errors = pair_errors(w, self.part, self.base_part, self.pairs)
@@ -641,7 +638,7 @@ class PlaceJoins(Skill):
                     r, target(off(self.stand_off)), speed=0.05, name="align", pos_tol=0.001
                 ),
             ),
-            ("align_fine", fine),
+            ("align_fine", closed_loop(self.stand_off, "align_fine", limit=0.03)),
             ("lower", lower),
             ("lower_fine", lower),
             ("engage", check),

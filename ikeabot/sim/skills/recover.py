@@ -176,17 +176,14 @@ class _Then(Phase):
         return status is SkillStatus.SUCCEEDED
 
 
-class PickUpAsItLies(Skill):
+class PickUpAsItLies(PickUp):
     """Pick a bar up from wherever it came to rest, the grasp chosen from its stance; then
-    hold it upright to carry, like `PickUp`."""
-
-    name = "pick_up"
+    hold it upright to carry, as `PickUp` does (its top-down grasp where that is free)."""
 
     def __init__(
         self, robot: SimRobot, part: str, bar: BarGeometry = LEG, grasp_at: float = 0.12
     ) -> None:
-        super().__init__([robot])
-        self.robot, self.part, self.bar, self.grasp_at = robot, part, bar, grasp_at
+        super().__init__(robot, part, bar, grasp_at)
         self.stance: Stance | None = None
         self.how = ""  # the grasp chosen: top_down | top_down_side | side
 
@@ -209,7 +206,7 @@ class PickUpAsItLies(Skill):
         usual_free = base_clear(world, r, goal, skip=tuple(world.parts))
         if usual_free and paths.ok(goal, 0.15):
             self.how = "top_down"
-            return PickUp(r, self.part, bar, self.grasp_at).plan(world)
+            return super().plan(world)
         at = grasp.at
         sides = [
             base
@@ -219,7 +216,7 @@ class PickUpAsItLies(Skill):
         base = next((b for b in sides if paths.ok(b, 0.15)), None)
         if base is None and usual_free:
             self.how = "top_down"
-            return PickUp(r, self.part, bar, self.grasp_at).plan(world)
+            return super().plan(world)
         if base is None and sides:
             base = sides[0]
         if base is None:

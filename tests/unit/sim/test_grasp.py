@@ -45,6 +45,9 @@ def test_an_edge_that_leans_is_refused_only_where_it_must_stand_upright() -> Non
     with pytest.raises(SkillFailure, match="pick_up: panel's edge is not upright"):
         EdgeGrasp.of(T, edge, inward, upright="pick_up: panel")
     assert EdgeGrasp.of(T, edge, inward).approach[2] == 0.0  # a hand-off takes it as it is
+    # standing upright within 1 mrad: taken along the panel's plane as it stands
+    a = EdgeGrasp.of(_standing_panel(5e-4), edge, inward, upright="pick_up: panel").approach
+    assert a == pytest.approx([0.0, np.cos(5e-4), np.sin(5e-4)], abs=1e-12)
 
 
 def test_a_bar_lying_is_taken_from_above_across_its_axis() -> None:
