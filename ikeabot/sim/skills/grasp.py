@@ -124,11 +124,13 @@ class SideGrasp:
 @dataclass(frozen=True)
 class EdgeGrasp:
     """A level hand's grasp of a panel by one edge: the TCP `point` (world), the `approach`
-    into the panel (level), the pads' `roll` (vertical: across a standing panel)."""
+    into the panel (level), the pads' `roll` (vertical: across a standing panel) and how much
+    the IK weighs it (`IkTarget.roll_weight`)."""
 
     point: np.ndarray
     approach: np.ndarray
     roll: np.ndarray = field(default_factory=lambda: UP)
+    roll_weight: float = IkTarget.roll_weight
 
     @staticmethod
     def of(
@@ -153,4 +155,9 @@ class EdgeGrasp:
 
     def target(self, back: float = 0.0, up: float = 0.0) -> IkTarget:
         """The TCP `back` (m) behind the grasp along the approach, `up` above it."""
-        return IkTarget(self.point - self.approach * back + UP * up, self.approach, self.roll)
+        return IkTarget(
+            self.point - self.approach * back + UP * up,
+            self.approach,
+            self.roll,
+            roll_weight=self.roll_weight,
+        )

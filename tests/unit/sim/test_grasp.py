@@ -37,6 +37,8 @@ def test_an_edge_grasp_comes_in_level_along_the_panel_and_depth_inside_its_edge(
     assert back.position == pytest.approx(g.point - g.approach * 0.08)
     assert up.position == pytest.approx(g.point + UP * 0.12)
     assert back.approach is g.approach and up.roll is g.roll
+    assert back.roll_weight == 0.3  # IkTarget's default; a team carry weighs the roll fully
+    assert EdgeGrasp(g.point, g.approach, UP, roll_weight=1.0).target().roll_weight == 1.0
 
 
 def test_an_edge_that_leans_is_refused_only_where_it_must_stand_upright() -> None:
