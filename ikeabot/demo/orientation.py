@@ -119,10 +119,13 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
         )
     if bp.team_action:
         frames = frames[:1]
-    reach = level_reach_height()
+    reach: float | None = None  # computed once a panel needs it (IK, a few CPU seconds)
     tried = []
     for frame in frames:
-        o = Orientation(frame, reach, grasp_needs(bp, frame, platform_height))
+        needs = grasp_needs(bp, frame, platform_height)
+        if needs and reach is None:
+            reach = level_reach_height()
+        o = Orientation(frame, reach or 0.0, needs)
         if not o.over():
             return o
         tried.append(o)
