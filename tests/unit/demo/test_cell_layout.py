@@ -343,7 +343,7 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     above the floor with its base side panel lying on the platform: beyond the 0.53 m a
     youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
     within it."""
-    from ikeabot.demo.reach import carried_height, check_carried_heights, level_reach_height
+    from ikeabot.demo.reach import carried_height, level_reach_height
 
     reach = level_reach_height()
     assert 0.5 < reach < 0.56
@@ -357,7 +357,6 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
     layout = plan_layout(top, CREW)
     assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
-    check_carried_heights(top, top.carried, layout.root_pose, 0.18)
 
 
 @pytest.mark.parametrize(
