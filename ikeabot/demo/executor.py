@@ -141,12 +141,23 @@ class SimExecutor:
             clear_y=self._platform_span(),
             corner=c.layout.root_centre - np.asarray(c.layout.root_half),
             outline=c.outline_in_work,
+            profile=self._assembly_corners(),
         )
         turns = reframe(turns, c.root, c.layout.work)
         flip = Flip(assign_sides(self.world, robots, c.root, turns[0]), c.root, turns)
         if self._attempt > 1:  # a retry: hands back off the part first
             return Chain(flip.name, [BackOff(robots), flip])
         return flip
+
+    def _assembly_corners(self) -> np.ndarray:
+        """The box corners of every part joined to the base part, at their blueprint poses,
+        in its work frame (what sticks out past its hinge edge, `flip_turns`)."""
+        c, box = self.cell, np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+        pts = []
+        for part, m in c.layout.models.items():
+            T = c.in_work(c.blueprint.parts[part][1])
+            pts.append((box * m.half_extents + m.centre) @ T[:3, :3].T + T[:3, 3])
+        return np.vstack(pts)
 
     def _platform_span(self) -> tuple[float, float]:
         """The y span of the flip platform under the base part, in the base part's frame."""
@@ -193,7 +204,7 @@ class SimExecutor:
                 continue
             if math.hypot(x - spot[0], y - spot[1]) < 0.15:
                 continue
-            sk = Navigate(rb, spot, tuck=rb.grasp is None)
+            sk = Navigate(rb, spot, tuck=rb.grasp is None, give_way=True)
             sk.start(self.world)
             self.parking[name] = sk
 

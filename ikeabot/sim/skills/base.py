@@ -69,6 +69,8 @@ class Phase(ABC):
 
     name: str = "phase"
     timeout: float = 60.0
+    #: The robots of the skill running this phase (set when it starts): partners, not traffic.
+    team: tuple[str, ...] = ()
 
     def enter(self, world: World) -> None:  # noqa: B027 - optional hook
         pass
@@ -90,6 +92,7 @@ class Together(Phase):
 
     def enter(self, world: World) -> None:
         for ph in self.phases:
+            ph.team = self.team
             ph.enter(world)
         self.done = [False] * len(self.phases)
 
@@ -158,6 +161,7 @@ class Skill(ABC):
             self._finish(world, True, "")
             return
         self._phase = self._plan[self._i][1](world)
+        self._phase.team = tuple(r.name for r in self.robots)
         self._phase_t0 = world.time
         self._phase.enter(world)
 
@@ -526,6 +530,7 @@ class SeqPhase(Phase):
         while self.i < len(self.parts):
             if self.cur is None:
                 self.cur = self.parts[self.i](world)
+                self.cur.team = self.team
                 self.cur.enter(world)
                 self.t0 = t
             if t - self.t0 > self.cur.timeout:

@@ -62,6 +62,8 @@ GRASP_TOL = (FINGER_SIZE[0] / 3, 0.010, FINGER_SIZE[2] / 4)
 FLIP_REACH = 0.6
 #: The straight last stretch of a flipping robot's drive to its grasp.
 FLIP_STAND_OFF = 0.2
+#: An assembly sticking out past the base part's hinge edge by less than this (m) is flush.
+OVERHANG_TOL = 0.001
 #: How many times an approach is re-planned from where the robot stopped.
 REAPPROACHES = 2
 
@@ -521,6 +523,7 @@ def flip_turns(
     clear_y: tuple[float, float] | None = None,
     corner: Sequence[float] | None = None,
     outline: Callable[[float, float], tuple[float, float] | None] | None = None,
+    profile: np.ndarray | None = None,
 ) -> tuple[QuarterTurn, ...]:
     """The two quarter turns that right an upside-down base part lying with part x along
     world x, its box spanning [0, size] in its frame, its parts standing `stand_off` off it.
@@ -541,6 +544,12 @@ def flip_turns(
     at it (a round seat's frame at its centre); ``outline(x, z)`` gives the base part's y
     span at (x, z) of its frame (a round seat's edge, `ikeabot.sim.bodies.outline_y`): the
     rim grasps go to the real edge there, not to the bounding box's side.
+
+    ``profile`` holds points of the whole assembly (its parts' box corners, n x 3, in the
+    base part's frame). Where the assembly sticks out past the base part's hinge edge (the
+    stool's lower top, 50 mm beyond its table top) both hinges move out to that outline:
+    turning about the base part's own edge would swing the overhang into the platform, and
+    after turn 1 the assembly lies on its outermost parts, not on the near bars' tips.
     """
     from ikeabot.transforms import frame_from_axes
 
@@ -606,9 +615,12 @@ def flip_turns(
         in_body = None if T_bar is None else trans(*c) @ T_bar @ T_tcp
         return FlipGrasp(part, T_tcp, float(extent[b]), in_body)
 
+    # How far the assembly sticks out past the hinge edge x = 0 (under 1 mm: flush).
+    out = 0.0 if profile is None else float(np.min(np.asarray(profile)[:, 0])) - c[0]
+    x_hinge = out if out < -OVERHANG_TOL else 0.0
     ins = near_in_top or (None, None)
     h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
-    t1 = QuarterTurn(np.array([0.0, sy, 0.0]) + c, np.array([0.0, 0.0, 0.0]) + c, (g0, g1))
+    t1 = QuarterTurn(np.array([x_hinge, sy, 0.0]) + c, np.array([x_hinge, 0.0, 0.0]) + c, (g0, g1))
     tip = sz + stand_off
     # The second hinge runs along the near bars' outer faces at their tips (the edge they
     # stand on after turn 1).
@@ -616,6 +628,8 @@ def flip_turns(
     if near_in_top is not None:
         box = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * extent
         edge = min(float((box @ T[:3, :3].T + T[:3, 3])[:, 0].min()) for T in near_in_top)
+    if x_hinge < 0.0:  # the assembly lies on its overhang after turn 1
+        edge = min(edge, x_hinge)
     t2 = QuarterTurn(np.array([edge, sy, tip]) + c, np.array([edge, 0.0, tip]) + c, (h0, h1))
     return (t1, t2)
 

@@ -493,6 +493,7 @@ class Navigate(Skill):
         precise_speed: float = 0.15,
         tuck: bool = False,
         ignore: tuple[str, ...] = (),
+        give_way: bool = False,
     ) -> None:
         super().__init__([robot])
         self.robot = robot
@@ -502,6 +503,8 @@ class Navigate(Skill):
         self.precise_speed = precise_speed
         self.tuck = tuck
         self.ignore = ignore
+        #: An idle robot going to its waiting spot gives way (`_Coarse.give_way`).
+        self.give_way = give_way
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
@@ -513,7 +516,12 @@ class Navigate(Skill):
 
             steps.append(("tuck", lambda w: JointMove(r, arm_target(r, TUCK), name="tuck")))
         steps.append(
-            ("coarse", lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore, final=(gx, gy)))
+            (
+                "coarse",
+                lambda w: _Coarse(
+                    r, stage, self.coarse_speed, self.ignore, final=(gx, gy), give_way=self.give_way
+                ),
+            )
         )
         steps.append(
             (
@@ -522,6 +530,12 @@ class Navigate(Skill):
             )
         )
         return steps
+
+
+#: How far ahead along its path (m) a driving robot looks for robots that came into its way.
+LOOKAHEAD = 0.35
+#: How often (s) a robot stopped for one crossing its path looks whether it has passed.
+HOLD_CHECK = 0.5
 
 
 @dataclass
@@ -537,6 +551,11 @@ class _Coarse(Phase):
     patience: float = 40.0
     #: The straight segment the precise stage will drive after this one (checked for robots).
     final: tuple[float, float] | None = None
+    #: Give way: stop for a robot that comes onto the next `LOOKAHEAD` of the path after it
+    #: was planned, wait while it moves, plan round it once it stands (`_wait_out`). An idle
+    #: robot going to its waiting spot gives way; a robot doing a step drives on as planned
+    #: (robots standing still were planned round; the others give way to it).
+    give_way: bool = False
 
     def enter(self, world: World) -> None:
         self.legs: list[BaseMove] = []
@@ -545,6 +564,8 @@ class _Coarse(Phase):
         self.blocked = ""
         self._tried = 0.0
         self._goal0 = self.goal
+        self._seen: dict[str, tuple[float, float]] = {}
+        self._held: tuple | None = None  # (leg, stopped at, cutters' positions, checked at)
         self._plan(world)
 
     def _plan(self, world: World) -> bool:
@@ -570,7 +591,7 @@ class _Coarse(Phase):
                 g = g - back * 0.05
             end = np.array(goal[:2]) if self.final is None else np.array(self.final)
             poses = [(*(g + s * (end - g)), goal[2]) for s in np.linspace(0.0, 1.0, 8)]
-            who = robots_in_the_way(world, r, poses)
+            who = [n for n in robots_in_the_way(world, r, poses) if n not in self.team]
             if who:
                 self.blocked = f"{', '.join(who)} {IN_THE_WAY}"
                 return False
@@ -581,12 +602,66 @@ class _Coarse(Phase):
                 return False
             goal = (float(g[0]), float(g[1]), goal[2])
         self.goal = goal
+        self._seen = {n: o.base_pose()[:2] for n, o in world.robots.items() if o is not r}
         self.legs.append(PathMove(r, [np.asarray(q, float) for q in path], goal[2], self.speed))
         self.legs[0].enter(world)
         self.blocked = ""
         return True
 
+    def _cut_off(self, world: World, leg: PathMove) -> list[str]:
+        """The robots that moved since the path was planned and now stand on its next
+        `LOOKAHEAD` (their outline within 2 cm of this robot's there)."""
+        pts = getattr(leg, "pts", None)
+        if pts is None or len(pts) < 2:
+            return []
+        here = np.asarray(self.robot.q_cmd[:2], float)
+        samples = [
+            pts[i] + (pts[i + 1] - pts[i]) * f
+            for i in range(len(pts) - 1)
+            for f in np.linspace(0.0, 1.0, max(2, int(np.linalg.norm(pts[i + 1] - pts[i]) / 0.05)))
+        ]
+        moved = [
+            n
+            for n, o in world.robots.items()
+            if o is not self.robot
+            and n not in self.team  # a hand-off's giver, a team step's other robot
+            and (n not in self._seen or math.dist(o.base_pose()[:2], self._seen[n]) > 0.05)
+        ]
+        if not moved:  # robots standing where they stood at planning are planned round
+            return []
+        k = int(np.argmin([np.linalg.norm(q - here) for q in samples]))
+        yaw = float(self.robot.q_cmd[2])
+        ahead = [
+            (float(q[0]), float(q[1]), yaw)
+            for q in samples[k + 1 :]
+            if 0.05 < np.linalg.norm(q - here) <= LOOKAHEAD
+        ]
+        if not ahead:
+            return []
+        return [n for n in robots_in_the_way(world, self.robot, ahead, margin=0.02) if n in moved]
+
+    def _wait_out(self, world: World, t: float) -> bool:
+        """Stopped for robots that came onto the path: wait while they move on (a robot
+        passing by is not planned round); plan again once the way is clear or they stand
+        still in it (then the new path goes round them)."""
+        leg, t_stop, last, t_last = self._held  # type: ignore[misc]
+        if t - t_last < HOLD_CHECK:
+            return False
+        who = self._cut_off(world, leg)
+        now = {n: world.robots[n].base_pose()[:2] for n in who}
+        standing = all(n in last and math.dist(now[n], last[n]) < 0.02 for n in who)
+        if not who or standing:
+            self._held = None
+            self.legs, self.k, self._tried = [], 0, t - 1.0  # plan again now
+            return False
+        if t - t_stop > self.patience:
+            raise SkillFailure(f"navigate: {', '.join(who)} kept crossing the path")
+        self._held = (leg, t_stop, now, t)
+        return False
+
     def update(self, world: World, t: float) -> bool:
+        if self._held is not None:
+            return self._wait_out(world, t)
         if not self.legs:
             if t - self._tried < 1.0:
                 return False
@@ -596,7 +671,17 @@ class _Coarse(Phase):
                     raise SkillFailure(f"navigate: {self.blocked} (waited {t:.0f} s)")
                 return False
             self.t0 = t
+        if self.k >= len(self.legs):  # done (updated again after it said so)
+            return True
         leg = self.legs[self.k]
+        who = self._cut_off(world, leg) if self.give_way and isinstance(leg, PathMove) else []
+        if who:
+            # Another robot came into the way since the path was planned: stop where the
+            # base is, and wait for it to pass or plan round it (`_wait_out`).
+            self.robot.command(self.robot.q_cmd.copy())  # zero velocity, where it is
+            last = {n: world.robots[n].base_pose()[:2] for n in who}
+            self._held = (leg, t, last, t)
+            return False
         if not leg.update(world, t - self.t0):
             return False
         self.k += 1
