@@ -204,7 +204,7 @@ class SimExecutor:
                 continue
             if math.hypot(x - spot[0], y - spot[1]) < 0.15:
                 continue
-            sk = Navigate(rb, spot, tuck=rb.grasp is None, give_way=True)
+            sk = Navigate(rb, spot, tuck=rb.grasp is None)
             sk.start(self.world)
             self.parking[name] = sk
 

@@ -503,7 +503,7 @@ class Navigate(Skill):
         self.precise_speed = precise_speed
         self.tuck = tuck
         self.ignore = ignore
-        #: An idle robot going to its waiting spot gives way (`_Coarse.give_way`).
+        #: Stop for robots that come onto the path after it was planned (`_Coarse.give_way`).
         self.give_way = give_way
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
@@ -552,9 +552,9 @@ class _Coarse(Phase):
     #: The straight segment the precise stage will drive after this one (checked for robots).
     final: tuple[float, float] | None = None
     #: Give way: stop for a robot that comes onto the next `LOOKAHEAD` of the path after it
-    #: was planned, wait while it moves, plan round it once it stands (`_wait_out`). An idle
-    #: robot going to its waiting spot gives way; a robot doing a step drives on as planned
-    #: (robots standing still were planned round; the others give way to it).
+    #: was planned, wait while it moves, plan round it once it stands (`_wait_out`). Meant
+    #: for an idle robot going to its waiting spot (a robot doing a step drives on as
+    #: planned); not yet set by the executor (docs/robots.md, Navigate).
     give_way: bool = False
 
     def enter(self, world: World) -> None:
