@@ -18,9 +18,27 @@ import os
 import socket
 import sys
 import time
+from collections.abc import MutableMapping
 from pathlib import Path
 
 from ikeabot.problems import EXIT_FAILED, EXIT_OK, EXIT_USAGE, Problem
+
+#: Ray's observability that a trials run does not read (usage stats, metrics, task events,
+#: event stats: the runner keeps its own figures), off unless the user set them. Ray's C++
+#: configuration reads these when `ray` is imported; the processes `ray.init` starts (GCS,
+#: raylet, workers) inherit them.
+QUIET_RAY_ENV = (
+    ("RAY_USAGE_STATS_ENABLED", "0"),
+    ("RAY_enable_metrics_collection", "0"),
+    ("RAY_task_events_report_interval_ms", "0"),
+    ("RAY_event_stats", "0"),
+)
+
+
+def quiet_ray(environ: MutableMapping[str, str]) -> None:
+    """Set `QUIET_RAY_ENV` in ``environ`` where the user has not set them (before `import ray`)."""
+    for key, value in QUIET_RAY_ENV:
+        environ.setdefault(key, value)
 
 
 def _usage(message: str, where: str) -> int:
@@ -66,6 +84,7 @@ def cmd_trials(args) -> int:
     except BackendError as err:
         print(err.render(), file=sys.stderr)
         return err.exit_code
+    quiet_ray(os.environ)
     try:
         import ray
     except ImportError:
