@@ -127,6 +127,8 @@ class Stepping:
     #: Substeps per control period (a finer physics step, the same control period) while a
     #: press fit seats (an attachment of a kind in `FINE_KINDS`); 0: never finer.
     fine_substeps: int = 0
+    #: Attachment kinds that need the fine step while one exists (see `FINE_KINDS`).
+    fine_kinds: frozenset[str] = frozenset({"fit"})
 
     @property
     def control_period(self) -> float:
@@ -163,6 +165,7 @@ class World:
     solver_iterations: int = DEFAULT_STEPPING.solver_iterations
     sleep: bool = DEFAULT_STEPPING.sleep
     fine_substeps: int = DEFAULT_STEPPING.fine_substeps
+    fine_kinds: frozenset[str] = DEFAULT_STEPPING.fine_kinds
     trace_hz: float = 20.0
     frame_period: float | None = None
     camera: Camera = field(default_factory=Camera)
@@ -239,6 +242,7 @@ class World:
             solver_iterations=stepping.solver_iterations,
             sleep=stepping.sleep,
             fine_substeps=stepping.fine_substeps,
+            fine_kinds=stepping.fine_kinds,
             **kw,
         )
 
@@ -479,7 +483,8 @@ class World:
     # -- stepping -------------------------------------------------------------------------
     def needs_fine_steps(self) -> bool:
         """Whether this period needs the fine physics step (a press fit is seating)."""
-        return any(a.kind in FINE_KINDS for a in self.attachments.values())
+        kinds = self.fine_kinds
+        return any(a.kind in kinds for a in self.attachments.values())
 
     def _choose_step(self) -> None:
         """The fine or the coarse physics step for this control period; on a change the

@@ -402,6 +402,9 @@ class TcpMove(Phase):
             r.q_cmd, 1.0, IkOptions(dofs=dofs, max_iter=300, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
         )
         self.q_prev = r.q_cmd.copy()
+        # What the end configuration itself misses the goal by (a 6-D goal for the 5-joint
+        # arm is a least-squares compromise): waiting cannot bring the TCP closer than that.
+        self.reach_err = float(np.linalg.norm(r.fk(self.q_end)[:3, 3] - self.p1))
 
     def _target_at(self, s: float) -> IkTarget:
         R = self.R0 @ pin.exp3(self.w * s)
@@ -431,7 +434,7 @@ class TcpMove(Phase):
         if t < self.T:
             return False
         err = np.linalg.norm(r.tcp_pose()[:3, 3] - self.p1)
-        return bool(err < self.pos_tol) or t > self.T + self.settle
+        return bool(err < self.pos_tol + self.reach_err) or t > self.T + self.settle
 
 
 @dataclass

@@ -128,3 +128,45 @@ def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
         assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
         assert w.substep_counts == {"coarse": 10, "fine": 12}
         assert w.time == pytest.approx(8 / 60) and w.dt == pytest.approx(1 / 60)
+
+
+def _run_phase(w: World, ph) -> float:
+    """Run a phase to its end; the simulated seconds it took."""
+    ph.enter(w)
+    t = 0.0
+    while True:
+        w.step(1)
+        t += w.dt
+        if ph.update(w, t):
+            return t
+
+
+def test_a_tcp_move_whose_goal_the_arm_cannot_meet_exactly_does_not_wait_out_its_settle() -> None:
+    """A 6-D goal (position, approach, roll) for the 5-joint arm is a least-squares
+    compromise; once the TCP is where the end configuration puts it, the move is done (it
+    used to wait its whole `settle` for a tolerance no waiting could meet)."""
+    from ikeabot.kinematics.ik import IkTarget
+    from ikeabot.sim.skills.base import TcpMove
+
+    with _world(True) as w:
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.step(30)
+        model = r.model.model
+        q_mid = r.q_cmd.copy()
+        q_mid[3:8] = 0.5 * (model.lowerPositionLimit[3:8] + model.upperPositionLimit[3:8]) + 0.3
+        T = r.fk(q_mid)
+
+        def move(tilt: float) -> TcpMove:
+            a = T[:3, 2] + tilt * (T[:3, 0] + T[:3, 1])
+            target = IkTarget(
+                T[:3, 3], a / np.linalg.norm(a), T[:3, 0], roll_symmetric=False, roll_weight=1.0
+            )
+            return TcpMove(r, target, speed=0.05, pos_tol=0.001)
+
+        _run_phase(w, move(0.0))  # a goal the arm meets exactly
+        ph = move(0.02)  # the approach tilted out of the arm's plane: met only in part
+        took = _run_phase(w, ph)
+        assert ph.reach_err > 0.002  # the case exists: the best configuration misses by mm
+        assert took < ph.T + 0.5 * ph.settle
+        err = np.linalg.norm(r.tcp_pose()[:3, 3] - ph.p1)
+        assert err < ph.pos_tol + ph.reach_err
