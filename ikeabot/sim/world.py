@@ -127,7 +127,7 @@ class Stepping:
     #: Substeps per control period (a finer physics step, the same control period) while a
     #: press fit seats (an attachment of a kind in `FINE_KINDS`); 0: never finer.
     fine_substeps: int = 0
-    #: Attachment kinds that need the fine step while one exists (see `FINE_KINDS`).
+    #: Attachment kinds that take the fine step while one exists (`FINE_KINDS`).
     fine_kinds: frozenset[str] = frozenset({"fit"})
 
     @property
@@ -141,18 +141,18 @@ BASELINE_STEPPING = Stepping(1.0 / 240.0, 4, 80)
 #: The default: 240 Hz physics, 4 substeps (60 Hz control), 80 solver iterations, sleeping
 #: bodies. See docs/faults.md ("Speed of the simulation") for the measurements.
 DEFAULT_STEPPING = Stepping(1.0 / 240.0, 4, 80, sleep=True)
-#: 120 Hz physics x2 (the same 60 Hz control), 240 Hz while a press fit seats; the robots'
-#: motor gains follow the step (`motor_gains`). The Lack, side_table, coffee_table,
-#: round_leg_table, bookend and tray_stop build with it, 2.3x the Lack's real-time factor
-#: per CPU s of 9d101a2; the three_leg_stool does not (measured: it ends not upright), so
-#: it is not the default (docs/faults.md, "Speed").
-FAST_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4)
-
 #: Attachments that need the fine step while they exist: a press fit's slip model
 #: (`ikeabot/sim/skills/press.py`, `ikeabot/sim/joins.py`) reads the fit constraint's force
-#: every substep against the fit's holding force; at 120 Hz a bookend's upright stopped
-#: 3.2 mm short of seated at the end of its push (measured), at 240 Hz it seats.
-FINE_KINDS = frozenset({"fit"})
+#: every substep against the fit's holding force (at 120 Hz a bookend's upright stopped
+#: 3.2 mm short of seated at the end of its push, measured; at 240 Hz it seats); a flip's
+#: hinge (`ikeabot/sim/skills/flip.py`) turns a whole assembly held by two robots (at
+#: 120 Hz the three_leg_stool's turn lagged 2-5 deg and the stool tipped over as it was set
+#: down, measured; at 240 Hz it stands).
+FINE_KINDS = frozenset({"fit", "hinge"})
+#: 120 Hz physics x2 (the same 60 Hz control), 240 Hz while a press fit seats or a flip
+#: turns (`FINE_KINDS`); the robots' motor gains follow the step (`motor_gains`). See
+#: docs/faults.md ("Speed") for what builds with it and how fast.
+FAST_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4, fine_kinds=FINE_KINDS)
 
 
 @dataclass

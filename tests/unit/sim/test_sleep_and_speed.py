@@ -108,9 +108,13 @@ def test_a_robot_tracks_a_move_at_the_fast_step_as_at_the_baseline() -> None:
     np.testing.assert_allclose(default, base, atol=0.0025)
 
 
-def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
-    """The fast stepping is 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
-    reads its force every substep), the same control period; the motor gains follow."""
+@pytest.mark.parametrize(("kind", "fine"), [("fit", True), ("hinge", True), ("grasp", False)])
+def test_the_world_steps_finer_while_a_press_fit_seats_or_a_flip_turns(
+    kind: str, fine: bool
+) -> None:
+    """The fast stepping is 120 Hz, 240 Hz while a fit constraint (the press fit's slip reads
+    its force every substep) or a flip's hinge exists, the same control period; the motor
+    gains follow. Other constraints (a grasp) keep the coarse step."""
     with World.with_stepping(FAST_STEPPING) as w:
         w.add_floor()
         r = add_robot(w, "r", (0.0, 0.0, 0.0))
@@ -119,8 +123,12 @@ def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
         w.step(3)
         assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
         assert w.substep_counts == {"coarse": 6, "fine": 0}
-        cid = w.create_point("fit", body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
+        cid = w.create_point(kind, body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
         w.step(3)
+        if not fine:
+            assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+            assert w.substep_counts == {"coarse": 12, "fine": 0}
+            return
         assert w.timestep == pytest.approx(1 / 240) and r.gains == list(MOTOR_GAINS)
         assert w.substep_counts == {"coarse": 6, "fine": 12}
         w.remove(cid)
