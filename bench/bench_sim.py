@@ -3,7 +3,7 @@
 Default (`--demo`): the Lack demo headless (no GIF, no progress bar), once with the stepping
 before this bench measured it (`BASELINE_STEPPING`: 240 Hz physics, 60 Hz control, 80 solver
 iterations), with the default (the same, sleeping bodies) and with `FAST_STEPPING` (120 Hz,
-240 Hz while a press fit seats, sleeping), side by side in one run: real-time factor
+240 Hz while a press fit seats or a flip turns, sleeping), side by side in one run: real-time factor
 (simulated s per wall s of the simulation loop), makespan, worst part error, success.
 `--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
 `--scenario`: the sequential Lack script's skill durations beside the paper's figures.
