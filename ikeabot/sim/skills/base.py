@@ -402,9 +402,11 @@ class TcpMove(Phase):
             r.q_cmd, 1.0, IkOptions(dofs=dofs, max_iter=300, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
         )
         self.q_prev = r.q_cmd.copy()
-        # What the end configuration itself misses the goal by (a 6-D goal for the 5-joint
-        # arm is a least-squares compromise): waiting cannot bring the TCP closer than that.
-        self.reach_err = float(np.linalg.norm(r.fk(self.q_end)[:3, 3] - self.p1))
+        # Where the end configuration puts the TCP and how far that misses the goal (a 6-D
+        # goal for the 5-joint arm is a least-squares compromise): no waiting brings the TCP
+        # closer to the goal than that, so past `pos_tol` the move waits for that point.
+        self.p_end = r.fk(self.q_end)[:3, 3]
+        self.reach_err = float(np.linalg.norm(self.p_end - self.p1))
 
     def _target_at(self, s: float) -> IkTarget:
         R = self.R0 @ pin.exp3(self.w * s)
@@ -433,8 +435,9 @@ class TcpMove(Phase):
         r.command(q, qd)
         if t < self.T:
             return False
-        err = np.linalg.norm(r.tcp_pose()[:3, 3] - self.p1)
-        return bool(err < self.pos_tol + self.reach_err) or t > self.T + self.settle
+        tcp = r.tcp_pose()[:3, 3]
+        goal = self.p1 if self.reach_err < self.pos_tol else self.p_end
+        return bool(np.linalg.norm(tcp - goal) < self.pos_tol) or t > self.T + self.settle
 
 
 @dataclass

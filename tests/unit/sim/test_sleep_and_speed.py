@@ -151,8 +151,8 @@ def _run_phase(w: World, ph) -> float:
 
 def test_a_tcp_move_whose_goal_the_arm_cannot_meet_exactly_does_not_wait_out_its_settle() -> None:
     """A 6-D goal (position, approach, roll) for the 5-joint arm is a least-squares
-    compromise; once the TCP is where the end configuration puts it, the move is done (it
-    used to wait its whole `settle` for a tolerance no waiting could meet)."""
+    compromise; once the TCP is within `pos_tol` of where the end configuration puts it, the
+    move is done (it used to wait its whole `settle` for a tolerance no waiting could meet)."""
     from ikeabot.kinematics.ik import IkTarget
     from ikeabot.sim.skills.base import TcpMove
 
@@ -176,5 +176,4 @@ def test_a_tcp_move_whose_goal_the_arm_cannot_meet_exactly_does_not_wait_out_its
         took = _run_phase(w, ph)
         assert ph.reach_err > 0.002  # the case exists: the best configuration misses by mm
         assert took < ph.T + 0.5 * ph.settle
-        err = np.linalg.norm(r.tcp_pose()[:3, 3] - ph.p1)
-        assert err < ph.pos_tol + ph.reach_err
+        assert np.linalg.norm(r.tcp_pose()[:3, 3] - ph.p_end) < ph.pos_tol
