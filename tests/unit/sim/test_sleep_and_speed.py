@@ -108,9 +108,13 @@ def test_a_robot_tracks_a_move_at_the_fast_step_as_at_the_baseline() -> None:
     np.testing.assert_allclose(default, base, atol=0.0025)
 
 
-def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
-    """The fast stepping is 120 Hz, 240 Hz while a fit constraint exists (the press fit's slip
-    reads its force every substep), the same control period; the motor gains follow."""
+@pytest.mark.parametrize(("kind", "fine"), [("fit", True), ("hinge", True), ("grasp", False)])
+def test_the_world_steps_finer_while_a_press_fit_seats_or_a_flip_turns(
+    kind: str, fine: bool
+) -> None:
+    """The fast stepping is 120 Hz, 240 Hz while a fit constraint (the press fit's slip reads
+    its force every substep) or a flip's hinge exists, the same control period; the motor
+    gains follow. Other constraints (a grasp) keep the coarse step."""
     with World.with_stepping(FAST_STEPPING) as w:
         w.add_floor()
         r = add_robot(w, "r", (0.0, 0.0, 0.0))
@@ -119,8 +123,12 @@ def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
         w.step(3)
         assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
         assert w.substep_counts == {"coarse": 6, "fine": 0}
-        cid = w.create_point("fit", body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
+        cid = w.create_point(kind, body, np.zeros(3), w.body_com_pose(body)[:3, 3], 50.0)
         w.step(3)
+        if not fine:
+            assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
+            assert w.substep_counts == {"coarse": 12, "fine": 0}
+            return
         assert w.timestep == pytest.approx(1 / 240) and r.gains == list(MOTOR_GAINS)
         assert w.substep_counts == {"coarse": 6, "fine": 12}
         w.remove(cid)
@@ -128,3 +136,44 @@ def test_the_world_steps_finer_while_a_press_fit_seats() -> None:
         assert w.timestep == pytest.approx(1 / 120) and r.gains == motor_gains(1 / 120)
         assert w.substep_counts == {"coarse": 10, "fine": 12}
         assert w.time == pytest.approx(8 / 60) and w.dt == pytest.approx(1 / 60)
+
+
+def _run_phase(w: World, ph) -> float:
+    """Run a phase to its end; the simulated seconds it took."""
+    ph.enter(w)
+    t = 0.0
+    while True:
+        w.step(1)
+        t += w.dt
+        if ph.update(w, t):
+            return t
+
+
+def test_a_tcp_move_whose_goal_the_arm_cannot_meet_exactly_does_not_wait_out_its_settle() -> None:
+    """A 6-D goal (position, approach, roll) for the 5-joint arm is a least-squares
+    compromise; once the TCP is within `pos_tol` of where the end configuration puts it, the
+    move is done (it used to wait its whole `settle` for a tolerance no waiting could meet)."""
+    from ikeabot.kinematics.ik import IkTarget
+    from ikeabot.sim.skills.base import TcpMove
+
+    with _world(True) as w:
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.step(30)
+        model = r.model.model
+        q_mid = r.q_cmd.copy()
+        q_mid[3:8] = 0.5 * (model.lowerPositionLimit[3:8] + model.upperPositionLimit[3:8]) + 0.3
+        T = r.fk(q_mid)
+
+        def move(tilt: float) -> TcpMove:
+            a = T[:3, 2] + tilt * (T[:3, 0] + T[:3, 1])
+            target = IkTarget(
+                T[:3, 3], a / np.linalg.norm(a), T[:3, 0], roll_symmetric=False, roll_weight=1.0
+            )
+            return TcpMove(r, target, speed=0.05, pos_tol=0.001)
+
+        _run_phase(w, move(0.0))  # a goal the arm meets exactly
+        ph = move(0.02)  # the approach tilted out of the arm's plane: met only in part
+        took = _run_phase(w, ph)
+        assert ph.reach_err > 0.002  # the case exists: the best configuration misses by mm
+        assert took < ph.T + 0.5 * ph.settle
+        assert np.linalg.norm(r.tcp_pose()[:3, 3] - ph.p_end) < ph.pos_tol
