@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.recovery.around import BLOCKED_FOR_GOOD, TURNS, Blocked, approach_around, clear_of
+from ikeabot.demo.approach import BLOCKED_FOR_GOOD, TURNS, Blocked, clear_of, clear_stance
 from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills.manipulation import UP, base_pose_for
 from ikeabot.sim.world import World
@@ -37,7 +37,7 @@ def _world() -> World:
 def test_with_no_robot_broken_the_usual_approach_is_kept() -> None:
     with _world() as w:
         r = add_robot(w, "worker", (-1.5, -1.5, 0.0))
-        got = approach_around(
+        got = clear_stance(
             w, r, [], np.array([0.0, 1.0, 0.0]), _base_for, _targets_for, "x", "work"
         )
         assert got.turn == 0.0 and np.allclose(got.approach, [0.0, 1.0, 0.0])
@@ -51,8 +51,8 @@ def test_a_broken_robot_on_the_work_spot_turns_the_approach_the_least_that_clear
         b = add_robot(w, "broken", (spot[0] + 0.2, spot[1] - 0.1, 0.3))  # where it stopped
         w.step(30)
         assert not clear_of(w, r, [b], spot)  # the usual spot is taken
-        got = approach_around(w, r, [b], a0, _base_for, _targets_for, "x", "work")
-        assert got.turn != 0.0
+        got = clear_stance(w, r, [b], a0, _base_for, _targets_for, "x", "work")
+        assert got.turn != 0.0 and got.back == 0.0 and got.skew == 0.0
         assert clear_of(w, r, [b], _base_for(got.approach))
         # no smaller turn is clear of it
         c, s = math.cos, math.sin
@@ -79,7 +79,7 @@ def test_no_spot_left_is_blocked_for_good() -> None:
         ]
         w.step(30)
         with pytest.raises(Blocked) as err:
-            approach_around(w, r, ring, a0, _base_for, _targets_for, "x", "work")
+            clear_stance(w, r, ring, a0, _base_for, _targets_for, "x", "work")
         assert BLOCKED_FOR_GOOD in str(err.value) and "b0" in str(err.value)
 
 
