@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from ikeabot.kinematics.ik import IkTarget
 from ikeabot.demo.approach import BLOCKED_FOR_GOOD, TURNS, Blocked, clear_of, clear_stance
+from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills.manipulation import UP, base_pose_for
 from ikeabot.sim.world import World
