@@ -118,3 +118,29 @@ def test_a_broken_robot_on_the_taker_spot_turns_the_giver_first() -> None:
         now = GiverTurn(giver, taker, [broken])
         assert clear_of(w, taker, [broken], now.taker_at(w, 0.0), 0.25)
         assert "turned" in sk.turned() and "broken" in sk.turned()
+
+
+def test_a_blocked_approach_is_worked_from_further_back_the_arm_stretched_or_swung() -> None:
+    # one approach only (`turns=(0,)`): the broken robot stands across the front of the usual
+    # stance, so the base stands further back along the same approach, and the arm still
+    # reaches both targets in turn from there (and from SLACK further back)
+    from ikeabot.demo.approach import SLACK, moved, reaches_in_turn
+
+    reach = 0.46
+    a0 = np.array([0.0, 1.0, 0.0])
+
+    def base_for(a: np.ndarray) -> tuple[float, float, float]:
+        return base_pose_for(WORK, a, reach)
+
+    with _world() as w:
+        spot = base_for(a0)
+        r = add_robot(w, "worker", (-1.5, -1.5, 0.0))
+        b = add_robot(w, "broken", (spot[0] + 0.45, spot[1] + 0.27, 0.0))  # across its front
+        w.step(30)
+        assert not clear_of(w, r, [b], spot)
+        got = clear_stance(w, r, [b], a0, base_for, _targets_for, "x", "work", turns=(0.0,))
+        assert got.turn == 0.0 and got.back > 0.0 and not got.usual
+        assert clear_of(w, r, [b], got.base)
+        assert reaches_in_turn(r, got.base, _targets_for(got.approach))
+        assert reaches_in_turn(r, moved(got.base, got.approach, SLACK, 0.0, 0.0), _targets_for(a0))
+        assert "further back" in got.describe(), got

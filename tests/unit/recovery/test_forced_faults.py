@@ -11,6 +11,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[3]
 KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
+BLOCKED = "blocked for good"
 
 pytestmark = [
     pytest.mark.slow,
@@ -18,7 +19,7 @@ pytestmark = [
 ]
 
 
-def _run(tmp_path: Path, spec: str, seed: int = 0) -> dict:
+def _run(tmp_path: Path, spec: str, seed: int = 0, max_time: float = 900.0) -> dict:
     from ikeabot.demo.run import DemoOptions, run_demo
     from ikeabot.faults import parse_faults
 
@@ -29,6 +30,7 @@ def _run(tmp_path: Path, spec: str, seed: int = 0) -> dict:
         frame_period=0.0,
         progress=False,
         faults=parse_faults(spec),
+        max_time=max_time,
     )
     return run_demo(opts, log=lambda s: None).report
 
@@ -147,3 +149,24 @@ def test_a_robot_broken_down_on_the_hand_off_spot_is_handed_round(tmp_path: Path
     assert [s["ok"] for s in hand] == [True] and "assembler" in hand[0]["robots"]
     assert not any("in the way" in s["message"] for s in r["steps"])
     assert r["success"] and r["upright"]
+
+
+def test_a_screw_whose_every_turned_approach_is_taken_works_from_further_back(
+    tmp_path: Path,
+) -> None:
+    # seed 20, the default fault model: assembler_2 breaks down (130 s) 0.13 m in front of the
+    # spot leg[2] is screwed from; every turned approach at the usual distance is taken by it,
+    # the platform or the top, so the assembler stands further back, its heading off the
+    # approach, the arm stretched over the corner (before: "blocked for good", exit 4). The
+    # run is cut at 200 s: what follows (the flip next to the broken robot) is not this test's.
+    from ikeabot.faults import DEFAULT_FAULTS
+
+    r = _run(tmp_path, DEFAULT_FAULTS, seed=20, max_time=200.0)
+    f = r["faults"]
+    assert f["broken"] == ["assembler_2"]
+    around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
+    assert around and "further back" in around[0]["detail"]
+    assert around[0]["step"] == "step screw(assembler, leg[2]);"
+    screw = [s for s in r["steps"] if s["text"] == around[0]["step"] and s["plan"] > 0]
+    assert screw and screw[0]["ok"]  # at its first attempt after the re-plan
+    assert not any(BLOCKED in s["message"] for s in r["steps"])
