@@ -123,10 +123,15 @@ def moved(base: Pose, a: np.ndarray, back: float, skew: float, axis: float) -> P
 
 
 def clear_of(
-    world: World, robot: SimRobot, broken: Sequence[SimRobot], base: Pose, final: float = FINAL
+    world: World,
+    robot: SimRobot,
+    broken: Sequence[SimRobot],
+    base: Pose,
+    final: float = FINAL,
+    margin: float = MARGIN,
 ) -> bool:
     """The robot's outline (as it is now: what it holds, its arm) at `base` and along the
-    straight final approach to it keeps MARGIN from every broken robot's outline."""
+    straight final approach to it keeps `margin` from every broken robot's outline."""
     mine = footprint(world, robot)
     back = np.array([math.cos(base[2]), math.sin(base[2])])
     poses = [
@@ -134,7 +139,7 @@ def clear_of(
     ]
     for other in broken:
         theirs = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
-        if any(not outlines_clear(place_outline(mine, q), theirs, MARGIN) for q in poses):
+        if any(not outlines_clear(place_outline(mine, q), theirs, margin) for q in poses):
             return False
     return True
 

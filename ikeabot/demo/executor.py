@@ -307,7 +307,8 @@ class SimExecutor:
                 self.recoveries.append(rec)
                 for r in act.run.robots:
                     self.watch.forget(r)
-        message = res.message if res.ok else for_good(res.message, self.broken)
+        crew = [self.cell.robots[r] for r in act.run.robots]
+        message = res.message if res.ok else for_good(res.message, self.broken, self.world, crew)
         return Outcome(res.ok, message, observe(self.cell, act.run.reads | act.run.writes), blocked)
 
     def _busy_blockers(self, run: StepRun, message: str) -> tuple[str, ...]:

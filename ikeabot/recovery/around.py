@@ -59,11 +59,42 @@ __all__ = [
 Pose = tuple[float, float, float]
 
 
-def for_good(message: str, broken: Collection[str]) -> str:
+#: Words of a failure to reach a grasp or a target with the arm.
+OUT_OF_REACH = ("cannot reach", "out of reach")
+#: A robot whose outline comes this close (m) to a broken robot's stands against it: the
+#: navigation stopped it there (its margin is `MARGIN`).
+AGAINST = MARGIN + 0.03
+
+
+def for_good(
+    message: str,
+    broken: Collection[str],
+    world: World | None = None,
+    robots: Sequence[SimRobot] = (),
+) -> str:
     """A failure message that names broken robots as in the way (the navigation gave up on
-    them) says they block it for good: they will never move."""
-    who = [r for r in robots_blocking(message, sorted(broken))]
-    if not who or BLOCKED_FOR_GOOD in message:
+    them) says they block it for good: they will never move. So does a failure to reach
+    (`OUT_OF_REACH`) of a step one of whose `robots` stands against a broken robot (a
+    team step's robot the navigation stopped short of its stance: every retry stops there)."""
+    if BLOCKED_FOR_GOOD in message:
+        return message
+    who = list(robots_blocking(message, sorted(broken)))
+    if not who and world is not None and any(w in message for w in OUT_OF_REACH):
+        stuck = [b for b in sorted(broken) if b in world.robots]
+        who = [
+            b
+            for b in stuck
+            if any(
+                not clear_of(world, r, [world.robots[b]], r.base_pose(), 0.0, AGAINST)
+                for r in robots
+                if r.name != b
+            )
+        ]
+        if who:
+            return (
+                f"{message} (it stands against {', '.join(who)}, broken down: {BLOCKED_FOR_GOOD})"
+            )
+    if not who:
         return message
     return f"{message} ({', '.join(who)} broke down: {BLOCKED_FOR_GOOD})"
 

@@ -144,3 +144,24 @@ def test_a_blocked_approach_is_worked_from_further_back_the_arm_stretched_or_swu
         assert reaches_in_turn(r, got.base, _targets_for(got.approach))
         assert reaches_in_turn(r, moved(got.base, got.approach, SLACK, 0.0, 0.0), _targets_for(a0))
         assert "further back" in got.describe(), got
+
+
+def test_a_robot_stopped_against_a_broken_one_that_cannot_reach_is_blocked_for_good() -> None:
+    # a team step's robot the navigation stopped short of its stance by a broken robot: its
+    # failure to reach says so (the run's verdict comes at once, not after every re-plan)
+    from ikeabot.recovery.around import for_good
+
+    msg = "flip: worker cannot reach its grasp on top: after 3 approaches the TCP is 237 mm off"
+    with _world() as w:
+        r = add_robot(w, "worker", (0.0, 0.0, 0.0))
+        b = add_robot(w, "broken", (0.0, 0.41, 0.0))  # side by side, 5 cm between outlines
+        far = add_robot(w, "far", (2.0, 2.0, 0.0))
+        w.step(30)
+        got = for_good(msg, {"broken"}, w, [r])
+        assert got.startswith(msg) and BLOCKED_FOR_GOOD in got and "against broken" in got
+        assert for_good(msg, {"far"}, w, [r]) == msg  # a broken robot far off: not it
+        assert for_good("screw: Torq ring 7.0 mm off the bar axis", {"broken"}, w, [r]) == (
+            "screw: Torq ring 7.0 mm off the bar axis"
+        )  # not a failure to reach
+        assert for_good(msg, {"broken"}, w, [b]) == msg  # the broken robot's own step
+        assert far.name == "far"
