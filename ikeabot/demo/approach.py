@@ -32,7 +32,7 @@ import numpy as np
 from ikeabot.kinematics.ik import ARM_DOFS, IkOptions, solve_ik
 from ikeabot.sim.skills.base import SkillFailure, ik_config
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline
-from ikeabot.sim.skills.recover import _Paths, base_clear
+from ikeabot.sim.skills.recover import PathCheck, base_clear
 
 if TYPE_CHECKING:
     from ikeabot.kinematics.ik import IkTarget
@@ -205,7 +205,7 @@ def clear_stance(
     if not broken or np.linalg.norm(a0) < 1e-6:  # nothing in the way, or from straight above
         return Stance(np.asarray(approach, float), base_for(np.asarray(approach, float)))
     a0 /= np.linalg.norm(a0)
-    paths: _Paths | None = None
+    paths: PathCheck | None = None
     axis = arm_axis(robot)
     why = {"base on a fixture or part": 0, "no path": 0, "out of reach": 0}
     tried = clear = 0
@@ -221,7 +221,7 @@ def clear_stance(
                 if not base_clear(world, robot, base, near=near):
                     why["base on a fixture or part"] += 1
                     continue
-                paths = paths or _Paths(world, robot)
+                paths = paths or PathCheck(world, robot)
                 if not paths.ok(base, FINAL):
                     why["no path"] += 1
                     continue

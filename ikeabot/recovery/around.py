@@ -35,7 +35,7 @@ from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import JointMove, Phase, Skill, SkillFailure, arm_mask
 from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline, robots_blocking
-from ikeabot.sim.skills.recover import _Paths, base_clear
+from ikeabot.sim.skills.recover import PathCheck, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
 from ikeabot.transforms import inv
 
@@ -283,7 +283,7 @@ class GiverTurn(Skill):
             world, self.taker, self.broken, self.taker_at(world, 0.0), 0.25
         ):
             return []
-        paths: _Paths | None = None
+        paths: PathCheck | None = None
         for t in TURNS[1:]:
             if t > math.pi / 2 + 1e-9:
                 break
@@ -293,7 +293,7 @@ class GiverTurn(Skill):
                     continue
                 if not base_clear(world, self.taker, at) or not self._sweep_clear(world, turn):
                     continue
-                paths = paths or _Paths(world, self.taker)
+                paths = paths or PathCheck(world, self.taker)
                 if not paths.ok(at, 0.25):
                     continue
                 self.turn = turn

@@ -116,7 +116,7 @@ def base_clear(
     return True
 
 
-class _Paths:
+class PathCheck:
     """Whether the navigation finds a path to a base pose's stand-off (the grid of the
     coarse stage, its disc-inflated form: one grid for every side tried)."""
 
@@ -202,7 +202,7 @@ class PickUpAsItLies(PickUp):
         goal = (*(g - u * PICK_REACH)[:2], usual)
         # the usual side unless a robot or a fixture is there (it drives up to other parts
         # lying on the floor as it always did), or no path leads there
-        paths = _Paths(world, r)
+        paths = PathCheck(world, r)
         usual_free = base_clear(world, r, goal, skip=tuple(world.parts))
         if usual_free and paths.ok(goal, 0.15):
             self.how = "top_down"
@@ -246,7 +246,7 @@ class PickUpAsItLies(PickUp):
         ss = sorted(
             ss, key=lambda s: (abs(s - self.grasp_at), abs(bar.point(T, s)[2] - SIDE_HEIGHT))
         )
-        paths = _Paths(world, r)
+        paths = PathCheck(world, r)
         for need_path in (True, False):  # a side with a path first, else any free side
             for d in SIDES:
                 a = _dir(usual + d)
