@@ -104,9 +104,10 @@ def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> 
 
 
 def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Path) -> None:
-    # seed 11: the deliverer's grasp slips 4.7 s after it has the first leg, as it carries it
-    # upright; the leg lands standing on its hole end
-    r = _run(tmp_path, "drop=1,max=1", seed=11)
+    # seed 12: the deliverer's grasp slips at 11.0 s, as it carries the first leg upright;
+    # the leg lands standing on its hole end (seed 11 did until session 6's TcpMove change
+    # moved the schedule; it now lands lying)
+    r = _run(tmp_path, "drop=1,max=1", seed=12)
     assert _kinds(r, "injected") == ["drop"]
     kinds = _kinds(r, "local_recoveries")
     assert kinds[0] == "regrasp" and "side_grasp" in kinds
@@ -124,7 +125,9 @@ def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None
     # assembler_2 stops for good as it draws back from placing the last leg: it stands where
     # the screw of that leg is driven from (before, every attempt and re-plan waited for it,
     # "in the way of the final approach", until the verdict)
-    r = _run(tmp_path, "breakdown=assembler_2@124")
+    # (the time follows the schedule: 124 s until TcpMove stopped waiting out unreachable
+    # 6-D goals, session 6, which brought the place of leg[3] to an end at 121.2 s)
+    r = _run(tmp_path, "breakdown=assembler_2@120.9")
     f = r["faults"]
     assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
     around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
