@@ -32,7 +32,7 @@ from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
 from ikeabot.monitor.watch import Divergence, Watch
 from ikeabot.problems import EXIT_BUG, BackendError, Problem
-from ikeabot.recovery.around import GiverTurn, PlaceAround, ScrewAround, for_good
+from ikeabot.recovery.around import FlipAround, GiverTurn, PlaceAround, ScrewAround, for_good
 from ikeabot.recovery.local import (
     SETTLE_HOLD,
     BackOff,
@@ -146,6 +146,9 @@ class SimExecutor:
         )
         turns = reframe(turns, c.root, c.layout.work)
         flip = Flip(assign_sides(self.world, robots, c.root, turns[0]), c.root, turns)
+        if self.broken:  # another hinge edge or grasp where a broken robot blocks a stance
+            down = [c.robots[b] for b in sorted(self.broken)]
+            flip = FlipAround(flip.robots, c.root, turns, cell=c, broken=down)
         if self._attempt > 1:  # a retry: hands back off the part first
             return Chain(flip.name, [BackOff(robots), flip])
         return flip

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Collection, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -32,14 +33,32 @@ from ikeabot.demo.approach import (
     first_config,
 )
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.skills.base import JointMove, Phase, Skill, SkillFailure, arm_mask
+from ikeabot.sim.skills.base import (
+    JointMove,
+    Phase,
+    Skill,
+    SkillFailure,
+    arm_mask,
+    ik_config,
+)
+from ikeabot.sim.skills.flip import (
+    FLIP_REACH,
+    FLIP_STAND_OFF,
+    Flip,
+    FlipGrasp,
+    QuarterTurn,
+    assign_sides,
+    flip_turns,
+    reframe,
+)
 from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline, robots_blocking
 from ikeabot.sim.skills.recover import PathCheck, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
-from ikeabot.transforms import inv
+from ikeabot.transforms import inv, rot4
 
 if TYPE_CHECKING:
+    from ikeabot.demo.cell import Cell
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.skills.base import PhaseFactory
     from ikeabot.sim.world import World
@@ -47,11 +66,15 @@ if TYPE_CHECKING:
 __all__ = [
     "BLOCKED_FOR_GOOD",
     "Blocked",
+    "FlipAround",
+    "FlipWay",
     "GiverTurn",
     "PlaceAround",
     "ScrewAround",
     "TURNS",
     "clear_of",
+    "flip_blocked",
+    "flip_turns_about",
     "for_good",
     "screw_stance",
 ]
@@ -322,3 +345,212 @@ class GiverTurn(Skill):
             f"hand-off with {self.giver.name} turned {math.degrees(self.turn):+.0f} deg, "
             f"the taker spot clear of {names} (broken down)"
         )
+
+
+#: Where the first turn's rim grasps go along the hinge-side rims (m from the hinge edge),
+#: tried in this order (the usual first): nearer the hinge keeps the base's sweep short.
+RIM_AT = (0.15, 0.10, 0.08, 0.20, 0.25)
+#: Samples of each quarter turn checked (the base follows the grasp round the hinge).
+ARC_SAMPLES = 5
+
+
+@dataclass(frozen=True)
+class FlipWay:
+    """One way to flip the assembly: about the base part's usual hinge edge (`half` False) or
+    the opposite one (the assembly turned the other way, `half` True: the blueprint only
+    needs it upside down), the first turn's rim grasps `rim_at` from the hinge edge."""
+
+    half: bool
+    rim_at: float
+    turns: tuple[QuarterTurn, ...]
+
+    @property
+    def usual(self) -> bool:
+        return not self.half and self.rim_at == RIM_AT[0]
+
+    def describe(self) -> str:
+        """How it differs from the usual flip, in words ('' when it does not)."""
+        out = ["turned the other way (about the opposite edge)"] if self.half else []
+        if self.rim_at != RIM_AT[0]:
+            out.append(f"the rims grasped {self.rim_at * 1000:.0f} mm from the hinge")
+        return ", ".join(out)
+
+
+def _half_turn(cell: Cell) -> np.ndarray:
+    """A half turn about the vertical through the base part's box centre (work frame)."""
+    return rot4((0.0, 0.0, 1.0), math.pi, cell.layout.root_centre)
+
+
+def flip_turns_about(cell: Cell, half: bool, rim_at: float) -> tuple[QuarterTurn, ...]:
+    """`flip_turns` for the cell's base part, laid out in its work frame turned by a half turn
+    about the vertical when `half` (the hinge on the opposite bottom edge, the parts nearest
+    that edge as the second turn's hinge), in the base part's frame (as `SimExecutor.flip`)."""
+    T = _half_turn(cell) if half else np.eye(4)
+    Ti = inv(T)
+    lay = cell.layout
+
+    def in_frame(X: np.ndarray) -> np.ndarray:
+        return Ti @ cell.in_work(X)
+
+    lo = lay.root_centre - np.asarray(lay.root_half)
+    holes = {
+        p: in_frame(np.array([*cell.hole_in_root(s), 1.0]))[:3] - lo
+        for s, p in cell.blueprint.spots.items()
+    }
+    near = sorted(holes, key=lambda p: holes[p][0])[:2]
+    if len(near) != 2:
+        raise Blocked(f"flip: {cell.root} has no two parts on its hinge edge")
+    near = sorted(near, key=lambda p: holes[p][1])
+    # the platform's y span under the base part, in this frame
+    _, centre, hw = next(b for b in lay.platform if b[0] == "platform")
+    W = np.linalg.inv(cell.work_pose() @ T)
+    ys = [
+        float((W @ np.array([centre[0], centre[1] + s * hw[1], centre[2], 1.0]))[1])
+        for s in (-1.0, 1.0)
+    ]
+
+    def outline(x: float, z: float) -> tuple[float, float] | None:
+        p = T @ np.array([x, 0.0, z, 1.0])
+        span = cell.outline_in_work(float(p[0]), float(p[2]))
+        if span is None:
+            return None
+        yy = [float((Ti @ np.array([p[0], y, p[2], 1.0]))[1]) for y in span]
+        return (min(yy), max(yy))
+
+    box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    pts = []
+    for part, m in lay.models.items():
+        P = Ti @ cell.in_work(cell.blueprint.parts[part][1])
+        pts.append((box * m.half_extents + m.centre) @ P[:3, :3].T + P[:3, 3])
+    turns = flip_turns(
+        cell.root,
+        cell.top_size,
+        lay.stand_off,
+        (near[0], near[1]),
+        cell.bars[near[0]],
+        tuple(in_frame(cell.target_in_root(cell.spot_of_part(n))) for n in near),
+        rim_at=rim_at,
+        clear_y=(min(ys), max(ys)),
+        corner=lo,
+        outline=outline,
+        profile=np.vstack(pts),
+    )
+    return reframe(turns, cell.root, lay.work @ T)
+
+
+def _grasp_pose(world: World, body: str, g: FlipGrasp) -> np.ndarray:
+    if g.T_body_tcp is not None:
+        return world.part_pose(body) @ g.T_body_tcp
+    return world.part_pose(g.part) @ g.T_part_tcp
+
+
+def _whole_body_at(robot: SimRobot, base: Pose, target: IkTarget) -> np.ndarray | None:
+    """A whole-body configuration reaching `target` from the base at `base` (as the flip's
+    pre-grasp solves it: the base moves as little as it must), or None."""
+    q = robot.q_cmd.copy()
+    q[0:3] = base
+    try:
+        return ik_config(robot, target, q, whole_body=True)
+    except SkillFailure:
+        return None
+
+
+def flip_blocked(
+    world: World,
+    robots: Sequence[SimRobot],
+    body: str,
+    turns: Sequence[QuarterTurn],
+    broken: Sequence[SimRobot],
+    check_reach: bool = True,
+) -> str:
+    """Why flipping `body` by `turns` with `robots` (in the order of the turns' grasps) is
+    blocked by the `broken` robots ('' when it is not): each robot's stance for its grasp
+    (`FLIP_REACH` behind it), through each quarter turn as its base follows the grasp round
+    the hinge, keeps clear of them; with `check_reach`, the arm reaches each grasp from there
+    (the kinematic model, before the flip starts)."""
+    T_body = world.part_pose(body)
+    M = np.eye(4)  # the turns made so far, in the world
+    for k, turn in enumerate(turns):
+        c0 = (M @ T_body @ np.append(turn.p0, 1.0))[:3]
+        c1 = (M @ T_body @ np.append(turn.p1, 1.0))[:3]
+        axis = (c1 - c0) / np.linalg.norm(c1 - c0)
+        for r, g in zip(robots, turn.grasps, strict=True):
+            G0 = M @ _grasp_pose(world, body, g)
+            for s in np.linspace(0.0, 1.0, ARC_SAMPLES):
+                G = rot4(axis, s * turn.angle, c0) @ G0
+                base = base_pose_for(G[:3, 3], G[:3, 2], FLIP_REACH)
+                final = FLIP_STAND_OFF if s == 0.0 else 0.0
+                where = f"turn {k + 1} at {math.degrees(s * turn.angle):.0f} deg"
+                if not clear_of(world, r, broken, base, final=final):
+                    return f"{r.name}'s stance on {g.part} ({where}) is taken"
+                if check_reach:
+                    q = _whole_body_at(r, base, IkTarget(G[:3, 3], G[:3, 2], G[:3, 0]))
+                    if q is None:
+                        return f"{r.name} cannot reach its grasp on {g.part} ({where})"
+                    if not clear_of(world, r, broken, tuple(q[0:3]), final=0.0):
+                        return f"{r.name}'s base reaching {g.part} ({where}) meets them"
+        M = rot4(axis, turn.angle, c0) @ M
+    return ""
+
+
+class FlipAround(Flip):
+    """`Flip` the first way (`FlipWay`: the usual hinge edge, then the opposite one; the rim
+    grasps at each of `RIM_AT`) whose stances keep clear of the robots that broke down through
+    every turn and from which both arms reach their grasps (chosen as it starts); with none
+    broken, exactly `Flip`."""
+
+    def __init__(self, *args, cell: Cell, broken: Sequence[SimRobot] = (), **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.cell = cell
+        self.broken = tuple(broken)
+        self.way: FlipWay | None = None
+
+    def choose(self, world: World) -> FlipWay:
+        """The first way to flip clear of the broken robots (module `FlipWay`); `Blocked`."""
+        crew = self.robots
+        usual = FlipWay(False, RIM_AT[0], self.turns)
+        if not flip_blocked(world, crew, self.body, self.turns, self.broken, check_reach=False):
+            return usual
+        why = []
+        paths: dict[str, PathCheck] = {}
+        skip = tuple(self.cell.world.parts)
+        for half in (False, True):
+            for rim in RIM_AT:
+                way = usual if (not half and rim == RIM_AT[0]) else None
+                if way is None:
+                    way = FlipWay(half, rim, flip_turns_about(self.cell, half, rim))
+                rs = assign_sides(world, crew, self.body, way.turns[0])
+                why_not = flip_blocked(world, rs, self.body, way.turns, self.broken)
+                if not why_not:
+                    for r, g in zip(rs, way.turns[0].grasps, strict=True):
+                        G = _grasp_pose(world, self.body, g)
+                        base = base_pose_for(G[:3, 3], G[:3, 2], FLIP_REACH)
+                        if not base_clear(world, r, base, skip=skip):
+                            why_not = f"{r.name}'s stance is on a fixture"
+                            break
+                        p = paths.setdefault(r.name, PathCheck(world, r))
+                        if not p.ok(base, FLIP_STAND_OFF):
+                            why_not = f"no path to {r.name}'s stance"
+                            break
+                if not why_not:
+                    self.robots = rs
+                    return way
+                why.append(why_not)
+        names = ", ".join(b.name for b in self.broken)
+        raise Blocked(
+            f"flip: {names} (broken down) {BLOCKED_FOR_GOOD}: no way to flip {self.body} "
+            f"clear of {names} ({len(why)} ways tried: {'; '.join(dict.fromkeys(why))})"
+        )
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        if self.broken:
+            self.way = self.choose(world)
+            self.turns = self.way.turns
+        return super().plan(world)
+
+    def turned(self) -> str:
+        """How the flip was changed ('' when it was not)."""
+        if self.way is None or self.way.usual:
+            return ""
+        names = ", ".join(b.name for b in self.broken)
+        return f"flip of {self.body} {self.way.describe()}, clear of {names} (broken down)"
