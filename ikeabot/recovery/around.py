@@ -506,10 +506,12 @@ class FlipAround(Flip):
         self.way: FlipWay | None = None
 
     def choose(self, world: World) -> FlipWay:
-        """The first way to flip clear of the broken robots (module `FlipWay`); `Blocked`."""
+        """The first way to flip clear of the broken robots (`FlipWay`), which the flip then
+        takes (its robots in the order of that way's grasps); `Blocked` when none is left."""
         crew = self.robots
         usual = FlipWay(False, RIM_AT[0], self.turns)
         if not flip_blocked(world, crew, self.body, self.turns, self.broken, check_reach=False):
+            self.way = usual
             return usual
         why = []
         paths: dict[str, PathCheck] = {}
@@ -533,7 +535,7 @@ class FlipAround(Flip):
                             why_not = f"no path to {r.name}'s stance"
                             break
                 if not why_not:
-                    self.robots = rs
+                    self.robots, self.way = rs, way
                     return way
                 why.append(why_not)
         names = ", ".join(b.name for b in self.broken)
@@ -544,8 +546,7 @@ class FlipAround(Flip):
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         if self.broken:
-            self.way = self.choose(world)
-            self.turns = self.way.turns
+            self.turns = self.choose(world).turns
         return super().plan(world)
 
     def turned(self) -> str:

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ikeabot.recovery.around import GiverTurn, PlaceAround, ScrewAround
+from ikeabot.recovery.around import FlipAround, GiverTurn, PlaceAround, ScrewAround
 from ikeabot.sim.skills.base import Chain, Phase, PhaseFactory, Skill
 from ikeabot.sim.skills.recover import PickUpAsItLies
 from ikeabot.sim.thread import ThreadState
@@ -89,7 +89,7 @@ def grasp_choice(run: StepRun, skill: Skill, t: float) -> LocalRecovery | None:
     robot stands there): recorded as a local recovery of its kind."""
     parts = skill.skills if isinstance(skill, Chain) else [skill]
     for sk in parts:
-        if isinstance(sk, (ScrewAround, PlaceAround, GiverTurn)) and sk.turned():
+        if isinstance(sk, (ScrewAround, PlaceAround, GiverTurn, FlipAround)) and sk.turned():
             return LocalRecovery("other_spot", run.step.text(), t, sk.turned())
         if isinstance(sk, PickUpAsItLies) and sk.how in GRASP_KINDS:
             st = sk.stance.text() if sk.stance is not None else ""
