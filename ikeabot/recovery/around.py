@@ -3,13 +3,17 @@
 A robot that broke down never moves again, so waiting for it (the navigation's patience, the
 dispatcher's retries, a re-plan that schedules the same step from the same spot) cannot
 help: where its outline blocks the spot a step works from, the step works from another one,
-found by `ikeabot.demo.approach.clear_stance` (turned approaches, then the base further back or
+found by `ikeabot.sim.skills.stance.clear_stance` (turned approaches, then the base further back or
 its heading off the approach). None: `Blocked`, and the run's verdict names the broken robot.
 
 `ScrewAround` and `PlaceAround` are `ScrewIn` and `Place` working from the stance so found
 (the search is not theirs: they only say where they stand and what the arm must reach);
 `GiverTurn` turns a hand-off's giver in place so that the taker spot moves off a broken
-robot; `for_good` marks a navigation that gave up on a broken robot as blocked for good.
+robot; `FlipAround` is the team `Flip` the first way (`FlipWay`: the usual hinge edge, then
+the opposite one, the assembly turned the other way; the rim grasps along the edge) whose
+stances keep clear of the broken robots through every turn, the reach checked on the
+kinematic model before it starts; `for_good` marks a navigation that gave up on a broken
+robot as blocked for good.
 """
 
 from __future__ import annotations
@@ -21,17 +25,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ikeabot.demo.approach import (
-    BLOCKED_FOR_GOOD,
-    MARGIN,
-    QUARTERS,
-    TURNS,
-    Blocked,
-    Stance,
-    clear_of,
-    clear_stance,
-    first_config,
-)
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import (
     JointMove,
@@ -55,6 +48,17 @@ from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline, robots_blocking
 from ikeabot.sim.skills.recover import PathCheck, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
+from ikeabot.sim.skills.stance import (
+    BLOCKED_FOR_GOOD,
+    MARGIN,
+    QUARTERS,
+    TURNS,
+    Blocked,
+    Stance,
+    clear_of,
+    clear_stance,
+    first_config,
+)
 from ikeabot.transforms import inv, rot4
 
 if TYPE_CHECKING:

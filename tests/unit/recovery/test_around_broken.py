@@ -9,10 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from ikeabot.demo.approach import BLOCKED_FOR_GOOD, TURNS, Blocked, clear_of, clear_stance
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills.manipulation import UP, base_pose_for
+from ikeabot.sim.skills.stance import BLOCKED_FOR_GOOD, TURNS, Blocked, clear_of, clear_stance
 from ikeabot.sim.world import World
 
 #: A point worked on horizontally (a screw's ring height is of this order).
@@ -124,7 +124,7 @@ def test_a_blocked_approach_is_worked_from_further_back_the_arm_stretched_or_swu
     # one approach only (`turns=(0,)`): the broken robot stands across the front of the usual
     # stance, so the base stands further back along the same approach, and the arm still
     # reaches both targets in turn from there (and from SLACK further back)
-    from ikeabot.demo.approach import SLACK, moved, reaches_in_turn
+    from ikeabot.sim.skills.stance import SLACK, moved, reaches_in_turn
 
     reach = 0.46
     a0 = np.array([0.0, 1.0, 0.0])
