@@ -126,3 +126,38 @@ def test_the_flip_turned_the_other_way_rights_the_table_clear_of_the_wreck() -> 
         assert math.hypot(x - WRECK[0], y - WRECK[1]) < 0.005 and abs(yaw - WRECK[2]) < 0.01
         for part, err in pose_errors(cell).items():
             assert err["position_m"] < 0.001 and err["rotation_deg"] < 1.0, (part, err)
+
+
+@pytest.mark.slow
+def test_a_breakdown_beside_the_flip_stance_is_flipped_round_end_to_end(tmp_path: Path) -> None:
+    # seed 20 of the default fault model: assembler_2 breaks down at the model's fixed time
+    # (130 s; not yet an event-triggered fault) 10 cm off the top's side by the hinge end,
+    # where the flip's stance is. Before, the assembler drove into it, pushed it about and
+    # ended 200-270 mm short of its grasp three times: "blocked for good", exit 4. The
+    # re-plan gives the team step to the two robots still working; the flip turns the
+    # table the other way, about the top's opposite edge, at its first attempt.
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+
+    opts = DemoOptions(
+        kit=KIT,
+        out=tmp_path / "out",
+        seed=20,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(DEFAULT_FAULTS),
+        max_time=900.0,
+    )
+    r = run_demo(opts, log=lambda s: None).report
+    f = r["faults"]
+    assert f["broken"] == ["assembler_2"]
+    flips = [s for s in r["steps"] if s["text"].startswith("step flip_table") and s["plan"] > 0]
+    assert [s["ok"] for s in flips] == [True]
+    assert "assembler_2" not in flips[0]["robots"]
+    around = [x for x in f["local_recoveries"] if x["step"] == flips[0]["text"]]
+    assert [x["kind"] for x in around] == ["other_spot"]
+    assert "turned the other way" in around[0]["detail"]
+    assert "clear of assembler_2 (broken down)" in around[0]["detail"]
+    assert not any("blocked for good" in s["message"] for s in r["steps"])
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
