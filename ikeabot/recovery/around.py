@@ -402,8 +402,8 @@ def flip_turns_about(cell: Cell, half: bool, rim_at: float) -> tuple[QuarterTurn
         for s, p in cell.blueprint.spots.items()
     }
     near = sorted(holes, key=lambda p: holes[p][0])[:2]
-    if len(near) != 2:
-        raise Blocked(f"flip: {cell.root} has no two parts on its hinge edge")
+    if len(near) != 2 or any(holes[p][0] > cell.top_size[0] / 2 for p in near):
+        raise Blocked(f"flip: {cell.root} has no two parts on that hinge edge")
     near = sorted(near, key=lambda p: holes[p][1])
     # the platform's y span under the base part, in this frame
     _, centre, hw = next(b for b in lay.platform if b[0] == "platform")
@@ -524,7 +524,11 @@ class FlipAround(Flip):
             for rim in RIM_AT:
                 way = usual if (not half and rim == RIM_AT[0]) else None
                 if way is None:
-                    way = FlipWay(half, rim, flip_turns_about(self.cell, half, rim))
+                    try:
+                        way = FlipWay(half, rim, flip_turns_about(self.cell, half, rim))
+                    except Blocked as err:  # no parts to turn on near the opposite edge
+                        why.append(str(err).removeprefix("flip: "))
+                        continue
                 rs = assign_sides(world, crew, self.body, way.turns[0])
                 why_not = flip_blocked(world, rs, self.body, way.turns, self.broken)
                 if not why_not:
