@@ -195,9 +195,7 @@ def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> Part
     _check_load(bp, part, model, up, where, carried)
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
-    # A panel goes onto its holes whole (PlaceJoins); a bar into one hole, of the base part
-    # or of a part placed before it (read from the world as that part lies).
-    several = len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
+    several = _placed_whole(bp, part, model)
     if not several and onto != [bp.root]:
         _check_from_above(bp, part, moved_by[0], where, work)
     if several and not carried:
@@ -223,6 +221,26 @@ def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> Part
             where,
         )
     return model
+
+
+def _placed_whole(bp: Blueprint, part: str, model: PartModel) -> bool:
+    """Whether `part` goes onto its holes whole (PlaceJoins, a panel), not into one hole (a
+    bar into a hole of the base part or of a part placed before it)."""
+    moved_by = [j for j in bp.joins if j.b_part == part]
+    onto = sorted({j.a_part for j in moved_by})
+    return len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
+
+
+def fastened_panels(bp: Blueprint) -> tuple[str, ...]:
+    """The parts the fasten skill drives home (`_check_fasteners`): placed whole onto their
+    holes and screwed, in the blueprint's part order."""
+    out = []
+    for part in bp.parts:
+        moved_by = [j for j in bp.joins if j.b_part == part]
+        screwed = any(fastener_kind(bp.kit, j.fastener) != "press_fit" for j in moved_by)
+        if part != bp.root and screwed and _placed_whole(bp, part, part_model(bp, part)):
+            out.append(part)
+    return tuple(out)
 
 
 def _check_fasteners(bp: Blueprint, part: str, where: str, work: np.ndarray) -> None:

@@ -11,9 +11,12 @@ grasp on an upright edge (`ikeabot.demo.panel`). `choose_orientation` takes the 
 which every such hand is within the youBot's level reach (`ikeabot.demo.reach`, from the
 kinematic model), so a kit that fits joined face up keeps that frame; an assembly the team
 action turns over is built joined face up (the flip turns it about a hinge of that face).
-When no way fits, exit 3 names the part and the height in the first way, and how high the
-others would need. Bars are placed into one hole each and checked by the place skill's own
-reach (the executor's `level_height` at the place reach).
+A way is open only if every screw the fasten skill drives (`fastened_panels`) has its head
+on a face that does not face down onto the platform (`reach_problem`): a screw driven
+upwards has no robot under it. When no way fits, exit 3 names the part and the height (or
+the screw) in the first way, and what stops the others. Bars are placed into one hole each
+and checked by the place skill's own reach (the executor's `level_height` at the place
+reach).
 """
 
 from __future__ import annotations
@@ -24,8 +27,9 @@ import numpy as np
 
 from ikeabot.blueprint.upright import WorkFrame, work_frames
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.capability import box_of, cannot_build, part_model
+from ikeabot.demo.capability import box_of, cannot_build, fastened_panels, part_model
 from ikeabot.demo.panel import MAX_GRASP_RISE
+from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem
 from ikeabot.demo.reach import level_reach_height
 
 
@@ -41,12 +45,15 @@ class Need:
 
 @dataclass(frozen=True)
 class Orientation:
-    """The way the cell lays the base part (`frame`), the level reach (m) it was checked
-    against and the hands it needs (`grasp_needs`)."""
+    """The way the cell lays the base part (`frame`), the hands it needs (`grasp_needs`) and
+    the level reach (m) they were checked against: None when no panel is held level (the
+    reach is then never computed, a few CPU seconds of IK). `stuck`: the part and why a
+    screw into it cannot be driven this way up (`fastener_problem`), or None."""
 
     frame: WorkFrame
-    reach: float
+    reach: float | None
     needs: tuple[Need, ...]
+    stuck: tuple[str, str] | None = None
 
     @property
     def work(self) -> np.ndarray:
@@ -55,9 +62,22 @@ class Orientation:
 
     def over(self) -> tuple[Need, ...]:
         """The needs beyond the reach, highest first."""
-        return tuple(
-            sorted((n for n in self.needs if n.height > self.reach), key=lambda n: -n.height)
-        )
+        reach = self.reach
+        if reach is None:
+            return ()
+        return tuple(sorted((n for n in self.needs if n.height > reach), key=lambda n: -n.height))
+
+    @property
+    def fits(self) -> bool:
+        """Whether every hand is within the reach and every screw head can be driven."""
+        return self.stuck is None and not self.over()
+
+    def why_not(self) -> str:
+        """What stops this way, for messages (it does not fit)."""
+        if self.stuck is not None:
+            return f"a screw into `{self.stuck[0]}` could not be driven"
+        first = self.over()[0]
+        return f"`{first.part}` would be held {first.height:.2f} m up"
 
 
 def _moved_by(bp: Blueprint, part: str) -> int:
@@ -104,11 +124,22 @@ def grasp_needs(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tupl
     return tuple(out)
 
 
+def fastener_problem(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
+    """The first panel (`fastened_panels`) a screw or cam of which no robot can drive with the
+    base part laid as `frame` says, and why (`panel_fasteners`, `reach_problem`), or None."""
+    for part in fastened_panels(bp):
+        fasteners = panel_fasteners(bp, part, frame.frame)
+        why = fasteners if isinstance(fasteners, str) else reach_problem(bp, fasteners, frame.frame)
+        if why is not None:
+            return part, why
+    return None
+
+
 def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     """The first of the base part's work frames (`work_frames`) in which every panel is held
-    within the level reach; the joined-face-up one alone when the team action turns the
-    assembly over. A BackendError (exit 3) when none fits, or when its parts join it on
-    several faces (no frame at all)."""
+    within the level reach and every screw can be driven; the joined-face-up one alone when
+    the team action turns the assembly over. A BackendError (exit 3) when none fits, or when
+    its parts join it on several faces (no frame at all)."""
     _, centre = box_of(bp, bp.root)
     frames = work_frames(bp.assembly, centre)
     if not frames:
@@ -117,6 +148,7 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
             "face its parts join facing up, or with that face level",
             f"part `{bp.root}`",
         )
+    turned = bp.team_action and len(frames) > 1
     if bp.team_action:
         frames = frames[:1]
     reach: float | None = None  # computed once a panel needs it (IK, a few CPU seconds)
@@ -125,16 +157,23 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
         needs = grasp_needs(bp, frame, platform_height)
         if needs and reach is None:
             reach = level_reach_height()
-        o = Orientation(frame, reach or 0.0, needs)
-        if not o.over():
+        o = Orientation(frame, reach if needs else None, needs, fastener_problem(bp, frame))
+        if o.fits:
             return o
         tried.append(o)
+    notes = tuple(f"built {o.frame.describe()} instead, {o.why_not()}" for o in tried[1:])
+    if turned:
+        notes = (
+            *notes,
+            "the team action turns the assembly over about a hinge of the base part's joined "
+            "face, so the cell builds it with that face up",
+        )
+    if tried[0].stuck is not None:
+        part, why = tried[0].stuck
+        raise cannot_build(
+            f"{why} (the base part {tried[0].frame.describe()})", f"part `{part}`", *notes
+        )
     first = tried[0].over()[0]
-    notes = tuple(
-        f"built {o.frame.describe()} instead, `{o.over()[0].part}` would be held "
-        f"{o.over()[0].height:.2f} m up"
-        for o in tried[1:]
-    )
     raise cannot_build(
         f"{first.how} {first.height:.2f} m above the floor (the base part "
         f"{tried[0].frame.describe()}, on the cell's {platform_height:.2f} m platform); the "

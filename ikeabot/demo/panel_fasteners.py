@@ -13,7 +13,6 @@ import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.panel import work_frame
 from ikeabot.sim.skills.fasten import (
     CAM_INSET,
     DOWN_REACH,
@@ -21,15 +20,6 @@ from ikeabot.sim.skills.fasten import (
     SCREW_BITE,
     Fastener,
 )
-
-
-def _work(bp: Blueprint, work: np.ndarray | None = None) -> np.ndarray:
-    """The base part's work frame as the assembly is built (joined face up unless given)."""
-    if work is not None:
-        return work
-    lo, hi = bp.part_type(bp.root).bounds()
-    work = work_frame(bp, (lo + hi) / 2)
-    return np.eye(4) if work is None else work
 
 
 def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
@@ -59,12 +49,9 @@ def _screw(bp: Blueprint, part: str, head_part: str, hole, partner: str, partner
     return Fastener("screw", part, head_part, tuple(hole.position), d, free)
 
 
-def panel_fasteners(
-    bp: Blueprint, part: str, work: np.ndarray | None = None
-) -> tuple[Fastener, ...] | str:
+def panel_fasteners(bp: Blueprint, part: str, work: np.ndarray) -> tuple[Fastener, ...] | str:
     """The fasteners of the screwed joins that place `part`, or why one cannot be driven
-    (`work`: the base part's work frame as built, by default joined face up)."""
-    work = _work(bp, work)
+    (`work`: the base part's work frame as built, `ikeabot.demo.orientation`)."""
     out: list[Fastener] = []
     for j in bp.joins:
         if j.b_part != part or fastener_kind(bp.kit, j.fastener) != "screw":
@@ -86,12 +73,10 @@ def panel_fasteners(
     return tuple(out)
 
 
-def reach_problem(
-    bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarray | None = None
-) -> str | None:
-    """Why no robot reaches a head as the assembly is built (the base part's work frame), or
-    None: a head whose drive points up lies on a face turned down, onto the platform."""
-    work = _work(bp, work)
+def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarray) -> str | None:
+    """Why no robot reaches a head as the assembly is built (`work`: the base part's work
+    frame), or None: a head whose drive points up lies on a face turned down, onto the
+    platform."""
     for f in fasteners:
         d = (work @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
         if float(d[2]) > 0.7:
@@ -123,9 +108,7 @@ def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool
     return solve_ik_multi(ym, reach_seeds(ym), target).converged
 
 
-def check_fastener_heights(
-    bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray | None = None
-) -> None:
+def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray) -> None:
     """A BackendError (exit 3) for the first panel of `parts` (placed through several holes,
     screwed) whose fastener head, with the base part lying at `root_pose`, is where no arm pose
     holds the Torq ring on it (`ring_reachable`)."""

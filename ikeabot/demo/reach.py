@@ -1,4 +1,4 @@
-"""How high a youBot's hand reaches level, and how high a carried part is held.
+"""How high a youBot's hand reaches level.
 
 Two robots carry a panel with their grippers level (`CarryPlace`); a panel whose blueprint
 pose puts its hands above the highest point a level hand reaches cannot be set down on its
@@ -9,10 +9,6 @@ build orientation (`ikeabot.demo.orientation`) checks every held panel against i
 
 from __future__ import annotations
 
-import numpy as np
-
-from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.capability import box_of
 from ikeabot.sim.skills.reach import highest_level_of
 
 
@@ -20,10 +16,3 @@ def level_reach_height() -> float:
     """The highest the youBot's TCP gets above the floor with the gripper's approach axis
     level (m), the base standing where it likes (`highest_level`; computed once)."""
     return highest_level_of()
-
-
-def carried_height(bp: Blueprint, part: str, root_pose: np.ndarray) -> float:
-    """The world height (m) of a part's box centre at its blueprint pose, the base part lying
-    at `root_pose`: where the hands hold a flat panel carried onto its holes."""
-    _, centre = box_of(bp, part)
-    return float((root_pose @ bp.parts[part][1] @ np.array([*centre, 1.0]))[2])

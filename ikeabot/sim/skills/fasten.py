@@ -28,7 +28,7 @@ import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.joins import JoinState
-from ikeabot.sim.robot import TOOL_RING_CENTER, TUCK
+from ikeabot.sim.robot import TUCK
 from ikeabot.sim.seat import SEATED_FORCE
 from ikeabot.sim.skills.base import (
     Call,
@@ -42,13 +42,14 @@ from ikeabot.sim.skills.base import (
     arm_target,
     ik_config,
 )
+from ikeabot.sim.skills.grasp import UP
+from ikeabot.sim.skills.screw import ring_in_tcp
 from ikeabot.transforms import frame_from_axes
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-UP = np.array([0.0, 0.0, 1.0])
 #: A wood screw's thread pitch (m per turn) and how far it goes into the partner (m).
 SCREW_PITCH = 0.002
 SCREW_BITE = 0.02
@@ -189,10 +190,7 @@ class Fasten(Skill):
         c = p - u * RING_STAND_OFF
         roll = u if float(u[2]) > 0.0 or not f.level(world) else -u  # as ScrewIn: +z
         R = frame_from_axes(roll, a)
-        ring = TOOL_RING_CENTER.copy()
-        r = self.robot
-        if r.tool_held and r.grasp is not None:
-            ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+        ring = ring_in_tcp(self.robot)
         # backed off level: along the approach, or (from above) out from the face
         away = a if f.level(world) else u
         return IkTarget(c - R @ ring - away * back, a, roll, roll_symmetric=False, roll_weight=1.0)
@@ -229,6 +227,12 @@ class Fasten(Skill):
         def hands_off(w: World) -> Call:
             # The ring goes round the head as round a Lack leg (ScrewIn): the hand holding the
             # tool passes the parts the head is in (the skill puts collisions back at its end).
+            # Why: the tool's ring is no body (its one collision shape is the handle, touching
+            # only its robot's fingers, `SimRobot._make_tool`); the hand would sit inside the
+            # real tool's housing. Left colliding, the hand meets the face the head is in, or
+            # the panel's edge, before the ring is on the head: every case of
+            # tests/unit/sim/test_fasten.py then stops (ring_fine 90-98 mm short of its
+            # target, or the ring 6.5 mm off the screw). This robot's hand only, these parts.
             names = {f.head_part for f in self.fasteners} | {self.part, st.base_part}
             bodies = {w.part_body(n) for n in names}
             for b in bodies:

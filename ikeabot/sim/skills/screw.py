@@ -30,6 +30,7 @@ from ikeabot.sim.skills.base import (
     arm_mask,
     arm_target,
 )
+from ikeabot.sim.skills.grasp import DOWN, UP
 from ikeabot.sim.thread import ThreadState
 from ikeabot.transforms import frame_from_axes
 
@@ -38,12 +39,18 @@ if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-UP = np.array([0.0, 0.0, 1.0])
-DOWN = -UP
 #: The Torq ring goes round a bar at least this far (m) from its hole end.
 MIN_RING = 0.02
 #: How much lower (m) a hand that ringed a bar high up withdraws.
 WITHDRAW_DROP = 0.03
+
+
+def ring_in_tcp(robot: SimRobot) -> np.ndarray:
+    """Where the Torq ring's centre sits in the TCP frame: as grasped when the robot holds
+    its tool, else where the tool's frame puts it."""
+    if robot.tool_held and robot.grasp is not None:
+        return (robot.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+    return TOOL_RING_CENTER.copy()
 
 
 @dataclass
@@ -235,10 +242,7 @@ class ScrewIn(Skill):
         a = np.array([a[0], a[1], 0.0])
         a /= np.linalg.norm(a)
         R = frame_from_axes(UP, a)
-        # Where the ring really sits in the TCP frame (as grasped), when holding the tool.
-        ring = TOOL_RING_CENTER.copy()
-        if r.tool_held and r.grasp is not None:
-            ring = (r.grasp.T_tcp_part @ np.append(TOOL_RING_CENTER, 1.0))[:3]
+        ring = ring_in_tcp(r)
         return IkTarget(c - R @ ring - a * back, a, UP, roll_symmetric=False, roll_weight=1.0)
 
     def base_goal(self, world: World) -> tuple[float, float, float]:

@@ -343,7 +343,8 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     above the floor with its base side panel lying on the platform: beyond the 0.53 m a
     youBot's level hand reaches (pinocchio). The carried top of the test kit, 0.455 m up, is
     within it."""
-    from ikeabot.demo.reach import carried_height, level_reach_height
+    from ikeabot.demo.orientation import choose_orientation
+    from ikeabot.demo.reach import level_reach_height
 
     reach = level_reach_height()
     assert 0.5 < reach < 0.56
@@ -355,8 +356,9 @@ def test_a_part_carried_higher_than_a_level_hand_reaches_is_refused() -> None:
     assert "0.77 m above the floor" in text and f"reaches {reach:.2f} m up level" in text
     assert "its joined +x face up, on the cell's 0.18 m platform" in text
     top = make_blueprint(load_kit(TEST_KITS / "carried_top" / "carried_top.yaml"), tuple(CREW))
-    layout = plan_layout(top, CREW)
-    assert carried_height(top, "lower_top", layout.root_pose) == pytest.approx(0.455)
+    plan_layout(top, CREW)
+    needs = {n.part: n.height for n in choose_orientation(top, 0.18).needs}
+    assert needs["lower_top"] == pytest.approx(0.455)
 
 
 @pytest.mark.parametrize(

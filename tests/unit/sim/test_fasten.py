@@ -7,12 +7,13 @@ import math
 
 import numpy as np
 import pytest
+from sim_scenes import resting_on_holes, root_on_platform
 
 from ikeabot.sim.joins import HolePair, JoinState, pair_errors
 from ikeabot.sim.robot import add_robot
 from ikeabot.sim.skills import TakeTool, run_skills
 from ikeabot.sim.skills.fasten import Fasten, Fastener
-from ikeabot.sim.world import PartSpec, World
+from ikeabot.sim.world import World
 from ikeabot.transforms import inv, trans
 
 PLANK = (0.2, 0.15, 0.015)  # half extents: 0.4 x 0.3 x 0.03 m
@@ -31,12 +32,8 @@ SCREWS = tuple(
 
 
 def _cell(w: World, gap: float):
-    w.add_floor()
-    w.add_static_box("platform", (0.2, 0.15, TOP / 2), (0.2, 0.15, TOP / 2))
-    w.add_part(PartSpec("plank", "root", trans(0.0, 0.0, TOP), PLANK, 0.3))
-    T = w.part_pose("plank") @ trans(0.0, 0.0, gap) @ TARGET
-    w.add_part(PartSpec("cleat", "panel", T, CLEAT, 0.05))
-    w.threads["cleat"] = JoinState.rest(w, "cleat", "plank", TARGET, PAIRS)
+    root_on_platform(w, "plank", PLANK, 0.3, TOP)
+    resting_on_holes(w, "cleat", "plank", (CLEAT, 0.05), TARGET, PAIRS, gap)
     return add_robot(w, "r0", (0.2 + 0.62, 0.15, math.pi))
 
 
@@ -75,12 +72,8 @@ CAM = Fastener("cam", "panel", "panel", (0.018, 0.15, 0.024), (-1.0, 0.0, 0.0))
 
 
 def _standing(w: World, gap: float):
-    w.add_floor()
-    w.add_static_box("platform", (0.2, 0.15, LOW / 2), (0.2, 0.15, LOW / 2))
-    w.add_part(PartSpec("plank", "root", trans(0.0, 0.0, LOW), PLANK, 0.3))
-    T = w.part_pose("plank") @ trans(0.0, 0.0, gap) @ PANEL_AT
-    w.add_part(PartSpec("panel", "panel", T, PANEL, 0.1))
-    w.threads["panel"] = JoinState.rest(w, "panel", "plank", PANEL_AT, CAM_PAIR)
+    root_on_platform(w, "plank", PLANK, 0.3, LOW)
+    resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, gap)
     return add_robot(w, "r0", (1.0, 0.15, math.pi))
 
 

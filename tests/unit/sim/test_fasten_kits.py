@@ -1,7 +1,7 @@
 """The fasteners of the shipped panel kits, from their hole geometry (no simulation): the
 bench's wood screws are driven through the seat, whose top face lies on the platform as the
-bench is built (refused, naming that); the cube shelf's cam bolts are turned from a panel's
-face (accepted)."""
+bench is built (refused, naming that, by the capability check and by the choice of build
+orientation); the cube shelf's cam bolts are turned from a panel's face (accepted)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ikeabot.blueprint.upright import work_frames
 from ikeabot.demo.blueprint import make_blueprint
-from ikeabot.demo.capability import check_part
+from ikeabot.demo.capability import box_of, check_part, fastened_panels
+from ikeabot.demo.orientation import choose_orientation
 from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem
 from ikeabot.kit import load_kit
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError
@@ -24,13 +26,19 @@ def _bp(kit: str):
     return make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), CREW)
 
 
+def _joined_face_up(bp) -> np.ndarray:
+    """The base part's first work frame: its joined face up."""
+    return work_frames(bp.assembly, box_of(bp, bp.root)[1])[0].frame
+
+
 def test_the_bench_screws_go_through_the_seat_from_its_face_on_the_platform() -> None:
     bp = _bp("bench")
-    fasteners = panel_fasteners(bp, "leg_panel[0]")
+    work = _joined_face_up(bp)
+    fasteners = panel_fasteners(bp, "leg_panel[0]", work)
     assert not isinstance(fasteners, str)
     assert [f.head_part for f in fasteners] == ["seat", "seat"]
     assert all(f.kind == "screw" and f.free == pytest.approx(0.05) for f in fasteners)
-    assert "driven upwards from the face of `seat`" in (reach_problem(bp, fasteners) or "")
+    assert "driven upwards from the face of `seat`" in (reach_problem(bp, fasteners, work) or "")
     with pytest.raises(BackendError) as err:
         check_part(bp, "leg_panel[0]")
     assert err.value.exit_code == EXIT_CANNOT_BUILD
@@ -38,16 +46,32 @@ def test_the_bench_screws_go_through_the_seat_from_its_face_on_the_platform() ->
     assert "no robot reaches its head until the assembly is turned" in err.value.render()
 
 
+def test_the_bench_is_not_built_the_way_its_screws_point_up() -> None:
+    """The choice of build orientation refuses the way up in which the seat's screw heads
+    face the platform, naming the part and the screw; the bench's team action (the flip)
+    leaves it no other way."""
+    bp = _bp("bench")
+    assert fastened_panels(bp) == ("leg_panel[0]", "leg_panel[1]", "stretcher")
+    with pytest.raises(BackendError) as err:
+        choose_orientation(bp, 0.18)
+    text = err.value.render()
+    assert err.value.exit_code == EXIT_CANNOT_BUILD
+    assert "part `leg_panel[0]`" in text and "driven upwards from the face of `seat`" in text
+    assert "its joined bottom face up" in text
+    assert "the team action turns the assembly over" in text
+
+
 def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
     bp = _bp("cube_shelf")
+    work = _joined_face_up(bp)
     for panel in ("panel[0]", "panel[1]"):
-        fasteners = panel_fasteners(bp, panel)
+        fasteners = panel_fasteners(bp, panel, work)
         assert not isinstance(fasteners, str)
         (cam,) = fasteners  # the dowel beside it is pressed, not driven
         assert cam.kind == "cam" and cam.head_part == panel
         assert abs(sum(cam.axis)) == 1.0 and cam.axis[2] != 0.0  # across the panel's 18 mm
-        assert reach_problem(bp, fasteners) is None
-        check_part(bp, panel)  # no longer refused
+        assert reach_problem(bp, fasteners, work) is None
+        check_part(bp, panel, work)  # no longer refused
 
 
 @pytest.mark.parametrize(

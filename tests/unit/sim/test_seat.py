@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pybullet as pb
 import pytest
+from sim_scenes import root_on_platform
 
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.joins import HolePair, JoinState
@@ -26,9 +27,7 @@ SEATED[:3, 3] = (0.085, 0.085, 0.04)
 
 
 def _cell(w: World, short: float) -> None:
-    w.add_floor()
-    w.add_static_box("platform", (0.1, 0.1, 0.09), (0.1, 0.1, 0.09))
-    w.add_part(PartSpec("block", "root", trans(0.0, 0.0, 0.18), (0.1, 0.1, 0.02), 0.4))
+    root_on_platform(w, "block", (0.1, 0.1, 0.02), 0.4, 0.18)
     T = w.part_pose("block") @ SEATED @ trans(short, 0.0, 0.0)
     w.add_part(PartSpec("peg", "bar", T, HALF, 0.03))
 
