@@ -25,12 +25,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ikeabot.blueprint.upright import WorkFrame, work_frames
+from ikeabot.blueprint.upright import OPPOSITE, WorkFrame, face_up, joined_face, work_frames
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import box_of, cannot_build, fastened_panels, part_model
 from ikeabot.demo.panel import MAX_GRASP_RISE
-from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem
+from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem, unreachable_ring
 from ikeabot.demo.reach import level_reach_height
+from ikeabot.transforms import inv, trans
 
 
 @dataclass(frozen=True)
@@ -135,6 +136,31 @@ def fastener_problem(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
     return None
 
 
+def on_the_floor(bp: Blueprint) -> str:
+    """How the screws would fare with the assembly built standing on the floor on the parts
+    joined to the base part, the base part on top, its joined face down (a way the cell does
+    not build: it lays the base part first): the first Torq ring no arm pose holds there
+    (`unreachable_ring`), or that every one is held. For a refusal's notes."""
+    joined = joined_face(bp.assembly)
+    assert joined is not None  # choose_orientation has a work frame
+    _, centre = box_of(bp, bp.root)
+    work = face_up(OPPOSITE[joined], centre)
+    to_work = inv(work)
+    low = float("inf")
+    for part, (_, T) in bp.parts.items():
+        lo, hi = bp.part_type(part).bounds()
+        box = np.array(
+            [[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        )
+        low = min(low, float((box @ (to_work @ T).T)[:, 2].min()))
+    root_pose = trans(0.0, 0.0, -low) @ to_work
+    where = f"built standing on the floor, `{bp.root}` carried on last with its joined face down"
+    stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
+    if stuck is None:
+        return f"{where}, every screw head would be within the arm's reach (the cell lays the base part first)"
+    return f"{where}, `{stuck[0]}`: {stuck[1]}"
+
+
 def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     """The first of the base part's work frames (`work_frames`) in which every panel is held
     within the level reach and every screw can be driven; the joined-face-up one alone when
@@ -171,7 +197,10 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     if tried[0].stuck is not None:
         part, why = tried[0].stuck
         raise cannot_build(
-            f"{why} (the base part {tried[0].frame.describe()})", f"part `{part}`", *notes
+            f"{why} (the base part {tried[0].frame.describe()})",
+            f"part `{part}`",
+            *notes,
+            on_the_floor(bp),
         )
     first = tried[0].over()[0]
     raise cannot_build(

@@ -108,11 +108,12 @@ def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool
     return solve_ik_multi(ym, reach_seeds(ym), target).converged
 
 
-def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray) -> None:
-    """A BackendError (exit 3) for the first panel of `parts` (placed through several holes,
-    screwed) whose fastener head, with the base part lying at `root_pose`, is where no arm pose
-    holds the Torq ring on it (`ring_reachable`)."""
-    from ikeabot.demo.capability import cannot_build
+def unreachable_ring(
+    bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray
+) -> tuple[str, str] | None:
+    """The first panel of `parts` (placed through several holes, screwed) whose fastener
+    head, with the base part at `root_pose`, is where no arm pose holds the Torq ring on it
+    (`ring_reachable`), and why; None when every ring is held."""
     from ikeabot.kinematics.model import YoubotModel
 
     ym = None
@@ -129,11 +130,21 @@ def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray, work: np
                 how = (
                     "driven down, the tool level"
                     if abs(drive[2]) > 0.7
-                    else ("driven level, the tool from above")
+                    else "driven level, the tool from above"
                 )
-                raise cannot_build(
+                return part, (
                     f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
-                    f"{float((head - drive * RING_STAND_OFF)[2]):.2f} m above the floor ({how}), where no "
-                    "youBot arm pose holds it",
-                    f"part `{part}`",
+                    f"{float((head - drive * RING_STAND_OFF)[2]):.3f} m above the floor ({how}), "
+                    "where no youBot arm pose holds it"
                 )
+    return None
+
+
+def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray) -> None:
+    """A BackendError (exit 3) naming the first panel of `parts` whose Torq ring no arm pose
+    holds, the base part lying at `root_pose` (`unreachable_ring`)."""
+    from ikeabot.demo.capability import cannot_build
+
+    stuck = unreachable_ring(bp, parts, root_pose, work)
+    if stuck is not None:
+        raise cannot_build(stuck[1], f"part `{stuck[0]}`")

@@ -59,6 +59,24 @@ def test_the_bench_is_not_built_the_way_its_screws_point_up() -> None:
     assert "part `leg_panel[0]`" in text and "driven upwards from the face of `seat`" in text
     assert "its joined bottom face up" in text
     assert "the team action turns the assembly over" in text
+    # standing on the floor, the seat's screws would be held (their rings 0.49 m up, the
+    # tool level) but not the stretcher's upper ones, 0.165 m up and driven level: the tool
+    # from above holds its ring at most about 0.15 m up (the kinematic model)
+    assert "built standing on the floor, `seat` carried on last" in text
+    assert "`stretcher`: the Torq ring on its screw head would be 0.165 m above the floor" in text
+
+
+def test_standing_on_the_floor_the_seat_screws_are_reached_and_the_stretcher_not() -> None:
+    from ikeabot.demo.panel_fasteners import unreachable_ring
+    from ikeabot.transforms import trans
+
+    bp = _bp("bench")
+    on_legs = trans(0.0, 0.0, 0.42)  # the seat's kit frame, on the 0.42 m legs
+    work = np.eye(4)  # its joined (bottom) face down
+    assert unreachable_ring(bp, ("leg_panel[0]", "leg_panel[1]"), on_legs, work) is None
+    stuck = unreachable_ring(bp, ("stretcher",), on_legs, work)
+    assert stuck is not None and stuck[0] == "stretcher"
+    assert "0.165 m above the floor (driven level, the tool from above)" in stuck[1]
 
 
 def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
