@@ -108,6 +108,15 @@ def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool
     return solve_ik_multi(ym, reach_seeds(ym), target).converged
 
 
+def _from_above_top(ym) -> float:
+    """The highest Torq ring a tool coming from above holds, `DOWN_REACH` ahead of the base
+    (as `ring_reachable` tries it), from the kinematic model."""
+    from ikeabot.sim.robot import TOOL_RING_CENTER
+    from ikeabot.sim.skills.reach import from_above_height
+
+    return from_above_height(ym, DOWN_REACH, float(TOOL_RING_CENTER[2]))
+
+
 def unreachable_ring(
     bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray
 ) -> tuple[str, str] | None:
@@ -127,15 +136,19 @@ def unreachable_ring(
             drive = T[:3, :3] @ np.asarray(f.axis, float)
             ym = ym or YoubotModel.build()
             if not ring_reachable(ym, f, head, drive):
+                level = abs(drive[2]) > 0.7
                 how = (
-                    "driven down, the tool level"
-                    if abs(drive[2]) > 0.7
-                    else "driven level, the tool from above"
+                    "driven down, the tool level" if level else "driven level, the tool from above"
+                )
+                top = (
+                    ""
+                    if level
+                    else f" (from above it holds one {_from_above_top(ym):.3f} m up at most)"
                 )
                 return part, (
                     f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
                     f"{float((head - drive * RING_STAND_OFF)[2]):.3f} m above the floor ({how}), "
-                    "where no youBot arm pose holds it"
+                    f"where no youBot arm pose holds it{top}"
                 )
     return None
 

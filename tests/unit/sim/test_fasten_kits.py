@@ -64,6 +64,7 @@ def test_the_bench_is_not_built_the_way_its_screws_point_up() -> None:
     # from above holds its ring at most about 0.15 m up (the kinematic model)
     assert "built standing on the floor, `seat` carried on last" in text
     assert "`stretcher`: the Torq ring on its screw head would be 0.165 m above the floor" in text
+    assert "(from above it holds one 0.1" in text
 
 
 def test_standing_on_the_floor_the_seat_screws_are_reached_and_the_stretcher_not() -> None:

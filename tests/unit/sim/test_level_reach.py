@@ -90,3 +90,22 @@ def test_the_highest_level_hand_is_the_level_height_at_its_best_reach() -> None:
     assert level_height(ym, 0.30) < top and level_height(ym, 0.55) < top
     assert level_reach_height() == highest_level_of() == top
     assert f"{top:.2f}" == "0.53" and REACH_TOL <= 0.01
+
+
+def test_the_tool_from_above_holds_its_ring_up_to_the_height_found() -> None:
+    """A fastener driven level is turned by the tool coming from above (`Fasten`): its ring,
+    the ring's offset below the down-pointing TCP, is held up to `from_above_height` and no
+    higher (about 0.15 m up: below the bench stretcher's upper screws, 0.165 m)."""
+    from ikeabot.demo.panel_fasteners import ring_reachable
+    from ikeabot.sim.robot import TOOL_RING_CENTER
+    from ikeabot.sim.skills.fasten import DOWN_REACH, RING_STAND_OFF, Fastener
+    from ikeabot.sim.skills.reach import from_above_height
+
+    ym = YoubotModel.build()
+    top = from_above_height(ym, DOWN_REACH, float(TOOL_RING_CENTER[2]))
+    assert 0.13 < top < 0.165
+    f = Fastener("screw", "p", "p", (0.0, 0.0, 0.0), (1.0, 0.0, 0.0))
+    drive = np.array([1.0, 0.0, 0.0])  # level: the ring stands off sideways, at the head's height
+    for z, held in ((top - 0.002, True), (top + 0.005, False)):
+        head = np.array([RING_STAND_OFF, 0.0, z])
+        assert ring_reachable(ym, f, head, drive) is held
