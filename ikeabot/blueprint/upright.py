@@ -99,6 +99,14 @@ def face_up(face: Face, centre: np.ndarray) -> np.ndarray:
     return trans(*c) @ pose(np.round(R)) @ trans(*(-c))  # an exact signed permutation
 
 
+def base_to_work(work: np.ndarray) -> np.ndarray:
+    """The transform from the base part's frame into its work frame `work` (the cell's axes:
+    a direction in the base part's frame, turned by this, is one in the cell): the inverse of
+    `work`. The identity and the half turn are their own inverses and are used as they are,
+    bit for bit (`ikeabot.demo.cell._from_base`)."""
+    return work if np.allclose(work @ work, np.eye(4), atol=1e-12) else np.linalg.inv(work)
+
+
 def work_frame(assembly: Assembly, centre: np.ndarray) -> np.ndarray | None:
     """The base part's work frame (`face_up` of `joined_face`), None when its parts join
     several faces."""

@@ -32,7 +32,7 @@ from ikeabot.blueprint.lift import (
     simulated_mass,
     wrist_model,
 )
-from ikeabot.blueprint.upright import NORMALS, joined_face
+from ikeabot.blueprint.upright import NORMALS, base_to_work, joined_face
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
@@ -260,7 +260,7 @@ def _check_from_above(bp: Blueprint, part: str, join, where: str, work: np.ndarr
     assembly is built (the base part's work frame): the partner hole must point down
     (raised otherwise)."""
     hole = bp.part_type(join.a_part).holes[join.join.a.hole]
-    T = work @ bp.parts[join.a_part][1]
+    T = base_to_work(work) @ bp.parts[join.a_part][1]
     d = T[:3, :3] @ np.asarray(hole.direction, float)
     if float(d[2]) > -0.999 * float(np.linalg.norm(d)):
         raise cannot_build(

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.blueprint.upright import base_to_work
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.sim.skills.fasten import (
     CAM_INSET,
@@ -25,7 +26,7 @@ from ikeabot.sim.skills.fasten import (
 def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
     lo, hi = bp.part_type(part).bounds()
     k = int(np.argmin(hi - lo))  # the panel's thickness: its broad faces' normal
-    R = (work @ bp.parts[part][1])[:3, :3]
+    R = (base_to_work(work) @ bp.parts[part][1])[:3, :3]
     up = 1.0 if float(R[2, k]) >= 0.0 else -1.0
     at = np.asarray(hole.position, float) + CAM_INSET * np.asarray(hole.direction, float)
     at[k] = hi[k] if up > 0 else lo[k]
@@ -78,7 +79,7 @@ def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarr
     frame), or None: a head whose drive points up lies on a face turned down, onto the
     platform."""
     for f in fasteners:
-        d = (work @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
+        d = (base_to_work(work) @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
         if float(d[2]) > 0.7:
             return (
                 f"a {'screw' if f.kind == 'screw' else 'cam'} into it is driven upwards from "

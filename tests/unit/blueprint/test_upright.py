@@ -109,3 +109,18 @@ def test_the_lack_top_has_five_ways_to_lie() -> None:
     frames = work_frames(assembly, np.zeros(3))
     assert [w.down for w in frames][0] == "bottom" and len(frames) == 5
     assert sorted(w.down for w in frames[1:]) == ["+x", "+y", "-x", "-y"]
+
+
+def test_base_to_work_turns_base_part_directions_into_the_cells() -> None:
+    """A work frame's columns are its axes in the base part's frame; a direction of the base
+    part is turned into the cell by its inverse (the half turn is its own, used bit for bit)."""
+    from ikeabot.blueprint.upright import base_to_work, face_up, lying_frame
+
+    c = np.array([0.5, 0.15, 0.015])
+    half = face_up("bottom", c)
+    assert base_to_work(half) is half
+    W = lying_frame("bottom", "-y", c)  # a quarter turn: not its own inverse
+    R = base_to_work(W)[:3, :3]
+    assert np.allclose(R @ W[:3, 2], [0, 0, 1])  # the work frame's z is the cell's up
+    assert np.allclose(R @ [0, -1, 0], [0, 0, -1])  # it rests on its -y face
+    assert np.allclose(R @ [0, 0, -1], [1, 0, 0])  # its joined (bottom) face's normal: +x

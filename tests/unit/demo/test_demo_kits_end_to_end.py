@@ -58,10 +58,10 @@ SHIPPED_NOT_YET = {
     "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
     "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
     "docs/demo.md)",
-    "bench": "exit 3: the leg panels are carried standing by two robots, but their wood screws "
-    "go in through the seat from its top face, which lies on the platform as the bench is "
-    "built (the fasten skill drives a screw only from its head side); the stretcher between "
-    "the two leg panels has no place skill either",
+    "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
+    "the platform as the bench is built for the flip; standing on the floor the seat's would "
+    "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
+    "above holds a ring 0.154 m up at most), docs/demo.md",
     "bookshelf": "exit 3: built on its back (every part within the level reach), the shelves "
     "go onto their dowels sideways and no skill slides a carried panel onto level holes",
     "cube_shelf": "exit 3: built on its back (within the level reach), its cam bolts pass, but "

@@ -80,6 +80,22 @@ def test_standing_on_the_floor_the_seat_screws_are_reached_and_the_stretcher_not
     assert "0.165 m above the floor (driven level, the tool from above)" in stuck[1]
 
 
+@pytest.mark.parametrize("down", ["+y", "-y"])
+def test_lying_on_a_long_edge_the_bench_screws_are_all_driven_level(down: str) -> None:
+    """Lying on a long edge (a quarter turn, not its own inverse) the seat's top face and the
+    leg panels' outer faces are upright: every screw is driven level, none upwards."""
+    from ikeabot.blueprint.upright import base_to_work, lying_frame
+
+    bp = _bp("bench")
+    work = lying_frame("bottom", down, box_of(bp, bp.root)[1])  # type: ignore[arg-type]
+    for part in fastened_panels(bp):
+        fasteners = panel_fasteners(bp, part, work)
+        assert not isinstance(fasteners, str) and reach_problem(bp, fasteners, work) is None
+        for f in fasteners:
+            d = (base_to_work(work) @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis)
+            assert abs(float(d[2])) < 1e-9
+
+
 def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
     bp = _bp("cube_shelf")
     work = _joined_face_up(bp)
