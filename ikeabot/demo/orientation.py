@@ -14,7 +14,9 @@ action turns over is built joined face up (the flip turns it about a hinge of th
 A way is open only if every screw the fasten skill drives (`fastened_panels`) has its head
 on a face that does not face down onto the platform (`reach_problem`): a screw driven
 upwards has no robot under it. When no way fits, exit 3 names the part and the height (or
-the screw) in the first way, and what stops the others. Bars are placed into one hole each
+the screw) in the first way, and what stops the others; stopped by a screw, it also says how
+the screws would fare built standing on the floor with the base part on top (`on_the_floor`:
+a way the cell does not build, the base part going on last). Bars are placed into one hole each
 and checked by the place skill's own reach (the executor's `level_height` at the place
 reach).
 """
