@@ -32,7 +32,7 @@ from ikeabot.blueprint.lift import (
     simulated_mass,
     wrist_model,
 )
-from ikeabot.blueprint.upright import NORMALS, joined_face
+from ikeabot.blueprint.upright import NORMALS, base_to_work, joined_face
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
@@ -195,9 +195,7 @@ def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> Part
     _check_load(bp, part, model, up, where, carried)
     moved_by = [j for j in joins if j.b_part == part]
     onto = sorted({j.a_part for j in moved_by})
-    # A panel goes onto its holes whole (PlaceJoins); a bar into one hole, of the base part
-    # or of a part placed before it (read from the world as that part lies).
-    several = len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
+    several = _placed_whole(bp, part, model)
     if not several and onto != [bp.root]:
         _check_from_above(bp, part, moved_by[0], where, work)
     if several and not carried:
@@ -225,6 +223,26 @@ def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> Part
     return model
 
 
+def _placed_whole(bp: Blueprint, part: str, model: PartModel) -> bool:
+    """Whether `part` goes onto its holes whole (PlaceJoins, a panel), not into one hole (a
+    bar into a hole of the base part or of a part placed before it)."""
+    moved_by = [j for j in bp.joins if j.b_part == part]
+    onto = sorted({j.a_part for j in moved_by})
+    return len(moved_by) != 1 or (onto != [bp.root] and model.grasp.kind == "panel_edge")
+
+
+def fastened_panels(bp: Blueprint) -> tuple[str, ...]:
+    """The parts the fasten skill drives home (`_check_fasteners`): placed whole onto their
+    holes and screwed, in the blueprint's part order."""
+    out = []
+    for part in bp.parts:
+        moved_by = [j for j in bp.joins if j.b_part == part]
+        screwed = any(fastener_kind(bp.kit, j.fastener) != "press_fit" for j in moved_by)
+        if part != bp.root and screwed and _placed_whole(bp, part, part_model(bp, part)):
+            out.append(part)
+    return tuple(out)
+
+
 def _check_fasteners(bp: Blueprint, part: str, where: str, work: np.ndarray) -> None:
     """A panel's screws and cam bolts are driven by the fasten skill from their head side
     (`ikeabot.demo.panel_fasteners`): raised when a head has no side to drive it from or
@@ -242,7 +260,7 @@ def _check_from_above(bp: Blueprint, part: str, join, where: str, work: np.ndarr
     assembly is built (the base part's work frame): the partner hole must point down
     (raised otherwise)."""
     hole = bp.part_type(join.a_part).holes[join.join.a.hole]
-    T = work @ bp.parts[join.a_part][1]
+    T = base_to_work(work) @ bp.parts[join.a_part][1]
     d = T[:3, :3] @ np.asarray(hole.direction, float)
     if float(d[2]) > -0.999 * float(np.linalg.norm(d)):
         raise cannot_build(

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from ikeabot.blueprint.fasteners import fastener_kind
+from ikeabot.blueprint.upright import base_to_work
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.panel import work_frame
 from ikeabot.sim.skills.fasten import (
     CAM_INSET,
     DOWN_REACH,
@@ -23,19 +23,10 @@ from ikeabot.sim.skills.fasten import (
 )
 
 
-def _work(bp: Blueprint, work: np.ndarray | None = None) -> np.ndarray:
-    """The base part's work frame as the assembly is built (joined face up unless given)."""
-    if work is not None:
-        return work
-    lo, hi = bp.part_type(bp.root).bounds()
-    work = work_frame(bp, (lo + hi) / 2)
-    return np.eye(4) if work is None else work
-
-
 def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
     lo, hi = bp.part_type(part).bounds()
     k = int(np.argmin(hi - lo))  # the panel's thickness: its broad faces' normal
-    R = (work @ bp.parts[part][1])[:3, :3]
+    R = (base_to_work(work) @ bp.parts[part][1])[:3, :3]
     up = 1.0 if float(R[2, k]) >= 0.0 else -1.0
     at = np.asarray(hole.position, float) + CAM_INSET * np.asarray(hole.direction, float)
     at[k] = hi[k] if up > 0 else lo[k]
@@ -59,12 +50,9 @@ def _screw(bp: Blueprint, part: str, head_part: str, hole, partner: str, partner
     return Fastener("screw", part, head_part, tuple(hole.position), d, free)
 
 
-def panel_fasteners(
-    bp: Blueprint, part: str, work: np.ndarray | None = None
-) -> tuple[Fastener, ...] | str:
+def panel_fasteners(bp: Blueprint, part: str, work: np.ndarray) -> tuple[Fastener, ...] | str:
     """The fasteners of the screwed joins that place `part`, or why one cannot be driven
-    (`work`: the base part's work frame as built, by default joined face up)."""
-    work = _work(bp, work)
+    (`work`: the base part's work frame as built, `ikeabot.demo.orientation`)."""
     out: list[Fastener] = []
     for j in bp.joins:
         if j.b_part != part or fastener_kind(bp.kit, j.fastener) != "screw":
@@ -86,14 +74,12 @@ def panel_fasteners(
     return tuple(out)
 
 
-def reach_problem(
-    bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarray | None = None
-) -> str | None:
-    """Why no robot reaches a head as the assembly is built (the base part's work frame), or
-    None: a head whose drive points up lies on a face turned down, onto the platform."""
-    work = _work(bp, work)
+def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarray) -> str | None:
+    """Why no robot reaches a head as the assembly is built (`work`: the base part's work
+    frame), or None: a head whose drive points up lies on a face turned down, onto the
+    platform."""
     for f in fasteners:
-        d = (work @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
+        d = (base_to_work(work) @ bp.parts[f.head_part][1])[:3, :3] @ np.asarray(f.axis, float)
         if float(d[2]) > 0.7:
             return (
                 f"a {'screw' if f.kind == 'screw' else 'cam'} into it is driven upwards from "
@@ -123,13 +109,21 @@ def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool
     return solve_ik_multi(ym, reach_seeds(ym), target).converged
 
 
-def check_fastener_heights(
-    bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray | None = None
-) -> None:
-    """A BackendError (exit 3) for the first panel of `parts` (placed through several holes,
-    screwed) whose fastener head, with the base part lying at `root_pose`, is where no arm pose
-    holds the Torq ring on it (`ring_reachable`)."""
-    from ikeabot.demo.capability import cannot_build
+def _from_above_top(ym) -> float:
+    """The highest Torq ring a tool coming from above holds, `DOWN_REACH` ahead of the base
+    (as `ring_reachable` tries it), from the kinematic model."""
+    from ikeabot.sim.robot import TOOL_RING_CENTER
+    from ikeabot.sim.skills.reach import from_above_height
+
+    return from_above_height(ym, DOWN_REACH, float(TOOL_RING_CENTER[2]))
+
+
+def unreachable_ring(
+    bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray
+) -> tuple[str, str] | None:
+    """The first panel of `parts` (placed through several holes, screwed) whose fastener
+    head, with the base part at `root_pose`, is where no arm pose holds the Torq ring on it
+    (`ring_reachable`), and why; None when every ring is held."""
     from ikeabot.kinematics.model import YoubotModel
 
     ym = None
@@ -143,14 +137,28 @@ def check_fastener_heights(
             drive = T[:3, :3] @ np.asarray(f.axis, float)
             ym = ym or YoubotModel.build()
             if not ring_reachable(ym, f, head, drive):
+                level = abs(drive[2]) > 0.7
                 how = (
-                    "driven down, the tool level"
-                    if abs(drive[2]) > 0.7
-                    else ("driven level, the tool from above")
+                    "driven down, the tool level" if level else "driven level, the tool from above"
                 )
-                raise cannot_build(
+                top = (
+                    ""
+                    if level
+                    else f" (from above it holds one {_from_above_top(ym):.3f} m up at most)"
+                )
+                return part, (
                     f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
-                    f"{float((head - drive * RING_STAND_OFF)[2]):.2f} m above the floor ({how}), where no "
-                    "youBot arm pose holds it",
-                    f"part `{part}`",
+                    f"{float((head - drive * RING_STAND_OFF)[2]):.3f} m above the floor ({how}), "
+                    f"where no youBot arm pose holds it{top}"
                 )
+    return None
+
+
+def check_fastener_heights(bp: Blueprint, parts, root_pose: np.ndarray, work: np.ndarray) -> None:
+    """A BackendError (exit 3) naming the first panel of `parts` whose Torq ring no arm pose
+    holds, the base part lying at `root_pose` (`unreachable_ring`)."""
+    from ikeabot.demo.capability import cannot_build
+
+    stuck = unreachable_ring(bp, parts, root_pose, work)
+    if stuck is not None:
+        raise cannot_build(stuck[1], f"part `{stuck[0]}`")
