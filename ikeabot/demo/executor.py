@@ -238,7 +238,11 @@ class SimExecutor:
 
     def tick(self) -> None:
         if self.injector is not None:
-            for name in self.injector.tick(self.world):
+            running = {
+                h: (a.run, self.kinds.get(a.run.action, ""), a.skill.state)
+                for h, a in self.active.items()
+            }
+            for name in self.injector.tick(self.world, running):
                 self.break_down(name)
         for act in self.active.values():
             act.skill.tick(self.world)

@@ -170,7 +170,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     t = time.perf_counter()
     kit = load_kit(opts.kit)
     bp = make_blueprint(kit, opts.robots)
-    _check_faults(opts.faults, [d.name for d in bp.robots])
+    _check_faults(opts.faults, [d.name for d in bp.robots], bp)
     bp.write(out / "blueprint")
     wall["preplan_s"] = time.perf_counter() - t
     log(f"preplanner: {len(bp.parts)} parts, {len(bp.joins)} joins -> {out / 'blueprint'}")
@@ -182,7 +182,8 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     wall["solve_s"] = time.perf_counter() - t
     log(f"abpl solve: {len(sol.steps)} steps ({sol.planner}, {sol.time_s:.2f} s)")
 
-    check_buildable(bp, sol.steps, cell_work_frame(bp))
+    work = cell_work_frame(bp)
+    check_buildable(bp, sol.steps, work)
     flip = bp.team_action
     plan = DispatchPlan.build(model, sol.steps)
     log(
@@ -239,7 +240,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             working = [r for r in cur_plan.robots if r not in ex.broken]
             t_plan = time.perf_counter()
             try:
-                rp = replan(cur_bp, working, observed)
+                rp = replan(cur_bp, working, observed, work=work)
             except CrewCannotFinish as err:
                 verdict = err.message
                 log(f"re-plan at {world.time - sim_t0:.1f} s ({why}): {verdict}")
@@ -394,13 +395,15 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         world.close()
 
 
-def _check_faults(faults: FaultSpec, robots: Sequence[str]) -> None:
-    """A breakdown must name a robot of the crew: exit 2 before simulation."""
+def _check_faults(faults: FaultSpec, robots: Sequence[str], bp: Blueprint) -> None:
+    """A breakdown must name a robot of the crew, an event a part of the kit and an action
+    of the blueprint: exit 2 before simulation."""
     from ikeabot.faults import FaultSpecError
     from ikeabot.problems import EXIT_USAGE
 
     try:
         faults.check_robots(robots)
+        faults.check_events(bp.parts, [*bp.kinds, *bp.kinds.values()])
     except FaultSpecError as err:
         raise BackendError(
             Problem(err.message, f"--faults: {err.where}", exit_code=EXIT_USAGE)

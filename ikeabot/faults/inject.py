@@ -9,6 +9,7 @@ for good (breakdown). Finding out is the monitor's job.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -19,6 +20,7 @@ from ikeabot.transforms import trans
 
 if TYPE_CHECKING:
     from ikeabot.dispatch import StepRun
+    from ikeabot.faults.spec import Trigger
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
@@ -47,6 +49,21 @@ class _Pending:
     delay: float
     choice: float
     since: float | None = None
+    phase: Trigger | None = None  # a forced fault waits for its trigger's phase
+
+
+@dataclass
+class _Event:
+    """A breakdown tied to an event: `since` is when the event was first seen."""
+
+    robot: str
+    on: Trigger
+    since: float | None = None
+
+
+#: What the executor tells `Injector.tick` about each running step: (run, library skill
+#: kind, current state).
+Running = Mapping[object, tuple["StepRun", str, str]]
 
 
 @dataclass
@@ -61,9 +78,11 @@ class Injector:
     broken: set[str] = field(default_factory=set)
     offsets: dict[tuple[str, str], np.ndarray] = field(default_factory=dict)
     _breakdowns: list[tuple[str, float]] = field(default_factory=list)
+    _events: list[_Event] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self._breakdowns = sorted(self.plan.breakdowns(), key=lambda b: b[1])
+        self._events = [_Event(r, on) for r, on in self.plan.triggered_breakdowns()]
 
     # ---- step attempts ----
     def begin(self, run: StepRun, kind: str, now: float) -> int:
@@ -77,21 +96,22 @@ class Injector:
         """Draw this place attempt's perception error: noise, or a placement off the hole
         (offsets across the part's axis, in the part's frame)."""
         where = run.step.text()
+        part = str(run.args.get("part", ""))
         offset = np.zeros(3)
-        g = self.plan.fires("offhole", where, attempt)
+        g = self._draw("offhole", run, "place", part, attempt)
         if g is not None:
             ang = g.uniform(0, 2 * np.pi)
             r = g.uniform(*OFFHOLE_RANGE)
             offset += (0.0, r * np.cos(ang), r * np.sin(ang))
             self.plan.record("offhole", now, where, f"placed {r * 1000:.1f} mm off the hole")
-        g = self.plan.fires("noise", where, attempt)
+        g = self._draw("noise", run, "place", part, attempt)
         if g is not None:
             d = g.normal(0.0, NOISE_SIGMA, 2)
             offset += (0.0, d[0], d[1])
             self.plan.record(
                 "noise", now, where, f"hole seen {np.hypot(*d) * 1000:.1f} mm from where it is"
             )
-        key = (run.robots[0], str(run.args.get("part", "")))
+        key = (run.robots[0], part)
         if offset.any():
             self.offsets[key] = offset
         else:
@@ -102,18 +122,35 @@ class Injector:
         off = self.offsets.get((robot, part))
         return target if off is None else target @ trans(*off)
 
+    def _draw(
+        self, fault: str, run: StepRun, kind: str, part: str, attempt: int
+    ) -> np.random.Generator | None:
+        """A generator for the fault's magnitudes when `fault` is forced at this step (an
+        event) or drawn for this attempt, else None."""
+        where = run.step.text()
+        if self.plan.forced(fault, run.action, kind, part) is not None:
+            return self.plan.rng(fault, where, attempt)
+        return self.plan.fires(fault, where, attempt)
+
     def arm(self, handle: object, run: StepRun, kind: str, attempt: int, world: World) -> None:
         """Time-triggered faults of this attempt (drop, jam, slip)."""
         where = run.step.text()
         part = str(run.args.get("part", ""))
         if kind in ("pick_up", "hand_off") and part:
+            on = self.plan.forced("drop", run.action, kind, part)
+            if on is not None:  # forced: at the trigger's phase, after its delay
+                g = self.plan.rng("drop", where, attempt)
+                self.pending[handle] = _Pending(
+                    "drop", where, run.robots, part, on.delay, g.random(), phase=on
+                )
+                return
             g = self.plan.fires("drop", where, attempt)
             if g is not None:
                 self.pending[handle] = _Pending(
                     "drop", where, run.robots, part, g.uniform(*DROP_DELAY), g.random()
                 )
         elif kind == "screw" and part:
-            g = self.plan.fires("jam", where, attempt)
+            g = self._draw("jam", run, kind, part, attempt)
             th = world.threads.get(part)
             if g is not None and th is not None and hasattr(th, "jam_at"):
                 th.jam_at = th.phi * (1.0 - g.uniform(*JAM_FRACTION))
@@ -121,26 +158,47 @@ class Injector:
                     "jam", world.time, where, f"jams {th.jam_at / (2 * np.pi):.1f} turns short"
                 )
         elif kind == "team":
-            g = self.plan.fires("slip", where, attempt)
+            on = self.plan.forced("slip", run.action, kind, part)
+            g = (
+                self.plan.rng("slip", where, attempt)
+                if on
+                else self.plan.fires("slip", where, attempt)
+            )
             if g is not None:
-                self.pending[handle] = _Pending("slip", where, run.robots, "", 0.0, g.random())
+                self.pending[handle] = _Pending(
+                    "slip", where, run.robots, "", on.delay if on else 0.0, g.random(), phase=on
+                )
 
     def end(self, handle: object) -> None:
         self.pending.pop(handle, None)
 
     # ---- every control period ----
-    def tick(self, world: World) -> list[str]:
-        """Fire what is due; returns the robots that broke down in this period."""
+    def tick(self, world: World, running: Running | None = None) -> list[str]:
+        """Fire what is due; returns the robots that broke down in this period. `running`:
+        the steps running now (for faults tied to a step's phase)."""
+        running = running or {}
         for handle, pend in list(self.pending.items()):
-            if self._fire(pend, world):
+            state = running[handle][2] if handle in running else ""
+            if (pend.phase is None or pend.phase.at(state)) and self._fire(pend, world):
                 del self.pending[handle]
         down = []
+        due = []
         while self._breakdowns and world.time - self.t0 >= self._breakdowns[0][1]:
-            name, _ = self._breakdowns.pop(0)
+            due.append((self._breakdowns.pop(0)[0], "stops for good"))
+        for ev in list(self._events):
+            if ev.since is None and any(
+                ev.on.names(run.action, kind, str(run.args.get("part", ""))) and ev.on.at(state)
+                for run, kind, state in running.values()
+            ):
+                ev.since = world.time
+            if ev.since is not None and world.time - ev.since >= ev.on.delay - 1e-9:
+                self._events.remove(ev)
+                due.append((ev.robot, f"stops for good (at {ev.on.when()})"))
+        for name, detail in due:
             if name in self.robots and name not in self.broken:
                 self.broken.add(name)
                 down.append(name)
-                self.plan.record("breakdown", world.time, name, "stops for good")
+                self.plan.record("breakdown", world.time, name, detail)
         return down
 
     def let_fall(self, robot: SimRobot, world: World) -> str | None:
@@ -163,7 +221,7 @@ class Injector:
                 return False
             if pend.since is None:
                 pend.since = world.time
-            if world.time - pend.since < pend.delay:
+            if world.time - pend.since < pend.delay - 1e-9:
                 return False
             axis = holder.tcp_pose()[:3, 1]  # the fingers close along the TCP's y axis
             holder.release()  # the constraint goes, the fingers stay closed: a slip
@@ -172,8 +230,13 @@ class Injector:
             )
             self.plan.record("drop", world.time, pend.step, f"{holder.name} drops {pend.part}")
             return True
-        # slip: as soon as every robot of the team has its grip, one of them loses it
+        # slip: as soon as every robot of the team has its grip (and the trigger's delay has
+        # passed since), one of them loses it
         if robots and all(r.holding is not None for r in robots):
+            if pend.since is None:
+                pend.since = world.time
+            if world.time - pend.since < pend.delay - 1e-9:
+                return False
             r = robots[min(int(pend.choice * len(robots)), len(robots) - 1)]
             part = r.release()
             self.plan.record("slip", world.time, pend.step, f"{r.name}'s grip on {part} slips")

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ikeabot.faults.spec import FaultSpec
+from ikeabot.faults.spec import FaultSpec, Trigger
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,7 @@ class FaultPlan:
     seed: int
     injected: list[FaultEvent] = field(default_factory=list)
     strikes: dict[str, int] = field(default_factory=dict)  # faults drawn, by kind
+    used: set[int] = field(default_factory=set)  # forced faults (by index) already given
 
     def rng(self, kind: str, where: str, attempt: int) -> np.random.Generator:
         key = zlib.crc32(f"{kind}|{where}".encode())
@@ -61,10 +62,25 @@ class FaultPlan:
         self.strikes[kind] = self.strikes.get(kind, 0) + 1
         return g
 
+    def forced(self, kind: str, action: str, skill: str, part: str) -> Trigger | None:
+        """The trigger of a `kind` fault forced at this step (action, library skill kind,
+        part), once per run: None when there is none or it was given already."""
+        for i, f in enumerate(self.spec.forced):
+            if f.kind == kind and i not in self.used and f.on.names(action, skill, part):
+                self.used.add(i)
+                return f.on
+        return None
+
+    def triggered_breakdowns(self) -> list[tuple[str, Trigger]]:
+        """(robot, event) of the breakdowns tied to an event."""
+        return [(b.robot, b.on) for b in self.spec.breakdowns if b.on is not None]
+
     def breakdowns(self) -> list[tuple[str, float]]:
-        """(robot, time) of the breakdowns that happen in this run."""
+        """(robot, time) of the timed breakdowns that happen in this run."""
         out = []
         for b in self.spec.breakdowns:
+            if b.on is not None:
+                continue
             if b.p >= 1.0 or self.rng("breakdown", b.robot, 0).random() < b.p:
                 out.append((b.robot, b.at_s))
         return out

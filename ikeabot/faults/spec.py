@@ -1,8 +1,14 @@
-"""Fault specs: `kind=p` per step (or `breakdown=ROBOT@T[:p]`), checked before simulation."""
+"""Fault specs: `kind=p` per step (or `breakdown=ROBOT@T[:p]`), checked before simulation.
+
+A fault can also be tied to an event of the run rather than drawn or timed (`Trigger`):
+`drop=leg[2]@hand_off` (the first hand-off of leg[2] drops it), `breakdown=assembler_2@
+screw:leg[2]/spin+1` (assembler_2 stops 1 s into the spin of the first screw of leg[2]).
+"""
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -23,6 +29,12 @@ LIMIT = "max"
 DEFAULT_FAULTS = "noise=0.3,drop=0.05,jam=0.08,offhole=0.05,slip=0.1,breakdown=assembler_2@130:0.2"
 
 
+#: The faults a trigger may delay to a phase of its step (the others act when the step starts).
+TIMED = ("drop", "slip")
+_NAME = re.compile(r"[A-Za-z_][\w]*")
+_PHASE = re.compile(r"[A-Za-z_][\w.]*")
+
+
 class FaultSpecError(ValueError):
     """A fault spec that cannot be used; `where` names the offending item."""
 
@@ -33,14 +45,64 @@ class FaultSpecError(ValueError):
 
 
 @dataclass(frozen=True)
+class Trigger:
+    """A moment named by what the crew does: the first step of `action` (a recipe action, or
+    its library skill kind: `pick_up`, `hand_off`, `place`, `screw`, `team`) on `part`
+    (empty: any part); with `phase`, once a phase of it of that name starts; `delay`
+    simulated seconds after that."""
+
+    action: str
+    part: str = ""
+    phase: str = ""
+    delay: float = 0.0
+
+    def names(self, action: str, kind: str, part: str) -> bool:
+        """Whether a step of `action` (library skill `kind`) on `part` is this trigger's."""
+        return self.action in (action, kind) and self.part in ("", part)
+
+    def at(self, state: str) -> bool:
+        """Whether the step's current state is the trigger's phase (any, without one)."""
+        return not self.phase or state == self.phase or state.endswith("." + self.phase)
+
+    def when(self) -> str:
+        """ACTION[/PHASE][+SECONDS] (the part is written by the caller)."""
+        return (
+            self.action
+            + (f"/{self.phase}" if self.phase else "")
+            + (f"+{self.delay:g}" if self.delay else "")
+        )
+
+
+@dataclass(frozen=True)
+class Forced:
+    """Fault `kind` forced once, at the step attempt (or phase) `on` names."""
+
+    kind: str
+    on: Trigger
+
+    def text(self) -> str:
+        return f"{self.kind}={self.on.part or '*'}@{self.on.when()}"
+
+
+@dataclass(frozen=True)
 class Breakdown:
-    """Robot `robot` stops for good at `at_s` simulated seconds (in a run with probability p)."""
+    """Robot `robot` stops for good at `at_s` simulated seconds (in a run with probability p),
+    or, with `on`, at that event."""
 
     robot: str
     at_s: float
     p: float = 1.0
+    on: Trigger | None = None
 
     def text(self) -> str:
+        on = self.on
+        if on is not None:
+            part = f":{on.part}" if on.part else ""
+            act, slash, rest = on.when().partition("/")
+            if not slash:
+                act, plus, rest = act.partition("+")
+                return f"{BREAKDOWN}={self.robot}@{act}{part}{plus}{rest}"
+            return f"{BREAKDOWN}={self.robot}@{act}{part}/{rest}"
         return f"{BREAKDOWN}={self.robot}@{self.at_s:g}" + (f":{self.p:g}" if self.p < 1 else "")
 
 
@@ -52,16 +114,19 @@ class FaultSpec:
     breakdowns: tuple[Breakdown, ...] = field(default=())
     #: At most this many injections of each kind in a run (`max=1`; None: no limit).
     limit: int | None = None
+    #: Faults forced once at an event (`drop=leg[2]@hand_off`).
+    forced: tuple[Forced, ...] = ()
 
     def rate(self, kind: str) -> float:
         return dict(self.rates).get(kind, 0.0)
 
     @property
     def empty(self) -> bool:
-        return not any(p > 0 for _, p in self.rates) and not self.breakdowns
+        return not any(p > 0 for _, p in self.rates) and not self.breakdowns and not self.forced
 
     def text(self) -> str:
-        items = [f"{k}={p:g}" for k, p in self.rates] + [b.text() for b in self.breakdowns]
+        items = [f"{k}={p:g}" for k, p in self.rates] + [f.text() for f in self.forced]
+        items += [b.text() for b in self.breakdowns]
         if self.limit is not None:
             items.append(f"{LIMIT}={self.limit}")
         return ",".join(items)
@@ -76,6 +141,25 @@ class FaultSpec:
                     b.text(),
                 )
 
+    def check_events(self, parts: Iterable[str], actions: Iterable[str]) -> None:
+        """An event must name a part of the kit and an action of the recipe (or a library
+        skill kind)."""
+        kit, known = set(parts), set(actions)
+        ons = [(f.text(), f.on) for f in self.forced]
+        ons += [(b.text(), b.on) for b in self.breakdowns if b.on is not None]
+        for where, on in ons:
+            if on.action not in known:
+                raise FaultSpecError(
+                    f"the event names action `{on.action}`, not one of the recipe's "
+                    f"({', '.join(sorted(known))})",
+                    where,
+                )
+            if on.part and on.part not in kit:
+                raise FaultSpecError(
+                    f"the event names part `{on.part}`, not in the kit ({', '.join(sorted(kit))})",
+                    where,
+                )
+
 
 def parse_faults(text: str) -> FaultSpec:
     """`drop=0.1,jam=0.1,breakdown=assembler@120` (empty or `none`: no faults)."""
@@ -84,6 +168,7 @@ def parse_faults(text: str) -> FaultSpec:
         return FaultSpec()
     rates: dict[str, float] = {}
     breakdowns: list[Breakdown] = []
+    forced: list[Forced] = []
     limit: int | None = None
     for item in (s.strip() for s in text.split(",")):
         if not item:
@@ -103,10 +188,52 @@ def parse_faults(text: str) -> FaultSpec:
         if kind not in KINDS:
             known = ", ".join([*KINDS, BREAKDOWN, LIMIT])
             raise FaultSpecError(f"unknown fault kind `{kind}` (known: {known})", item)
+        if "@" in value:
+            forced.append(_forced(kind, value.strip(), item))
+            continue
         if kind in rates:
             raise FaultSpecError(f"fault kind `{kind}` given twice", item)
         rates[kind] = _probability(value.strip(), item)
-    return FaultSpec(tuple(rates.items()), tuple(breakdowns), limit)
+    return FaultSpec(tuple(rates.items()), tuple(breakdowns), limit, tuple(forced))
+
+
+def _forced(kind: str, text: str, item: str) -> Forced:
+    part, _, when = text.partition("@")
+    part = part.strip()
+    if not part:
+        raise FaultSpecError(f"a forced fault is {kind}=PART@ACTION[/PHASE][+SECONDS]", item)
+    on = _trigger(when.strip(), "" if part == "*" else part, item)
+    if kind not in TIMED and (on.phase or on.delay):
+        raise FaultSpecError(
+            f"`{kind}` acts as its step starts: no /PHASE or +SECONDS "
+            f"(only {', '.join(TIMED)} and breakdown take them)",
+            item,
+        )
+    return Forced(kind, on)
+
+
+def _trigger(text: str, part: str, item: str, with_part: bool = False) -> Trigger:
+    """ACTION[/PHASE][+SECONDS] on `part` (`with_part`: ACTION[:PART][/PHASE][+SECONDS])."""
+    head, plus, delay = text.partition("+")
+    action, slash, phase = head.partition("/")
+    if with_part:
+        action, colon, part = action.partition(":")
+        if colon and not part.strip():
+            raise FaultSpecError("`:` names no part (ACTION:PART)", item)
+    action, phase, part = action.strip(), phase.strip(), part.strip()
+    if not _NAME.fullmatch(action):
+        raise FaultSpecError(f"`{action}` is not an action name (ACTION[/PHASE][+SECONDS])", item)
+    if slash and not _PHASE.fullmatch(phase):
+        raise FaultSpecError(f"`{phase}` is not a phase name", item)
+    d = 0.0
+    if plus:
+        try:
+            d = float(delay)
+        except ValueError:
+            raise FaultSpecError(f"`{delay}` is not a delay in seconds", item) from None
+        if not (d >= 0.0) or math.isinf(d):
+            raise FaultSpecError(f"delay {delay} must be 0 or more seconds", item)
+    return Trigger(action, part, phase, d)
 
 
 def _probability(text: str, item: str) -> float:
@@ -122,7 +249,12 @@ def _probability(text: str, item: str) -> float:
 def _breakdown(text: str, item: str) -> Breakdown:
     robot, at, rest = text.partition("@")
     if not at or not robot.strip():
-        raise FaultSpecError("a breakdown is ROBOT@SECONDS[:PROBABILITY]", item)
+        raise FaultSpecError(
+            "a breakdown is ROBOT@SECONDS[:PROBABILITY] or ROBOT@ACTION[:PART][/PHASE][+SECONDS]",
+            item,
+        )
+    if _NAME.match(rest.strip()):  # an event: ACTION[:PART][/PHASE][+SECONDS]
+        return Breakdown(robot.strip(), 0.0, 1.0, _trigger(rest.strip(), "", item, with_part=True))
     when, colon, prob = rest.partition(":")
     try:
         t = float(when)

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 from ikeabot.problems import BackendError
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from abpl.pipeline import Solution
     from abpl.sema.model import Model
     from ikeabot.demo.blueprint import Blueprint
@@ -66,8 +68,11 @@ def replan(
     working: Sequence[str],
     observed: Mapping[Fluent, object],
     timeout: float = 60.0,
+    work: np.ndarray | None = None,
 ) -> Replan:
-    """A recipe for `working` robots from the `observed` state, or CrewCannotFinish."""
+    """A recipe for `working` robots from the `observed` state, or CrewCannotFinish.
+    `work`: the base part's work frame the first plan was checked with (`cell_work_frame`):
+    the new recipe is checked against the same way up."""
     from abpl.api import check_text
     from abpl.pipeline import solve_checked
     from ikeabot.blueprint.abpl_ir import format_blueprint
@@ -107,7 +112,7 @@ def replan(
         kinds=dict(gen.kinds),
     )
     try:
-        check_buildable(new_bp, sol.steps)
+        check_buildable(new_bp, sol.steps, work)
     except BackendError as err:
         raise CrewCannotFinish(err.problem.message) from None
     return Replan(new_bp, sol, text, tuple(initial))

@@ -32,7 +32,7 @@ def test_default_fault_model_has_every_kind() -> None:
         ("drop", "drop", "KIND=VALUE"),
         ("drop=0.1,drop=0.2", "drop=0.2", "twice"),
         ("breakdown=assembler", "breakdown=assembler", "ROBOT@SECONDS"),
-        ("breakdown=assembler@soon", "breakdown=assembler@soon", "not a time"),
+        ("breakdown=assembler@3x", "breakdown=assembler@3x", "not a time"),
         ("breakdown=assembler@-3", "breakdown=assembler@-3", "0 or more"),
         ("breakdown=assembler@3:2", "breakdown=assembler@3:2", "outside [0, 1]"),
     ],
@@ -68,3 +68,82 @@ def test_draws_are_seeded_and_keyed_by_step_and_attempt() -> None:
         (),
         (("assembler_2", 60.0),),
     }
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "action", "part", "phase", "delay"),
+    [
+        ("drop=leg[2]@hand_off", "drop", "hand_off", "leg[2]", "", 0.0),
+        ("drop=leg[0]@pick_up/carry+0.5", "drop", "pick_up", "leg[0]", "carry", 0.5),
+        ("jam=leg[1]@screw", "jam", "screw", "leg[1]", "", 0.0),
+        ("slip=*@team+1", "slip", "team", "", "", 1.0),
+    ],
+)
+def test_a_fault_can_be_forced_at_an_event(text, kind, action, part, phase, delay) -> None:
+    s = parse_faults(text)
+    assert not s.empty and s.rates == () and len(s.forced) == 1
+    f = s.forced[0]
+    assert (f.kind, f.on.action, f.on.part, f.on.phase, f.on.delay) == (
+        kind,
+        action,
+        part,
+        phase,
+        delay,
+    )
+    assert parse_faults(s.text()) == s
+
+
+def test_a_breakdown_can_be_tied_to_an_event() -> None:
+    s = parse_faults("breakdown=assembler_2@place:leg[3]/back_off+0.2,breakdown=assembler@team")
+    a, b = s.breakdowns
+    assert a.robot == "assembler_2" and a.on is not None
+    assert (a.on.action, a.on.part, a.on.phase, a.on.delay) == ("place", "leg[3]", "back_off", 0.2)
+    assert b.on is not None and (b.on.action, b.on.part) == ("team", "")
+    assert parse_faults(s.text()) == s
+    plan = FaultPlan(s, 0)
+    assert plan.breakdowns() == []  # none at a time
+    assert [r for r, _ in plan.triggered_breakdowns()] == ["assembler_2", "assembler"]
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("drop=@hand_off", "PART@ACTION"),
+        ("drop=leg[1]@1x", "not an action name"),
+        ("drop=leg[1]@pick_up/+1", "not a phase name"),
+        ("drop=leg[1]@pick_up+soon", "not a delay in seconds"),
+        ("drop=leg[1]@pick_up+-1", "0 or more seconds"),
+        ("jam=leg[1]@screw/spin", "acts as its step starts"),
+        ("noise=leg[1]@place+2", "acts as its step starts"),
+        ("breakdown=assembler@screw:", "names no part"),
+        ("breakdown=assembler@screw:leg[0]/", "not a phase name"),
+    ],
+)
+def test_bad_events_name_the_item(text: str, words: str) -> None:
+    with pytest.raises(FaultSpecError) as e:
+        parse_faults(text)
+    assert e.value.where == text and words in e.value.message
+
+
+def test_an_event_must_name_a_part_and_an_action_of_the_build() -> None:
+    parts, actions = ["table_top", "leg[0]"], ["pick_up", "hand_off", "screw", "team"]
+    parse_faults("drop=leg[0]@hand_off,breakdown=a@screw:leg[0]").check_events(parts, actions)
+    with pytest.raises(FaultSpecError, match=r"part `leg\[7\]`, not in the kit") as e:
+        parse_faults("drop=leg[7]@hand_off").check_events(parts, actions)
+    assert e.value.where == "drop=leg[7]@hand_off"
+    with pytest.raises(FaultSpecError, match="action `soon`, not one of the recipe's") as e:
+        parse_faults("breakdown=a@soon").check_events(parts, actions)
+    assert e.value.where == "breakdown=a@soon"
+
+
+def test_a_forced_fault_is_given_once_at_the_step_it_names() -> None:
+    plan = FaultPlan(parse_faults("drop=leg[2]@hand_off"), 3)
+    assert plan.forced("drop", "pick_up", "pick_up", "leg[2]") is None  # another action
+    assert plan.forced("drop", "hand_off", "hand_off", "leg[1]") is None  # another part
+    assert plan.forced("jam", "hand_off", "hand_off", "leg[2]") is None  # another kind
+    on = plan.forced("drop", "hand_off", "hand_off", "leg[2]")
+    assert on is not None and on.part == "leg[2]"
+    assert plan.forced("drop", "hand_off", "hand_off", "leg[2]") is None  # once
+    # the library skill kind names it as well as the recipe's action
+    plan = FaultPlan(parse_faults("slip=*@team"), 3)
+    assert plan.forced("slip", "flip_table", "team", "") is not None

@@ -76,3 +76,25 @@ def test_the_replans_team_step_is_staffed_by_the_robots_still_working(bp) -> Non
         assert "assembler_2" not in plan.steps[j].text()
         assert {sl.robot for sl in plan.slots[j]} <= {"deliverer", "assembler"}
     assert all("assembler_2" not in s.text() for s in rp.solution.steps)
+
+
+def test_the_replan_is_checked_with_the_first_plans_work_frame(bp, monkeypatch) -> None:
+    """The new recipe is checked against the way up the first plan was (session 6 review:
+    it was checked without the work frame, as if the base part lay as in the kit)."""
+    import numpy as np
+
+    import ikeabot.demo.capability as capability
+    from ikeabot.demo.cell import cell_work_frame
+    from ikeabot.recovery import replan
+
+    seen = []
+    real = capability.check_buildable
+
+    def spy(b, steps, work=None):
+        seen.append(work)
+        return real(b, steps, work)
+
+    monkeypatch.setattr(capability, "check_buildable", spy)
+    work = cell_work_frame(bp)
+    replan(bp, ["deliverer", "assembler"], {}, work=work)
+    assert len(seen) == 1 and seen[0] is not None and np.allclose(seen[0], work)
