@@ -28,7 +28,7 @@ from ikeabot.faults import FaultPlan, FaultSpec
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
-from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
@@ -216,6 +216,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         segments: list[_Segment] = []
         replans: list[dict] = []
         verdict: str | None = None
+        last_start: ReplanStart | None = None
         cur_bp, cur_plan, cur_model = bp, plan, model
         while True:
             crew = Crew(cur_plan, ex)
@@ -237,6 +238,12 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             ex.drain()
             world.step(int(round(0.5 / world.dt)))  # what was let go comes to rest
             observed = world_state(cell, cur_model)
+            start = ReplanStart.of(why, observed, cell)
+            if start.repeats(last_start):  # the same failure from the same state
+                verdict = f"a re-plan would repeat the failed step unchanged ({why})"
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
+                break
+            last_start = start
             working = [r for r in cur_plan.robots if r not in ex.broken]
             t_plan = time.perf_counter()
             try:

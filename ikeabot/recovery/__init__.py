@@ -11,13 +11,20 @@ working, solved by the compiler's pipeline like the first plan. `CrewCannotFinis
 from __future__ import annotations
 
 from ikeabot.recovery.local import LocalRecovery, recover
-from ikeabot.recovery.replan import EXIT_CREW_CANNOT_FINISH, CrewCannotFinish, Replan, replan
+from ikeabot.recovery.replan import (
+    EXIT_CREW_CANNOT_FINISH,
+    CrewCannotFinish,
+    Replan,
+    ReplanStart,
+    replan,
+)
 
 __all__ = [
     "EXIT_CREW_CANNOT_FINISH",
     "CrewCannotFinish",
     "LocalRecovery",
     "Replan",
+    "ReplanStart",
     "recover",
     "replan",
 ]

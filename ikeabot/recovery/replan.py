@@ -8,6 +8,7 @@ by `abpl.pipeline.solve_checked` -- the path of the first plan, with the same go
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
@@ -20,6 +21,7 @@ if TYPE_CHECKING:
     from abpl.pipeline import Solution
     from abpl.sema.model import Model
     from ikeabot.demo.blueprint import Blueprint
+    from ikeabot.demo.cell import Cell
     from ikeabot.dispatch.effects import Fluent
 
 #: `ikeabot demo` exit code when the robots still working cannot finish the assembly.
@@ -42,6 +44,49 @@ class Replan:
     solution: Solution
     text: str
     initial: tuple[tuple[str, str, str], ...]  # (path, property, value) set from the world
+
+
+#: Two re-plan starts are the same when nothing moved further than this (m, rad).
+SAME_POSE, SAME_YAW = 0.005, 0.05
+
+
+@dataclass(frozen=True)
+class ReplanStart:
+    """What a re-plan starts from: the failure that asked for it, the state the world shows
+    (fluents) and where the parts and robots are. A re-plan from the same start as the
+    last one would repeat the step that failed, unchanged (the simulation is deterministic):
+    `repeats` says so, and the run stops with that as its verdict instead of re-planning."""
+
+    why: str
+    observed: tuple[tuple[str, str, str], ...]
+    parts: tuple[tuple[str, float, float, float], ...]
+    robots: tuple[tuple[str, float, float, float], ...]
+
+    @staticmethod
+    def of(why: str, observed: Mapping[Fluent, object], cell: Cell) -> ReplanStart:
+        w = cell.world
+        parts = tuple((n, *(float(v) for v in w.part_pose(n)[:3, 3])) for n in sorted(w.parts))
+        robots = tuple(
+            (n, *(float(v) for v in cell.robots[n].base_pose())) for n in sorted(cell.robots)
+        )
+        obs = tuple(sorted((p, k, str(getattr(v, "path", v))) for (p, k), v in observed.items()))
+        return ReplanStart(why, obs, parts, robots)  # type: ignore[arg-type]
+
+    def repeats(self, earlier: ReplanStart | None) -> bool:
+        """The same failure, the same observed state, nothing moved since `earlier`."""
+        if earlier is None or self.why != earlier.why or self.observed != earlier.observed:
+            return False
+        if [p[0] for p in self.parts] != [p[0] for p in earlier.parts]:
+            return False
+        if [r[0] for r in self.robots] != [r[0] for r in earlier.robots]:
+            return False
+        moved = any(math.dist(a[1:], b[1:]) > SAME_POSE for a, b in zip(self.parts, earlier.parts))
+        moved = moved or any(
+            math.dist(a[1:3], b[1:3]) > SAME_POSE
+            or abs(math.remainder(a[3] - b[3], math.tau)) > SAME_YAW
+            for a, b in zip(self.robots, earlier.robots)
+        )
+        return not moved
 
 
 def set_initial(model: Model, observed: Mapping[Fluent, object]) -> list[tuple[str, str, str]]:

@@ -5,8 +5,12 @@ it comes to rest: lying on the floor, standing on an end, leaning on something, 
 robot that no longer moves. `PickUpAsItLies` reads the part's stance when it starts
 (`ikeabot.monitor.stance`) and chooses
 
-- a bar **lying**: the usual top-down grasp (`PickUp`) when its base pose is free, else the
-  same grasp from another free side (the other end, across the bar);
+- a bar **lying**: the usual top-down grasp (`PickUp`) when its base pose is free, else a
+  top-down grasp from another free side (across the bar, diagonally, from further out),
+  at the usual grasp point or, when no side has that, a little along the bar (towards its
+  hole end first: the hand-off's taker grasps above the giver); the hand's roll is the
+  usual one whatever the side, so that the carry can stand the bar upright (the 5-DOF
+  wrist cannot roll a bar taken the other way round, it would be carried 12 deg off);
 - a bar **standing** or **leaning** on its x = 0 end: a side grasp at the usual grasp
   point, the hand swinging in from above and approaching horizontally with its fingers
   round the bar's axis (closed loop onto the axis where it is), which leaves the bar held
@@ -24,6 +28,7 @@ has a path to come first. General for any bar (`BarGeometry`), nothing named.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -43,7 +48,7 @@ from ikeabot.sim.skills.base import (
     Wait,
     ik_config,
 )
-from ikeabot.sim.skills.grasp import UP, SideGrasp, TopDownGrasp
+from ikeabot.sim.skills.grasp import DOWN, UP, SideGrasp, TopDownGrasp
 from ikeabot.sim.skills.manipulation import (
     LEG,
     PICK_REACH,
@@ -80,6 +85,35 @@ END_MARGIN, SIDE_STEP = 0.05, 0.02
 CLEARANCE = 0.04
 #: A bar laid down flat is let go with the hand this high (m; the lowest horizontal reach).
 LAY_HEIGHT = 0.16
+#: A lying bar taken from another side: more headings (rad, relative to the usual one),
+#: base distances from the grasp point (m), lifts above the bar's top (m), and grasp points
+#: along the bar (m from the usual one: towards the hole end first, at most ALONG_UP up,
+#: since the hand-off's taker grasps above the giver).
+MORE_SIDES = tuple(math.radians(d) for d in range(15, 360, 15))
+TOP_REACHES = (0.42, 0.45, 0.39, 0.48)
+TOP_LIFTS = (0.15, 0.10)
+ALONG_DOWN, ALONG_UP, ALONG_STEP = 0.07, 0.04, 0.01
+
+
+@dataclass(frozen=True)
+class RolledTopDown(TopDownGrasp):
+    """The top-down grasp with the hand's roll fixed (`along` is the TCP's x axis: towards
+    the bar's hole end, as the usual pick-up's hand lies) and its lift `rise` above the bar."""
+
+    rise: float = 0.15
+
+    @staticmethod
+    def of_at(T_bar: np.ndarray, bar: BarGeometry, s: float, rise: float) -> RolledTopDown:
+        g = TopDownGrasp.of(T_bar, bar, s)
+        return RolledTopDown(g.point, -g.along, g.top, g.width, rise)
+
+    def _over(self, z: float) -> IkTarget:
+        p = np.array([self.point[0], self.point[1], z])
+        return IkTarget(p, DOWN, self.along, roll_symmetric=False)
+
+    @property
+    def lift(self) -> IkTarget:
+        return self._over(self.top + self.rise)
 
 
 def base_clear(
@@ -186,6 +220,7 @@ class PickUpAsItLies(PickUp):
         super().__init__(robot, part, bar, grasp_at)
         self.stance: Stance | None = None
         self.how = ""  # the grasp chosen: top_down | top_down_side | side
+        self.taken_at = grasp_at  # where along the bar (m from its hole end) it is held
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         self.stance = st = stance_of(world, self.part)
@@ -207,22 +242,55 @@ class PickUpAsItLies(PickUp):
         if usual_free and paths.ok(goal, 0.15):
             self.how = "top_down"
             return super().plan(world)
-        at = grasp.at
-        sides = [
-            base
-            for base in ((*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d) for d in SIDES[1:])
-            if base_clear(world, r, base, near=self.part) and _reaches(r, base, at)
-        ]
-        base = next((b for b in sides if paths.ok(b, 0.15)), None)
-        if base is None and usual_free:
+        found, has_path = self._other_side(world, paths)
+        if usual_free and not has_path:
             self.how = "top_down"
             return super().plan(world)
-        if base is None and sides:
-            base = sides[0]
-        if base is None:
+        if found is None:
             raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+        base, grasp = found
         self.how = "top_down_side"
+        self.taken_at = float(np.dot(grasp.point - bar.point(world.part_pose(self.part), 0.0), u))
         return pick_up_phases(r, self.part, base, grasp.phases(r, self.part))
+
+    def _other_side(
+        self, world: World, paths: PathCheck
+    ) -> tuple[tuple[tuple[float, float, float], RolledTopDown] | None, bool]:
+        """The first free, reachable top-down grasp from another side (at the usual grasp
+        point first, then along the bar; a side the navigation has a path to first): the
+        base pose and the grasp (or None), and whether a path leads there."""
+        r, bar = self.robot, self.bar
+        T = world.part_pose(self.part)
+        along = np.arange(-ALONG_DOWN, ALONG_UP + 1e-9, ALONG_STEP)
+        ss = sorted(
+            (
+                self.grasp_at + float(d)
+                for d in along
+                if END_MARGIN <= self.grasp_at + d <= bar.length - END_MARGIN
+            ),
+            key=lambda s: (abs(s - self.grasp_at), s),
+        )
+        u = TopDownGrasp.of(T, bar, self.grasp_at).along
+        usual = _heading(u)
+        no_path = None
+        for s in ss:
+            for rise in TOP_LIFTS:
+                grasp = RolledTopDown.of_at(T, bar, s, rise)
+                g = grasp.point
+                for d in (*SIDES[1:], *(x for x in MORE_SIDES if x not in SIDES)):
+                    for reach in TOP_REACHES:
+                        base = (*(g - _dir(usual + d) * reach)[:2], usual + d)
+                        if not (
+                            base_clear(world, r, base, near=self.part)
+                            and _reaches(r, base, grasp.at)
+                            and _reaches(r, base, grasp.pre)
+                            and _reaches(r, base, grasp.lift)
+                        ):
+                            continue
+                        if paths.ok(base, 0.15):
+                            return (base, grasp), True
+                        no_path = no_path or (base, grasp)
+        return no_path, False
 
     # ---- a bar standing or leaning: from the side ----
     def _side(self, world: World, st: Stance) -> list[tuple[str, PhaseFactory]]:

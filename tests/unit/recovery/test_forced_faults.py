@@ -1,5 +1,8 @@
-"""Each fault kind forced once (`KIND=1,max=1`, seed 0) in a full Lack run: the divergence is
-seen where it happens, the recovery path is the expected one, and the table is assembled.
+"""Each fault kind forced once (`KIND=1,max=1`, seed 0, or at an event of the run:
+`drop=leg[0]@pick_up/navigate.coarse`, `breakdown=assembler_2@place:leg[3]/back_off`) in a full
+Lack run: the divergence is seen where it happens, the recovery path is the expected one, and
+the table is assembled. Events, not times: a change of the schedule leaves them where they
+were meant (session 6: a timing change moved two time-tied cases off what they tested).
 
 Full simulations (minutes each here): marked slow."""
 
@@ -79,7 +82,9 @@ def test_perception_noise_on_every_placement_is_absorbed(tmp_path: Path) -> None
 
 
 def test_a_breakdown_re_plans_for_the_robots_still_working(tmp_path: Path) -> None:
-    r = _run(tmp_path, "breakdown=assembler_2@130")
+    # assembler_2 stops while the assembler drives the last leg's screw (its own work done:
+    # the crew can do without it)
+    r = _run(tmp_path, "breakdown=assembler_2@screw:leg[3]/spin")
     f = r["faults"]
     assert _kinds(r, "injected") == ["breakdown"] and f["broken"] == ["assembler_2"]
     assert _kinds(r, "divergences") == ["breakdown"]
@@ -104,10 +109,10 @@ def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> 
 
 
 def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Path) -> None:
-    # seed 12: the deliverer's grasp slips at 11.0 s, as it carries the first leg upright;
-    # the leg lands standing on its hole end (seed 11 did until session 6's TcpMove change
-    # moved the schedule; it now lands lying)
-    r = _run(tmp_path, "drop=1,max=1", seed=12)
+    # the deliverer's grasp slips as it drives off with the first leg held upright: the leg
+    # lands standing on its hole end (before: seed 12, `drop=1,max=1`, whose drawn delay put
+    # the slip there until a timing change moved it)
+    r = _run(tmp_path, "drop=leg[0]@pick_up/navigate.coarse+0.3")
     assert _kinds(r, "injected") == ["drop"]
     kinds = _kinds(r, "local_recoveries")
     assert kinds[0] == "regrasp" and "side_grasp" in kinds
@@ -124,10 +129,9 @@ def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Pat
 def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None:
     # assembler_2 stops for good as it draws back from placing the last leg: it stands where
     # the screw of that leg is driven from (before, every attempt and re-plan waited for it,
-    # "in the way of the final approach", until the verdict)
-    # (the time follows the schedule: 124 s until TcpMove stopped waiting out unreachable
-    # 6-D goals, session 6, which brought the place of leg[3] to an end at 121.2 s)
-    r = _run(tmp_path, "breakdown=assembler_2@120.9")
+    # "in the way of the final approach", until the verdict); was `@124`, then `@120.9`
+    # after session 6's TcpMove change moved the schedule
+    r = _run(tmp_path, "breakdown=assembler_2@place:leg[3]/back_off")
     f = r["faults"]
     assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
     around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
@@ -140,10 +144,10 @@ def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None
 
 
 def test_a_robot_broken_down_on_the_hand_off_spot_is_handed_round(tmp_path: Path) -> None:
-    # assembler_2 stops for good waiting on the taker spot for the last leg: the re-plan
-    # hands it to the assembler, the deliverer turning first so that the taker spot moves
-    # clear of the broken robot
-    r = _run(tmp_path, "breakdown=assembler_2@104")
+    # assembler_2 stops for good on the taker spot for the last leg, opening its hand: the
+    # re-plan hands it to the assembler, the deliverer turning first so that the taker spot
+    # moves clear of the broken robot (was `@104`)
+    r = _run(tmp_path, "breakdown=assembler_2@hand_off:leg[3]/open")
     f = r["faults"]
     assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
     turned = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
