@@ -27,7 +27,7 @@ BACK_OUT_RATE = 4 * math.pi
 class LocalRecovery:
     """One local recovery: its kind, the step, when, and what was done."""
 
-    kind: str  # back_out | let_go | regrasp | reseat | side_grasp | lay_down | other_side | other_spot
+    kind: str  # back_out | let_go | regrasp | reseat | side_grasp | lay_down | other_side | shift | other_spot
     step: str
     t: float
     detail: str
@@ -80,7 +80,12 @@ def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> Loc
 
 
 #: How a pick-up took its part, when not the usual way, as the recovery kind it counts as.
-GRASP_KINDS = {"side": "side_grasp", "lay_down": "lay_down", "top_down_side": "other_side"}
+GRASP_KINDS = {
+    "side": "side_grasp",
+    "lay_down": "lay_down",
+    "top_down_side": "other_side",
+    "shift": "shift",
+}
 
 
 def grasp_choice(run: StepRun, skill: Skill, t: float) -> LocalRecovery | None:

@@ -262,6 +262,7 @@ class HandOff(Skill):
         # for a hole high up as low down the bar as placing it there needs.
         T_bar = world.part_pose(self.part)
         point = self.bar.axis_point(T_bar, T_tcp_g[:3, 3] + UP * self.rise)
+        goal = _facing(goal, point - T_tcp_g[:3, 3], a)
         margin, raised = 0.03, 0.0
         if self.place_at is not None:
             end = self.bar.point(T_bar, 0.0)
@@ -333,6 +334,23 @@ class HandOff(Skill):
             f"hand_off: {t.name}'s level hand cannot take {self.part} "
             f"{float(np.dot(point, UP)):.2f} m up, nor {g.name} lift it within its reach"
         )
+
+
+#: A bar held this far (m) off the giver's hand plane moves the taker's base across to it.
+OFF_PLANE = 0.005
+
+
+def _facing(
+    goal: tuple[float, float, float], off: np.ndarray, a: np.ndarray
+) -> tuple[float, float, float]:
+    """The taker's base moved across its approach `a` by the grasp point's offset `off`
+    from the giver's TCP (a bar carried tilted: the 5-DOF level hand reaches only in its
+    arm's plane, so the plane must pass through the point), when beyond OFF_PLANE."""
+    side = np.array([-a[1], a[0], 0.0])
+    e = float(np.dot(off, side))
+    if abs(e) <= OFF_PLANE:
+        return goal
+    return (goal[0] + side[0] * e, goal[1] + side[1] * e, goal[2])
 
 
 class _Swap(Fingers):

@@ -60,6 +60,7 @@ from ikeabot.sim.skills.manipulation import (
 )
 from ikeabot.sim.skills.navigate import (
     BASE_HALF,
+    BaseMove,
     astar,
     footprint,
     occupancy,
@@ -93,6 +94,13 @@ MORE_SIDES = tuple(math.radians(d) for d in range(15, 360, 15))
 TOP_REACHES = (0.42, 0.45, 0.39, 0.48)
 TOP_LIFTS = (0.15, 0.10)
 ALONG_DOWN, ALONG_UP, ALONG_STEP = 0.07, 0.04, 0.01
+#: No side takes it at a point the hand-off can use: it is taken anywhere along the bar,
+#: lifted, the base drives straight back this far (m, the least that frees the usual side
+#: first), the bar is put down there and picked up again as it then lies.
+SHIFTS = (0.2, 0.3, 0.4, 0.5)
+SHIFT_STEP = 0.05  # the straight drive back is checked clear at this spacing (m)
+#: The drive's direction: straight back from the grasp, else turned by these (rad).
+SHIFT_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2)
 
 
 @dataclass(frozen=True)
@@ -221,6 +229,7 @@ class PickUpAsItLies(PickUp):
         self.stance: Stance | None = None
         self.how = ""  # the grasp chosen: top_down | top_down_side | side
         self.taken_at = grasp_at  # where along the bar (m from its hole end) it is held
+        self.may_shift = True  # a bar shifted once is not shifted again by the same pick-up
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         self.stance = st = stance_of(world, self.part)
@@ -247,7 +256,11 @@ class PickUpAsItLies(PickUp):
             self.how = "top_down"
             return super().plan(world)
         if found is None:
-            raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+            shift = self._shift(world, paths) if self.may_shift else None
+            if shift is None:
+                raise SkillFailure(f"pick_up: no free side to take {self.part} from (lying)")
+            self.how = "shift"
+            return self._shift_phases(*shift)
         base, grasp = found
         self.how = "top_down_side"
         self.taken_at = float(np.dot(grasp.point - bar.point(world.part_pose(self.part), 0.0), u))
@@ -291,6 +304,100 @@ class PickUpAsItLies(PickUp):
                             return (base, grasp), True
                         no_path = no_path or (base, grasp)
         return no_path, False
+
+    def _shift(
+        self, world: World, paths: PathCheck
+    ) -> tuple[tuple[float, float, float], RolledTopDown, np.ndarray] | None:
+        """A grasp anywhere along the bar from a free side with a path, and the least drive
+        (straight back first, else turned) after which the bar, put down, has a free side
+        at its usual grasp point: base pose, grasp and the drive (m, x y), or None."""
+        r, bar = self.robot, self.bar
+        T = world.part_pose(self.part)
+        ss = np.arange(END_MARGIN, bar.length - END_MARGIN + 1e-9, ALONG_STEP * 2)
+        ss = sorted((float(x) for x in ss), key=lambda x: abs(x - self.grasp_at))
+        u = TopDownGrasp.of(T, bar, self.grasp_at).along
+        usual = _heading(u)
+        g0 = TopDownGrasp.of(T, bar, self.grasp_at).point
+        for s in ss:
+            grasp = RolledTopDown.of_at(T, bar, s, TOP_LIFTS[-1])
+            g = grasp.point
+            for d in (*SIDES[1:], *(x for x in MORE_SIDES if x not in SIDES)):
+                for reach in TOP_REACHES:
+                    base = (*(g - _dir(usual + d) * reach)[:2], usual + d)
+                    if not base_clear(world, r, base, near=self.part):
+                        continue
+                    drive = self._drive(world, base, g0, usual)
+                    if (
+                        drive is not None
+                        and _reaches(r, base, grasp.at)
+                        and _reaches(r, base, grasp.pre)
+                        and _reaches(r, base, grasp.lift)
+                        and paths.ok(base, 0.15)
+                    ):
+                        return base, grasp, drive
+        return None
+
+    def _drive(
+        self, world: World, base: tuple[float, float, float], g0: np.ndarray, usual: float
+    ) -> np.ndarray | None:
+        """The least straight drive (x, y; back from the grasp first, else turned) from
+        `base` that keeps clear and leaves the bar with a free side, or None."""
+        for turn in SHIFT_TURNS:
+            back = -_dir(base[2] + turn)[:2]
+            for dist in SHIFTS:
+                if not self._clear_back(world, base, back, dist):
+                    break  # further along this way is no clearer
+                if self._free_after(world, g0 + np.r_[back * dist, 0.0], usual):
+                    return back * dist
+        return None
+
+    def _free_after(self, world: World, g: np.ndarray, usual: float) -> bool:
+        """With the usual grasp point moved to `g`: its usual base, or one of the other
+        sides', keeps clear of the robots and fixtures (the pick-up again checks the rest)."""
+        r = self.robot
+        for d in SIDES:
+            base = (*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d)
+            skip = tuple(world.parts) if d == 0.0 else (self.part,)
+            if base_clear(world, r, base, skip=skip):
+                return True
+        return False
+
+    def _clear_back(
+        self, world: World, base: tuple[float, float, float], back: np.ndarray, dist: float
+    ) -> bool:
+        """The straight drive `dist` along `back` from `base` keeps clear (the bar goes
+        along; the youBot's base drives in any direction)."""
+        n = max(1, int(math.ceil(dist / SHIFT_STEP)))
+        r = self.robot
+        for k in range(1, n + 1):
+            p = np.array(base[:2]) + back * dist * k / n
+            if not base_clear(world, r, (float(p[0]), float(p[1]), base[2]), skip=(self.part,)):
+                return False
+        return True
+
+    def _shift_phases(
+        self, base: tuple[float, float, float], grasp: RolledTopDown, drive: np.ndarray
+    ) -> list[tuple[str, PhaseFactory]]:
+        """Take the bar, drive straight by `drive` with it, put it down, let go, pick it up
+        again as it then lies."""
+        r = self.robot
+        back = np.r_[drive, 0.0]
+        there = (base[0] + float(back[0]), base[1] + float(back[1]), base[2])
+        down = IkTarget(grasp.at.position + back, DOWN, grasp.along, roll_symmetric=False)
+        up = IkTarget(grasp.pre.position + back, DOWN, grasp.along, roll_symmetric=False)
+        again = PickUpAsItLies(r, self.part, self.bar, self.grasp_at)
+        again.may_shift = False
+        return [
+            tuck_phase(r),
+            *nav_phases(r, base, standoff=0.15),
+            *grasp.phases(r, self.part),
+            ("shift", lambda w: BaseMove(r, there, speed=0.15, name="shift")),
+            ("put_down", lambda w: TcpMove(r, down, speed=0.1, name="put_down")),
+            ("let_go", lambda w: Release(r)),
+            ("clear", lambda w: TcpMove(r, up, speed=0.15, name="clear")),
+            ("settle", lambda w: Wait(1.0, name="settle")),
+            ("pick_up_again", lambda w: _Then(again)),
+        ]
 
     # ---- a bar standing or leaning: from the side ----
     def _side(self, world: World, st: Stance) -> list[tuple[str, PhaseFactory]]:

@@ -1,5 +1,5 @@
 """Each fault kind forced once (`KIND=1,max=1`, seed 0, or at an event of the run:
-`drop=leg[0]@pick_up/navigate.coarse`, `breakdown=assembler_2@place:leg[3]/back_off`) in a full
+`drop=leg[0]@pick_up/carry+1.6`, `breakdown=assembler_2@place:leg[3]/tuck+1.1`) in a full
 Lack run: the divergence is seen where it happens, the recovery path is the expected one, and
 the table is assembled. Events, not times: a change of the schedule leaves them where they
 were meant (session 6: a timing change moved two time-tied cases off what they tested).
@@ -109,10 +109,10 @@ def test_a_flip_whose_grip_slips_lets_go_backs_off_and_flips(tmp_path: Path) -> 
 
 
 def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Path) -> None:
-    # the deliverer's grasp slips as it drives off with the first leg held upright: the leg
-    # lands standing on its hole end (before: seed 12, `drop=1,max=1`, whose drawn delay put
-    # the slip there until a timing change moved it)
-    r = _run(tmp_path, "drop=leg[0]@pick_up/navigate.coarse+0.3")
+    # the deliverer's grasp slips 1.6 s into the carry of the first leg, as it stands it
+    # upright: the leg lands standing on its hole end (before: seed 12, `drop=1,max=1`, whose
+    # drawn delay put the slip there until a timing change moved it)
+    r = _run(tmp_path, "drop=leg[0]@pick_up/carry+1.6")
     assert _kinds(r, "injected") == ["drop"]
     kinds = _kinds(r, "local_recoveries")
     assert kinds[0] == "regrasp" and "side_grasp" in kinds
@@ -127,11 +127,12 @@ def test_a_bar_dropped_upright_is_picked_up_standing_from_the_side(tmp_path: Pat
 
 
 def test_a_robot_broken_down_in_the_way_is_worked_around(tmp_path: Path) -> None:
-    # assembler_2 stops for good as it draws back from placing the last leg: it stands where
-    # the screw of that leg is driven from (before, every attempt and re-plan waited for it,
-    # "in the way of the final approach", until the verdict); was `@124`, then `@120.9`
-    # after session 6's TcpMove change moved the schedule
-    r = _run(tmp_path, "breakdown=assembler_2@place:leg[3]/back_off")
+    # assembler_2 stops for good as it tucks its arm after placing the last leg: it stands
+    # where the screw of that leg is driven from (before, every attempt and re-plan waited
+    # for it, "in the way of the final approach", until the verdict); was `@124`, then
+    # `@120.9` after session 6's TcpMove change moved the schedule (at its back-off, 2 s
+    # earlier, it stands where the flip then fails: the flip's stance round a broken robot)
+    r = _run(tmp_path, "breakdown=assembler_2@place:leg[3]/tuck+1.1")
     f = r["faults"]
     assert f["broken"] == ["assembler_2"] and len(f["replans"]) == 1
     around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
