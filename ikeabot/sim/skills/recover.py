@@ -353,12 +353,19 @@ class PickUpAsItLies(PickUp):
 
     def _free_after(self, world: World, g: np.ndarray, usual: float) -> bool:
         """With the usual grasp point moved to `g`: its usual base, or one of the other
-        sides', keeps clear of the robots and fixtures (the pick-up again checks the rest)."""
+        sides', keeps clear of the robots and fixtures and reaches the grasp there (the
+        bar put down as it was taken, only moved)."""
         r = self.robot
+        u = _dir(usual)
+        grasp = RolledTopDown(g, -u, g[2] + self.bar.width / 2, self.bar.width, TOP_LIFTS[0])
         for d in SIDES:
             base = (*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d)
             skip = tuple(world.parts) if d == 0.0 else (self.part,)
-            if base_clear(world, r, base, skip=skip):
+            if (
+                base_clear(world, r, base, skip=skip)
+                and _reaches(r, base, grasp.at)
+                and _reaches(r, base, grasp.pre)
+            ):
                 return True
         return False
 
