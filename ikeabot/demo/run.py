@@ -28,7 +28,7 @@ from ikeabot.faults import FaultPlan, FaultSpec
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
-from ikeabot.recovery import CrewCannotFinish, replan
+from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
@@ -170,7 +170,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     t = time.perf_counter()
     kit = load_kit(opts.kit)
     bp = make_blueprint(kit, opts.robots)
-    _check_faults(opts.faults, [d.name for d in bp.robots])
+    _check_faults(opts.faults, [d.name for d in bp.robots], bp)
     bp.write(out / "blueprint")
     wall["preplan_s"] = time.perf_counter() - t
     log(f"preplanner: {len(bp.parts)} parts, {len(bp.joins)} joins -> {out / 'blueprint'}")
@@ -182,7 +182,8 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     wall["solve_s"] = time.perf_counter() - t
     log(f"abpl solve: {len(sol.steps)} steps ({sol.planner}, {sol.time_s:.2f} s)")
 
-    check_buildable(bp, sol.steps, cell_work_frame(bp))
+    work = cell_work_frame(bp)
+    check_buildable(bp, sol.steps, work)
     flip = bp.team_action
     plan = DispatchPlan.build(model, sol.steps)
     log(
@@ -215,6 +216,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         segments: list[_Segment] = []
         replans: list[dict] = []
         verdict: str | None = None
+        last_start: ReplanStart | None = None
         cur_bp, cur_plan, cur_model = bp, plan, model
         while True:
             crew = Crew(cur_plan, ex)
@@ -236,10 +238,16 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             ex.drain()
             world.step(int(round(0.5 / world.dt)))  # what was let go comes to rest
             observed = world_state(cell, cur_model)
+            start = ReplanStart.of(why, observed, cell)
+            if start.repeats(last_start):  # the same failure from the same state
+                verdict = f"a re-plan would repeat the failed step unchanged ({why})"
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
+                break
+            last_start = start
             working = [r for r in cur_plan.robots if r not in ex.broken]
             t_plan = time.perf_counter()
             try:
-                rp = replan(cur_bp, working, observed)
+                rp = replan(cur_bp, working, observed, work=work)
             except CrewCannotFinish as err:
                 verdict = err.message
                 log(f"re-plan at {world.time - sim_t0:.1f} s ({why}): {verdict}")
@@ -394,13 +402,15 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
         world.close()
 
 
-def _check_faults(faults: FaultSpec, robots: Sequence[str]) -> None:
-    """A breakdown must name a robot of the crew: exit 2 before simulation."""
+def _check_faults(faults: FaultSpec, robots: Sequence[str], bp: Blueprint) -> None:
+    """A breakdown must name a robot of the crew, an event a part of the kit and an action
+    of the blueprint: exit 2 before simulation."""
     from ikeabot.faults import FaultSpecError
     from ikeabot.problems import EXIT_USAGE
 
     try:
         faults.check_robots(robots)
+        faults.check_events(bp.parts, [*bp.kinds, *bp.kinds.values()])
     except FaultSpecError as err:
         raise BackendError(
             Problem(err.message, f"--faults: {err.where}", exit_code=EXIT_USAGE)
