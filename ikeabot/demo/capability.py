@@ -38,6 +38,7 @@ from ikeabot.demo.panel import PanelGrasp, hole_pairs, panel_grasp, work_frame
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.robot.youbot import FINGER_GAP_CLOSED, FINGER_TRAVEL
 from ikeabot.sim.joins import common_axis
+from ikeabot.sim.skills.slide import slide_axis
 from ikeabot.transforms import inv
 
 #: The youBot gripper's widest opening between the pads (m).
@@ -276,14 +277,36 @@ def _check_lowered(bp: Blueprint, part: str, where: str, work: np.ndarray, carri
     d = inv(work)[:3, :3] @ np.asarray(axis, float)
     if float(d[2]) <= -0.999:
         return
+    if carried and _slides_or_crosses(bp, part, work, d) is None:
+        return
     way = "sideways" if abs(float(d[2])) < 0.001 else "upwards or at a slant"
     how = "two robots carry it and lower it" if carried else "the cell puts it"
     skill = "slides a carried panel" if carried else "puts a part"
+    notes = (
+        ()
+        if not carried
+        else (f"it cannot be slid onto them: {_slides_or_crosses(bp, part, work, d)}",)
+    )
     raise cannot_build(
         f"{how} onto its holes from above, but it goes onto them {way} with the base part "
         f"`{bp.root}` {_laid(bp, work)}; the cell has no skill that {skill} onto level holes",
         where,
+        *notes,
     )
+
+
+def _slides_or_crosses(bp: Blueprint, part: str, work: np.ndarray, d: np.ndarray) -> str | None:
+    """Why a carried panel cannot go onto level holes (world direction `d` as the assembly is
+    built), or None: standing on an edge, it is pushed along the platform onto holes along
+    its length (`ikeabot.sim.skills.slide`), or carried by its upright side edges onto holes
+    across its face (`ikeabot.sim.skills.carry.across_face`)."""
+    half, _centre = box_of(bp, part)
+    R = inv(work)[:3, :3] @ bp.parts[part][1][:3, :3]  # the part in the cell's axes
+    n = R[:, int(np.argmin(half))]
+    if abs(float(n[2])) < 0.087 and abs(float(n @ d)) > 0.996:
+        return None
+    _k, why = slide_axis(R, half, d)
+    return why
 
 
 def _laid(bp: Blueprint, work: np.ndarray) -> str:

@@ -13,6 +13,12 @@ side edges, so the robots stand beyond its ends and it travels across its face: 
 beside its final place along its face's normal, away from the base part's centre and clear of
 it, a pedestal under its lower edge (its ends overhanging) between two low walls that hold it
 upright. All from the blueprint poses and the youBot's footprint and reach, no per-kit numbers.
+
+A standing panel whose holes go in level along its length (a shelf of a bookshelf built on
+its back) is slid onto them (`ikeabot.sim.skills.slide`): it waits on the platform in line
+with its holes, `SLIDE_BACK` short of them, between two low walls that end short of every
+other part's place; the stands of the other standing panels move beyond the robot that
+pushes it.
 """
 
 from __future__ import annotations
@@ -24,6 +30,10 @@ import numpy as np
 
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of
+from ikeabot.demo.panel import hole_pairs
+from ikeabot.robot.youbot import YoubotDims
+from ikeabot.sim.joins import common_axis
+from ikeabot.sim.skills.slide import slide_axis
 from ikeabot.transforms import trans
 
 #: The panel rests this high above its final height on its stand (m).
@@ -44,6 +54,13 @@ WALL_LIFT = 0.02
 #: The navigation keeps this much more than its hand's reach clear around a robot holding a
 #: part (`ikeabot.sim.skills.navigate.occupancy`: the hand's distance + 3 cm + 5 cm margin).
 HAND_CLEARANCE = 0.08
+#: A panel slid onto level holes waits this far short of them (m), this high above the
+#: platform (it settles onto it); its walls end `SLIDE_CUT` short of other parts' places.
+SLIDE_BACK = 0.08
+SLIDE_DROP = 0.002
+SLIDE_CUT = 0.02
+#: A robot's navigation drives its last stretch straight in (`nav_phases`' stand-off, m).
+NAV_STANDOFF = 0.15
 
 Box = tuple[str, tuple[float, float, float], tuple[float, float, float]]
 
@@ -83,11 +100,97 @@ def lift_of(T: np.ndarray, model: PartModel) -> float | None:
     return None if standing_normal(T, model) is None else WALL_HEIGHT + WALL_LIFT
 
 
+def slide_direction(bp: Blueprint, part: str, model: PartModel, final: np.ndarray, root_pose):
+    """The world direction a standing panel at `final` is slid in onto its level holes
+    (`ikeabot.sim.skills.slide`), or None when it is not slid."""
+    if standing_normal(final, model) is None:
+        return None
+    axis = common_axis(hole_pairs(bp, part))
+    if axis is None:
+        return None
+    d = root_pose[:3, :3] @ np.asarray(axis, float)
+    _k, why = slide_axis(final[:3, :3], model.half_extents, d)
+    return None if why is not None else d / np.linalg.norm(d)
+
+
+def _stage_slid(
+    bp: Blueprint,
+    part: str,
+    models: Mapping[str, PartModel],
+    final: np.ndarray,
+    d: np.ndarray,
+    root_pose: np.ndarray,
+) -> tuple[np.ndarray, tuple[Box, ...], np.ndarray]:
+    """A slid panel's start pose (`SLIDE_BACK` short of its place along `d`), its walls,
+    and the trailing end's middle there (where the pushing robot's hand takes it)."""
+    model = models[part]
+    half = np.asarray(model.half_extents)
+    thin = int(np.argmin(half))
+    start = trans(*(-d * SLIDE_BACK)) @ trans(0.0, 0.0, SLIDE_DROP) @ final
+    lo, hi = _world_box(start, model)
+    c = (start @ np.array([*model.centre, 1.0]))[:3]
+    across = np.array([-d[1], d[0], 0.0])
+    along_x = abs(float(d[0])) >= abs(float(d[1]))
+    # the wall's stretch along d: the part's box, less other parts' places (and the base's)
+    a_lo, a_hi = sorted((float(lo[0]), float(hi[0])) if along_x else (float(lo[1]), float(hi[1])))
+    t = float(half[thin])
+    off = t + WALL_CLEARANCE + WALL_THICKNESS / 2
+    z0 = float(lo[2]) - SLIDE_DROP
+    others = [(root_pose, box_of(bp, bp.root))] + [
+        (root_pose @ bp.parts[p][1], (models[p].half_extents, models[p].centre))
+        for p in models
+        if p != part
+    ]
+    boxes: list[Box] = []
+    for k, side in enumerate((-1.0, 1.0)):
+        at = c + across * side * off
+        band = float(at[1] if along_x else at[0])
+        cuts = []
+        for T, (h, ctr) in others:
+            pts = _corners(T, h, ctr)
+            plo, phi = pts.min(axis=0), pts.max(axis=0)
+            b_lo, b_hi = (plo[1], phi[1]) if along_x else (plo[0], phi[0])
+            if b_lo < band + WALL_THICKNESS / 2 and b_hi > band - WALL_THICKNESS / 2:
+                s_lo, s_hi = (plo[0], phi[0]) if along_x else (plo[1], phi[1])
+                cuts.append((float(s_lo) - SLIDE_CUT, float(s_hi) + SLIDE_CUT))
+        for j, (u0, u1) in enumerate(_spans(a_lo, a_hi, cuts)):
+            mid = (u0 + u1) / 2
+            cx, cy = (mid, float(at[1])) if along_x else (float(at[0]), mid)
+            hx, hy = ((u1 - u0) / 2, WALL_THICKNESS / 2)
+            boxes.append(
+                (
+                    f"stand_{part}_wall_{k}_{j}",
+                    (cx, cy, z0 + WALL_HEIGHT / 2),
+                    (hx, hy, WALL_HEIGHT / 2) if along_x else (hy, hx, WALL_HEIGHT / 2),
+                )
+            )
+    k_len = int(np.argmax([abs(float(start[:3, j] @ d)) if j != thin else -1 for j in range(3)]))
+    trail = c - d * float(half[k_len])
+    return start, tuple(boxes), trail
+
+
+def _spans(lo: float, hi: float, cuts: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """[lo, hi] less the `cuts`, stretches shorter than 5 cm dropped."""
+    out, at = [], lo
+    for a, b in sorted(cuts):
+        if a > at:
+            out.append((at, min(a, hi)))
+        at = max(at, b)
+    if at < hi:
+        out.append((at, hi))
+    return [(a, b) for a, b in out if b - a >= 0.05]
+
+
 def _stand_beside(
-    bp: Blueprint, part: str, model: PartModel, final: np.ndarray, root_pose: np.ndarray
+    bp: Blueprint,
+    part: str,
+    model: PartModel,
+    final: np.ndarray,
+    root_pose: np.ndarray,
+    keep_clear: tuple[np.ndarray, ...] = (),
 ) -> tuple[np.ndarray, tuple[Box, ...]]:
     """A standing panel's start pose beside its final one and its stand (see the module's
-    docstring)."""
+    docstring), beyond the base part and the points `keep_clear`."""
     n = standing_normal(final, model)
     assert n is not None
     half = np.asarray(model.half_extents)
@@ -97,7 +200,8 @@ def _stand_beside(
     root = _corners(root_pose, root_half, root_centre)
     c_root = (root_pose @ np.array([*root_centre, 1.0]))[:3]
     away = n if float((c - c_root) @ n) >= 0.0 else -n
-    beyond = max(0.0, float(np.max((root - c) @ away)))
+    pts = np.vstack([root, *[p[None] for p in keep_clear]])
+    beyond = max(0.0, float(np.max((pts - c) @ away)))
     shift = away * (beyond + float(half[thin]) + WALL_CLEARANCE + WALL_THICKNESS + STAND_GAP)
     shift[2] = STAND_CLEARANCE
     start = trans(*shift) @ final
@@ -151,10 +255,28 @@ def stage_carried(
     poses: dict[str, np.ndarray] = {}
     stands: list[Box] = []
     x = x_edge + 2 * reach + HAND_CLEARANCE + STAND_GAP
+    # panels slid onto level holes wait in line with them; the pushing robot's base (its
+    # hand `reach` ahead of its centre) is kept clear of the other stands
+    # (it drives its last `NAV_STANDOFF` straight in: that stretch is kept clear too)
+    rear = reach + NAV_STANDOFF + YoubotDims().base_size[0] / 2 + HAND_CLEARANCE + STAND_GAP
+    keep: list[np.ndarray] = []
     for part in sorted(carried):
         final = root_pose @ bp.parts[part][1]
+        d = slide_direction(bp, part, models[part], final, root_pose)
+        if d is not None:
+            poses[part], boxes, trail = _stage_slid(bp, part, models, final, d, root_pose)
+            stands.extend(boxes)
+            for s in (-1.0, 1.0):  # the base's rear corners
+                side = np.array([-d[1], d[0], 0.0]) * s * (robot_width / 2 + HAND_CLEARANCE)
+                keep.append(trail - d * rear + side)
+    for part in sorted(carried):
+        final = root_pose @ bp.parts[part][1]
+        if part in poses:
+            continue
         if standing_normal(final, models[part]) is not None:
-            poses[part], boxes = _stand_beside(bp, part, models[part], final, root_pose)
+            poses[part], boxes = _stand_beside(
+                bp, part, models[part], final, root_pose, tuple(keep)
+            )
             stands.extend(boxes)
             continue
         lo, hi = _world_box(final, models[part])

@@ -74,8 +74,8 @@ def _panel_spot(cell: Cell, path: str) -> object:
     for j in cell.blueprint.joins:
         if path not in (j.a_spot, j.b_spot):
             continue
-        if cell.panel(j.b_part) is None:
-            return _UNSEEN
+        if cell.panel(j.b_part) is None and j.b_part not in cell.blueprint.carried:
+            return _UNSEEN  # a bar's spot (a carried panel goes on whole, as a panel does)
         if not isinstance(cell.world.threads.get(j.b_part), JoinState):
             return None
         return j.b_spot if path == j.a_spot else j.a_spot

@@ -45,6 +45,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
+from ikeabot.sim.skills.grasp import EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
 from ikeabot.sim.skills.press import SEATED_FORCE
@@ -61,20 +62,6 @@ LIFT = 0.04
 CARRY_SPEED = 0.3
 #: Dynamic allowance on the payload while the share is read (the panel settles in the hands).
 LOAD_MARGIN = 1.05
-
-
-@dataclass(frozen=True)
-class EdgeGrasp:
-    """One robot's grasp: the TCP point (world), the approach into the panel, the roll."""
-
-    point: np.ndarray
-    approach: np.ndarray
-    roll: np.ndarray
-
-    def target(self, back: float = 0.0, up: float = 0.0) -> IkTarget:
-        return IkTarget(
-            self.point - self.approach * back + UP * up, self.approach, self.roll, roll_weight=1.0
-        )
 
 
 def edge_grasps(
@@ -116,8 +103,18 @@ def edge_grasps(
     # of its edge, which would push it over on its stand
     reach = float(half[k]) - (inset if flat else min(inset, EDGE_DEPTH))
     return (
-        EdgeGrasp(c - u * reach, u, roll),  # stands on the -u side, reaches along +u
-        EdgeGrasp(c + u * reach, -u, roll),
+        EdgeGrasp(c - u * reach, u, roll, roll_weight=1.0),  # on the -u side, reaching +u
+        EdgeGrasp(c + u * reach, -u, roll, roll_weight=1.0),
+    )
+
+
+def across_face(T_part: np.ndarray, half: Sequence[float], d: np.ndarray) -> bool:
+    """Whether a standing panel (box `half` at `T_part`) goes onto level holes along its
+    face's normal (a bookshelf's second side panel built on its back): carried by its
+    upright side edges, it is set down beside them and moved straight onto them."""
+    n = T_part[:3, :3][:, int(np.argmin(half))]
+    return abs(float(n @ UP)) < math.sin(math.radians(5.0)) and abs(float(n @ d)) > math.cos(
+        math.radians(5.0)
     )
 
 
@@ -251,9 +248,13 @@ class CarryPlace(Skill):
             raise SkillFailure(f"carry: the holes {self.part} goes onto are not parallel")
         T_base = world.part_pose(self.base_part)
         d = T_base[:3, :3] @ d_base  # world direction the panel moves to engage
-        if float(d @ UP) > -math.cos(math.radians(5.0)):
-            raise SkillFailure(f"carry: {self.part}'s holes do not go in straight down")
         T_part = world.part_pose(self.part)
+        if float(d @ UP) > -math.cos(math.radians(5.0)) and not across_face(
+            T_part, world.parts[self.part].spec.half_extents, d
+        ):
+            raise SkillFailure(
+                f"carry: {self.part}'s holes go in neither straight down nor across its face"
+            )
         T_goal = self.goal(world)
         spec = world.parts[self.part]
         half, centre = spec.spec.half_extents, spec.center_in_part
@@ -369,7 +370,7 @@ class CarryPlace(Skill):
                 )
             state = JoinState.rest(w, self.part, self.base_part, self.target_in_base, self.pairs)
             if self.seat:  # the dowels are home: the fit holds the panel for good
-                w.move_fixed(state.cid, _com_rel(w, self.base_part, self.part), SEATED_FORCE)
+                w.move_fixed(state.cid, com_rel(w, self.base_part, self.part), SEATED_FORCE)
                 state.fastened = True
             w.threads[self.part] = state
             return Together([JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold") for r in robots])
@@ -422,7 +423,7 @@ class CarryPlace(Skill):
         return list(self.share.wrist)
 
 
-def _com_rel(world: World, base: str, part: str) -> np.ndarray:
+def com_rel(world: World, base: str, part: str) -> np.ndarray:
     """The part's COM frame in the base part's COM frame, where the part is now."""
     b, p = world.parts[base], world.parts[part]
     T_rel = inv(world.part_pose(base)) @ world.part_pose(part)

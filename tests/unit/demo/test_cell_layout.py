@@ -392,9 +392,13 @@ def test_the_bookshelf_is_built_on_its_back() -> None:
     """Joined face up, the second side panel would be carried flat 0.77 m up; lying on its
     back (its joined +x face level, resting on a long edge) every panel stands 0.28 m tall on
     the platform and is held at 0.32 m, within the reach: the cell takes that way. There the
-    shelves go onto their dowels sideways, which no skill does yet: exit 3 names the part."""
+    shelves go onto their dowels sideways, along their length: each waits standing on the
+    platform in line with its dowels, between two walls, to be slid onto them
+    (`ikeabot.sim.skills.slide`); the second side panel's stand is beyond the robot pushing
+    a shelf."""
     from ikeabot.blueprint.upright import work_frames
     from ikeabot.demo.capability import box_of
+    from ikeabot.demo.carry_stage import SLIDE_BACK, slide_direction
     from ikeabot.demo.orientation import choose_orientation, grasp_needs
 
     bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
@@ -408,32 +412,76 @@ def test_the_bookshelf_is_built_on_its_back() -> None:
     assert [(n.part, round(n.height, 2)) for n in up.over()] == [("side_panel[1]", 0.77)]
     W = chosen.work
     assert np.allclose(W[:3, :3] @ [1, 0, 0], [1, 0, 0])  # the shelves stand off along +x
-    with pytest.raises(BackendError) as err:
-        plan_layout(bp, CREW)
-    text = err.value.render()
-    assert err.value.exit_code == EXIT_CANNOT_BUILD
-    assert "goes onto them sideways" in text and "its joined +x face level" in text
-    assert "part `side_panel[1]`" in text or "part `shelf[" in text
+    layout = plan_layout(bp, CREW)
+    names = {b[0] for b in layout.platform}
+    for k in range(3):
+        shelf = f"shelf[{k}]"
+        final = layout.root_pose @ bp.parts[shelf][1]
+        d = slide_direction(bp, shelf, layout.models[shelf], final, layout.root_pose)
+        assert d is not None and np.allclose(d, [-1, 0, 0])
+        start = layout.parts[shelf]
+        assert np.allclose(start[:3, :3], final[:3, :3])
+        assert np.allclose(start[:3, 3] - final[:3, 3], [SLIDE_BACK, 0, 0.002])
+        assert {f"stand_{shelf}_wall_0_0", f"stand_{shelf}_wall_1_0"} <= names
+    side = layout.parts["side_panel[1]"]
+    final = layout.root_pose @ bp.parts["side_panel[1]"][1]
+    assert slide_direction(bp, "side_panel[1]", layout.models["side_panel[1]"], final, W) is None
+    # beyond the pushing robot: its hand at the shelf's end, its base half a metre behind
+    assert side[0, 3] > 0.582 + SLIDE_BACK + 0.5 + 0.29
 
 
-def test_the_cube_shelf_passes_its_cam_bolts_and_stops_at_the_sideways_slide() -> None:
+def test_a_slid_panels_walls_end_short_of_every_other_part() -> None:
+    """The walls a slid shelf waits between stand on the platform 1 mm clear of its faces and
+    meet no other part at its blueprint pose (the base side panel, the second side panel
+    across the shelves' far ends)."""
+    from ikeabot.demo.capability import box_of
+    from ikeabot.demo.carry_stage import WALL_CLEARANCE
+
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), tuple(CREW))
+    layout = plan_layout(bp, CREW)
+    walls = [b for b in layout.platform if b[0].startswith("stand_shelf")]
+    assert len(walls) == 6
+    boxes = {bp.root: box_of(bp, bp.root)} | {
+        p: (m.half_extents, m.centre) for p, m in layout.models.items()
+    }
+    for name, c, h in walls:
+        assert c[2] - h[2] == pytest.approx(0.18)
+        shelf = name[len("stand_") : name.index("_wall")]
+        T = layout.parts[shelf]
+        lo, hi = _box_bounds(T, *boxes[shelf])
+        gap = min(abs(c[1] - h[1] - hi[1]), abs(lo[1] - (c[1] + h[1])))
+        assert gap == pytest.approx(WALL_CLEARANCE, abs=1e-6)
+        for part, (half, centre) in boxes.items():
+            T = layout.root_pose @ (np.eye(4) if part == bp.root else bp.parts[part][1])
+            lo, hi = _box_bounds(T, half, centre)
+            apart = any(
+                lo[k] >= c[k] + h[k] - 1e-9 or hi[k] <= c[k] - h[k] + 1e-9 for k in range(3)
+            )
+            assert apart, (part, name)
+
+
+def _box_bounds(T, half, centre):
+    pts = (
+        np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * np.asarray(half)
+        + np.asarray(centre)
+    ) @ T[:3, :3].T + T[:3, 3]
+    return pts.min(axis=0), pts.max(axis=0)
+
+
+def test_the_cube_shelf_passes_its_cam_bolts_and_its_panels_slide() -> None:
     """Joined face up its second side would go on flat 0.57 m up; built on its back the
-    height fits, the fasten skill's checks pass its cam bolts, and what stops it is the
-    panel going onto its dowel and cam bolt sideways, both in the layout and in the check
-    before it."""
+    height fits, the fasten skill's checks pass its cam bolts, and its two panels going onto
+    their dowel and cam bolt sideways, along their length, are slid on: the layout and the
+    check before it pass."""
+    from ikeabot.demo.carry_stage import slide_direction
     from ikeabot.demo.cell import cell_work_frame
 
     bp = make_blueprint(load_kit(KITS / "cube_shelf" / "cube_shelf.yaml"), tuple(CREW))
-    for call in (
-        lambda: plan_layout(bp, CREW),
-        lambda: check_buildable(bp, [], cell_work_frame(bp)),
-    ):
-        with pytest.raises(BackendError) as err:
-            call()
-        text = err.value.render()
-        assert err.value.exit_code == EXIT_CANNOT_BUILD
-        assert "goes onto them sideways" in text
-        assert "above the floor" not in text and "screws a panel's holes" not in text
+    check_buildable(bp, [], cell_work_frame(bp))
+    layout = plan_layout(bp, CREW)
+    for part in ("panel[0]", "panel[1]"):
+        final = layout.root_pose @ bp.parts[part][1]
+        assert slide_direction(bp, part, layout.models[part], final, layout.root_pose) is not None
 
 
 def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:
