@@ -33,7 +33,7 @@ from ikeabot.demo.capability import PartModel, box_of
 from ikeabot.demo.panel import hole_pairs
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.joins import common_axis
-from ikeabot.sim.skills.slide import slide_axis
+from ikeabot.sim.skills.slide import LEAVE, slide_axis
 from ikeabot.transforms import trans
 
 #: The panel rests this high above its final height on its stand (m).
@@ -61,6 +61,8 @@ SLIDE_DROP = 0.002
 SLIDE_CUT = 0.02
 #: A robot's navigation drives its last stretch straight in (`nav_phases`' stand-off, m).
 NAV_STANDOFF = 0.15
+#: Two robots' base centres at least this far apart (m): the youBot's diagonal and a margin.
+ROBOT_APART = float(np.hypot(*YoubotDims().base_size[:2])) + 0.1
 
 Box = tuple[str, tuple[float, float, float], tuple[float, float, float]]
 
@@ -188,9 +190,13 @@ def _stand_beside(
     final: np.ndarray,
     root_pose: np.ndarray,
     keep_clear: tuple[np.ndarray, ...] = (),
+    avoid: tuple[np.ndarray, ...] = (),
+    reach: float = 0.5,
 ) -> tuple[np.ndarray, tuple[Box, ...]]:
     """A standing panel's start pose beside its final one and its stand (see the module's
-    docstring), beyond the base part and the points `keep_clear`."""
+    docstring), beyond the base part and the points `keep_clear`; moved along its width
+    until the robots taking its ends (their bases `reach` beyond its edges) keep
+    `ROBOT_APART` from the robot spots `avoid` (the hand-off station)."""
     n = standing_normal(final, model)
     assert n is not None
     half = np.asarray(model.half_extents)
@@ -204,12 +210,13 @@ def _stand_beside(
     beyond = max(0.0, float(np.max((pts - c) @ away)))
     shift = away * (beyond + float(half[thin]) + WALL_CLEARANCE + WALL_THICKNESS + STAND_GAP)
     shift[2] = STAND_CLEARANCE
+    edge = next(k for k in range(3) if k != thin and abs(float(final[2, k])) < 0.5)
+    w = final[:3, edge] / np.linalg.norm(final[:3, edge])
+    shift = shift + w * _slide_clear(c + shift, w, float(half[edge]) + reach, avoid)
     start = trans(*shift) @ final
     lo, _hi = _world_box(start, model)
     top = float(lo[2])
     centre = c + shift
-    edge = next(k for k in range(3) if k != thin and abs(float(final[2, k])) < 0.5)
-    w = final[:3, edge] / np.linalg.norm(final[:3, edge])
     length = max(float(half[edge]) - OVERHANG, 0.05)
     yaw = float(np.arctan2(w[1], w[0]))
     # the boxes are axis aligned: the panel's width runs along x or y of the cell
@@ -236,6 +243,27 @@ def _stand_beside(
     return start, tuple(boxes)
 
 
+def _slide_clear(c: np.ndarray, w: np.ndarray, arm: float, avoid) -> float:
+    """How far along `w` (the smallest move, either way, in centimetre steps up to 2 m) a
+    panel centred at `c` moves so that the stances `arm` either side of it along `w` keep
+    `ROBOT_APART` from every point of `avoid`."""
+
+    def clear(m: float) -> bool:
+        return all(
+            float(np.linalg.norm((c + w * (m + side * at))[:2] - np.asarray(p, float)[:2]))
+            >= ROBOT_APART
+            for p in avoid
+            for side in (-1.0, 1.0)
+            for at in (arm, arm + NAV_STANDOFF)  # the stance and where its straight drive begins
+        )
+
+    for k in range(201):
+        for m in (k * 0.01, -k * 0.01):
+            if clear(m):
+                return m
+    return 0.0
+
+
 def stage_carried(
     bp: Blueprint,
     models: Mapping[str, PartModel],
@@ -245,20 +273,24 @@ def stage_carried(
     side_y: float,
     robot_width: float,
     reach: float,
+    avoid: tuple[np.ndarray, ...] = (),
 ) -> Staged:
     """Stands for the `carried` parts, the first beyond the room a robot needs to work at
     the base part's free end (its platform edge at `x_edge`; the robot stands `reach` beyond
     the holes there and, holding a part, the navigation keeps as much again clear around
     it), each part as it lies at its blueprint pose; moved towards +y until it is clear of
     the lanes of the robots working at the free end (the base part's sides at y = +-`side_y`
-    and a robot's width), away from the delivery lane at -y."""
+    and a robot's width), away from the delivery lane at -y. A standing panel's stand keeps
+    the robots taking it clear of the robot spots `avoid` (the hand-off station)."""
     poses: dict[str, np.ndarray] = {}
     stands: list[Box] = []
     x = x_edge + 2 * reach + HAND_CLEARANCE + STAND_GAP
     # panels slid onto level holes wait in line with them; the pushing robot's base (its
     # hand `reach` ahead of its centre) is kept clear of the other stands
     # (it drives its last `NAV_STANDOFF` straight in: that stretch is kept clear too)
-    rear = reach + NAV_STANDOFF + YoubotDims().base_size[0] / 2 + HAND_CLEARANCE + STAND_GAP
+    # and the stretch it drives back out along once it lets go (`LEAVE`)
+    rear = reach + max(NAV_STANDOFF, LEAVE) + YoubotDims().base_size[0] / 2 + HAND_CLEARANCE
+    rear += STAND_GAP
     keep: list[np.ndarray] = []
     for part in sorted(carried):
         final = root_pose @ bp.parts[part][1]
@@ -275,7 +307,7 @@ def stage_carried(
             continue
         if standing_normal(final, models[part]) is not None:
             poses[part], boxes = _stand_beside(
-                bp, part, models[part], final, root_pose, tuple(keep)
+                bp, part, models[part], final, root_pose, tuple(keep), avoid, reach
             )
             stands.extend(boxes)
             continue

@@ -273,7 +273,17 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         bar_pose = trans(*row, 0.0)
         parts[name] = bar_pose @ rot4((0, 0, 1), math.pi) @ inv(m.bar_in_part)
     # parts two robots carry wait on stands beyond the free end (ikeabot/demo/carry_stage.py)
-    staged = stage_carried(bp, models, bp.carried, root_pose, x_edge, sy / 2, f.base_width, f.reach)
+    staged = stage_carried(
+        bp,
+        models,
+        bp.carried,
+        root_pose,
+        x_edge,
+        sy / 2,
+        f.base_width,
+        f.reach,
+        (np.array(station[:2]),),
+    )
     parts.update(staged.poses)
     platform = (*platform, *staged.stands)
     # A flipping robot's base centre stands FLIP_REACH off its grasp and drives its last

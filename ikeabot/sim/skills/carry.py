@@ -249,9 +249,8 @@ class CarryPlace(Skill):
         T_base = world.part_pose(self.base_part)
         d = T_base[:3, :3] @ d_base  # world direction the panel moves to engage
         T_part = world.part_pose(self.part)
-        if float(d @ UP) > -math.cos(math.radians(5.0)) and not across_face(
-            T_part, world.parts[self.part].spec.half_extents, d
-        ):
+        level = float(d @ UP) > -math.cos(math.radians(5.0))
+        if level and not across_face(T_part, world.parts[self.part].spec.half_extents, d):
             raise SkillFailure(
                 f"carry: {self.part}'s holes go in neither straight down nor across its face"
             )
@@ -332,6 +331,14 @@ class CarryPlace(Skill):
             x, y, yaw = (float(v) for v in r.q_cmd[:3])
             return BaseMove(r, (x + delta[0], y + delta[1], yaw), CARRY_SPEED, name="drive")
 
+        def descend(w: World, r: SimRobot) -> Phase:
+            # onto level holes (across its face): down to their height beside them first,
+            # as the lift went up, before the rigid corrections
+            dz = float(above[2, 3] - w.part_pose(self.part)[2, 3])
+            T = r.fk(r.q_cmd)
+            tgt = IkTarget(T[:3, 3] + UP * dz, T[:3, 2], T[:3, 0], roll_symmetric=False)
+            return TcpMove(r, tgt, speed=0.05, name="descend", whole_body=True)
+
         def goal_now(up: float):
             """The panel's blueprint pose `up` above its holes on the base part where the
             base part is now (it may have moved since the carry began)."""
@@ -387,6 +394,7 @@ class CarryPlace(Skill):
             ("lift", both(lift)),
             ("share_load", lambda w: self.share),
             ("drive", both(drive)),
+            *([("descend", both(descend))] if level else []),
             ("align", both(correct(goal_now(self.stand_off), "align"))),
             ("align_fine", both(correct(goal_now(self.stand_off), "align_fine"))),
             ("lower", both(correct(goal_now(0.0), "lower"))),

@@ -10,7 +10,7 @@ along the platform: the base drives the panel to a stand-off short of the holes,
 is then closed loop as `CarryPlace` does (the measured panel pose corrected to its blueprint
 pose a stand-off back along the holes' axis, then pushed home until every hole pair meets,
 `pair_errors`). The dowels' fit is made the final attachment (`seat`), the hand lets go,
-backs off and tucks. The arm only pushes and keeps the panel upright: the platform bears it.
+backs off and tucks, and the robot drives back out of the panel's line (`LEAVE`). The arm only pushes and keeps the panel upright: the platform bears it.
 """
 
 from __future__ import annotations
@@ -53,6 +53,10 @@ UP = np.array([0.0, 0.0, 1.0])
 PUSH_SPEED = 0.15
 #: How far short of its holes the push stops before the closed-loop placement (m).
 PUSH_STAND_OFF = 0.03
+#: Once it lets go, the robot drives this far straight back along the panel's line (m): a
+#: robot 0.38 m wide cannot take the next panel's stance beside it (slid panels of a
+#: bookshelf are 0.4 m apart) until it is a base length and a margin behind that stance.
+LEAVE = 0.9
 #: Within this angle (deg) the holes' axis must be level and along the panel's length.
 LEVEL_TOL = 5.0
 
@@ -193,6 +197,10 @@ class SlidePlace(Skill):
             w.threads[self.part] = state
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold")
 
+        def leave(w: World) -> Phase:
+            x, y, yaw = (float(v) for v in r.q_cmd[:3])
+            return BaseMove(r, (x - d[0] * LEAVE, y - d[1] * LEAVE, yaw), 0.5, name="leave")
+
         def back_off(w: World) -> Phase:
             T = r.tcp_pose()
             tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0])
@@ -232,4 +240,5 @@ class SlidePlace(Skill):
             ("release", lambda w: Release(r, thickness + 0.016)),
             ("back_off", back_off),
             ("tuck_after", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9)),
+            ("leave", leave),
         ]
