@@ -209,7 +209,11 @@ def _stand_beside(
     pts = np.vstack([root, *[p[None] for p in keep_clear]])
     beyond = max(0.0, float(np.max((pts - c) @ away)))
     shift = away * (beyond + float(half[thin]) + WALL_CLEARANCE + WALL_THICKNESS + STAND_GAP)
-    shift[2] = STAND_CLEARANCE
+    # onto level holes it is set down beside them to the height it was taken at (its hands
+    # are at the edge of the level reach there): its stand is as high as its place
+    axis = common_axis(hole_pairs(bp, part))
+    level = axis is not None and abs(float((root_pose[:3, :3] @ np.asarray(axis))[2])) < 0.01
+    shift[2] = 0.0 if level else STAND_CLEARANCE
     edge = next(k for k in range(3) if k != thin and abs(float(final[2, k])) < 0.5)
     w = final[:3, edge] / np.linalg.norm(final[:3, edge])
     shift = shift + w * _slide_clear(c + shift, w, float(half[edge]) + reach, avoid)

@@ -28,6 +28,7 @@ import pybullet as pb
 
 from ikeabot.blueprint.lift import ARM_PAYLOAD, EDGE_DEPTH, GRAVITY, PAD_INSET
 from ikeabot.kinematics.ik import ARM_DOFS, IkOptions, IkTarget, solve_ik
+from ikeabot.kinematics.model import ARM_SLICE
 from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
@@ -316,7 +317,10 @@ class CarryPlace(Skill):
         def both(make) -> PhaseFactory:
             return lambda w: Together([make(w, r) for r in robots])
 
+        held: dict[str, np.ndarray] = {}  # each arm's joints as it took the panel
+
         def lift(w: World, r: SimRobot) -> Phase:
+            held[r.name] = r.q_cmd.copy()
             T = r.fk(r.q_cmd)
             tgt = IkTarget(T[:3, 3] + UP * self.lift, T[:3, 2], T[:3, 0], roll_symmetric=False)
             return TcpMove(r, tgt, speed=0.05, name="lift")
@@ -333,11 +337,21 @@ class CarryPlace(Skill):
 
         def descend(w: World, r: SimRobot) -> Phase:
             # onto level holes (across its face): down to their height beside them first,
-            # as the lift went up, before the rigid corrections
+            # as the lift went up, before the rigid corrections. The arm's pose as it took
+            # the panel (its hand as high within a centimetre) seeds the IK: from the lifted
+            # pose it falls into a bent-arm minimum a centimetre short
             dz = float(above[2, 3] - w.part_pose(self.part)[2, 3])
             T = r.fk(r.q_cmd)
             tgt = IkTarget(T[:3, 3] + UP * dz, T[:3, 2], T[:3, 0], roll_symmetric=False)
-            return TcpMove(r, tgt, speed=0.05, name="descend", whole_body=True)
+            seed = r.q_cmd.copy()
+            seed[ARM_SLICE] = held[r.name][ARM_SLICE]
+            res = solve_ik(r.model, seed, tgt, IkOptions(dofs=ARM_DOFS, max_iter=200))
+            if res.position_error > 0.002:
+                raise SkillFailure(
+                    f"carry: {r.name} cannot set {self.part} down to its holes' height "
+                    f"(IK {res.position_error * 1000:.0f} mm short)"
+                )
+            return JointMove(r, res.q, arm_mask(), speed=0.3, name="descend")
 
         def goal_now(up: float):
             """The panel's blueprint pose `up` above its holes on the base part where the
