@@ -42,7 +42,7 @@ def carry_place(ex: SimExecutor, run: StepRun) -> CarryPlace | SlidePlace:
     kinds = {fastener_kind(bp.kit, j.fastener) for j in bp.joins if j.b_part == part}
     # the part's sim frame is its kit frame, as is the base part's
     target = bp.parts[part][1]
-    seat = "press_fit" in kinds
+    seat = kinds == {"press_fit"}  # with screws or cam bolts too, the fasten step fastens it
     model = c.layout.models[part]
     final = c.layout.root_pose @ target
     d = slide_direction(bp, part, model, final, c.layout.root_pose)

@@ -411,7 +411,7 @@ def _place(ex: SimExecutor, run: StepRun) -> Skill:
 
 def _screw(ex: SimExecutor, run: StepRun) -> Skill:
     c, a = ex.cell, run.args
-    if c.panel(a["part"]) is not None:  # a panel's screws or cam bolts (fasten.py)
+    if c.panel(a["part"]) is not None or a["part"] in c.blueprint.carried:  # fasten.py
         from ikeabot.demo.panel_fasteners import panel_fasteners
 
         fasteners = panel_fasteners(c.blueprint, a["part"], c.layout.work)

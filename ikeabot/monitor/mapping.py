@@ -74,9 +74,10 @@ def _panel_spot(cell: Cell, path: str) -> object:
     for j in cell.blueprint.joins:
         if path not in (j.a_spot, j.b_spot):
             continue
-        if cell.panel(j.b_part) is None and j.b_part not in cell.blueprint.carried:
-            return _UNSEEN  # a bar's spot (a carried panel goes on whole, as a panel does)
-        if not isinstance(cell.world.threads.get(j.b_part), JoinState):
+        resting = isinstance(cell.world.threads.get(j.b_part), JoinState)
+        if cell.panel(j.b_part) is None and not (resting and j.b_part in cell.blueprint.carried):
+            return _UNSEEN  # a bar's spot; a carried panel is seen once it rests on its holes
+        if not resting:
             return None
         return j.b_spot if path == j.a_spot else j.a_spot
     return _UNSEEN
