@@ -62,11 +62,12 @@ SHIPPED_NOT_YET = {
     "go in through the seat from its top face, which lies on the platform as the bench is "
     "built (the fasten skill drives a screw only from its head side); the stretcher between "
     "the two leg panels has no place skill either",
-    "bookshelf": "exit 3: built on its back (every part within the level reach), the shelves "
-    "go onto their dowels sideways and no skill slides a carried panel onto level holes",
-    "cube_shelf": "exit 3: built on its back (within the level reach), its cam bolts pass, but "
-    "each panel goes onto its dowel and cam bolt sideways and no skill slides a carried "
-    "panel onto level holes",
+    "bookshelf": "assembled on its back (shelves slid onto their dowels, the second side panel "
+    "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
+    "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
+    "the bound's crew-work term packs them 1.5 at a time",
+    "cube_shelf": "both panels are slid onto their dowels and cam bolts, then the fasten skill "
+    "finds no IK solution for the first panel's cam (172 mm, 1.36 rad off): exit 4",
 }
 
 
