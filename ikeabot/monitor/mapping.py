@@ -74,10 +74,10 @@ def _panel_spot(cell: Cell, path: str) -> object:
     for j in cell.blueprint.joins:
         if path not in (j.a_spot, j.b_spot):
             continue
-        resting = isinstance(cell.world.threads.get(j.b_part), JoinState)
-        if cell.panel(j.b_part) is None and not (resting and j.b_part in cell.blueprint.carried):
-            return _UNSEEN  # a bar's spot; a carried panel is seen once it rests on its holes
-        if not resting:
+        onto_root = j.b_part in cell.blueprint.carried and j.a_part == cell.root
+        if cell.panel(j.b_part) is None and not onto_root:
+            return _UNSEEN  # a bar's spot (a carried panel's spot on the base part is seen)
+        if not isinstance(cell.world.threads.get(j.b_part), JoinState):
             return None
         return j.b_spot if path == j.a_spot else j.a_spot
     return _UNSEEN
