@@ -12,7 +12,7 @@ import pytest
 
 from ikeabot.sim.skills.base import SkillFailure
 from ikeabot.sim.skills.slide import slide_axis, trailing_grasp
-from ikeabot.transforms import rot4, trans
+from ikeabot.transforms import angle_between, rot4, trans
 
 KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
 HALF = (0.282, 0.14, 0.009)  # a bookshelf shelf: 0.564 x 0.28 x 0.018 m
@@ -51,7 +51,8 @@ def test_a_panel_that_cannot_be_slid_is_refused_saying_why(T, d, why: str) -> No
 def test_one_robot_slides_a_bookshelf_shelf_onto_its_dowels(tmp_path: Path) -> None:
     """In the bookshelf's cell (built on its back), the shelf starts 8 cm short of its
     dowels; one robot pushes it home: every hole pair meets, the dowels are seated, the
-    shelf is within a millimetre of its blueprint pose and the world reads it as joined."""
+    shelf is within a millimetre of its blueprint pose, the world reads it as joined, and the
+    fence kept the base side panel where it stood on its edge."""
     from ikeabot.demo.blueprint import make_blueprint
     from ikeabot.demo.cell import build_cell, hole_pairs, plan_layout
     from ikeabot.demo.run import DEFAULT_ROBOTS
@@ -69,7 +70,8 @@ def test_one_robot_slides_a_bookshelf_shelf_onto_its_dowels(tmp_path: Path) -> N
     with World() as w:
         cell = build_cell(w, bp, layout, 0)
         w.step(10)
-        start = np.linalg.inv(w.part_pose(cell.root)) @ w.part_pose(part)
+        T_base = w.part_pose(cell.root).copy()
+        start = np.linalg.inv(T_base) @ w.part_pose(part)
         assert np.linalg.norm(start[:3, 3] - bp.parts[part][1][:3, 3]) > 0.07
         robot = cell.robots["assembler"]
         pairs = hole_pairs(bp, part)
@@ -84,5 +86,9 @@ def test_one_robot_slides_a_bookshelf_shelf_onto_its_dowels(tmp_path: Path) -> N
         assert max(e[0] for e in errors) <= 0.001 and max(e[1] for e in errors) <= 0.001
         T = np.linalg.inv(w.part_pose(cell.root)) @ w.part_pose(part)
         assert np.linalg.norm(T[:3, 3] - bp.parts[part][1][:3, 3]) <= 0.001
+        # the fence held the base panel on its edge while the shelf was pushed onto it
+        moved = w.part_pose(cell.root)
+        assert np.linalg.norm(moved[:3, 3] - T_base[:3, 3]) <= 0.001
+        assert angle_between(moved[:3, :3], T_base[:3, :3]) <= np.radians(0.1)
         seen = observe(cell, [("side_panel[0].hole_0", "attached_to")])
         assert seen[("side_panel[0].hole_0", "attached_to")] == "shelf[0].hole_0"
