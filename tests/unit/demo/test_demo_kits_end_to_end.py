@@ -62,11 +62,12 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; standing on the floor the seat's would "
     "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
     "above holds a ring 0.154 m up at most), docs/demo.md",
-    "bookshelf": "exit 3: built on its back (every part within the level reach), the shelves "
-    "go onto their dowels sideways and no skill slides a carried panel onto level holes",
-    "cube_shelf": "exit 3: built on its back (within the level reach), its cam bolts pass, but "
-    "each panel goes onto its dowel and cam bolt sideways and no skill slides a carried "
-    "panel onto level holes",
+    "bookshelf": "assembled on its back (shelves slid onto their dowels, the second side panel "
+    "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
+    "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
+    "the bound's crew-work term packs them 1.5 at a time",
+    "cube_shelf": "both panels are slid onto their dowels and cam bolts, then the fasten skill "
+    "finds no IK solution for the first panel's cam (172 mm, 1.36 rad off): exit 4",
 }
 
 
