@@ -24,6 +24,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from ikeabot.demo.aside import aside_spot, blocking, drives
 from ikeabot.demo.carry_skill import carry_place
 from ikeabot.demo.cell import Cell, hole_pairs
 from ikeabot.dispatch import Outcome, StepRun
@@ -53,12 +54,15 @@ from ikeabot.sim.skills import (
     TakeTool,
 )
 from ikeabot.sim.skills.fasten import Fasten
-from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe
+from ikeabot.sim.skills.flip import Flip, assign_sides, flip_turns, reframe, resume_at
 from ikeabot.sim.skills.manipulation import PLACE_REACH, HandOffEdge, PickUpEdge, PlaceJoins
 from ikeabot.sim.skills.navigate import robots_blocking
 from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
 from ikeabot.sim.skills.reach import REACH_MARGIN, level_height
 from ikeabot.sim.skills.recover import PickUpAsItLies
+
+#: How often (s, simulated) the executor looks whether robots at rest are in a drive's way.
+ASIDE_CHECK = 0.5
 
 
 @dataclass
@@ -99,6 +103,8 @@ class SimExecutor:
         self._attempts: dict[str, int] = {}  # attempts by step text (across re-plans)
         self._next = 0
         self._flip_waits: dict[str, tuple[float, float, float]] = {}
+        self._ways: tuple[float, list] = (-math.inf, [])  # (checked at, drives): aside.py
+        self._aside: dict[str, tuple[tuple[float, float, float], frozenset[str]]] = {}
 
     @cached_property
     def reach_top(self) -> float:
@@ -131,21 +137,30 @@ class SimExecutor:
         laid out in its work frame, `Layout.work`)."""
         c = self.cell
         robots = [c.robots[x] for x in robot_names]
-        near = c.near_hinge()
+        # The spots on the hinge edge, and the parts the world has in them (the recipe may
+        # have put other, interchangeable, parts there than the blueprint names).
+        spots = tuple(c.spot_of_part(n) for n in c.near_hinge())
+        near = tuple(self._part_in(s) or n for s, n in zip(spots, c.near_hinge()))
         turns = flip_turns(
             c.root,
             c.top_size,
             c.layout.stand_off,
-            near,
+            near,  # type: ignore[arg-type]
             c.bars[near[0]],
-            tuple(c.in_work(c.target_in_root(c.spot_of_part(n))) for n in near),
+            tuple(c.in_work(c.target_in_root(s)) for s in spots),
             clear_y=self._platform_span(),
             corner=c.layout.root_centre - np.asarray(c.layout.root_half),
             outline=c.outline_in_work,
             profile=self._assembly_corners(),
         )
         turns = reframe(turns, c.root, c.layout.work)
-        flip = Flip(assign_sides(self.world, robots, c.root, turns[0]), c.root, turns)
+        # A retry goes on from the turn the body's attitude shows (it began as laid out).
+        start = c.layout.root_pose[:3, :3] if self._attempt > 1 else None
+        first = (
+            0 if start is None else resume_at(self.world.part_pose(c.root)[:3, :3], start, turns)
+        )
+        sides = assign_sides(self.world, robots, c.root, turns[min(first, len(turns) - 1)])
+        flip = Flip(sides, c.root, turns, start=start)
         if self._attempt > 1:  # a retry: hands back off the part first
             return Chain(flip.name, [BackOff(robots), flip])
         return flip
@@ -170,6 +185,17 @@ class SimExecutor:
         ]
         return (min(ys), max(ys))
 
+    def _part_in(self, spot: str) -> str | None:
+        """The part the world has joined at `spot` (None: none yet)."""
+        return next(
+            (
+                p
+                for p, th in self.world.threads.items()
+                if isinstance(th, JOINTS) and _hole_of(self.cell, th) == spot
+            ),
+            None,
+        )
+
     def _spot_of(self, part: str) -> str:
         th = self.world.threads.get(part)
         spot = _hole_of(self.cell, th) if isinstance(th, JOINTS) else None
@@ -183,7 +209,8 @@ class SimExecutor:
         a hand-off runs its taker has the hand-off spot and while a press-fit runs its robot
         comes where the placer stood: the others wait at home. While a flip (team) runs, its
         robots work all round the assembly: the others wait outside the flip's zone
-        (`Layout.flip_wait_spot`, from where each was when the flip began)."""
+        (`Layout.flip_wait_spot`, from where each was when the flip began). Otherwise a
+        spot in a running drive's way is traded for one aside (`_off_the_ways`)."""
         kinds = {self.kinds.get(a.run.action) for a in self.active.values()}
         handing = bool(kinds & {"hand_off", "place", "place_joins", "press_fit", "carry_place"})
         if "team" not in kinds:
@@ -198,6 +225,8 @@ class SimExecutor:
                 spot = self._flip_waits.setdefault(
                     name, self.cell.layout.flip_wait_spot(rb.base_pose())
                 )
+            else:  # (a flip's robots work all round it: its waits are laid out for it)
+                spot = self._off_the_ways(name, rb, spot)
             going = self.parking.get(name)
             if isinstance(going, Navigate) and tuple(going.goal) != tuple(spot):
                 self._unpark([name])
@@ -209,6 +238,32 @@ class SimExecutor:
             sk.start(self.world)
             self.parking[name] = sk
 
+    def _off_the_ways(self, name: str, rb, spot: tuple[float, float, float]):
+        """The waiting spot of robot `name` (at rest) off the running steps' drives: when its
+        spot is in the way of one, it goes aside and stays there while that robot drives
+        (`ikeabot/demo/aside.py`). Looked at every `ASIDE_CHECK` s."""
+        now = self.world.time
+        if now - self._ways[0] >= ASIDE_CHECK:
+            self._ways = (now, drives({h: a.skill for h, a in self.active.items()}))
+        checked, ways = self._ways
+        kept = self._aside.get(name)
+        if kept is not None:
+            if checked != now or kept[1] & {d.robot for d in ways}:
+                return kept[0]
+            del self._aside[name]
+        if checked != now or not ways:
+            return spot
+        cause = blocking(self.world, rb, spot, ways)
+        if not cause:
+            return spot
+        taken = [a[0] for n, a in self._aside.items() if n != name]
+        taken += [sk.goal for n, sk in self.parking.items() if n != name and hasattr(sk, "goal")]
+        new = aside_spot(self.world, rb, ways, taken)
+        if new is None:
+            return spot
+        self._aside[name] = (new, frozenset(d.robot for d in cause))
+        return new
+
     def _unpark(self, names: Iterable[str]) -> None:
         for name in names:
             if self.parking.pop(name, None) is not None:
@@ -216,6 +271,8 @@ class SimExecutor:
 
     def start(self, run: StepRun, now: float) -> int:
         self._unpark(run.robots)
+        for r in run.robots:
+            self._aside.pop(r, None)
         h = self._next
         self._next += 1
         kind = self.kinds.get(run.action, "")

@@ -141,6 +141,11 @@ class Skill(ABC):
             else ("done" if self.result else "idle")
         )
 
+    @property
+    def phase(self) -> Phase | None:
+        """The phase running now (None before the start and after the end)."""
+        return self._phase
+
     def start(self, world: World) -> None:
         self._t0 = world.time
         try:
@@ -231,6 +236,12 @@ class Chain(Skill):
         if self.result is not None or self._k >= len(self.skills):
             return "done" if self.result else "idle"
         return f"{self.skills[self._k].name}.{self.skills[self._k].state}"
+
+    @property
+    def phase(self) -> Phase | None:
+        if self.result is not None or self._k >= len(self.skills):
+            return None
+        return self.skills[self._k].phase
 
     def start(self, world: World) -> None:
         self._t0 = world.time

@@ -195,9 +195,13 @@ class Flip(Skill):
         body: str,
         turns: tuple[QuarterTurn, ...],
         rate: float = 0.15,
+        start: np.ndarray | None = None,
     ) -> None:
         super().__init__(robots)
         self.body, self.turns, self.rate = body, turns, rate
+        #: The body's world rotation before the first turn (None: as it lies when the flip
+        #: starts). A retry plans from the turn the body's attitude shows (`resume_at`).
+        self.start_rotation = start
         self._hinge: _Hinge | None = None
         self._roll = [1.0, 1.0]
         self._R_goal = np.eye(3)  # the body's world rotation once every turn is made
@@ -218,13 +222,15 @@ class Flip(Skill):
         return world.part_pose(g.part) @ g.T_part_tcp
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        R = world.part_pose(self.body)[:3, :3]
-        for t in self.turns:  # a turn about a body axis b: R -> R rot(b, angle)
-            R = R @ rot_axis(t.p1 - t.p0, t.angle)
-        self._R_goal = R
+        R_now = world.part_pose(self.body)[:3, :3]
+        R0 = R_now if self.start_rotation is None else self.start_rotation
+        attitudes = turned(R0, self.turns)
+        self._R_goal = attitudes[-1]
+        first = resume_at(R_now, R0, self.turns)
         steps: list[tuple[str, PhaseFactory]] = []
         for k, turn in enumerate(self.turns):
-            steps += self._turn_steps(k, turn)
+            if k >= first:
+                steps += self._turn_steps(k, turn)
         steps.append(
             (
                 "tuck",
@@ -370,6 +376,29 @@ class Flip(Skill):
             (f"turn{k}_release", release),
             (f"turn{k}_back_off", back),
         ]
+
+
+def turned(R0: np.ndarray, turns: Sequence[QuarterTurn]) -> list[np.ndarray]:
+    """The body's world rotation before each turn and after the last (a turn about a body
+    axis b: R -> R rot(b, angle))."""
+    out = [np.asarray(R0, float)]
+    for t in turns:
+        out.append(out[-1] @ rot_axis(t.p1 - t.p0, t.angle))
+    return out
+
+
+def resume_at(R_now: np.ndarray, R0: np.ndarray, turns: Sequence[QuarterTurn]) -> int:
+    """The turn a flip goes on from with the body at world rotation `R_now`, having begun
+    at `R0`: the turn whose starting attitude is nearest the body's (len(turns) when it
+    lies nearest its final attitude: nothing left to turn). A retry after a failed turn 2
+    thus makes turn 2 again, not turn 1 with the body already turned."""
+
+    def gap(R: np.ndarray) -> float:
+        c = (float(np.trace(R.T @ R_now)) - 1.0) / 2.0
+        return math.acos(max(-1.0, min(1.0, c)))
+
+    att = turned(R0, turns)
+    return min(range(len(att)), key=lambda k: (gap(att[k]), k))
 
 
 def assign_sides(
@@ -667,6 +696,8 @@ __all__ = [
     "Reach",
     "angle_to_goal",
     "assign_sides",
+    "resume_at",
+    "turned",
     "flip_turns",
     "grasp_miss",
     "inv",

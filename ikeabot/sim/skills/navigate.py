@@ -20,8 +20,10 @@ from ikeabot.sim.skills.base import (
     JointMove,
     Phase,
     PhaseFactory,
+    SeqPhase,
     Skill,
     SkillFailure,
+    Together,
     arm_target,
     base_mask,
 )
@@ -493,7 +495,6 @@ class Navigate(Skill):
         precise_speed: float = 0.15,
         tuck: bool = False,
         ignore: tuple[str, ...] = (),
-        give_way: bool = False,
     ) -> None:
         super().__init__([robot])
         self.robot = robot
@@ -503,8 +504,6 @@ class Navigate(Skill):
         self.precise_speed = precise_speed
         self.tuck = tuck
         self.ignore = ignore
-        #: Stop for robots that come onto the path after it was planned (`_Coarse.give_way`).
-        self.give_way = give_way
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
@@ -518,9 +517,7 @@ class Navigate(Skill):
         steps.append(
             (
                 "coarse",
-                lambda w: _Coarse(
-                    r, stage, self.coarse_speed, self.ignore, final=(gx, gy), give_way=self.give_way
-                ),
+                lambda w: _Coarse(r, stage, self.coarse_speed, self.ignore, final=(gx, gy)),
             )
         )
         steps.append(
@@ -530,12 +527,6 @@ class Navigate(Skill):
             )
         )
         return steps
-
-
-#: How far ahead along its path (m) a driving robot looks for robots that came into its way.
-LOOKAHEAD = 0.35
-#: How often (s) a robot stopped for one crossing its path looks whether it has passed.
-HOLD_CHECK = 0.5
 
 
 @dataclass
@@ -551,11 +542,6 @@ class _Coarse(Phase):
     patience: float = 40.0
     #: The straight segment the precise stage will drive after this one (checked for robots).
     final: tuple[float, float] | None = None
-    #: Give way: stop for a robot that comes onto the next `LOOKAHEAD` of the path after it
-    #: was planned, wait while it moves, plan round it once it stands (`_wait_out`). Meant
-    #: for an idle robot going to its waiting spot (a robot doing a step drives on as
-    #: planned); not yet set by the executor (docs/robots.md, Navigate).
-    give_way: bool = False
 
     def enter(self, world: World) -> None:
         self.legs: list[BaseMove] = []
@@ -564,8 +550,6 @@ class _Coarse(Phase):
         self.blocked = ""
         self._tried = 0.0
         self._goal0 = self.goal
-        self._seen: dict[str, tuple[float, float]] = {}
-        self._held: tuple | None = None  # (leg, stopped at, cutters' positions, checked at)
         self._plan(world)
 
     def _plan(self, world: World) -> bool:
@@ -602,66 +586,12 @@ class _Coarse(Phase):
                 return False
             goal = (float(g[0]), float(g[1]), goal[2])
         self.goal = goal
-        self._seen = {n: o.base_pose()[:2] for n, o in world.robots.items() if o is not r}
         self.legs.append(PathMove(r, [np.asarray(q, float) for q in path], goal[2], self.speed))
         self.legs[0].enter(world)
         self.blocked = ""
         return True
 
-    def _cut_off(self, world: World, leg: PathMove) -> list[str]:
-        """The robots that moved since the path was planned and now stand on its next
-        `LOOKAHEAD` (their outline within 2 cm of this robot's there)."""
-        pts = getattr(leg, "pts", None)
-        if pts is None or len(pts) < 2:
-            return []
-        here = np.asarray(self.robot.q_cmd[:2], float)
-        samples = [
-            pts[i] + (pts[i + 1] - pts[i]) * f
-            for i in range(len(pts) - 1)
-            for f in np.linspace(0.0, 1.0, max(2, int(np.linalg.norm(pts[i + 1] - pts[i]) / 0.05)))
-        ]
-        moved = [
-            n
-            for n, o in world.robots.items()
-            if o is not self.robot
-            and n not in self.team  # a hand-off's giver, a team step's other robot
-            and (n not in self._seen or math.dist(o.base_pose()[:2], self._seen[n]) > 0.05)
-        ]
-        if not moved:  # robots standing where they stood at planning are planned round
-            return []
-        k = int(np.argmin([np.linalg.norm(q - here) for q in samples]))
-        yaw = float(self.robot.q_cmd[2])
-        ahead = [
-            (float(q[0]), float(q[1]), yaw)
-            for q in samples[k + 1 :]
-            if 0.05 < np.linalg.norm(q - here) <= LOOKAHEAD
-        ]
-        if not ahead:
-            return []
-        return [n for n in robots_in_the_way(world, self.robot, ahead, margin=0.02) if n in moved]
-
-    def _wait_out(self, world: World, t: float) -> bool:
-        """Stopped for robots that came onto the path: wait while they move on (a robot
-        passing by is not planned round); plan again once the way is clear or they stand
-        still in it (then the new path goes round them)."""
-        leg, t_stop, last, t_last = self._held  # type: ignore[misc]
-        if t - t_last < HOLD_CHECK:
-            return False
-        who = self._cut_off(world, leg)
-        now = {n: world.robots[n].base_pose()[:2] for n in who}
-        standing = all(n in last and math.dist(now[n], last[n]) < 0.02 for n in who)
-        if not who or standing:
-            self._held = None
-            self.legs, self.k, self._tried = [], 0, t - 1.0  # plan again now
-            return False
-        if t - t_stop > self.patience:
-            raise SkillFailure(f"navigate: {', '.join(who)} kept crossing the path")
-        self._held = (leg, t_stop, now, t)
-        return False
-
     def update(self, world: World, t: float) -> bool:
-        if self._held is not None:
-            return self._wait_out(world, t)
         if not self.legs:
             if t - self._tried < 1.0:
                 return False
@@ -674,14 +604,6 @@ class _Coarse(Phase):
         if self.k >= len(self.legs):  # done (updated again after it said so)
             return True
         leg = self.legs[self.k]
-        who = self._cut_off(world, leg) if self.give_way and isinstance(leg, PathMove) else []
-        if who:
-            # Another robot came into the way since the path was planned: stop where the
-            # base is, and wait for it to pass or plan round it (`_wait_out`).
-            self.robot.command(self.robot.q_cmd.copy())  # zero velocity, where it is
-            last = {n: world.robots[n].base_pose()[:2] for n in who}
-            self._held = (leg, t, last, t)
-            return False
         if not leg.update(world, t - self.t0):
             return False
         self.k += 1
@@ -690,3 +612,50 @@ class _Coarse(Phase):
         self.t0 = t
         self.legs[self.k].enter(world)
         return False
+
+
+Pose = tuple[float, float, float]
+
+
+def drive_poses(phase: Phase | None, step: float = 0.1) -> dict[str, list[Pose]]:
+    """Where the base drives running in `phase` still take their robots: robot name -> base
+    poses every `step` m along the rest of the coarse path and the straight final approach
+    (a drive not yet planned: its stand-off and final approach). Empty for a phase that does
+    not drive the base (an arm move, a grasp): the robot works where it stands."""
+    out: dict[str, list[Pose]] = {}
+    if isinstance(phase, Together):
+        for ph in phase.phases:
+            for name, poses in drive_poses(ph, step).items():
+                out.setdefault(name, []).extend(poses)
+    elif isinstance(phase, SeqPhase):
+        return drive_poses(getattr(phase, "cur", None), step)
+    elif isinstance(phase, _Coarse) and hasattr(phase, "legs"):
+        r = phase.robot
+        here = np.asarray(r.q_cmd[:2], float)
+        poses: list[Pose] = []
+        leg = phase.legs[phase.k] if phase.k < len(phase.legs) else None
+        if isinstance(leg, PathMove) and hasattr(leg, "pts"):
+            k = int(np.argmin(np.linalg.norm(leg.pts - here, axis=1)))
+            poses += _along([here, *leg.pts[k + 1 :]], leg.yaw, step)
+        stand = phase.goal if phase.legs else phase._goal0
+        end = stand[:2] if phase.final is None else phase.final
+        poses += _along([np.asarray(stand[:2]), np.asarray(end)], stand[2], step)
+        out[r.name] = poses
+    elif isinstance(phase, BaseMove) and hasattr(phase, "inner"):
+        r = phase.robot
+        poses = _along(
+            [np.asarray(r.q_cmd[:2], float), np.asarray(phase.goal[:2])], phase.goal[2], step
+        )
+        out[r.name] = poses
+    return out
+
+
+def _along(pts: list[np.ndarray], yaw: float, step: float) -> list[Pose]:
+    """Poses every `step` m along a polyline, at heading `yaw` (its end included)."""
+    out: list[Pose] = []
+    for a, b in zip(pts, pts[1:]):
+        n = max(1, int(math.ceil(float(np.linalg.norm(b - a)) / step)))
+        out += [(*(a + (b - a) * (i / n)), yaw) for i in range(n + 1)]
+    return [(float(x), float(y), float(w)) for x, y, w in out] or [
+        (float(pts[0][0]), float(pts[0][1]), yaw)
+    ]

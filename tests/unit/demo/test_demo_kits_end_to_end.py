@@ -48,7 +48,15 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "kit", ["coffee_table", "side_table", "peg_board", "two_board_shelf", "screwed_rail"]
+    "kit",
+    [
+        "coffee_table",
+        "side_table",
+        "peg_board",
+        "two_board_shelf",
+        "screwed_rail",
+        "carried_top",  # the stool without its lower legs: carried top, overhanging flip
+    ],
 )
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)

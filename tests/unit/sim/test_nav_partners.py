@@ -34,23 +34,16 @@ def test_the_skill_gives_its_phases_the_team() -> None:
         assert sk._phase is not None and sk._phase.team == ("a", "b")
 
 
-def test_a_partner_that_steps_into_the_path_does_not_stop_the_driver() -> None:
+def test_a_partner_in_the_final_approach_is_not_waited_for_a_stranger_is() -> None:
     with World() as w:
         w.add_floor()
         a = add_robot(w, "a", (0.0, 0.0, 0.0))
+        add_robot(w, "b", (2.1, 0.0, math.pi))  # where a's straight final approach ends
         w.step(2)
-        nav = _Coarse(a, (3.0, 0.0, 0.0), 0.7, give_way=True)
-        nav.team = ("a", "b")
-        nav.enter(w)
-        first = nav.legs[0]
-        add_robot(w, "b", (1.6, 0.0, math.pi))  # the partner arrives on the path
-        t = 0.0
-        for _ in range(int(3.0 / w.dt)):
-            nav.update(w, t)
-            a.apply()
-            w.step(1)
-            t += w.dt
-        # a drove into b's look-ahead zone (a stranger stops it 0.35 m short, see
-        # test_nav_lookahead) and on along its first path: no stop, no new plan round b
-        assert float(a.q_cmd[0]) > 0.7
-        assert nav.legs and nav.legs[0] is first
+        alone = _Coarse(a, (1.0, 0.0, 0.0), 0.7, final=(1.6, 0.0))
+        alone.enter(w)
+        assert not alone.legs and alone.blocked.startswith("b in the way")
+        partner = _Coarse(a, (1.0, 0.0, 0.0), 0.7, final=(1.6, 0.0))
+        partner.team = ("a", "b")  # a hand-off's giver, a team step's other robot
+        partner.enter(w)
+        assert partner.legs and not partner.blocked
