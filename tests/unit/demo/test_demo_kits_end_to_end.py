@@ -63,9 +63,9 @@ def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
 
 
 SHIPPED_NOT_YET = {
-    "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
-    "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
-    "docs/demo.md)",
+    "stool": "everything is built and both turns of the flip go through, but the stool "
+    "ends 17.5 deg off upright: two lower legs land on the 0.18 m flip platform, two on "
+    "the floor; makespan 1.24x the bound (docs/demo.md)",
     "bench": "exit 3: the leg panels are carried standing by two robots, but their wood screws "
     "go in through the seat from its top face, which lies on the platform as the bench is "
     "built (the fasten skill drives a screw only from its head side); the stretcher between "
