@@ -36,6 +36,8 @@ Spot = tuple[float, float, float]
 BASE = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * np.array(BASE_HALF)
 #: How close (m) a robot at rest may come to the outline of a robot on its drive.
 CLEARANCE = 0.06
+#: Drive poses this near (m) the driving robot's base are where it leaves from.
+LEAVING = 0.6
 #: Rings (m from where the robot stands) and directions the aside spot is searched on.
 RINGS = (0.6, 0.9, 1.2, 1.6, 2.0, 2.5)
 DIRECTIONS = 16
@@ -68,14 +70,19 @@ def blocking(
     """The drives that `robot` standing at `at` would be in the way of: its base within
     `margin` of the driving robot's base at one of the drive's poses (arms and loads pass
     above bases, as the path search has it: a taker waiting face to face with the station is
-    in no giver's way)."""
+    in no giver's way). Poses within `LEAVING` of where the driver stands do not count:
+    it is leaving from there, and its path is planned round a robot standing beside it
+    (sending that robot off then would drive it into the one leaving)."""
     mine = place_outline(BASE, at)
-    return [
-        d
-        for d in ways
-        if d.robot != robot.name
-        and any(not outlines_clear(mine, place_outline(BASE, q), margin) for q in d.poses)
-    ]
+    out = []
+    for d in ways:
+        if d.robot == robot.name:
+            continue
+        here = world.robots[d.robot].base_pose()[:2]  # type: ignore[attr-defined]
+        ahead = [q for q in d.poses if math.dist(q[:2], here) > LEAVING]
+        if any(not outlines_clear(mine, place_outline(BASE, q), margin) for q in ahead):
+            out.append(d)
+    return out
 
 
 def aside_spot(

@@ -70,3 +70,21 @@ def test_a_planned_drive_keeps_its_coarse_path_ahead() -> None:
         assert max(abs(q[1]) for q in way.poses) < 0.05
         b = add_robot(w, "b", (2.0, 0.0, math.pi / 2))  # comes onto the path, ahead
         assert blocking(w, b, tuple(b.base_pose()), [way]) == [way]
+
+
+def test_a_robot_beside_where_a_drive_leaves_from_is_not_in_its_way() -> None:
+    # after a hand-off the giver stands beside the taker, which drives off with the part:
+    # sent aside then, the giver drove into it (a fault trial, breakdown=assembler_2@104)
+    with World() as w:
+        w.add_floor()
+        a = add_robot(w, "a", (0.0, 0.0, 0.0))
+        b = add_robot(w, "b", (0.0, 0.4, 0.0))  # 4 cm beside a
+        w.step(2)
+        nav = Navigate(a, (3.0, 0.0, 0.0))
+        _started(w, nav, 0.2)
+        (way,) = drives({1: nav})
+        assert min(q[0] for q in way.poses) < 0.3  # the drive starts beside b
+        assert blocking(w, b, tuple(b.base_pose()), [way]) == []
+        assert blocking(w, b, tuple(b.base_pose()), [way], margin=0.1) == []
+        # further along the same way it would be in it
+        assert blocking(w, b, (2.0, 0.0, 0.0), [way]) == [way]
