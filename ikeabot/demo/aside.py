@@ -38,6 +38,8 @@ BASE = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * np.array(BASE_HALF)
 CLEARANCE = 0.06
 #: Drive poses this near (m) the driving robot's base are where it leaves from.
 LEAVING = 0.6
+#: The last stretch (m) of a drive to its goal: the straight final approach and a margin.
+FINAL = 0.4
 #: Rings (m from where the robot stands) and directions the aside spot is searched on.
 RINGS = (0.6, 0.9, 1.2, 1.6, 2.0, 2.5)
 DIRECTIONS = 16
@@ -65,14 +67,21 @@ def drives(active: Mapping[int, Skill]) -> list[Drive]:
 
 
 def blocking(
-    world: World, robot: SimRobot, at: Spot, ways: Iterable[Drive], margin: float = CLEARANCE
+    world: World,
+    robot: SimRobot,
+    at: Spot,
+    ways: Iterable[Drive],
+    margin: float = CLEARANCE,
+    final_only: bool = False,
 ) -> list[Drive]:
     """The drives that `robot` standing at `at` would be in the way of: its base within
     `margin` of the driving robot's base at one of the drive's poses (arms and loads pass
     above bases, as the path search has it: a taker waiting face to face with the station is
     in no giver's way). Poses within `LEAVING` of where the driver stands do not count:
     it is leaving from there, and its path is planned round a robot standing beside it
-    (sending that robot off then would drive it into the one leaving)."""
+    (sending that robot off then would drive it into the one leaving). With `final_only`
+    only the drive's final approach counts (`FINAL` from its goal): for a robot already
+    standing at `at`, which the drive's path was planned round."""
     mine = place_outline(BASE, at)
     out = []
     for d in ways:
@@ -80,6 +89,8 @@ def blocking(
             continue
         here = world.robots[d.robot].base_pose()[:2]  # type: ignore[attr-defined]
         ahead = [q for q in d.poses if math.dist(q[:2], here) > LEAVING]
+        if final_only:
+            ahead = [q for q in ahead if math.dist(q[:2], d.poses[-1][:2]) <= FINAL]
         if any(not outlines_clear(mine, place_outline(BASE, q), margin) for q in ahead):
             out.append(d)
     return out

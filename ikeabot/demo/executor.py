@@ -253,7 +253,9 @@ class SimExecutor:
             del self._aside[name]
         if checked != now or not ways:
             return spot
-        cause = blocking(self.world, rb, spot, ways)
+        x, y, _ = rb.base_pose()  # standing there already: the paths go round it
+        there = math.hypot(x - spot[0], y - spot[1]) < 0.15
+        cause = blocking(self.world, rb, spot, ways, final_only=there)
         if not cause:
             return spot
         taken = [a[0] for n, a in self._aside.items() if n != name]

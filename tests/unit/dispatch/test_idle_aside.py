@@ -38,6 +38,8 @@ def test_a_robot_at_rest_in_a_final_approach_is_in_its_way_and_gets_a_spot_off_i
         xs = [q[0] for q in ways[0].poses]
         assert min(xs) < 3.5 and max(xs) == 3.6
         assert blocking(w, c, tuple(c.base_pose()), ways) == ways
+        # standing there, it is still in the way: the final approach is not planned round
+        assert blocking(w, c, tuple(c.base_pose()), ways, final_only=True) == ways
         assert blocking(w, b, tuple(b.base_pose()), ways) == []
         spot = aside_spot(w, c, ways, taken=[tuple(b.base_pose())])
         assert spot is not None
@@ -70,6 +72,9 @@ def test_a_planned_drive_keeps_its_coarse_path_ahead() -> None:
         assert max(abs(q[1]) for q in way.poses) < 0.05
         b = add_robot(w, "b", (2.0, 0.0, math.pi / 2))  # comes onto the path, ahead
         assert blocking(w, b, tuple(b.base_pose()), [way]) == [way]
+        # a robot already standing there mid-path is planned round: only the final
+        # approach sends a standing robot aside
+        assert blocking(w, b, tuple(b.base_pose()), [way], final_only=True) == []
 
 
 def test_a_robot_beside_where_a_drive_leaves_from_is_not_in_its_way() -> None:
