@@ -48,16 +48,24 @@ def test_the_lack_is_built_end_to_end_within_229_s(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "kit", ["coffee_table", "side_table", "peg_board", "two_board_shelf", "screwed_rail"]
+    "kit",
+    [
+        "coffee_table",
+        "side_table",
+        "peg_board",
+        "two_board_shelf",
+        "screwed_rail",
+        "carried_top",  # the stool without its lower legs: carried top, overhanging flip
+    ],
 )
 def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
 
 
 SHIPPED_NOT_YET = {
-    "stool": "the lower top is carried and the lower legs placed into it 0.48 m up and "
-    "screwed, but the run does not yet end assembled (the flip of the overhanging stool, "
-    "docs/demo.md)",
+    "stool": "everything is built and both turns of the flip go through, but the stool "
+    "ends 17.5 deg off upright: two lower legs land on the 0.18 m flip platform, two on "
+    "the floor; makespan 1.24x the bound (docs/demo.md)",
     "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
     "the platform as the bench is built for the flip; standing on the floor the seat's would "
     "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
