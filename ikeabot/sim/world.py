@@ -110,6 +110,9 @@ class Attachment:
     #: The constrained bodies (-1: the world), woken when the constraint changes.
     parent_body: int = -1
     child_body: int = -1
+    #: The most force (N) it exerts. pybullet turns it into an impulse per physics step
+    #: when it is set, so the world sets it again when its step changes (`World._choose_step`).
+    max_force: float | None = None
 
 
 @dataclass(frozen=True)
@@ -415,7 +418,7 @@ class World:
             physicsClientId=self.client,
         )
         self.attachments[cid] = Attachment(
-            cid, kind, parent_name, child_name, pivot, parent[0], child[0]
+            cid, kind, parent_name, child_name, pivot, parent[0], child[0], max_force
         )
         self.move_fixed(cid, T_parent_child, max_force)
         return cid
@@ -426,7 +429,9 @@ class World:
         att = self.attachments[cid]
         self.wake(att.parent_body, att.child_body)
         pos, quat = pose_to_pq(inv(T_parent_child) @ trans(*att.pivot))
-        kw = {} if max_force is None else {"maxForce": max_force}
+        kw = {}
+        if max_force is not None:
+            kw["maxForce"] = att.max_force = max_force
         p.changeConstraint(
             cid,
             jointChildPivot=pos,
@@ -457,7 +462,7 @@ class World:
             physicsClientId=self.client,
         )
         p.changeConstraint(cid, maxForce=max_force, physicsClientId=self.client)
-        self.attachments[cid] = Attachment(cid, kind, name, "world", None, body, -1)
+        self.attachments[cid] = Attachment(cid, kind, name, "world", None, body, -1, max_force)
         self.wake(body)
         return cid
 
@@ -488,7 +493,11 @@ class World:
 
     def _choose_step(self) -> None:
         """The fine or the coarse physics step for this control period; on a change the
-        robots' motor gains follow (`SimRobot.retime`), so they track the same."""
+        robots' motor gains follow (`SimRobot.retime`), so they track the same, and every
+        constraint's force limit is set again: pybullet stores it as an impulse per step
+        (force x the step when it was set), so a 15 N press fit made at 1/120 s would
+        push with 30 N at 1/240 s, and a 300 N grasp made at 1/240 s hold with 150 N at
+        1/120 s."""
         fine = self.fine_substeps > 0 and self.needs_fine_steps()
         sub = self.fine_substeps if fine else self._coarse_substeps
         if sub == self.substeps:
@@ -496,6 +505,9 @@ class World:
         self.substeps = sub
         self.timestep = self._period / sub
         p.setTimeStep(self.timestep, physicsClientId=self.client)
+        for att in self.attachments.values():
+            if att.max_force is not None:
+                p.changeConstraint(att.cid, maxForce=att.max_force, physicsClientId=self.client)
         for r in self.robots.values():
             r.retime(self.timestep)
 

@@ -177,3 +177,28 @@ def test_a_tcp_move_whose_goal_the_arm_cannot_meet_exactly_does_not_wait_out_its
         assert ph.reach_err > 0.002  # the case exists: the best configuration misses by mm
         assert took < ph.T + 0.5 * ph.settle
         assert np.linalg.norm(r.tcp_pose()[:3, 3] - ph.p_end) < ph.pos_tol
+
+
+@pytest.mark.parametrize("kind", ["fit", "hinge"])
+def test_a_constraint_keeps_its_force_limit_when_the_step_changes(kind: str) -> None:
+    """pybullet keeps a constraint's force limit as an impulse per physics step (force x the
+    step when it was set): the world sets every limit again when it changes its step, so a
+    7 N pin made at 1/120 s still cannot hold a 1 kg part (9.81 N) at 1/240 s (unset, it
+    held 14 N and the part stayed put)."""
+    with World.with_stepping(FAST_STEPPING) as w:
+        w.add_part(PartSpec("box", "box", trans(0.0, 0.0, 1.0), (0.05, 0.05, 0.05), 1.0))
+        box = w.part_body("box")
+        w.add_part(PartSpec("peg", "peg", trans(1.0, 0.0, 1.0), (0.02, 0.02, 0.05), 0.1))
+        peg = w.part_body("peg")
+        w.create_point("pin", box, np.zeros(3), w.body_com_pose(box)[:3, 3], 7.0)
+        w.create_point("hold", peg, np.zeros(3), w.body_com_pose(peg)[:3, 3], 50.0)
+        w.step(2)
+        assert w.timestep == pytest.approx(1 / 120)
+        z0, v0 = w.part_pose("box")[2, 3], -w.part_velocity("box")[0][2]
+        w.create_point(kind, peg, np.zeros(3), w.body_com_pose(peg)[:3, 3], 50.0)
+        w.step(30)  # 0.5 s at the fine step
+        assert w.timestep == pytest.approx(1 / 240)
+        # falling at (9.81 - 7) m/s^2 for 0.5 s more (unset: held, 0 m)
+        assert z0 - w.part_pose("box")[2, 3] == pytest.approx(
+            v0 * 0.5 + 2.81 * 0.5**2 / 2, abs=0.02
+        )
