@@ -239,6 +239,20 @@ class SimRobot:
         self.grasp = GraspInfo(part, cid, T_tcp_part)
         return True
 
+    def hold_as_is(self) -> None:
+        """Make the grasp hold its part where the part is in the hand now (the constraint's
+        target moved onto the present relative pose). Called as a press fit or a thread
+        takes a held part: a grasp carries a small lag (2.4 deg about a 16 g mesh leg's
+        axis, measured), and two constraints that disagree on one light part turn the
+        free body they share: the mesh_stool's seat yawed 20 deg in 0.15 s at 240 Hz."""
+        g = self.grasp
+        if g is None or g.part not in self.world.parts:
+            return
+        T_tcp = self.tcp_pose()
+        body = self.world.part_body(g.part)
+        self.world.move_fixed(g.cid, inv(T_tcp) @ self.world.body_com_pose(body))
+        self.grasp = GraspInfo(g.part, g.cid, inv(T_tcp) @ self.world.part_pose(g.part))
+
     def release(self) -> str | None:
         if self.grasp is None:
             return None
