@@ -71,3 +71,37 @@ def test_a_side_grasp_swings_in_above_its_start_and_comes_in_level() -> None:
     assert g.pre.position == pytest.approx(p - a * SIDE_PRE)
     assert g.high.position == pytest.approx(p - a * SIDE_PRE + UP * SIDE_HIGH)
     assert g.at.position is p and g.at.approach is a
+
+
+@pytest.mark.parametrize("as_is", [False, True])
+def test_a_grasp_held_as_is_stops_pulling_the_part_to_where_it_was_made(as_is: bool) -> None:
+    """A grasp whose constraint target is 5 deg off the part's pose in the hand turns the
+    part until they agree; `hold_as_is` moves the target onto the part's present pose (and
+    `T_tcp_part` with it), so the part stays where it is in the hand."""
+    from ikeabot.sim.robot import GraspInfo, add_robot
+    from ikeabot.sim.world import PartSpec, World
+    from ikeabot.transforms import inv
+
+    with World() as w:
+        w.add_floor()
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        w.step(30)
+        T_tcp = r.tcp_pose()
+        w.add_part(PartSpec("peg", "peg", T_tcp @ trans(0.0, 0.0, 0.03), (0.1, 0.01, 0.01), 0.02))
+        body = w.part_body("peg")
+        for link in r.finger_links:
+            w.set_collision(r.body, body, False, link_a=link)
+        rel = inv(T_tcp) @ w.body_com_pose(body) @ rot4((1.0, 0.0, 0.0), np.radians(5.0))
+        cid = w.create_fixed("grasp", (r.body, r.tcp_link), (body, -1), rel, 300.0, "r", "peg")
+        r.grasp = GraspInfo("peg", cid, inv(T_tcp) @ w.part_pose("peg"))
+        before = inv(r.tcp_pose()) @ w.part_pose("peg")
+        if as_is:
+            r.hold_as_is()
+            assert r.grasp.cid == cid
+            assert r.grasp.T_tcp_part == pytest.approx(before, abs=1e-9)
+        w.step(30)
+        after = inv(r.tcp_pose()) @ w.part_pose("peg")
+        turned = np.degrees(
+            np.arccos(np.clip((np.trace(inv(before)[:3, :3] @ after[:3, :3]) - 1) / 2, -1, 1))
+        )
+        assert turned == (pytest.approx(0.0, abs=0.2) if as_is else pytest.approx(5.0, abs=0.5))
