@@ -455,8 +455,8 @@ class Place(Skill):
             lat = np.linalg.norm(err - T_leg[:3, 0] * float(np.dot(err, T_leg[:3, 0])))
             if lat > self.capture:
                 raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")
-            r.hold_as_is()  # the grasp and the seat model agree on where the part is
             if self.engage is not None:
+                r.hold_as_is()  # the grasp and the press fit agree on where the part is
                 self.engage(w)
             else:
                 w.threads[self.part] = ThreadState.engage(
@@ -622,7 +622,6 @@ class PlaceJoins(Skill):
                     f"place: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
                     f"axis, {axial * 1000:.1f} mm short"
                 )
-            r.hold_as_is()  # the grasp and the seat model agree on where the part is
             w.threads[self.part] = JoinState.rest(
                 w, self.part, self.base_part, self.target_in_base, self.pairs
             )
