@@ -474,6 +474,7 @@ class Place(Skill):
             if lat > self.capture:
                 raise SkillFailure(f"place: screw tip {lat * 1000:.1f} mm off the hole")
             if self.engage is not None:
+                r.hold_as_is()  # the grasp and the press fit agree on where the part is
                 self.engage(w)
             else:
                 w.threads[self.part] = ThreadState.engage(
