@@ -30,6 +30,7 @@ import numpy as np
 
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import PartModel, box_of
+from ikeabot.demo.fence import spans
 from ikeabot.demo.panel import hole_pairs
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.joins import common_axis
@@ -155,7 +156,7 @@ def _stage_slid(
             if b_lo < band + WALL_THICKNESS / 2 and b_hi > band - WALL_THICKNESS / 2:
                 s_lo, s_hi = (plo[0], phi[0]) if along_x else (plo[1], phi[1])
                 cuts.append((float(s_lo) - SLIDE_CUT, float(s_hi) + SLIDE_CUT))
-        for j, (u0, u1) in enumerate(_spans(a_lo, a_hi, cuts)):
+        for j, (u0, u1) in enumerate(spans(a_lo, a_hi, cuts, shortest=0.05)):
             mid = (u0 + u1) / 2
             cx, cy = (mid, float(at[1])) if along_x else (float(at[0]), mid)
             hx, hy = ((u1 - u0) / 2, WALL_THICKNESS / 2)
@@ -169,18 +170,6 @@ def _stage_slid(
     k_len = int(np.argmax([abs(float(start[:3, j] @ d)) if j != thin else -1 for j in range(3)]))
     trail = c - d * float(half[k_len])
     return start, tuple(boxes), trail
-
-
-def _spans(lo: float, hi: float, cuts: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """[lo, hi] less the `cuts`, stretches shorter than 5 cm dropped."""
-    out, at = [], lo
-    for a, b in sorted(cuts):
-        if a > at:
-            out.append((at, min(a, hi)))
-        at = max(at, b)
-    if at < hi:
-        out.append((at, hi))
-    return [(a, b) for a, b in out if b - a >= 0.05]
 
 
 def _stand_beside(

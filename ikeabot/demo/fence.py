@@ -54,8 +54,10 @@ def assembly_box(
     return lo, hi
 
 
-def _spans(lo: float, hi: float, cuts: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """[lo, hi] less the `cuts`, stretches shorter than `MIN_WALL` dropped."""
+def spans(
+    lo: float, hi: float, cuts: list[tuple[float, float]], shortest: float = MIN_WALL
+) -> list[tuple[float, float]]:
+    """[lo, hi] less the `cuts`, stretches shorter than `shortest` (m) dropped."""
     out, at = [], lo
     for a, b in sorted(cuts):
         if a > at:
@@ -63,7 +65,7 @@ def _spans(lo: float, hi: float, cuts: list[tuple[float, float]]) -> list[tuple[
         at = max(at, b)
     if at < hi:
         out.append((at, hi))
-    return [(a, b) for a, b in out if b - a >= MIN_WALL]
+    return [(a, b) for a, b in out if b - a >= shortest]
 
 
 def fence(
@@ -93,7 +95,7 @@ def fence(
             plo, phi = _world_box(root_pose @ bp.parts[part][1], m.half_extents, m.centre)
             if plo[0] < band[1] and phi[0] > band[0] and plo[2] < platform_height + top:
                 cuts.append((float(plo[1]) - CUT_CLEARANCE, float(phi[1]) + CUT_CLEARANCE))
-        for j, (a, b) in enumerate(_spans(float(lo[1]), float(hi[1]), cuts)):
+        for j, (a, b) in enumerate(spans(float(lo[1]), float(hi[1]), cuts)):
             boxes.append(
                 (
                     f"fence_{k}_{j}",
