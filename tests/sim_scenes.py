@@ -4,10 +4,12 @@ resting on its holes over it (`JoinState.rest`)."""
 from __future__ import annotations
 
 import numpy as np
+import pybullet as pb
 
 from ikeabot.sim.joins import HolePair, JoinState
+from ikeabot.sim.thread import ThreadState
 from ikeabot.sim.world import PartSpec, World
-from ikeabot.transforms import trans
+from ikeabot.transforms import pose_to_pq, trans
 
 
 def root_on_platform(
@@ -38,3 +40,17 @@ def resting_on_holes(
     state = JoinState.rest(w, name, root, target, pairs)
     w.threads[name] = state
     return state
+
+
+def every_bar_screwed(w: World, cell: object, bp: object) -> None:
+    """Every part of the blueprint `bp` set at its place in the built `cell`, its thread
+    engaged and seated (the scene a team flip starts from)."""
+    T_root = w.part_pose(cell.root)
+    for spot, part in bp.spots.items():
+        target = cell.target_in_root(spot)
+        pt = w.parts[part]
+        pos, quat = pose_to_pq(T_root @ target @ trans(*pt.center_in_part))
+        pb.resetBasePositionAndOrientation(pt.body, pos, quat, physicsClientId=w.client)
+        st = ThreadState.engage(w, part, cell.root, target, cell.bars[part])
+        st.seat(w)
+        w.threads[part] = st

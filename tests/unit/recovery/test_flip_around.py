@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sim_scenes import every_bar_screwed
 
 ROOT = Path(__file__).resolve().parents[3]
 KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
@@ -29,7 +30,6 @@ pytestmark = pytest.mark.skipif(not KIT.is_file(), reason="the Lack kit is not h
 def _assembled(wrecks: list[tuple[float, float, float]]) -> Iterator[tuple]:
     """The Lack cell with its legs screwed home (upside down, as the flip finds it) and
     broken robots standing at `wrecks`; yields (world, cell, executor, wreck robots)."""
-    import pybullet as pb
 
     from ikeabot.demo.blueprint import make_blueprint
     from ikeabot.demo.cell import build_cell, plan_layout
@@ -37,22 +37,12 @@ def _assembled(wrecks: list[tuple[float, float, float]]) -> Iterator[tuple]:
     from ikeabot.demo.run import DEFAULT_ROBOTS
     from ikeabot.kit import load_kit
     from ikeabot.sim.robot import add_robot
-    from ikeabot.sim.thread import ThreadState
     from ikeabot.sim.world import World
-    from ikeabot.transforms import pose_to_pq, trans
 
     bp = make_blueprint(load_kit(KIT), DEFAULT_ROBOTS)
     with World() as w:
         cell = build_cell(w, bp, plan_layout(bp, {r.name: r.type for r in bp.robots}))
-        T_root = w.part_pose(cell.root)
-        for spot, part in bp.spots.items():
-            target = cell.target_in_root(spot)
-            pt = w.parts[part]
-            pos, quat = pose_to_pq(T_root @ target @ trans(*pt.center_in_part))
-            pb.resetBasePositionAndOrientation(pt.body, pos, quat, physicsClientId=w.client)
-            st = ThreadState.engage(w, part, cell.root, target, cell.bars[part])
-            st.seat(w)
-            w.threads[part] = st
+        every_bar_screwed(w, cell, bp)
         down = [add_robot(w, f"wreck{k}", at) for k, at in enumerate(wrecks)]
         w.step(10)
         ex = SimExecutor(cell)

@@ -12,8 +12,8 @@ import math
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 import pytest
+from sim_scenes import every_bar_screwed
 
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills.flip import PAD_CLEARANCE, PAD_REACH, flip_turns
@@ -29,23 +29,13 @@ def _flipped(kit_file: Path) -> tuple[object, dict, bool]:
     from ikeabot.demo.run import DEFAULT_ROBOTS, pose_errors
     from ikeabot.kit import load_kit
     from ikeabot.sim.skills import run_skills
-    from ikeabot.sim.thread import ThreadState
     from ikeabot.sim.world import World
-    from ikeabot.transforms import pose_to_pq, trans
 
     bp = make_blueprint(load_kit(kit_file), DEFAULT_ROBOTS)
     types = {r.name: r.type for r in bp.robots}
     with World() as w:
         cell = build_cell(w, bp, plan_layout(bp, types))
-        T_root = w.part_pose(cell.root)
-        for spot, part in bp.spots.items():
-            target = cell.target_in_root(spot)
-            pt = w.parts[part]
-            pos, quat = pose_to_pq(T_root @ target @ trans(*pt.center_in_part))
-            pb.resetBasePositionAndOrientation(pt.body, pos, quat, physicsClientId=w.client)
-            st = ThreadState.engage(w, part, cell.root, target, cell.bars[part])
-            st.seat(w)
-            w.threads[part] = st
+        every_bar_screwed(w, cell, bp)
         w.step(10)
         crew = sorted(r for r, t in types.items() if t == "AssemblyRobot")[:2]
         skill = SimExecutor(cell).flip(crew)
