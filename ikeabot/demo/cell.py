@@ -217,7 +217,10 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     root_pose = root_pose_for(work, part_half, centre, f.platform_height)
     models = {p: check_part(bp, p, work) for p in bp.parts if p != root}
     check_fastener_heights(
-        bp, [p for p, m in models.items() if m.panel is not None], root_pose, work
+        bp,
+        [p for p, m in models.items() if m.panel is not None or p in bp.carried],
+        root_pose,
+        work,
     )
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre

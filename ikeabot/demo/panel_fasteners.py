@@ -144,12 +144,13 @@ def unreachable_ring(
                 top = (
                     ""
                     if level
-                    else f" (from above it holds one {_from_above_top(ym):.3f} m up at most)"
+                    else f" (from above it holds one {_from_above_top(ym):.3f} m up at most; "
+                    "the fasten skill has no level pose for a fastener driven level)"
                 )
                 return part, (
                     f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
                     f"{float((head - drive * RING_STAND_OFF)[2]):.3f} m above the floor ({how}), "
-                    f"where no youBot arm pose holds it{top}"
+                    f"where the youBot arm cannot hold it so{top}"
                 )
     return None
 

@@ -66,8 +66,9 @@ SHIPPED_NOT_YET = {
     "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
     "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
     "the bound's crew-work term packs them 1.5 at a time",
-    "cube_shelf": "both panels are slid onto their dowels and cam bolts, then the fasten skill "
-    "finds no IK solution for the first panel's cam (172 mm, 1.36 rad off): exit 4",
+    "cube_shelf": "exit 3 before simulation: built on its back, the panels' cams are driven "
+    "level, their Torq rings 0.260 m up, and the fasten skill brings the tool from above, where "
+    "the arm holds a ring 0.154 m up at most (it has no level pose rolled for them)",
 }
 
 

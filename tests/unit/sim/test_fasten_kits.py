@@ -1,7 +1,8 @@
 """The fasteners of the shipped panel kits, from their hole geometry (no simulation): the
 bench's wood screws are driven through the seat, whose top face lies on the platform as the
 bench is built (refused, naming that, by the capability check and by the choice of build
-orientation); the cube shelf's cam bolts are turned from a panel's face (accepted)."""
+orientation); the cube shelf's cam bolts are turned from a panel's face (accepted by the
+part checks, refused by the layout: their rings are above the tool's reach from above)."""
 
 from __future__ import annotations
 
@@ -128,3 +129,25 @@ def test_the_ring_is_held_only_where_the_arm_reaches(
     f = Fastener("screw", "p", "p", (0.0, 0.0, 0.0), drive)
     head, u = np.array([0.0, 0.0, z]), np.asarray(drive)
     assert ring_reachable(YoubotModel.build(), f, head, u) is held
+
+
+def test_the_cube_shelf_cams_are_refused_where_the_tool_from_above_cannot_hold_their_ring() -> None:
+    """Built on its back, the shelf's panels (carried and slid on by two robots) have their
+    cams driven level, the rings 0.26 m up: above what the tool coming from above holds (the
+    kinematic model), so the layout refuses (exit 3) what `Fasten` then could not do."""
+    from ikeabot.demo.cell import plan_layout
+
+    bp = _bp("cube_shelf")
+    assert {"panel[0]", "panel[1]"} <= set(bp.carried)
+    crew = {
+        "deliverer": "DeliveryRobot",
+        "assembler": "AssemblyRobot",
+        "assembler_2": "AssemblyRobot",
+    }
+    with pytest.raises(BackendError) as err:
+        plan_layout(bp, crew)
+    assert err.value.exit_code == EXIT_CANNOT_BUILD
+    text = str(err.value)
+    assert "part `panel[0]`" in text
+    assert "cam head would be 0.260 m above the floor (driven level, the tool from above)" in text
+    assert "(from above it holds one 0.15" in text
