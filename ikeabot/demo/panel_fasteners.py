@@ -3,7 +3,8 @@
 A wood screw goes in through its pass-through hole from the end away from the partner (its
 head on that face, driven through the hole into the partner); a cam bolt's cam sits in the
 panel, `CAM_INSET` in from the hole's mouth on the bolt's axis, turned from the panel's face
-that is more nearly up as the assembly is built. `reach_problem` names why no robot reaches a
+that is more nearly up as the assembly is built (when both are upright, the one facing away
+from the assembly, where a tool can come from). `reach_problem` names why no robot reaches a
 head: the head side facing down, onto the platform, until the assembly is turned.
 """
 
@@ -22,12 +23,29 @@ from ikeabot.sim.skills.fasten import (
     Fastener,
 )
 
+#: A panel's broad faces count as upright (neither more nearly up) when the normal's vertical
+#: component is below this; the cam is then turned from the face away from the assembly.
+UPRIGHT_FACES = 0.3
+
+
+def _outwards(bp: Blueprint, part: str) -> np.ndarray:
+    """From the middle of the assembly (its parts' box centres) to `part`'s, in the base
+    part's frame."""
+
+    def centre(p: str) -> np.ndarray:
+        lo, hi = bp.part_type(p).bounds()
+        return (bp.parts[p][1] @ np.array([*((lo + hi) / 2), 1.0]))[:3]
+
+    return centre(part) - np.mean([centre(p) for p in bp.parts], axis=0)
+
 
 def _cam(bp: Blueprint, part: str, hole, work: np.ndarray) -> Fastener:
     lo, hi = bp.part_type(part).bounds()
     k = int(np.argmin(hi - lo))  # the panel's thickness: its broad faces' normal
     R = (base_to_work(work) @ bp.parts[part][1])[:3, :3]
     up = 1.0 if float(R[2, k]) >= 0.0 else -1.0
+    if abs(float(R[2, k])) < UPRIGHT_FACES:  # both faces upright: the one facing out
+        up = 1.0 if float(np.dot(bp.parts[part][1][:3, k], _outwards(bp, part))) >= 0.0 else -1.0
     at = np.asarray(hole.position, float) + CAM_INSET * np.asarray(hole.direction, float)
     at[k] = hi[k] if up > 0 else lo[k]
     axis = np.zeros(3)

@@ -151,3 +151,29 @@ def test_the_cube_shelf_cams_are_refused_where_the_tool_from_above_cannot_hold_t
     assert "part `panel[0]`" in text
     assert "cam head would be 0.260 m above the floor (driven level, the tool from above)" in text
     assert "(from above it holds one 0.15" in text
+
+
+def test_built_on_its_back_the_cube_shelf_cams_are_turned_from_the_outer_faces() -> None:
+    """Neither broad face of a panel is up when the shelf lies on its back: the cam is turned
+    from the one facing away from the assembly (driven inwards), not from inside the box."""
+    from ikeabot.blueprint.upright import base_to_work
+
+    bp = _bp("cube_shelf")
+    work = choose_orientation(bp, 0.18).work
+
+    def centre(p: str) -> np.ndarray:
+        lo, hi = bp.part_type(p).bounds()
+        return (bp.parts[p][1] @ np.array([*((lo + hi) / 2), 1.0]))[:3]
+
+    middle = np.mean([centre(p) for p in bp.parts], axis=0)
+    for part in fastened_panels(bp):
+        fasteners = panel_fasteners(bp, part, work)
+        assert not isinstance(fasteners, str) and fasteners
+        for f in fasteners:
+            T = bp.parts[f.head_part][1]
+            d = T[:3, :3] @ np.asarray(f.axis, float)
+            assert abs(float((base_to_work(work)[:3, :3] @ d)[2])) < 1e-9  # driven level
+            head = (T @ np.array([*f.head, 1.0]))[:3]
+            c = centre(f.head_part)
+            assert float(np.dot(head - c, d)) < 0.0, part  # in the face it is driven in from
+            assert float(np.dot(d, c - middle)) < 0.0, part  # driven inwards: the outer face
