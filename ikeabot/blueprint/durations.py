@@ -19,7 +19,7 @@ from abpl.syntax.grammar_file import stdlib_dir
 #: The paper's flip of the table by two robots (s): the blueprint's team action.
 TEAM_SECONDS = 50
 #: Blueprint action kinds that are a library action under another name.
-_SAME_AS = {"place_joins": "place"}
+_SAME_AS = {"place_joins": "place", "slide_place": "carry_place"}
 
 
 @cache

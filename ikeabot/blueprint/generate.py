@@ -49,7 +49,13 @@ from ikeabot.blueprint.structure import (
     PartSymbols,
     part_symbols,
 )
-from ikeabot.blueprint.team_carry import carry_action, carry_name, team_bindings
+from ikeabot.blueprint.team_carry import (
+    carry_action,
+    carry_name,
+    slide_action,
+    slide_name,
+    team_bindings,
+)
 from ikeabot.blueprint.upright import turned_over
 from ikeabot.preplan.model import Assembly, HoleRef, Join
 
@@ -102,7 +108,9 @@ def team_action_name(root_part: str) -> str:
 
 
 class _Builder:
-    def __init__(self, assembly: Assembly, robots: Sequence[RobotDecl]) -> None:
+    def __init__(
+        self, assembly: Assembly, robots: Sequence[RobotDecl], slid: frozenset[str] = frozenset()
+    ) -> None:
         problem = robot_problem(robots, (part.name for part in assembly.kit.parts))
         if problem is not None:
             raise ValueError(problem)
@@ -121,6 +129,8 @@ class _Builder:
         self.fits = self._fits()
         # Part types one arm cannot lift (their simulated mass and grasp, ikeabot.blueprint.lift)
         self.heavy = team_carried(assembly)
+        # Heavy part types one robot slides along the platform (`ikeabot.blueprint.sliding`)
+        self.slid = frozenset(slid) & self.heavy
         self.pair = (self.deliverer, self.assembler)  # the robots of a team step
 
     def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:
@@ -358,7 +368,8 @@ class _Builder:
         return out
 
     def carry(self, place: _Place, name: str) -> Action:
-        """The team carry made from the place action of one mating (`team_carry`)."""
+        """The team carry made from the place action of one mating (`team_carry`); the
+        one-robot slide for a part type the cell slides."""
         refs = dict(place.refs)
         moved = next(iter(refs))
         both = len(self.fastening.get(self.type_of[moved], ())) > 1
@@ -366,8 +377,17 @@ class _Builder:
         seated = None if "press_fit" not in kinds else ("pressed" if both else "fastened")
         partners = [(p, s) for p, s in refs.items() if p != moved]
         free = [spot for spot, _ in self.joined_later(moved, refs[moved])]
+        named = replace(place.action, name=name)
+        if self.type_of[moved] in self.slid:
+            return slide_action(
+                self.unique(slide_name(named)),
+                place.action,
+                self.ready(partners),
+                free,
+                seated,
+            )
         return carry_action(
-            self.unique(carry_name(replace(place.action, name=name))),
+            self.unique(carry_name(named)),
             place.action,
             self.ready(partners),
             free,
@@ -387,6 +407,10 @@ class _Builder:
             )
         symbol = dict(place.refs)[part]
         later = [b for b in self.joined_later(part, symbol) if b[0].endswith("]")]
+        if self.type_of[part] in self.slid:  # one robot pushes it home
+            return RecipeStep(
+                named[place.key].name, (self.assembler, *place.args[1:]), (*place.bindings, *later)
+            )
         return RecipeStep(
             named[place.key].name, ("robot", *place.args[1:]), (*team, *place.bindings, *later)
         )
@@ -492,7 +516,8 @@ class _Builder:
                     name = f"{name}_at_{place.detail}"
                 if part_type in self.heavy:
                     named[key] = self.carry(place, name)
-                    self.kinds[named[key].name] = "carry_place"
+                    slides = part_type in self.slid
+                    self.kinds[named[key].name] = "slide_place" if slides else "carry_place"
                 else:
                     named[key] = Action(
                         self.unique(name), place.action.params, place.action.pre, place.action.post
@@ -576,12 +601,19 @@ class Generated:
     kinds: dict[str, str]
     witness: tuple[RecipeStep, ...]
     carried: frozenset[str] = frozenset()  # the parts two robots carry (one arm cannot)
+    slid: frozenset[str] = frozenset()  # the heavy part types one robot slides instead
 
 
-def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS) -> Generated:
+def generate(
+    assembly: Assembly,
+    *,
+    robots: Sequence[RobotDecl] = DEFAULT_ROBOTS,
+    slid: frozenset[str] = frozenset(),
+) -> Generated:
     """The blueprint of `assembly` with its team action and action kinds; ValueError when
-    `robots` cannot staff it."""
-    builder = _Builder(assembly, robots)
+    `robots` cannot staff it. `slid`: heavy part types the cell slides along the platform
+    (`ikeabot.blueprint.sliding.slid_types`): one robot's step each."""
+    builder = _Builder(assembly, robots, slid)
     actions, steps = builder.build()
     actions = _with_costs(actions, builder.kinds)
     header = (
@@ -603,7 +635,7 @@ def generate(assembly: Assembly, *, robots: Sequence[RobotDecl] = DEFAULT_ROBOTS
     carried = frozenset(
         p.name for p in assembly.parts if p.type in builder.heavy and p.name != assembly.frame
     )
-    return Generated(model, team, kinds, steps, carried)
+    return Generated(model, team, kinds, steps, carried, builder.slid)
 
 
 def _with_costs(actions: tuple[Action, ...], kinds: dict[str, str]) -> tuple[Action, ...]:

@@ -51,6 +51,26 @@ def carry_action(
     return Action(name, params, tuple(pre), tuple(post))
 
 
+def slide_name(place: Action) -> str:
+    """`slide_<part>_on_<partners>` for `place_<part>_on_<partners>`."""
+    return "slide_" + carry_name(place)[len("carry_") :]
+
+
+def slide_action(
+    name: str,
+    place: Action,
+    ready: Sequence[Condition],
+    free: Sequence[str],
+    seated: str | None,
+) -> Action:
+    """The one-robot slide of the part `place` moves: the team carry's conditions and effects
+    with a single robot, its hand empty."""
+    team = carry_action(name, place, ready, free, seated)
+    pre = [Condition("robot.arm.holding", "None")]
+    pre.extend(c for c in team.pre if not c.left.startswith("robot["))
+    return Action(name, (Param("robot", ROBOT), *place.params[1:]), tuple(pre), team.post)
+
+
 def team_bindings(team: Sequence[str]) -> tuple[tuple[str, str], ...]:
     """`robot[0] = deliverer, robot[1] = assembler` in a recipe step."""
     return tuple((f"robot[{k}]", robot) for k, robot in enumerate(team[:TEAM_ARMS]))

@@ -10,9 +10,10 @@ there must reach (parts of one type are interchangeable).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,9 @@ from ikeabot.blueprint.structure import part_symbols, spot_path
 from ikeabot.kit.model import Kit
 from ikeabot.preplan.model import Assembly, Join
 from ikeabot.problems import EXIT_CANNOT_BUILD, EXIT_USAGE, BackendError, Problem
+
+if TYPE_CHECKING:
+    from ikeabot.blueprint.generate import Generated
 
 
 @dataclass(frozen=True)
@@ -54,6 +58,7 @@ class Blueprint:
     spots: Mapping[str, str]  # root spot (`table_top.hole[0]`) -> part joined there (`leg[0]`)
     holes: Mapping[str, int]  # root spot -> the root part's hole index
     carried: frozenset[str] = frozenset()  # parts two robots carry together (team carry)
+    slid: frozenset[str] = frozenset()  # carried part types one robot slides instead
 
     def target(self, spot: str) -> np.ndarray:
         """Pose (in the root's frame) of the part that a step puts at `spot`."""
@@ -90,9 +95,18 @@ def robot_decls(robots: Sequence[str | RobotDecl]) -> tuple[RobotDecl, ...]:
     return tuple(out)
 
 
-def make_blueprint(kit: Kit, robots: Sequence[str | RobotDecl]) -> Blueprint:
-    """Preplan `kit` and generate its blueprint for `robots`, all in memory."""
+def make_blueprint(
+    kit: Kit,
+    robots: Sequence[str | RobotDecl],
+    *,
+    work: Callable[[Blueprint], np.ndarray] | None = None,
+) -> Blueprint:
+    """Preplan `kit` and generate its blueprint for `robots`, all in memory. `work`: the
+    base part's work frame the cell builds a blueprint in (`ikeabot.demo.cell.cell_work_frame`);
+    given, the heavy panels it slides along the platform are one robot's steps
+    (`ikeabot.blueprint.sliding`), else every heavy part is a team carry."""
     from ikeabot.blueprint.generate import generate
+    from ikeabot.blueprint.sliding import slid_types
     from ikeabot.preplan import preplan
 
     decls = robot_decls(robots)
@@ -110,6 +124,20 @@ def make_blueprint(kit: Kit, robots: Sequence[str | RobotDecl]) -> Blueprint:
         )
     assembly = result.assembly
     gen = generate(assembly, robots=decls)
+    bp = _blueprint(kit, assembly, decls, gen)
+    if work is None or not gen.carried:
+        return bp
+    heavy = {bp.parts[p][0] for p in gen.carried}
+    slid = slid_types(assembly, heavy, work(bp))
+    if not slid:
+        return bp
+    return _blueprint(kit, assembly, decls, generate(assembly, robots=decls, slid=slid))
+
+
+def _blueprint(
+    kit: Kit, assembly: Assembly, decls: tuple[RobotDecl, ...], gen: Generated
+) -> Blueprint:
+    """The blueprint of the generator's answer `gen` for `assembly`."""
     symbols = part_symbols(assembly)
     root = assembly.frame
     parts = {
@@ -147,4 +175,5 @@ def make_blueprint(kit: Kit, robots: Sequence[str | RobotDecl]) -> Blueprint:
         spots,
         holes,
         gen.carried,
+        gen.slid,
     )

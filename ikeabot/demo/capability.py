@@ -47,7 +47,7 @@ GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
 GRASP_CLEARANCE = 0.024
 #: Recipe action kinds a skill executes (`team` is the blueprint's flip; `press_fit` pushes
 #: a placed dowel home; `place_joins` puts a panel onto several holes at once; `carry_place`
-#: is two robots carrying a heavy panel onto its holes).
+#: is two robots carrying a heavy panel onto its holes, `slide_place` one pushing it).
 SKILL_KINDS = (
     "pick_up",
     "hand_off",
@@ -59,6 +59,7 @@ SKILL_KINDS = (
     "dock_tool",
     "team",
     "carry_place",
+    "slide_place",
 )
 
 

@@ -24,7 +24,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ikeabot.demo.carry_skill import carry_place
+from ikeabot.demo.carry_skill import carry_place, slide_place
 from ikeabot.demo.cell import Cell, hole_pairs
 from ikeabot.dispatch import Outcome, StepRun
 from ikeabot.faults.inject import Injector
@@ -188,7 +188,9 @@ class SimExecutor:
         robots work all round the assembly: the others wait outside the flip's zone
         (`Layout.flip_wait_spot`, from where each was when the flip began)."""
         kinds = {self.kinds.get(a.run.action) for a in self.active.values()}
-        handing = bool(kinds & {"hand_off", "place", "place_joins", "press_fit", "carry_place"})
+        handing = bool(
+            kinds & {"hand_off", "place", "place_joins", "press_fit", "carry_place", "slide_place"}
+        )
         if "team" not in kinds:
             self._flip_waits.clear()
         for name in idle:
@@ -474,5 +476,6 @@ SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingP
         "press_fit": _press_fit,
         "team": lambda ex, run: ex.flip(run.robots),
         "carry_place": carry_place,
+        "slide_place": slide_place,
     }
 )

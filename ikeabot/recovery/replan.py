@@ -126,7 +126,7 @@ def replan(
 
     decls = tuple(d for d in bp.robots if d.name in working)
     try:
-        gen = generate(bp.assembly, robots=decls)
+        gen = generate(bp.assembly, robots=decls, slid=bp.slid)
     except (ValueError, BackendError) as err:
         why = err.problem.message if isinstance(err, BackendError) else str(err)
         raise CrewCannotFinish(

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ikeabot.blueprint.lift import EDGE_DEPTH
+from ikeabot.blueprint.sliding import UP, slide_axis
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
 from ikeabot.sim.robot import TUCK
@@ -48,7 +49,6 @@ if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-UP = np.array([0.0, 0.0, 1.0])
 #: The base's speed while pushing the panel along the platform (m/s).
 PUSH_SPEED = 0.15
 #: How far short of its holes the push stops before the closed-loop placement (m).
@@ -57,23 +57,6 @@ PUSH_STAND_OFF = 0.03
 #: robot 0.38 m wide cannot take the next panel's stance beside it (slid panels of a
 #: bookshelf are 0.4 m apart) until it is a base length and a margin behind that stance.
 LEAVE = 0.9
-#: Within this angle (deg) the holes' axis must be level and along the panel's length.
-LEVEL_TOL = 5.0
-
-
-def slide_axis(R_part: np.ndarray, half, d: np.ndarray) -> tuple[int, str | None]:
-    """The panel axis (index in its box) the holes' world direction `d` runs along, for a
-    panel turned `R_part`, box `half`, or why it cannot be slid (a phrase)."""
-    half = np.asarray(half, float)
-    thin = int(np.argmin(half))
-    if abs(float(R_part[:, thin] @ UP)) > math.sin(math.radians(LEVEL_TOL)):
-        return -1, "it does not stand on an edge (its thin side is not level)"
-    if abs(float(d @ UP)) > math.sin(math.radians(LEVEL_TOL)):
-        return -1, "its holes are not level"
-    k = max((j for j in range(3) if j != thin), key=lambda j: abs(float(R_part[:, j] @ d)))
-    if abs(float(R_part[:, k] @ d)) < math.cos(math.radians(LEVEL_TOL)):
-        return -1, "its holes do not run along its length"
-    return k, None
 
 
 def trailing_grasp(
