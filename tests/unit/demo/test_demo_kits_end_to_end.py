@@ -65,7 +65,10 @@ SHIPPED_NOT_YET = {
     "bookshelf": "assembled on its back (shelves slid onto their dowels, the second side panel "
     "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
     "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
-    "the bound's crew-work term packs them 1.5 at a time",
+    "the bound's crew-work term packs them 1.5 at a time; as one-robot steps "
+    "(`make_blueprint(work=...)`, not wired in) three slides run at once and two robots' "
+    "paths cross (198.8 s): the dispatcher would need to give each lane the robot that "
+    "reaches it without crossing (80.8 s = bound when it does), docs/demo.md",
     "cube_shelf": "both panels are slid onto their dowels and cam bolts, then the fasten skill "
     "finds no IK solution for the first panel's cam (172 mm, 1.36 rad off): exit 4",
 }
