@@ -84,3 +84,41 @@ def test_no_heavy_types_nothing_is_slid(bookshelf) -> None:
     from ikeabot.demo.cell import cell_work_frame
 
     assert slid_types(team.assembly, (), cell_work_frame(team)) == frozenset()
+
+
+@pytest.mark.slow
+def test_the_executor_slides_a_one_robot_step_and_refuses_a_carry_with_one(bookshelf) -> None:
+    """A `slide_place` step names one robot: the executor's builder gives that robot the
+    `SlidePlace` and it pushes the shelf home; a one-robot step on the part two robots carry
+    across its face (the second side panel) is a bug in the recipe (EXIT_BUG), not a carry."""
+    from ikeabot.demo.carry_skill import slide_place
+    from ikeabot.demo.cell import build_cell, plan_layout
+    from ikeabot.demo.executor import SimExecutor
+    from ikeabot.dispatch import StepRun
+    from ikeabot.problems import EXIT_BUG, BackendError
+    from ikeabot.sim.skills import run_skills
+    from ikeabot.sim.skills.slide import SlidePlace
+    from ikeabot.sim.world import World
+
+    _team, bp = bookshelf
+    action = next(a.name for a in bp.model.actions if bp.kinds[a.name] == "slide_place")
+    layout = plan_layout(bp, CREW | {"assembler_2": "AssemblyRobot"})
+
+    def run(part: str) -> StepRun:
+        args = {"robot": "assembler_2", "shelf": part}
+        return StepRun(0, None, action, ("assembler_2",), args, frozenset(), frozenset())
+
+    with World() as w:
+        cell = build_cell(w, bp, layout, 0)
+        w.step(10)
+        ex = SimExecutor(cell)
+        with pytest.raises(BackendError) as err:
+            slide_place(ex, run("side_panel[1]"))
+        assert err.value.problem.exit_code == EXIT_BUG
+        assert "does not slide `side_panel[1]`" in err.value.problem.message
+        skill = slide_place(ex, run("shelf[0]"))
+        assert isinstance(skill, SlidePlace) and skill.robot is cell.robots["assembler_2"]
+        (res,) = run_skills(w, [skill], max_time=120.0)
+        assert res.ok, res.message
+        T = np.linalg.inv(w.part_pose(cell.root)) @ w.part_pose("shelf[0]")
+        assert np.linalg.norm(T[:3, 3] - bp.parts["shelf[0]"][1][:3, 3]) <= 0.005
