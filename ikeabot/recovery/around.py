@@ -44,7 +44,14 @@ from ikeabot.sim.skills.flip import (
     flip_turns,
     reframe,
 )
-from ikeabot.sim.skills.manipulation import PLACE_REACH, Place, base_pose_for
+from ikeabot.sim.skills.manipulation import (
+    MIN_LIFT,
+    PLACE_REACH,
+    PRE_LIFT,
+    Place,
+    base_pose_for,
+    nav_phases,
+)
 from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline, robots_blocking
 from ikeabot.sim.skills.recover import PathCheck, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
@@ -202,22 +209,45 @@ def _turned_text(skill: ScrewAround | PlaceAround, what: str) -> str:
     return f"{what} from {skill.around.describe()}, clear of {names} (broken down)"
 
 
-def _place_pose(world: World, skill: Place, a: np.ndarray) -> tuple[Pose, IkTarget]:
-    """The base pose and the insert target of `skill` placing from (about) approach `a`."""
+#: Stances a place tries after its four approaches from the usual distance, in this order:
+#: (metres further back along the approach, heading turned off it in rad), each with every
+#: approach. The usual place stands `PLACE_REACH` (0.42 m) behind the hand; the level hand
+#: reaches further (as a screw's ring), so the base may stand back or swing its heading off
+#: a broken robot beside the hole, the arm stretched over to it.
+PLACE_STRETCH = tuple(
+    (back, math.radians(skew))
+    for back in (0.0, 0.06, 0.12)
+    for skew in (0, 20, -20, 40, -40)
+    if (back, skew) != (0.0, 0)
+)
+
+
+def _place_pose(world: World, skill: Place, a: np.ndarray) -> tuple[Pose, list[IkTarget]]:
+    """The base pose and the arm targets (over the hole, then the insert) of `skill` placing
+    from (about) approach `a`."""
     keep = skill.hint
     skill.hint = a
     try:
         T_tcp = skill.leg_target(world) @ inv(skill.robot.grasp.T_tcp_part)  # type: ignore[union-attr]
     finally:
         skill.hint = keep
-    ax = T_tcp[:3, 2]
-    tgt = IkTarget(T_tcp[:3, 3], ax, T_tcp[:3, 0], roll_symmetric=False, roll_weight=1.0)
-    return base_pose_for(T_tcp[:3, 3], ax, PLACE_REACH), tgt
+    ax, x = T_tcp[:3, 2], T_tcp[:3, 0]
+    rise = PRE_LIFT
+    if skill.reach_top is not None:  # as `Place`: no higher than the level hand reaches
+        rise = max(MIN_LIFT, min(PRE_LIFT, skill.reach_top - float(T_tcp[2, 3])))
+    p = T_tcp[:3, 3]
+    tgts = [
+        IkTarget(p + np.array([0.0, 0.0, rise]), ax, x, roll_symmetric=False, roll_weight=1.0),
+        IkTarget(p, ax, x, roll_symmetric=False, roll_weight=1.0),
+    ]
+    return base_pose_for(p, ax, PLACE_REACH), tgts
 
 
 class PlaceAround(Place):
-    """`Place` from the first of its four approaches whose spot keeps clear of the robots that
-    broke down (chosen as it starts); with none broken, exactly `Place`."""
+    """`Place` from the first stance whose spot keeps clear of the robots that broke down
+    (chosen as it starts): its four approaches from the usual distance, then each from
+    further back or with the heading swung (`PLACE_STRETCH`), the arm reaching over the
+    hole and into it from there; with none broken, exactly `Place`."""
 
     def __init__(self, *args, broken: Sequence[SimRobot] = (), **kwargs) -> None:
         super().__init__(*args, **kwargs)
@@ -234,14 +264,32 @@ class PlaceAround(Place):
                 self.broken,
                 T_tcp[:3, 2],
                 lambda a: _place_pose(world, self, a)[0],
-                lambda a: [_place_pose(world, self, a)[1]],
+                lambda a: _place_pose(world, self, a)[1],
                 near=self.base_part,
                 what=f"place: {self.part}",
                 turns=QUARTERS,
-                stretch=(),  # `Place` stands at its own distance, facing the hole
+                stretch=PLACE_STRETCH,
             )
             self.hint = self.around.approach
-        return super().plan(world)
+        phases = super().plan(world)
+        st = self.around
+        if st is None or (st.back == 0.0 and st.skew == 0.0):
+            return phases  # `Place`'s own stance for that approach
+        # from further back or swung: to that base, and over the hole on the arm's branch
+        # that goes on into it from there
+        nav = dict(nav_phases(r, st.base))
+        return [
+            (n, nav[n] if n in nav else self._pre_place if n == "pre_place" else f)
+            for n, f in phases
+        ]
+
+    def _pre_place(self, world: World) -> Phase:
+        r = self.robot
+        assert self.around is not None
+        q = first_config(r, _place_pose(world, self, self.around.approach)[1])
+        if q is None:
+            raise SkillFailure(f"place: {r.name} cannot reach over the hole for {self.part}")
+        return JointMove(r, q, arm_mask(), speed=0.9, name="pre_place")
 
     def turned(self) -> str:
         """How the spot was changed ('' when it was not)."""
