@@ -347,24 +347,35 @@ class PickUpAsItLies(PickUp):
             for dist in SHIFTS:
                 if not self._clear_back(world, base, back, dist):
                     break  # further along this way is no clearer
-                if self._free_after(world, g0 + np.r_[back * dist, 0.0], usual):
+                if self._free_after(world, g0 + np.r_[back * dist, 0.0], usual, back * dist):
                     return back * dist
         return None
 
-    def _free_after(self, world: World, g: np.ndarray, usual: float) -> bool:
-        """With the usual grasp point moved to `g`: its usual base, or one of the other
-        sides', keeps clear of the robots and fixtures and reaches the grasp there (the
-        bar put down as it was taken, only moved)."""
+    def _free_after(
+        self, world: World, g: np.ndarray, usual: float, by: np.ndarray | None = None
+    ) -> bool:
+        """With the usual grasp point moved to `g` (the bar moved by `by`, x y): its usual
+        base, or one of the other sides', keeps clear of the robots and fixtures, does not
+        stand on the bar where it then lies, and reaches the grasp there, its pre-grasp and
+        its lift (as the pick-up that follows checks them; the bar put down as it was taken,
+        only moved)."""
         r = self.robot
         u = _dir(usual)
         grasp = RolledTopDown(g, -u, g[2] + self.bar.width / 2, self.bar.width, TOP_LIFTS[0])
+        lo, hi = pb.getAABB(world.parts[self.part].body, physicsClientId=world.client)
+        d_xy = np.zeros(2) if by is None else np.asarray(by, float)[:2]
+        bar = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]) + d_xy
+        h = BASE_HALF
+        corners = np.array([[-h[0], -h[1]], [h[0], -h[1]], [h[0], h[1]], [-h[0], h[1]]])
         for d in SIDES:
             base = (*(g - _dir(usual + d) * PICK_REACH)[:2], usual + d)
             skip = tuple(world.parts) if d == 0.0 else (self.part,)
             if (
                 base_clear(world, r, base, skip=skip)
+                and (d == 0.0 or outlines_clear(place_outline(corners, base), bar, 0.0))
                 and _reaches(r, base, grasp.at)
                 and _reaches(r, base, grasp.pre)
+                and _reaches(r, base, grasp.lift)
             ):
                 return True
         return False
