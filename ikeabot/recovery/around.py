@@ -258,18 +258,27 @@ class PlaceAround(Place):
         r = self.robot
         if self.broken and r.holding == self.part and r.grasp is not None:
             T_tcp = self.leg_target(world) @ inv(r.grasp.T_tcp_part)
-            self.around = clear_stance(
-                world,
-                r,
-                self.broken,
-                T_tcp[:3, 2],
-                lambda a: _place_pose(world, self, a)[0],
-                lambda a: _place_pose(world, self, a)[1],
-                near=self.base_part,
-                what=f"place: {self.part}",
-                turns=QUARTERS,
-                stretch=PLACE_STRETCH,
-            )
+
+            def search(near: str, stretch: Sequence[tuple[float, float]]) -> Stance:
+                return clear_stance(
+                    world,
+                    r,
+                    self.broken,
+                    T_tcp[:3, 2],
+                    lambda a: _place_pose(world, self, a)[0],
+                    lambda a: _place_pose(world, self, a)[1],
+                    near=near,
+                    what=f"place: {self.part}",
+                    turns=QUARTERS,
+                    stretch=stretch,
+                )
+
+            try:  # the four approaches at the usual distance: up to the base part's edge
+                self.around = search(self.base_part, ())
+            except Blocked:
+                # further back or swung: the base keeps its margin from the base part too
+                # (its corner swings nearer, and the held bar comes in over it)
+                self.around = search("", PLACE_STRETCH)
             self.hint = self.around.approach
         phases = super().plan(world)
         st = self.around
