@@ -4,6 +4,8 @@ into it from there (`PLACE_STRETCH`), as a screw does; with no such stance it is
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -71,3 +73,37 @@ def test_a_place_whose_one_approach_is_taken_works_from_a_stretched_stance(side:
         assert clear_of(w, r, [b], got.base)
         assert reaches_in_turn(r, got.base, _targets_for(got.approach))
         assert reaches_in_turn(r, moved(got.base, got.approach, SLACK, 0.0, 0.0), _targets_for(a0))
+
+
+@pytest.mark.slow
+def test_a_shifted_leg_is_taken_again_and_its_neighbour_placed_from_a_swung_stance(
+    tmp_path: Path,
+) -> None:
+    # seed 87, the default fault model: leg[2] falls from assembler_2 as it breaks down (130 s)
+    # and lies where no side takes it; it is shifted, and where the shift puts it down a side
+    # must be free (the check once passed a base standing on the bar itself: 155.8 s, "no free
+    # side", a repeated re-plan). Later every approach to leg[3]'s hole at the usual distance
+    # is taken by assembler_2: the place goes from a stance swung off the approach.
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+
+    kit = Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
+    if not kit.is_file():
+        pytest.skip("the Lack kit is not here")
+    opts = DemoOptions(
+        kit=kit,
+        out=tmp_path / "out",
+        seed=87,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(DEFAULT_FAULTS),
+        max_time=900.0,
+    )
+    r = run_demo(opts, log=lambda s: None).report
+    rec = r["faults"]["local_recoveries"]
+    assert r["faults"]["broken"] == ["assembler_2"]
+    assert any(x["kind"] == "shift" for x in rec)
+    places = [x for x in rec if x["kind"] == "other_spot" and "place of" in x["detail"]]
+    assert places and "off the approach" in places[0]["detail"], places
+    assert not any(BLOCKED_FOR_GOOD in s["message"] for s in r["steps"])
+    assert r["success"] and r["upright"]
