@@ -61,6 +61,21 @@ def address_problem(address: str, timeout: float = 3.0) -> str | None:
         return f"nothing answers at {address} ({err.strerror or err})"
 
 
+def _event_problem(spec, kit: Path, robots) -> tuple[str, str] | None:
+    """What is wrong with the spec's events for this kit's blueprint (a part not in the kit,
+    an action not in the recipe), as (message, where), or None."""
+    from ikeabot.demo.blueprint import make_blueprint
+    from ikeabot.faults import FaultSpecError
+    from ikeabot.kit import load_kit
+
+    bp = make_blueprint(load_kit(kit), robots)
+    try:
+        spec.check_events(bp.parts, [*bp.kinds, *bp.kinds.values()])
+    except FaultSpecError as err:
+        return err.message, f"--faults: {err.where}"
+    return None
+
+
 def cmd_trials(args) -> int:
     from ikeabot.cli import resolve_kit
     from ikeabot.demo.run import DEFAULT_ROBOTS
@@ -84,6 +99,10 @@ def cmd_trials(args) -> int:
     except BackendError as err:
         print(err.render(), file=sys.stderr)
         return err.exit_code
+    if spec.forced or any(b.on is not None for b in spec.breakdowns):
+        problem = _event_problem(spec, kit, DEFAULT_ROBOTS)  # before any trial starts
+        if problem is not None:
+            return _usage(*problem)
     quiet_ray(os.environ)
     try:
         import ray

@@ -49,6 +49,8 @@ def test_a_ray_address_that_does_not_answer_exits_2(tmp_path: Path, capsys) -> N
         (["--runs", "0"], "--runs"),
         (["--workers", "0"], "--workers"),
         (["--address", "nonsense"], "HOST:PORT"),
+        (["--faults", "drop=shelf[9]@hand_off"], "not in the kit"),
+        (["--faults", "breakdown=assembler@glue:leg[0]"], "not one of the recipe's"),
     ],
 )
 def test_bad_trials_input_exits_2(tmp_path: Path, capsys, args, words) -> None:
