@@ -46,7 +46,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
-from ikeabot.sim.skills.grasp import EdgeGrasp
+from ikeabot.sim.skills.grasp import UP, EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
 from ikeabot.sim.skills.press import SEATED_FORCE
@@ -56,7 +56,6 @@ if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
 
-UP = np.array([0.0, 0.0, 1.0])
 #: How high the panel is lifted off its stand before the robots drive (m; by default).
 LIFT = 0.04
 #: The bases' speed while carrying (m/s).

@@ -41,15 +41,13 @@ from ikeabot.sim.skills.base import (
     ik_config,
     move_to,
 )
-from ikeabot.sim.skills.grasp import EdgeGrasp
+from ikeabot.sim.skills.grasp import UP, EdgeGrasp
 from ikeabot.transforms import frame_from_axes, inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
     from ikeabot.sim.robot import SimRobot
     from ikeabot.sim.world import World
-
-UP = np.array([0.0, 0.0, 1.0])
 
 
 @dataclass
