@@ -64,10 +64,12 @@ class Trigger:
         """Whether the step's current state is the trigger's phase (any, without one)."""
         return not self.phase or state == self.phase or state.endswith("." + self.phase)
 
-    def when(self) -> str:
-        """ACTION[/PHASE][+SECONDS] (the part is written by the caller)."""
+    def when(self, with_part: bool = False) -> str:
+        """ACTION[/PHASE][+SECONDS] (`with_part`: ACTION[:PART][/PHASE][+SECONDS]; else the
+        part is written by the caller)."""
         return (
             self.action
+            + (f":{self.part}" if with_part and self.part else "")
             + (f"/{self.phase}" if self.phase else "")
             + (f"+{self.delay:g}" if self.delay else "")
         )
@@ -95,14 +97,8 @@ class Breakdown:
     on: Trigger | None = None
 
     def text(self) -> str:
-        on = self.on
-        if on is not None:
-            part = f":{on.part}" if on.part else ""
-            act, slash, rest = on.when().partition("/")
-            if not slash:
-                act, plus, rest = act.partition("+")
-                return f"{BREAKDOWN}={self.robot}@{act}{part}{plus}{rest}"
-            return f"{BREAKDOWN}={self.robot}@{act}{part}/{rest}"
+        if self.on is not None:
+            return f"{BREAKDOWN}={self.robot}@{self.on.when(with_part=True)}"
         return f"{BREAKDOWN}={self.robot}@{self.at_s:g}" + (f":{self.p:g}" if self.p < 1 else "")
 
 
@@ -225,15 +221,20 @@ def _trigger(text: str, part: str, item: str, with_part: bool = False) -> Trigge
         raise FaultSpecError(f"`{action}` is not an action name (ACTION[/PHASE][+SECONDS])", item)
     if slash and not _PHASE.fullmatch(phase):
         raise FaultSpecError(f"`{phase}` is not a phase name", item)
-    d = 0.0
-    if plus:
-        try:
-            d = float(delay)
-        except ValueError:
-            raise FaultSpecError(f"`{delay}` is not a delay in seconds", item) from None
-        if not (d >= 0.0) or math.isinf(d):
-            raise FaultSpecError(f"delay {delay} must be 0 or more seconds", item)
+    d = _seconds(delay, item, "a delay", "delay") if plus else 0.0
     return Trigger(action, part, phase, d)
+
+
+def _seconds(text: str, item: str, what: str, named: str) -> float:
+    """`text` as 0 or more (finite) seconds; FaultSpecError saying it is not `what` in
+    seconds, or that the `named` value must be 0 or more seconds."""
+    try:
+        t = float(text)
+    except ValueError:
+        raise FaultSpecError(f"`{text}` is not {what} in seconds", item) from None
+    if not (t >= 0.0) or math.isinf(t):
+        raise FaultSpecError(f"{named} {text} must be 0 or more seconds", item)
+    return t
 
 
 def _probability(text: str, item: str) -> float:
@@ -256,10 +257,5 @@ def _breakdown(text: str, item: str) -> Breakdown:
     if _NAME.match(rest.strip()):  # an event: ACTION[:PART][/PHASE][+SECONDS]
         return Breakdown(robot.strip(), 0.0, 1.0, _trigger(rest.strip(), "", item, with_part=True))
     when, colon, prob = rest.partition(":")
-    try:
-        t = float(when)
-    except ValueError:
-        raise FaultSpecError(f"`{when}` is not a time in seconds", item) from None
-    if not (t >= 0.0) or math.isinf(t):
-        raise FaultSpecError(f"breakdown time {when} must be 0 or more seconds", item)
+    t = _seconds(when, item, "a time", "breakdown time")
     return Breakdown(robot.strip(), t, _probability(prob, item) if colon else 1.0)

@@ -147,3 +147,38 @@ def test_a_forced_fault_is_given_once_at_the_step_it_names() -> None:
     # the library skill kind names it as well as the recipe's action
     plan = FaultPlan(parse_faults("slip=*@team"), 3)
     assert plan.forced("slip", "flip_table", "team", "") is not None
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "breakdown=a@screw:leg[0]+1.5",
+        "breakdown=a@screw:leg[0]/spin+1",
+        "breakdown=a@screw/spin",
+        "breakdown=a@team+2",
+        "breakdown=a@team",
+        "breakdown=a@130:0.2",
+        "drop=leg[0]@pick_up/carry+1.6",
+        "drop=*@hand_off",
+    ],
+)
+def test_an_event_is_written_back_as_it_was_given(text: str) -> None:
+    assert parse_faults(text).text() == text
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("breakdown=a@1x", "`1x` is not a time in seconds"),
+        ("breakdown=a@-1", "breakdown time -1 must be 0 or more seconds"),
+        ("breakdown=a@1e999", "breakdown time 1e999 must be 0 or more seconds"),
+        ("breakdown=a@1.5.2", "`1.5.2` is not a time in seconds"),
+        ("drop=leg[1]@pick_up+soon", "`soon` is not a delay in seconds"),
+        ("drop=leg[1]@pick_up+nan", "delay nan must be 0 or more seconds"),
+        ("breakdown=a@team+-1", "delay -1 must be 0 or more seconds"),
+    ],
+)
+def test_times_and_delays_are_checked_alike(text: str, message: str) -> None:
+    with pytest.raises(FaultSpecError) as e:
+        parse_faults(text)
+    assert (e.value.where, e.value.message) == (text, message)
