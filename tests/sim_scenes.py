@@ -1,7 +1,10 @@
 """Small pybullet scenes the skill tests share: a root part lying on a platform, and a part
-resting on its holes over it (`JoinState.rest`)."""
+resting on its holes over it (`JoinState.rest`); and the Lack demo run under a fault model
+(`lack_demo`), the scene the recovery tests read end to end."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pybullet as pb
@@ -10,6 +13,9 @@ from ikeabot.sim.joins import HolePair, JoinState
 from ikeabot.sim.thread import ThreadState
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import pose_to_pq, trans
+
+#: The Lack kit (tests using it skip when it is not here).
+LACK_KIT = Path(__file__).resolve().parents[1] / "examples" / "kits" / "lack" / "lack.yaml"
 
 
 def root_on_platform(
@@ -54,3 +60,21 @@ def every_bar_screwed(w: World, cell: object, bp: object) -> None:
         st = ThreadState.engage(w, part, cell.root, target, cell.bars[part])
         st.seat(w)
         w.threads[part] = st
+
+
+def lack_demo(out: Path, faults: str, seed: int = 0, max_time: float = 900.0) -> dict:
+    """The report of the Lack demo (no frames, no progress) under the fault spec `faults`
+    (`parse_faults`) with `seed`, run into `out`, `max_time` simulated seconds at most."""
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import parse_faults
+
+    opts = DemoOptions(
+        kit=LACK_KIT,
+        out=out,
+        seed=seed,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(faults),
+        max_time=max_time,
+    )
+    return run_demo(opts, log=lambda s: None).report

@@ -15,10 +15,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from sim_scenes import every_bar_screwed
+from sim_scenes import LACK_KIT, every_bar_screwed, lack_demo
 
-ROOT = Path(__file__).resolve().parents[3]
-KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
+KIT = LACK_KIT
 #: Where assembler_2 stopped for good in those seeds (x, y, yaw; the Lack cell's frame).
 WRECK = (0.03, 0.67, -1.575)
 CREW = ("assembler", "deliverer")
@@ -126,19 +125,9 @@ def test_a_breakdown_beside_the_flip_stance_is_flipped_round_end_to_end(tmp_path
     # ended 200-270 mm short of its grasp three times: "blocked for good", exit 4. The
     # re-plan gives the team step to the two robots still working; the flip turns the
     # table the other way, about the top's opposite edge, at its first attempt.
-    from ikeabot.demo.run import DemoOptions, run_demo
-    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+    from ikeabot.faults import DEFAULT_FAULTS
 
-    opts = DemoOptions(
-        kit=KIT,
-        out=tmp_path / "out",
-        seed=20,
-        frame_period=0.0,
-        progress=False,
-        faults=parse_faults(DEFAULT_FAULTS),
-        max_time=900.0,
-    )
-    r = run_demo(opts, log=lambda s: None).report
+    r = lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=20)
     f = r["faults"]
     assert f["broken"] == ["assembler_2"]
     flips = [s for s in r["steps"] if s["text"].startswith("step flip_table") and s["plan"] > 0]

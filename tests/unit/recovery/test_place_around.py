@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sim_scenes import LACK_KIT, lack_demo
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.recovery.around import PLACE_STRETCH
@@ -84,22 +85,11 @@ def test_a_shifted_leg_is_taken_again_and_its_neighbour_placed_from_a_swung_stan
     # must be free (the check once passed a base standing on the bar itself: 155.8 s, "no free
     # side", a repeated re-plan). Later every approach to leg[3]'s hole at the usual distance
     # is taken by assembler_2: the place goes from a stance swung off the approach.
-    from ikeabot.demo.run import DemoOptions, run_demo
-    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+    from ikeabot.faults import DEFAULT_FAULTS
 
-    kit = Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
-    if not kit.is_file():
+    if not LACK_KIT.is_file():
         pytest.skip("the Lack kit is not here")
-    opts = DemoOptions(
-        kit=kit,
-        out=tmp_path / "out",
-        seed=87,
-        frame_period=0.0,
-        progress=False,
-        faults=parse_faults(DEFAULT_FAULTS),
-        max_time=900.0,
-    )
-    r = run_demo(opts, log=lambda s: None).report
+    r = lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=87)
     rec = r["faults"]["local_recoveries"]
     assert r["faults"]["broken"] == ["assembler_2"]
     assert any(x["kind"] == "shift" for x in rec)
