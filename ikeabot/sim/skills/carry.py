@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 import pybullet as pb
@@ -381,18 +381,7 @@ class CarryPlace(Skill):
             return make
 
         def engage(w: World) -> Phase:
-            errors = pair_errors(w, self.part, self.base_part, self.pairs)
-            lateral, axial = max(e[0] for e in errors), max(e[1] for e in errors)
-            if lateral > self.capture or axial > self.axial:
-                raise SkillFailure(
-                    f"carry: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
-                    f"axis, {axial * 1000:.1f} mm short"
-                )
-            state = JoinState.rest(w, self.part, self.base_part, self.target_in_base, self.pairs)
-            if self.seat:  # the dowels are home: the fit holds the panel for good
-                w.move_fixed(state.cid, com_rel(w, self.base_part, self.part), SEATED_FORCE)
-                state.fastened = True
-            w.threads[self.part] = state
+            engage_on_holes(w, self, "carry")
             return Together([JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold") for r in robots])
 
         def back_off(w: World, r: SimRobot) -> Phase:
@@ -449,3 +438,37 @@ def com_rel(world: World, base: str, part: str) -> np.ndarray:
     b, p = world.parts[base], world.parts[part]
     T_rel = inv(world.part_pose(base)) @ world.part_pose(part)
     return trans(*(-b.center_in_part)) @ T_rel @ trans(*p.center_in_part)
+
+
+class OnHoles(Protocol):
+    """What a skill setting a part onto its holes knows of them (`CarryPlace`, `SlidePlace`)."""
+
+    part: str
+    base_part: str
+    target_in_base: np.ndarray
+    pairs: tuple[HolePair, ...]
+    #: The joins are dowels, home once the holes meet.
+    seat: bool
+    #: Each hole pair within this far (m) of its axis, and `axial` (m) of home.
+    capture: float
+    axial: float
+
+
+def engage_on_holes(world: World, on: OnHoles, skill: str) -> JoinState:
+    """Rest `on.part` on its holes in `on.base_part` (`JoinState.rest`, kept in
+    `world.threads`) once every hole pair meets (within `on.capture` of its axis and
+    `on.axial` of home), else SkillFailure (its message begins with `skill`). With `on.seat`
+    the dowels are home: the fit is made the final attachment, holding the part for good."""
+    errors = pair_errors(world, on.part, on.base_part, on.pairs)
+    lateral, short = max(e[0] for e in errors), max(e[1] for e in errors)
+    if lateral > on.capture or short > on.axial:
+        raise SkillFailure(
+            f"{skill}: a hole pair of {on.part} is {lateral * 1000:.1f} mm off its "
+            f"axis, {short * 1000:.1f} mm short"
+        )
+    state = JoinState.rest(world, on.part, on.base_part, on.target_in_base, on.pairs)
+    if on.seat:
+        world.move_fixed(state.cid, com_rel(world, on.base_part, on.part), SEATED_FORCE)
+        state.fastened = True
+    world.threads[on.part] = state
+    return state

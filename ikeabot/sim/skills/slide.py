@@ -23,7 +23,7 @@ import numpy as np
 from ikeabot.blueprint.lift import EDGE_DEPTH
 from ikeabot.blueprint.sliding import UP, slide_axis
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
+from ikeabot.sim.joins import HolePair, common_axis
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -38,11 +38,10 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
-from ikeabot.sim.skills.carry import com_rel
+from ikeabot.sim.skills.carry import engage_on_holes
 from ikeabot.sim.skills.grasp import EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
-from ikeabot.sim.skills.press import SEATED_FORCE
 from ikeabot.transforms import angle_between, inv, trans
 
 if TYPE_CHECKING:
@@ -166,18 +165,7 @@ class SlidePlace(Skill):
             return make
 
         def engage(w: World) -> Phase:
-            errors = pair_errors(w, self.part, self.base_part, self.pairs)
-            lateral, axial = max(e[0] for e in errors), max(e[1] for e in errors)
-            if lateral > self.capture or axial > self.axial:
-                raise SkillFailure(
-                    f"slide: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
-                    f"axis, {axial * 1000:.1f} mm short"
-                )
-            state = JoinState.rest(w, self.part, self.base_part, self.target_in_base, self.pairs)
-            if self.seat:  # the dowels are home: the fit holds the panel for good
-                w.move_fixed(state.cid, com_rel(w, self.base_part, self.part), SEATED_FORCE)
-                state.fastened = True
-            w.threads[self.part] = state
+            engage_on_holes(w, self, "slide")
             return JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold")
 
         def leave(w: World) -> Phase:
