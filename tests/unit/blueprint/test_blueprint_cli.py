@@ -3,27 +3,21 @@
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from kit_copies import LACK_DIR, copied_kit
 
 from ikeabot.blueprint import cli_main, poses_json
 from ikeabot.kit import load_kit
 from ikeabot.preplan import preplan
 
-ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT / "examples" / "kits" / "lack"
 LACK = LACK_DIR / "lack.yaml"
 
 
 def lack_with(tmp_path: Path, old: str, new: str) -> Path:
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    kit.write_text(kit.read_text().replace(old, new))
-    return kit
+    return copied_kit(tmp_path, (old, new))
 
 
 def test_writes_poses_blueprint_and_picture(

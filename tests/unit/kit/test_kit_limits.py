@@ -3,29 +3,19 @@ quickly and without building what the input asks for."""
 
 from __future__ import annotations
 
-import shutil
 import struct
 import tracemalloc
 from pathlib import Path
 
 import pytest
+from kit_copies import copied_kit
 
 from ikeabot.kit import KitError, load_kit
 from ikeabot.kit.loader import MAX_PARTS, MAX_YAML_DEPTH
 
-ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT / "examples" / "kits" / "lack"
-
 
 def lack_copy(tmp_path: Path, old: str | None = None, new: str = "") -> Path:
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    if old is not None:
-        text = kit.read_text()
-        assert old in text, old
-        kit.write_text(text.replace(old, new, 1))
-    return kit
+    return copied_kit(tmp_path, *([] if old is None else [(old, new)]), count=1)
 
 
 def error_of(kit: Path) -> KitError:

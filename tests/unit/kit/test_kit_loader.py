@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import math
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from kit_copies import copied_kit
 
 from ikeabot.kit import KitError, load_kit
 
@@ -18,14 +18,7 @@ EXAMPLES = ROOT / "examples" / "kits"
 
 def lack_copy(tmp_path: Path, edit: tuple[str, str] | None = None) -> Path:
     """The Lack kit copied into tmp_path/lack, with one text replacement in lack.yaml."""
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    if edit is not None:
-        text = kit.read_text()
-        assert edit[0] in text, edit[0]
-        kit.write_text(text.replace(edit[0], edit[1], 1))
-    return kit
+    return copied_kit(tmp_path, *([] if edit is None else [edit]), count=1)
 
 
 def test_lack_kit_as_in_listing_1() -> None:

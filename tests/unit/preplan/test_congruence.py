@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
+from kit_copies import copied_kit
 
 from ikeabot.blueprint.generate import generate_abpl
 from ikeabot.kit import load_kit
@@ -48,15 +48,7 @@ def test_mirror_images_are_not_congruent(tmp_path: Path) -> None:
 
 
 def lack_with(tmp_path: Path, *edits: tuple[str, str]) -> Path:
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    text = kit.read_text()
-    for old, new in edits:
-        assert old in text
-        text = text.replace(old, new)
-    kit.write_text(text)
-    return kit
+    return copied_kit(tmp_path, *edits)
 
 
 def test_incompatible_fasteners_are_named(tmp_path: Path) -> None:

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import math
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from kit_copies import LACK_DIR, copied_kit
 
 from ikeabot.kit import load_kit
 from ikeabot.preplan import PreplanParams, preplan
@@ -20,9 +20,6 @@ from ikeabot.preplan.matching import (
     pose_for_spin,
 )
 
-ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT / "examples" / "kits" / "lack"
-
 BOX = """<KinBody name="{0}"><Body name="{0}"><Geom type="box">
   <Extents>{1} {2} {3}</Extents><Translation>{1} {2} {3}</Translation>
 </Geom></Body></KinBody>
@@ -34,13 +31,7 @@ def box(folder: Path, name: str, size: tuple[float, float, float]) -> None:
 
 
 def lack_with(tmp_path: Path, old: str, new: str) -> Path:
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    text = kit.read_text()
-    assert old in text
-    kit.write_text(text.replace(old, new))
-    return kit
+    return copied_kit(tmp_path, (old, new))
 
 
 def pegs_kit(tmp_path: Path, spacing: float, peg: float) -> Path:

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from kit_copies import copied_kit
 
 from ikeabot.kit import KitError, load_kit
 from ikeabot.preplan import PreplanParams, preplan
@@ -14,20 +14,9 @@ from ikeabot.preplan.collision import Overlap
 from ikeabot.preplan.tolerance import JoinPoint, allowance
 from ikeabot.problems import ProblemSink
 
-ROOT = Path(__file__).resolve().parents[3]
-LACK_DIR = ROOT / "examples" / "kits" / "lack"
-
 
 def lack_with(tmp_path: Path, *edits: tuple[str, str]) -> Path:
-    folder = tmp_path / "lack"
-    shutil.copytree(LACK_DIR, folder)
-    kit = folder / "lack.yaml"
-    text = kit.read_text()
-    for old, new in edits:
-        assert old in text
-        text = text.replace(old, new)
-    kit.write_text(text)
-    return kit
+    return copied_kit(tmp_path, *edits)
 
 
 def test_a_hole_off_the_geometry_is_a_warning_with_its_distance(tmp_path: Path) -> None:
