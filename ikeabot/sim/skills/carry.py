@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as pb
@@ -29,7 +29,7 @@ import pybullet as pb
 from ikeabot.blueprint.lift import ARM_PAYLOAD, EDGE_DEPTH, GRAVITY, PAD_INSET
 from ikeabot.kinematics.ik import ARM_DOFS, IkOptions, IkTarget, solve_ik
 from ikeabot.kinematics.model import ARM_SLICE
-from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
+from ikeabot.sim.joins import HolePair, common_axis
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -46,10 +46,10 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
+from ikeabot.sim.skills.engage import engage_on_holes
 from ikeabot.sim.skills.grasp import UP, EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
-from ikeabot.sim.skills.press import SEATED_FORCE
 from ikeabot.transforms import angle_between, inv, trans
 
 if TYPE_CHECKING:
@@ -431,44 +431,3 @@ class CarryPlace(Skill):
     def wrist_torques(self) -> list[float]:
         """Each arm's wrist pitch motor torque (N m) while its share was read."""
         return list(self.share.wrist)
-
-
-def com_rel(world: World, base: str, part: str) -> np.ndarray:
-    """The part's COM frame in the base part's COM frame, where the part is now."""
-    b, p = world.parts[base], world.parts[part]
-    T_rel = inv(world.part_pose(base)) @ world.part_pose(part)
-    return trans(*(-b.center_in_part)) @ T_rel @ trans(*p.center_in_part)
-
-
-class OnHoles(Protocol):
-    """What a skill setting a part onto its holes knows of them (`CarryPlace`, `SlidePlace`)."""
-
-    part: str
-    base_part: str
-    target_in_base: np.ndarray
-    pairs: tuple[HolePair, ...]
-    #: The joins are dowels, home once the holes meet.
-    seat: bool
-    #: Each hole pair within this far (m) of its axis, and `axial` (m) of home.
-    capture: float
-    axial: float
-
-
-def engage_on_holes(world: World, on: OnHoles, skill: str) -> JoinState:
-    """Rest `on.part` on its holes in `on.base_part` (`JoinState.rest`, kept in
-    `world.threads`) once every hole pair meets (within `on.capture` of its axis and
-    `on.axial` of home), else SkillFailure (its message begins with `skill`). With `on.seat`
-    the dowels are home: the fit is made the final attachment, holding the part for good."""
-    errors = pair_errors(world, on.part, on.base_part, on.pairs)
-    lateral, short = max(e[0] for e in errors), max(e[1] for e in errors)
-    if lateral > on.capture or short > on.axial:
-        raise SkillFailure(
-            f"{skill}: a hole pair of {on.part} is {lateral * 1000:.1f} mm off its "
-            f"axis, {short * 1000:.1f} mm short"
-        )
-    state = JoinState.rest(world, on.part, on.base_part, on.target_in_base, on.pairs)
-    if on.seat:
-        world.move_fixed(state.cid, com_rel(world, on.base_part, on.part), SEATED_FORCE)
-        state.fastened = True
-    world.threads[on.part] = state
-    return state

@@ -38,7 +38,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     move_to,
 )
-from ikeabot.sim.skills.carry import engage_on_holes
+from ikeabot.sim.skills.engage import engage_on_holes
 from ikeabot.sim.skills.grasp import EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
