@@ -107,6 +107,11 @@ class PartType:
         boxes = np.array([shape.bounds() for shape in self.shapes])
         return np.array([boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)])
 
+    def corners(self) -> np.ndarray:
+        """The eight corners (8 x 3) of `bounds()`, x slowest, z fastest (low before high)."""
+        low, high = self.bounds()
+        return np.where(_CORNERS > 0, high, low)
+
 
 @dataclass(frozen=True)
 class PartInstance:

@@ -75,14 +75,7 @@ class Collider:
     @staticmethod
     def _build(part: PartType) -> _PartGeometry:
         low, high = part.bounds()
-        corners = np.array(
-            [
-                [x, y, z]
-                for x in (low[0], high[0])
-                for y in (low[1], high[1])
-                for z in (low[2], high[2])
-            ]
-        )
+        corners = part.corners()
         return _PartGeometry(
             tuple(_coal_geometry(shape) for shape in part.shapes),
             tuple(np.asarray(shape.transform) for shape in part.shapes),

@@ -113,6 +113,13 @@ def test_kinbody_trimesh_geometry() -> None:
     np.testing.assert_allclose(leg.bounds(), [[-0.018, -0.018, 0], [0.018, 0.018, 0.42]], atol=1e-6)
 
 
+def test_a_part_types_corners_are_its_bounds_corners() -> None:
+    leg = load_kit(EXAMPLES / "three_leg_stool" / "three_leg_stool.yaml").part("leg")
+    (lx, ly, lz), (hx, hy, hz) = leg.bounds()
+    want = [[x, y, z] for x in (lx, hx) for y in (ly, hy) for z in (lz, hz)]
+    assert leg.corners().tolist() == want  # exactly: the bounds' own numbers
+
+
 # ---- bad input: an error naming the file and the field ----
 
 BAD_KITS = [

@@ -27,16 +27,7 @@ def placement(assembly: Assembly) -> dict[str, list[tuple[np.ndarray, np.ndarray
     for placed in assembly.parts:
         part = kit.part(placed.type)
         pose = root @ placed.transform
-        low, high = part.bounds()
-        corners = np.array(
-            [
-                [x, y, z]
-                for x in (low[0], high[0])
-                for y in (low[1], high[1])
-                for z in (low[2], high[2])
-            ]
-        )
-        corners = corners @ pose[:3, :3].T + pose[:3, 3]
+        corners = part.corners() @ pose[:3, :3].T + pose[:3, 3]
         box = np.array([corners.min(axis=0), corners.max(axis=0)])
         ends = []
         for hole in part.holes:
