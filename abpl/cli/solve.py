@@ -129,17 +129,7 @@ def _solve(args, deadline) -> int:
     print_diagnostics(checked.sink)
     if sol.status == "errors":
         if args.json:
-            print(
-                json.dumps(
-                    {
-                        "status": "errors",
-                        "steps": [],
-                        "planner": args.planner or "",
-                        "time_s": 0.0,
-                        "expanded_states": None,
-                    }
-                )
-            )
+            print(_unplanned_json(args, "errors"))
         return EXIT_ERRORS
     if args.json:
         print(json.dumps(sol.as_json(), indent=2))
@@ -174,18 +164,21 @@ def _no_answer(args, why: str) -> int:
     from abpl.cli.common import EXIT_NO_ANSWER
 
     if args.json:
-        print(
-            json.dumps(
-                {
-                    "status": "no-answer",
-                    "steps": [],
-                    "planner": args.planner or "",
-                    "time_s": 0.0,
-                    "expanded_states": None,
-                    "detail": why,
-                }
-            )
-        )
+        print(_unplanned_json(args, "no-answer", detail=why))
     else:
         print(f"no answer: {why}", file=sys.stderr)
     return EXIT_NO_ANSWER
+
+
+def _unplanned_json(args, status: str, **extra: str) -> str:
+    """The --json answer of a solve that ran no planner (`status`), `extra` keys last."""
+    return json.dumps(
+        {
+            "status": status,
+            "steps": [],
+            "planner": args.planner or "",
+            "time_s": 0.0,
+            "expanded_states": None,
+            **extra,
+        }
+    )

@@ -226,3 +226,16 @@ def test_checking_a_recipe_as_a_blueprint_says_how(capsys) -> None:
     assert main(["check", str(LISTING3)]) == 1
     err = capsys.readouterr().err
     assert "error[E0001]: unexpected `step`" in err and "--recipe" in err
+
+
+def test_solve_json_of_a_program_with_errors_says_so(tmp_path: Path, capsys) -> None:
+    path = write(tmp_path, "broken.abpl", BROKEN)
+    assert main(["solve", str(path), "--json"]) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out == {
+        "status": "errors",
+        "steps": [],
+        "planner": "",
+        "time_s": 0.0,
+        "expanded_states": None,
+    }
