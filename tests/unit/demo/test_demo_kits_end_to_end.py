@@ -13,30 +13,16 @@ fails once they do, so the marker is taken off): see docs/demo.md, "Which kits i
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
-
-from ikeabot.cli import main
+from demo_runs import built_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 
 
-def _assembled(path: Path, out: Path) -> dict:
-    status = main(["demo", str(path), "--out", str(out), "--no-progress"])
-    path = out / "report.json"
-    assert path.is_file(), f"exit {status} before simulating: no report.json"
-    report = json.loads(path.read_text(encoding="utf-8"))
-    assert status == 0, report.get("aborted") or report["final_pose_error"]
-    assert report["success"] and report["upright"]
-    assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
-    for part, err in report["final_pose_error"].items():
-        assert err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0, part
-    assert (out / "gantt.png").stat().st_size > 0
-    assert (out / "assembly.gif").stat().st_size > 0
-    return report
+_assembled = built_report
 
 
 @pytest.mark.slow

@@ -13,27 +13,16 @@ onto its dowels (`carry_back_on_bottom`), which are seated as it is set down.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
-
-from ikeabot.cli import main
+from demo_runs import built_report
 
 KITS = Path(__file__).resolve().parent / "kits"
 
 
 def _assembled(kit: str, out: Path) -> dict:
-    status = main(["demo", str(KITS / kit / f"{kit}.yaml"), "--out", str(out), "--no-progress"])
-    assert status == 0, f"exit {status}"
-    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    assert report["success"] and report["upright"]
-    assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
-    for part, err in report["final_pose_error"].items():
-        assert err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0, part
-    assert (out / "gantt.png").stat().st_size > 0
-    assert (out / "assembly.gif").stat().st_size > 0
-    return report
+    return built_report(KITS / kit / f"{kit}.yaml", out)
 
 
 @pytest.mark.slow

@@ -14,12 +14,10 @@ over they would topple), so the goal is the panel fastened.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
-
-from ikeabot.cli import main
+from demo_runs import built_report
 
 KITS = Path(__file__).resolve().parent / "kits"
 
@@ -27,22 +25,11 @@ KITS = Path(__file__).resolve().parent / "kits"
 @pytest.mark.slow
 @pytest.mark.parametrize("kit", ["bookend", "tray_stop"])
 def test_a_panel_kit_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
-    status = main(
-        ["demo", str(KITS / kit / f"{kit}.yaml"), "--out", str(tmp_path), "--no-progress"]
-    )
-    assert status == 0, f"exit {status}"
-    report = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
-    assert report["success"] and report["upright"] and report["team_action"] == ""
-    assert report["makespan_s"] <= 1.1 * report["lower_bound_s"]
-    errors = report["final_pose_error"]
-    assert len(errors) == 2
-    for part, err in errors.items():
-        assert err["position_m"] <= 0.005 and err["rotation_deg"] <= 3.0, part
+    report = built_report(KITS / kit / f"{kit}.yaml", tmp_path)
+    assert report["team_action"] == "" and len(report["final_pose_error"]) == 2
     kinds = [s["action"].split("_")[0] for s in report["steps"] if s["ok"]]
     assert kinds == ["pick", "hand", "place", "press"]
     place = next(s for s in report["steps"] if s["action"].startswith("place_"))
     assert {"align_fine", "lower", "engage"} <= set(place["phases"])
     press = next(s for s in report["steps"] if s["action"].startswith("press_fit_"))
     assert {"grasp", "push", "seat"} <= set(press["phases"])
-    assert (tmp_path / "gantt.png").stat().st_size > 0
-    assert (tmp_path / "assembly.gif").stat().st_size > 0
