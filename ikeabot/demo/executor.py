@@ -27,7 +27,9 @@ import numpy as np
 from ikeabot.demo.aside import aside_spot, blocking, drives
 from ikeabot.demo.carry_skill import carry_place, slide_place
 from ikeabot.demo.cell import Cell, hole_pairs
+from ikeabot.demo.routes import step_route
 from ikeabot.dispatch import Outcome, StepRun
+from ikeabot.dispatch.assign import Route
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor.mapping import JOINTS, observe
 from ikeabot.monitor.mapping import hole_of as _hole_of
@@ -105,6 +107,7 @@ class SimExecutor:
         self._flip_waits: dict[str, tuple[float, float, float]] = {}
         self._ways: tuple[float, list] = (-math.inf, [])  # (checked at, drives): aside.py
         self._aside: dict[str, tuple[tuple[float, float, float], frozenset[str]]] = {}
+        self._routes: tuple[float, dict[tuple[str, str], Route | None]] = (-math.inf, {})
 
     @cached_property
     def reach_top(self) -> float:
@@ -399,6 +402,16 @@ class SimExecutor:
 
     def running(self) -> list[tuple[StepRun, str]]:
         return [(a.run, a.skill.state) for a in self.active.values()]
+
+    def route(self, run: StepRun, robot: str) -> Route | None:
+        """Where `robot` would drive to begin `run` now (the dispatcher's route model,
+        `ikeabot/demo/routes.py`; kept for the moment it was asked in)."""
+        key = (run.step.text(), robot)
+        if self._routes[0] != self.world.time:
+            self._routes = (self.world.time, {})
+        if key not in self._routes[1]:
+            self._routes[1][key] = step_route(self, run, robot)
+        return self._routes[1][key]
 
 
 def _pick_up(ex: SimExecutor, run: StepRun) -> Skill:

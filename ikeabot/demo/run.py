@@ -169,7 +169,7 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
 
     t = time.perf_counter()
     kit = load_kit(opts.kit)
-    bp = make_blueprint(kit, opts.robots)
+    bp = make_blueprint(kit, opts.robots, work=cell_work_frame)
     _check_faults(opts.faults, [d.name for d in bp.robots], bp)
     bp.write(out / "blueprint")
     wall["preplan_s"] = time.perf_counter() - t

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
+from ikeabot.dispatch.assign import RouteModel
 from ikeabot.dispatch.board import Board, StepRun
 from ikeabot.dispatch.bus import Abort, Bus, Claim, Done, Mailbox, Message, Start, Value
 from ikeabot.dispatch.effects import Fluent
@@ -35,10 +36,16 @@ class Executor(Protocol):
 
 class RobotAgent:
     def __init__(
-        self, robot: str, plan: DispatchPlan, bus: Bus, executor: Executor, max_attempts: int = 3
+        self,
+        robot: str,
+        plan: DispatchPlan,
+        bus: Bus,
+        executor: Executor,
+        max_attempts: int = 3,
+        routes: RouteModel | None = None,
     ) -> None:
         self.robot = robot
-        self.board = Board(plan, max_attempts)
+        self.board = Board(plan, max_attempts, routes)
         self.bus = bus
         self.mail: Mailbox = bus.subscribe()
         self.executor = executor
@@ -118,19 +125,24 @@ class RobotAgent:
 
 @dataclass
 class Crew:
-    """All agents of one run, sharing a bus; `tick` gives each its turn (in a fixed order)."""
+    """All agents of one run, sharing a bus; `tick` gives each its turn (in a fixed order).
+    `routes`: where robots would drive for a step (board rule 8); by default the executor's
+    own, when it has a `route` method (the simulation's)."""
 
     plan: DispatchPlan
     executor: Executor
     bus: Bus = field(default_factory=Bus)
     max_attempts: int = 3
+    routes: RouteModel | None = None
     agents: list[RobotAgent] = field(init=False)
     observer: Board = field(init=False)  # a passive replica, for reporting
     _mail: Mailbox = field(init=False)
 
     def __post_init__(self) -> None:
+        if self.routes is None and isinstance(self.executor, RouteModel):
+            self.routes = self.executor
         self.agents = [
-            RobotAgent(r, self.plan, self.bus, self.executor, self.max_attempts)
+            RobotAgent(r, self.plan, self.bus, self.executor, self.max_attempts, self.routes)
             for r in self.plan.robots
         ]
         self.observer = Board(self.plan, self.max_attempts)
@@ -170,12 +182,14 @@ def run_timed(
     fail: Callable[[StepRun, int], str | Outcome | None] | None = None,
     max_time: float = 1e6,
     max_attempts: int = 3,
+    routes: RouteModel | None = None,
 ) -> Crew:
     """Discrete-event run with fixed step durations (no simulation): tests and estimates.
 
-    `fail(run, attempt)` may return a message to make that attempt fail (or an `Outcome`)."""
+    `fail(run, attempt)` may return a message to make that attempt fail (or an `Outcome`);
+    `routes`: where robots would drive (board rule 8)."""
     ex = TimedExecutor(duration, fail)
-    crew = Crew(plan, ex, max_attempts=max_attempts)
+    crew = Crew(plan, ex, max_attempts=max_attempts, routes=routes)
     now = 0.0
     crew.tick(now)
     while not crew.over and now <= max_time:

@@ -22,6 +22,9 @@ and the world's observations build up. `choose` is the greedy rule of section VI
 7. a robot the plan names in a team step still pending that its robots all begin at rest (a
    carry, a flip) takes no episode the plan puts after that step (it would not be at rest
    when the team step needs it).
+8. with a route model, two or more steps given out in the same moment that each have one
+   robot to choose get their robots jointly (least travel, no crossing routes:
+   `ikeabot.dispatch.assign`), from the robots rules 1-7 gave them and those left idle.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ from abpl.interp import State, StepError
 from abpl.interp.state import Env
 from abpl.lift.recipe import RecipeStep
 from abpl.sema.model import ActionInfo, Instance
+from ikeabot.dispatch.assign import Choice, RouteModel, joint_assignment, routes_of
 from ikeabot.dispatch.bus import Abort, Claim, Done, Message, Start, Value
 from ikeabot.dispatch.effects import Fluent, effect_writes, read_write_sets
 from ikeabot.dispatch.plan import DispatchPlan, Episode, owned_state
@@ -70,6 +74,7 @@ class StepEvent:
 class Board:
     plan: DispatchPlan
     max_attempts: int = 3
+    routes: RouteModel | None = None  # rule 8
     state: State = field(init=False)
     status: list[str] = field(init=False)
     attempts: list[int] = field(init=False)
@@ -233,8 +238,9 @@ class Board:
             out[sl.robot] = chosen
         return out
 
-    def choose(self, now: float) -> list[Claim]:
-        """The claims the greedy rule makes now (each robot in at most one)."""
+    def choose(self, now: float, joint: bool = True) -> list[Claim]:
+        """The claims the greedy rule makes now (each robot in at most one); `joint`: with
+        rule 8 (the same steps, robots chosen jointly)."""
         if self.aborted is not None:
             return []
         ready = [j for j in range(len(self.status)) if self.ready(j)]
@@ -250,6 +256,71 @@ class Board:
                 continue
             out.append(Claim(j, lead, tuple(m.items()), now))
             taken |= set(m.values())
+        if joint and self.routes is not None:
+            return self._joint(out, now)
+        return out
+
+    def _free_slot(self, j: int) -> str | None:
+        """The one slot (planned robot) of step j whose episode has no robot yet, if one."""
+        free = [
+            sl.robot
+            for sl in self.plan.slots[j]
+            if self.plan.slot_episode[(j, sl.robot)] not in self.ep_robot
+        ]
+        return free[0] if len(free) == 1 else None
+
+    def _joint(self, claims: list[Claim], now: float) -> list[Claim]:
+        """Rule 8: the claims' one-robot choices made jointly (`joint_assignment`)."""
+        assert self.routes is not None
+        picks = {c.step: s for c in claims if (s := self._free_slot(c.step)) is not None}
+        if len(picks) < 2:
+            return claims
+        given = {c.step: dict(c.robots) for c in claims}
+        taken = set(self.robot_claim) | {r for m in given.values() for r in m.values()}
+        pool = {given[j][s] for j, s in picks.items()} | {
+            q for q in self.plan.robots if q not in taken and self.idle(q)
+        }
+        order = sorted(pool, key=lambda q: (not self.idle(q), self.free_since[q], q))
+        choices = []
+        for j, s in picks.items():
+            others = {p: r for p, r in given[j].items() if p != s}
+            ep = self.plan.episode_of(j, s)
+            team = self.plan.is_team(j)
+            cands = tuple(
+                q
+                for q in order
+                if q not in others.values()
+                and (q == given[j][s] or self.can_take(ep, q, team, set(others.values())))
+            )
+            choices.append(Choice(j, cands, given[j][s]))
+
+        def route(j: int, q: str):
+            m = {**given[j], picks[j]: q}
+            return self.routes.route(self.concrete(j, m), q)  # type: ignore[union-attr]
+
+        # what was given out in this same moment: its robots drive now too
+        now_given = [c for c in self.claims.values() if c.t == now]
+        now_given += [c for c, t in self.running.values() if t == now]
+        out_now = {
+            c.step: (self.concrete(c.step, dict(c.robots)), [r for _, r in c.robots])
+            for c in now_given
+        }
+        out_now |= {
+            c.step: (self.concrete(c.step, given[c.step]), list(given[c.step].values()))
+            for c in claims
+            if c.step not in picks
+        }
+        chosen = joint_assignment(choices, route, routes_of(out_now, self.routes))
+        out = []
+        for c in claims:
+            if c.step not in picks:
+                out.append(c)
+                continue
+            m = {**given[c.step], picks[c.step]: chosen[c.step]}
+            slots = self.plan.slots[c.step]
+            lead = next((m[sl.robot] for sl in slots if self.idle(m[sl.robot])), None)
+            if lead is not None:
+                out.append(Claim(c.step, lead, tuple(m.items()), c.t))
         return out
 
     def valid(self, c: Claim) -> bool:
@@ -293,7 +364,7 @@ class Board:
             and self.aborted is None
             and not self.running
             and not any(self.startable(j) for j in self.claims)
-            and not self.choose(0.0)
+            and not self.choose(0.0, joint=False)
         )
 
     # ---- applying messages ----
