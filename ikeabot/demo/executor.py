@@ -107,7 +107,7 @@ class SimExecutor:
         self._flip_waits: dict[str, tuple[float, float, float]] = {}
         self._ways: tuple[float, list] = (-math.inf, [])  # (checked at, drives): aside.py
         self._aside: dict[str, tuple[tuple[float, float, float], frozenset[str]]] = {}
-        self._routes: tuple[float, dict[tuple[str, str], Route | None]] = (-math.inf, {})
+        self._routes: tuple[float, dict[tuple, Route | None]] = (-math.inf, {})
 
     @cached_property
     def reach_top(self) -> float:
@@ -406,7 +406,7 @@ class SimExecutor:
     def route(self, run: StepRun, robot: str) -> Route | None:
         """Where `robot` would drive to begin `run` now (the dispatcher's route model,
         `ikeabot/demo/routes.py`; kept for the moment it was asked in)."""
-        key = (run.step.text(), robot)
+        key = (run.action, tuple(sorted(run.args.items())), robot)
         if self._routes[0] != self.world.time:
             self._routes = (self.world.time, {})
         if key not in self._routes[1]:

@@ -6,8 +6,9 @@ to each other's side, their routes crossing, and they jam. When a route model is
 (`RouteModel`: where each robot would drive to begin a step) and two or more ready steps each
 have one robot still to choose, the steps the greedy rule serves get their robots jointly:
 the assignment with the least total route length, plus `CONFLICT` for every pair of routes
-that cross or pass closer than the robots' widths (one lane shared), counting the routes of
-steps started or claimed in that same moment. Steps with no route cost nothing; ties keep the
+that cross or meet, in proportion for a pair that passes closer than the robots' half widths
+(their lanes overlap: 0 at that distance, all of it at none), counting the routes of steps
+started or claimed in that same moment. Steps with no route cost nothing; ties keep the
 greedy rule's order. Small cases are solved exactly (every assignment); large ones by
 `scipy.optimize.linear_sum_assignment` on route lengths alone.
 """
@@ -97,9 +98,16 @@ def route_gap(a: Route, b: Route) -> float:
     return min(_seg_dist(p, q, s, t) for p, q in sa for s, t in sb)
 
 
+def overlap(a: Route, b: Route) -> float:
+    """How far the two routes' lanes overlap, from 0 (they pass the robots' half widths and
+    `MARGIN` apart or more) to 1 (they cross or meet)."""
+    clear = (a.width + b.width) / 2 + MARGIN
+    return max(0.0, 1.0 - route_gap(a, b) / clear)
+
+
 def conflict(a: Route, b: Route) -> bool:
     """The two routes cross, or pass closer than their robots' half widths and `MARGIN`."""
-    return route_gap(a, b) < (a.width + b.width) / 2 + MARGIN
+    return overlap(a, b) > 0.0
 
 
 def joint_assignment(
@@ -108,7 +116,7 @@ def joint_assignment(
     fixed: Sequence[Route] = (),
 ) -> dict[int, str]:
     """Step -> robot for every choice: each robot at most once, the least total route length
-    plus `CONFLICT` per conflicting pair (among the chosen routes and with `fixed`); the
+    plus `CONFLICT` times each pair's `overlap` (among the chosen routes and with `fixed`); the
     greedy rule's own assignment when no better one exists (ties go to earlier candidates,
     step by step in the order given). Every choice is served (the greedy rule served them all)."""
     steps = [c.step for c in choices]
@@ -131,9 +139,9 @@ def joint_assignment(
         known = [x for x in routes if x is not None]
         c = sum(x.length for x in known)
         for x, y in itertools.combinations(known, 2):
-            c += CONFLICT * conflict(x, y)
+            c += CONFLICT * overlap(x, y)
         for x in known:
-            c += CONFLICT * sum(conflict(x, f) for f in fixed if f.robot != x.robot)
+            c += CONFLICT * sum(overlap(x, f) for f in fixed if f.robot != x.robot)
         return round(c, 6)
 
     best: tuple[float, tuple[int, ...]] | None = None
@@ -191,4 +199,4 @@ def routes_of(runs: Mapping[int, tuple[StepRun, Sequence[str]]], model: RouteMod
     return out
 
 
-__all__ = ["CONFLICT", "Choice", "Route", "RouteModel", "conflict", "joint_assignment"]
+__all__ = ["CONFLICT", "Choice", "Route", "RouteModel", "conflict", "joint_assignment", "overlap"]

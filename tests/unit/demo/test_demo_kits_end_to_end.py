@@ -62,6 +62,17 @@ def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
     _assembled(HERE / "kits" / kit / f"{kit}.yaml", tmp_path)
 
 
+@pytest.mark.slow
+def test_the_bookshelf_is_built_within_1_1x_of_its_bound(tmp_path: Path) -> None:
+    """Built on its back, the three shelves slid at once by three robots (one-robot steps,
+    `make_blueprint(work=...)`), each lane given the robot that reaches it without crossing
+    another's route (dispatcher rule 8)."""
+    report = _assembled(ROOT / "examples" / "kits" / "bookshelf" / "bookshelf.yaml", tmp_path)
+    assert report["ratio"] <= 1.1
+    slides = [s for s in report["steps"] if s["action"].startswith("slide_") and s["ok"]]
+    assert len(slides) == 3 and len({s["robots"][0] for s in slides}) == 3
+
+
 SHIPPED_NOT_YET = {
     "stool": "everything is built and both turns of the flip go through, but the stool "
     "ends 17.5 deg off upright: two lower legs land on the 0.18 m flip platform, two on "
@@ -70,13 +81,6 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; standing on the floor the seat's would "
     "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
     "above holds a ring 0.154 m up at most), docs/demo.md",
-    "bookshelf": "assembled on its back (shelves slid onto their dowels, the second side panel "
-    "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
-    "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
-    "the bound's crew-work term packs them 1.5 at a time; as one-robot steps "
-    "(`make_blueprint(work=...)`, not wired in) three slides run at once and two robots' "
-    "paths cross (198.8 s): the dispatcher would need to give each lane the robot that "
-    "reaches it without crossing (80.8 s = bound when it does), docs/demo.md",
     "cube_shelf": "exit 3 before simulation: built on its back, the panels' cams are driven "
     "level, their Torq rings 0.260 m up, and the fasten skill brings the tool from above, where "
     "the arm holds a ring 0.154 m up at most (it has no level pose rolled for them)",
