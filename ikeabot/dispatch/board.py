@@ -273,6 +273,8 @@ class Board:
         """Rule 8: the claims' one-robot choices made jointly (`joint_assignment`)."""
         assert self.routes is not None
         picks = {c.step: s for c in claims if (s := self._free_slot(c.step)) is not None}
+        # (a single choice left after an earlier claim of this moment stays greedy: see
+        # docs/dispatcher.md, rule 8, "Not done")
         if len(picks) < 2:
             return claims
         given = {c.step: dict(c.robots) for c in claims}
