@@ -13,7 +13,9 @@ kinematic model), so a kit that fits joined face up keeps that frame; an assembl
 action turns over is built joined face up (the flip turns it about a hinge of that face).
 A way is open only if every screw the fasten skill drives (`fastened_panels`) has its head
 on a face that does not face down onto the platform (`reach_problem`): a screw driven
-upwards has no robot under it. When no way fits, exit 3 names the part and the height (or
+upwards has no robot under it; and if an arm pose holds the Torq ring on every head, the
+base part on the platform (`ring_problem`, `unreachable_ring`: level, from above, or level
+with the wrist rolled a quarter turn). When no way fits, exit 3 names the part and the height (or
 the screw) in the first way, and what stops the others; stopped by a screw, it also says how
 the screws would fare built standing on the floor with the base part on top (`on_the_floor`:
 a way the cell does not build, the base part going on last). Bars are placed into one hole each
@@ -138,6 +140,22 @@ def fastener_problem(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
     return None
 
 
+def ring_problem(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tuple[str, str] | None:
+    """The first panel whose Torq ring no arm pose holds with the base part laid as `frame`
+    says on the platform (`platform_height`), and why (`unreachable_ring`), or None. Only
+    heights matter: the base part's box sits on the platform, its centre where
+    `grasp_needs` puts it."""
+    panels = fastened_panels(bp)
+    if not panels:
+        return None
+    half, centre = box_of(bp, bp.root)
+    to_work = inv(frame.frame)
+    z_axis = frame.frame[:3, 2]
+    lowest = platform_height + float(np.abs(z_axis) @ half)
+    lift = lowest - float((to_work @ np.array([*centre, 1.0]))[2])
+    return unreachable_ring(bp, panels, trans(0.0, 0.0, lift) @ to_work, frame.frame)
+
+
 def on_the_floor(bp: Blueprint) -> str:
     """How the screws would fare with the assembly built standing on the floor on the parts
     joined to the base part, the base part on top, its joined face down (a way the cell does
@@ -165,7 +183,8 @@ def on_the_floor(bp: Blueprint) -> str:
 
 def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     """The first of the base part's work frames (`work_frames`) in which every panel is held
-    within the level reach and every screw can be driven; the joined-face-up one alone when
+    within the level reach and every screw can be driven (its head on a face not down, its
+    ring within an arm pose, `ring_problem`); the joined-face-up one alone when
     the team action turns the assembly over. A BackendError (exit 3) when none fits, or when
     its parts join it on several faces (no frame at all)."""
     _, centre = box_of(bp, bp.root)
@@ -185,9 +204,13 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
         needs = grasp_needs(bp, frame, platform_height)
         if needs and reach is None:
             reach = level_reach_height()
-        o = Orientation(frame, reach if needs else None, needs, fastener_problem(bp, frame))
+        stuck = fastener_problem(bp, frame)
+        o = Orientation(frame, reach if needs else None, needs, stuck)
         if o.fits:
-            return o
+            stuck = ring_problem(bp, frame, platform_height)
+            if stuck is None:
+                return o
+            o = Orientation(frame, o.reach, needs, stuck)
         tried.append(o)
     notes = tuple(f"built {o.frame.describe()} instead, {o.why_not()}" for o in tried[1:])
     if turned:

@@ -22,6 +22,7 @@ from ikeabot.sim.skills.fasten import (
     SCREW_BITE,
     Fastener,
 )
+from ikeabot.sim.skills.reach import REACH_MARGIN
 
 #: A panel's broad faces count as upright (neither more nearly up) when the normal's vertical
 #: component is below this; the cam is then turned from the face away from the assembly.
@@ -109,9 +110,10 @@ def reach_problem(bp: Blueprint, fasteners: tuple[Fastener, ...], work: np.ndarr
 
 def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool:
     """Whether an arm pose holds the Torq ring on `f` (its head and drive axis in the world):
-    level for a fastener driven down, `Fasten.reach` ahead of the base; from above, the TCP
-    `DOWN_REACH` ahead, for one driven level (the kinematic model's IK; the base turns freely,
-    so only the ring's height matters)."""
+    level for a fastener driven down, `Fasten.reach` ahead of the base; for one driven level,
+    from above (the TCP `DOWN_REACH` ahead) or level with the wrist rolled a quarter turn
+    (within `side_band`, the base free). The kinematic model's IK; the base turns freely, so
+    only the ring's height matters."""
     from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
     from ikeabot.sim.robot import TOOL_RING_CENTER
     from ikeabot.sim.skills.reach import reach_seeds
@@ -120,11 +122,23 @@ def ring_reachable(ym, f: Fastener, head: np.ndarray, drive: np.ndarray) -> bool
     ahead = float(TOOL_RING_CENTER[2])
     if abs(float(drive[2])) > 0.7:
         target = IkTarget(np.array([0.48, 0.0, z]), np.array([1.0, 0, 0]), np.array([0, 0, 1.0]))
-    else:
-        target = IkTarget(
-            np.array([DOWN_REACH, 0.0, z + ahead]), np.array([0, 0, -1.0]), np.array([1.0, 0, 0])
-        )
+        return solve_ik_multi(ym, reach_seeds(ym), target).converged
+    low, high = _side_band(ym)
+    if low + REACH_MARGIN <= z <= high - REACH_MARGIN:
+        return True
+    target = IkTarget(
+        np.array([DOWN_REACH, 0.0, z + ahead]), np.array([0, 0, -1.0]), np.array([1.0, 0, 0])
+    )
     return solve_ik_multi(ym, reach_seeds(ym), target).converged
+
+
+def _side_band(ym) -> tuple[float, float]:
+    """The band of ring heights (m) a level hand with its wrist rolled a quarter turn holds
+    (`side_band`: computed once a process for the default youBot, else for `ym`)."""
+    from ikeabot.robot.youbot import YoubotDims
+    from ikeabot.sim.skills.reach import side_band, side_band_of
+
+    return side_band_of() if ym.dims == YoubotDims() else side_band(ym)
 
 
 def _from_above_top(ym) -> float:
@@ -156,19 +170,20 @@ def unreachable_ring(
             ym = ym or YoubotModel.build()
             if not ring_reachable(ym, f, head, drive):
                 level = abs(drive[2]) > 0.7
-                how = (
-                    "driven down, the tool level" if level else "driven level, the tool from above"
-                )
-                top = (
-                    ""
-                    if level
-                    else f" (from above it holds one {_from_above_top(ym):.3f} m up at most; "
-                    "the fasten skill has no level pose for a fastener driven level)"
-                )
+                how = "driven down, the tool level" if level else "driven level"
+                if level:
+                    top = ""
+                else:
+                    low, high = _side_band(ym)
+                    top = (
+                        f" (from above it holds one {_from_above_top(ym):.3f} m up at most; "
+                        f"level, the wrist rolled a quarter turn, {low + REACH_MARGIN:.3f}-"
+                        f"{high - REACH_MARGIN:.3f} m up)"
+                    )
                 return part, (
                     f"the Torq ring on its {'cam' if f.kind == 'cam' else 'screw'} head would be "
                     f"{float((head - drive * RING_STAND_OFF)[2]):.3f} m above the floor ({how}), "
-                    f"where the youBot arm cannot hold it so{top}"
+                    f"where the youBot arm cannot hold it{top}"
                 )
     return None
 

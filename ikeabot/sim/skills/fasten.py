@@ -14,8 +14,9 @@ assembled, as a person does first) and the panel rests over it; the cam in the p
 draws the bolt's head, and with it the panel, home over half a turn (``draw`` at most).
 The tool's ring axis is the TCP's x: for a fastener driven down (or up) the tool comes in
 level, the ring round the head's axis; for one driven level it comes from above, the hand
-turned so the ring's axis lies along the fastener's (the youBot's level hand cannot roll it
-so: five joints).
+turned so the ring's axis lies along the fastener's, or, where that does not reach (the ring
+higher up), level with the wrist rolled a quarter turn, from a stance searched round the ring
+(`ikeabot.sim.skills.fasten_pose`).
 """
 
 from __future__ import annotations
@@ -42,9 +43,17 @@ from ikeabot.sim.skills.base import (
     arm_target,
     ik_config,
 )
-from ikeabot.sim.skills.grasp import UP
-from ikeabot.sim.skills.screw import ring_in_tcp
-from ikeabot.transforms import frame_from_axes
+from ikeabot.sim.skills.fasten_pose import (
+    DOWN_REACH,
+    LIFT,
+    PRE,
+    RING_STAND_OFF,
+    SIDE_PRE,
+    RingPose,
+    choose_pose,
+    level_drive,
+    ring_target,
+)
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -57,12 +66,6 @@ SCREW_BITE = 0.02
 #: cam sits on the bolt's axis (m).
 CAM_DRAW = 0.004
 CAM_INSET = 0.024
-#: The ring stands this far (m) off the face the head is in: it drives the head through a
-#: bit extension, so that the wrist (arm_link_4, below the level hand) clears the face.
-RING_STAND_OFF = 0.04
-#: How far ahead of the base (m) the tool coming from above meets a head (the down-pointing
-#: hand reaches 0.30-0.36 m ahead with its TCP up to about 0.22 m high).
-DOWN_REACH = 0.33
 #: The ring is taken as on the fastener when its centre is this close (m) to the axis.
 RING_TOL = 0.006
 
@@ -89,19 +92,9 @@ class Fastener:
         return p, u / np.linalg.norm(u)
 
     def level(self, world: World) -> bool:
-        """Whether the tool comes in level (a fastener driven up or down) or from above (one
-        driven level: the youBot's level hand cannot roll the ring's axis level)."""
-        return abs(float(self.world_head(world)[1][2])) > 0.7
-
-    def approach(self, world: World, robot: SimRobot) -> np.ndarray:
-        """The direction the tool comes in along: level from where the robot is for a
-        fastener driven up or down, else straight down."""
-        if not self.level(world):
-            return -UP
-        p, _ = self.world_head(world)
-        x, y, _ = robot.base_pose()
-        a = np.array([p[0] - x, p[1] - y, 0.0])
-        return a / np.linalg.norm(a)
+        """Whether the tool comes in level, its ring's axis vertical (a fastener driven up
+        or down), rather than for one driven level (`fasten_pose`)."""
+        return level_drive(self, world)
 
 
 @dataclass
@@ -182,31 +175,9 @@ class Fasten(Skill):
         self.robot, self.part, self.fasteners = robot, part, fasteners
         self.rate, self.reach = rate, reach
 
-    def ring_target(self, world: World, f: Fastener, back: float) -> IkTarget:
-        """The TCP pose putting the ring's centre `RING_STAND_OFF` off the head, its axis
-        (the TCP's x) along the fastener's, the tool coming in level."""
-        p, u = f.world_head(world)
-        a = f.approach(world, self.robot)
-        c = p - u * RING_STAND_OFF
-        roll = u if float(u[2]) > 0.0 or not f.level(world) else -u  # as ScrewIn: +z
-        R = frame_from_axes(roll, a)
-        ring = ring_in_tcp(self.robot)
-        # backed off level: along the approach, or (from above) out from the face
-        away = a if f.level(world) else u
-        return IkTarget(c - R @ ring - away * back, a, roll, roll_symmetric=False, roll_weight=1.0)
-
-    def base_goal(self, world: World, f: Fastener) -> tuple[float, float, float]:
-        """Where the base stands to drive `f`: the level TCP `reach` ahead of it, or, for the
-        tool coming from above, the TCP `DOWN_REACH` ahead, facing the face the head is in."""
-        from ikeabot.sim.skills.manipulation import base_pose_for
-
-        t = self.ring_target(world, f, 0.0)
-        if f.level(world):
-            return base_pose_for(t.position, t.approach, self.reach)  # type: ignore[arg-type]
-        _, u = f.world_head(world)
-        h = np.array([u[0], u[1]]) / np.linalg.norm(u[:2])  # facing the face the head is in
-        b = t.position[:2] - h * DOWN_REACH
-        return (float(b[0]), float(b[1]), math.atan2(h[1], h[0]))
+    def pose(self, world: World, f: Fastener) -> RingPose:
+        """How the tool meets `f` and where the base stands for it (`choose_pose`)."""
+        return choose_pose(world, self.robot, f, self.reach)
 
     def joins(self, world: World) -> JoinState:
         st = world.threads.get(self.part)
@@ -242,25 +213,43 @@ class Fasten(Skill):
 
         phases: list[tuple[str, PhaseFactory]] = [("hands_off", hands_off)]
         for i, f in enumerate(self.fasteners):
-            goal = self.base_goal(world, f)
-            phases += [(f"{n}_{i}", nav) for n, nav in nav_phases(r, goal, ignore=(self.part,))]
-            phases += self._drive_phases(i, f, st)
+            pose = self.pose(world, f)
+            phases += [
+                (f"{n}_{i}", nav) for n, nav in nav_phases(r, pose.base, ignore=(self.part,))
+            ]
+            phases += self._drive_phases(i, f, st, pose)
         phases.append(("seat", lambda w: Call(lambda w2: st.seat(w2), name="seat")))
         return phases
 
-    def _drive_phases(self, i: int, f: Fastener, st: JoinState) -> list[tuple[str, PhaseFactory]]:
+    def _drive_phases(
+        self, i: int, f: Fastener, st: JoinState, pose: RingPose
+    ) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
         pitch = SCREW_PITCH if f.kind == "screw" else 2 * CAM_DRAW
+        # rolled, the TCP sits off the wrist's roll axis: the base makes up the offset
+
+        def pre_config(w: World) -> np.ndarray:
+            q = r.q_cmd.copy()
+            if pose.arm_pre is not None:  # the rolled wrist's branch (`RingPose.arm_pre`)
+                q[3:8] = pose.arm_pre
+            return ik_config(r, target(w, pre, lift), q)
+
+        def target(w: World, back: float, lift: float = 0.0) -> IkTarget:
+            return ring_target(w, r, f, back, pose, lift)
+
+        side = pose.how == "side"
+        lift = LIFT if side else 0.0  # swung out above, then down (LIFT)
+        pre = SIDE_PRE if side else PRE
 
         def ring_fine(w: World) -> TcpMove:
-            tgt = self.ring_target(w, f, 0.0)
+            tgt = target(w, 0.0)
             p, u = f.world_head(w)
             err = (p - u * RING_STAND_OFF) - r.ring_center()
             goal = IkTarget(
                 r.fk(r.q_cmd)[:3, 3] + err,
                 tgt.approach,
                 tgt.roll,
-                roll_symmetric=False,
+                roll_symmetric=tgt.roll_symmetric,
                 roll_weight=1.0,
             )
             return TcpMove(r, goal, speed=0.02, name="ring_fine", pos_tol=0.001)
@@ -275,22 +264,34 @@ class Fasten(Skill):
 
         def withdraw(w: World) -> TcpMove:
             # back the way the ring came in, to where it started from
-            return TcpMove(r, self.ring_target(w, f, 0.08), speed=0.15, name="withdraw")
+            return TcpMove(r, target(w, pre), speed=0.15, name="withdraw")
 
+        def lifted(name: str, up: float) -> tuple[str, PhaseFactory]:
+            return (
+                f"{name}_{i}",
+                lambda w: TcpMove(r, target(w, pre, up), speed=0.05, name=name),
+            )
+
+        down = [lifted("ring_down", 0.0)] if lift else []
+        up = [lifted("ring_up", lift)] if lift else []
         return [
             (
                 f"ring_pre_{i}",
                 lambda w: JointMove(
-                    r, ik_config(r, self.ring_target(w, f, 0.08)), arm_mask(), name="ring_pre"
+                    r, pre_config(w), arm_mask(), speed=0.3 if side else 0.6, name="ring_pre"
                 ),
             ),
+            *down,
             (
                 f"ring_in_{i}",
-                lambda w: TcpMove(r, self.ring_target(w, f, 0.0), speed=0.12, name="ring_in"),
+                lambda w: TcpMove(r, target(w, 0.0), speed=0.12, name="ring_in"),
             ),
             (f"ring_fine_{i}", ring_fine),
+            # the stretched, rolled arm sags a few mm under the tool: once more from there
+            *([(f"ring_finer_{i}", ring_fine)] if side else []),
             (f"drive_{i}", drive),
             (f"withdraw_{i}", withdraw),
+            *up,
             (
                 f"tuck_{i}",
                 lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=1.0, name="tuck"),
@@ -298,4 +299,14 @@ class Fasten(Skill):
         ]
 
 
-__all__ = ["CAM_DRAW", "CAM_INSET", "SCREW_BITE", "SCREW_PITCH", "Drive", "Fasten", "Fastener"]
+__all__ = [
+    "CAM_DRAW",
+    "CAM_INSET",
+    "DOWN_REACH",
+    "RING_STAND_OFF",
+    "SCREW_BITE",
+    "SCREW_PITCH",
+    "Drive",
+    "Fasten",
+    "Fastener",
+]

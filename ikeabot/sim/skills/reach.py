@@ -6,7 +6,11 @@ screw skills may hold a bar that goes into a hole high up (the stacked stool's l
 0.48 m up): `level_height` finds it by bisection on the arm-only IK (pinocchio). The highest
 at any distance (`highest_level`, the base free to stand where it likes: a team carry sets a
 panel down there) is `level_height` at its best reach. `from_above_height` is the same bound
-for the Torq ring of a tool coming from above (a fastener driven level).
+for the Torq ring of a tool coming from above (a fastener driven level). `side_band` is the
+band of heights a level hand with its wrist rolled a quarter turn holds (the TCP's x, the
+ring's axis, level across the approach: the other pose for a fastener driven level), the base
+free to stand where it likes (whole-body IK; the TCP sits a few mm off the wrist's roll axis,
+so the arm alone, base fixed, cannot keep the approach level once the wrist is rolled).
 """
 
 from __future__ import annotations
@@ -16,8 +20,8 @@ from functools import cache
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
-from ikeabot.kinematics.model import YoubotModel
+from ikeabot.kinematics.ik import WHOLE_BODY_DOFS, IkOptions, IkTarget, solve_ik_multi
+from ikeabot.kinematics.model import TCP_FRAME, YoubotModel
 from ikeabot.robot.youbot import YoubotDims
 
 #: Below the highest level TCP the skills keep this much (m): tracking error, the IK's 3 mm.
@@ -84,6 +88,45 @@ def from_above_height(ym: YoubotModel, reach: float, ahead: float, tol: float = 
     return _highest(ok, 0.0, 0.6, 0.05, tol)
 
 
+#: How far behind the TCP (m) the whole-body IK of `side_ok` starts the base.
+SIDE_SEED_BACK = 0.55
+#: The quarter-turned wrist counts as rolled when the TCP's x is this close to the wanted
+#: axis (cosine; the IK's convergence test covers position and approach only).
+ROLL_COS = 0.998
+
+
+def side_ok(ym: YoubotModel, z: float) -> bool:
+    """Whether a level hand with its wrist rolled a quarter turn (TCP x level, across the
+    approach) gets its TCP `z` m above the floor, the base free (whole-body IK)."""
+    import pinocchio as pin
+
+    seeds = []
+    for s in reach_seeds(ym):
+        s = s.copy()
+        s[0] = -SIDE_SEED_BACK
+        seeds.append(s)
+    approach, roll = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
+    opts = IkOptions(dofs=WHOLE_BODY_DOFS, max_iter=300, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
+    target = IkTarget(np.array([0.0, 0.0, z]), approach, roll, roll_weight=1.0)
+    res = solve_ik_multi(ym, seeds, target, opts)
+    if not res.converged:
+        return False
+    data = ym.model.createData()
+    pin.forwardKinematics(ym.model, data, res.q)
+    T = pin.updateFramePlacement(ym.model, data, ym.frame_id(TCP_FRAME)).homogeneous
+    return abs(float(T[:3, 0] @ roll)) > ROLL_COS
+
+
+def side_band(ym: YoubotModel, tol: float = 0.002) -> tuple[float, float]:
+    """The lowest and highest TCP (m above the floor) of a level hand with its wrist rolled
+    a quarter turn (`side_ok`), to within `tol`; (nan, nan) when it holds none."""
+    top = _highest(lambda z: side_ok(ym, z), 0.3, 1.0, 0.1, tol)
+    if top != top:  # nan: none from 0.3 m up; nothing below holds it either (taken so)
+        return float("nan"), float("nan")
+    low = -_highest(lambda z: side_ok(ym, -z), -0.3, 0.0, 0.1, tol)
+    return low, top
+
+
 def highest_level(ym: YoubotModel, tol: float = 0.001) -> float:
     """The highest TCP (m above the floor) with the gripper level at any distance ahead of
     the base centre: `level_height` (to within `tol`) at its best reach in REACH_RANGE."""
@@ -100,3 +143,9 @@ def highest_level(ym: YoubotModel, tol: float = 0.001) -> float:
 def highest_level_of(dims: YoubotDims = YoubotDims()) -> float:
     """`highest_level` of the youBot with these dimensions, computed once a process."""
     return highest_level(YoubotModel.build(dims))
+
+
+@cache
+def side_band_of(dims: YoubotDims = YoubotDims()) -> tuple[float, float]:
+    """`side_band` of the youBot with these dimensions, computed once a process."""
+    return side_band(YoubotModel.build(dims))

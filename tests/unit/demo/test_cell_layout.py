@@ -473,8 +473,8 @@ def _box_bounds(T, half, centre):
 def test_the_cube_shelf_passes_its_cam_bolts_and_its_panels_slide() -> None:
     """Joined face up its second side would go on flat 0.57 m up; built on its back the
     height fits, the fasten skill's part checks pass its cam bolts, and its two panels going
-    onto their dowel and cam bolt sideways, along their length, are slid on; the layout then
-    refuses their cams' rings, 0.26 m up, driven level (the tool from above holds 0.15 m)."""
+    onto their dowel and cam bolt sideways, along their length, are slid on; the layout
+    passes their cams' rings, 0.26 m up, driven level (the hand level, its wrist rolled)."""
     from ikeabot.demo.capability import box_of, check_part
     from ikeabot.demo.carry_stage import slide_direction
     from ikeabot.demo.cell import Fixture, cell_work_frame, root_pose_for
@@ -489,8 +489,7 @@ def test_the_cube_shelf_passes_its_cam_bolts_and_its_panels_slide() -> None:
         final = root_pose @ bp.parts[part][1]
         model = check_part(bp, part, work)
         assert slide_direction(bp, part, model, final, root_pose) is not None
-    with pytest.raises(BackendError, match="part `panel\\[0\\]`: the Torq ring on its cam"):
-        plan_layout(bp, CREW)
+    plan_layout(bp, CREW)
 
 
 def test_a_base_part_joined_on_two_faces_is_refused_naming_them(tmp_path: Path) -> None:

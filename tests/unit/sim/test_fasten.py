@@ -96,3 +96,51 @@ def test_a_cam_turned_from_above_draws_a_standing_panel_home(gap: float, caught:
         else:
             assert not res.ok and "does not catch its bolt: 6.0 mm short" in res.message
             assert not state.fastened and depth > 0.005
+
+
+#: The same standing panel with its cam higher up (0.05 m above its edge) on a platform as
+#: high as the cell's (0.18 m): the ring 0.26 m up, as the cube shelf's are built on its back.
+HIGH = 0.18
+HIGH_CAM = Fastener("cam", "panel", "panel", (0.018, 0.15, 0.05), (-1.0, 0.0, 0.0))
+
+
+def test_a_ring_too_high_for_the_tool_from_above_gets_a_rolled_level_stance() -> None:
+    """0.26 m up and driven level, the ring is above what the tool from above holds: the
+    fasten skill takes the level hand with its wrist rolled a quarter turn (TCP x along the
+    cam's axis), its base on the approach across the axis, clear of the platform and the
+    parts; and the arm from there holds the ring (IK), the wrist rolled."""
+    from ikeabot.sim.skills.fasten_pose import SIDE_PRE, choose_pose, ring_target
+    from ikeabot.sim.skills.recover import base_clear
+    from ikeabot.sim.skills.stance import first_config
+
+    with World() as w:
+        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
+        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
+        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)
+        assert res.ok, res.message
+        p, u = HIGH_CAM.world_head(w)
+        assert float(p[2]) == pytest.approx(0.263, abs=0.002)
+        pose = choose_pose(w, r, HIGH_CAM, 0.48)
+        assert pose.how == "side" and pose.approach is not None and pose.arm_pre is not None
+        a = np.asarray(pose.approach)
+        assert abs(float(a @ u)) < 1e-6 and abs(float(a[2])) < 1e-9  # level, across the axis
+        assert base_clear(w, r, pose.base)
+        targets = [ring_target(w, r, HIGH_CAM, b, pose) for b in (SIDE_PRE, 0.0)]
+        q = first_config(r, targets, pose.base)
+        assert q is not None
+        assert abs(float(r.fk(q)[:3, 0] @ u)) > 0.99  # the wrist rolled: TCP x on the axis
+
+
+def test_a_ring_above_every_pose_is_refused_naming_its_height() -> None:
+    """A cam 0.6 m up, driven level: neither from above nor rolled level does an arm pose
+    hold its ring: the skill fails before anything moves, naming the height."""
+    from ikeabot.sim.skills.base import SkillFailure
+    from ikeabot.sim.skills.fasten_pose import choose_pose
+
+    with World() as w:
+        root_on_platform(w, "plank", PLANK, 0.3, 0.52)
+        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
+        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
+        with pytest.raises(SkillFailure, match=r"0\.60\d m up, driven level\): neither from above"):
+            choose_pose(w, r, HIGH_CAM, 0.48)

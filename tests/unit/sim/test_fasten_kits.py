@@ -2,7 +2,8 @@
 bench's wood screws are driven through the seat, whose top face lies on the platform as the
 bench is built (refused, naming that, by the capability check and by the choice of build
 orientation); the cube shelf's cam bolts are turned from a panel's face (accepted by the
-part checks, refused by the layout: their rings are above the tool's reach from above)."""
+part checks and by the layout: their rings, above the tool's reach from above, are within
+the band a level hand with its wrist rolled a quarter turn holds)."""
 
 from __future__ import annotations
 
@@ -61,14 +62,13 @@ def test_the_bench_is_not_built_the_way_its_screws_point_up() -> None:
     assert "its joined bottom face up" in text
     assert "the team action turns the assembly over" in text
     # standing on the floor, the seat's screws would be held (their rings 0.49 m up, the
-    # tool level) but not the stretcher's upper ones, 0.165 m up and driven level: the tool
-    # from above holds its ring at most about 0.15 m up (the kinematic model)
+    # tool level) and the stretcher's upper ones too, 0.165 m up and driven level: above
+    # the tool from above (about 0.15 m at most), within the quarter-turned level hand's band
     assert "built standing on the floor, `seat` carried on last" in text
-    assert "`stretcher`: the Torq ring on its screw head would be 0.165 m above the floor" in text
-    assert "(from above it holds one 0.1" in text
+    assert "every screw head would be within the arm's reach" in text
 
 
-def test_standing_on_the_floor_the_seat_screws_are_reached_and_the_stretcher_not() -> None:
+def test_standing_on_the_floor_the_seat_and_stretcher_screws_are_reached() -> None:
     from ikeabot.demo.panel_fasteners import unreachable_ring
     from ikeabot.transforms import trans
 
@@ -76,9 +76,13 @@ def test_standing_on_the_floor_the_seat_screws_are_reached_and_the_stretcher_not
     on_legs = trans(0.0, 0.0, 0.42)  # the seat's kit frame, on the 0.42 m legs
     work = np.eye(4)  # its joined (bottom) face down
     assert unreachable_ring(bp, ("leg_panel[0]", "leg_panel[1]"), on_legs, work) is None
-    stuck = unreachable_ring(bp, ("stretcher",), on_legs, work)
+    # 0.165 m up, driven level: held level with the wrist rolled (`reach.side_band`)
+    assert unreachable_ring(bp, ("stretcher",), on_legs, work) is None
+    # lifted 0.5 m, the stretcher's upper rings (0.665 m) are above that band: refused
+    stuck = unreachable_ring(bp, ("stretcher",), trans(0.0, 0.0, 0.92), work)
     assert stuck is not None and stuck[0] == "stretcher"
-    assert "0.165 m above the floor (driven level, the tool from above)" in stuck[1]
+    assert "0.635 m above the floor (driven level)" in stuck[1]
+    assert "level, the wrist rolled a quarter turn, 0.11" in stuck[1]
 
 
 @pytest.mark.parametrize("down", ["+y", "-y"])
@@ -116,7 +120,8 @@ def test_the_cube_shelf_cams_are_turned_from_a_panel_face() -> None:
         (0.40, (0.0, 0.0, -1.0), True),  # driven down: the ring level, 0.36 m up
         (0.22, (0.0, 0.0, -1.0), False),  # too low for the level hand
         (0.10, (-1.0, 0.0, 0.0), True),  # driven level: the tool from above, low down
-        (0.22, (-1.0, 0.0, 0.0), False),  # the cube shelf's cams on the 0.18 m platform
+        (0.26, (-1.0, 0.0, 0.0), True),  # the cube shelf's cams: level, the wrist rolled
+        (0.60, (-1.0, 0.0, 0.0), False),  # above what the rolled level hand holds
     ],
 )
 def test_the_ring_is_held_only_where_the_arm_reaches(
@@ -131,11 +136,14 @@ def test_the_ring_is_held_only_where_the_arm_reaches(
     assert ring_reachable(YoubotModel.build(), f, head, u) is held
 
 
-def test_the_cube_shelf_cams_are_refused_where_the_tool_from_above_cannot_hold_their_ring() -> None:
+def test_the_cube_shelf_cams_are_held_level_with_the_wrist_rolled() -> None:
     """Built on its back, the shelf's panels (carried and slid on by two robots) have their
-    cams driven level, the rings 0.26 m up: above what the tool coming from above holds (the
-    kinematic model), so the layout refuses (exit 3) what `Fasten` then could not do."""
+    cams driven level, the rings 0.26 m up: above what the tool coming from above holds, but
+    within the band of a level hand with its wrist rolled a quarter turn, so the layout
+    passes them (`unreachable_ring`), and the choice of orientation keeps that way up."""
     from ikeabot.demo.cell import plan_layout
+    from ikeabot.demo.orientation import ring_problem
+    from ikeabot.sim.skills.reach import side_band_of
 
     bp = _bp("cube_shelf")
     assert {"panel[0]", "panel[1]"} <= set(bp.carried)
@@ -144,13 +152,16 @@ def test_the_cube_shelf_cams_are_refused_where_the_tool_from_above_cannot_hold_t
         "assembler": "AssemblyRobot",
         "assembler_2": "AssemblyRobot",
     }
-    with pytest.raises(BackendError) as err:
-        plan_layout(bp, crew)
-    assert err.value.exit_code == EXIT_CANNOT_BUILD
-    text = str(err.value)
-    assert "part `panel[0]`" in text
-    assert "cam head would be 0.260 m above the floor (driven level, the tool from above)" in text
-    assert "(from above it holds one 0.15" in text
+    low, high = side_band_of()
+    assert low < 0.26 < high
+    plan_layout(bp, crew)  # no longer refused
+    o = choose_orientation(bp, 0.18)
+    assert o.stuck is None and ring_problem(bp, o.frame, 0.18) is None
+    # on a platform 0.4 m higher the rings (0.66 m) are beyond it: refused, naming the band
+    stuck = ring_problem(bp, o.frame, 0.58)
+    assert stuck is not None and stuck[0] == "panel[0]"
+    assert "cam head would be 0.660 m above the floor" in stuck[1]
+    assert "the wrist rolled a quarter turn" in stuck[1]
 
 
 def test_built_on_its_back_the_cube_shelf_cams_are_turned_from_the_outer_faces() -> None:

@@ -97,15 +97,42 @@ def test_the_tool_from_above_holds_its_ring_up_to_the_height_found() -> None:
     the ring's offset below the down-pointing TCP, is held up to `from_above_height` and no
     higher (about 0.15 m up: below the bench stretcher's upper screws, 0.165 m)."""
     from ikeabot.demo.panel_fasteners import ring_reachable
+    from ikeabot.kinematics.ik import IkTarget, solve_ik_multi
     from ikeabot.sim.robot import TOOL_RING_CENTER
     from ikeabot.sim.skills.fasten import DOWN_REACH, RING_STAND_OFF, Fastener
-    from ikeabot.sim.skills.reach import from_above_height
+    from ikeabot.sim.skills.reach import from_above_height, reach_seeds
 
     ym = YoubotModel.build()
-    top = from_above_height(ym, DOWN_REACH, float(TOOL_RING_CENTER[2]))
+    ahead = float(TOOL_RING_CENTER[2])
+    top = from_above_height(ym, DOWN_REACH, ahead)
     assert 0.13 < top < 0.165
+    down, roll = np.array([0.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0])
+    for z, held in ((top - 0.002, True), (top + 0.005, False)):
+        target = IkTarget(np.array([DOWN_REACH, 0.0, z + ahead]), down, roll)
+        assert solve_ik_multi(ym, reach_seeds(ym), target).converged is held
     f = Fastener("screw", "p", "p", (0.0, 0.0, 0.0), (1.0, 0.0, 0.0))
     drive = np.array([1.0, 0.0, 0.0])  # level: the ring stands off sideways, at the head's height
-    for z, held in ((top - 0.002, True), (top + 0.005, False)):
-        head = np.array([RING_STAND_OFF, 0.0, z])
-        assert ring_reachable(ym, f, head, drive) is held
+    assert ring_reachable(ym, f, np.array([RING_STAND_OFF, 0.0, top - 0.002]), drive)
+
+
+def test_the_level_hand_rolled_a_quarter_turn_holds_a_band_of_heights() -> None:
+    """A fastener driven level higher than the tool from above holds is turned with the hand
+    level and the wrist rolled a quarter turn (the ring's axis level, across the approach):
+    `side_band` is where that pose holds the TCP, the base free (whole-body IK), the roll
+    checked (`side_ok`). A ring 0.26 m up (the cube shelf's cams) is held, one 0.6 m up not,
+    and `ring_reachable` agrees (within `REACH_MARGIN`)."""
+    from ikeabot.demo.panel_fasteners import ring_reachable
+    from ikeabot.sim.skills.fasten import RING_STAND_OFF, Fastener
+    from ikeabot.sim.skills.reach import REACH_MARGIN, side_band, side_band_of, side_ok
+
+    ym = YoubotModel.build()
+    low, high = side_band(ym)
+    assert (low, high) == side_band_of()
+    assert 0.08 < low < 0.16 and 0.45 < high < 0.58  # measured: 0.106, 0.533
+    assert side_ok(ym, 0.26) and not side_ok(ym, 0.60)
+    assert side_ok(ym, low + 0.003) and not side_ok(ym, high + 0.01)
+    f = Fastener("cam", "p", "p", (0.0, 0.0, 0.0), (-1.0, 0.0, 0.0))
+    drive = np.array([-1.0, 0.0, 0.0])
+    for z, held in ((0.26, True), (0.60, False), (high - REACH_MARGIN + 0.002, False)):
+        head = np.array([-RING_STAND_OFF, 0.0, z])
+        assert ring_reachable(ym, f, head, drive) is held, z
