@@ -177,7 +177,7 @@ def unreachable_ring(
                     low, high = _side_band(ym)
                     top = (
                         f" (from above it holds one {_from_above_top(ym):.3f} m up at most; "
-                        f"level, the wrist rolled a quarter turn, {low + REACH_MARGIN:.3f}-"
+                        f"the wrist rolled a quarter turn, {low + REACH_MARGIN:.3f}-"
                         f"{high - REACH_MARGIN:.3f} m up)"
                     )
                 return part, (

@@ -6,9 +6,11 @@ The ring's axis is the TCP's x, its centre `ring_in_tcp` ahead of the TCP. Three
   holds a bar (TCP x vertical), the base `Fasten.reach` behind the TCP;
 - ``above``: a fastener driven level, low down: the hand pointing down, its x along the
   fastener, the base `DOWN_REACH` back from the face the head is in;
-- ``side``: a fastener driven level, higher than the hand from above holds: the hand level,
-  the wrist rolled a quarter turn so that the TCP's x (the ring's axis) lies level across
-  the approach, along the fastener. The approach is either way across the fastener; the
+- ``side``: a fastener driven level, higher than the hand from above holds: the wrist rolled
+  a quarter turn so that the TCP's x (the ring's axis) lies level across the approach, along
+  the fastener, the approach pointed `SIDE_TILT` below level (level, the hand and the tool
+  saturate arm joint 4, which then limit-cycles: measured). The approach is either way across
+  the fastener (in plan); the
   base stands on the approach line (`SIDE_REACH` behind the TCP), further back, or turned off
   it with the arm swung to keep the tool on the line (`SIDE_STANCES`). Each stance is tried
   before anything moves: its base keeps clear of the fixtures (the platform, the fence), the
@@ -34,6 +36,7 @@ from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import SkillFailure, ik_config
 from ikeabot.sim.skills.grasp import UP
 from ikeabot.sim.skills.reach import ROLL_COS
+from ikeabot.sim.skills.reach import SIDE_TILT as REACH_SIDE_TILT
 from ikeabot.sim.skills.screw import ring_in_tcp
 from ikeabot.transforms import frame_from_axes
 
@@ -50,11 +53,14 @@ RING_STAND_OFF = 0.04
 #: How far ahead of the base (m) the tool coming from above meets a head (the down-pointing
 #: hand reaches 0.30-0.36 m ahead with its TCP up to about 0.22 m high).
 DOWN_REACH = 0.33
-#: The quarter-turned level hand's TCP this far (m) ahead of the base centre: the arm holds
-#: it level, rolled, from about 0.15 m to 0.45 m up there (`reach.side_band`: 0.11-0.53 m
-#: with the base free), and `SIDE_PRE` nearer too (0.26 m up: from 0.55 m ahead; nearer, the
-#: elbow is on its limit). Further out the stretched arm sags (~7 mm at 0.6 m).
-SIDE_REACH = 0.56
+#: The quarter-turned hand's TCP this far (m) ahead of the base centre (level distance): at
+#: a ring 0.26 m up the arm reaches it from 0.36-0.56 m, and `SIDE_PRE` nearer too; a less
+#: stretched arm loads joints 2 and 3 less.
+SIDE_REACH = 0.48
+#: For ``side``: the approach points this far (rad) below level. Level, the hand and the
+#: tool load arm joint 4 with ~2.0 N m against gravity (1.76 N m without the tool; its effort
+#: is 2.0 N m): it limit-cycles about its command by up to 0.4 rad (measured).
+SIDE_TILT = REACH_SIDE_TILT
 #: For ``side``: how far back (m) along the approach the ring starts from.
 SIDE_PRE = 0.05
 #: Stances tried for the ``side`` pose, in this order: (metres further back along the
@@ -87,6 +93,11 @@ class RingPose:
     arm_pre: tuple[float, ...] | None = None
 
 
+def tilted(a: np.ndarray) -> np.ndarray:
+    """The ``side`` pose's approach: level direction `a` pointed `SIDE_TILT` down."""
+    return math.cos(SIDE_TILT) * a - math.sin(SIDE_TILT) * UP
+
+
 def level_drive(f: Fastener, world: World) -> bool:
     """Whether `f` is driven up or down (the ring comes in level, its axis vertical)."""
     return abs(float(f.world_head(world)[1][2])) > 0.7
@@ -103,7 +114,7 @@ def ring_target(
     ring = ring_in_tcp(robot)
     if pose.how == "side":
         assert pose.approach is not None
-        a = np.asarray(pose.approach, float)
+        a = tilted(np.asarray(pose.approach, float))
         R = frame_from_axes(u, a)
         at = c - R @ ring - a * back + UP * lift
         return IkTarget(at, a, u, roll_symmetric=True, roll_weight=1.0)

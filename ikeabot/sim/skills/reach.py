@@ -7,10 +7,10 @@ screw skills may hold a bar that goes into a hole high up (the stacked stool's l
 at any distance (`highest_level`, the base free to stand where it likes: a team carry sets a
 panel down there) is `level_height` at its best reach. `from_above_height` is the same bound
 for the Torq ring of a tool coming from above (a fastener driven level). `side_band` is the
-band of heights a level hand with its wrist rolled a quarter turn holds (the TCP's x, the
-ring's axis, level across the approach: the other pose for a fastener driven level), the base
-free to stand where it likes (whole-body IK; the TCP sits a few mm off the wrist's roll axis,
-so the arm alone, base fixed, cannot keep the approach level once the wrist is rolled).
+band of Torq ring heights a hand with its wrist rolled a quarter turn holds (the TCP's x, the
+ring's axis, level across the approach, the approach `SIDE_TILT` below level: the other pose
+for a fastener driven level), the base free to stand where it likes (whole-body IK; the TCP
+sits a few mm off the wrist's roll axis, so the arm alone, base fixed, misses by that much).
 """
 
 from __future__ import annotations
@@ -88,6 +88,9 @@ def from_above_height(ym: YoubotModel, reach: float, ahead: float, tol: float = 
     return _highest(ok, 0.0, 0.6, 0.05, tol)
 
 
+#: The quarter-turned hand's approach points this far (rad) below level (`fasten_pose`:
+#: level, the tool's weight saturates arm joint 4).
+SIDE_TILT = 0.5
 #: How far behind the TCP (m) the whole-body IK of `side_ok` starts the base.
 SIDE_SEED_BACK = 0.55
 #: The quarter-turned wrist counts as rolled when the TCP's x is this close to the wanted
@@ -95,9 +98,10 @@ SIDE_SEED_BACK = 0.55
 ROLL_COS = 0.998
 
 
-def side_ok(ym: YoubotModel, z: float) -> bool:
-    """Whether a level hand with its wrist rolled a quarter turn (TCP x level, across the
-    approach) gets its TCP `z` m above the floor, the base free (whole-body IK)."""
+def side_ok(ym: YoubotModel, z: float, ahead: float = 0.07) -> bool:
+    """Whether a hand with its wrist rolled a quarter turn (TCP x level, across the
+    approach), its approach `SIDE_TILT` below level, holds a point `ahead` m in front of the
+    TCP (the Torq ring's centre) `z` m above the floor, the base free (whole-body IK)."""
     import pinocchio as pin
 
     seeds = []
@@ -105,9 +109,10 @@ def side_ok(ym: YoubotModel, z: float) -> bool:
         s = s.copy()
         s[0] = -SIDE_SEED_BACK
         seeds.append(s)
-    approach, roll = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
+    approach = np.array([np.cos(SIDE_TILT), 0.0, -np.sin(SIDE_TILT)])
+    roll = np.array([0.0, 1.0, 0.0])
     opts = IkOptions(dofs=WHOLE_BODY_DOFS, max_iter=300, joint_cost={0: 3.0, 1: 3.0, 2: 3.0})
-    target = IkTarget(np.array([0.0, 0.0, z]), approach, roll, roll_weight=1.0)
+    target = IkTarget(np.array([0.0, 0.0, z]) - approach * ahead, approach, roll, roll_weight=1.0)
     res = solve_ik_multi(ym, seeds, target, opts)
     if not res.converged:
         return False
@@ -118,8 +123,8 @@ def side_ok(ym: YoubotModel, z: float) -> bool:
 
 
 def side_band(ym: YoubotModel, tol: float = 0.002) -> tuple[float, float]:
-    """The lowest and highest TCP (m above the floor) of a level hand with its wrist rolled
-    a quarter turn (`side_ok`), to within `tol`; (nan, nan) when it holds none."""
+    """The lowest and highest Torq ring (m above the floor) a hand with its wrist rolled a
+    quarter turn holds (`side_ok`), to within `tol`; (nan, nan) when it holds none."""
     top = _highest(lambda z: side_ok(ym, z), 0.3, 1.0, 0.1, tol)
     if top != top:  # nan: none from 0.3 m up; nothing below holds it either (taken so)
         return float("nan"), float("nan")

@@ -68,8 +68,8 @@ SHIPPED_NOT_YET = {
     "the floor; makespan 1.24x the bound (docs/demo.md)",
     "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
     "the platform as the bench is built for the flip; standing on the floor every screw's ring "
-    "would be held (the stretcher's upper ones, 0.165 m up and driven level, by the level hand "
-    "with its wrist rolled a quarter turn: 0.11-0.53 m), docs/demo.md",
+    "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
+    "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
     "bookshelf": "assembled on its back (shelves slid onto their dowels, the second side panel "
     "carried onto them across its face; every part within 0.3 mm), but the makespan is 1.23x "
     "the lower bound, over 1.1x: three robots run one two-robot shelf step at a time while "
@@ -77,11 +77,10 @@ SHIPPED_NOT_YET = {
     "(`make_blueprint(work=...)`, not wired in) three slides run at once and two robots' "
     "paths cross (198.8 s): the dispatcher would need to give each lane the robot that "
     "reaches it without crossing (80.8 s = bound when it does), docs/demo.md",
-    "cube_shelf": "exit 4: built on its back, the panels' cams are driven level, their Torq "
-    "rings 0.260 m up; the fasten skill takes the level hand with its wrist rolled a quarter "
-    "turn from a stance it searches round the ring, but with the tool held and the arm that "
-    "low and stretched joint 4 limit-cycles (up to 0.4 rad): the ring ends 34-63 mm off the "
-    "cam, the panels stay unfastened, and side[1]'s carry finds its preconditions unmet",
+    "cube_shelf": "exit 4: built on its back, both panels' cams (rings 0.26 m up, driven "
+    "level) are drawn home with the wrist rolled a quarter turn, the panels fixed within 1.8 mm "
+    "/ 1.3 deg, but side[1]'s carry onto their free ends stops: a hole pair 6.4 mm off its "
+    "axis (the panels' 1.1-1.3 deg tilt is 7 mm at their 0.364 m far ends), docs/demo.md",
 }
 
 

@@ -144,3 +144,22 @@ def test_a_ring_above_every_pose_is_refused_naming_its_height() -> None:
         r = add_robot(w, "r0", (1.0, 0.15, math.pi))
         with pytest.raises(SkillFailure, match=r"0\.60\d m up, driven level\): neither from above"):
             choose_pose(w, r, HIGH_CAM, 0.48)
+
+
+@pytest.mark.slow
+def test_a_cam_too_high_for_the_tool_from_above_is_drawn_home_with_the_wrist_rolled() -> None:
+    """The cam 0.26 m up on the 0.18 m platform (as the cube shelf's): the tool comes in
+    with the wrist rolled a quarter turn, pointed down (`SIDE_TILT`), and the cam draws a
+    3 mm gap home; the panel is fixed."""
+    with World() as w:
+        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
+        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
+        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)
+        assert res.ok, res.message
+        (res,) = run_skills(w, [Fasten(r, "panel", (HIGH_CAM,))], 120.0)
+        assert res.ok, res.message
+        assert any(p.name.startswith("ring_down") for p in res.phases)  # the rolled pose
+        state = w.threads["panel"]
+        assert isinstance(state, JoinState) and state.fastened
+        assert abs(state.measured_depth(w)) < 5e-4

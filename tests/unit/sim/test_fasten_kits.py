@@ -82,7 +82,7 @@ def test_standing_on_the_floor_the_seat_and_stretcher_screws_are_reached() -> No
     stuck = unreachable_ring(bp, ("stretcher",), trans(0.0, 0.0, 0.92), work)
     assert stuck is not None and stuck[0] == "stretcher"
     assert "0.635 m above the floor (driven level)" in stuck[1]
-    assert "level, the wrist rolled a quarter turn, 0.11" in stuck[1]
+    assert "the wrist rolled a quarter turn, 0.0" in stuck[1]
 
 
 @pytest.mark.parametrize("down", ["+y", "-y"])

@@ -116,10 +116,10 @@ def test_the_tool_from_above_holds_its_ring_up_to_the_height_found() -> None:
 
 
 def test_the_level_hand_rolled_a_quarter_turn_holds_a_band_of_heights() -> None:
-    """A fastener driven level higher than the tool from above holds is turned with the hand
-    level and the wrist rolled a quarter turn (the ring's axis level, across the approach):
-    `side_band` is where that pose holds the TCP, the base free (whole-body IK), the roll
-    checked (`side_ok`). A ring 0.26 m up (the cube shelf's cams) is held, one 0.6 m up not,
+    """A fastener driven level higher than the tool from above holds is turned with the wrist
+    rolled a quarter turn (the ring's axis level, across the approach, which points
+    `SIDE_TILT` down): `side_band` is where that pose holds the ring, the base free
+    (whole-body IK), the roll checked (`side_ok`). A ring 0.26 m up (the cube shelf's cams) is held, one 0.6 m up not,
     and `ring_reachable` agrees (within `REACH_MARGIN`)."""
     from ikeabot.demo.panel_fasteners import ring_reachable
     from ikeabot.sim.skills.fasten import RING_STAND_OFF, Fastener
@@ -128,7 +128,7 @@ def test_the_level_hand_rolled_a_quarter_turn_holds_a_band_of_heights() -> None:
     ym = YoubotModel.build()
     low, high = side_band(ym)
     assert (low, high) == side_band_of()
-    assert 0.08 < low < 0.16 and 0.45 < high < 0.58  # measured: 0.106, 0.533
+    assert low < 0.05 and 0.36 < high < 0.44  # measured: 0.002, 0.397
     assert side_ok(ym, 0.26) and not side_ok(ym, 0.60)
     assert side_ok(ym, low + 0.003) and not side_ok(ym, high + 0.01)
     f = Fastener("cam", "p", "p", (0.0, 0.0, 0.0), (-1.0, 0.0, 0.0))
