@@ -64,12 +64,13 @@ SHIPPED_NOT_YET = {
     "ends 17.5 deg off upright: two lower legs land on the 0.18 m flip platform, two on "
     "the floor; makespan 1.24x the bound (docs/demo.md)",
     "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
-    "the platform as the bench is built for the flip; standing on the floor the seat's would "
-    "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
-    "above holds a ring 0.154 m up at most), docs/demo.md",
-    "cube_shelf": "exit 3 before simulation: built on its back, the panels' cams are driven "
-    "level, their Torq rings 0.260 m up, and the fasten skill brings the tool from above, where "
-    "the arm holds a ring 0.154 m up at most (it has no level pose rolled for them)",
+    "the platform as the bench is built for the flip; standing on the floor every screw's ring "
+    "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
+    "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
+    "cube_shelf": "exit 4: built on its back, both panels' cams (rings 0.26 m up, driven "
+    "level) are drawn home with the wrist rolled a quarter turn, the panels fixed within 1.8 mm "
+    "/ 1.3 deg, but side[1]'s carry onto their free ends stops: a hole pair 6.4 mm off its "
+    "axis (the panels' 1.1-1.3 deg tilt is 7 mm at their 0.364 m far ends), docs/demo.md",
 }
 
 
