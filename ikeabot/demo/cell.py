@@ -47,12 +47,20 @@ from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
 from ikeabot.sim.robot import SimRobot, add_robot
-from ikeabot.sim.skills.flip import FLIP_REACH, FLIP_STAND_OFF
+from ikeabot.sim.skills.flip import (
+    FLIP_REACH,
+    FLIP_STAND_OFF,
+    QuarterTurn,
+    hinge_lines,
+    landing,
+)
 from ikeabot.sim.skills.manipulation import CARRY_REACH
 from ikeabot.sim.world import Camera, PartSpec, World
 from ikeabot.transforms import inv, rot4, trans
 
 Spot = tuple[float, float, float]  # x, y, yaw
+#: Points the flipped assembly lands on lie this close to its lowest (m).
+FOOT_TOL = 0.005
 
 
 @dataclass(frozen=True)
@@ -167,6 +175,48 @@ def _half_width(
     return out
 
 
+def landing_feet(
+    bp: Blueprint,
+    models: dict[str, PartModel],
+    root_pose: np.ndarray,
+    work: np.ndarray,
+    lo: np.ndarray,
+    size: tuple[float, float, float],
+    stand: float,
+) -> np.ndarray:
+    """The world points the assembly rests on after the flip (n x 3): every part's box
+    corners (the base part's too) in its work frame, turned through the flip's two hinges
+    (`hinge_lines`, the near bars' edge taken 1 mm in, as without them), and of those the
+    lowest (within `FOOT_TOL`)."""
+    box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    to_work = _from_base(work)
+    pts = [lo + (box + 1) * (np.asarray(size) / 2)]
+    for part, m in models.items():
+        T = to_work @ bp.parts[part][1]
+        pts.append((box * np.asarray(m.half_extents) + m.centre) @ T[:3, :3].T + T[:3, 3])
+    profile = np.vstack(pts)
+    turns = tuple(QuarterTurn(p0, p1, ()) for p0, p1 in hinge_lines(size, stand, profile, None, lo))
+    world = landing(profile, root_pose @ work, turns)
+    return world[world[:, 2] <= world[:, 2].min() + FOOT_TOL]
+
+
+def check_landing(feet: np.ndarray, platform, height: float, root: str) -> None:
+    """A BackendError (exit 3) unless every point the flipped assembly lands on is over the
+    flip platform (it would come to rest tilted, part on the platform and part on the
+    floor)."""
+    for p in feet:
+        if not any(
+            all(abs(float(p[k]) - c[k]) <= h[k] + 1e-6 for k in (0, 1))
+            and abs(c[2] + h[2] - height) < 1e-6
+            for _, c, h in platform
+        ):
+            raise cannot_build(
+                f"after the flip the assembly would land at ({p[0]:.3f}, {p[1]:.3f}) m, off "
+                f"the {height:.2f} m flip platform: it would not stand level",
+                f"part `{root}`",
+            )
+
+
 def _work_frame(bp: Blueprint, centre: np.ndarray) -> np.ndarray:
     """The base part's work frame (see `Layout.work`), or a BackendError when its parts join
     it on several faces (or on none of its box's)."""
@@ -225,6 +275,15 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
     stand = _stand_off(bp, models, float(centre[2] + half[2]), work)
     x_far = -(sz + stand) + 0.01  # the near turn's hinge line, less a centimetre
     x_end = -(sz + stand + sx) - 0.05  # the assembly stands between x_far and here
+    end_half_y = sy / 2 + f.standing_margin
+    feet = np.zeros((0, 3))
+    if bp.team_action:
+        # Where the assembly lands after the flip's last turn (its lowest points): the
+        # platform's end reaches past them all, so it stands on one level (a stool's lower
+        # top, wider than its table top, lands beyond the table top's own length).
+        feet = landing_feet(bp, models, root_pose, work, centre - half, (sx, sy, sz), stand)
+        x_end = min(x_end, float(feet[:, 0].min()) - 0.05)
+        end_half_y = max(end_half_y, float(np.abs(feet[:, 1]).max()) + f.standing_margin)
     x_edge = sx + 0.02
     platform = (
         (
@@ -235,9 +294,11 @@ def plan_layout(bp: Blueprint, robot_types: dict[str, str], fixture: Fixture = F
         (
             "platform_end",
             ((x_end + x_far) / 2, 0.0, f.platform_height / 2),
-            ((x_far - x_end) / 2, sy / 2 + f.standing_margin, f.platform_height / 2),
+            ((x_far - x_end) / 2, end_half_y, f.platform_height / 2),
         ),
     )
+    if bp.team_action and not chosen.frame.lying:
+        check_landing(feet, platform, f.platform_height, root)
     if not bp.team_action:  # nothing is turned over: the platform ends with the base part
         x_lo = -(x_edge - sx)
         platform = (

@@ -644,23 +644,60 @@ def flip_turns(
         in_body = None if T_bar is None else trans(*c) @ T_bar @ T_tcp
         return FlipGrasp(part, T_tcp, float(extent[b]), in_body)
 
-    # How far the assembly sticks out past the hinge edge x = 0 (under 1 mm: flush).
-    out = 0.0 if profile is None else float(np.min(np.asarray(profile)[:, 0])) - c[0]
-    x_hinge = out if out < -OVERHANG_TOL else 0.0
     ins = near_in_top or (None, None)
     h0, h1 = bar_grasp(near[0], ins[0], 1.0), bar_grasp(near[1], ins[1], -1.0)
-    t1 = QuarterTurn(np.array([x_hinge, sy, 0.0]) + c, np.array([x_hinge, 0.0, 0.0]) + c, (g0, g1))
-    tip = sz + stand_off
     # The second hinge runs along the near bars' outer faces at their tips (the edge they
     # stand on after turn 1).
-    edge = 0.001
+    edge = None
     if near_in_top is not None:
         box = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)]) * extent
         edge = min(float((box @ T[:3, :3].T + T[:3, 3])[:, 0].min()) for T in near_in_top)
+    (a0, a1), (b0, b1) = hinge_lines(size, stand_off, profile, edge, corner)
+    return (QuarterTurn(a0, a1, (g0, g1)), QuarterTurn(b0, b1, (h0, h1)))
+
+
+Line = tuple[np.ndarray, np.ndarray]
+
+
+def hinge_lines(
+    size: tuple[float, float, float],
+    stand_off: float,
+    profile: np.ndarray | None = None,
+    edge: float | None = None,
+    corner: Sequence[float] | None = None,
+) -> tuple[Line, Line]:
+    """The two hinge lines of `flip_turns` (p0, p1 in the base part's frame; arguments as
+    there): turn 1 on the base part's edge x = 0, or out on the assembly's outline where it
+    overhangs that edge (`profile`); turn 2 at the parts' tips (height ``size[2] +
+    stand_off``) along x = ``edge`` (the near bars' outer faces, in the box's corner frame;
+    None: 1 mm in), or along the overhang's outline."""
+    _, sy, sz = size
+    c = np.zeros(3) if corner is None else np.asarray(corner, float)
+    # How far the assembly sticks out past the hinge edge x = 0 (under 1 mm: flush).
+    out = 0.0 if profile is None else float(np.min(np.asarray(profile)[:, 0])) - c[0]
+    x_hinge = out if out < -OVERHANG_TOL else 0.0
+    e = 0.001 if edge is None else edge
     if x_hinge < 0.0:  # the assembly lies on its overhang after turn 1
-        edge = min(edge, x_hinge)
-    t2 = QuarterTurn(np.array([edge, sy, tip]) + c, np.array([edge, 0.0, tip]) + c, (h0, h1))
-    return (t1, t2)
+        e = min(e, x_hinge)
+    tip = sz + stand_off
+    return (
+        (np.array([x_hinge, sy, 0.0]) + c, np.array([x_hinge, 0.0, 0.0]) + c),
+        (np.array([e, sy, tip]) + c, np.array([e, 0.0, tip]) + c),
+    )
+
+
+def landing(points: np.ndarray, T_body: np.ndarray, turns: Sequence[QuarterTurn]) -> np.ndarray:
+    """Where points of the body (n x 3, its frame) end up in the world after the turns, the
+    body starting at world pose `T_body`: each turn a rotation by its angle about its hinge
+    line, placed where the body lies when that turn begins (the body rigid, resting on
+    nothing but the hinges)."""
+    T = np.asarray(T_body, float)
+    for t in turns:
+        c0 = (T @ np.append(t.p0, 1.0))[:3]
+        c1 = (T @ np.append(t.p1, 1.0))[:3]
+        axis = (c1 - c0) / np.linalg.norm(c1 - c0)
+        T = rot4(axis, t.angle, c0) @ T
+    return np.asarray(points, float) @ T[:3, :3].T + T[:3, 3]
 
 
 def reframe(turns: tuple[QuarterTurn, ...], body: str, F: np.ndarray) -> tuple[QuarterTurn, ...]:
@@ -700,6 +737,8 @@ __all__ = [
     "turned",
     "flip_turns",
     "grasp_miss",
+    "hinge_lines",
     "inv",
+    "landing",
     "reframe",
 ]

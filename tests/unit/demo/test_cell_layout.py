@@ -603,3 +603,52 @@ def test_an_assembly_too_tall_every_way_is_refused_naming_each_way(tmp_path: Pat
     assert text.count("= note: built on its +y face") == 1
     assert "`side_panel[1]` would be held 0.57 m up" in text
     assert text.count("= note:") == 4
+
+
+def _feet(kit: str):
+    from ikeabot.demo.cell import Fixture, landing_feet
+
+    bp = make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), tuple(CREW))
+    lay = plan_layout(bp, CREW)
+    size = tuple(2 * h for h in lay.root_half)
+    lo = lay.root_centre - np.asarray(lay.root_half)
+    feet = landing_feet(bp, lay.models, lay.root_pose, lay.work, lo, size, lay.stand_off)
+    return lay, feet, Fixture().platform_height
+
+
+@pytest.mark.parametrize("kit", ["stool", "lack", "three_leg_stool"])
+def test_the_flipped_assembly_lands_on_the_platform_end(kit: str) -> None:
+    from ikeabot.demo.cell import check_landing
+
+    lay, feet, height = _feet(kit)
+    _, c, h = next(b for b in lay.platform if b[0] == "platform_end")
+    assert c[2] + h[2] == pytest.approx(height)
+    # every point it lands on is over the platform (its end and the part under the base
+    # part are one level), clear of the far end and the sides
+    assert np.all(feet[:, 0] >= c[0] - h[0] + 0.02)
+    assert np.all(np.abs(feet[:, 1] - c[1]) <= h[1] - 0.02)
+    assert np.allclose(feet[:, 2], feet[:, 2].min(), atol=0.005)
+    check_landing(feet, lay.platform, height, lay.root)
+
+
+def test_the_stools_lower_top_sizes_the_platform_end() -> None:
+    from ikeabot.demo.cell import check_landing
+
+    lay, feet, height = _feet("stool")
+    # the lower legs land 0.651 m apart (the lower top's width), beyond the table top's
+    # 0.551 m: a platform end sized from the table top alone would leave two on the floor
+    assert float(np.ptp(feet[:, 0])) == pytest.approx(0.651, abs=0.003)
+    name, c, h = next(b for b in lay.platform if b[0] == "platform_end")
+    x_far = c[0] + h[0]
+    short = -(0.05 + lay.stand_off + 0.551) - 0.05  # the table top's length alone
+    cut = tuple(
+        (n, ((x_far + short) / 2, c[1], c[2]), ((x_far - short) / 2, h[1], h[2]))
+        if n == name
+        else (n, cc, hh)
+        for n, cc, hh in lay.platform
+    )
+    with pytest.raises(BackendError) as err:
+        check_landing(feet, cut, height, lay.root)
+    assert err.value.problem.exit_code == EXIT_CANNOT_BUILD
+    assert "off the 0.18 m flip platform" in str(err.value.problem.message)
+    assert "table_top" in str(err.value.problem.where)
