@@ -63,9 +63,10 @@ def test_a_kit_never_seen_is_built_end_to_end(kit: str, tmp_path: Path) -> None:
 
 
 SHIPPED_NOT_YET = {
-    "stool": "everything is built and both turns of the flip go through, but the stool "
-    "ends 17.5 deg off upright: two lower legs land on the 0.18 m flip platform, two on "
-    "the floor; makespan 1.24x the bound (docs/demo.md)",
+    "stool": "assembled and upright (the platform's far end sized from where the flip lands "
+    "it; worst part 0.96 mm / 0.86 deg), but the makespan is 1.18x the bound (577.9 s vs "
+    "488.2 s): one assembler screws the four lower legs one after another (34-40 s each, "
+    "12-18 s of it driving) while the deliverer waits 73 s for the flip (docs/demo.md)",
     "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
     "the platform as the bench is built for the flip; standing on the floor the seat's would "
     "be reached, but not the stretcher's upper screws (0.165 m up, driven level; the tool from "
