@@ -34,6 +34,7 @@ from ikeabot.sim.skills.base import (
 )
 from ikeabot.sim.skills.grasp import UP, EdgeGrasp, TopDownGrasp
 from ikeabot.sim.skills.navigate import _Coarse, precise
+from ikeabot.sim.skills.retract import retreat
 from ikeabot.sim.thread import ThreadState
 from ikeabot.transforms import inv, rot4, trans
 
@@ -146,14 +147,11 @@ def level_back_off(robot: SimRobot, distance: float = 0.08) -> TcpMove:
 
 
 def back_off(robot: SimRobot) -> TcpMove:
-    """Draw the hand 8 cm straight back along the gripper's approach axis."""
-    T = robot.tcp_pose()
-    return TcpMove(
-        robot,
-        IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0]),
-        speed=0.15,
-        name="back_off",
-    )
+    """Draw the hand 8 cm straight back along the gripper's approach axis, the base backing
+    with it when the arm alone does not reach (`retreat`: a level hand near the reach limit;
+    carried_top at 120 Hz released a leg with the TCP 7 mm lower and 1.2 deg tilted than at
+    240 Hz, and the arm-only back-off missed by 12 mm)."""
+    return retreat(robot, 0.08, name="back_off")
 
 
 class PickUp(Skill):

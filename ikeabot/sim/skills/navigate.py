@@ -27,6 +27,7 @@ from ikeabot.sim.skills.base import (
     arm_target,
     base_mask,
 )
+from ikeabot.sim.skills.retract import Retract, hand_near
 from ikeabot.transforms import wrap
 
 if TYPE_CHECKING:
@@ -550,6 +551,12 @@ class _Coarse(Phase):
         self.blocked = ""
         self._tried = 0.0
         self._goal0 = self.goal
+        # Never drive with the hand at a part it does not hold: draw it back first.
+        near = hand_near(world, self.robot)
+        self.retract: Retract | None = None if near is None else Retract(self.robot, near)
+        if self.retract is not None:
+            self.retract.enter(world)
+            return
         self._plan(world)
 
     def _plan(self, world: World) -> bool:
@@ -592,6 +599,11 @@ class _Coarse(Phase):
         return True
 
     def update(self, world: World, t: float) -> bool:
+        if self.retract is not None:
+            if not self.retract.update(world, t):
+                return False
+            self.retract = None
+            self._tried = t - 1.0  # plan now
         if not self.legs:
             if t - self._tried < 1.0:
                 return False

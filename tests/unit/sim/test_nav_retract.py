@@ -1,0 +1,85 @@
+"""A drive never starts with the hand at a part it does not hold: the arm is drawn back and
+folded in first (`ikeabot/sim/skills/retract.py`, checked by the coarse drive)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import ikeabot.sim.skills.navigate as nav
+from ikeabot.kinematics.ik import IkTarget
+from ikeabot.sim.robot import TUCK, add_robot
+from ikeabot.sim.skills.base import JointMove, arm_mask, ik_config, run_skills
+from ikeabot.sim.skills.navigate import Navigate
+from ikeabot.sim.skills.retract import hand_near
+from ikeabot.sim.world import PartSpec, World
+from ikeabot.transforms import trans
+
+#: A 2 x 2 x 40 cm bar standing at x = 0.50 m, between the open fingers of a level hand.
+BAR_AT = (0.50, 0.0)
+BAR_HALF = (0.01, 0.01, 0.20)
+
+
+def _hand_over_bar(w: World):
+    """A robot at the origin whose open level hand is round a standing bar (no grasp)."""
+    w.add_floor()
+    r = add_robot(w, "r", (0.0, 0.0, 0.0))
+    r.open_to(0.05)
+    tcp = IkTarget(np.array([*BAR_AT, 0.35]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    move = JointMove(r, ik_config(r, tcp), arm_mask(), speed=0.9)
+    move.enter(w)
+    t = 0.0
+    while not move.update(w, t):
+        w.step()
+        t += w.dt
+    pose = trans(BAR_AT[0] - BAR_HALF[0], BAR_AT[1] - BAR_HALF[1], 0.0)
+    w.add_parts({"bar": PartSpec("bar", "box", pose, BAR_HALF, 0.2)})
+    w.step(30)
+    return r
+
+
+def _bar_xy(w: World) -> np.ndarray:
+    return w.part_pose("bar")[:2, 3].copy()
+
+
+def _drive_away(w: World, r) -> list:
+    # A quarter turn away: the hand would sweep sideways through the bar.
+    return run_skills(w, [Navigate(r, (0.0, 1.2, math.pi / 2))], max_time=60.0)
+
+
+@pytest.mark.slow
+def test_a_drive_with_the_hand_at_a_part_draws_the_arm_back_first() -> None:
+    with World() as w:
+        r = _hand_over_bar(w)
+        assert hand_near(w, r) == "bar"
+        before = _bar_xy(w)
+        [res] = _drive_away(w, r)
+        assert res.ok, res.message
+        assert np.linalg.norm(_bar_xy(w) - before) < 0.005
+        assert w.part_pose("bar")[2, 2] > 0.999  # still standing
+        assert np.allclose(r.q()[3:8], TUCK, atol=0.05)
+        assert np.linalg.norm(r.q()[:2] - [0.0, 1.2]) < 0.01
+
+
+@pytest.mark.slow
+def test_without_the_guard_the_same_drive_drags_the_part(monkeypatch) -> None:
+    """The scene above is one the guard matters in: without it the bar is pushed over."""
+    monkeypatch.setattr(nav, "hand_near", lambda world, robot: None)
+    with World() as w:
+        r = _hand_over_bar(w)
+        before = _bar_xy(w)
+        _drive_away(w, r)
+        moved = np.linalg.norm(_bar_xy(w) - before)
+        assert moved > 0.02 or w.part_pose("bar")[2, 2] < 0.9
+
+
+def test_a_clear_hand_is_not_near_anything() -> None:
+    with World() as w:
+        w.add_floor()
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        pose = trans(1.5, 0.0, 0.0)
+        w.add_parts({"bar": PartSpec("bar", "box", pose, BAR_HALF, 0.2)})
+        w.step(2)
+        assert hand_near(w, r) is None
