@@ -13,7 +13,7 @@ from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.robot import TUCK, add_robot
 from ikeabot.sim.skills.base import JointMove, arm_mask, ik_config, run_skills
 from ikeabot.sim.skills.navigate import Navigate
-from ikeabot.sim.skills.retract import hand_near
+from ikeabot.sim.skills.retract import hand_near, retreat
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import trans
 
@@ -83,3 +83,30 @@ def test_a_clear_hand_is_not_near_anything() -> None:
         w.add_parts({"bar": PartSpec("bar", "box", pose, BAR_HALF, 0.2)})
         w.step(2)
         assert hand_near(w, r) is None
+
+
+def test_a_level_hand_at_the_reach_limit_backs_off_with_the_base() -> None:
+    """A level hand 0.42 m ahead, 0.40 m up (a carried_top leg's place): 8 cm straight back
+    is out of the arm's reach alone (15 mm off), so the base backs with it."""
+    with World() as w:
+        w.add_floor()
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        level = IkTarget(
+            np.array([0.42, 0.0, 0.40]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+        )
+        move = JointMove(r, ik_config(r, level), arm_mask(), speed=0.9)
+        move.enter(w)
+        t = 0.0
+        while not move.update(w, t):
+            w.step()
+            t += w.dt
+        p0 = r.tcp_pose()[:3, 3].copy()
+        back = retreat(r)
+        assert back.whole_body
+        back.enter(w)
+        t = 0.0
+        while not back.update(w, t):
+            w.step()
+            t += w.dt
+        assert r.tcp_pose()[:3, 3] == pytest.approx(p0 - np.array([0.08, 0.0, 0.0]), abs=0.003)
+        assert r.q()[0] < -0.005  # the base backed
