@@ -31,7 +31,7 @@ from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
 from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
-from ikeabot.sim.world import DEFAULT_STEPPING, Stepping
+from ikeabot.sim.world import DEMO_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
 
 DEFAULT_ROBOTS = ("deliverer", "assembler", "assembler_2")
@@ -49,7 +49,7 @@ class DemoOptions:
     frame_period: float = 1.0  # simulated seconds between GIF frames
     gif_fps: float = 12.0
     progress: bool = True
-    stepping: Stepping = DEFAULT_STEPPING
+    stepping: Stepping = DEMO_STEPPING
     faults: FaultSpec = field(default_factory=FaultSpec)
     max_replans: int = 6
 

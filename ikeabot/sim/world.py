@@ -156,6 +156,10 @@ FINE_KINDS = frozenset({"fit", "hinge"})
 #: turns (`FINE_KINDS`); the robots' motor gains follow the step (`motor_gains`). See
 #: docs/faults.md ("Speed") for what builds with it and how fast.
 FAST_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4, fine_kinds=FINE_KINDS)
+#: What `run_demo` (`ikeabot demo`, `ikeabot trials`) steps with unless told otherwise:
+#: `FAST_STEPPING`, since every regression kit builds with it (docs/faults.md, "Speed").
+#: A `World()` built by hand (the unit tests' scenes) keeps `DEFAULT_STEPPING`.
+DEMO_STEPPING = FAST_STEPPING
 
 
 @dataclass

@@ -86,6 +86,7 @@ def test_a_shifted_leg_is_taken_again_and_its_neighbour_placed_from_a_swung_stan
     # is taken by assembler_2: the place goes from a stance swung off the approach.
     from ikeabot.demo.run import DemoOptions, run_demo
     from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+    from ikeabot.sim.world import DEFAULT_STEPPING
 
     kit = Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
     if not kit.is_file():
@@ -98,6 +99,7 @@ def test_a_shifted_leg_is_taken_again_and_its_neighbour_placed_from_a_swung_stan
         progress=False,
         faults=parse_faults(DEFAULT_FAULTS),
         max_time=900.0,
+        stepping=DEFAULT_STEPPING,  # the 240 Hz schedule this seed's breakdown was found on
     )
     r = run_demo(opts, log=lambda s: None).report
     rec = r["faults"]["local_recoveries"]

@@ -12,6 +12,7 @@ from ikeabot.sim.robot import MOTOR_GAINS, add_robot, motor_gains
 from ikeabot.sim.world import (
     BASELINE_STEPPING,
     DEFAULT_STEPPING,
+    DEMO_STEPPING,
     FAST_STEPPING,
     PartSpec,
     World,
@@ -202,3 +203,13 @@ def test_a_constraint_keeps_its_force_limit_when_the_step_changes(kind: str) -> 
         assert z0 - w.part_pose("box")[2, 3] == pytest.approx(
             v0 * 0.5 + 2.81 * 0.5**2 / 2, abs=0.02
         )
+
+
+def test_the_demo_steps_with_fast_stepping_a_world_built_by_hand_with_the_default() -> None:
+    from pathlib import Path
+
+    from ikeabot.demo.run import DemoOptions
+
+    assert DEMO_STEPPING is FAST_STEPPING
+    assert DemoOptions(kit=Path("kit.yaml"), out=Path("out")).stepping is FAST_STEPPING
+    assert World.timestep == DEFAULT_STEPPING.timestep  # the unit tests' scenes: 240 Hz
