@@ -4,6 +4,7 @@ resting on its holes over it (`JoinState.rest`); and the Lack demo run under a f
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -11,7 +12,7 @@ import pybullet as pb
 
 from ikeabot.sim.joins import HolePair, JoinState
 from ikeabot.sim.thread import ThreadState
-from ikeabot.sim.world import PartSpec, World
+from ikeabot.sim.world import PartSpec, Stepping, World
 from ikeabot.transforms import pose_to_pq, trans
 
 #: The Lack kit (tests using it skip when it is not here).
@@ -62,9 +63,12 @@ def every_bar_screwed(w: World, cell: object, bp: object) -> None:
         w.threads[part] = st
 
 
-def lack_demo(out: Path, faults: str, seed: int = 0, max_time: float = 900.0) -> dict:
+def lack_demo(
+    out: Path, faults: str, seed: int = 0, max_time: float = 900.0, stepping: Stepping | None = None
+) -> dict:
     """The report of the Lack demo (no frames, no progress) under the fault spec `faults`
-    (`parse_faults`) with `seed`, run into `out`, `max_time` simulated seconds at most."""
+    (`parse_faults`) with `seed`, run into `out`, `max_time` simulated seconds at most, with
+    the demo's stepping unless `stepping` is given."""
     from ikeabot.demo.run import DemoOptions, run_demo
     from ikeabot.faults import parse_faults
 
@@ -77,4 +81,6 @@ def lack_demo(out: Path, faults: str, seed: int = 0, max_time: float = 900.0) ->
         faults=parse_faults(faults),
         max_time=max_time,
     )
+    if stepping is not None:
+        opts = dataclasses.replace(opts, stepping=stepping)
     return run_demo(opts, log=lambda s: None).report

@@ -86,10 +86,12 @@ def test_a_shifted_leg_is_taken_again_and_its_neighbour_placed_from_a_swung_stan
     # side", a repeated re-plan). Later every approach to leg[3]'s hole at the usual distance
     # is taken by assembler_2: the place goes from a stance swung off the approach.
     from ikeabot.faults import DEFAULT_FAULTS
+    from ikeabot.sim.world import DEFAULT_STEPPING
 
     if not LACK_KIT.is_file():
         pytest.skip("the Lack kit is not here")
-    r = lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=87)
+    # the 240 Hz schedule this seed's breakdown was found on
+    r = lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=87, stepping=DEFAULT_STEPPING)
     rec = r["faults"]["local_recoveries"]
     assert r["faults"]["broken"] == ["assembler_2"]
     assert any(x["kind"] == "shift" for x in rec)
