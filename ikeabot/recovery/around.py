@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+import pybullet as pb
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import (
@@ -52,7 +53,13 @@ from ikeabot.sim.skills.manipulation import (
     base_pose_for,
     nav_phases,
 )
-from ikeabot.sim.skills.navigate import footprint, outlines_clear, place_outline, robots_blocking
+from ikeabot.sim.skills.navigate import (
+    LOW,
+    footprint,
+    outlines_clear,
+    place_outline,
+    robots_blocking,
+)
 from ikeabot.sim.skills.recover import PathCheck, base_clear
 from ikeabot.sim.skills.screw import ScrewIn
 from ikeabot.sim.skills.stance import (
@@ -222,15 +229,35 @@ PLACE_STRETCH = tuple(
 )
 
 
-def _place_pose(world: World, skill: Place, a: np.ndarray) -> tuple[Pose, list[IkTarget]]:
+def spun_to(
+    T_leg: np.ndarray, T_tcp_part: np.ndarray, a: np.ndarray, centre: np.ndarray
+) -> tuple[np.ndarray, float]:
+    """`T_leg` turned about the bar's own axis (through `centre`) so that the tool that holds
+    it by `T_tcp_part` comes in along `a` (seen across the axis), and the turn (rad)."""
+    u = T_leg[:3, 0]
+    ak = (T_leg @ inv(T_tcp_part))[:3, 2]
+    p = ak - u * float(np.dot(ak, u))
+    q = np.asarray(a, float) - u * float(np.dot(a, u))
+    th = math.atan2(float(np.dot(u, np.cross(p, q))), float(np.dot(p, q)))
+    return rot4(u, th, centre) @ T_leg, th
+
+
+def _place_pose(
+    world: World, skill: Place, a: np.ndarray, spin: bool = False
+) -> tuple[Pose, list[IkTarget]]:
     """The base pose and the arm targets (over the hole, then the insert) of `skill` placing
-    from (about) approach `a`."""
+    from (about) approach `a`; with `spin`, from `a` itself, the bar turned about its axis
+    off the quarters to suit (`PlaceAround.spin`)."""
     keep = skill.hint
     skill.hint = a
     try:
-        T_tcp = skill.leg_target(world) @ inv(skill.robot.grasp.T_tcp_part)  # type: ignore[union-attr]
+        T_leg = Place.leg_target(skill, world)
     finally:
         skill.hint = keep
+    T_tp = skill.robot.grasp.T_tcp_part  # type: ignore[union-attr]
+    if spin:
+        T_leg = spun_to(T_leg, T_tp, a, skill.bar.point(T_leg, 0.0))[0]
+    T_tcp = T_leg @ inv(T_tp)
     ax, x = T_tcp[:3, 2], T_tcp[:3, 0]
     rise = PRE_LIFT
     if skill.reach_top is not None:  # as `Place`: no higher than the level hand reaches
@@ -243,72 +270,134 @@ def _place_pose(world: World, skill: Place, a: np.ndarray) -> tuple[Pose, list[I
     return base_pose_for(p, ax, PLACE_REACH), tgts
 
 
+#: Turns of the approach (rad, `TURNS` but the quarters) a threaded bar is placed from when
+#: no quarter is clear: the thread takes it at any turn about its axis.
+OFF_QUARTERS = tuple(t for t in TURNS if abs(math.remainder(t, math.pi / 2)) > 1e-6)
+
+
 class PlaceAround(Place):
     """`Place` from the first stance whose spot keeps clear of the robots that broke down
     (chosen as it starts): its four approaches from the usual distance, then each from
     further back or with the heading swung (`PLACE_STRETCH`), the arm reaching over the
-    hole and into it from there; with none broken, exactly `Place`."""
+    hole and into it from there; then, for a bar a thread takes (no `engage`: the thread
+    takes it at any turn about its axis, `ThreadState.engage`, and seats it at its blueprint
+    pose), the approaches off the quarters (`OFF_QUARTERS`), the bar turned about its axis
+    in the hand's stead; with none broken, exactly `Place`."""
 
     def __init__(self, *args, broken: Sequence[SimRobot] = (), **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.broken = tuple(broken)
         self.around: Stance | None = None
+        #: The approach the bar is turned about its axis to suit (None: a quarter's).
+        self.spin_to: np.ndarray | None = None
+
+    def leg_target(self, world: World) -> np.ndarray:
+        T = super().leg_target(world)
+        if self.spin_to is None:
+            return T
+        T_tp = self.robot.grasp.T_tcp_part  # type: ignore[union-attr]
+        return spun_to(T, T_tp, self.spin_to, self.bar.point(T, 0.0))[0]
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
         r = self.robot
         if self.broken and r.holding == self.part and r.grasp is not None:
-            T_tcp = self.leg_target(world) @ inv(r.grasp.T_tcp_part)
+            T_tcp = Place.leg_target(self, world) @ inv(r.grasp.T_tcp_part)
 
-            def search(near: str, stretch: Sequence[tuple[float, float]]) -> Stance:
+            def search(
+                near: str,
+                stretch: Sequence[tuple[float, float]],
+                turns: Sequence[float] = QUARTERS,
+                spin: bool = False,
+            ) -> Stance:
                 return clear_stance(
                     world,
                     r,
                     self.broken,
                     T_tcp[:3, 2],
-                    lambda a: _place_pose(world, self, a)[0],
-                    lambda a: _place_pose(world, self, a)[1],
+                    lambda a: _place_pose(world, self, a, spin)[0],
+                    lambda a: _place_pose(world, self, a, spin)[1],
                     near=near,
                     what=f"place: {self.part}",
-                    turns=QUARTERS,
+                    turns=turns,
                     stretch=stretch,
                 )
 
             try:  # the four approaches at the usual distance: up to the base part's edge
                 self.around = search(self.base_part, ())
             except Blocked:
-                # further back or swung: the base keeps its margin from the base part too
-                # (its corner swings nearer, and the held bar comes in over it)
-                self.around = search("", PLACE_STRETCH)
+                try:
+                    # further back or swung: the base keeps its margin from the base part
+                    # too (its corner swings nearer, and the held bar comes in over it)
+                    self.around = search("", PLACE_STRETCH)
+                except Blocked:
+                    if self.engage is not None:  # a press fit takes the bar at its quarters
+                        raise
+                    self.around = search("", PLACE_STRETCH, OFF_QUARTERS, spin=True)
+                    self.spin_to = self.around.approach
             self.hint = self.around.approach
         phases = super().plan(world)
         st = self.around
-        if st is None or (st.back == 0.0 and st.skew == 0.0):
-            return phases  # `Place`'s own stance for that approach
-        # from further back or swung: to that base, and over the hole on the arm's branch
-        # that goes on into it from there
-        nav = dict(nav_phases(r, st.base))
-        return [
-            (n, nav[n] if n in nav else self._pre_place if n == "pre_place" else f)
-            for n, f in phases
-        ]
+        if st is not None and (st.back != 0.0 or st.skew != 0.0):
+            # from further back or swung: to that base, and over the hole on the arm's
+            # branch that goes on into it from there
+            nav = dict(nav_phases(r, st.base))
+            phases = [
+                (n, nav[n] if n in nav else self._pre_place if n == "pre_place" else f)
+                for n, f in phases
+            ]
+        if self._hangs_low(world):
+            # the bar hangs lower than the navigation lets a load pass over the parts: the
+            # arm takes its pose over the hole (relative to the base) before the drive
+            phases = [("raise_load", self._raise_load), *phases]
+        return phases
+
+    def _hangs_low(self, world: World) -> bool:
+        """The held bar's lowest point is below `LOW`: the navigation would carry it over
+        low parts (the base part) it cannot pass over."""
+        r = self.robot
+        if r.holding != self.part or self.part not in world.parts:
+            return False
+        lo, _ = pb.getAABB(world.part_body(self.part), physicsClientId=world.client)
+        return float(lo[2]) < LOW
+
+    def _over_hole(self, world: World) -> tuple[Pose, list[IkTarget]]:
+        """The base pose the place ends at and the arm's targets over the hole and in it."""
+        st, spin = self.around, self.spin_to is not None
+        if st is not None:
+            base, targets = _place_pose(world, self, st.approach, spin)
+            return (st.base if (st.back or st.skew) else base), targets
+        T_leg = self.leg_target(world)
+        hint = (T_leg @ inv(self.robot.grasp.T_tcp_part))[:3, 2]  # type: ignore[union-attr]
+        return _place_pose(world, self, hint)
+
+    def _raise_load(self, world: World) -> Phase:
+        r = self.robot
+        base, targets = self._over_hole(world)
+        q = first_config(r, targets, base)
+        if q is None:
+            raise SkillFailure(f"place: {r.name} cannot reach over the hole for {self.part}")
+        q[0:3] = r.q_cmd[0:3]
+        return JointMove(r, q, arm_mask(), speed=0.9, name="raise_load")
 
     def _pre_place(self, world: World) -> Phase:
         r = self.robot
         assert self.around is not None
-        q = first_config(r, _place_pose(world, self, self.around.approach)[1])
+        spin = self.spin_to is not None
+        q = first_config(r, _place_pose(world, self, self.around.approach, spin)[1])
         if q is None:
             raise SkillFailure(f"place: {r.name} cannot reach over the hole for {self.part}")
         return JointMove(r, q, arm_mask(), speed=0.9, name="pre_place")
 
     def turned(self) -> str:
         """How the spot was changed ('' when it was not)."""
-        return _turned_text(self, f"place of {self.part}")
+        text = _turned_text(self, f"place of {self.part}")
+        if text and self.spin_to is not None:
+            text = text.replace(" from ", " (the bar turned about its axis) from ", 1)
+        return text
 
 
 def _boxes(world: World, skip: Collection[str]) -> list[np.ndarray]:
     """The static boxes and the parts (but `skip`) seen from above, as outlines."""
-    import pybullet as pb
-
     bodies = [world.parts[n].body for n in world.parts if n not in skip]
     bodies += [b for n, b in world.statics.items() if n != "floor"]
     out = []
