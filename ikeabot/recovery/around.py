@@ -55,6 +55,7 @@ from ikeabot.sim.skills.manipulation import (
 )
 from ikeabot.sim.skills.navigate import (
     LOW,
+    BaseMove,
     footprint,
     outlines_clear,
     place_outline,
@@ -270,6 +271,9 @@ def _place_pose(
     return base_pose_for(p, ax, PLACE_REACH), tgts
 
 
+#: How far (m) the open hand draws back from a placed bar (as `back_off`).
+BACK_OFF = 0.08
+
 #: Turns of the approach (rad, `TURNS` but the quarters) a threaded bar is placed from when
 #: no quarter is clear: the thread takes it at any turn about its axis.
 OFF_QUARTERS = tuple(t for t in TURNS if abs(math.remainder(t, math.pi / 2)) > 1e-6)
@@ -339,12 +343,11 @@ class PlaceAround(Place):
         st = self.around
         if st is not None and (st.back != 0.0 or st.skew != 0.0):
             # from further back or swung: to that base, and over the hole on the arm's
-            # branch that goes on into it from there
-            nav = dict(nav_phases(r, st.base))
-            phases = [
-                (n, nav[n] if n in nav else self._pre_place if n == "pre_place" else f)
-                for n, f in phases
-            ]
+            # branch that goes on into it from there; the hand let go draws back with the
+            # base (the arm at full stretch or swung may not reach 8 cm further back)
+            own = {**dict(nav_phases(r, st.base)), "pre_place": self._pre_place}
+            own["back_off"] = self._back_off
+            phases = [(n, own.get(n, f)) for n, f in phases]
         if self._hangs_low(world):
             # the bar hangs lower than the navigation lets a load pass over the parts: the
             # arm takes its pose over the hole (relative to the base) before the drive
@@ -378,6 +381,17 @@ class PlaceAround(Place):
             raise SkillFailure(f"place: {r.name} cannot reach over the hole for {self.part}")
         q[0:3] = r.q_cmd[0:3]
         return JointMove(r, q, arm_mask(), speed=0.9, name="raise_load")
+
+    def _back_off(self, world: World) -> Phase:
+        """The open hand drawn `BACK_OFF` straight back along its approach by the base (the
+        arm as it is)."""
+        r = self.robot
+        a = r.tcp_pose()[:3, 2].copy()
+        a[2] = 0.0
+        a /= max(float(np.linalg.norm(a)), 1e-9)
+        x, y, yaw = r.base_pose()
+        goal = (x - float(a[0]) * BACK_OFF, y - float(a[1]) * BACK_OFF, yaw)
+        return BaseMove(r, goal, 0.15, 0.3, tol=0.003, name="back_off")
 
     def _pre_place(self, world: World) -> Phase:
         r = self.robot
@@ -450,8 +464,6 @@ class GiverTurn(Skill):
         return True
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
-        from ikeabot.sim.skills.navigate import BaseMove
-
         if not self.broken or clear_of(
             world, self.taker, self.broken, self.taker_at(world, 0.0), 0.25
         ):
