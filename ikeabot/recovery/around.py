@@ -355,13 +355,20 @@ class PlaceAround(Place):
         return phases
 
     def _hangs_low(self, world: World) -> bool:
-        """The held bar's lowest point is below `LOW`: the navigation would carry it over
-        low parts (the base part) it cannot pass over."""
+        """The held bar's lowest point is below `LOW` (the navigation would carry it over
+        low parts, the base part, it cannot pass over) and over the hole it is not: raising
+        it there first helps."""
         r = self.robot
-        if r.holding != self.part or self.part not in world.parts:
+        if r.holding != self.part or self.part not in world.parts or r.grasp is None:
             return False
         lo, _ = pb.getAABB(world.part_body(self.part), physicsClientId=world.client)
-        return float(lo[2]) < LOW
+        if float(lo[2]) >= LOW:
+            return False
+        T_leg = self.leg_target(world)
+        over, into = self._over_hole(world)[1]
+        rise = float(over.position[2] - into.position[2])
+        ends = (self.bar.point(T_leg, 0.0), self.bar.point(T_leg, self.bar.length))
+        return min(float(e[2]) for e in ends) + rise >= LOW
 
     def _over_hole(self, world: World) -> tuple[Pose, list[IkTarget]]:
         """The base pose the place ends at and the arm's targets over the hole and in it."""

@@ -5,11 +5,13 @@ its axis and its screw end where they were."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from ikeabot.recovery.around import OFF_QUARTERS, spun_to
+from ikeabot.sim.skills.stance import BLOCKED_FOR_GOOD
 from ikeabot.transforms import inv, rot4, trans
 
 #: A vertical bar (its axis the part's x) with its screw end at the origin.
@@ -44,3 +46,62 @@ def test_the_bar_is_turned_about_its_axis_to_the_approach(deg: float, tilt: floa
     assert abs(th) <= math.pi
     # turning it to the approach it already has is no turn
     assert abs(spun_to(T, T_tp, a, centre)[1]) < 1e-9
+
+
+def _lack(tmp_path: Path, seed: int) -> dict:
+    from ikeabot.demo.run import DemoOptions, run_demo
+    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+
+    kit = Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
+    if not kit.is_file():
+        pytest.skip("the Lack kit is not here")
+    opts = DemoOptions(
+        kit=kit,
+        out=tmp_path / "out",
+        seed=seed,
+        frame_period=0.0,
+        progress=False,
+        faults=parse_faults(DEFAULT_FAULTS),
+        max_time=900.0,
+    )
+    return run_demo(opts, log=lambda s: None).report
+
+
+def _assembled(r: dict) -> None:
+    assert not any(BLOCKED_FOR_GOOD in s["message"] for s in r["steps"])
+    assert r["success"] and r["upright"]
+    assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
+    assert all(e["rotation_deg"] <= 3.0 for e in r["final_pose_error"].values())
+
+
+@pytest.mark.slow
+def test_a_place_whose_every_quarter_is_taken_turns_the_bar_about_its_axis(
+    tmp_path: Path,
+) -> None:
+    # seed 49, the default fault model: assembler_2 breaks down (130 s) on its way to place
+    # leg[2], its arm out over leg[3]'s corner: both outside quarters are taken at every
+    # distance and swing, the other two stand on the platform (before: "blocked for good",
+    # exit 4, 223.6 s). The place goes from an approach off the quarters, the bar turned
+    # about its axis in the hand's stead; the thread seats it at its blueprint pose.
+    r = _lack(tmp_path, 49)
+    assert r["faults"]["broken"] == ["assembler_2"]
+    rec = r["faults"]["local_recoveries"]
+    spun = [x for x in rec if x["kind"] == "other_spot" and "turned about its axis" in x["detail"]]
+    assert spun and spun[0]["step"].startswith("step place(assembler, leg[3]"), rec
+    tries = [s for s in r["steps"] if s["text"] == spun[0]["step"]]
+    assert [s["ok"] for s in tries] == [True]  # at its first attempt
+    _assembled(r)
+
+
+@pytest.mark.slow
+def test_a_bar_hanging_below_the_top_is_raised_before_the_drive(tmp_path: Path) -> None:
+    # seed 68, the default fault model: leg[2] falls as assembler_2 breaks down, is taken up
+    # lying and handed over hanging 0.12 m above the floor, below the navigation's LOW (the
+    # top passes under a load): the drive to the place's swung stance pushed the top 29 deg
+    # round (before: "blocked for good", exit 4, 231.3 s). The bar is raised over the hole
+    # first; the top stays where it was.
+    r = _lack(tmp_path, 68)
+    assert r["faults"]["broken"] == ["assembler_2"]
+    raised = [s for s in r["steps"] if s["action"] == "place" and "raise_load" in s["phases"]]
+    assert raised and raised[0]["ok"], raised
+    _assembled(r)
