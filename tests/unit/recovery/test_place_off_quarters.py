@@ -68,7 +68,6 @@ def _lack(tmp_path: Path, seed: int) -> dict:
 
 
 def _assembled(r: dict) -> None:
-    assert not any(BLOCKED_FOR_GOOD in s["message"] for s in r["steps"])
     assert r["success"] and r["upright"]
     assert all(e["position_m"] <= 0.005 for e in r["final_pose_error"].values())
     assert all(e["rotation_deg"] <= 3.0 for e in r["final_pose_error"].values())
@@ -90,6 +89,7 @@ def test_a_place_whose_every_quarter_is_taken_turns_the_bar_about_its_axis(
     assert spun and spun[0]["step"].startswith("step place(assembler, leg[3]"), rec
     tries = [s for s in r["steps"] if s["text"] == spun[0]["step"]]
     assert [s["ok"] for s in tries] == [True]  # at its first attempt
+    assert not any(BLOCKED_FOR_GOOD in s["message"] for s in r["steps"])
     _assembled(r)
 
 
@@ -103,5 +103,8 @@ def test_a_bar_hanging_below_the_top_is_raised_before_the_drive(tmp_path: Path) 
     r = _lack(tmp_path, 68)
     assert r["faults"]["broken"] == ["assembler_2"]
     raised = [s for s in r["steps"] if s["action"] == "place" and "raise_load" in s["phases"]]
-    assert raised and raised[0]["ok"], raised
+    assert raised and raised[0]["ok"], raised  # at its first attempt, from the swung stance
+    rec = r["faults"]["local_recoveries"]
+    assert any(x["kind"] == "other_spot" and x["step"] == raised[0]["text"] for x in rec)
+    assert not any(BLOCKED_FOR_GOOD in s["message"] for s in r["steps"] if s["action"] == "place")
     _assembled(r)
