@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sim_scenes import LACK_KIT, lack_demo
 
 from ikeabot.recovery.around import OFF_QUARTERS, spun_to
 from ikeabot.sim.skills.stance import BLOCKED_FOR_GOOD
@@ -49,22 +50,15 @@ def test_the_bar_is_turned_about_its_axis_to_the_approach(deg: float, tilt: floa
 
 
 def _lack(tmp_path: Path, seed: int) -> dict:
-    from ikeabot.demo.run import DemoOptions, run_demo
-    from ikeabot.faults import DEFAULT_FAULTS, parse_faults
+    """Lack under the default fault model with `seed`, at the 240 Hz stepping these seeds'
+    situations were found on (the schedule, and so where a breakdown finds the arm, depends on
+    the stepping)."""
+    from ikeabot.faults import DEFAULT_FAULTS
+    from ikeabot.sim.world import DEFAULT_STEPPING
 
-    kit = Path(__file__).resolve().parents[3] / "examples" / "kits" / "lack" / "lack.yaml"
-    if not kit.is_file():
+    if not LACK_KIT.is_file():
         pytest.skip("the Lack kit is not here")
-    opts = DemoOptions(
-        kit=kit,
-        out=tmp_path / "out",
-        seed=seed,
-        frame_period=0.0,
-        progress=False,
-        faults=parse_faults(DEFAULT_FAULTS),
-        max_time=900.0,
-    )
-    return run_demo(opts, log=lambda s: None).report
+    return lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=seed, stepping=DEFAULT_STEPPING)
 
 
 def _assembled(r: dict) -> None:
