@@ -157,9 +157,12 @@ FINE_KINDS = frozenset({"fit", "hinge"})
 #: docs/faults.md ("Speed") for what builds with it and how fast.
 FAST_STEPPING = Stepping(1.0 / 120.0, 2, 80, sleep=True, fine_substeps=4, fine_kinds=FINE_KINDS)
 #: What `run_demo` (`ikeabot demo`, `ikeabot trials`) steps with unless told otherwise:
-#: `FAST_STEPPING`, since every regression kit builds with it (docs/faults.md, "Speed").
-#: A `World()` built by hand (the unit tests' scenes) keeps `DEFAULT_STEPPING`.
-DEMO_STEPPING = FAST_STEPPING
+#: `DEFAULT_STEPPING`. `FAST_STEPPING` built every regression kit on its own branch, but
+#: merged with the flip platform sized from the landing (session 8) carried_top fails with
+#: it (place(upper_leg[3]): "screw tip 3.0 mm off the hole", three times, then a verdict)
+#: while it builds at 240 Hz (docs/faults.md, "Speed"); `DemoOptions(stepping=FAST_STEPPING)`
+#: and `bench/bench_sim.py --fast` use it.
+DEMO_STEPPING = DEFAULT_STEPPING
 
 
 @dataclass

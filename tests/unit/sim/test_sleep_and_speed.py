@@ -205,11 +205,11 @@ def test_a_constraint_keeps_its_force_limit_when_the_step_changes(kind: str) -> 
         )
 
 
-def test_the_demo_steps_with_fast_stepping_a_world_built_by_hand_with_the_default() -> None:
+def test_the_demo_steps_with_the_demo_stepping_a_world_built_by_hand_with_the_default() -> None:
     from pathlib import Path
 
     from ikeabot.demo.run import DemoOptions
 
-    assert DEMO_STEPPING is FAST_STEPPING
-    assert DemoOptions(kit=Path("kit.yaml"), out=Path("out")).stepping is FAST_STEPPING
+    assert DEMO_STEPPING is DEFAULT_STEPPING
+    assert DemoOptions(kit=Path("kit.yaml"), out=Path("out")).stepping is DEMO_STEPPING
     assert World.timestep == DEFAULT_STEPPING.timestep  # the unit tests' scenes: 240 Hz
