@@ -50,6 +50,7 @@ from ikeabot.sim.skills.engage import engage_on_holes
 from ikeabot.sim.skills.grasp import UP, EdgeGrasp
 from ikeabot.sim.skills.manipulation import CARRY_REACH, base_pose_for, nav_phases
 from ikeabot.sim.skills.navigate import BaseMove
+from ikeabot.sim.skills.push_home import CLEAR, pads_blocked, push_phases
 from ikeabot.transforms import angle_between, inv, trans
 
 if TYPE_CHECKING:
@@ -283,6 +284,12 @@ class CarryPlace(Skill):
         # The grasps close one after the other: once the first holds the panel, the second
         # takes its edge where it is now (the first's pads may have moved it a millimetre).
         local = [inv(T_part) @ np.array([*g.point, 1.0]) for g in grasps]
+        # onto level holes, a finger on the leading face where a partner will be: let go
+        # `CLEAR` short and push it home (`ikeabot.sim.skills.push_home`)
+        blocked = level and pads_blocked(
+            world, self.part, T_goal, local, grasps, d, float(min(half)), EDGE_DEPTH
+        )
+        home = CLEAR if blocked else 0.0
 
         def grasp(k: int) -> PhaseFactory:
             r, g = robots[k], grasps[k]
@@ -389,6 +396,38 @@ class CarryPlace(Skill):
             tgt = IkTarget(T[:3, 3] - T[:3, 2] * 0.08, T[:3, 2], T[:3, 0])
             return TcpMove(r, tgt, speed=0.15, whole_body=True, name="back_off")
 
+        def remaining(w: World) -> float:
+            return float((goal_now(0.0)(w)[:3, 3] - w.part_pose(self.part)[:3, 3]) @ d)
+
+        def push_home(w: World) -> Phase:
+            half_thin = float(min(half))
+            return Together(
+                [
+                    SeqPhase(
+                        push_phases(r, self.part, local[k], grasps[k], d, half_thin, remaining),
+                        name="push_home",
+                    )
+                    for k, r in enumerate(robots)
+                ]
+            )
+
+        def clear_face(w: World, r: SimRobot) -> Phase:
+            T = r.tcp_pose()
+            tgt = IkTarget(T[:3, 3] - d * 0.03, T[:3, 2], T[:3, 0], roll_symmetric=False)
+            return TcpMove(r, tgt, speed=0.1, whole_body=True, name="clear_face")
+
+        release = ("release", lambda w: Together([Release(r, thickness + 0.016) for r in robots]))
+        if blocked:
+            finish = [
+                release,
+                ("back_off", both(back_off)),
+                ("push_home", push_home),
+                ("engage", engage),
+                ("clear_face", both(clear_face)),
+            ]
+        else:
+            finish = [("engage", engage), release, ("back_off", both(back_off))]
+
         return [
             ("approach", lambda w: Together([approach(r, g) for r, g in zip(robots, grasps)])),
             ("grasp", grasp(0)),
@@ -399,11 +438,9 @@ class CarryPlace(Skill):
             *([("descend", both(descend))] if level else []),
             ("align", both(correct(goal_now(self.stand_off), "align"))),
             ("align_fine", both(correct(goal_now(self.stand_off), "align_fine"))),
-            ("lower", both(correct(goal_now(0.0), "lower"))),
-            ("lower_fine", both(correct(goal_now(0.0), "lower_fine"))),
-            ("engage", engage),
-            ("release", lambda w: Together([Release(r, thickness + 0.016) for r in robots])),
-            ("back_off", both(back_off)),
+            ("lower", both(correct(goal_now(home), "lower"))),
+            ("lower_fine", both(correct(goal_now(home), "lower_fine"))),
+            *finish,
             (
                 "tuck",
                 both(lambda w, r: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.9)),
