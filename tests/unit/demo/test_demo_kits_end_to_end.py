@@ -67,10 +67,10 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; standing on the floor every screw's ring "
     "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
     "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
-    "cube_shelf": "exit 4: built on its back, both panels' cams (rings 0.26 m up, driven "
-    "level) are drawn home with the wrist rolled a quarter turn, the panels fixed within 1.8 mm "
-    "/ 1.3 deg, but side[1]'s carry onto their free ends stops: a hole pair 6.4 mm off its "
-    "axis (the panels' 1.1-1.3 deg tilt is 7 mm at their 0.364 m far ends), docs/demo.md",
+    "cube_shelf": "exit 4 at 114.0 s: built on its back, both panels slid and their cams drawn "
+    "home (within 0.02 mm / 0.02 deg), side[1] carried onto their free ends and pushed home "
+    "(0.38 mm / 0.05 deg), but no stance holds the Torq ring on side[1]'s cams (0.260 m up, "
+    "driven level; fasten_pose.py), docs/demo.md",
 }
 
 
