@@ -14,7 +14,9 @@ The ring's axis is the TCP's x, its centre `ring_in_tcp` ahead of the TCP. Three
   base stands on the approach line (`SIDE_REACH` behind the TCP), further back, or turned off
   it with the arm swung to keep the tool on the line (`SIDE_STANCES`). Each stance is tried
   before anything moves: its base keeps clear of the fixtures (the platform, the fence), the
-  parts and the other robots (`base_clear`), the navigation has a path to it (`PathCheck`),
+  parts and the other robots (`base_clear`; a robot at rest, holding nothing, is no
+  obstacle when no stance keeps clear of it: the executor sends robots at rest off a driving
+  robot's way, `ikeabot/demo/aside.py`), the navigation has a path to it (`PathCheck`),
   and the arm's IK from it puts the ring on the fastener, and `PRE` back, (the TCP
   sits a few mm off the wrist's roll axis, so the arm alone keeps the approach level only to
   within the skills' IK tolerance: `first_config`, the farthest target solved first), the
@@ -179,10 +181,55 @@ def _made_up(robot: SimRobot, base: Pose, tgt: IkTarget) -> Pose:
     return (float(base[0] + d[0]), float(base[1] + d[1]), base[2])  # to within ~0.4 mm
 
 
+def _at_rest(world: World, robot: SimRobot) -> tuple[SimRobot, ...]:
+    """The other robots holding nothing: the executor moves them off a driving robot's way."""
+    return tuple(o for o in world.robots.values() if o is not robot and o.holding is None)
+
+
+def stance_clear(world: World, robot: SimRobot, base: Pose, movable: tuple[SimRobot, ...]) -> bool:
+    """`base_clear` (the fixtures, the parts, the other robots), but the robots in `movable`
+    are no obstacles."""
+    import pybullet as pb
+
+    from ikeabot.sim.skills.navigate import BASE_HALF, outlines_clear, place_outline
+    from ikeabot.sim.skills.recover import CLEARANCE, base_clear, footprint
+
+    if not movable:
+        return base_clear(world, robot, base)
+    h = BASE_HALF
+    rect = place_outline(
+        np.array([[-h[0], -h[1]], [h[0], -h[1]], [h[0], h[1]], [-h[0], h[1]]]), base
+    )
+    bodies = [p.body for n, p in world.parts.items() if n != robot.holding]
+    bodies += [b for n, b in world.statics.items() if n != "floor"]
+    for body in bodies:
+        lo, hi = pb.getAABB(body, physicsClientId=world.client)
+        box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+        if not outlines_clear(rect, box, CLEARANCE):
+            return False
+    for other in world.robots.values():
+        if other is robot or other in movable:
+            continue
+        theirs = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
+        if not outlines_clear(rect, theirs, CLEARANCE):
+            return False
+    return True
+
+
 def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
     """The first ``side`` stance (module docstring) from which the robot holds the ring on
-    `f` with its wrist rolled, or None."""
-    from ikeabot.sim.skills.recover import PathCheck, base_clear
+    `f` with its wrist rolled, or None: clear of every robot, else of those not at rest."""
+    for movable in ((), _at_rest(world, robot)):
+        found = _side_stance(world, robot, f, movable)
+        if found is not None:
+            return found
+    return None
+
+
+def _side_stance(
+    world: World, robot: SimRobot, f: Fastener, movable: tuple[SimRobot, ...]
+) -> RingPose | None:
+    from ikeabot.sim.skills.recover import PathCheck
     from ikeabot.sim.skills.stance import arm_axis, first_config, moved
 
     _, u = f.world_head(world)
@@ -204,7 +251,7 @@ def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
         )
         for back, skew in SIDE_STANCES:
             base = _made_up(robot, moved(usual, a, back, skew, axis), tgt)
-            if not base_clear(world, robot, base):
+            if not stance_clear(world, robot, base, movable):
                 continue
             targets = [
                 ring_target(world, robot, f, SIDE_PRE, probe, LIFT),
@@ -272,4 +319,5 @@ __all__ = [
     "level_drive",
     "ring_target",
     "side_stance",
+    "stance_clear",
 ]

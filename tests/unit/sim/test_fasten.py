@@ -132,6 +132,42 @@ def test_a_ring_too_high_for_the_tool_from_above_gets_a_rolled_level_stance() ->
         assert abs(float(r.fk(q)[:3, 0] @ u)) > 0.99  # the wrist rolled: TCP x on the axis
 
 
+def test_robots_at_rest_on_every_clear_stance_leave_a_stance_beside_one_of_them() -> None:
+    """Robots at rest, holding nothing, standing on each rolled level stance in turn: once
+    none is clear of them, the stance is one a robot at rest stands on (the executor sends it
+    off the driving robot's way), still clear of the fixtures and the parts and held by the
+    arm with its wrist rolled."""
+    from ikeabot.sim.skills.fasten_pose import SIDE_PRE, choose_pose, ring_target
+    from ikeabot.sim.skills.recover import base_clear
+    from ikeabot.sim.skills.stance import first_config
+
+    with World() as w:
+        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
+        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
+        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)
+        assert res.ok, res.message
+        others = []
+        for k in range(6):
+            pose = choose_pose(w, r, HIGH_CAM, 0.48)
+            assert pose.how == "side"
+            if not base_clear(w, r, pose.base):
+                break
+            others.append(add_robot(w, f"idle{k}", pose.base))
+        else:
+            pytest.fail("every stance tried was clear of the robots placed on the last ones")
+        assert others and all(o.holding is None for o in others)
+        assert base_clear(w, r, pose.base, skip=()) is False
+        from ikeabot.sim.skills.fasten_pose import stance_clear
+
+        assert stance_clear(w, r, pose.base, tuple(others))  # the fixtures and the parts: clear
+        targets = [ring_target(w, r, HIGH_CAM, b, pose) for b in (SIDE_PRE, 0.0)]
+        q = first_config(r, targets, pose.base)
+        assert q is not None
+        _, u = HIGH_CAM.world_head(w)
+        assert abs(float(r.fk(q)[:3, 0] @ u)) > 0.99
+
+
 def test_a_ring_above_every_pose_is_refused_naming_its_height() -> None:
     """A cam 0.6 m up, driven level: neither from above nor rolled level does an arm pose
     hold its ring: the skill fails before anything moves, naming the height."""
