@@ -68,10 +68,10 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; standing on the floor every screw's ring "
     "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
     "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
-    "cube_shelf": "exit 4 at 114.0 s: built on its back, both panels slid and their cams drawn "
-    "home (within 0.02 mm / 0.02 deg), side[1] carried onto their free ends and pushed home "
-    "(0.38 mm / 0.05 deg), but no stance holds the Torq ring on side[1]'s cams (0.260 m up, "
-    "driven level; fasten_pose.py), docs/demo.md",
+    "cube_shelf": "exit 4 at 295.3 s: built on its back, both panels slid and their cams drawn "
+    "home, side[1] carried onto their free ends and pushed home, its first cam turned (0.06 mm), "
+    "but its second cam's stance is where assembler_2 stands at rest after the carry and each "
+    "of the two assemblers waits for the other to leave the way (aside.py), docs/demo.md",
 }
 
 
