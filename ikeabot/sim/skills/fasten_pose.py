@@ -216,19 +216,42 @@ def stance_clear(world: World, robot: SimRobot, base: Pose, movable: tuple[SimRo
     return True
 
 
-def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
+def side_stance(
+    world: World, robot: SimRobot, f: Fastener, why: dict[str, int] | None = None
+) -> RingPose | None:
     """The first ``side`` stance (module docstring) from which the robot holds the ring on
-    `f` with its wrist rolled, or None: clear of every robot, else of those not at rest."""
+    `f` with its wrist rolled, or None: clear of every robot, else of those not at rest.
+    `why`, if given, is filled with how many stances each check refused (the last pass)."""
     for movable in ((), _at_rest(world, robot)):
-        found = _side_stance(world, robot, f, movable)
+        refused: dict[str, int] = {}
+        found = _side_stance(world, robot, f, movable, refused)
         if found is not None:
             return found
+        if why is not None:
+            why.clear()
+            why.update(refused)
     return None
 
 
+#: The checks a ``side`` stance can fail, as the failure names them (`choose_pose`).
+REFUSALS = {
+    "base": "the base meets a fixture, a part or a working robot",
+    "reach": "the arm does not reach the ring",
+    "roll": "the wrist does not stay rolled",
+    "path": "no path to the base",
+}
+
+
 def _side_stance(
-    world: World, robot: SimRobot, f: Fastener, movable: tuple[SimRobot, ...]
+    world: World,
+    robot: SimRobot,
+    f: Fastener,
+    movable: tuple[SimRobot, ...],
+    refused: dict[str, int],
 ) -> RingPose | None:
+    def no(check: str) -> None:
+        refused[check] = refused.get(check, 0) + 1
+
     from ikeabot.sim.skills.recover import PathCheck
     from ikeabot.sim.skills.stance import arm_axis, first_config, moved
 
@@ -252,6 +275,7 @@ def _side_stance(
         for back, skew in SIDE_STANCES:
             base = _made_up(robot, moved(usual, a, back, skew, axis), tgt)
             if not stance_clear(world, robot, base, movable):
+                no("base")
                 continue
             targets = [
                 ring_target(world, robot, f, SIDE_PRE, probe, LIFT),
@@ -260,16 +284,20 @@ def _side_stance(
             ]
             q_pre = first_config(robot, targets, base)
             if q_pre is None:
+                no("reach")
                 continue
             try:
                 *_, q_end = _arm_reaches(robot, base, targets[1:], whole=False, arm=q_pre[3:8])
             except SkillFailure:
+                no("reach")
                 continue
             if not (_rolled(robot, q_pre, u) and _rolled(robot, q_end, u)):  # the roll: no
                 # part of the IK's convergence (position and approach)
+                no("roll")
                 continue
             paths = paths or PathCheck(world, robot)
             if not paths.ok(base, 0.15):
+                no("path")
                 continue
             found = base
             return RingPose("side", found, a3, tuple(float(v) for v in q_pre[3:8]))
@@ -296,14 +324,17 @@ def choose_pose(world: World, robot: SimRobot, f: Fastener, reach: float) -> Rin
         return above
     except SkillFailure:
         pass
-    side = side_stance(world, robot, f)
+    why: dict[str, int] = {}
+    side = side_stance(world, robot, f, why)
     if side is not None:
         return side
     p, u = f.world_head(world)
+    tried = "; ".join(f"{n}: {REFUSALS[k]}" for k, n in why.items())
     raise SkillFailure(
         f"fasten: no stance holds the Torq ring on the {f.kind} of {f.part} "
         f"({float((p - u * RING_STAND_OFF)[2]):.3f} m up, driven level): neither from above nor "
         "level with the wrist rolled a quarter turn, clear of the fixtures and the parts"
+        + (f" (of {sum(why.values())} rolled stances, {tried})" if why else "")
     )
 
 
@@ -312,6 +343,7 @@ __all__ = [
     "LIFT",
     "PRE",
     "SIDE_PRE",
+    "REFUSALS",
     "RING_STAND_OFF",
     "SIDE_REACH",
     "RingPose",

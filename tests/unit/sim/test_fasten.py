@@ -170,7 +170,8 @@ def test_robots_at_rest_on_every_clear_stance_leave_a_stance_beside_one_of_them(
 
 def test_a_ring_above_every_pose_is_refused_naming_its_height() -> None:
     """A cam 0.6 m up, driven level: neither from above nor rolled level does an arm pose
-    hold its ring: the skill fails before anything moves, naming the height."""
+    hold its ring: the skill fails before anything moves, naming the height and what
+    refused the rolled stances."""
     from ikeabot.sim.skills.base import SkillFailure
     from ikeabot.sim.skills.fasten_pose import choose_pose
 
@@ -178,8 +179,13 @@ def test_a_ring_above_every_pose_is_refused_naming_its_height() -> None:
         root_on_platform(w, "plank", PLANK, 0.3, 0.52)
         resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
         r = add_robot(w, "r0", (1.0, 0.15, math.pi))
-        with pytest.raises(SkillFailure, match=r"0\.60\d m up, driven level\): neither from above"):
+        with pytest.raises(
+            SkillFailure, match=r"0\.60\d m up, driven level\): neither from above"
+        ) as e:
             choose_pose(w, r, HIGH_CAM, 0.48)
+        # and which check refused how many of the rolled stances tried
+        assert "(of 40 rolled stances, " in str(e.value)
+        assert ": the arm does not reach the ring" in str(e.value)
 
 
 @pytest.mark.slow
