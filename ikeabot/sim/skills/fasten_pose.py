@@ -23,7 +23,8 @@ The ring's axis is the TCP's x, its centre `ring_in_tcp` ahead of the TCP. Three
   wrist rolled at each target.
 
 `above` is taken when the arm reaches its ring from its stance (the kinematic model's IK),
-else `side`; no stance at all is a `SkillFailure` naming the fastener's height.
+else `side`; no stance at all is a `SkillFailure` naming the fastener's height and how
+many of the rolled stances each check refused (`REFUSALS`).
 """
 
 from __future__ import annotations
