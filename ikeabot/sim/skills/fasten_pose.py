@@ -14,14 +14,17 @@ The ring's axis is the TCP's x, its centre `ring_in_tcp` ahead of the TCP. Three
   base stands on the approach line (`SIDE_REACH` behind the TCP), further back, or turned off
   it with the arm swung to keep the tool on the line (`SIDE_STANCES`). Each stance is tried
   before anything moves: its base keeps clear of the fixtures (the platform, the fence), the
-  parts and the other robots (`base_clear`), the navigation has a path to it (`PathCheck`),
+  parts and the other robots (`base_clear`; a robot at rest, holding nothing, is no
+  obstacle when no stance keeps clear of it: the executor sends robots at rest off a driving
+  robot's way, `ikeabot/demo/aside.py`), the navigation has a path to it (`PathCheck`),
   and the arm's IK from it puts the ring on the fastener, and `PRE` back, (the TCP
   sits a few mm off the wrist's roll axis, so the arm alone keeps the approach level only to
   within the skills' IK tolerance: `first_config`, the farthest target solved first), the
   wrist rolled at each target.
 
 `above` is taken when the arm reaches its ring from its stance (the kinematic model's IK),
-else `side`; no stance at all is a `SkillFailure` naming the fastener's height.
+else `side`; no stance at all is a `SkillFailure` naming the fastener's height and how
+many of the rolled stances each check refused (`REFUSALS`).
 """
 
 from __future__ import annotations
@@ -179,10 +182,78 @@ def _made_up(robot: SimRobot, base: Pose, tgt: IkTarget) -> Pose:
     return (float(base[0] + d[0]), float(base[1] + d[1]), base[2])  # to within ~0.4 mm
 
 
-def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
+def _at_rest(world: World, robot: SimRobot) -> tuple[SimRobot, ...]:
+    """The other robots holding nothing: the executor moves them off a driving robot's way."""
+    return tuple(o for o in world.robots.values() if o is not robot and o.holding is None)
+
+
+def stance_clear(world: World, robot: SimRobot, base: Pose, movable: tuple[SimRobot, ...]) -> bool:
+    """`base_clear` (the fixtures, the parts, the other robots), but the robots in `movable`
+    are no obstacles."""
+    import pybullet as pb
+
+    from ikeabot.sim.skills.navigate import BASE_HALF, outlines_clear, place_outline
+    from ikeabot.sim.skills.recover import CLEARANCE, base_clear, footprint
+
+    if not movable:
+        return base_clear(world, robot, base)
+    h = BASE_HALF
+    rect = place_outline(
+        np.array([[-h[0], -h[1]], [h[0], -h[1]], [h[0], h[1]], [-h[0], h[1]]]), base
+    )
+    bodies = [p.body for n, p in world.parts.items() if n != robot.holding]
+    bodies += [b for n, b in world.statics.items() if n != "floor"]
+    for body in bodies:
+        lo, hi = pb.getAABB(body, physicsClientId=world.client)
+        box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+        if not outlines_clear(rect, box, CLEARANCE):
+            return False
+    for other in world.robots.values():
+        if other is robot or other in movable:
+            continue
+        theirs = place_outline(footprint(world, other), other.base_pose())  # type: ignore[arg-type]
+        if not outlines_clear(rect, theirs, CLEARANCE):
+            return False
+    return True
+
+
+def side_stance(
+    world: World, robot: SimRobot, f: Fastener, why: dict[str, int] | None = None
+) -> RingPose | None:
     """The first ``side`` stance (module docstring) from which the robot holds the ring on
-    `f` with its wrist rolled, or None."""
-    from ikeabot.sim.skills.recover import PathCheck, base_clear
+    `f` with its wrist rolled, or None: clear of every robot, else of those not at rest.
+    `why`, if given, is filled with how many stances each check refused (the last pass)."""
+    for movable in ((), _at_rest(world, robot)):
+        refused: dict[str, int] = {}
+        found = _side_stance(world, robot, f, movable, refused)
+        if found is not None:
+            return found
+        if why is not None:
+            why.clear()
+            why.update(refused)
+    return None
+
+
+#: The checks a ``side`` stance can fail, as the failure names them (`choose_pose`).
+REFUSALS = {
+    "base": "the base meets a fixture, a part or a working robot",
+    "reach": "the arm does not reach the ring",
+    "roll": "the wrist does not stay rolled",
+    "path": "no path to the base",
+}
+
+
+def _side_stance(
+    world: World,
+    robot: SimRobot,
+    f: Fastener,
+    movable: tuple[SimRobot, ...],
+    refused: dict[str, int],
+) -> RingPose | None:
+    def no(check: str) -> None:
+        refused[check] = refused.get(check, 0) + 1
+
+    from ikeabot.sim.skills.recover import PathCheck
     from ikeabot.sim.skills.stance import arm_axis, first_config, moved
 
     _, u = f.world_head(world)
@@ -204,7 +275,8 @@ def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
         )
         for back, skew in SIDE_STANCES:
             base = _made_up(robot, moved(usual, a, back, skew, axis), tgt)
-            if not base_clear(world, robot, base):
+            if not stance_clear(world, robot, base, movable):
+                no("base")
                 continue
             targets = [
                 ring_target(world, robot, f, SIDE_PRE, probe, LIFT),
@@ -213,16 +285,20 @@ def side_stance(world: World, robot: SimRobot, f: Fastener) -> RingPose | None:
             ]
             q_pre = first_config(robot, targets, base)
             if q_pre is None:
+                no("reach")
                 continue
             try:
                 *_, q_end = _arm_reaches(robot, base, targets[1:], whole=False, arm=q_pre[3:8])
             except SkillFailure:
+                no("reach")
                 continue
             if not (_rolled(robot, q_pre, u) and _rolled(robot, q_end, u)):  # the roll: no
                 # part of the IK's convergence (position and approach)
+                no("roll")
                 continue
             paths = paths or PathCheck(world, robot)
             if not paths.ok(base, 0.15):
+                no("path")
                 continue
             found = base
             return RingPose("side", found, a3, tuple(float(v) for v in q_pre[3:8]))
@@ -249,14 +325,17 @@ def choose_pose(world: World, robot: SimRobot, f: Fastener, reach: float) -> Rin
         return above
     except SkillFailure:
         pass
-    side = side_stance(world, robot, f)
+    why: dict[str, int] = {}
+    side = side_stance(world, robot, f, why)
     if side is not None:
         return side
     p, u = f.world_head(world)
+    tried = "; ".join(f"{n}: {REFUSALS[k]}" for k, n in why.items())
     raise SkillFailure(
         f"fasten: no stance holds the Torq ring on the {f.kind} of {f.part} "
         f"({float((p - u * RING_STAND_OFF)[2]):.3f} m up, driven level): neither from above nor "
         "level with the wrist rolled a quarter turn, clear of the fixtures and the parts"
+        + (f" (of {sum(why.values())} rolled stances, {tried})" if why else "")
     )
 
 
@@ -265,6 +344,7 @@ __all__ = [
     "LIFT",
     "PRE",
     "SIDE_PRE",
+    "REFUSALS",
     "RING_STAND_OFF",
     "SIDE_REACH",
     "RingPose",
@@ -272,4 +352,5 @@ __all__ = [
     "level_drive",
     "ring_target",
     "side_stance",
+    "stance_clear",
 ]
