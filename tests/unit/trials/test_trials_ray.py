@@ -12,7 +12,8 @@ import pytest
 from ikeabot.cli import main
 
 ROOT = Path(__file__).resolve().parents[3]
-STOOL = ROOT / "examples" / "kits" / "stool" / "stool.yaml"
+# Refused before simulation (exit 3: its seat screws face the platform as it is built).
+BENCH = ROOT / "examples" / "kits" / "bench" / "bench.yaml"
 
 
 def _free_port() -> int:
@@ -59,14 +60,14 @@ def test_bad_trials_input_exits_2(tmp_path: Path, capsys, args, words) -> None:
     assert not (tmp_path / "t").exists()
 
 
-@pytest.mark.skipif(not STOOL.is_file(), reason="the stool kit is not here")
+@pytest.mark.skipif(not BENCH.is_file(), reason="the bench kit is not here")
 def test_trials_on_local_ray_with_two_workers(tmp_path: Path, capsys) -> None:
     pytest.importorskip("ray")
     out = tmp_path / "t"
     rc = main(
         [
             "trials",
-            str(STOOL),
+            str(BENCH),
             "--runs",
             "3",
             "--seed",
