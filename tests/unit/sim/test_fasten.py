@@ -104,6 +104,17 @@ HIGH = 0.18
 HIGH_CAM = Fastener("cam", "panel", "panel", (0.018, 0.15, 0.05), (-1.0, 0.0, 0.0))
 
 
+def _high_cam_with_tool(w: World):
+    """The plank on the platform, the panel resting on its cam holes (ring 0.26 m up, driven
+    level), and a robot that has taken the tool."""
+    root_on_platform(w, "plank", PLANK, 0.3, HIGH)
+    resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
+    r = add_robot(w, "r0", (1.0, 0.15, math.pi))
+    (res,) = run_skills(w, [TakeTool(r)], 60.0)
+    assert res.ok, res.message
+    return r
+
+
 def test_a_ring_too_high_for_the_tool_from_above_gets_a_rolled_level_stance() -> None:
     """0.26 m up and driven level, the ring is above what the tool from above holds: the
     fasten skill takes the level hand with its wrist rolled a quarter turn (TCP x along the
@@ -114,11 +125,7 @@ def test_a_ring_too_high_for_the_tool_from_above_gets_a_rolled_level_stance() ->
     from ikeabot.sim.skills.stance import first_config
 
     with World() as w:
-        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
-        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
-        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
-        (res,) = run_skills(w, [TakeTool(r)], 60.0)
-        assert res.ok, res.message
+        r = _high_cam_with_tool(w)
         p, u = HIGH_CAM.world_head(w)
         assert float(p[2]) == pytest.approx(0.263, abs=0.002)
         pose = choose_pose(w, r, HIGH_CAM, 0.48)
@@ -142,11 +149,7 @@ def test_robots_at_rest_on_every_clear_stance_leave_a_stance_beside_one_of_them(
     from ikeabot.sim.skills.stance import first_config
 
     with World() as w:
-        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
-        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
-        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
-        (res,) = run_skills(w, [TakeTool(r)], 60.0)
-        assert res.ok, res.message
+        r = _high_cam_with_tool(w)
         others = []
         for k in range(6):
             pose = choose_pose(w, r, HIGH_CAM, 0.48)
@@ -194,11 +197,7 @@ def test_a_cam_too_high_for_the_tool_from_above_is_drawn_home_with_the_wrist_rol
     with the wrist rolled a quarter turn, pointed down (`SIDE_TILT`), and the cam draws a
     3 mm gap home; the panel is fixed."""
     with World() as w:
-        root_on_platform(w, "plank", PLANK, 0.3, HIGH)
-        resting_on_holes(w, "panel", "plank", (PANEL, 0.1), PANEL_AT, CAM_PAIR, 0.003)
-        r = add_robot(w, "r0", (1.0, 0.15, math.pi))
-        (res,) = run_skills(w, [TakeTool(r)], 60.0)
-        assert res.ok, res.message
+        r = _high_cam_with_tool(w)
         (res,) = run_skills(w, [Fasten(r, "panel", (HIGH_CAM,))], 120.0)
         assert res.ok, res.message
         assert any(p.name.startswith("ring_down") for p in res.phases)  # the rolled pose
