@@ -16,6 +16,7 @@ import numpy as np
 
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.skills.base import Fingers, PhaseFactory, SkillFailure, TcpMove, move_to
+from ikeabot.transforms import frame_from_axes
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -31,6 +32,20 @@ OPEN_WIDER, CLOSE_INSIDE = 0.024, 0.01
 #: that and comes down to it in a straight line (a joint-space swing straight to it can knock
 #: a standing bar over); the bar is lifted SIDE_LIFT off what it stands on.
 SIDE_PRE, SIDE_HIGH, SIDE_LIFT = 0.06, 0.12, 0.06
+
+
+def level_approach(
+    robot: SimRobot, point: np.ndarray, approach: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """A level approach to `point`: the way in (`approach` levelled, or from the robot's
+    base when None) as a unit vector, and the hand frame with that way in and UP."""
+    a = approach
+    if a is None:
+        x, y, _ = robot.base_pose()
+        a = point - np.array([x, y, point[2]])
+    a = np.array([a[0], a[1], 0.0])
+    a /= np.linalg.norm(a)
+    return a, frame_from_axes(UP, a)
 
 
 @dataclass(frozen=True)

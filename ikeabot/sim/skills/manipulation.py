@@ -17,7 +17,7 @@ import numpy as np
 from ikeabot.faults.hooks import seen_target
 from ikeabot.kinematics.ik import IkTarget
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.joins import HolePair, JoinState, common_axis, pair_errors
+from ikeabot.sim.joins import HolePair, JoinState, common_axis
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
@@ -32,6 +32,7 @@ from ikeabot.sim.skills.base import (
     ik_config,
     move_to,
 )
+from ikeabot.sim.skills.engage import holes_meet
 from ikeabot.sim.skills.grasp import UP, EdgeGrasp, TopDownGrasp
 from ikeabot.sim.skills.navigate import _Coarse, precise
 from ikeabot.sim.skills.retract import retreat
@@ -631,13 +632,7 @@ class PlaceJoins(Skill):
         lower = closed_loop(self.short, "lower")
 
         def check(w: World) -> JointMove:
-            errors = pair_errors(w, self.part, self.base_part, self.pairs)
-            lateral, axial = max(e[0] for e in errors), max(e[1] for e in errors)
-            if lateral > self.capture or axial > self.seat:
-                raise SkillFailure(
-                    f"place: a hole pair of {self.part} is {lateral * 1000:.1f} mm off its "
-                    f"axis, {axial * 1000:.1f} mm short"
-                )
+            holes_meet(w, self.part, self.base_part, self.pairs, self.capture, self.seat, "place")
             w.threads[self.part] = JoinState.rest(
                 w, self.part, self.base_part, self.target_in_base, self.pairs
             )

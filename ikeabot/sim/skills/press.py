@@ -41,8 +41,8 @@ from ikeabot.sim.skills.base import (
     ik_config,
     move_to,
 )
-from ikeabot.sim.skills.grasp import UP, EdgeGrasp
-from ikeabot.transforms import frame_from_axes, inv, rot4, trans
+from ikeabot.sim.skills.grasp import EdgeGrasp, level_approach
+from ikeabot.transforms import inv, rot4, trans
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -246,13 +246,7 @@ class PressFit(Skill):
         r = self.robot
         T = world.part_pose(self.part)
         c = self.bar.point(T, min(self.grasp_at, self.bar.length / 2))
-        a = self.approach
-        if a is None:
-            x, y, _ = r.base_pose()
-            a = c - np.array([x, y, c[2]])
-        a = np.array([a[0], a[1], 0.0])
-        a /= np.linalg.norm(a)
-        R = frame_from_axes(UP, a)
+        a, R = level_approach(r, c, self.approach)
         return IkTarget(c - a * back, a, R[:, 0], roll_symmetric=False, roll_weight=1.0)
 
     def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:

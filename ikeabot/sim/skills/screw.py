@@ -11,6 +11,7 @@ the thread is replaced by the final fixed attachment.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -30,9 +31,8 @@ from ikeabot.sim.skills.base import (
     arm_mask,
     arm_target,
 )
-from ikeabot.sim.skills.grasp import DOWN, UP
+from ikeabot.sim.skills.grasp import DOWN, UP, level_approach
 from ikeabot.sim.thread import ThreadState
-from ikeabot.transforms import frame_from_axes
 
 if TYPE_CHECKING:
     from ikeabot.sim.bar import BarGeometry
@@ -88,6 +88,39 @@ def _dock_target(r: SimRobot, dz: float) -> IkTarget:
     return IkTarget(T[:3, 3] + UP * dz, DOWN, T[:3, 0])
 
 
+def _at_dock(
+    r: SimRobot,
+    step: tuple[str, str, str],
+    fails: Callable[[], str | None],
+    descend_speed: float,
+    then: list[tuple[str, PhaseFactory]],
+) -> list[tuple[str, PhaseFactory]]:
+    """Check (`fails` gives the SkillFailure message, or None), come 2 cm over the robot's
+    dock and down onto it at `descend_speed`, then `then`; `step` names the three phases."""
+    check_name, pre_name, descend_name = step
+
+    def check(w: World) -> Phase:
+        message = fails()
+        if message is not None:
+            raise SkillFailure(message)
+        return Call(lambda w2: None, name="check")
+
+    return [
+        (check_name, check),
+        (
+            pre_name,
+            lambda w: JointMove(
+                r, _ik(r, _dock_target(r, 0.02)), arm_mask(), speed=0.8, name=pre_name
+            ),
+        ),
+        (
+            descend_name,
+            lambda w: TcpMove(r, _dock_target(r, 0.0), speed=descend_speed, name=descend_name),
+        ),
+        *then,
+    ]
+
+
 def tool_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
     """Take the Torq tool off the robot's own dock and carry it folded over the base."""
 
@@ -97,30 +130,27 @@ def tool_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
             r, IkTarget(T[:3, 3] + UP * 0.02, T[:3, 2], T[:3, 0]), speed=0.05, name="lift_tool"
         )
 
-    def check(w: World) -> Phase:
+    def fails() -> str | None:
         if r.tool_held or r.grasp is not None:
-            raise SkillFailure(f"take_tool: {r.name}'s gripper is not free")
-        return Call(lambda w2: None, name="check")
+            return f"take_tool: {r.name}'s gripper is not free"
+        return None
 
-    return [
-        ("tool_check", check),
-        (
-            "tool_pre_grasp",
-            lambda w: JointMove(
-                r, _ik(r, _dock_target(r, 0.02)), arm_mask(), speed=0.8, name="tool_pre_grasp"
+    return _at_dock(
+        r,
+        ("tool_check", "tool_pre_grasp", "tool_descend"),
+        fails,
+        0.05,
+        [
+            ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
+            ("tool_undock", lift_tool),
+            (
+                "tool_carry",
+                lambda w: JointMove(
+                    r, arm_target(r, TUCK), arm_mask(), speed=0.8, name="tool_carry"
+                ),
             ),
-        ),
-        (
-            "tool_descend",
-            lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.05, name="tool_descend"),
-        ),
-        ("tool_grasp", lambda w: Fingers(r, 0.005, tool=True, name="tool_grasp")),
-        ("tool_undock", lift_tool),
-        (
-            "tool_carry",
-            lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), speed=0.8, name="tool_carry"),
-        ),
-    ]
+        ],
+    )
 
 
 def dock_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
@@ -131,27 +161,23 @@ def dock_phases(r: SimRobot) -> list[tuple[str, PhaseFactory]]:
             raise SkillFailure("dock_tool: Torq tool not at its dock")
         return Fingers(r, 0.076, name="open")
 
-    def check(w: World) -> Phase:
-        if not r.tool_held:
-            raise SkillFailure(f"dock_tool: {r.name} does not hold its tool")
-        return Call(lambda w2: None, name="check")
+    def fails() -> str | None:
+        return None if r.tool_held else f"dock_tool: {r.name} does not hold its tool"
 
-    return [
-        ("dock_check", check),
-        (
-            "dock_pre",
-            lambda w: JointMove(
-                r, _ik(r, _dock_target(r, 0.02)), arm_mask(), speed=0.8, name="dock_pre"
+    return _at_dock(
+        r,
+        ("dock_check", "dock_pre", "dock_descend"),
+        fails,
+        0.04,
+        [
+            ("dock", dock),
+            (
+                "dock_lift",
+                lambda w: TcpMove(r, _dock_target(r, 0.03), speed=0.05, name="dock_lift"),
             ),
-        ),
-        (
-            "dock_descend",
-            lambda w: TcpMove(r, _dock_target(r, 0.0), speed=0.04, name="dock_descend"),
-        ),
-        ("dock", dock),
-        ("dock_lift", lambda w: TcpMove(r, _dock_target(r, 0.03), speed=0.05, name="dock_lift")),
-        ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
-    ]
+            ("tuck", lambda w: JointMove(r, arm_target(r, TUCK), arm_mask(), name="tuck")),
+        ],
+    )
 
 
 class TakeTool(Skill):
@@ -236,12 +262,7 @@ class ScrewIn(Skill):
     def ring_target(self, world: World, back: float, a: np.ndarray | None = None) -> IkTarget:
         r = self.robot
         c = self._axis_point(world)
-        if a is None:
-            x, y, _ = r.base_pose()
-            a = c - np.array([x, y, c[2]])
-        a = np.array([a[0], a[1], 0.0])
-        a /= np.linalg.norm(a)
-        R = frame_from_axes(UP, a)
+        a, R = level_approach(r, c, a)
         ring = ring_in_tcp(r)
         return IkTarget(c - R @ ring - a * back, a, UP, roll_symmetric=False, roll_weight=1.0)
 

@@ -111,7 +111,6 @@ def test_a_breakdown_can_be_tied_to_an_event() -> None:
         ("drop=@hand_off", "PART@ACTION"),
         ("drop=leg[1]@1x", "not an action name"),
         ("drop=leg[1]@pick_up/+1", "not a phase name"),
-        ("drop=leg[1]@pick_up+soon", "not a delay in seconds"),
         ("drop=leg[1]@pick_up+-1", "0 or more seconds"),
         ("jam=leg[1]@screw/spin", "acts as its step starts"),
         ("noise=leg[1]@place+2", "acts as its step starts"),

@@ -11,31 +11,24 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from sim_scenes import LACK_KIT, lack_demo
 
-ROOT = Path(__file__).resolve().parents[3]
-KIT = ROOT / "examples" / "kits" / "lack" / "lack.yaml"
 BLOCKED = "blocked for good"
 
 pytestmark = [
     pytest.mark.slow,
-    pytest.mark.skipif(not KIT.is_file(), reason="the Lack kit is not here"),
+    pytest.mark.skipif(not LACK_KIT.is_file(), reason="the Lack kit is not here"),
 ]
 
 
 def _run(tmp_path: Path, spec: str, seed: int = 0, max_time: float = 900.0) -> dict:
-    from ikeabot.demo.run import DemoOptions, run_demo
-    from ikeabot.faults import parse_faults
+    """The Lack demo under `spec`, pinned to the default stepping (seeded and fixed-time
+    cases must not move with the demo's)."""
+    from ikeabot.sim.world import DEFAULT_STEPPING
 
-    opts = DemoOptions(
-        kit=KIT,
-        out=tmp_path / "out",
-        seed=seed,
-        frame_period=0.0,
-        progress=False,
-        faults=parse_faults(spec),
-        max_time=max_time,
+    return lack_demo(
+        tmp_path / "out", spec, seed=seed, max_time=max_time, stepping=DEFAULT_STEPPING
     )
-    return run_demo(opts, log=lambda s: None).report
 
 
 def _kinds(report: dict, key: str) -> list[str]:

@@ -22,18 +22,30 @@ BAR_AT = (0.50, 0.0)
 BAR_HALF = (0.01, 0.01, 0.20)
 
 
-def _hand_over_bar(w: World):
-    """A robot at the origin whose open level hand is round a standing bar (no grasp)."""
-    w.add_floor()
-    r = add_robot(w, "r", (0.0, 0.0, 0.0))
-    r.open_to(0.05)
-    tcp = IkTarget(np.array([*BAR_AT, 0.35]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
-    move = JointMove(r, ik_config(r, tcp), arm_mask(), speed=0.9)
-    move.enter(w)
+def _until_done(w: World, phase) -> None:
+    """Step the world until `phase` (entered here) is done."""
+    phase.enter(w)
     t = 0.0
-    while not move.update(w, t):
+    while not phase.update(w, t):
         w.step()
         t += w.dt
+
+
+def _level_hand_at(w: World, point: tuple[float, float, float], opening: float | None = None):
+    """The floor and a robot at the origin whose level hand (pointing along +x, fingers
+    `opening` apart when given) has been brought to `point`."""
+    w.add_floor()
+    r = add_robot(w, "r", (0.0, 0.0, 0.0))
+    if opening is not None:
+        r.open_to(opening)
+    level = IkTarget(np.array(point), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    _until_done(w, JointMove(r, ik_config(r, level), arm_mask(), speed=0.9))
+    return r
+
+
+def _hand_over_bar(w: World):
+    """A robot at the origin whose open level hand is round a standing bar (no grasp)."""
+    r = _level_hand_at(w, (*BAR_AT, 0.35), opening=0.05)
     pose = trans(BAR_AT[0] - BAR_HALF[0], BAR_AT[1] - BAR_HALF[1], 0.0)
     w.add_parts({"bar": PartSpec("bar", "box", pose, BAR_HALF, 0.2)})
     w.step(30)
@@ -89,24 +101,10 @@ def test_a_level_hand_at_the_reach_limit_backs_off_with_the_base() -> None:
     """A level hand 0.42 m ahead, 0.40 m up (a carried_top leg's place): 8 cm straight back
     is out of the arm's reach alone (15 mm off), so the base backs with it."""
     with World() as w:
-        w.add_floor()
-        r = add_robot(w, "r", (0.0, 0.0, 0.0))
-        level = IkTarget(
-            np.array([0.42, 0.0, 0.40]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
-        )
-        move = JointMove(r, ik_config(r, level), arm_mask(), speed=0.9)
-        move.enter(w)
-        t = 0.0
-        while not move.update(w, t):
-            w.step()
-            t += w.dt
+        r = _level_hand_at(w, (0.42, 0.0, 0.40))
         p0 = r.tcp_pose()[:3, 3].copy()
         back = retreat(r)
         assert back.whole_body
-        back.enter(w)
-        t = 0.0
-        while not back.update(w, t):
-            w.step()
-            t += w.dt
+        _until_done(w, back)
         assert r.tcp_pose()[:3, 3] == pytest.approx(p0 - np.array([0.08, 0.0, 0.0]), abs=0.003)
         assert r.q()[0] < -0.005  # the base backed
