@@ -1,6 +1,6 @@
 """Small pybullet scenes the skill tests share: a root part lying on a platform, and a part
 resting on its holes over it (`JoinState.rest`); and the Lack demo run under a fault model
-(`lack_demo`), the scene the recovery tests read end to end."""
+(`lack_demo`, any kit: `kit_demo`), the scenes the recovery tests read end to end."""
 
 from __future__ import annotations
 
@@ -17,6 +17,8 @@ from ikeabot.transforms import pose_to_pq, trans
 
 #: The Lack kit (tests using it skip when it is not here).
 LACK_KIT = Path(__file__).resolve().parents[1] / "examples" / "kits" / "lack" / "lack.yaml"
+#: The two-tier stool (a team carry of its lower top).
+STOOL_KIT = Path(__file__).resolve().parents[1] / "examples" / "kits" / "stool" / "stool.yaml"
 
 
 def root_on_platform(
@@ -69,11 +71,23 @@ def lack_demo(
     """The report of the Lack demo (no frames, no progress) under the fault spec `faults`
     (`parse_faults`) with `seed`, run into `out`, `max_time` simulated seconds at most, with
     the demo's stepping unless `stepping` is given."""
+    return kit_demo(LACK_KIT, out, faults, seed, max_time, stepping)
+
+
+def kit_demo(
+    kit: Path,
+    out: Path,
+    faults: str,
+    seed: int = 0,
+    max_time: float = 900.0,
+    stepping: Stepping | None = None,
+) -> dict:
+    """`lack_demo` for the kit YAML `kit`."""
     from ikeabot.demo.run import DemoOptions, run_demo
     from ikeabot.faults import parse_faults
 
     opts = DemoOptions(
-        kit=LACK_KIT,
+        kit=kit,
         out=out,
         seed=seed,
         frame_period=0.0,

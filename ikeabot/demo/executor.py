@@ -41,6 +41,7 @@ from ikeabot.recovery.local import (
     BackOff,
     LocalRecovery,
     Settle,
+    after_let_go,
     grasp_choice,
     recover,
 )
@@ -354,8 +355,8 @@ class SimExecutor:
             if self.injector is not None:
                 self.injector.end(h)
             # what the aborted step held that only it can hold (a team's grip) is let go
-            if self.kinds.get(act.run.action) == "team":
-                rec = recover(self.cell, act.run, "team", self.broken)
+            if (kind := self.kinds.get(act.run.action)) in ("team", "carry_place"):
+                rec = recover(self.cell, act.run, kind, self.broken)
                 if rec is not None:
                     self.recoveries.append(rec)
                     for r in act.run.robots:
@@ -548,7 +549,7 @@ SKILL_BUILDERS: Mapping[str, Callable[[SimExecutor, StepRun], Skill]] = MappingP
         "screw": _screw,
         "press_fit": _press_fit,
         "team": lambda ex, run: ex.flip(run.robots),
-        "carry_place": carry_place,
+        "carry_place": lambda ex, run: after_let_go(carry_place(ex, run), ex._attempt),
         "slide_place": slide_place,
     }
 )

@@ -28,7 +28,7 @@ from ikeabot.faults import FaultPlan, FaultSpec
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
-from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan
+from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan_freeing_hands
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEMO_STEPPING, Stepping
@@ -246,12 +246,18 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             last_start = start
             working = [r for r in cur_plan.robots if r not in ex.broken]
             t_plan = time.perf_counter()
-            try:
-                rp = replan(cur_bp, working, observed, work=work)
+            try:  # hands holding parts no recipe can use let go, once (docs/faults.md)
+                rp, freed = replan_freeing_hands(
+                    cur_bp, working, cell, cur_model, lambda: world.step(int(2.0 / world.dt)), work
+                )
             except CrewCannotFinish as err:
                 verdict = err.message
                 log(f"re-plan at {world.time - sim_t0:.1f} s ({why}): {verdict}")
                 break
+            if freed is not None:
+                ex.recoveries.append(freed[0])
+                for name in freed[1]:
+                    ex.watch.forget(name)
             cur_bp, sol_r = rp.blueprint, rp.solution
             cur_model = sol_r.lowered.model
             cur_plan = DispatchPlan.build(cur_model, sol_r.steps, rest=plan.rest)

@@ -17,6 +17,7 @@ from ikeabot.recovery.replan import (
     Replan,
     ReplanStart,
     replan,
+    replan_freeing_hands,
 )
 
 __all__ = [
@@ -27,4 +28,5 @@ __all__ = [
     "ReplanStart",
     "recover",
     "replan",
+    "replan_freeing_hands",
 ]

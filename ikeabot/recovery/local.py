@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -66,6 +67,8 @@ def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> Loc
                 "let_go", run.step.text(), w.time, f"{', '.join(let_go)} let go to grasp again"
             )
         return LocalRecovery("regrasp", run.step.text(), w.time, "grasp again")
+    if kind == "carry_place":
+        return _let_go_of_carried(cell, run, robots)
     if kind in ("pick_up", "hand_off") and part:
         if not any(r.holding == part for r in cell.robots.values()):
             for r in robots.values():
@@ -77,6 +80,54 @@ def recover(cell: Cell, run: StepRun, kind: str | None, broken: set[str]) -> Loc
         if any(r.holding == part for r in robots.values()):
             return LocalRecovery("reseat", run.step.text(), w.time, f"{part} to be placed again")
     return None
+
+
+def _let_go_of_carried(cell: Cell, run: StepRun, robots: dict) -> LocalRecovery | None:
+    """A failed team carry: the hands still on its heavy part let go (it settles where they
+    held it) and open, so that the step's preconditions (hands free) hold for its retry or a
+    re-plan; held by two robots, the part is in no state the blueprint knows."""
+    w = cell.world
+    carried = {v for v in run.args.values() if v in cell.blueprint.carried}
+    let_go = []
+    for name, r in robots.items():
+        if r.holding is not None and r.holding in carried and not r.tool_held:
+            r.release()
+            r.open_to(0.076)
+            let_go.append(name)
+    if not let_go:
+        return None
+    what = ", ".join(sorted(carried))
+    return LocalRecovery(
+        "let_go", run.step.text(), w.time, f"{', '.join(let_go)} let go of {what} to carry again"
+    )
+
+
+def let_go_of_held(cell: Cell, robots: Sequence[str]) -> tuple[LocalRecovery, list[str]] | None:
+    """Before a re-plan again, when the first found no recipe: each of `robots` holding a
+    part (not its tool) lets it fall (the blueprint has no action that puts a part down, so
+    a part held where no step can use it leaves no recipe); the part is picked up again from
+    where it comes to rest. The recovery and the robots that let go; None when no hand holds
+    a part."""
+    let_go: list[str] = []
+    parts: list[str] = []
+    for name in robots:
+        r = cell.robots[name]
+        if r.holding is not None and not r.tool_held:
+            parts.append(r.release() or "")
+            r.open_to(0.076)
+            let_go.append(name)
+    if not let_go:
+        return None
+    detail = ", ".join(f"{n} let go of {p}" for n, p in zip(let_go, parts))
+    return LocalRecovery("let_go", "re-plan", cell.world.time, detail + " to re-plan"), let_go
+
+
+def after_let_go(skill: Skill, attempt: int) -> Skill:
+    """A team carry tried again (its hands let go of the part, `recover`): the hands back off
+    the part first, so that tucking the arm for the new approach cannot knock it."""
+    if attempt > 1 and len(skill.robots) > 1:
+        return Chain(skill.name, [BackOff(skill.robots), skill])
+    return skill
 
 
 #: How a pick-up took its part, when not the usual way, as the recovery kind it counts as.

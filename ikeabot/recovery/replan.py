@@ -9,7 +9,7 @@ by `abpl.pipeline.solve_checked` -- the path of the first plan, with the same go
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from ikeabot.demo.blueprint import Blueprint
     from ikeabot.demo.cell import Cell
     from ikeabot.dispatch.effects import Fluent
+    from ikeabot.recovery.local import LocalRecovery
 
 #: `ikeabot demo` exit code when the robots still working cannot finish the assembly.
 EXIT_CREW_CANNOT_FINISH = 4
@@ -161,3 +162,28 @@ def replan(
     except BackendError as err:
         raise CrewCannotFinish(err.problem.message) from None
     return Replan(new_bp, sol, text, tuple(initial))
+
+
+def replan_freeing_hands(
+    bp: Blueprint,
+    working: Sequence[str],
+    cell: Cell,
+    model: Model,
+    settle: Callable[[], None],
+    work: np.ndarray | None = None,
+) -> tuple[Replan, tuple[LocalRecovery, list[str]] | None]:
+    """`replan` from the world's state (`world_state` of `model`); when it finds no recipe
+    while robots still working hold parts, they let go (`let_go_of_held`), the parts come to
+    rest (`settle`) and it re-plans once more from there. The re-plan and the let-go (the
+    recovery and its robots), if any; CrewCannotFinish as `replan`."""
+    from ikeabot.monitor import world_state
+    from ikeabot.recovery.local import let_go_of_held
+
+    try:
+        return replan(bp, working, world_state(cell, model), work=work), None
+    except CrewCannotFinish:
+        freed = let_go_of_held(cell, working)
+        if freed is None:
+            raise
+    settle()
+    return replan(bp, working, world_state(cell, model), work=work), freed
