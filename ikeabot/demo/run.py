@@ -248,7 +248,13 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             t_plan = time.perf_counter()
             try:  # hands holding parts no recipe can use let go, once (docs/faults.md)
                 rp, freed = replan_freeing_hands(
-                    cur_bp, working, cell, cur_model, lambda: world.step(int(2.0 / world.dt)), work
+                    cur_bp,
+                    working,
+                    cell,
+                    cur_model,
+                    lambda: world.step(int(2.0 / world.dt)),
+                    work,
+                    belief=b.state.values,
                 )
             except CrewCannotFinish as err:
                 verdict = err.message

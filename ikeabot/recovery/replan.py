@@ -164,6 +164,29 @@ def replan(
     return Replan(new_bp, sol, text, tuple(initial))
 
 
+def start_state(
+    cell: Cell, model: Model, belief: Mapping[Fluent, object] | None = None
+) -> dict[Fluent, object]:
+    """What a re-plan starts from: every fluent the world shows (`world_state`), and for the
+    ones it cannot see what the steps done so far made them (`belief`, the dispatcher's
+    state; object values as paths). Without the belief an unseen fluent would go back to its
+    first initial value: the stool's carried lower top, joined to the upper legs by spots
+    the world does not read, read as not joined, and no recipe was found."""
+    from ikeabot.monitor import world_state
+
+    start: dict[Fluent, object] = {}
+    for k, v in (belief or {}).items():
+        v = getattr(v, "path", v)
+        if (
+            v is None
+            or isinstance(v, (bool, int, float))
+            or (isinstance(v, str) and model.lookup(v) is not None)
+        ):
+            start[k] = v
+    start.update(world_state(cell, model))
+    return start
+
+
 def replan_freeing_hands(
     bp: Blueprint,
     working: Sequence[str],
@@ -171,19 +194,19 @@ def replan_freeing_hands(
     model: Model,
     settle: Callable[[], None],
     work: np.ndarray | None = None,
+    belief: Mapping[Fluent, object] | None = None,
 ) -> tuple[Replan, tuple[LocalRecovery, list[str]] | None]:
-    """`replan` from the world's state (`world_state` of `model`); when it finds no recipe
-    while robots still working hold parts, they let go (`let_go_of_held`), the parts come to
-    rest (`settle`) and it re-plans once more from there. The re-plan and the let-go (the
-    recovery and its robots), if any; CrewCannotFinish as `replan`."""
-    from ikeabot.monitor import world_state
+    """`replan` from `start_state`; when it finds no recipe while robots still working hold
+    parts, they let go (`let_go_of_held`), the parts come to rest (`settle`) and it re-plans
+    once more from there. The re-plan and the let-go (the recovery and its robots), if any;
+    CrewCannotFinish as `replan`."""
     from ikeabot.recovery.local import let_go_of_held
 
     try:
-        return replan(bp, working, world_state(cell, model), work=work), None
+        return replan(bp, working, start_state(cell, model, belief), work=work), None
     except CrewCannotFinish:
         freed = let_go_of_held(cell, working)
         if freed is None:
             raise
     settle()
-    return replan(bp, working, world_state(cell, model), work=work), freed
+    return replan(bp, working, start_state(cell, model, belief), work=work), freed
