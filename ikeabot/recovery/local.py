@@ -88,15 +88,15 @@ def _let_go_of_carried(cell: Cell, run: StepRun, robots: dict) -> LocalRecovery 
     re-plan; held by two robots, the part is in no state the blueprint knows."""
     w = cell.world
     carried = {v for v in run.args.values() if v in cell.blueprint.carried}
-    let_go = []
+    let_go, held = [], set()
     for name, r in robots.items():
         if r.holding is not None and r.holding in carried and not r.tool_held:
-            r.release()
+            held.add(r.release())
             r.open_to(0.076)
             let_go.append(name)
     if not let_go:
         return None
-    what = ", ".join(sorted(carried))
+    what = ", ".join(sorted(held))
     return LocalRecovery(
         "let_go", run.step.text(), w.time, f"{', '.join(let_go)} let go of {what} to carry again"
     )
