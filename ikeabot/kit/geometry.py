@@ -30,6 +30,8 @@ def resolve_inside(base: Path, name: object, kit_folder: Path, file: str, field:
     if not isinstance(name, str) or not name.strip():
         raise KitError(file, field, f"expected a file name, got {_show(name)}")
     relative = Path(name.strip())
+    if "\\" in name and not (base / relative).is_file():
+        relative = Path(name.strip().replace("\\", "/"))  # a kit written on Windows
     if relative.is_absolute():
         raise KitError(
             file, field, f"{_show(name)} is an absolute path; name a file inside the kit folder"

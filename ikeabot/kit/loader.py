@@ -42,6 +42,11 @@ MAX_PART_SIZE = 10.0  # meters: a part larger than this across is a kit drawn in
 # A hole farther outside than the slack is a warning (real models place holes on the visual
 # mesh, off the collision primitives), unless it is this fraction of the part's diagonal away.
 HOLE_ABSURD_FRACTION = 0.5
+#: meters: how far along (and against) a hole's direction the direction check looks.
+DIRECTION_PROBE = 0.005
+#: meters: no furniture fastener is wider (a cam housing's hole is 15-25 mm); a larger
+#: diameter is a number written in millimetres.
+MAX_DIAMETER = 0.05
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
@@ -201,6 +206,18 @@ class _KitReader:
             raise self.fail(field, f"must be positive, got {number:g}")
         return number
 
+    def diameter(self, value: object, field: str) -> float:
+        """A hole's or fastener's diameter in meters; refuses one written in millimetres."""
+        number = self.positive(value, field)
+        if number > MAX_DIAMETER:
+            raise self.fail(
+                field,
+                f"a diameter of {number:g} m is wider than any furniture fastener "
+                f"(at most {MAX_DIAMETER * 1000:g} mm): lengths are meters; if this is "
+                f"millimetres, write {number / 1000:g}",
+            )
+        return number
+
     def count(self, value: object, field: str, minimum: int) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise self.fail(field, f"expected a whole number, got {_kind(value)}")
@@ -314,7 +331,7 @@ class _KitReader:
                     f"attach_diameters.{name}", f"no diameter given for fastener '{name}'"
                 )
             fasteners.append(
-                Fastener(name, count, self.positive(block[name], f"attach_diameters.{name}"))
+                Fastener(name, count, self.diameter(block[name], f"attach_diameters.{name}"))
             )
         return tuple(fasteners)
 
@@ -344,7 +361,7 @@ class _KitReader:
             return ()
         if not isinstance(value, list):
             raise self.fail("hole_diameters", f"expected a list of numbers, got {_kind(value)}")
-        return tuple(self.positive(v, f"hole_diameters[{i}]") for i, v in enumerate(value))
+        return tuple(self.diameter(v, f"hole_diameters[{i}]") for i, v in enumerate(value))
 
     def part(
         self,
@@ -366,7 +383,7 @@ class _KitReader:
         )
         display = str(self.folder / block["file"].strip())
         shapes = load_geometry(geometry_path, display, self.folder, self.file, file_field)
-        self.check_scale(shapes, file_field)
+        self.check_scale(shapes, file_field, geometry_path.suffix.lower() != ".xml")
         center = self.vector(self.require(block, "center", name), f"{name}.center")
         holes_value = self.require(block, "holes", name)
         if not isinstance(holes_value, list):
@@ -379,15 +396,20 @@ class _KitReader:
         self.check_inside(part)
         return part
 
-    def check_scale(self, shapes: tuple[Shape, ...], field: str) -> None:
+    def check_scale(self, shapes: tuple[Shape, ...], field: str, mesh_file: bool) -> None:
         """Refuse geometry too large to be furniture in meters: a model in millimetres."""
         boxes = np.array([shape.bounds() for shape in shapes])
         size = float(np.max(boxes[:, 1].max(axis=0) - boxes[:, 0].min(axis=0)))
         if size > MAX_PART_SIZE:
+            fix = (
+                "name it from a KinBody .xml that scales it: <Data>mesh.stl 0.001</Data>"
+                if mesh_file
+                else "divide every length by 1000"
+            )
             raise self.fail(
                 field,
                 f"the part's geometry is {size:g} m across: lengths are meters, and this "
-                f"looks like a model in millimetres (divide every length by 1000)",
+                f"looks like a model in millimetres ({fix})",
             )
 
     def hole(
@@ -414,7 +436,7 @@ class _KitReader:
             diameter = next(f.diameter for f in fasteners if f.name == fastener)
             accepts: tuple[str, ...] = (fastener,)
         else:
-            diameter = self.positive(diameter_value, f"{field}.diameter")
+            diameter = self.diameter(diameter_value, f"{field}.diameter")
             if hole_diameters and not any(
                 abs(diameter - d) <= DIAMETER_TOLERANCE for d in hole_diameters
             ):
@@ -464,10 +486,30 @@ class _KitReader:
         for hole in part.holes:
             field = f"{part.name}.holes[{hole.index}]"
             self.check_hole_point(hole.position, f"{field}.position", "", bounds, absurd, box)
+            self.check_direction(hole, bounds, f"{field}.direction", box)
             if hole.pass_through is not None:
                 self.check_hole_point(
                     hole.exit_position, f"{field}.pass_through", "the exit ", bounds, absurd, box
                 )
+
+    def check_direction(self, hole: Hole, bounds: np.ndarray, field: str, box: str) -> None:
+        """Warn of a direction that points out of the part: a step along it leaves the part's
+        bounds while a step against it enters them (a hole's direction points into its part;
+        the preplanner pairs holes whose directions are opposed, so one reversed hole leaves
+        its part without a join)."""
+        point, direction = np.array(hole.position), np.array(hole.direction)
+
+        def within(q: np.ndarray) -> bool:
+            return bool(np.all(q >= bounds[0]) and np.all(q <= bounds[1]))
+
+        step = DIRECTION_PROBE
+        if not within(point + step * direction) and within(point - step * direction):
+            shown = ", ".join(f"{v:g}" for v in hole.direction)
+            self.problems.warn(
+                f"[{shown}] points out of the part's geometry {box}: a hole's direction "
+                "points into its part, from the opening; kept",
+                at(self.file, field),
+            )
 
     def check_hole_point(
         self,
