@@ -27,7 +27,7 @@ from ikeabot.demo.executor import SimExecutor
 from ikeabot.faults import FaultPlan, FaultSpec
 from ikeabot.faults.inject import Injector
 from ikeabot.monitor import world_state
-from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem
+from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem, ProblemSink
 from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
 from ikeabot.sim.bodies import spin_axis
@@ -168,7 +168,10 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
     wall: dict[str, float] = {}
 
     t = time.perf_counter()
-    kit = load_kit(opts.kit)
+    problems = ProblemSink()  # the kit's warnings (a hole off its part, ...), shown first
+    kit = load_kit(opts.kit, problems)
+    for warning in problems.warnings:
+        log(warning.render())
     bp = make_blueprint(kit, opts.robots, work=cell_work_frame)
     _check_faults(opts.faults, [d.name for d in bp.robots], bp)
     bp.write(out / "blueprint")

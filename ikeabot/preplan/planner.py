@@ -7,6 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from ikeabot.kit.model import Kit
+from ikeabot.preplan.base import base_first
 from ikeabot.preplan.checks import static_failure
 from ikeabot.preplan.congruence import PartClass, find_classes, hausdorff, merged_kit, shape_points
 from ikeabot.preplan.model import PreplanParams, PreplanResult
@@ -28,12 +29,22 @@ def preplan(
     `progress(evaluated, budget, found)` is called now and then during the search.
     """
     params = params or PreplanParams()
+    listed = kit.parts[0].name
+    kit = base_first(kit)
     reason = static_failure(kit)
     if reason is not None:
         return PreplanResult(None, _Search(kit, params).stats(), reason)
     classes = find_classes(kit, params.ambiguity_distance)
     searched = merged_kit(kit, classes)
     notes = [_note(c.describe(), kit.path.name) for c in classes]
+    if kit.parts[0].name != listed:
+        notes.append(
+            _note(
+                f"base part: built on `{kit.parts[0].name}`, not on `{listed}` listed first "
+                "(its parts have one hole each)",
+                kit.path.name,
+            )
+        )
     search = _Search(searched, params, progress)
     search.run()
     if search.best is None:

@@ -110,3 +110,25 @@ def test_a_backslash_path_still_may_not_leave_the_kit_folder(tmp_path: Path) -> 
     kit = copied_kit(tmp_path, ("file: leg.stl", "file: ..\\..\\leg.stl"), source=HEX_STOOL)
     err = error_of(kit)
     assert err.field == "leg.file" and "outside the kit folder" in err.message
+
+
+def test_the_demo_shows_the_kits_warnings_before_it_stops(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A reversed leg hole leaves no assembly (exit 3); the warning says which field."""
+    from ikeabot.cli import main
+
+    kit = copied_kit(
+        tmp_path,
+        (
+            "{position: [0, 0, 0], direction: [0, 0, 1]",
+            "{position: [0, 0, 0], direction: [0, 0, -1]",
+        ),
+        source=HEX_STOOL,
+    )
+    status = main(["demo", str(kit), "--out", str(tmp_path / "out"), "--no-progress", "--no-gif"])
+    out = capsys.readouterr()
+    assert status == 3
+    text = out.out + out.err
+    assert "warning:" in text and "leg.holes[0].direction: [0, 0, -1] points out of" in text
+    assert "no plausible assembly" in text
