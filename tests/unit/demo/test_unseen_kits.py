@@ -136,7 +136,7 @@ def test_the_blueprints_are_the_furniture_drawn() -> None:
     [
         *BUILT,
         *(
-            pytest.param(k, marks=pytest.mark.xfail(reason=r, strict=True))
+            pytest.param(k, marks=pytest.mark.xfail(reason=r, strict=True, raises=AssertionError))
             for k, r in NOT_YET.items()
         ),
     ],
