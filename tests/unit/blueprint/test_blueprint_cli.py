@@ -112,7 +112,9 @@ def test_no_plausible_assembly_exits_3(tmp_path: Path, capsys: pytest.CaptureFix
     kit = lack_with(tmp_path, "direction: [1, 0, 0]", "direction: [-1, 0, 0]")
     assert cli_main([str(kit), "-o", str(tmp_path / "out")]) == 3
     err = capsys.readouterr().err
-    assert err.startswith(f"error: {kit}: no plausible assembly exists")
+    # the reversed hole is named first (a warning), then the error
+    assert err.startswith(f"warning: {kit}: leg.holes[0].direction: [-1, 0, 0] points out")
+    assert f"\nerror: {kit}: no plausible assembly exists" in err
     assert not (tmp_path / "out").exists()
 
 
