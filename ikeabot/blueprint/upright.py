@@ -182,12 +182,10 @@ def _corners_and_mass(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, float
     mass (uniform density over the boxes) and its volume."""
     corners, weighted, total = [], np.zeros(3), 0.0
     for placed in assembly.parts:
-        lo, hi = assembly.kit.part(placed.type).bounds()
-        box = np.array(
-            [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
-        )
+        ptype = assembly.kit.part(placed.type)
+        lo, hi = ptype.bounds()
         T = np.asarray(placed.transform, float)
-        pts = box @ T[:3, :3].T + T[:3, 3]
+        pts = ptype.corners() @ T[:3, :3].T + T[:3, 3]
         corners.append(pts)
         volume = float(np.prod(hi - lo))
         weighted += volume * pts.mean(axis=0)

@@ -142,6 +142,13 @@ def _from_base(work: np.ndarray) -> np.ndarray:
     return work if np.allclose(work @ work, np.eye(4), atol=1e-12) else inv(work)
 
 
+def _corners_in(bp: Blueprint, part: str, to_work: np.ndarray) -> np.ndarray:
+    """The corners (8 x 3) of `part`'s box (`PartType.corners`) in the work frame, `to_work`
+    taking the base part's frame into it (`_from_base`)."""
+    T = to_work @ bp.parts[part][1]
+    return bp.part_type(part).corners() @ T[:3, :3].T + T[:3, 3]
+
+
 def _stand_off(
     bp: Blueprint, models: dict[str, PartModel], face_z: float, work: np.ndarray
 ) -> float:
@@ -149,12 +156,8 @@ def _stand_off(
     `face_z`)."""
     top = face_z
     to_work = _from_base(work)
-    for part, m in models.items():
-        T = to_work @ bp.parts[part][1]
-        corners = np.array(
-            [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
-        ) * np.asarray(m.half_extents) + np.asarray(m.centre)
-        top = max(top, float((corners @ T[:3, :3].T + T[:3, 3])[:, 2].max()))
+    for part in models:
+        top = max(top, float(_corners_in(bp, part, to_work)[:, 2].max()))
     return top - face_z
 
 
@@ -165,12 +168,8 @@ def _half_width(
     centre (`half`: the base part's, in the work frame)."""
     out = float(half[1])
     to_work = _from_base(work)
-    for part, m in models.items():
-        T = to_work @ bp.parts[part][1]
-        corners = np.array(
-            [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
-        ) * np.asarray(m.half_extents) + np.asarray(m.centre)
-        ys = (corners @ T[:3, :3].T + T[:3, 3])[:, 1] - float(centre[1])
+    for part in models:
+        ys = _corners_in(bp, part, to_work)[:, 1] - float(centre[1])
         out = max(out, float(np.abs(ys).max()))
     return out
 
@@ -191,9 +190,7 @@ def landing_feet(
     box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
     to_work = _from_base(work)
     pts = [lo + (box + 1) * (np.asarray(size) / 2)]
-    for part, m in models.items():
-        T = to_work @ bp.parts[part][1]
-        pts.append((box * np.asarray(m.half_extents) + m.centre) @ T[:3, :3].T + T[:3, 3])
+    pts.extend(_corners_in(bp, part, to_work) for part in models)
     profile = np.vstack(pts)
     turns = tuple(QuarterTurn(p0, p1, ()) for p0, p1 in hinge_lines(size, stand, profile, None, lo))
     world = landing(profile, root_pose @ work, turns)
