@@ -25,17 +25,25 @@ reach).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ikeabot.blueprint.support import first_unsupported, part_boxes
 from ikeabot.blueprint.upright import OPPOSITE, WorkFrame, face_up, joined_face, work_frames
 from ikeabot.demo.blueprint import Blueprint
-from ikeabot.demo.capability import box_of, cannot_build, fastened_panels, part_model
+from ikeabot.demo.capability import box_of, cannot_build, check_part, fastened_panels, part_model
 from ikeabot.demo.panel import MAX_GRASP_RISE
 from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem, unreachable_ring
 from ikeabot.demo.reach import level_reach_height
+from ikeabot.problems import BackendError
 from ikeabot.transforms import inv, trans
+
+#: Why a kit with a team action is built with the base part's joined face up (a note).
+TURNED = (
+    "the team action turns the assembly over about a hinge of the base part's joined "
+    "face, so the cell builds it with that face up"
+)
 
 
 @dataclass(frozen=True)
@@ -59,6 +67,10 @@ class Orientation:
     reach: float | None
     needs: tuple[Need, ...]
     stuck: tuple[str, str] | None = None
+    #: Built this way (lying) the team action could not right the assembly (`TURNED`).
+    unturned: bool = False
+    #: The first part the capability checks refuse this way up, and why (`part_refusal`).
+    refused: tuple[str, str] | None = None
 
     @property
     def work(self) -> np.ndarray:
@@ -74,15 +86,26 @@ class Orientation:
 
     @property
     def fits(self) -> bool:
-        """Whether every hand is within the reach and every screw head can be driven."""
-        return self.stuck is None and not self.over()
+        """Whether every hand is within the reach, every screw head can be driven and the
+        team action (if any) rights the assembly built this way."""
+        return self.stuck is None and not self.over() and not self.unturned
 
     def why_not(self) -> str:
-        """What stops this way, for messages (it does not fit)."""
+        """What stops this way, for messages (it does not fit, or a part is refused)."""
+        why = []
+        if self.unturned:
+            why.append(
+                "the team action could not stand it up (the flip turns the assembly about a "
+                "hinge of the base part's joined face, which is level this way)"
+            )
         if self.stuck is not None:
-            return f"a screw into `{self.stuck[0]}` could not be driven"
-        first = self.over()[0]
-        return f"`{first.part}` would be held {first.height:.2f} m up"
+            why.append(f"a screw into `{self.stuck[0]}` could not be driven")
+        if self.over():
+            first = self.over()[0]
+            why.append(f"`{first.part}` would be held {first.height:.2f} m up")
+        if self.refused is not None and not why:
+            why.append(f"`{self.refused[0]}` is refused: {self.refused[1]}")
+        return "; ".join(why)
 
 
 def _moved_by(bp: Blueprint, part: str) -> int:
@@ -108,10 +131,7 @@ def grasp_needs(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tupl
         if model.grasp.kind != "panel_edge":
             continue  # a bar: the place skill checks its reach at the hole
         h, c = np.asarray(model.half_extents), np.asarray(model.centre)
-        corners = (
-            np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float) * h + c
-        )
-        pts = corners @ T[:3, :3].T + T[:3, 3]
+        pts = bp.part_type(part).corners() @ T[:3, :3].T + T[:3, 3]
         mid = float(height((T @ np.array([*c, 1.0]))[:3][None])[0])
         thin_up = abs(float(z_axis @ T[:3, :3][:, int(np.argmin(h))])) > 0.99
         if part in bp.carried:
@@ -157,36 +177,53 @@ def ring_problem(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tup
 
 
 def on_the_floor(bp: Blueprint) -> str:
-    """How the screws would fare with the assembly built standing on the floor on the parts
-    joined to the base part, the base part on top, its joined face down (a way the cell does
-    not build: it lays the base part first): the first Torq ring no arm pose holds there
-    (`unreachable_ring`), or that every one is held. For a refusal's notes."""
+    """How the assembly would fare built standing on the floor on the parts joined to the
+    base part, the base part on top, its joined face down (a way the cell does not build: it
+    lays the base part first): the first Torq ring no arm pose holds there
+    (`unreachable_ring`), or that every one is held; and, placed in the blueprint's order with
+    the base part last, the first part with nothing to rest on (`first_unsupported`). For a
+    refusal's notes."""
     joined = joined_face(bp.assembly)
     assert joined is not None  # choose_orientation has a work frame
     _, centre = box_of(bp, bp.root)
     work = face_up(OPPOSITE[joined], centre)
     to_work = inv(work)
-    low = float("inf")
-    for part, (_, T) in bp.parts.items():
-        lo, hi = bp.part_type(part).bounds()
-        box = np.array(
-            [[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
-        )
-        low = min(low, float((box @ (to_work @ T).T)[:, 2].min()))
+    low = min(float(b[:, 2].min()) for b in part_boxes(bp.assembly, to_work).values())
     root_pose = trans(0.0, 0.0, -low) @ to_work
     where = f"built standing on the floor, `{bp.root}` carried on last with its joined face down"
+    order = [*(m.part for m in bp.assembly.matings if m.part != bp.root), bp.root]
+    hangs = first_unsupported(bp.assembly, order, root_pose)
+    rest = "" if hangs is None else f", but {hangs.describe()}"
     stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
     if stuck is None:
-        return f"{where}, every screw head would be within the arm's reach (the cell lays the base part first)"
-    return f"{where}, `{stuck[0]}`: {stuck[1]}"
+        return (
+            f"{where}, every screw head would be within the arm's reach{rest} (the cell lays "
+            "the base part first)"
+        )
+    return f"{where}, `{stuck[0]}`: {stuck[1]}{rest}"
+
+
+def part_refusal(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
+    """The first part, in placing order, that the capability checks (`check_part`) refuse
+    with the base part laid as `frame` says, and why; None when every part passes."""
+    for mating in bp.assembly.matings[1:]:
+        try:
+            check_part(bp, mating.part, frame.frame)
+        except BackendError as err:
+            return mating.part, err.problem.message
+    return None
 
 
 def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
     """The first of the base part's work frames (`work_frames`) in which every panel is held
-    within the level reach and every screw can be driven (its head on a face not down, its
-    ring within an arm pose, `ring_problem`); the joined-face-up one alone when
-    the team action turns the assembly over. A BackendError (exit 3) when none fits, or when
-    its parts join it on several faces (no frame at all)."""
+    within the level reach, every screw can be driven (its head on a face not down, its ring
+    within an arm pose, `ring_problem`), the team action can right the assembly (only built
+    with its joined face up: the flip's turns are about a hinge of that face) and every part
+    passes the capability checks (`part_refusal`). When the only ways that pass the first
+    three fail a part's check, the first of them (`plan_layout` then names the part). A
+    BackendError (exit 3) when none does, naming what stops the first way and, in notes, the
+    others and the floor (`on_the_floor`), or when its parts join it on several faces (no
+    frame at all)."""
     _, centre = box_of(bp, bp.root)
     frames = work_frames(bp.assembly, centre)
     if not frames:
@@ -195,30 +232,30 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
             "face its parts join facing up, or with that face level",
             f"part `{bp.root}`",
         )
-    turned = bp.team_action and len(frames) > 1
-    if bp.team_action:
-        frames = frames[:1]
     reach: float | None = None  # computed once a panel needs it (IK, a few CPU seconds)
-    tried = []
+    tried: list[Orientation] = []
+    first_fit: Orientation | None = None
     for frame in frames:
         needs = grasp_needs(bp, frame, platform_height)
         if needs and reach is None:
             reach = level_reach_height()
-        stuck = fastener_problem(bp, frame)
-        o = Orientation(frame, reach if needs else None, needs, stuck)
+        unturned = bool(bp.team_action) and frame.lying
+        o = Orientation(frame, reach if needs else None, needs, fastener_problem(bp, frame))
+        o = replace(o, unturned=unturned)
+        if o.fits or (unturned and o.stuck is None and not o.over()):
+            o = replace(o, stuck=ring_problem(bp, frame, platform_height))
         if o.fits:
-            stuck = ring_problem(bp, frame, platform_height)
-            if stuck is None:
+            refused = part_refusal(bp, frame)
+            if refused is None:
                 return o
-            o = Orientation(frame, o.reach, needs, stuck)
+            first_fit = first_fit or o
+            o = replace(o, refused=refused)
         tried.append(o)
+    if first_fit is not None:
+        return first_fit
     notes = tuple(f"built {o.frame.describe()} instead, {o.why_not()}" for o in tried[1:])
-    if turned:
-        notes = (
-            *notes,
-            "the team action turns the assembly over about a hinge of the base part's joined "
-            "face, so the cell builds it with that face up",
-        )
+    if bp.team_action and len(frames) > 1:
+        notes = (*notes, TURNED)
     if tried[0].stuck is not None:
         part, why = tried[0].stuck
         raise cannot_build(

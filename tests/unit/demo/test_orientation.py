@@ -6,9 +6,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
+from ikeabot.demo import orientation
 from ikeabot.demo.blueprint import make_blueprint
 from ikeabot.demo.orientation import Need, Orientation, choose_orientation
 from ikeabot.kit import load_kit
+from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError
 
 KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
 CREW = ("deliverer", "assembler", "assembler_2")
@@ -32,3 +36,52 @@ def test_a_way_fits_only_within_the_reach_and_with_every_screw_driven() -> None:
     assert stuck.over() == () and not stuck.fits
     assert stuck.why_not() == "a screw into `b` could not be driven"
     assert Orientation(frame, 0.53, (low,)).fits
+
+
+def test_a_way_the_team_action_cannot_right_does_not_fit() -> None:
+    bp = make_blueprint(load_kit(KITS / "lack" / "lack.yaml"), CREW)
+    frame = choose_orientation(bp, 0.18).frame
+    o = Orientation(frame, None, (), unturned=True)
+    assert not o.fits
+    assert o.why_not().startswith("the team action could not stand it up")
+    refused = Orientation(frame, None, (), refused=("leg[0]", "it goes on sideways"))
+    assert refused.fits  # the part checks rank the ways; they do not close one
+    assert refused.why_not() == "`leg[0]` is refused: it goes on sideways"
+
+
+def test_a_way_whose_part_is_refused_gives_way_to_the_next_that_fits(monkeypatch) -> None:
+    """The bookshelf fits on either long edge (+y, -y): with a part refused on the first the
+    choice takes the second; with parts refused on both it keeps the first (the layout's own
+    check then names the part, as before the choice weighed the part checks)."""
+    bp = make_blueprint(load_kit(KITS / "bookshelf" / "bookshelf.yaml"), CREW)
+    assert choose_orientation(bp, 0.18).frame.down == "+y"
+    real = orientation.part_refusal
+
+    def refuse(downs):
+        def check(bp, frame):
+            return ("shelf[0]", "refused for the test") if frame.down in downs else real(bp, frame)
+
+        return check
+
+    monkeypatch.setattr(orientation, "part_refusal", refuse({"+y"}))
+    assert choose_orientation(bp, 0.18).frame.down == "-y"
+    monkeypatch.setattr(orientation, "part_refusal", refuse({"+y", "-y"}))
+    assert choose_orientation(bp, 0.18).frame.down == "+y"
+
+
+def test_the_bench_refusal_weighs_every_way_and_the_floor() -> None:
+    """Upside down its screws face the platform; lying, the flip could not stand it up (and
+    its rings or carries are out of reach); on the floor with the seat on last every ring is
+    held but the stretcher hangs between the leg panels with nothing under it."""
+    bp = make_blueprint(load_kit(KITS / "bench" / "bench.yaml"), CREW)
+    with pytest.raises(BackendError) as err:
+        choose_orientation(bp, 0.18)
+    problem = err.value.problem
+    assert problem.exit_code == EXIT_CANNOT_BUILD and problem.where == "part `leg_panel[0]`"
+    assert "driven upwards from the face of `seat`" in problem.message
+    lying = [n for n in problem.notes if n.startswith("built on its")]
+    assert len(lying) == 4  # on each face beside the joined one
+    assert all("the team action could not stand it up" in n for n in lying)
+    (floor,) = [n for n in problem.notes if n.startswith("built standing on the floor")]
+    assert "every screw head would be within the arm's reach" in floor
+    assert "`stretcher` would be 0.120 m above the floor with nothing under it" in floor
