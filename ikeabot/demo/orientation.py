@@ -9,22 +9,26 @@ pose with the base part on the platform: a panel two robots carry at its centre 
 standing, `ikeabot.sim.skills.carry`), a panel one robot places through several holes at its
 grasp on an upright edge (`ikeabot.demo.panel`). `choose_orientation` takes the first way in
 which every such hand is within the youBot's level reach (`ikeabot.demo.reach`, from the
-kinematic model), so a kit that fits joined face up keeps that frame; an assembly the team
-action turns over is built joined face up (the flip turns it about a hinge of that face).
+kinematic model), every screw can be driven and every part passes its capability check
+(`part_refusal`), so a kit that fits joined face up keeps that frame; an assembly the team
+action turns over is built joined face up (the flip turns it about a hinge of that face: its
+lying ways are weighed for the refusal's notes but do not fit).
 A way is open only if every screw the fasten skill drives (`fastened_panels`) has its head
 on a face that does not face down onto the platform (`reach_problem`): a screw driven
 upwards has no robot under it; and if an arm pose holds the Torq ring on every head, the
 base part on the platform (`ring_problem`, `unreachable_ring`: level, from above, or level
 with the wrist rolled a quarter turn). When no way fits, exit 3 names the part and the height (or
 the screw) in the first way, and what stops the others; stopped by a screw, it also says how
-the screws would fare built standing on the floor with the base part on top (`on_the_floor`:
-a way the cell does not build, the base part going on last). Bars are placed into one hole each
+the screws would fare built standing on the floor with the base part on top, and which part
+would have nothing to rest on there (`on_the_floor`: a way the cell does not build, the base
+part going on last). Bars are placed into one hole each
 and checked by the place skill's own reach (the executor's `level_height` at the place
 reach).
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -99,11 +103,11 @@ class Orientation:
                 "hinge of the base part's joined face, which is level this way)"
             )
         if self.stuck is not None:
-            why.append(f"a screw into `{self.stuck[0]}` could not be driven")
+            why.append(f"a screw into `{self.stuck[0]}` could not be driven ({self.stuck[1]})")
         if self.over():
             first = self.over()[0]
             why.append(f"`{first.part}` would be held {first.height:.2f} m up")
-        if self.refused is not None and not why:
+        if self.refused is not None:
             why.append(f"`{self.refused[0]}` is refused: {self.refused[1]}")
         return "; ".join(why)
 
@@ -203,15 +207,19 @@ def on_the_floor(bp: Blueprint) -> str:
     return f"{where}, `{stuck[0]}`: {stuck[1]}{rest}"
 
 
-def part_refusal(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
-    """The first part, in placing order, that the capability checks (`check_part`) refuse
-    with the base part laid as `frame` says, and why; None when every part passes."""
+def part_refusals(bp: Blueprint, frame: WorkFrame) -> Iterator[tuple[str, str]]:
+    """The parts, in placing order, that the capability checks (`check_part`) refuse with the
+    base part laid as `frame` says, each with why."""
     for mating in bp.assembly.matings[1:]:
         try:
             check_part(bp, mating.part, frame.frame)
         except BackendError as err:
-            return mating.part, err.problem.message
-    return None
+            yield mating.part, err.problem.message
+
+
+def part_refusal(bp: Blueprint, frame: WorkFrame) -> tuple[str, str] | None:
+    """The first of `part_refusals`, or None when every part passes."""
+    return next(part_refusals(bp, frame), None)
 
 
 def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
@@ -253,7 +261,16 @@ def choose_orientation(bp: Blueprint, platform_height: float) -> Orientation:
         tried.append(o)
     if first_fit is not None:
         return first_fit
+    # no way fits: each one's part checks too, so the notes list all that stops it
+    tried = [o if o.refused else replace(o, refused=part_refusal(bp, o.frame)) for o in tried]
     notes = tuple(f"built {o.frame.describe()} instead, {o.why_not()}" for o in tried[1:])
+    said = tried[0].stuck[1] if tried[0].stuck is not None else None
+    also = next((r for r in part_refusals(bp, tried[0].frame) if r[1] != said), None)
+    if also is not None:  # what else stops the first way, beside the part the error names
+        notes = (
+            f"built {tried[0].frame.describe()}, `{also[0]}` is refused too: {also[1]}",
+            *notes,
+        )
     if bp.team_action and len(frames) > 1:
         notes = (*notes, TURNED)
     if tried[0].stuck is not None:

@@ -65,9 +65,10 @@ SHIPPED_NOT_YET = {
     "488.2 s): one assembler screws the four lower legs one after another (34-40 s each, "
     "12-18 s of it driving) while the deliverer waits 73 s for the flip (docs/demo.md)",
     "bench": "exit 3: its wood screws go in through the seat from its top face, which lies on "
-    "the platform as the bench is built for the flip; standing on the floor every screw's ring "
-    "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
-    "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
+    "the platform as the bench is built for the flip; lying on a long edge the flip cannot "
+    "stand it up, the seat's upper rings are 0.405 m up (beyond 0.391 m) and the stretcher is a "
+    "bar screwed through several holes; standing on the floor every ring would be held but the "
+    "stretcher hangs 0.12 m up between the leg panels (orientation.py), docs/demo.md",
     "cube_shelf": "exit 4 at 295.3 s: built on its back, both panels slid and their cams drawn "
     "home, side[1] carried onto their free ends and pushed home, its first cam turned (0.06 mm), "
     "but its second cam's stance is where assembler_2 stands at rest after the carry and each "

@@ -34,7 +34,7 @@ def test_a_way_fits_only_within_the_reach_and_with_every_screw_driven() -> None:
     assert o.why_not() == "`a` would be held 0.60 m up"
     stuck = Orientation(frame, 0.53, (low,), ("b", "its screw points up"))
     assert stuck.over() == () and not stuck.fits
-    assert stuck.why_not() == "a screw into `b` could not be driven"
+    assert stuck.why_not() == "a screw into `b` could not be driven (its screw points up)"
     assert Orientation(frame, 0.53, (low,)).fits
 
 
@@ -82,6 +82,17 @@ def test_the_bench_refusal_weighs_every_way_and_the_floor() -> None:
     lying = [n for n in problem.notes if n.startswith("built on its")]
     assert len(lying) == 4  # on each face beside the joined one
     assert all("the team action could not stand it up" in n for n in lying)
+    # on a long edge its seat's upper rings are out of the rolled hand's band, and the
+    # stretcher (a bar screwed through several holes) has no place skill either way up
+    for down in ("+y", "-y"):
+        (edge,) = [n for n in lying if n.startswith(f"built on its {down} face")]
+        assert "a screw into `leg_panel[0]` could not be driven" in edge
+        assert "0.405 m above the floor (driven level)" in edge
+        assert "`stretcher` is refused: it is a bar placed through several holes" in edge
+    assert any(
+        n.startswith("built lying on its top face") and "`stretcher` is refused too" in n
+        for n in problem.notes
+    )
     (floor,) = [n for n in problem.notes if n.startswith("built standing on the floor")]
     assert "every screw head would be within the arm's reach" in floor
     assert "`stretcher` would be 0.120 m above the floor with nothing under it" in floor
