@@ -53,14 +53,19 @@ def part_boxes(assembly: Assembly, to_frame: np.ndarray) -> dict[str, np.ndarray
 
 
 def first_unsupported(
-    assembly: Assembly, order: Sequence[str], to_frame: np.ndarray, floor: float = 0.0
+    assembly: Assembly,
+    order: Sequence[str],
+    to_frame: np.ndarray,
+    floor: float = 0.0,
+    supports: Sequence[np.ndarray] = (),
 ) -> Unsupported | None:
     """The first part in `order` that, placed after the ones before it with the assembly posed
     by `to_frame` (z up, the floor at `floor`), rests neither on the floor nor on the top of
-    a part placed before it, or that rests on the floor but would not stand; None when every
+    a part placed before it or of a fixed box in `supports` (corners, 8 x 3: the cell's jigs,
+    `ikeabot.blueprint.jig`), or that rests on the floor but would not stand; None when every
     part has a place to rest."""
     boxes = part_boxes(assembly, to_frame)
-    placed: list[np.ndarray] = []
+    placed: list[np.ndarray] = [np.asarray(box, float) for box in supports]
     for part in order:
         pts = boxes[part]
         lo, hi = pts.min(axis=0), pts.max(axis=0)
