@@ -20,8 +20,8 @@ base part on the platform (`ring_problem`, `unreachable_ring`: level, from above
 with the wrist rolled a quarter turn). When no way fits, exit 3 names the part and the height (or
 the screw) in the first way, and what stops the others; stopped by a screw, it also says how
 the screws would fare built standing on the floor with the base part on top, and which part
-would have nothing to rest on there (`on_the_floor`: a way the cell does not build, the base
-part going on last). Bars are placed into one hole each
+would have nothing to rest on there and the jigs that would hold it (`on_the_floor`: a way
+the cell does not build, the base part going on last). Bars are placed into one hole each
 and checked by the place skill's own reach (the executor's `level_height` at the place
 reach).
 """
@@ -33,6 +33,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ikeabot.blueprint.jig import layout_jigs
 from ikeabot.blueprint.support import first_unsupported, part_boxes
 from ikeabot.blueprint.upright import OPPOSITE, WorkFrame, face_up, joined_face, work_frames
 from ikeabot.demo.blueprint import Blueprint
@@ -185,8 +186,8 @@ def on_the_floor(bp: Blueprint) -> str:
     base part, the base part on top, its joined face down (a way the cell does not build: it
     lays the base part first): the first Torq ring no arm pose holds there
     (`unreachable_ring`), or that every one is held; and, placed in the blueprint's order with
-    the base part last, the first part with nothing to rest on (`first_unsupported`). For a
-    refusal's notes."""
+    the base part last, the first part with nothing to rest on (`first_unsupported`) and the
+    jigs that would hold it (`layout_jigs`). For a refusal's notes."""
     joined = joined_face(bp.assembly)
     assert joined is not None  # choose_orientation has a work frame
     _, centre = box_of(bp, bp.root)
@@ -196,15 +197,29 @@ def on_the_floor(bp: Blueprint) -> str:
     root_pose = trans(0.0, 0.0, -low) @ to_work
     where = f"built standing on the floor, `{bp.root}` carried on last with its joined face down"
     order = [*(m.part for m in bp.assembly.matings if m.part != bp.root), bp.root]
-    hangs = first_unsupported(bp.assembly, order, root_pose)
-    rest = "" if hangs is None else f", but {hangs.describe()}"
+    rest = _rests(bp, order, root_pose)
     stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
     if stuck is None:
         return (
             f"{where}, every screw head would be within the arm's reach{rest} (the cell lays "
-            "the base part first)"
+            "the base part first and lays out no jigs)"
         )
     return f"{where}, `{stuck[0]}`: {stuck[1]}{rest}"
+
+
+def _rests(bp: Blueprint, order: list[str], root_pose: np.ndarray) -> str:
+    """What the parts placed in `order` rest on (a phrase for `on_the_floor`): nothing to add
+    when each rests on the floor or a part before it; else the jigs that would hold the parts
+    that hang (`layout_jigs`), and what is left with nothing to rest on even so."""
+    hangs = first_unsupported(bp.assembly, order, root_pose)
+    if hangs is None:
+        return ""
+    layout = layout_jigs(bp.assembly, order, root_pose)
+    if not layout.jigs:
+        return f", but {hangs.describe()}"
+    jigs = " and ".join(j.describe() for j in layout.jigs)
+    held = f", but {hangs.describe()}; {jigs} would hold it"
+    return held if layout.left is None else f"{held}, yet {layout.why}"
 
 
 def part_refusals(bp: Blueprint, frame: WorkFrame) -> Iterator[tuple[str, str]]:

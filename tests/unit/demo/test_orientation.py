@@ -72,7 +72,8 @@ def test_a_way_whose_part_is_refused_gives_way_to_the_next_that_fits(monkeypatch
 def test_the_bench_refusal_weighs_every_way_and_the_floor() -> None:
     """Upside down its screws face the platform; lying, the flip could not stand it up (and
     its rings or carries are out of reach); on the floor with the seat on last every ring is
-    held but the stretcher hangs between the leg panels with nothing under it."""
+    held but the stretcher hangs between the leg panels with nothing under it: a jig would
+    hold it."""
     bp = make_blueprint(load_kit(KITS / "bench" / "bench.yaml"), CREW)
     with pytest.raises(BackendError) as err:
         choose_orientation(bp, 0.18)
@@ -96,3 +97,5 @@ def test_the_bench_refusal_weighs_every_way_and_the_floor() -> None:
     (floor,) = [n for n in problem.notes if n.startswith("built standing on the floor")]
     assert "every screw head would be within the arm's reach" in floor
     assert "`stretcher` would be 0.120 m above the floor with nothing under it" in floor
+    assert "a jig 0.764 x 0.034 m, 0.120 m tall, under `stretcher` would hold it" in floor
+    assert floor.endswith("(the cell lays the base part first and lays out no jigs)")
