@@ -33,11 +33,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ikeabot.blueprint.jig import layout_jigs
-from ikeabot.blueprint.support import first_unsupported, part_boxes
-from ikeabot.blueprint.upright import OPPOSITE, WorkFrame, face_up, joined_face, work_frames
+from ikeabot.blueprint.upright import WorkFrame, work_frames
 from ikeabot.demo.blueprint import Blueprint
 from ikeabot.demo.capability import box_of, cannot_build, check_part, fastened_panels, part_model
+from ikeabot.demo.floor_build import floor_build
 from ikeabot.demo.panel import MAX_GRASP_RISE
 from ikeabot.demo.panel_fasteners import panel_fasteners, reach_problem, unreachable_ring
 from ikeabot.demo.reach import level_reach_height
@@ -184,42 +183,11 @@ def ring_problem(bp: Blueprint, frame: WorkFrame, platform_height: float) -> tup
 def on_the_floor(bp: Blueprint) -> str:
     """How the assembly would fare built standing on the floor on the parts joined to the
     base part, the base part on top, its joined face down (a way the cell does not build: it
-    lays the base part first): the first Torq ring no arm pose holds there
-    (`unreachable_ring`), or that every one is held; and, placed in the blueprint's order with
-    the base part last, the first part with nothing to rest on (`first_unsupported`) and the
-    jigs that would hold it (`layout_jigs`). For a refusal's notes."""
-    joined = joined_face(bp.assembly)
-    assert joined is not None  # choose_orientation has a work frame
-    _, centre = box_of(bp, bp.root)
-    work = face_up(OPPOSITE[joined], centre)
-    to_work = inv(work)
-    low = min(float(b[:, 2].min()) for b in part_boxes(bp.assembly, to_work).values())
-    root_pose = trans(0.0, 0.0, -low) @ to_work
-    where = f"built standing on the floor, `{bp.root}` carried on last with its joined face down"
-    order = [*(m.part for m in bp.assembly.matings if m.part != bp.root), bp.root]
-    rest = _rests(bp, order, root_pose)
-    stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
-    if stuck is None:
-        return (
-            f"{where}, every screw head would be within the arm's reach{rest} (the cell lays "
-            "the base part first and lays out no jigs)"
-        )
-    return f"{where}, `{stuck[0]}`: {stuck[1]}{rest}"
-
-
-def _rests(bp: Blueprint, order: list[str], root_pose: np.ndarray) -> str:
-    """What the parts placed in `order` rest on (a phrase for `on_the_floor`): nothing to add
-    when each rests on the floor or a part before it; else the jigs that would hold the parts
-    that hang (`layout_jigs`), and what is left with nothing to rest on even so."""
-    hangs = first_unsupported(bp.assembly, order, root_pose)
-    if hangs is None:
-        return ""
-    layout = layout_jigs(bp.assembly, order, root_pose)
-    if not layout.jigs:
-        return f", but {hangs.describe()}"
-    jigs = " and ".join(j.describe() for j in layout.jigs)
-    held = f", but {hangs.describe()}; {jigs} would hold it"
-    return held if layout.left is None else f"{held}, yet {layout.why}"
+    lays the base part first; `ikeabot.demo.floor_build`): the first Torq ring no arm pose
+    holds there, or that every one is held; the first part with nothing to rest on in the
+    blueprint's order with the base part last, and the jigs that would hold it. For a
+    refusal's notes."""
+    return floor_build(bp).describe()
 
 
 def part_refusals(bp: Blueprint, frame: WorkFrame) -> Iterator[tuple[str, str]]:

@@ -1,0 +1,92 @@
+"""The floor build: the assembly standing on the parts joined to the base part, the base
+part carried on last with its joined face down (a bench on its legs, its seat on top).
+
+The cell builds on the base part laid on its platform first (`ikeabot.demo.orientation`);
+this is the way it would weigh when no way up on the platform fits. `floor_build` lays it
+out from the blueprint: the base part's pose over the floor, the placing order (the
+blueprint's, the base part last), the jigs that hold the parts that would hang
+(`ikeabot.blueprint.jig.layout_jigs`) and the first Torq ring no arm pose holds there
+(`unreachable_ring`). The cell does not build it yet: its targets are in the base part's
+live frame (docs/demo.md, "Jigs").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikeabot.blueprint.jig import JigLayout, layout_jigs
+from ikeabot.blueprint.support import first_unsupported, part_boxes
+from ikeabot.blueprint.upright import OPPOSITE, face_up, joined_face
+from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.capability import box_of, fastened_panels
+from ikeabot.demo.panel_fasteners import unreachable_ring
+from ikeabot.transforms import inv, trans
+
+
+@dataclass(frozen=True)
+class FloorBuild:
+    """`work`: the base part's work frame (its joined face down) in its own frame;
+    `root_pose`: the base part's frame over the floor (z up, the floor at 0, the lowest part
+    on it); `order`: the placing order, the base part last; `jigs`: the jigs and what still
+    has nothing to rest on; `hangs`: the first part with nothing under it but a jig (None
+    when every part rests without one); `stuck`: the first part whose screw's ring no arm
+    pose holds, and why (None when every one is held)."""
+
+    root: str
+    work: np.ndarray
+    root_pose: np.ndarray
+    order: tuple[str, ...]
+    jigs: JigLayout
+    hangs: str | None
+    stuck: tuple[str, str] | None
+
+    @property
+    def buildable(self) -> bool:
+        """Whether every ring is held and every part rests (on the floor, a part or a jig)."""
+        return self.stuck is None and self.jigs.left is None
+
+    def describe(self) -> str:
+        """For a refusal's notes."""
+        where = (
+            f"built standing on the floor, `{self.root}` carried on last with its joined face down"
+        )
+        rest = ""
+        if self.hangs is not None:
+            rest = f", but {self.hangs}"
+            if self.jigs.jigs:
+                rest += f"; {' and '.join(j.describe() for j in self.jigs.jigs)} would hold it"
+                if self.jigs.left is not None:
+                    rest += f", yet {self.jigs.why}"
+        if self.stuck is None:
+            return (
+                f"{where}, every screw head would be within the arm's reach{rest} (the cell lays "
+                "the base part first and lays out no jigs)"
+            )
+        return f"{where}, `{self.stuck[0]}`: {self.stuck[1]}{rest}"
+
+
+def floor_build(bp: Blueprint) -> FloorBuild:
+    """The floor build of `bp` (its base part has one joined face: `joined_face`)."""
+    joined = joined_face(bp.assembly)
+    if joined is None:
+        raise ValueError(f"`{bp.root}` has parts joined on several faces: no floor build")
+    _, centre = box_of(bp, bp.root)
+    work = face_up(OPPOSITE[joined], centre)
+    to_work = inv(work)
+    low = min(float(b[:, 2].min()) for b in part_boxes(bp.assembly, to_work).values())
+    root_pose = trans(0.0, 0.0, -low) @ to_work
+    order = (*(m.part for m in bp.assembly.matings if m.part != bp.root), bp.root)
+    hangs = first_unsupported(bp.assembly, order, root_pose)
+    jigs = layout_jigs(bp.assembly, order, root_pose)
+    stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
+    return FloorBuild(
+        bp.root,
+        work,
+        root_pose,
+        order,
+        jigs,
+        None if hangs is None else hangs.describe(),
+        stuck,
+    )

@@ -1,0 +1,45 @@
+"""The floor build (`ikeabot.demo.floor_build`): the bench on its leg panels, its seat carried
+on last, has every ring held and every part resting once a jig holds its stretcher; the Lack
+on its legs has its top on the legs' ends and needs no jig."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ikeabot.demo.blueprint import make_blueprint
+from ikeabot.demo.floor_build import floor_build
+from ikeabot.demo.orientation import on_the_floor
+from ikeabot.kit import load_kit
+
+KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
+CREW = ("deliverer", "assembler", "assembler_2")
+
+
+def _bp(kit: str):
+    return make_blueprint(load_kit(KITS / kit / f"{kit}.yaml"), CREW)
+
+
+def test_the_bench_floor_build_needs_one_jig_and_holds_every_ring() -> None:
+    bp = _bp("bench")
+    build = floor_build(bp)
+    assert build.order == ("leg_panel[0]", "leg_panel[1]", "stretcher", "seat")
+    assert build.order[-1] == bp.root and build.stuck is None and build.buildable
+    # the seat's kit frame, raised onto the 0.42 m leg panels
+    assert np.allclose(build.root_pose[:3, :3], np.eye(3))
+    assert build.root_pose[2, 3] == pytest.approx(0.42)
+    assert build.hangs is not None and build.hangs.startswith("`stretcher` would be 0.120 m")
+    (jig,) = build.jigs.jigs
+    assert jig.part == "stretcher" and jig.top == pytest.approx(0.12)
+    assert build.jigs.left is None
+    assert on_the_floor(bp) == build.describe()
+    assert "would hold it (the cell lays the base part first" in build.describe()
+
+
+def test_the_lack_on_its_legs_needs_no_jig() -> None:
+    build = floor_build(_bp("lack"))
+    assert build.order[-1] == "table_top" and len(build.order) == 5
+    assert build.hangs is None and build.jigs.jigs == () and build.jigs.left is None
+    assert "nothing under it" not in build.describe()
