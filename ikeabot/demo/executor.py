@@ -24,7 +24,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ikeabot.demo.aside import aside_spot, blocking, drives
+from ikeabot.demo.aside import Asides
 from ikeabot.demo.carry_skill import carry_place, slide_place
 from ikeabot.demo.cell import Cell, hole_pairs
 from ikeabot.demo.routes import step_route
@@ -62,9 +62,6 @@ from ikeabot.sim.skills.navigate import robots_blocking
 from ikeabot.sim.skills.press import DowelFit, PressFit, PressJoins
 from ikeabot.sim.skills.reach import REACH_MARGIN, level_height
 from ikeabot.sim.skills.recover import PickUpAsItLies
-
-#: How often (s, simulated) the executor looks whether robots at rest are in a drive's way.
-ASIDE_CHECK = 0.5
 
 
 @dataclass
@@ -105,8 +102,7 @@ class SimExecutor:
         self._attempts: dict[str, int] = {}  # attempts by step text (across re-plans)
         self._next = 0
         self._flip_waits: dict[str, tuple[float, float, float]] = {}
-        self._ways: tuple[float, list] = (-math.inf, [])  # (checked at, drives): aside.py
-        self._aside: dict[str, tuple[tuple[float, float, float], frozenset[str]]] = {}
+        self.asides = Asides()  # robots at rest sent off the running steps' claims
         self._routes: tuple[float, dict[tuple, Route | None]] = (-math.inf, {})
 
     @cached_property
@@ -248,32 +244,10 @@ class SimExecutor:
             self.parking[name] = sk
 
     def _off_the_ways(self, name: str, rb, spot: tuple[float, float, float]):
-        """The waiting spot of robot `name` (at rest) off the running steps' drives: when its
-        spot is in the way of one, it goes aside and stays there while that robot drives
-        (`ikeabot/demo/aside.py`). Looked at every `ASIDE_CHECK` s."""
-        now = self.world.time
-        if now - self._ways[0] >= ASIDE_CHECK:
-            self._ways = (now, drives({h: a.skill for h, a in self.active.items()}))
-        checked, ways = self._ways
-        kept = self._aside.get(name)
-        if kept is not None:
-            if checked != now or kept[1] & {d.robot for d in ways}:
-                return kept[0]
-            del self._aside[name]
-        if checked != now or not ways:
-            return spot
-        x, y, _ = rb.base_pose()  # standing there already: the paths go round it
-        there = math.hypot(x - spot[0], y - spot[1]) < 0.15
-        cause = blocking(self.world, rb, spot, ways, final_only=there)
-        if not cause:
-            return spot
-        taken = [a[0] for n, a in self._aside.items() if n != name]
-        taken += [sk.goal for n, sk in self.parking.items() if n != name and hasattr(sk, "goal")]
-        new = aside_spot(self.world, rb, ways, taken)
-        if new is None:
-            return spot
-        self._aside[name] = (new, frozenset(d.robot for d in cause))
-        return new
+        """The waiting spot of robot `name` (at rest) off the space the running steps claim
+        (`ikeabot/demo/aside.py`, `Asides.spot`)."""
+        active = {h: a.skill for h, a in self.active.items()}
+        return self.asides.spot(self.world, name, rb, spot, active, self.parking)
 
     def _unpark(self, names: Iterable[str]) -> None:
         for name in names:
@@ -282,8 +256,7 @@ class SimExecutor:
 
     def start(self, run: StepRun, now: float) -> int:
         self._unpark(run.robots)
-        for r in run.robots:
-            self._aside.pop(r, None)
+        self.asides.forget(run.robots)
         h = self._next
         self._next += 1
         kind = self.kinds.get(run.action, "")

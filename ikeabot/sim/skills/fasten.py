@@ -174,6 +174,21 @@ class Fasten(Skill):
         super().__init__([robot])
         self.robot, self.part, self.fasteners = robot, part, fasteners
         self.rate, self.reach = rate, reach
+        self._stances: tuple[tuple[float, float, float], ...] = ()  # chosen in `plan`
+
+    def stances_ahead(self) -> dict[str, list[tuple[float, float, float]]]:
+        """Where the base will still stand to drive a fastener (robot name -> stances): the
+        one it drives to or works at now and the later ones; the executor keeps robots at
+        rest off them (`ikeabot/demo/aside.py`)."""
+        state = self.state
+        if self.result is not None or not self._stances or state == "seat":
+            return {}
+        i = 0  # before the first drive (hands_off): all of them
+        if state[-1:].isdigit():
+            i = int(state.rsplit("_", 1)[1])
+            if not state.startswith("navigate"):  # standing at stance i now: the later ones
+                i += 1
+        return {self.robot.name: list(self._stances[i:])} if i < len(self._stances) else {}
 
     def pose(self, world: World, f: Fastener) -> RingPose:
         """How the tool meets `f` and where the base stands for it (`choose_pose`)."""
@@ -212,13 +227,16 @@ class Fasten(Skill):
             return Call(lambda w2: None, name="hands_off")
 
         phases: list[tuple[str, PhaseFactory]] = [("hands_off", hands_off)]
+        stances = []
         for i, f in enumerate(self.fasteners):
             pose = self.pose(world, f)
+            stances.append(pose.base)
             phases += [
                 (f"{n}_{i}", nav) for n, nav in nav_phases(r, pose.base, ignore=(self.part,))
             ]
             phases += self._drive_phases(i, f, st, pose)
         phases.append(("seat", lambda w: Call(lambda w2: st.seat(w2), name="seat")))
+        self._stances = tuple(tuple(float(v) for v in b) for b in stances)  # type: ignore[misc]
         return phases
 
     def _drive_phases(
