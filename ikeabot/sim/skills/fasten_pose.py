@@ -15,8 +15,9 @@ The ring's axis is the TCP's x, its centre `ring_in_tcp` ahead of the TCP. Three
   it with the arm swung to keep the tool on the line (`SIDE_STANCES`). Each stance is tried
   before anything moves: its base keeps clear of the fixtures (the platform, the fence), the
   parts and the other robots (`base_clear`; a robot at rest, holding nothing, is no
-  obstacle when no stance keeps clear of it: the executor sends robots at rest off a driving
-  robot's way, `ikeabot/demo/aside.py`), the navigation has a path to it (`PathCheck`),
+  obstacle when no stance keeps clear of it: the fasten skill claims its stances ahead,
+  `Fasten.stances_ahead`, and the executor sends robots at rest off them,
+  `ikeabot/demo/aside.py`), the navigation has a path to it (`PathCheck`),
   and the arm's IK from it puts the ring on the fastener, and `PRE` back, (the TCP
   sits a few mm off the wrist's roll axis, so the arm alone keeps the approach level only to
   within the skills' IK tolerance: `first_config`, the farthest target solved first), the

@@ -59,6 +59,18 @@ def test_the_bookshelf_is_built_within_1_1x_of_its_bound(tmp_path: Path) -> None
     assert len(slides) == 3 and len({s["robots"][0] for s in slides}) == 3
 
 
+@pytest.mark.slow
+def test_the_cube_shelf_is_built_within_1_1x_of_its_bound(tmp_path: Path) -> None:
+    """Built on its back, the panels slid and their cams drawn home, side[1] carried on and
+    its two cams turned with the wrist rolled; the robot at rest after the carry on the
+    second cam's stance goes aside at once (the fasten skill claims its stances ahead,
+    ikeabot/demo/aside.py): each cam step succeeds at its first attempt."""
+    report = _assembled(ROOT / "examples" / "kits" / "cube_shelf" / "cube_shelf.yaml", tmp_path)
+    assert report["ratio"] <= 1.1
+    screws = [s for s in report["steps"] if s["action"].startswith("screw_")]
+    assert len(screws) == 3 and all(s["ok"] and s["attempt"] == 1 for s in screws)
+
+
 SHIPPED_NOT_YET = {
     "stool": "assembled and upright (the platform's far end sized from where the flip lands "
     "it; worst part 0.96 mm / 0.86 deg), but the makespan is 1.18x the bound (577.9 s vs "
@@ -68,10 +80,6 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; standing on the floor every screw's ring "
     "would be held (the stretcher's upper ones, 0.165 m up and driven level, with the wrist "
     "rolled a quarter turn: rings up to 0.40 m), docs/demo.md",
-    "cube_shelf": "exit 4 at 295.3 s: built on its back, both panels slid and their cams drawn "
-    "home, side[1] carried onto their free ends and pushed home, its first cam turned (0.06 mm), "
-    "but its second cam's stance is where assembler_2 stands at rest after the carry and each "
-    "of the two assemblers waits for the other to leave the way (aside.py), docs/demo.md",
 }
 
 
