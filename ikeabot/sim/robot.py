@@ -110,6 +110,9 @@ class SimRobot:
         self.grasp: GraspInfo | None = None
         self.tool_body, self.tool_dock_cid = self._make_tool()
         self.tool_held = False
+        #: Whether the finger pads collide with the tool now (off while the grasp
+        #: constraint holds it: `try_grasp_tool`).
+        self._pads_touch_tool = True
 
     # -- state ----------------------------------------------------------------------------
     def q(self) -> np.ndarray:
@@ -315,9 +318,25 @@ class SimRobot:
     def ring_center(self) -> np.ndarray:
         return (self.tool_pose() @ np.append(TOOL_RING_CENTER, 1.0))[:3]
 
+    def _tool_pads_collide(self, enable: bool) -> None:
+        for link in self.finger_links:
+            p.setCollisionFilterPair(
+                self.body, self.tool_body, link, -1, int(enable), physicsClientId=self.world.client
+            )
+        self._pads_touch_tool = enable
+
     def try_grasp_tool(self) -> bool:
+        """Make the tool's grasp constraint if both pads touch it. Held, the tool touches
+        nothing (its collisions are its own robot's fingers only: `_make_tool`), so the pads'
+        contacts with it are turned off while the constraint holds it: they cost a third of a
+        physics step's solver work while a robot carries its tool (docs/faults.md, "Speed")
+        and hold nothing the constraint does not. They come back at the next grasp's first
+        try, while the fingers are still open."""
         if self.grasp is not None or self.tool_held:
             return False
+        if not self._pads_touch_tool:
+            self._tool_pads_collide(True)
+            return False  # no contact can be reported before the next physics step
         if not all(self.finger_contacts(self.tool_body)):
             return False
         rel = inv(self.tcp_pose()) @ self.tool_pose()
@@ -334,6 +353,7 @@ class SimRobot:
         self.tool_dock_cid = -1
         self.grasp = GraspInfo(f"{self.name}.torq", cid, rel)
         self.tool_held = True
+        self._tool_pads_collide(False)
         return True
 
     def dock_tool(self, tol: float = 0.01) -> bool:
