@@ -58,3 +58,52 @@ def test_two_robot_flip_rights_the_assembled_table() -> None:
         for pos_err, rot_err in rep.pose_errors.values():
             assert pos_err < 0.005 and rot_err < 3.0
         assert not any(a.kind in ("hinge", "grasp") for a in w.attachments.values())
+
+
+def _pad_contacts(w: World, r, body: int) -> int:
+    import pybullet as pb
+
+    return sum(
+        len(pb.getContactPoints(r.body, body, link, -1, physicsClientId=w.client))
+        for link in r.finger_links
+    )
+
+
+def test_the_pads_do_not_touch_what_the_grasp_holds_and_touch_it_again_when_let_go() -> None:
+    """While the grasp constraint holds a part, the finger pads' contacts with it are off
+    (solver work, no hold) and the fingers stay where they closed on it; let go, the pads
+    touch it again at once and the part is not kicked."""
+    with World() as w:
+        w.add_floor()
+        w.add_part(PartSpec("leg0", "Leg", trans(1.2, -1.6, 0.0), (0.2, 0.025, 0.025), 0.045))
+        r = add_robot(w, "r0", (0.5, -1.2, np.pi / 2))
+        body = w.part_body("leg0")
+        (res,) = run_skills(w, [PickUp(r, "leg0")], max_time=60.0)
+        assert res.ok, res.message
+        w.step(30)
+        assert r.holding == "leg0" and _pad_contacts(w, r, body) == 0
+        closed = r.q()[8:].copy()
+        assert np.all(r.q_cmd[8:] < closed - 0.001)  # the grasp squeezes 2 mm past the pads
+        assert np.allclose(r.q()[8:], closed, atol=2e-4)  # held where they closed
+        v = w.part_velocity("leg0")[0]
+        assert np.linalg.norm(v) < 0.01
+        r.release()
+        w.step(1)
+        assert _pad_contacts(w, r, body) > 0
+        assert np.linalg.norm(w.part_velocity("leg0")[0]) < 0.2  # no kick out of the pads
+
+
+def test_the_pads_leave_the_tool_alone_while_held_and_take_it_again_after_docking() -> None:
+    from ikeabot.sim.skills import DockTool, TakeTool
+
+    with World() as w:
+        w.add_floor()
+        r = add_robot(w, "r0", (0.0, 0.0, 0.0))
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)
+        assert res.ok and r.tool_held, res.message
+        w.step(30)
+        assert _pad_contacts(w, r, r.tool_body) == 0
+        (res,) = run_skills(w, [DockTool(r)], 60.0)
+        assert res.ok and not r.tool_held, res.message
+        (res,) = run_skills(w, [TakeTool(r)], 60.0)  # the pads touch it again to grasp it
+        assert res.ok and r.tool_held, res.message
