@@ -389,10 +389,8 @@ class Place(Skill):
         self.reach_top = reach_top
 
     def leg_target(self, world: World) -> np.ndarray:
-        """The bar's world pose with its screw tip just in the hole, turned about its axis by
-        one of the quarter turns that leave it the same (`BarGeometry.turns`: any for a
-        square bar, a half turn for a rectangular or hexagonal one) to suit the grasp and the
-        approach hint."""
+        """The bar's world pose with its screw tip just in the hole, rotated about its axis
+        (a square bar is 90-degree symmetric) to suit the grasp and the approach hint."""
         r = self.robot
         if r.grasp is None:
             raise SkillFailure(f"place: {r.name} does not hold {self.part}")
@@ -411,7 +409,7 @@ class Place(Skill):
         hint = np.asarray(hint, float)
         hint[2] = 0.0
         hint /= np.linalg.norm(hint)
-        for k in self.bar.turns:
+        for k in range(4):
             Tk = rot4(axis, k * math.pi / 2, c) @ T_goal
             Tk = trans(*(axis * (self.screw_length + TIP_CLEARANCE))) @ Tk
             a = (Tk @ inv(T_tp))[:3, 2]
