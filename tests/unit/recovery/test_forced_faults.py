@@ -155,14 +155,13 @@ def test_a_robot_broken_down_on_the_hand_off_spot_is_handed_round(tmp_path: Path
 def test_a_screw_whose_every_turned_approach_is_taken_works_from_further_back(
     tmp_path: Path,
 ) -> None:
-    # seed 20, the default fault model: assembler_2 breaks down (130 s) 0.13 m in front of the
-    # spot leg[2] is screwed from; every turned approach at the usual distance is taken by it,
+    # assembler_2 breaks down as it starts to back off from leg[2], beside the spot leg[2] is
+    # screwed from; every turned approach at the usual distance is taken by it,
     # the platform or the top, so the assembler stands further back, its heading off the
-    # approach, the arm stretched over the corner (before: "blocked for good", exit 4). The
+    # approach, the arm stretched over the corner (before: "blocked for good", exit 4). Forced
+    # by event (it was seed 20 of the default model, whose timing the aside rule moved). The
     # run is cut at 200 s: what follows (the flip next to the broken robot) is not this test's.
-    from ikeabot.faults import DEFAULT_FAULTS
-
-    r = _run(tmp_path, DEFAULT_FAULTS, seed=20, max_time=200.0)
+    r = _run(tmp_path, "breakdown=assembler_2@place:leg[2]/back_off", max_time=200.0)
     f = r["faults"]
     assert f["broken"] == ["assembler_2"]
     around = [x for x in f["local_recoveries"] if x["kind"] == "other_spot"]
