@@ -6,35 +6,21 @@ cut into the seat; a part on an edge line or with a tilted underside gets none."
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from assemblies import assembly, on_the_floor
 
 from ikeabot.blueprint.jig import CLEARANCE, Jig, jig_under, layout_jigs
 from ikeabot.blueprint.support import first_unsupported, part_boxes
-from ikeabot.kit import load_kit
-from ikeabot.preplan import preplan
 from ikeabot.transforms import rot4, trans
 
-KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
 BENCH_ORDER = ["leg_panel[0]", "leg_panel[1]", "stretcher", "seat"]
 
 
-def _assembly(kit: str):
-    result = preplan(load_kit(KITS / kit / f"{kit}.yaml"))
-    assert result.assembly is not None, result.failure
-    return result.assembly
-
-
-def _on_the_floor(assembly, turn: np.ndarray = np.eye(4)) -> np.ndarray:
-    low = min(float(b[:, 2].min()) for b in part_boxes(assembly, turn).values())
-    return trans(0.0, 0.0, -low) @ turn
-
-
 def test_the_bench_on_its_legs_gets_one_jig_under_its_stretcher() -> None:
-    bench = _assembly("bench")
-    pose = _on_the_floor(bench)
+    bench = assembly("bench")
+    pose = on_the_floor(bench)
     layout = layout_jigs(bench, BENCH_ORDER, pose)
     assert layout.left is None and layout.why == ""
     (jig,) = layout.jigs
@@ -51,8 +37,8 @@ def test_the_bench_on_its_legs_gets_one_jig_under_its_stretcher() -> None:
 
 
 def test_a_jig_that_would_cut_into_a_part_is_refused() -> None:
-    bench = _assembly("bench")
-    upside_down = _on_the_floor(bench, rot4((1, 0, 0), math.pi))
+    bench = assembly("bench")
+    upside_down = on_the_floor(bench, rot4((1, 0, 0), math.pi))
     order = ["seat", "leg_panel[0]", "leg_panel[1]", "stretcher"]
     layout = layout_jigs(bench, order, upside_down)
     assert layout.jigs == () and layout.left.part == "stretcher"
@@ -60,8 +46,8 @@ def test_a_jig_that_would_cut_into_a_part_is_refused() -> None:
 
 
 def test_a_part_that_topples_or_lies_tilted_gets_no_jig() -> None:
-    lack = _assembly("lack")
-    tilted = _on_the_floor(lack, rot4((1, 0, 0), math.pi / 4))
+    lack = assembly("lack")
+    tilted = on_the_floor(lack, rot4((1, 0, 0), math.pi / 4))
     layout = layout_jigs(lack, ["table_top"], tilted)
     assert layout.jigs == () and layout.left.topples
     assert "an edge it does not stay up on" in layout.why
@@ -76,7 +62,7 @@ def test_a_part_that_topples_or_lies_tilted_gets_no_jig() -> None:
 
 
 def test_a_kit_built_on_its_base_part_needs_no_jig() -> None:
-    lack = _assembly("lack")
-    upside_down = _on_the_floor(lack, rot4((1, 0, 0), math.pi))
+    lack = assembly("lack")
+    upside_down = on_the_floor(lack, rot4((1, 0, 0), math.pi))
     order = [m.part for m in lack.matings]
     assert layout_jigs(lack, order, upside_down).jigs == ()

@@ -6,33 +6,16 @@ its seat resting on their top edges, but its stretcher, joined to the leg panels
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
-import numpy as np
+from assemblies import assembly, on_the_floor
 
-from ikeabot.blueprint.support import first_unsupported, part_boxes
-from ikeabot.kit import load_kit
-from ikeabot.preplan import preplan
-from ikeabot.transforms import rot4, trans
-
-KITS = Path(__file__).resolve().parents[3] / "examples" / "kits"
-
-
-def _assembly(kit: str):
-    result = preplan(load_kit(KITS / kit / f"{kit}.yaml"))
-    assert result.assembly is not None, result.failure
-    return result.assembly
-
-
-def _on_the_floor(assembly, turn: np.ndarray = np.eye(4)) -> np.ndarray:
-    """`turn` (the base part's frame turned), lowered so the lowest corner is on the floor."""
-    low = min(float(b[:, 2].min()) for b in part_boxes(assembly, turn).values())
-    return trans(0.0, 0.0, -low) @ turn
+from ikeabot.blueprint.support import first_unsupported
+from ikeabot.transforms import rot4
 
 
 def test_the_bench_on_its_legs_hangs_its_stretcher_between_them() -> None:
-    bench = _assembly("bench")
-    pose = _on_the_floor(bench)  # the seat's kit frame: the bench as it stands
+    bench = assembly("bench")
+    pose = on_the_floor(bench)  # the seat's kit frame: the bench as it stands
     legs = ["leg_panel[0]", "leg_panel[1]"]
     assert first_unsupported(bench, legs, pose) is None  # each stands on its edge
     assert first_unsupported(bench, [*legs, "seat"], pose) is None  # on their top edges
@@ -45,8 +28,8 @@ def test_the_bench_on_its_legs_hangs_its_stretcher_between_them() -> None:
 
 
 def test_built_upside_down_every_bench_part_rests_on_the_one_before() -> None:
-    bench = _assembly("bench")
-    upside_down = _on_the_floor(bench, rot4((1, 0, 0), math.pi))
+    bench = assembly("bench")
+    upside_down = on_the_floor(bench, rot4((1, 0, 0), math.pi))
     order = ["seat", "leg_panel[0]", "leg_panel[1]", "stretcher"]
     hangs = first_unsupported(bench, order, upside_down)
     # the seat on the floor, the legs standing on it; the stretcher between them at its holes
@@ -55,9 +38,9 @@ def test_built_upside_down_every_bench_part_rests_on_the_one_before() -> None:
 
 
 def test_a_part_set_down_on_an_edge_line_topples() -> None:
-    lack = _assembly("lack")
-    tilted = _on_the_floor(lack, rot4((1, 0, 0), math.pi / 4))  # the top on a long edge
+    lack = assembly("lack")
+    tilted = on_the_floor(lack, rot4((1, 0, 0), math.pi / 4))  # the top on a long edge
     hangs = first_unsupported(lack, ["table_top"], tilted)
     assert hangs is not None and hangs.topples and hangs.height <= 1e-9
     assert "an edge it does not stay up on" in hangs.describe()
-    assert first_unsupported(lack, ["table_top"], _on_the_floor(lack)) is None
+    assert first_unsupported(lack, ["table_top"], on_the_floor(lack)) is None
