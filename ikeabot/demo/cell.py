@@ -43,6 +43,7 @@ from ikeabot.demo.panel import (
     rack_pose,
 )
 from ikeabot.demo.panel_fasteners import check_fastener_heights
+from ikeabot.kit.model import PartType
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
@@ -55,6 +56,7 @@ from ikeabot.sim.skills.flip import (
     landing,
 )
 from ikeabot.sim.skills.manipulation import CARRY_REACH
+from ikeabot.sim.turns import quarter_turns
 from ikeabot.sim.world import Camera, PartSpec, World
 from ikeabot.transforms import inv, rot4, trans
 
@@ -594,9 +596,15 @@ class Cell:
         return tuple(sorted(near, key=lambda p: holes[p][1]))  # type: ignore[return-value]
 
 
-def bar_geometry(model: PartModel) -> BarGeometry:
-    """The skills' view of a bar: length, axis (y, z) in its bar frame, grasp width."""
-    return BarGeometry(model.length, (model.width / 2, model.depth / 2), model.width)
+def bar_geometry(model: PartModel, part_type: PartType) -> BarGeometry:
+    """The skills' view of a bar: length, axis (y, z) in its bar frame, grasp width, and the
+    quarter turns about its axis that leave it the same."""
+    axis = (model.width / 2, model.depth / 2)
+    turns: tuple[int, ...] = (0,)  # a panel or the base part: no turn is the same
+    if model.bar_in_part is not None:
+        B = model.bar_in_part
+        turns = quarter_turns(part_type, (B @ np.array([0.0, *axis, 1.0]))[:3], B[:3, 0])
+    return BarGeometry(model.length, axis, model.width, turns)
 
 
 def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Cell:
@@ -625,7 +633,7 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     bars: dict[str, BarGeometry] = {}
     for name, pose in layout.parts.items():
         m = layout.models[name]
-        bars[name] = bar_geometry(m)
+        bars[name] = bar_geometry(m, bp.part_type(name))
         if (
             m.panel is not None or name in bp.carried
         ):  # in its rack / on its stand, in its kit frame

@@ -139,11 +139,11 @@ def pose_errors(cell: Cell) -> dict[str, dict]:
         )
         kit_frame = inv(cell.bar_in_part(part))
         T = inv(T_root) @ w.part_pose(part) @ kit_frame
-        goal = target @ kit_frame
-        out[part] = {
-            **_pose_error(T, goal, spin_axis(cell.blueprint.part_type(part))),
-            "spot": spot,
-        }
+        axis = spin_axis(cell.blueprint.part_type(part))
+        bar = cell.bars[part]
+        # a turn of the bar that leaves it the same is no error: the nearest one counts
+        errors = [_pose_error(T, target @ bar.turned(k) @ kit_frame, axis) for k in bar.turns]
+        out[part] = {**min(errors, key=lambda e: e["rotation_deg"]), "spot": spot}
     for part, (_type, planned_pose) in sorted(cell.blueprint.parts.items()):
         if part in out:
             continue  # a part not on the base part: against its blueprint pose

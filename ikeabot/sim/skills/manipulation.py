@@ -389,8 +389,11 @@ class Place(Skill):
         self.reach_top = reach_top
 
     def leg_target(self, world: World) -> np.ndarray:
-        """The bar's world pose with its screw tip just in the hole, rotated about its axis
-        (a square bar is 90-degree symmetric) to suit the grasp and the approach hint."""
+        """The bar's world pose with its screw tip just in the hole, turned about its axis by
+        a quarter turn to suit the grasp and the approach hint: any quarter for a screw (the
+        thread turns it to its blueprint pose as it seats), for a press fit only those that
+        leave the bar the same (`BarGeometry.turns`: any for a square bar, a half turn for a
+        rectangular or hexagonal one), since it stays as it is pushed home."""
         r = self.robot
         if r.grasp is None:
             raise SkillFailure(f"place: {r.name} does not hold {self.part}")
@@ -409,7 +412,8 @@ class Place(Skill):
         hint = np.asarray(hint, float)
         hint[2] = 0.0
         hint /= np.linalg.norm(hint)
-        for k in range(4):
+        turns = range(4) if self.engage is None else self.bar.turns
+        for k in turns:
             Tk = rot4(axis, k * math.pi / 2, c) @ T_goal
             Tk = trans(*(axis * (self.screw_length + TIP_CLEARANCE))) @ Tk
             a = (Tk @ inv(T_tp))[:3, 2]

@@ -40,10 +40,10 @@ ROBOT_TYPES = {"deliverer": "DeliveryRobot", "assembler": "AssemblyRobot"}
 BUILT = ("low_table", "four_dowel_bookshelf", "thick_leg_table", "legs_first_table")
 #: Kits that should build but do not yet: the reason (the report of session 9, helper unseen).
 NOT_YET = {
-    "hex_stool": "assembled and upright, 203.0 s vs bound 196.2 s, positions 0.01 mm, but "
-    "leg[0] and leg[1] end 89.9 and 93.3 deg off their blueprint spin: the place skill "
-    "(ikeabot/sim/skills/manipulation.py `leg_target`) turns every bar by quarter turns about "
-    "its axis as if it were square, and a hexagonal leg is not",
+    "hex_stool": "exit 4: a press-fitted bar is now placed only at the quarter turns that leave "
+    "it the same (ikeabot/sim/turns.py; a hexagonal leg: 0 and 180 deg), and for leg[0] neither "
+    "is reachable from the place's stance (`place: bar end 53 mm from the hole`, 3 re-plans); "
+    "before, a leg placed a quarter turn round ended 89.9 deg off its blueprint spin",
 }
 #: Kits the cell refuses before simulation that a different build could do: the reason.
 REFUSED_NOT_YET = {

@@ -1,0 +1,75 @@
+"""Which quarter turns of a part about an axis leave it looking the same.
+
+A square bar turned a quarter turn about its axis is the same bar; a rectangular one only
+after a half turn; a hexagonal one only after a half turn among the quarter turns. A bar
+pushed home on a dowel may be placed at any of its turns (`BarGeometry.turns`; a screwed one
+at any quarter: its thread turns it to its pose), and the pose check counts none of them as
+an error.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from ikeabot.kit.model import PartType, Shape
+
+RING_POINTS = 24  # points round each end circle of a cylinder
+TOLERANCE = 5e-4  # metres: a shape this close after the turn is the same shape
+DIRECTION_COSINE = math.cos(math.radians(0.5))
+
+
+def _cloud(shape: Shape) -> np.ndarray:
+    """Points (part frame) that pin the shape down: a box's corners, a cylinder's two end
+    circles, a sphere's centre and poles, a mesh's vertices."""
+    T = np.asarray(shape.transform, float)
+    if shape.kind == "cylinder":
+        phi = np.linspace(0.0, 2.0 * math.pi, RING_POINTS, endpoint=False)
+        ring = np.stack([shape.radius * np.cos(phi), shape.radius * np.sin(phi)], axis=1)
+        local = np.concatenate(
+            [np.column_stack([ring, np.full(RING_POINTS, z)]) for z in (-0.5, 0.5)]
+        )
+        local[:, 2] *= shape.height
+    elif shape.kind == "sphere":
+        local = np.vstack([np.zeros(3), np.eye(3) * shape.radius, -np.eye(3) * shape.radius])
+    else:
+        local = shape.local_points()
+    return np.asarray(local, float) @ T[:3, :3].T + T[:3, 3]
+
+
+def quarter_turns(
+    part_type: PartType,
+    point: np.ndarray,
+    direction: np.ndarray,
+    tol: float = TOLERANCE,
+) -> tuple[int, ...]:
+    """The k in 0..3 for which turning the part by k quarter turns about the axis through
+    `point` along `direction` (part frame) takes its shapes and holes onto themselves
+    (k = 0 always)."""
+    p = np.asarray(point, float)
+    a = np.asarray(direction, float)
+    a = a / np.linalg.norm(a)
+    cloud = np.concatenate([_cloud(s) for s in part_type.shapes]) if part_type.shapes else None
+    tree = None if cloud is None else cKDTree(cloud)
+    hole_at = np.array([h.position for h in part_type.holes], float).reshape(-1, 3)
+    hole_dir = np.array([h.direction for h in part_type.holes], float).reshape(-1, 3)
+    hole_dir /= np.maximum(np.linalg.norm(hole_dir, axis=1, keepdims=True), 1e-12)
+    turns = [0]
+    for k in (1, 2, 3):
+        R = Rotation.from_rotvec(a * k * math.pi / 2).as_matrix()
+        if tree is not None:
+            moved = (cloud - p) @ R.T + p
+            if float(tree.query(moved)[0].max()) > tol:
+                continue
+        if len(hole_at):
+            at = (hole_at - p) @ R.T + p
+            along = hole_dir @ R.T
+            near = np.linalg.norm(at[:, None, :] - hole_at[None, :, :], axis=2) <= tol
+            same = (along @ hole_dir.T) >= DIRECTION_COSINE
+            if not (near & same).any(axis=1).all():
+                continue
+        turns.append(k)
+    return tuple(turns)
