@@ -108,9 +108,6 @@ class SimRobot:
         #: The targets last sent to the motors (pybullet keeps them until the next send).
         self._sent: tuple[np.ndarray, np.ndarray] | None = None
         self.grasp: GraspInfo | None = None
-        #: While a grasp constraint holds a body, the finger pads do not collide with it:
-        #: the body and the two fingers' positions where the pads closed on it (`_pads_off`).
-        self._pads_off: tuple[int, np.ndarray] | None = None
         self.tool_body, self.tool_dock_cid = self._make_tool()
         self.tool_held = False
 
@@ -180,15 +177,11 @@ class SimRobot:
             return
         self._sent = (self.q_cmd.copy(), self.qd_cmd.copy())
         self.world.wake(self.body)
-        q = self.q_cmd
-        if self._pads_off is not None:  # the pads stay where they closed (`_pads_off`)
-            q = q.copy()
-            q[FINGER_SLICE] = np.maximum(q[FINGER_SLICE], self._pads_off[1])
         p.setJointMotorControlArray(
             self.body,
             self.joints,
             p.POSITION_CONTROL,
-            targetPositions=list(q),
+            targetPositions=list(self.q_cmd),
             targetVelocities=list(self.qd_cmd),
             forces=list(self.forces),
             positionGains=self.gains,
@@ -219,27 +212,6 @@ class SimRobot:
                 physicsClientId=self.world.client,
             )
 
-    def _pads_collide(self, held: int | None) -> None:
-        """Turn the finger pads' contacts with `held` off while the grasp constraint holds it
-        (None: the last held body's back on). The constraint holds the body: the pads' contacts
-        with it held nothing more, but cost about a third of a physics step's solver work
-        while a robot carries something (docs/faults.md, "Speed"). Without them the fingers
-        would close on through the body, so while it is held the motors keep them where they
-        closed on it (`apply`); let go, the contacts are back before the fingers move, and
-        the fingers squeeze or open as commanded."""
-        c = self.world.client
-        if self._pads_off is not None:
-            for link in self.finger_links:
-                p.setCollisionFilterPair(
-                    self.body, self._pads_off[0], link, -1, 1, physicsClientId=c
-                )
-            self._pads_off = None
-        if held is not None:
-            for link in self.finger_links:
-                p.setCollisionFilterPair(self.body, held, link, -1, 0, physicsClientId=c)
-            self._pads_off = (held, self.q()[FINGER_SLICE].copy())
-        self._sent = None  # the fingers' targets change
-
     def finger_contacts(self, body: int) -> tuple[bool, bool]:
         w = self.world
         left = bool(
@@ -265,7 +237,6 @@ class SimRobot:
         )
         T_tcp_part = inv(T_tcp) @ self.world.part_pose(part)
         self.grasp = GraspInfo(part, cid, T_tcp_part)
-        self._pads_collide(body)
         return True
 
     def hold_as_is(self) -> None:
@@ -286,7 +257,6 @@ class SimRobot:
         if self.grasp is None:
             return None
         self.world.remove(self.grasp.cid)
-        self._pads_collide(None)
         part = self.grasp.part
         self.grasp = None
         return part
@@ -364,7 +334,6 @@ class SimRobot:
         self.tool_dock_cid = -1
         self.grasp = GraspInfo(f"{self.name}.torq", cid, rel)
         self.tool_held = True
-        self._pads_collide(self.tool_body)
         return True
 
     def dock_tool(self, tol: float = 0.01) -> bool:
@@ -387,7 +356,6 @@ class SimRobot:
             f"{self.name}.torq",
         )
         self.world.remove(self.grasp.cid)
-        self._pads_collide(None)
         self.grasp = None
         self.tool_held = False
         return True
