@@ -5,7 +5,8 @@ before this bench measured it (`BASELINE_STEPPING`: 240 Hz physics, 60 Hz contro
 iterations), with the default (the same, sleeping bodies) and with `FAST_STEPPING` (120 Hz,
 240 Hz while a press fit seats or a flip turns, sleeping), side by side in one run: real-time factor
 (simulated s per wall s of the simulation loop), makespan, worst part error, success.
-`--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of one run.
+`--profile` adds a cProfile breakdown (physics substeps, IK, per-step Python) of the default
+run; `--rows default` (a comma list of baseline, default, fast) runs only those.
 `--scenario`: the sequential Lack script's skill durations beside the paper's figures.
 
 `--tree DIR [DIR...]`: one Lack demo with the code of each source tree (e.g. an older commit,
@@ -14,7 +15,8 @@ whole demo (solve, simulate, outputs) and of its simulation loop (`ikeabot.demo.
 in both trees), the real-time factors per CPU s, and their ratios to the first tree's;
 with `--fast` each tree that has `FAST_STEPPING` runs with it (the others: their default).
 
-Run: python bench/bench_sim.py [--demo] [--profile] [--scenario [--no-flip] [--legs 1,3,2,0]]
+Run: python bench/bench_sim.py [--demo] [--profile] [--rows default,...]
+     python bench/bench_sim.py --scenario [--no-flip] [--legs 1,3,2,0]
      python bench/bench_sim.py --tree DIR [DIR...] [--fast]
 """
 
@@ -79,9 +81,13 @@ def _print_profile(prof) -> None:
         elif fn.startswith("<built-in method pybullet."):
             groups["pybullet queries"] += v[2]
     print(f"profile: {total:.1f} s CPU profiled")
+    steps = [v for (_f, _l, fn), v in st.stats.items() if fn.endswith("pybullet.stepSimulation>")]
+    if steps:
+        n, t = steps[0][1], steps[0][2]
+        print(f"  stepSimulation: {n} calls, {1000 * t / max(n, 1):.3f} ms each")
     for k, v in groups.items():
         print(f"  {k:28s} {v:7.1f} s  {100 * v / total:5.1f} %")
-    st.sort_stats("tottime").print_stats(12)
+    st.sort_stats("tottime").print_stats(20)
 
 
 def _load() -> str:
@@ -90,16 +96,20 @@ def _load() -> str:
     return " ".join(f"{v:.1f}" for v in os.getloadavg())
 
 
-def run_demo_bench(profile: bool) -> int:
+ROWS = ("baseline", "default", "fast")
+
+
+def run_demo_bench(profile: bool, which: tuple[str, ...] = ROWS) -> int:
     import tempfile
 
     from ikeabot.sim.world import BASELINE_STEPPING, DEFAULT_STEPPING, FAST_STEPPING
 
+    steppings = {"baseline": BASELINE_STEPPING, "default": DEFAULT_STEPPING, "fast": FAST_STEPPING}
     with tempfile.TemporaryDirectory(prefix="bench_sim_") as tmp:
         rows = [
-            demo_row("baseline", BASELINE_STEPPING, Path(tmp) / "a"),
-            demo_row("default", DEFAULT_STEPPING, Path(tmp) / "b"),
-            demo_row("fast", FAST_STEPPING, Path(tmp) / "c", profile),
+            demo_row(k, steppings[k], Path(tmp) / k, profile and k == "default")
+            for k in ROWS
+            if k in which
         ]
     print(
         f"{'':9s} {'stepping':31s} {'sim s':>6s} {'wall s':>6s} {'RTF':>5s} {'cpu s':>6s} "
@@ -112,7 +122,7 @@ def run_demo_bench(profile: bool) -> int:
             f"{r['mm']:8.2f} {r['deg']:5.2f} {r['ok']}"
         )
     a = rows[0]
-    for b in rows[1:]:
+    for b in rows[1:] if a["label"] == "baseline" else ():
         print(
             f"real-time factor {b['label']} / baseline: {b['rtf'] / a['rtf']:.2f}x wall, "
             f"{b['rtf_cpu'] / a['rtf_cpu']:.2f}x CPU"
@@ -229,6 +239,7 @@ def main() -> int:
     ap.add_argument("--scenario", action="store_true", help="the sequential Lack script")
     ap.add_argument("--demo", action="store_true", help="the Lack demo, baseline vs default")
     ap.add_argument("--profile", action="store_true", help="cProfile the default run")
+    ap.add_argument("--rows", default=",".join(ROWS), help="which steppings (comma list)")
     ap.add_argument("--legs", default="1,3,2,0")
     ap.add_argument("--no-flip", action="store_true")
     ap.add_argument("--log", action="store_true")
@@ -239,7 +250,11 @@ def main() -> int:
         return run_trees(args.tree, args.fast)
     if args.scenario:
         return run_scenario(args)
-    return run_demo_bench(args.profile)
+    which = tuple(r for r in args.rows.split(",") if r)
+    unknown = sorted(set(which) - set(ROWS))
+    if unknown:
+        ap.error(f"--rows: unknown {', '.join(unknown)} (choose from {', '.join(ROWS)})")
+    return run_demo_bench(args.profile, which)
 
 
 if __name__ == "__main__":
