@@ -119,15 +119,19 @@ def test_the_flip_turned_the_other_way_rights_the_table_clear_of_the_wreck() -> 
 
 @pytest.mark.slow
 def test_a_breakdown_beside_the_flip_stance_is_flipped_round_end_to_end(tmp_path: Path) -> None:
-    # seed 20 of the default fault model: assembler_2 breaks down at the model's fixed time
-    # (130 s; not yet an event-triggered fault) 10 cm off the top's side by the hinge end,
-    # where the flip's stance is. Before, the assembler drove into it, pushed it about and
-    # ended 200-270 mm short of its grasp three times: "blocked for good", exit 4. The
-    # re-plan gives the team step to the two robots still working; the flip turns the
-    # table the other way, about the top's opposite edge, at its first attempt.
-    from ikeabot.faults import DEFAULT_FAULTS
+    # assembler_2 breaks down as it starts to back off from leg[2] (forced by event; it was
+    # seed 20 of the default fault model, whose timing the aside rule moved), 10 cm off the
+    # top's side by the hinge end, where the flip's stance is. Before, the assembler drove into
+    # it, pushed it about and ended 200-270 mm short of its grasp three times: "blocked for
+    # good", exit 4. The re-plan gives the team step to the two robots still working; the flip
+    # turns the table the other way, about the top's opposite edge, at its first attempt.
+    from ikeabot.sim.world import DEFAULT_STEPPING
 
-    r = lack_demo(tmp_path / "out", DEFAULT_FAULTS, seed=20)
+    r = lack_demo(
+        tmp_path / "out",
+        "breakdown=assembler_2@place:leg[2]/back_off",
+        stepping=DEFAULT_STEPPING,
+    )
     f = r["faults"]
     assert f["broken"] == ["assembler_2"]
     flips = [s for s in r["steps"] if s["text"].startswith("step flip_table") and s["plan"] > 0]
