@@ -7,6 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ikeabot.transforms import rot4
+
 
 @dataclass(frozen=True)
 class BarGeometry:
@@ -20,13 +22,8 @@ class BarGeometry:
 
     def turned(self, k: int) -> np.ndarray:
         """The bar frame turned `k` quarter turns about its axis (4x4, in the bar frame)."""
-        c, s = round(math.cos(k * math.pi / 2)), round(math.sin(k * math.pi / 2))
         y, z = self.axis_offset
-        R = np.array([[1, 0, 0], [0, c, -s], [0, s, c]], float)
-        T = np.eye(4)
-        T[:3, :3] = R
-        T[:3, 3] = np.array([0.0, y, z]) - R @ np.array([0.0, y, z])
-        return T
+        return rot4((1.0, 0.0, 0.0), k * math.pi / 2, (0.0, y, z))
 
     def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
         return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]
