@@ -33,6 +33,7 @@ from ikeabot.blueprint.abpl_ir import (
     TypeDecl,
     format_blueprint,
 )
+from ikeabot.blueprint.base_last import base_last_order
 from ikeabot.blueprint.durations import seconds_of_kind
 from ikeabot.blueprint.fasteners import FastenerKind, fastener_kind
 from ikeabot.blueprint.lift import team_carried
@@ -109,7 +110,11 @@ def team_action_name(root_part: str) -> str:
 
 class _Builder:
     def __init__(
-        self, assembly: Assembly, robots: Sequence[RobotDecl], slid: frozenset[str] = frozenset()
+        self,
+        assembly: Assembly,
+        robots: Sequence[RobotDecl],
+        slid: frozenset[str] = frozenset(),
+        base_last: bool = False,
     ) -> None:
         problem = robot_problem(robots, (part.name for part in assembly.kit.parts))
         if problem is not None:
@@ -132,6 +137,18 @@ class _Builder:
         # Heavy part types one robot slides along the platform (`ikeabot.blueprint.sliding`)
         self.slid = frozenset(slid) & self.heavy
         self.pair = (self.deliverer, self.assembler)  # the robots of a team step
+        # The floor build: the base part set on last (`ikeabot.blueprint.base_last`)
+        self.floor = base_last_order(assembly) if base_last else None
+        if self.floor is not None:
+            self.heavy |= self.floor.heavy
+            insert = next(
+                (p.name for p in assembly.parts if self.sym(p.name).kind == "insert"), None
+            )
+            if insert is not None:
+                raise ValueError(
+                    "a base-last blueprint places parts through their holes only: "
+                    f"`{insert}` is joined by its end (an insert)"
+                )
 
     def _fastening(self) -> dict[str, tuple[FastenerKind, ...]]:
         """Per part type, how the joins placing its parts are fastened (press-fits first);
@@ -193,6 +210,10 @@ class _Builder:
                 else ObjectDecl(slot.member, HOLE)
                 for slot in sym.slots
             ]
+            if self.floor is not None and any(
+                self.type_of[p] == sym.part for p in self.floor.stood
+            ):
+                members.append(Property("bool", "standing", "False"))
             if sym.own_actions:  # as the library's Screw end has
                 members.append(Property("bool", "fastened", "False"))
                 if len(self.fastening.get(sym.part, ())) > 1:  # dowels in, then bolts
@@ -453,8 +474,9 @@ class _Builder:
         return action, RecipeStep(action.name, args, tuple(bindings))
 
     def root_turned(self) -> bool:
-        """Whether the team action turns the built assembly over (`upright.turned_over`)."""
-        return turned_over(self.assembly)
+        """Whether the team action turns the built assembly over (`upright.turned_over`);
+        never built on the floor (it stands as built)."""
+        return self.floor is None and turned_over(self.assembly)
 
     def goal(self) -> Goal:
         sym = self.symbols[self.root_type]
@@ -488,9 +510,28 @@ class _Builder:
 
     # ---- everything ----
 
+    def fasten_step(
+        self, part: str, kind: FastenerKind, own: dict[str, dict[str, Action]]
+    ) -> RecipeStep | None:
+        """The step fastening `part` by `kind` (`own`: each type's fasten actions), or None
+        when it is not fastened so."""
+        ref, sym = self.global_ref(part), self.sym(part)
+        if sym.kind == "insert":
+            return (
+                RecipeStep(kind, (self.assembler, ref))
+                if self.fastening[sym.part] == (kind,)
+                else None
+            )
+        if kind not in own[sym.part]:
+            return None
+        ends = self.grouped(self.end_spots(sym, "part", ref))
+        return RecipeStep(own[sym.part][kind].name, (self.assembler, ref), ends)
+
     def build(self) -> tuple[tuple[Action, ...], tuple[RecipeStep, ...]]:
         """Every action the blueprint declares, and a recipe reaching the goal with all of
         the blueprint's and the library's actions: the parts in placement order."""
+        if self.floor is not None:
+            return self.build_base_last()
         joins = self.assembly.joins
         places = {
             m.part: self.place(m.part, [joins[k] for k in m.joins])
@@ -534,17 +575,7 @@ class _Builder:
         deliver, assemble = self.deliverer, self.assembler
 
         def fasten_step(part: str, kind: FastenerKind) -> RecipeStep | None:
-            ref, sym = self.global_ref(part), self.sym(part)
-            if sym.kind == "insert":
-                return (
-                    RecipeStep(kind, (assemble, ref))
-                    if self.fastening[sym.part] == (kind,)
-                    else None
-                )
-            if kind not in own[sym.part]:
-                return None
-            ends = self.grouped(self.end_spots(sym, "part", ref))
-            return RecipeStep(own[sym.part][kind].name, (assemble, ref), ends)
+            return self.fasten_step(part, kind, own)
 
         screwed: list[RecipeStep] = []
 
@@ -584,6 +615,122 @@ class _Builder:
             steps.append(team_step)
         return tuple(actions), tuple(steps)
 
+    # ---- the floor build: the base part set on last ----
+
+    def stand(self, part: str) -> Action:
+        """`stand_<part>`: a part joined to nothing yet set standing on the floor at its pose,
+        by two robots with empty hands when one arm cannot lift it, else by the robot
+        holding it."""
+        sym = self.sym(part)
+        pre = [Condition("part.standing", "False")]
+        post = [Assignment("part.standing", "True")]
+        if sym.part in self.heavy:
+            robot = Param("robot", ROBOT, TEAM_ROBOTS)
+            pre = [Condition(f"robot[{k}].arm.holding", "None") for k in range(TEAM_ROBOTS)] + pre
+        else:
+            robot = Param("robot", ASSEMBLY)
+            pre.insert(0, Condition("robot.arm.holding", "part"))
+            post.insert(0, Assignment("robot.arm.holding", "None"))
+        return Action(
+            self.unique(f"stand_{sym.part}"),
+            (robot, Param("part", sym.type_name)),
+            tuple(pre),
+            tuple(post),
+        )
+
+    def build_base_last(self) -> tuple[tuple[Action, ...], tuple[RecipeStep, ...]]:
+        """`build` for the floor build (`self.floor`): the parts joined to nothing before
+        them stood (`stand`), each other part placed through its joins to the parts before
+        it once those stand (`place_...`, `carry_...` by two robots), the base part last;
+        each part fastened as soon as all its joins are made."""
+        floor = self.floor
+        assert floor is not None
+        actions: list[Action] = []
+        stood: dict[str, Action] = {}
+        for part in floor.stood:
+            if self.type_of[part] not in stood:
+                stood[self.type_of[part]] = self.stand(part)
+                actions.append(stood[self.type_of[part]])
+                self.kinds[stood[self.type_of[part]].name] = "stand"
+        places = {part: self.place(part, list(joins)) for part, joins in floor.placed.items()}
+        named: dict[tuple[object, ...], Action] = {}
+        for part, place in places.items():
+            if place.key in named:
+                continue
+            ready = [
+                Condition(f"{symbol}.standing", op="")
+                for other, symbol in place.refs
+                if other in floor.stood
+            ]
+            if self.type_of[part] in self.heavy:
+                action = carry_action(
+                    self.unique(carry_name(place.action)), place.action, ready, (), None
+                )
+                self.kinds[action.name] = "carry_place"
+            else:
+                pre = (*place.action.pre, *ready)
+                action = replace(place.action, name=self.unique(place.action.name), pre=pre)
+                self.kinds[action.name] = "place_joins"
+            named[place.key] = action
+            actions.append(action)
+        own: dict[str, dict[str, Action]] = {}
+        for sym in self.symbols.values():
+            if sym.own_actions:
+                own[sym.part] = {k: self.fasten(sym, k) for k in self.fastening.get(sym.part, ())}
+                actions.extend(own[sym.part].values())
+                self.kinds.update((a.name, kind) for kind, a in own[sym.part].items())
+        steps: list[RecipeStep] = []
+        screwed: list[RecipeStep] = []
+        team = team_bindings(self.pair)
+        fastening = {m.part: m.joins for m in self.assembly.matings[1:]}
+        done: set[str] = set()  # the parts in place
+        fastened: set[str] = set()
+
+        def screw_pending() -> None:
+            if screwed:
+                steps.extend([RecipeStep("take_tool", (self.assembler,)), *screwed])
+                steps.append(RecipeStep("dock_tool", (self.assembler,)))
+                screwed.clear()
+
+        for part in floor.order:
+            ref = self.global_ref(part)
+            heavy = self.type_of[part] in self.heavy
+            if heavy:
+                screw_pending()  # both hands of the team empty
+            else:
+                steps.append(RecipeStep("pick_up", (self.deliverer, ref)))
+                steps.append(RecipeStep("hand_off", (self.deliverer, self.assembler, ref)))
+            if part in floor.stood:
+                name = stood[self.type_of[part]].name
+                steps.append(
+                    RecipeStep(name, ("robot", ref), team)
+                    if heavy
+                    else RecipeStep(name, (self.assembler, ref))
+                )
+            else:
+                place = places[part]
+                name = named[place.key].name
+                if heavy:
+                    steps.append(
+                        RecipeStep(name, ("robot", *place.args[1:]), (*team, *place.bindings))
+                    )
+                else:
+                    steps.append(RecipeStep(name, place.args, place.bindings))
+            done.add(part)
+            for moved, joins in fastening.items():
+                made = (self.assembly.joins[k] for k in joins)
+                if moved in fastened or not {e.part for j in made for e in (j.a, j.b)} <= done:
+                    continue
+                fastened.add(moved)
+                pressed = self.fasten_step(moved, "press_fit", own)
+                if pressed is not None:
+                    steps.append(pressed)
+                screw = self.fasten_step(moved, "screw", own)
+                if screw is not None:
+                    screwed.append(screw)
+        screw_pending()
+        return tuple(actions), tuple(steps)
+
 
 @dataclass(frozen=True)
 class Generated:
@@ -609,11 +756,13 @@ def generate(
     *,
     robots: Sequence[RobotDecl] = DEFAULT_ROBOTS,
     slid: frozenset[str] = frozenset(),
+    base_last: bool = False,
 ) -> Generated:
     """The blueprint of `assembly` with its team action and action kinds; ValueError when
     `robots` cannot staff it. `slid`: heavy part types the cell slides along the platform
-    (`ikeabot.blueprint.sliding.slid_types`): one robot's step each."""
-    builder = _Builder(assembly, robots, slid)
+    (`ikeabot.blueprint.sliding.slid_types`): one robot's step each. `base_last`: the floor
+    build, the base part set on last (`ikeabot.blueprint.base_last`; nothing turned over)."""
+    builder = _Builder(assembly, robots, slid, base_last)
     actions, steps = builder.build()
     actions = _with_costs(actions, builder.kinds)
     header = (
@@ -633,7 +782,9 @@ def generate(
     team = next((name for name, kind in builder.kinds.items() if kind == "team"), "")
     # moved parts only: the base part may be of a carried type (a bookshelf's side panels)
     carried = frozenset(
-        p.name for p in assembly.parts if p.type in builder.heavy and p.name != assembly.frame
+        p.name
+        for p in assembly.parts
+        if p.type in builder.heavy and (base_last or p.name != assembly.frame)
     )
     return Generated(model, team, kinds, steps, carried, builder.slid)
 

@@ -1,0 +1,118 @@
+"""The floor build's blueprint: the base part set on last (`ikeabot.blueprint.base_last`,
+`generate(..., base_last=True)`): the bench stands on its leg panels, the stretcher goes
+between them, the seat is carried on and every screw driven; nothing is turned over."""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import pytest
+
+from abpl.api import CheckResult, check_text
+from abpl.diagnostics import DiagnosticSink
+from abpl.lift.reading import check_recipe
+from abpl.pipeline import solve_text
+from ikeabot.blueprint.abpl_ir import format_blueprint
+from ikeabot.blueprint.base_last import base_last_order
+from ikeabot.blueprint.generate import Generated, generate
+from ikeabot.kit import load_kit
+from ikeabot.preplan import Assembly, preplan
+
+ROOT = Path(__file__).resolve().parents[3]
+EXAMPLES = ROOT / "examples" / "kits"
+BENCH = EXAMPLES / "bench" / "bench.yaml"
+
+
+@cache
+def assemble(path: Path) -> Assembly:
+    assembly = preplan(load_kit(path)).assembly
+    assert assembly is not None
+    return assembly
+
+
+@cache
+def bench_floor() -> Generated:
+    return generate(assemble(BENCH), base_last=True)
+
+
+def checked(gen: Generated) -> CheckResult:
+    result = check_text(format_blueprint(gen.model), "blueprint.abpl", ROOT)
+    assert result.ok, result.diagnostics
+    return result
+
+
+def recipe(gen: Generated) -> str:
+    return "".join(step.text() + "\n" for step in gen.witness)
+
+
+def test_the_bench_order_stands_the_leg_panels_and_sets_the_seat_on_last() -> None:
+    floor = base_last_order(assemble(BENCH))
+    assert floor.order[-1] == "seat" and set(floor.order) == {
+        "seat",
+        "leg_panel[0]",
+        "leg_panel[1]",
+        "stretcher",
+    }
+    assert set(floor.stood) == {"leg_panel[0]", "leg_panel[1]"}
+    assert set(floor.placed) == {"stretcher", "seat"}
+    # every join is made once, by the later of its two parts, `a` on the earlier one
+    made = [j for joins in floor.placed.values() for j in joins]
+    assert len(made) == len(assemble(BENCH).joins)
+    assert {j.b.part for j in floor.placed["seat"]} == {"seat"}
+    assert {j.a.part for j in floor.placed["seat"]} == {"leg_panel[0]", "leg_panel[1]"}
+    assert {j.a.part for j in floor.placed["stretcher"]} == {"leg_panel[0]", "leg_panel[1]"}
+    # the seat, 1.0 x 0.3 m, is beyond one arm as the leg panels are
+    assert floor.heavy == {"seat"}
+
+
+def test_the_bench_floor_blueprint_checks_and_replays_its_recipe() -> None:
+    gen = bench_floor()
+    result = checked(gen)
+    assert gen.team_action == "" and "team" not in gen.kinds.values()
+    assert gen.carried == {"seat", "leg_panel[0]", "leg_panel[1]"}
+    kinds = {step.action: gen.kinds[step.action] for step in gen.witness}
+    assert kinds["stand_leg_panel"] == "stand"
+    assert kinds["carry_seat_on_leg_panel"] == "carry_place"
+    assert kinds["place_stretcher_on_leg_panel"] == "place_joins"
+    actions = [step.action for step in gen.witness]
+    assert actions.index("carry_seat_on_leg_panel") > actions.index("screw_stretcher")
+    assert actions.index("screw_leg_panel") > actions.index("carry_seat_on_leg_panel")
+    sink = DiagnosticSink()
+    assert check_recipe(result.model, recipe(gen), "witness", sink), [
+        d.message for d in sink.diagnostics
+    ]
+
+
+def test_nothing_goes_onto_a_leg_panel_before_it_stands() -> None:
+    """The stretcher placed before the leg panels stand is refused (the `standing` guard)."""
+    gen = bench_floor()
+    steps = [s.text() for s in gen.witness]
+    stands = [s for s in steps if s.startswith("step stand_")]
+    rest = [s for s in steps if not s.startswith("step stand_")]
+    sink = DiagnosticSink()
+    text = "".join(line + "\n" for line in (*rest[:3], *stands, *rest[3:]))
+    assert not check_recipe(checked(gen).model, text, "early", sink)
+
+
+def test_the_bench_floor_blueprint_solves_with_the_seat_carried_on_after_both_stand() -> None:
+    text = format_blueprint(bench_floor().model)
+    solution = solve_text(text, "blueprint.abpl", ROOT, timeout=60)
+    assert solution.status in ("solved", "solved-optimally") and solution.replayed
+    actions = [step.action for step in solution.steps]
+    assert actions.count("stand_leg_panel") == 2
+    assert actions.index("carry_seat_on_leg_panel") > max(
+        k for k, a in enumerate(actions) if a == "stand_leg_panel"
+    )
+    assert actions.count("screw_leg_panel") == 2 and "screw_stretcher" in actions
+    assert not any(a.startswith("flip_") for a in actions)
+
+
+def test_a_kit_joined_by_inserts_has_no_base_last_blueprint() -> None:
+    with pytest.raises(ValueError, match="joined by its end"):
+        generate(assemble(EXAMPLES / "lack" / "lack.yaml"), base_last=True)
+
+
+def test_the_default_blueprint_is_unchanged_by_the_floor_build() -> None:
+    """base_last is off unless asked: the bench keeps its flip."""
+    assert generate(assemble(BENCH)).team_action == "flip_seat"
