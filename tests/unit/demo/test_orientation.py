@@ -98,4 +98,5 @@ def test_the_bench_refusal_weighs_every_way_and_the_floor() -> None:
     assert "every screw head would be within the arm's reach" in floor
     assert "`stretcher` would be 0.120 m above the floor with nothing under it" in floor
     assert "a jig 0.764 x 0.034 m, 0.120 m tall, under `stretcher` would hold it" in floor
-    assert floor.endswith("(the cell lays the base part first and lays out no jigs)")
+    assert "no skill executes `stand_leg_panel` (a part stood on the floor at its pose)" in floor
+    assert floor.endswith("(every target is in the base part's frame: no build frame on the floor)")

@@ -35,7 +35,22 @@ def test_the_bench_floor_build_needs_one_jig_and_holds_every_ring() -> None:
     assert jig.part == "stretcher" and jig.top == pytest.approx(0.12)
     assert build.jigs.left is None
     assert on_the_floor(bp) == build.describe()
-    assert "would hold it (the cell lays the base part first" in build.describe()
+    assert "would hold it; its base-last recipe has 13 steps" in build.describe()
+
+
+def test_the_bench_floor_build_names_what_its_recipe_lacks() -> None:
+    """The base-last recipe (`generate(..., base_last=True)`): the leg panels stood (no skill
+    yet), the stretcher placed onto them (refused: a bar through several holes), the seat
+    carried on, every screw driven."""
+    build = floor_build(_bp("bench"))
+    assert not isinstance(build.recipe, str)
+    actions = [step.action for step in build.recipe]
+    assert actions[:2] == ["stand_leg_panel", "stand_leg_panel"]
+    assert "carry_seat_on_leg_panel" in actions and actions[-1] == "dock_tool"
+    assert build.unskilled == (("stand_leg_panel", "stand"),)
+    ((part, why),) = build.refused
+    assert part == "stretcher" and why.startswith("it is a bar placed through several holes")
+    assert "`stretcher` is refused: it is a bar placed through several holes" in build.describe()
 
 
 def test_the_lack_on_its_legs_needs_no_jig() -> None:
@@ -43,3 +58,6 @@ def test_the_lack_on_its_legs_needs_no_jig() -> None:
     assert build.order[-1] == "table_top" and len(build.order) == 5
     assert build.hangs is None and build.jigs.jigs == () and build.jigs.left is None
     assert "nothing under it" not in build.describe()
+    # its legs are inserts, joined by their ends: no base-last blueprint (yet)
+    assert isinstance(build.recipe, str) and "`leg[0]` is joined by its end" in build.recipe
+    assert "no base-last recipe" in build.describe()
