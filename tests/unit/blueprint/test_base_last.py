@@ -116,3 +116,37 @@ def test_a_kit_joined_by_inserts_has_no_base_last_blueprint() -> None:
 def test_the_default_blueprint_is_unchanged_by_the_floor_build() -> None:
     """base_last is off unless asked: the bench keeps its flip."""
     assert generate(assemble(BENCH)).team_action == "flip_seat"
+
+
+KITS = sorted(EXAMPLES.glob("*/*.yaml")) + sorted((ROOT / "tests/unit/demo/kits").glob("*/*.yaml"))
+
+
+@pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)
+def test_every_kit_of_panels_has_a_base_last_blueprint_that_replays(kit: Path) -> None:
+    """Every kit: a base-last blueprint that checks and whose recipe replays, the base part
+    placed last; or, joined by an insert, the ValueError naming it."""
+    assembly = assemble(kit)
+    try:
+        gen = generate(assembly, base_last=True)
+    except ValueError as err:
+        assert "is joined by its end (an insert)" in str(err)
+        return
+    sink = DiagnosticSink()
+    assert check_recipe(checked(gen).model, recipe(gen), "witness", sink), [
+        d.message for d in sink.diagnostics
+    ]
+    placing = [s for s in gen.witness if gen.kinds[s.action] in ("place_joins", "carry_place")]
+    assert assembly.frame in placing[-1].args
+
+
+def test_a_light_part_is_stood_by_the_robot_holding_it() -> None:
+    """The screwed rail: the rail fetched, handed over and stood by the assembler; the base
+    board placed onto it."""
+    gen = generate(
+        assemble(ROOT / "tests/unit/demo/kits/screwed_rail/screwed_rail.yaml"), base_last=True
+    )
+    checked(gen)
+    actions = [s.action for s in gen.witness]
+    assert actions[:3] == ["pick_up", "hand_off", "stand_rail"]
+    (stand,) = [a for a in gen.model.actions if a.name == "stand_rail"]
+    assert [p.type for p in stand.params][0] == "AssemblyRobot"

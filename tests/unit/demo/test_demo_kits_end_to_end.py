@@ -80,7 +80,8 @@ SHIPPED_NOT_YET = {
     "the platform as the bench is built for the flip; lying on a long edge the flip cannot "
     "stand it up, the seat's upper rings are 0.405 m up (beyond 0.391 m) and the stretcher is a "
     "bar screwed through several holes; standing on the floor every ring would be held but the "
-    "stretcher hangs 0.12 m up between the leg panels (orientation.py), docs/demo.md",
+    "stretcher hangs 0.12 m up between the leg panels (orientation.py), and its base-last "
+    "recipe has no skill to stand a leg panel (floor_build.py), docs/demo.md",
 }
 
 
