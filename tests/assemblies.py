@@ -3,6 +3,7 @@ blueprint-side tests of supports and jigs share them)."""
 
 from __future__ import annotations
 
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +18,13 @@ KITS = Path(__file__).resolve().parents[1] / "examples" / "kits"
 
 def assembly(kit: str):
     """The preplanner's assembly of the shipped kit `kit`."""
-    result = preplan(load_kit(KITS / kit / f"{kit}.yaml"))
+    return assembly_of(KITS / kit / f"{kit}.yaml")
+
+
+@cache
+def assembly_of(path: Path):
+    """The preplanner's assembly of the kit file `path` (once per file)."""
+    result = preplan(load_kit(path))
     assert result.assembly is not None, result.failure
     return result.assembly
 

@@ -8,6 +8,7 @@ from functools import cache
 from pathlib import Path
 
 import pytest
+from assemblies import assembly_of
 
 from abpl.api import CheckResult, check_text
 from abpl.diagnostics import DiagnosticSink
@@ -16,8 +17,6 @@ from abpl.pipeline import solve_text
 from ikeabot.blueprint.abpl_ir import format_blueprint
 from ikeabot.blueprint.base_last import base_last_order
 from ikeabot.blueprint.generate import Generated, generate
-from ikeabot.kit import load_kit
-from ikeabot.preplan import Assembly, preplan
 
 ROOT = Path(__file__).resolve().parents[3]
 EXAMPLES = ROOT / "examples" / "kits"
@@ -25,15 +24,8 @@ BENCH = EXAMPLES / "bench" / "bench.yaml"
 
 
 @cache
-def assemble(path: Path) -> Assembly:
-    assembly = preplan(load_kit(path)).assembly
-    assert assembly is not None
-    return assembly
-
-
-@cache
 def bench_floor() -> Generated:
-    return generate(assemble(BENCH), base_last=True)
+    return generate(assembly_of(BENCH), base_last=True)
 
 
 def checked(gen: Generated) -> CheckResult:
@@ -47,7 +39,7 @@ def recipe(gen: Generated) -> str:
 
 
 def test_the_bench_order_stands_the_leg_panels_and_sets_the_seat_on_last() -> None:
-    floor = base_last_order(assemble(BENCH))
+    floor = base_last_order(assembly_of(BENCH))
     assert floor.order[-1] == "seat" and set(floor.order) == {
         "seat",
         "leg_panel[0]",
@@ -58,7 +50,7 @@ def test_the_bench_order_stands_the_leg_panels_and_sets_the_seat_on_last() -> No
     assert set(floor.placed) == {"stretcher", "seat"}
     # every join is made once, by the later of its two parts, `a` on the earlier one
     made = [j for joins in floor.placed.values() for j in joins]
-    assert len(made) == len(assemble(BENCH).joins)
+    assert len(made) == len(assembly_of(BENCH).joins)
     assert {j.b.part for j in floor.placed["seat"]} == {"seat"}
     assert {j.a.part for j in floor.placed["seat"]} == {"leg_panel[0]", "leg_panel[1]"}
     assert {j.a.part for j in floor.placed["stretcher"]} == {"leg_panel[0]", "leg_panel[1]"}
@@ -110,12 +102,12 @@ def test_the_bench_floor_blueprint_solves_with_the_seat_carried_on_after_both_st
 
 def test_a_kit_joined_by_inserts_has_no_base_last_blueprint() -> None:
     with pytest.raises(ValueError, match="joined by its end"):
-        generate(assemble(EXAMPLES / "lack" / "lack.yaml"), base_last=True)
+        generate(assembly_of(EXAMPLES / "lack" / "lack.yaml"), base_last=True)
 
 
 def test_the_default_blueprint_is_unchanged_by_the_floor_build() -> None:
     """base_last is off unless asked: the bench keeps its flip."""
-    assert generate(assemble(BENCH)).team_action == "flip_seat"
+    assert generate(assembly_of(BENCH)).team_action == "flip_seat"
 
 
 KITS = sorted(EXAMPLES.glob("*/*.yaml")) + sorted((ROOT / "tests/unit/demo/kits").glob("*/*.yaml"))
@@ -125,7 +117,7 @@ KITS = sorted(EXAMPLES.glob("*/*.yaml")) + sorted((ROOT / "tests/unit/demo/kits"
 def test_every_kit_of_panels_has_a_base_last_blueprint_that_replays(kit: Path) -> None:
     """Every kit: a base-last blueprint that checks and whose recipe replays, the base part
     placed last; or, joined by an insert, the ValueError naming it."""
-    assembly = assemble(kit)
+    assembly = assembly_of(kit)
     try:
         gen = generate(assembly, base_last=True)
     except ValueError as err:
@@ -143,7 +135,7 @@ def test_a_light_part_is_stood_by_the_robot_holding_it() -> None:
     """The screwed rail: the rail fetched, handed over and stood by the assembler; the base
     board placed onto it."""
     gen = generate(
-        assemble(ROOT / "tests/unit/demo/kits/screwed_rail/screwed_rail.yaml"), base_last=True
+        assembly_of(ROOT / "tests/unit/demo/kits/screwed_rail/screwed_rail.yaml"), base_last=True
     )
     checked(gen)
     actions = [s.action for s in gen.witness]
