@@ -12,6 +12,8 @@ dowel, `press_fit` (`fasteners.fastener_kind`). Parts placed through several joi
 their own actions, in the library's style: `place_<part>_on_<partners>` (one per kind of
 mating found, naming every spot it fills) and `press_fit_<part>` and/or `screw_<part>`.
 The search's placement order is a plan: `witness_recipe` writes it out (Listing 3's form).
+`generate(..., base_last=True)` writes the floor build's blueprint instead, the base part set
+on last (`ikeabot.blueprint.base_last`: `stand_<part>` for a part joined to nothing before it).
 """
 
 from __future__ import annotations
@@ -62,6 +64,8 @@ from ikeabot.preplan.model import Assembly, HoleRef, Join
 
 HOLE, ROBOT, FIT = "Hole", "Robot", "Fit"
 TEAM_ROBOTS = 2  # the flip takes two robots
+#: The floor build's flag of a part stood or placed (what goes onto it waits for it).
+IN_PLACE = "in_place"
 
 
 @dataclass(frozen=True)
@@ -211,9 +215,9 @@ class _Builder:
                 for slot in sym.slots
             ]
             if self.floor is not None and any(
-                self.type_of[p] == sym.part for p in self.floor.stood
+                t == sym.part and p != self.root for p, t in self.type_of.items()
             ):
-                members.append(Property("bool", "standing", "False"))
+                members.append(Property("bool", IN_PLACE, "False"))
             if sym.own_actions:  # as the library's Screw end has
                 members.append(Property("bool", "fastened", "False"))
                 if len(self.fastening.get(sym.part, ())) > 1:  # dowels in, then bolts
@@ -622,8 +626,8 @@ class _Builder:
         by two robots with empty hands when one arm cannot lift it, else by the robot
         holding it."""
         sym = self.sym(part)
-        pre = [Condition("part.standing", "False")]
-        post = [Assignment("part.standing", "True")]
+        pre = [Condition(f"part.{IN_PLACE}", "False")]
+        post = [Assignment(f"part.{IN_PLACE}", "True")]
         if sym.part in self.heavy:
             robot = Param("robot", ROBOT, TEAM_ROBOTS)
             pre = [Condition(f"robot[{k}].arm.holding", "None") for k in range(TEAM_ROBOTS)] + pre
@@ -641,8 +645,8 @@ class _Builder:
     def build_base_last(self) -> tuple[tuple[Action, ...], tuple[RecipeStep, ...]]:
         """`build` for the floor build (`self.floor`): the parts joined to nothing before
         them stood (`stand`), each other part placed through its joins to the parts before
-        it once those stand (`place_...`, `carry_...` by two robots), the base part last;
-        each part fastened as soon as all its joins are made."""
+        it once those are in place (`place_...`, `carry_...` by two robots; `in_place`), the
+        base part last; each part fastened as soon as all its joins are made."""
         floor = self.floor
         assert floor is not None
         actions: list[Action] = []
@@ -657,11 +661,12 @@ class _Builder:
         for part, place in places.items():
             if place.key in named:
                 continue
-            ready = [
-                Condition(f"{symbol}.standing", op="")
-                for other, symbol in place.refs
-                if other in floor.stood
-            ]
+            refs = dict(place.refs)
+            ready = [Condition(f"{s}.{IN_PLACE}", op="") for p, s in place.refs if p != part]
+            if part != self.root:  # what goes onto it next waits for it
+                ready_post = (Assignment(f"{refs[part]}.{IN_PLACE}", "True"),)
+            else:
+                ready_post = ()
             if self.type_of[part] in self.heavy:
                 action = carry_action(
                     self.unique(carry_name(place.action)), place.action, ready, (), None
@@ -671,6 +676,7 @@ class _Builder:
                 pre = (*place.action.pre, *ready)
                 action = replace(place.action, name=self.unique(place.action.name), pre=pre)
                 self.kinds[action.name] = "place_joins"
+            action = replace(action, post=(*action.post, *ready_post))
             named[place.key] = action
             actions.append(action)
         own: dict[str, dict[str, Action]] = {}

@@ -3,15 +3,16 @@ part carried on last with its joined face down (a bench on its legs, its seat on
 
 The cell builds on the base part laid on its platform first (`ikeabot.demo.orientation`);
 this is the way it would weigh when no way up on the platform fits. `floor_build` lays it
-out from the blueprint: the base part's pose over the floor, the placing order (the
-blueprint's, the base part last), the jigs that hold the parts that would hang
-(`ikeabot.blueprint.jig.layout_jigs`) and the first Torq ring no arm pose holds there
-(`unreachable_ring`), and its recipe: the generator's base-last blueprint
-(`ikeabot.blueprint.base_last`, `generate(..., base_last=True)`: the parts joined to nothing
-before them stood on the floor, the base part carried on last), its actions no skill executes
-(`unskilled`) and the parts it places that the capability checks refuse in the floor
-build's frame (`refused`: the bench's stretcher, a bar placed through several holes). The cell does not build it yet: its targets are in the base part's live frame
-(docs/demo.md, "Jigs").
+out from the blueprint: the base part's pose over the floor, the placing order
+(`ikeabot.blueprint.base_last`: the blueprint's, the base part last, a part's far partners
+after a part that goes between them), the jigs that hold the parts that would hang
+(`ikeabot.blueprint.jig.layout_jigs`), the first Torq ring no arm pose holds there
+(`unreachable_ring`), and its recipe: the generator's base-last blueprint (`generate(...,
+base_last=True)`: the parts joined to nothing before them stood on the floor, the base part
+carried on last), its actions no skill executes (`unskilled`) and the parts it places that
+the capability checks refuse in the floor build's frame (`refused`: the bench's stretcher,
+a bar placed through several holes). The cell does not build it yet: its targets are in the
+base part's live frame (docs/demo.md, "Jigs").
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ikeabot.blueprint.base_last import base_last_order
 from ikeabot.blueprint.generate import RecipeStep, generate
 from ikeabot.blueprint.jig import JigLayout, layout_jigs
 from ikeabot.blueprint.support import first_unsupported, part_boxes
@@ -109,7 +111,7 @@ def floor_build(bp: Blueprint) -> FloorBuild:
     to_work = inv(work)
     low = min(float(b[:, 2].min()) for b in part_boxes(bp.assembly, to_work).values())
     root_pose = trans(0.0, 0.0, -low) @ to_work
-    order = (*(m.part for m in bp.assembly.matings if m.part != bp.root), bp.root)
+    order = base_last_order(bp.assembly).order
     hangs = first_unsupported(bp.assembly, order, root_pose)
     jigs = layout_jigs(bp.assembly, order, root_pose)
     stuck = unreachable_ring(bp, fastened_panels(bp), root_pose, work)
@@ -130,13 +132,14 @@ def floor_build(bp: Blueprint) -> FloorBuild:
 
 
 def _refused(bp: Blueprint, work: np.ndarray) -> tuple[tuple[str, str], ...]:
-    """The parts placed onto parts other than the base part (as in the base-last order, which
-    keeps their joins) that `check_part` refuses with the base part's work frame `work`."""
+    """The parts whose mating is onto parts other than the base part (placed onto them in
+    the base-last order, through some or all of those joins) that `check_part` refuses with
+    the base part's work frame `work`."""
     out = []
     for mating in bp.assembly.matings[1:]:
         joins = (bp.assembly.joins[k] for k in mating.joins)
         if any(j.a.part == bp.root for j in joins):
-            continue  # stood on the floor in the base-last order
+            continue  # stood on the floor, or placed onto a part that is, not its mating
         try:
             check_part(bp, mating.part, work)
         except BackendError as err:

@@ -1,6 +1,7 @@
 """The floor build's blueprint: the base part set on last (`ikeabot.blueprint.base_last`,
-`generate(..., base_last=True)`): the bench stands on its leg panels, the stretcher goes
-between them, the seat is carried on and every screw driven; nothing is turned over."""
+`generate(..., base_last=True)`): the bench's first leg panel stands on the floor, the
+stretcher goes onto it, the second leg panel onto the stretcher's far end, the seat is
+carried on and every screw driven; nothing is turned over."""
 
 from __future__ import annotations
 
@@ -38,22 +39,19 @@ def recipe(gen: Generated) -> str:
     return "".join(step.text() + "\n" for step in gen.witness)
 
 
-def test_the_bench_order_stands_the_leg_panels_and_sets_the_seat_on_last() -> None:
+def test_the_bench_order_puts_the_stretcher_between_its_leg_panels_and_the_seat_last() -> None:
     floor = base_last_order(assembly_of(BENCH))
-    assert floor.order[-1] == "seat" and set(floor.order) == {
-        "seat",
-        "leg_panel[0]",
-        "leg_panel[1]",
-        "stretcher",
-    }
-    assert set(floor.stood) == {"leg_panel[0]", "leg_panel[1]"}
-    assert set(floor.placed) == {"stretcher", "seat"}
+    # the stretcher is as long as the gap between the leg panels: the second one after it
+    assert floor.order == ("leg_panel[0]", "stretcher", "leg_panel[1]", "seat")
+    assert floor.stood == ("leg_panel[0]",)
+    assert set(floor.placed) == {"stretcher", "leg_panel[1]", "seat"}
     # every join is made once, by the later of its two parts, `a` on the earlier one
     made = [j for joins in floor.placed.values() for j in joins]
     assert len(made) == len(assembly_of(BENCH).joins)
     assert {j.b.part for j in floor.placed["seat"]} == {"seat"}
     assert {j.a.part for j in floor.placed["seat"]} == {"leg_panel[0]", "leg_panel[1]"}
-    assert {j.a.part for j in floor.placed["stretcher"]} == {"leg_panel[0]", "leg_panel[1]"}
+    assert {j.a.part for j in floor.placed["stretcher"]} == {"leg_panel[0]"}
+    assert {j.a.part for j in floor.placed["leg_panel[1]"]} == {"stretcher"}
     # the seat, 1.0 x 0.3 m, is beyond one arm as the leg panels are
     assert floor.heavy == {"seat"}
 
@@ -65,9 +63,11 @@ def test_the_bench_floor_blueprint_checks_and_replays_its_recipe() -> None:
     assert gen.carried == {"seat", "leg_panel[0]", "leg_panel[1]"}
     kinds = {step.action: gen.kinds[step.action] for step in gen.witness}
     assert kinds["stand_leg_panel"] == "stand"
+    assert kinds["carry_leg_panel_on_stretcher"] == "carry_place"
     assert kinds["carry_seat_on_leg_panel"] == "carry_place"
     assert kinds["place_stretcher_on_leg_panel"] == "place_joins"
     actions = [step.action for step in gen.witness]
+    assert actions.index("screw_stretcher") > actions.index("carry_leg_panel_on_stretcher")
     assert actions.index("carry_seat_on_leg_panel") > actions.index("screw_stretcher")
     assert actions.index("screw_leg_panel") > actions.index("carry_seat_on_leg_panel")
     sink = DiagnosticSink()
@@ -77,7 +77,7 @@ def test_the_bench_floor_blueprint_checks_and_replays_its_recipe() -> None:
 
 
 def test_nothing_goes_onto_a_leg_panel_before_it_stands() -> None:
-    """The stretcher placed before the leg panels stand is refused (the `standing` guard)."""
+    """The stretcher placed before the leg panel stands is refused (the `in_place` guard)."""
     gen = bench_floor()
     steps = [s.text() for s in gen.witness]
     stands = [s for s in steps if s.startswith("step stand_")]
@@ -87,14 +87,17 @@ def test_nothing_goes_onto_a_leg_panel_before_it_stands() -> None:
     assert not check_recipe(checked(gen).model, text, "early", sink)
 
 
-def test_the_bench_floor_blueprint_solves_with_the_seat_carried_on_after_both_stand() -> None:
+def test_the_bench_floor_blueprint_solves_with_the_seat_carried_on_last() -> None:
     text = format_blueprint(bench_floor().model)
     solution = solve_text(text, "blueprint.abpl", ROOT, timeout=60)
     assert solution.status in ("solved", "solved-optimally") and solution.replayed
     actions = [step.action for step in solution.steps]
-    assert actions.count("stand_leg_panel") == 2
-    assert actions.index("carry_seat_on_leg_panel") > max(
-        k for k, a in enumerate(actions) if a == "stand_leg_panel"
+    assert actions.count("stand_leg_panel") == 1
+    assert (
+        actions.index("stand_leg_panel")
+        < actions.index("place_stretcher_on_leg_panel")
+        < actions.index("carry_leg_panel_on_stretcher")
+        < actions.index("carry_seat_on_leg_panel")
     )
     assert actions.count("screw_leg_panel") == 2 and "screw_stretcher" in actions
     assert not any(a.startswith("flip_") for a in actions)

@@ -25,7 +25,8 @@ def _bp(kit: str):
 def test_the_bench_floor_build_needs_one_jig_and_holds_every_ring() -> None:
     bp = _bp("bench")
     build = floor_build(bp)
-    assert build.order == ("leg_panel[0]", "leg_panel[1]", "stretcher", "seat")
+    # the second leg panel after the stretcher, which could not go down between the two
+    assert build.order == ("leg_panel[0]", "stretcher", "leg_panel[1]", "seat")
     assert build.order[-1] == bp.root and build.stuck is None and build.buildable
     # the seat's kit frame, raised onto the 0.42 m leg panels
     assert np.allclose(build.root_pose[:3, :3], np.eye(3))
@@ -39,13 +40,14 @@ def test_the_bench_floor_build_needs_one_jig_and_holds_every_ring() -> None:
 
 
 def test_the_bench_floor_build_names_what_its_recipe_lacks() -> None:
-    """The base-last recipe (`generate(..., base_last=True)`): the leg panels stood (no skill
-    yet), the stretcher placed onto them (refused: a bar through several holes), the seat
-    carried on, every screw driven."""
+    """The base-last recipe (`generate(..., base_last=True)`): a leg panel stood (no skill
+    yet), the stretcher placed onto it (refused: a bar through several holes), the other leg
+    panel carried onto the stretcher's end, the seat carried on, every screw driven."""
     build = floor_build(_bp("bench"))
     assert not isinstance(build.recipe, str)
     actions = [step.action for step in build.recipe]
-    assert actions[:2] == ["stand_leg_panel", "stand_leg_panel"]
+    assert actions[0] == "stand_leg_panel" and actions.count("stand_leg_panel") == 1
+    assert "carry_leg_panel_on_stretcher" in actions
     assert "carry_seat_on_leg_panel" in actions and actions[-1] == "dock_tool"
     assert build.unskilled == (("stand_leg_panel", "stand"),)
     ((part, why),) = build.refused
