@@ -145,3 +145,15 @@ def test_a_light_part_is_stood_by_the_robot_holding_it() -> None:
     assert actions[:3] == ["pick_up", "hand_off", "stand_rail"]
     (stand,) = [a for a in gen.model.actions if a.name == "stand_rail"]
     assert [p.type for p in stand.params][0] == "AssemblyRobot"
+
+
+@pytest.mark.parametrize("kit", KITS, ids=lambda p: p.stem)
+def test_only_a_part_between_two_earlier_ones_moves_the_order(kit: Path) -> None:
+    """`apart` reorders only the bench (its stretcher between the leg panels): every other
+    kit keeps its matings' order, the base part moved to the end."""
+    assembly = assembly_of(kit)
+    root = assembly.frame
+    matings = (*(m.part for m in assembly.matings if m.part != root), root)
+    order = base_last_order(assembly).order
+    assert (order != matings) == (kit == BENCH)
+    assert sorted(order) == sorted(matings) and order[-1] == root
