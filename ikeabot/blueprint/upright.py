@@ -43,6 +43,9 @@ NORMALS: dict[str, tuple[float, float, float]] = {
 FOOTPRINT_TOL = 0.002
 #: The centre of mass must lie this far (m) inside the footprint's edge.
 STABILITY_MARGIN = 0.005
+#: A hole drilled up to this far (deg) off a face's normal opens on that face (a splayed
+#: leg's hole); whether a bar goes into it at that tilt is the capability check's to say.
+FACE_TILT_DEG = 30.0
 
 
 def join_faces(assembly: Assembly) -> list[tuple[str, Face | None]]:
@@ -74,11 +77,12 @@ def joined_face(assembly: Assembly) -> Face | None:
 
 def _face_of(pos, d, lo: np.ndarray, hi: np.ndarray) -> Face | None:
     """The box face a hole at `pos` opens on, going in along `d` (against the face's
-    outward normal), or None."""
+    outward normal, within `FACE_TILT_DEG`), or None."""
+    d = np.asarray(d, float) / np.linalg.norm(d)
     for face, n in NORMALS.items():
         k = int(np.argmax(np.abs(n)))
         side = hi[k] if n[k] > 0 else lo[k]
-        if abs(pos[k] - side) < 1e-6 and d[k] * n[k] < -0.999:
+        if abs(pos[k] - side) < 1e-6 and d[k] * n[k] < -math.cos(math.radians(FACE_TILT_DEG)):
             return face  # type: ignore[return-value]
     return None
 

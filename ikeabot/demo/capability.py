@@ -15,6 +15,7 @@ through several holes, a panel that is not standing on parallel holes from above
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
@@ -45,6 +46,8 @@ from ikeabot.transforms import inv
 GRIPPER_OPENING = FINGER_GAP_CLOSED + 2 * FINGER_TRAVEL
 #: The skills open the pads this much wider than the part before they close on it (m).
 GRASP_CLEARANCE = 0.024
+#: A bar's hole may be drilled this far (deg) off the normal of the face it opens on.
+MAX_HOLE_TILT_DEG = 1.0
 #: Recipe action kinds a skill executes (`team` is the blueprint's flip; `press_fit` pushes
 #: a placed dowel home; `place_joins` puts a panel onto several holes at once; `carry_place`
 #: is two robots carrying a heavy panel onto its holes, `slide_place` one pushing it).
@@ -222,7 +225,23 @@ def check_part(bp: Blueprint, part: str, work: np.ndarray | None = None) -> Part
             "simulated place skill puts a bar's end into its hole",
             where,
         )
+    if not several and not carried:
+        _check_square_to_face(bp, moved_by[0], where)
     return model
+
+
+def _check_square_to_face(bp: Blueprint, join, where: str) -> None:
+    """Refuses a bar whose hole is drilled off the normal of the face it opens on (a splayed
+    leg): the hand-off and the place hold a bar square to its face."""
+    d = np.asarray(bp.part_type(join.a_part).holes[join.join.a.hole].direction, float)
+    tilt = math.degrees(math.acos(min(1.0, float(np.abs(d).max() / np.linalg.norm(d)))))
+    if tilt > MAX_HOLE_TILT_DEG:
+        raise cannot_build(
+            f"its hole in `{join.a_part}` is drilled {tilt:.1f} deg off the normal of the face "
+            f"it opens on; the hand-off and the place skill hold a bar square to its face "
+            f"(within {MAX_HOLE_TILT_DEG:.0f} deg)",
+            where,
+        )
 
 
 def _placed_whole(bp: Blueprint, part: str, model: PartModel) -> bool:

@@ -14,8 +14,9 @@ one (fast), and `ikeabot demo` end to end on those that build (slow).
 - `wall_shelf`: a back board screwed to a shelf's rear edge by level screws through it.
 - `wide_leg_table`: 60 mm legs, beyond the gripper: refused before simulation, exit 3.
 - `splayed_stool`: a KinBody cylinder seat on three OBJ legs splayed 10 degrees (its holes
-  drilled off vertical): no skill puts a bar into a tilted hole; refused, exit 3, naming the
-  seat (the message says "several faces": the tilted holes are not read as one face).
+  drilled off vertical, read as opening on the seat's underside, `blueprint/upright.py`):
+  the hand-off and the place hold a bar square to its face; refused, exit 3, naming the leg
+  and the tilt (let through, the run stops at the first hand-off: no IK solution).
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ REFUSED_NOT_YET = {
 #: Kits the robots truly cannot build: the part and the limit the refusal names.
 BEYOND = {
     "wide_leg_table": ("leg[0]", "60 mm across at its thinnest, wider than the youBot gripper"),
-    "splayed_stool": ("seat", ""),
+    "splayed_stool": ("leg[0]", "drilled 10.0 deg off the normal of the face it opens on"),
 }
 
 
