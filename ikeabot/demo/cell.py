@@ -56,7 +56,7 @@ from ikeabot.sim.skills.flip import (
     landing,
 )
 from ikeabot.sim.skills.manipulation import CARRY_REACH
-from ikeabot.sim.turns import quarter_turns
+from ikeabot.sim.turns import symmetric_turns
 from ikeabot.sim.world import Camera, PartSpec, World
 from ikeabot.transforms import inv, rot4, trans
 
@@ -598,12 +598,12 @@ class Cell:
 
 def bar_geometry(model: PartModel, part_type: PartType) -> BarGeometry:
     """The skills' view of a bar: length, axis (y, z) in its bar frame, grasp width, and the
-    quarter turns about its axis that leave it the same."""
+    turns about its axis that leave it the same (`symmetric_turns`)."""
     axis = (model.width / 2, model.depth / 2)
-    turns: tuple[int, ...] = (0,)  # a panel or the base part: no turn is the same
+    turns: tuple[float, ...] = (0.0,)  # a panel or the base part: no turn is the same
     if model.bar_in_part is not None:
         B = model.bar_in_part
-        turns = quarter_turns(part_type, (B @ np.array([0.0, *axis, 1.0]))[:3], B[:3, 0])
+        turns = symmetric_turns(part_type, (B @ np.array([0.0, *axis, 1.0]))[:3], B[:3, 0])
     return BarGeometry(model.length, axis, model.width, turns)
 
 

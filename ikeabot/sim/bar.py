@@ -9,21 +9,24 @@ import numpy as np
 
 from ikeabot.transforms import rot4
 
+#: The four quarter turns about a bar's axis (rad): a square bar's, and any screwed bar's.
+QUARTER_TURNS = tuple(k * math.pi / 2 for k in range(4))
+
 
 @dataclass(frozen=True)
 class BarGeometry:
     """A bar part: length, and where its axis runs in the part frame (y, z); `turns`: the
-    quarter turns about that axis that leave it looking the same (`ikeabot.sim.turns`)."""
+    turns (rad) about that axis that leave it looking the same (`ikeabot.sim.turns`)."""
 
     length: float = 0.400
     axis_offset: tuple[float, float] = (0.025, 0.025)
     width: float = 0.050
-    turns: tuple[int, ...] = (0, 1, 2, 3)
+    turns: tuple[float, ...] = QUARTER_TURNS
 
-    def turned(self, k: int) -> np.ndarray:
-        """The bar frame turned `k` quarter turns about its axis (4x4, in the bar frame)."""
+    def turned(self, angle: float) -> np.ndarray:
+        """The bar frame turned by `angle` (rad) about its axis (4x4, in the bar frame)."""
         y, z = self.axis_offset
-        return rot4((1.0, 0.0, 0.0), k * math.pi / 2, (0.0, y, z))
+        return rot4((1.0, 0.0, 0.0), angle, (0.0, y, z))
 
     def point(self, T_part: np.ndarray, s: float) -> np.ndarray:
         return (T_part @ np.array([s, self.axis_offset[0], self.axis_offset[1], 1.0]))[:3]

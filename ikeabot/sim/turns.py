@@ -1,10 +1,10 @@
-"""Which quarter turns of a part about an axis leave it looking the same.
+"""Which turns of a part about an axis leave it looking the same.
 
-A square bar turned a quarter turn about its axis is the same bar; a rectangular one only
-after a half turn; a hexagonal one only after a half turn among the quarter turns. A bar
-pushed home on a dowel may be placed at any of its turns (`BarGeometry.turns`; a screwed one
-at any quarter: its thread turns it to its pose), and the pose check counts none of them as
-an error.
+The turns come from the section's symmetry: a square bar turned a quarter turn about its
+axis is the same bar, a rectangular one only after a half turn, a hexagonal one after every
+sixth of a turn, a round one after any (`MAX_ORDER` of them told apart). A bar pushed home on
+a dowel may be placed at any of its turns (`BarGeometry.turns`; a screwed one at any quarter:
+its thread turns it to its pose), and the pose check counts none of them as an error.
 """
 
 from __future__ import annotations
@@ -20,6 +20,8 @@ from ikeabot.kit.model import PartType, Shape
 RING_POINTS = 24  # points round each end circle of a cylinder
 TOLERANCE = 5e-4  # metres: a shape this close after the turn is the same shape
 DIRECTION_COSINE = math.cos(math.radians(0.5))
+#: The most turns told apart: a round bar (any turn the same) is placed at one of these.
+MAX_ORDER = 24
 
 
 def _cloud(shape: Shape) -> np.ndarray:
@@ -40,15 +42,17 @@ def _cloud(shape: Shape) -> np.ndarray:
     return np.asarray(local, float) @ T[:3, :3].T + T[:3, 3]
 
 
-def quarter_turns(
+def symmetric_turns(
     part_type: PartType,
     point: np.ndarray,
     direction: np.ndarray,
     tol: float = TOLERANCE,
-) -> tuple[int, ...]:
-    """The k in 0..3 for which turning the part by k quarter turns about the axis through
-    `point` along `direction` (part frame) takes its shapes and holes onto themselves
-    (k = 0 always)."""
+) -> tuple[float, ...]:
+    """The turns (rad, 0 first, in [0, 2 pi)) about the axis through `point` along
+    `direction` (part frame) that take the part's shapes and holes onto themselves: every
+    multiple of the smallest such turn 2 pi / n, n the section's order of symmetry (a
+    rectangle 2, a square 4, a hexagon 6, a round bar `MAX_ORDER` or a divisor of its
+    polygon's sides), found as the largest n up to `MAX_ORDER` whose turn leaves it the same."""
     p = np.asarray(point, float)
     a = np.asarray(direction, float)
     a = a / np.linalg.norm(a)
@@ -57,19 +61,21 @@ def quarter_turns(
     hole_at = np.array([h.position for h in part_type.holes], float).reshape(-1, 3)
     hole_dir = np.array([h.direction for h in part_type.holes], float).reshape(-1, 3)
     hole_dir /= np.maximum(np.linalg.norm(hole_dir, axis=1, keepdims=True), 1e-12)
-    turns = [0]
-    for k in (1, 2, 3):
-        R = Rotation.from_rotvec(a * k * math.pi / 2).as_matrix()
+
+    def same_after(angle: float) -> bool:
+        R = Rotation.from_rotvec(a * angle).as_matrix()
         if tree is not None:
             moved = (cloud - p) @ R.T + p
             if float(tree.query(moved)[0].max()) > tol:
-                continue
+                return False
         if len(hole_at):
             at = (hole_at - p) @ R.T + p
             along = hole_dir @ R.T
             near = np.linalg.norm(at[:, None, :] - hole_at[None, :, :], axis=2) <= tol
             same = (along @ hole_dir.T) >= DIRECTION_COSINE
             if not (near & same).any(axis=1).all():
-                continue
-        turns.append(k)
-    return tuple(turns)
+                return False
+        return True
+
+    n = next(n for n in range(MAX_ORDER, 0, -1) if n == 1 or same_after(2.0 * math.pi / n))
+    return tuple(k * 2.0 * math.pi / n for k in range(n))

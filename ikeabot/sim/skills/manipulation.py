@@ -16,7 +16,7 @@ import numpy as np
 
 from ikeabot.faults.hooks import seen_target
 from ikeabot.kinematics.ik import IkTarget
-from ikeabot.sim.bar import BarGeometry
+from ikeabot.sim.bar import QUARTER_TURNS, BarGeometry
 from ikeabot.sim.joins import HolePair, JoinState, common_axis
 from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
@@ -389,11 +389,11 @@ class Place(Skill):
         self.reach_top = reach_top
 
     def leg_target(self, world: World) -> np.ndarray:
-        """The bar's world pose with its screw tip just in the hole, turned about its axis by
-        a quarter turn to suit the grasp and the approach hint: any quarter for a screw (the
-        thread turns it to its blueprint pose as it seats), for a press fit only those that
-        leave the bar the same (`BarGeometry.turns`: any for a square bar, a half turn for a
-        rectangular or hexagonal one), since it stays as it is pushed home."""
+        """The bar's world pose with its screw tip just in the hole, turned about its axis to
+        suit the grasp and the approach hint: by any quarter turn for a screw (the thread
+        turns it to its blueprint pose as it seats), for a press fit only by those that leave
+        the bar the same (`BarGeometry.turns`: quarters for a square bar, a half turn for a
+        rectangular one, sixths for a hexagonal one), since it stays as it is pushed home."""
         r = self.robot
         if r.grasp is None:
             raise SkillFailure(f"place: {r.name} does not hold {self.part}")
@@ -412,9 +412,9 @@ class Place(Skill):
         hint = np.asarray(hint, float)
         hint[2] = 0.0
         hint /= np.linalg.norm(hint)
-        turns = range(4) if self.engage is None else self.bar.turns
-        for k in turns:
-            Tk = rot4(axis, k * math.pi / 2, c) @ T_goal
+        turns = QUARTER_TURNS if self.engage is None else self.bar.turns
+        for turn in turns:
+            Tk = rot4(axis, turn, c) @ T_goal
             Tk = trans(*(axis * (self.screw_length + TIP_CLEARANCE))) @ Tk
             a = (Tk @ inv(T_tp))[:3, 2]
             score = float(np.dot(a, hint))
