@@ -2,7 +2,7 @@
 
 The turns come from the section's symmetry: a square bar turned a quarter turn about its
 axis is the same bar, a rectangular one only after a half turn, a hexagonal one after every
-sixth of a turn, a round one after any (`MAX_ORDER` of them told apart). A bar pushed home on
+sixth of a turn; a round or octagonal one is placed at the quarters, as a square one. A bar pushed home on
 a dowel may be placed at any of its turns (`BarGeometry.turns`; a screwed one at any quarter:
 its thread turns it to its pose), and the pose check counts none of them as an error.
 """
@@ -50,9 +50,11 @@ def symmetric_turns(
 ) -> tuple[float, ...]:
     """The turns (rad, 0 first, in [0, 2 pi)) about the axis through `point` along
     `direction` (part frame) that take the part's shapes and holes onto themselves: every
-    multiple of the smallest such turn 2 pi / n, n the section's order of symmetry (a
-    rectangle 2, a square 4, a hexagon 6, a round bar `MAX_ORDER` or a divisor of its
-    polygon's sides), found as the largest n up to `MAX_ORDER` whose turn leaves it the same."""
+    multiple of 2 pi / n, n the section's order of symmetry (a rectangle 2, a hexagon 6, a
+    pentagon 5), found as the largest n up to `MAX_ORDER` all of whose turns leave it the same. A
+    section the quarter turns leave the same (a square, an octagon, a round bar) is placed at
+    the quarters only, as before: the place and press-fit grasps are square to the bar frame
+    (a round leg placed 22.5 deg round was missed by the press-fit's grasp)."""
     p = np.asarray(point, float)
     a = np.asarray(direction, float)
     a = a / np.linalg.norm(a)
@@ -77,5 +79,10 @@ def symmetric_turns(
                 return False
         return True
 
-    n = next(n for n in range(MAX_ORDER, 0, -1) if n == 1 or same_after(2.0 * math.pi / n))
+    def order(n: int) -> bool:  # every multiple: a near-round polygon fits one turn closely
+        return all(same_after(k * 2.0 * math.pi / n) for k in range(1, n))
+
+    n = next(n for n in range(MAX_ORDER, 0, -1) if n == 1 or order(n))
+    if n % 4 == 0:  # the quarter turns are among them: the skills' grasps are square to them
+        n = 4
     return tuple(k * 2.0 * math.pi / n for k in range(n))

@@ -11,7 +11,7 @@ import trimesh
 
 from ikeabot.kit.model import Hole, PartType, Shape, frozen_array
 from ikeabot.sim.bar import BarGeometry
-from ikeabot.sim.turns import MAX_ORDER, symmetric_turns
+from ikeabot.sim.turns import symmetric_turns
 
 Z = np.array([0.0, 0.0, 1.0])
 ORIGIN = np.zeros(3)
@@ -50,10 +50,15 @@ def test_square_rectangular_hexagonal_and_round_bars():
     assert _turns(_part(_mesh(hexagon))) == (0, 60, 120, 180, 240, 300)
     pentagon = trimesh.creation.cylinder(radius=0.02, height=0.4, sections=5)
     assert _turns(_part(_mesh(pentagon))) == (0, 72, 144, 216, 288)
+    triangle = trimesh.creation.cylinder(radius=0.02, height=0.4, sections=3)
+    assert _turns(_part(_mesh(triangle))) == (0, 120, 240)
+    # sections the quarter turns leave the same are placed at the quarters only
     octagon = trimesh.creation.cylinder(radius=0.02, height=0.4, sections=8)
-    assert _turns(_part(_mesh(octagon))) == tuple(range(0, 360, 45))
+    assert _turns(_part(_mesh(octagon))) == (0, 90, 180, 270)
+    sixteen = trimesh.creation.cylinder(radius=0.017, height=0.3, sections=16)
+    assert _turns(_part(_mesh(sixteen))) == (0, 90, 180, 270)
     cylinder = Shape("cylinder", frozen_array(np.eye(4)), radius=0.02, height=0.4)
-    assert len(symmetric_turns(_part(cylinder), ORIGIN, Z)) == MAX_ORDER
+    assert _turns(_part(cylinder)) == (0, 90, 180, 270)
     # off the axis nothing but no turn is the same
     assert _turns(_part(_box(0.02, 0.02, 0.2)), np.array([0.01, 0, 0])) == (0,)
 
