@@ -1,4 +1,4 @@
-"""Kits written as an outsider would (tests/unit/demo/kits/, session 9), none of them seen by
+"""Kits written as an outsider would (tests/unit/demo/kits/, sessions 9 and 10), none of them seen by
 the code before: the preplanner, the blueprint, the recipe and the capability check on every
 one (fast), and `ikeabot demo` end to end on those that build (slow).
 
@@ -17,6 +17,14 @@ one (fast), and `ikeabot demo` end to end on those that build (slow).
   drilled off vertical, read as opening on the seat's underside, `blueprint/upright.py`):
   the hand-off and the place hold a bar square to its face; refused, exit 3, naming the leg
   and the tilt (let through, the run stops at the first hand-off: no IK solution).
+- `octagon_leg_table` (session 10): apron-less, a KinBody top framed at the centre of its
+  underside (the legs hang below, as drawn standing), four octagonal OBJ legs framed at
+  their foot with the hole at their far end going down, holes listed clockwise.
+- `dowel_leg_bench` (session 10): a seat framed at a corner on four 16-sided round OBJ legs
+  on dowels, the legs listed before the seat, numeric diameters (round legs placed at the
+  quarters: placed 22.5 deg round, the press-fit's grasp missed one).
+- `inch_stool` (session 10): OBJ meshes in inches scaled by their KinBodies (0.0254), the
+  positions converted to metres, legs framed at their top end running down -z.
 """
 
 from __future__ import annotations
@@ -38,19 +46,29 @@ KITS = Path(__file__).resolve().parent / "kits"
 ROBOT_TYPES = {"deliverer": "DeliveryRobot", "assembler": "AssemblyRobot"}
 
 #: Kits that pass the capability check and build end to end.
-BUILT = ("low_table", "four_dowel_bookshelf", "thick_leg_table", "legs_first_table")
+BUILT = (
+    "low_table",
+    "four_dowel_bookshelf",
+    "thick_leg_table",
+    "legs_first_table",
+    "octagon_leg_table",
+    "dowel_leg_bench",
+    "inch_stool",
+)
 #: Kits that should build but do not yet: the reason (the report of session 9, helper unseen).
 NOT_YET = {
-    "hex_stool": "exit 4: a press-fitted bar is now placed only at the quarter turns that leave "
-    "it the same (ikeabot/sim/turns.py; a hexagonal leg: 0 and 180 deg), and for leg[0] neither "
-    "is reachable from the place's stance (`place: bar end 53 mm from the hole`, 3 re-plans); "
-    "before, a leg placed a quarter turn round ended 89.9 deg off its blueprint spin",
+    "hex_stool": "exit 4: a press-fitted bar is placed only at the turns that leave it the "
+    "same, now from its section's symmetry (ikeabot/sim/turns.py symmetric_turns: a hexagonal "
+    "leg every 60 deg), and leg[0] is placed (1.1 deg); for leg[1] the base pose of every one "
+    "of the six approaches overlaps the platform at the place reach, the base stops short and "
+    "the bar ends 35 mm from the hole (6 re-plans)",
 }
 #: Kits the cell refuses before simulation that a different build could do: the reason.
 REFUSED_NOT_YET = {
-    "wall_shelf": "exit 3, part `back`: the shelf, joined on its rear edge, is laid on its back "
-    "(ikeabot/demo/orientation.py), so the back board would go on lying flat; built as drawn "
-    "(the shelf flat, the back standing behind it) its screws are level rings 9 mm up",
+    "wall_shelf": "exit 3, part `back`: every way the shelf may lie refuses the back board: "
+    "joined face up (the shelf on its front edge) the back would go on lying flat; lying flat "
+    "or on an end (its rear edge level) the back goes onto its holes sideways, and on an end "
+    "its screw rings would be 0.52 m up; the cell places parts from above only",
 }
 #: Kits the robots truly cannot build: the part and the limit the refusal names.
 BEYOND = {
@@ -129,6 +147,28 @@ def test_the_blueprints_are_the_furniture_drawn() -> None:
     assert abs(float(board[:3, 2] @ [0, 0, 1])) == pytest.approx(1.0, abs=1e-6)
     assert board[2, 3] == pytest.approx(0.25, abs=1e-3)
     assert board[0, 3] == pytest.approx(0.009 + 0.18, abs=1e-3)
+
+
+def test_the_session_10_blueprints_are_the_furniture_drawn() -> None:
+    """The octagonal legs stand under the top, foot down; the bench is built on its seat
+    though its legs come first; the inch stool's parts are in metres, its legs hung from the
+    seat's underside at the converted positions."""
+    table, _ = _blueprint("octagon_leg_table")
+    assert table.root == "top" and len(table.joins) == 4
+    for leg in (p for p in table.parts if p != table.root):
+        assert _axis_in_root(table, leg, (0, 0, 1)) == pytest.approx([0, 0, 1], abs=1e-6)
+        assert table.parts[leg][1][2, 3] == pytest.approx(-0.42, abs=1e-3)
+    bench, _ = _blueprint("dowel_leg_bench")
+    assert bench.root == "seat" and len(bench.joins) == 4
+    stool, _ = _blueprint("inch_stool")
+    lo, hi = stool.part_type("seat").bounds()
+    assert hi - lo == pytest.approx([0.3556, 0.3556, 0.0254], abs=1e-4)
+    corners = sorted(
+        (round(float(T[0, 3]), 4), round(float(T[1, 3]), 4), round(float(T[2, 3]), 4))
+        for p, (_, T) in stool.parts.items()
+        if p != stool.root
+    )
+    assert corners == [(x, y, 0.0) for x in (-0.127, 0.127) for y in (-0.127, 0.127)]
 
 
 @pytest.mark.slow
