@@ -15,10 +15,12 @@ from scipy.spatial.transform import Rotation
 
 Vector = Sequence[float] | np.ndarray
 
+_EYE4 = np.eye(4)
+
 
 def pose(rotation: np.ndarray | None = None, translation: Vector = (0.0, 0.0, 0.0)) -> np.ndarray:
     """4x4 pose from a 3x3 rotation (identity by default) and a translation."""
-    T = np.eye(4)
+    T = _EYE4.copy()  # (np.eye builds it anew: a third of this function's time)
     if rotation is not None:
         T[:3, :3] = rotation
     T[:3, 3] = translation
@@ -86,8 +88,10 @@ def rot_to_quat(R: np.ndarray) -> list[float]:
     m = np.asarray(R, float)
     rows = m.tolist()
     for a in range(3):
+        ra = rows[a]
         for b in range(a, 3):
-            g = sum(rows[a][c] * rows[b][c] for c in range(3))
+            rb = rows[b]
+            g = ra[0] * rb[0] + ra[1] * rb[1] + ra[2] * rb[2]
             if abs(g - (a == b)) > 1e-12:
                 return [float(v) for v in Rotation.from_matrix(m).as_quat()]
     (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = rows
@@ -104,7 +108,7 @@ def rot_to_quat(R: np.ndarray) -> list[float]:
         q[j] = rows[j][i] + rows[i][j]
         q[k] = rows[k][i] + rows[i][k]
         q[3] = rows[k][j] - rows[j][k]
-    n = math.sqrt(sum(v * v for v in q))
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
     return [v / n for v in q]
 
 

@@ -43,7 +43,7 @@ def write_trace(path: Path, trace: Sequence[TraceSample], t0: float = 0.0) -> in
             row = [f"{s.t - t0:.4f}"]
             for p in parts:
                 T = s.parts[p]
-                row += [f"{v:.5f}" for v in (*T[:3, 3], *rot_to_quat(T[:3, :3]))]
+                row += [f"{v:.5f}" for v in (*T[:3, 3].tolist(), *rot_to_quat(T[:3, :3]))]
             for b in bases:
                 row += [f"{v:.5f}" for v in s.bases[b]]
             out.writerow(row)

@@ -162,7 +162,7 @@ def solve_ik(
 ) -> IkResult:
     """Damped least squares from q0 over the joints in ``opts.dofs``; limits clipped each step."""
     model = ym.model
-    data = model.createData()
+    data = ym.scratch_data()
     fid = ym.frame_id(opts.frame)
     dofs = np.array(opts.dofs)
     cost = np.array([opts.joint_cost.get(int(i), 1.0) for i in dofs])

@@ -7,10 +7,12 @@ order: ``[base_x, base_y, base_yaw, arm_joint_1..5, finger_l, finger_r]`` (nq ==
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
+from numpy._core.umath import clip as _clip  # np.clip's ufunc, without its wrappers
 
 from ikeabot.robot.youbot import ALL_JOINTS, ARM_JOINTS, BASE_JOINTS, YoubotDims, youbot_urdf
 
@@ -55,6 +57,15 @@ class YoubotModel:
     def new_data(self) -> pin.Data:
         return self.model.createData()
 
+    def scratch_data(self) -> pin.Data:
+        """One ``pin.Data`` of this model for computations that fill it from q before every
+        read (the IK): making one costs as much as a few of its iterations."""
+        data = self.__dict__.get("_scratch")
+        if data is None:
+            data = self.model.createData()
+            object.__setattr__(self, "_scratch", data)
+        return data
+
     def frame_id(self, name: str) -> int:
         fid = self.model.getFrameId(name)
         if fid >= self.model.nframes:
@@ -75,13 +86,19 @@ class YoubotModel:
 
     def clip(self, q: np.ndarray) -> np.ndarray:
         """Clip to the joint limits (arm and fingers; the base limits are just large)."""
-        return np.clip(q, self._lower, self._upper)
+        return _clip(q, self._lower, self._upper)
 
     def neutral(self, base: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> np.ndarray:
         q = np.zeros(self.nq)
         q[BASE_SLICE] = base
         q[ARM_SLICE] = self.dims.candle
         return q
+
+
+def finger_mean(q: Sequence[float] | np.ndarray) -> float:
+    """The mean of the two finger joints in q (as ``np.mean``, bit for bit: numpy's sum
+    starts from 0.0, so two -0.0 fingers give 0.0), without numpy's overhead."""
+    return (0.0 + float(q[FINGER_SLICE.start]) + float(q[FINGER_SLICE.start + 1])) / 2.0
 
 
 def joint_index(name: str) -> int:
@@ -125,6 +142,7 @@ __all__ = [
     "TCP_FRAME",
     "YoubotModel",
     "all_frame_poses",
+    "finger_mean",
     "frame_jacobian",
     "frame_pose",
     "joint_index",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from ikeabot.kinematics.model import FINGER_SLICE
+from ikeabot.kinematics.model import finger_mean
 
 if TYPE_CHECKING:
     from ikeabot.sim.robot import SimRobot
@@ -106,4 +106,4 @@ class Watch:
 
 
 def _fingers(r: SimRobot) -> float:
-    return float(r.q_cmd[FINGER_SLICE].mean())
+    return finger_mean(r.q_cmd)

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pybullet as p
 
-from ikeabot.kinematics.model import ARM_SLICE, BASE_SLICE, FINGER_SLICE, frame_pose
+from ikeabot.kinematics.model import ARM_SLICE, BASE_SLICE, FINGER_SLICE, finger_mean, frame_pose
 from ikeabot.robot.youbot import ALL_JOINTS, FINGER_TRAVEL, finger_for_opening
 from ikeabot.transforms import inv, pq_to_pose, rot_axis
 
@@ -100,29 +100,38 @@ class SimRobot:
         q0[FINGER_SLICE] = FINGER_TRAVEL
         for i, j in enumerate(self.joints):
             p.resetJointState(body, j, float(q0[i]), 0.0, physicsClientId=cid)
+        self._read: tuple[list[float], list[float]] | None = None
+        self._read_at = -1
         for j in range(p.getNumJoints(body, physicsClientId=cid)):
             p.changeDynamics(body, j, lateralFriction=1.0, physicsClientId=cid)
         self.q_cmd = q0.copy()
         self.qd_cmd = np.zeros_like(q0)
         self.gains = motor_gains(world.timestep)
         #: The targets last sent to the motors (pybullet keeps them until the next send).
-        self._sent: tuple[np.ndarray, np.ndarray] | None = None
+        self._sent: tuple[list[float], list[float]] | None = None
         self.grasp: GraspInfo | None = None
         self.tool_body, self.tool_dock_cid = self._make_tool()
         self.tool_held = False
 
     # -- state ----------------------------------------------------------------------------
+    def _joint_states(self) -> tuple[list[float], list[float]]:
+        """Joint positions and velocities, read once per physics step (`World.physics_steps`:
+        nothing else moves a robot's joints)."""
+        if self._read_at != self.world.physics_steps or self._read is None:
+            st = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
+            self._read = ([s[0] for s in st], [s[1] for s in st])
+            self._read_at = self.world.physics_steps
+        return self._read
+
     def q(self) -> np.ndarray:
-        st = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
-        return np.array([s[0] for s in st])
+        return np.array(self._joint_states()[0])
 
     def qd(self) -> np.ndarray:
-        st = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
-        return np.array([s[1] for s in st])
+        return np.array(self._joint_states()[1])
 
     def base_pose(self) -> tuple[float, float, float]:
-        q = self.q()
-        return (float(q[0]), float(q[1]), float(math.atan2(math.sin(q[2]), math.cos(q[2]))))
+        x, y, yaw = self._joint_states()[0][:3]
+        return (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
 
     def link_pose(self, link: str | int) -> np.ndarray:
         """Measured world pose of a link frame (pybullet forward kinematics)."""
@@ -139,7 +148,7 @@ class SimRobot:
         return frame_pose(self.model, self.data, q, frame)
 
     def finger_q(self) -> float:
-        return float(np.mean(self.q()[FINGER_SLICE]))
+        return finger_mean(self._joint_states()[0])
 
     # -- commands -------------------------------------------------------------------------
     def command(self, q: np.ndarray, qd: np.ndarray | None = None) -> None:
@@ -168,21 +177,18 @@ class SimRobot:
     def apply(self) -> None:
         """Send this period's motor commands (called by ``World.step``): only when they
         changed (the motors keep their targets), waking the robot if it slept."""
+        q, qd = self.q_cmd.tolist(), self.qd_cmd.tolist()
         sent = self._sent
-        if (
-            sent is not None
-            and np.array_equal(sent[0], self.q_cmd)
-            and np.array_equal(sent[1], self.qd_cmd)
-        ):
+        if sent is not None and sent[0] == q and sent[1] == qd:  # 0.0 == -0.0, as np's ==
             return
-        self._sent = (self.q_cmd.copy(), self.qd_cmd.copy())
+        self._sent = (q, qd)
         self.world.wake(self.body)
         p.setJointMotorControlArray(
             self.body,
             self.joints,
             p.POSITION_CONTROL,
-            targetPositions=list(self.q_cmd),
-            targetVelocities=list(self.qd_cmd),
+            targetPositions=q,
+            targetVelocities=qd,
             forces=list(self.forces),
             positionGains=self.gains,
             velocityGains=[1.0] * 10,

@@ -76,9 +76,16 @@ class ThreadState(Seat):
         """Give the bar the base part's rigid motion: it turns by the thread, not by momentum
         (a spinning bar's momentum would otherwise drag the light top round)."""
         base, part = world.parts[self.base_part].body, world.parts[self.part].body
-        v, om = pb.getBaseVelocity(base, physicsClientId=world.client)
-        cb = world.body_com_pose(base)[:3, 3]
-        cp = world.body_com_pose(part)[:3, 3]
-        vp = np.asarray(v) + np.cross(np.asarray(om), cp - cb)
+        c = world.client
+        v, om = pb.getBaseVelocity(base, physicsClientId=c)
+        cb = pb.getBasePositionAndOrientation(base, physicsClientId=c)[0]
+        cp = pb.getBasePositionAndOrientation(part, physicsClientId=c)[0]
+        # v + om x (cp - cb) in plain floats (np.cross costs ~30 us; this runs every substep)
+        d = (cp[0] - cb[0], cp[1] - cb[1], cp[2] - cb[2])
+        vp = [
+            v[0] + (om[1] * d[2] - om[2] * d[1]),
+            v[1] + (om[2] * d[0] - om[0] * d[2]),
+            v[2] + (om[0] * d[1] - om[1] * d[0]),
+        ]
         world.wake(part)
-        pb.resetBaseVelocity(part, list(vp), list(om), physicsClientId=world.client)
+        pb.resetBaseVelocity(part, vp, list(om), physicsClientId=c)

@@ -95,6 +95,11 @@ class _Part:
     spec: PartSpec
     body: int
     center_in_part: np.ndarray
+    #: The part frame in the COM frame (``trans(*(-center_in_part))``), made once.
+    frame_in_com: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.frame_in_com = trans(*(-self.center_in_part))
 
 
 @dataclass
@@ -211,6 +216,9 @@ class World:
     _coarse_dt: float = field(init=False, default=0.0)
     #: Physics substeps run, coarse and fine (bench/ reports them).
     substep_counts: dict[str, int] = field(init=False, default_factory=dict)
+    #: Physics steps taken so far: what was read from pybullet at one count holds until the
+    #: next (`SimRobot` reads its joints once per step).
+    physics_steps: int = field(init=False, default=0)
 
     def __post_init__(self) -> None:
         self._period = self.timestep * self.substeps
@@ -383,7 +391,7 @@ class World:
     def part_pose(self, name: str) -> np.ndarray:
         """World pose (4x4) of a part's own frame (not its centre of mass)."""
         pt = self.parts[name]
-        return self.body_com_pose(pt.body) @ trans(*(-pt.center_in_part))
+        return self.body_com_pose(pt.body) @ pt.frame_in_com
 
     def part_velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         v, w = p.getBaseVelocity(self.parts[name].body, physicsClientId=self.client)
@@ -529,6 +537,7 @@ class World:
                 if self.substep_hooks:
                     self.substep_hooks = [f for f in self.substep_hooks if f(self.timestep)]
                 p.stepSimulation(physicsClientId=self.client)
+                self.physics_steps += 1
             if self.substeps == self._coarse_substeps:
                 self._steps += self.substeps
                 self.substep_counts["coarse"] += self.substeps
