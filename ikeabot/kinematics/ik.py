@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
+from numpy.linalg import _umath_linalg
 
 from ikeabot.kinematics.model import ARM_SLICE, BASE_SLICE, TCP_FRAME, YoubotModel
 
@@ -179,7 +180,8 @@ def solve_ik(
             return IkResult(q, True, pe, ae, it)
         J = M @ pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:, dofs]
         H = J.T @ J + damp
-        Jp = np.linalg.solve(H, J.T)
+        # np.linalg.solve's own LAPACK call without its checks (H is damped: never singular)
+        Jp = _umath_linalg.solve(H, J.T, signature="dd->d")
         dq = Jp @ err * opts.step
         if opts.posture_weight > 0.0:
             # Posture in the (approximate) null space: does not bias the task at convergence.

@@ -67,9 +67,13 @@ class YoubotModel:
         return data
 
     def frame_id(self, name: str) -> int:
-        fid = self.model.getFrameId(name)
-        if fid >= self.model.nframes:
-            raise KeyError(name)
+        ids = self.__dict__.setdefault("_frame_ids", {})
+        fid = ids.get(name)
+        if fid is None:
+            fid = self.model.getFrameId(name)
+            if fid >= self.model.nframes:
+                raise KeyError(name)
+            ids[name] = fid
         return fid
 
     @property
