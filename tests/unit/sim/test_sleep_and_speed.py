@@ -213,3 +213,38 @@ def test_the_demo_steps_with_the_demo_stepping_a_world_built_by_hand_with_the_de
     assert DEMO_STEPPING is DEFAULT_STEPPING
     assert DemoOptions(kit=Path("kit.yaml"), out=Path("out")).stepping is DEMO_STEPPING
     assert World.timestep == DEFAULT_STEPPING.timestep  # the unit tests' scenes: 240 Hz
+
+
+def test_the_joints_read_once_per_physics_step_follow_every_substep() -> None:
+    """`SimRobot.q` reads pybullet once per physics step: a hook between two substeps of
+    one control period sees the joints move, and what it reads equals pybullet's own."""
+    import pybullet as pb
+
+    with _world(True) as w:
+        r = add_robot(w, "r", (0.0, 0.0, 0.0))
+        goal = r.q()
+        goal[0] += 0.3
+        r.command(goal)
+        seen = []
+
+        def hook(dt: float) -> bool:
+            fresh = [s[0] for s in pb.getJointStates(r.body, r.joints, physicsClientId=w.client)]
+            seen.append((r.q().tolist(), fresh, r.base_pose()[0]))
+            return True
+
+        w.substep_hooks.append(hook)
+        w.step(3)
+    assert len(seen) == 3 * w.substeps
+    assert all(q == fresh and x == fresh[0] for q, fresh, x in seen)
+    assert seen[-1][0][0] > seen[1][0][0] > seen[0][0][0]
+
+
+def test_the_finger_mean_is_numpys_mean_bit_for_bit() -> None:
+    from ikeabot.kinematics.model import finger_mean
+
+    rng = np.random.default_rng(0)
+    cases = [np.zeros(10), -np.zeros(10)] + [rng.normal(size=10) for _ in range(200)]
+    for q in cases:
+        want = float(np.mean(q[8:10]))
+        got = finger_mean(q)
+        assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
