@@ -265,8 +265,6 @@ class SimRobot:
         self.world.remove(self.grasp.cid)
         part = self.grasp.part
         self.grasp = None
-        if self.tool_held:
-            self._pads_touch_tool(True)
         return part
 
     @property
@@ -342,20 +340,7 @@ class SimRobot:
         self.tool_dock_cid = -1
         self.grasp = GraspInfo(f"{self.name}.torq", cid, rel)
         self.tool_held = True
-        self._pads_touch_tool(False)
         return True
-
-    def _pads_touch_tool(self, enable: bool) -> None:
-        """Whether the finger pads collide with the Torq tool. Held, the tool touches
-        nothing else (no parts, no statics, no other link of its robot: `_make_tool`) and
-        the grasp's fixed constraint carries it, so the pads' contacts on it (8 of the
-        Lack's 22 contact points mid-run) only fight that constraint in every solver
-        iteration; they are off while the grasp holds and on again at the dock, where the
-        next grasp needs both pads to touch."""
-        for link in self.finger_links:
-            p.setCollisionFilterPair(
-                self.body, self.tool_body, link, -1, int(enable), physicsClientId=self.world.client
-            )
 
     def dock_tool(self, tol: float = 0.01) -> bool:
         """Hand the tool back to the dock's magnets if it is close to its rest pose."""
@@ -379,7 +364,6 @@ class SimRobot:
         self.world.remove(self.grasp.cid)
         self.grasp = None
         self.tool_held = False
-        self._pads_touch_tool(True)
         return True
 
     def dock_pose_world(self) -> np.ndarray:

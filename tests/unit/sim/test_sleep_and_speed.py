@@ -248,23 +248,3 @@ def test_the_finger_mean_is_numpys_mean_bit_for_bit() -> None:
         want = float(np.mean(q[8:10]))
         got = finger_mean(q)
         assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
-
-
-def test_the_pads_let_the_held_tool_be_and_touch_it_again_at_the_dock() -> None:
-    """While the grasp holds the Torq tool the pads make no contact on it (the constraint
-    carries it); docked, they collide again, so the next take finds both pads on it."""
-    from ikeabot.sim.skills import DockTool, TakeTool, run_skills
-
-    def pad_points(w: World, r) -> int:
-        return sum(len(w.contacts(r.body, r.tool_body, link)) for link in r.finger_links)
-
-    with _world(True) as w:
-        r = add_robot(w, "r", (0.0, 0.0, 0.0))
-        (res,) = run_skills(w, [TakeTool(r)], 60.0)
-        assert res.ok and r.tool_held, res.message
-        w.step(30)
-        assert pad_points(w, r) == 0
-        (res,) = run_skills(w, [DockTool(r)], 60.0)
-        assert res.ok and not r.tool_held, res.message
-        (res,) = run_skills(w, [TakeTool(r)], 60.0)
-        assert res.ok and r.tool_held, res.message
