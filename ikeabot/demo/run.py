@@ -30,6 +30,7 @@ from ikeabot.monitor import world_state
 from ikeabot.problems import EXIT_CANNOT_BUILD, BackendError, Problem, ProblemSink
 from ikeabot.recovery import CrewCannotFinish, ReplanStart, replan_freeing_hands
 from ikeabot.recovery.around import BLOCKED_FOR_GOOD
+from ikeabot.recovery.streak import failing_streak, out_of_time
 from ikeabot.sim.bodies import spin_axis
 from ikeabot.sim.world import DEMO_STEPPING, Stepping
 from ikeabot.transforms import angle_between, inv
@@ -228,13 +229,23 @@ def run_demo(opts: DemoOptions, log: Callable[[str], None] = print) -> DemoResul
             ex.results = seg.results
             interrupted, why = _loop(world, crew, ex, opts, len(cur_plan.steps), t_end)
             b = crew.observer
-            if interrupted or (b.finished and b.goals_hold()) or world.time >= t_end:
+            if interrupted or (b.finished and b.goals_hold()):
+                break
+            every = [e for sg in segments for e in sg.crew.observer.events]
+            if world.time >= t_end:  # never a silent stop: why it did not finish
+                verdict = out_of_time(opts.max_time, every)
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
                 break
             if len(replans) >= opts.max_replans:
                 verdict = f"gave up after {len(replans)} re-plans ({why})"
                 break
             if BLOCKED_FOR_GOOD in why:  # a broken robot never moves: a re-plan cannot help
                 verdict = why
+                log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
+                break
+            streak = failing_streak(every)
+            if streak is not None:  # failing on and on, each time a little differently
+                verdict = streak.verdict()
                 log(f"verdict at {world.time - sim_t0:.1f} s: {verdict}")
                 break
             ex.abort_all(f"re-planning: {why}")
