@@ -22,10 +22,12 @@ from ikeabot.sim.robot import TUCK
 from ikeabot.sim.skills.base import (
     Fingers,
     JointMove,
+    Phase,
     PhaseFactory,
     Release,
     Skill,
     SkillFailure,
+    SkillStatus,
     TcpMove,
     arm_mask,
     arm_target,
@@ -202,6 +204,26 @@ def pick_up_phases(
     return [tuck_phase(r), *nav_phases(r, base, standoff=standoff), *grasp, ("carry", carry)]
 
 
+class Then(Phase):
+    """Run a whole skill as one phase (one planned once the world is as the phases before
+    left it: a pick-up once the part lies anew, a hand-off once the bar is carried)."""
+
+    name = "then"
+    timeout = 180.0
+
+    def __init__(self, skill: Skill) -> None:
+        self.skill = skill
+
+    def enter(self, world: World) -> None:
+        self.skill.start(world)
+
+    def update(self, world: World, t: float) -> bool:
+        status = self.skill.tick(world)
+        if status is SkillStatus.FAILED:
+            raise SkillFailure(self.skill.result.message if self.skill.result else "failed")
+        return status is SkillStatus.SUCCEEDED
+
+
 def _approach_fine(taker: SimRobot, point: np.ndarray, a: np.ndarray, what: str) -> TcpMove:
     """A hand-off taker's closed-loop last move: its TCP shifted by the measured offset of
     `point` (the bar's axis, the panel's edge), refused when that is over 3 cm."""
@@ -237,6 +259,39 @@ class HandOff(Skill):
         #: (highest level TCP, height of the hole the taker will place the bar in): the
         #: taker's grasp is then chosen for that hole (`high_grasp`).
         self.place_at = place_at
+        #: A giver that holds the bar other than upright in its carry pose takes that first.
+        self.carry_first = True
+
+    def carried(self, world: World) -> bool:
+        """The giver holds the bar as a pick-up leaves it: its hand at the carry pose in
+        front of its base (`CARRIED_OFF`). Not so when the pick-up was cut short after the
+        grasp (a re-plan aborts the running steps): the bar may still lie on the floor."""
+        g = self.giver
+        if g.grasp is None:
+            return False
+        want = carry_target(g, g.grasp.T_tcp_part[:3, 0], g.base_pose()).position
+        return float(np.linalg.norm(g.tcp_pose()[:3, 3] - want)) <= CARRIED_OFF
+
+    def _carry_first(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        """The giver lifts the bar clear of the floor (`CARRY_LIFT`, straight up), holds it
+        upright in its carry pose, and the hand-off is planned from there."""
+        g = self.giver
+        assert g.grasp is not None
+        T = g.tcp_pose()
+        up = IkTarget(T[:3, 3] + UP * CARRY_LIFT, T[:3, 2], T[:3, 0], roll_symmetric=False)
+        axis_in_tcp = g.grasp.T_tcp_part[:3, 0]
+        then = HandOff(g, self.taker, self.part, self.bar, self.rise, self.place_at)
+        then.carry_first = False
+        return [
+            ("giver_raise", lambda w: TcpMove(g, up, speed=0.1, name="giver_raise")),
+            (
+                "giver_carry",
+                lambda w: TcpMove(
+                    g, carry_target(g, axis_in_tcp), speed=0.2, ang_speed=1.5, name="giver_carry"
+                ),
+            ),
+            ("hand_off", lambda w: Then(then)),
+        ]
 
     @staticmethod
     def taker_base(
@@ -252,6 +307,8 @@ class HandOff(Skill):
         g, t = self.giver, self.taker
         if g.holding != self.part:
             raise SkillFailure(f"hand_off: {g.name} does not hold {self.part}")
+        if self.carry_first and not self.carried(world):
+            return self._carry_first(world)
         goal = self.taker_base(world, g)
         T_tcp_g = g.tcp_pose()
         a = -T_tcp_g[:3, 2]
@@ -334,6 +391,10 @@ class HandOff(Skill):
             f"{float(np.dot(point, UP)):.2f} m up, nor {g.name} lift it within its reach"
         )
 
+
+#: A giver's hand further (m) than this from its carry pose carries the bar first; it lifts
+#: it this far (m) straight up before (off the floor, where a cut-short pick-up left it).
+CARRIED_OFF, CARRY_LIFT = 0.05, 0.15
 
 #: A bar held this far (m) off the giver's hand plane moves the taker's base across to it.
 OFF_PLANE = 0.005

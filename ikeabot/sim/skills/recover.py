@@ -38,12 +38,9 @@ from ikeabot.kinematics.ik import IkTarget
 from ikeabot.monitor.stance import Stance, stance_of
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.skills.base import (
-    Phase,
     PhaseFactory,
     Release,
-    Skill,
     SkillFailure,
-    SkillStatus,
     TcpMove,
     Wait,
     ik_config,
@@ -53,6 +50,7 @@ from ikeabot.sim.skills.manipulation import (
     LEG,
     PICK_REACH,
     PickUp,
+    Then,
     back_off,
     nav_phases,
     pick_up_phases,
@@ -197,25 +195,6 @@ def _heading(d: np.ndarray) -> float:
 
 def _dir(yaw: float) -> np.ndarray:
     return np.array([math.cos(yaw), math.sin(yaw), 0.0])
-
-
-class _Then(Phase):
-    """Run a whole skill as one phase (a pick-up planned once the part lies anew)."""
-
-    name = "then"
-    timeout = 180.0
-
-    def __init__(self, skill: Skill) -> None:
-        self.skill = skill
-
-    def enter(self, world: World) -> None:
-        self.skill.start(world)
-
-    def update(self, world: World, t: float) -> bool:
-        status = self.skill.tick(world)
-        if status is SkillStatus.FAILED:
-            raise SkillFailure(self.skill.result.message if self.skill.result else "failed")
-        return status is SkillStatus.SUCCEEDED
 
 
 class PickUpAsItLies(PickUp):
@@ -414,7 +393,7 @@ class PickUpAsItLies(PickUp):
             ("let_go", lambda w: Release(r)),
             ("clear", lambda w: TcpMove(r, up, speed=0.15, name="clear")),
             ("settle", lambda w: Wait(1.0, name="settle")),
-            ("pick_up_again", lambda w: _Then(again)),
+            ("pick_up_again", lambda w: Then(again)),
         ]
 
     # ---- a bar standing or leaning: from the side ----
@@ -508,5 +487,5 @@ class PickUpAsItLies(PickUp):
             ("let_go", lambda w: Release(r)),
             ("back_off", lambda w: back_off(r)),
             ("settle", lambda w: Wait(1.0, name="settle")),
-            ("pick_up_again", lambda w: _Then(again)),
+            ("pick_up_again", lambda w: Then(again)),
         ]
