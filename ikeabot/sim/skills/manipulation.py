@@ -266,11 +266,7 @@ class HandOff(Skill):
         """The giver holds the bar as a pick-up leaves it: its hand at the carry pose in
         front of its base (`CARRIED_OFF`). Not so when the pick-up was cut short after the
         grasp (a re-plan aborts the running steps): the bar may still lie on the floor."""
-        g = self.giver
-        if g.grasp is None:
-            return False
-        want = carry_target(g, g.grasp.T_tcp_part[:3, 0], g.base_pose()).position
-        return float(np.linalg.norm(g.tcp_pose()[:3, 3] - want)) <= CARRIED_OFF
+        return _carry_pose(self.giver) is None
 
     def _carry_first(self, world: World) -> list[tuple[str, PhaseFactory]]:
         """The giver lifts the bar clear of the floor (`CARRY_LIFT`, straight up), holds it
@@ -299,7 +295,7 @@ class HandOff(Skill):
     ) -> tuple[float, float, float]:
         x, y, yaw = giver.base_pose()
         fwd = np.array([math.cos(yaw), math.sin(yaw)])
-        tcp = giver.tcp_pose()[:3, 3]
+        tcp = _held_at(giver)
         b = tcp[:2] + fwd * reach
         return float(b[0]), float(b[1]), yaw + math.pi
 
@@ -395,6 +391,23 @@ class HandOff(Skill):
 #: A giver's hand further (m) than this from its carry pose carries the bar first; it lifts
 #: it this far (m) straight up before (off the floor, where a cut-short pick-up left it).
 CARRIED_OFF, CARRY_LIFT = 0.05, 0.15
+
+
+def _carry_pose(giver: SimRobot) -> np.ndarray | None:
+    """Where the giver's hand holds its bar upright to carry it (`carry_target`), when the
+    hand is further than `CARRIED_OFF` from there; None when it is there (or holds nothing)."""
+    if giver.grasp is None:
+        return None
+    want = carry_target(giver, giver.grasp.T_tcp_part[:3, 0], giver.base_pose()).position
+    off = float(np.linalg.norm(giver.tcp_pose()[:3, 3] - want))
+    return want if off > CARRIED_OFF else None
+
+
+def _held_at(giver: SimRobot) -> np.ndarray:
+    """Where the giver's hand is for the hand-off: at its carry pose, once it has taken it."""
+    want = _carry_pose(giver)
+    return giver.tcp_pose()[:3, 3] if want is None else want
+
 
 #: A bar held this far (m) off the giver's hand plane moves the taker's base across to it.
 OFF_PLANE = 0.005
