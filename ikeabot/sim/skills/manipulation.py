@@ -264,7 +264,7 @@ class HandOff(Skill):
 
     def carried(self, world: World) -> bool:
         """The giver holds the bar as a pick-up leaves it: its hand at the carry pose in
-        front of its base (`CARRIED_OFF`). Not so when the pick-up was cut short after the
+        front of its base (`_carry_pose`). Not so when the pick-up was cut short after the
         grasp (a re-plan aborts the running steps): the bar may still lie on the floor."""
         return _carry_pose(self.giver) is None
 
@@ -388,19 +388,25 @@ class HandOff(Skill):
         )
 
 
-#: A giver's hand further (m) than this from its carry pose carries the bar first; it lifts
-#: it this far (m) straight up before (off the floor, where a cut-short pick-up left it).
-CARRIED_OFF, CARRY_LIFT = 0.05, 0.15
+#: A giver whose hand is more than this (m) below its carry pose, or whose bar's axis is
+#: less than this (rad) above the floor, carries the bar first, lifting it this far (m)
+#: straight up before (off the floor, where a cut-short pick-up left it).
+CARRIED_LOW, UPRIGHT_MIN, CARRY_LIFT = 0.10, math.radians(60), 0.15
 
 
 def _carry_pose(giver: SimRobot) -> np.ndarray | None:
-    """Where the giver's hand holds its bar upright to carry it (`carry_target`), when the
-    hand is further than `CARRIED_OFF` from there; None when it is there (or holds nothing)."""
-    if giver.grasp is None:
+    """Where the giver's hand holds its bar upright to carry it (`carry_target`), when it
+    does not hold it so: the bar's axis below `UPRIGHT_MIN` or the hand more than
+    `CARRIED_LOW` below that pose; None when it does (or holds nothing). Generous bounds: a
+    carry that stopped a little short (a bar taken from another side is carried 12 deg
+    off vertical) is a carry."""
+    if giver.grasp is None or giver.holding is None:
         return None
     want = carry_target(giver, giver.grasp.T_tcp_part[:3, 0], giver.base_pose()).position
-    off = float(np.linalg.norm(giver.tcp_pose()[:3, 3] - want))
-    return want if off > CARRIED_OFF else None
+    axis = giver.tcp_pose()[:3, :3] @ giver.grasp.T_tcp_part[:3, 0]
+    upright = abs(float(axis[2])) >= math.sin(UPRIGHT_MIN)
+    low = float(want[2] - giver.tcp_pose()[2, 3]) > CARRIED_LOW
+    return want if low or not upright else None
 
 
 def _held_at(giver: SimRobot) -> np.ndarray:
