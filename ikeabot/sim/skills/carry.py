@@ -214,6 +214,9 @@ class CarryPlace(Skill):
     module's docstring); `seat`: its joins are dowels, pushed home as it is set down."""
 
     name = "carry_place"
+    #: Whether the part goes onto holes (`pairs`); a subclass that sets it down elsewhere
+    #: (`ikeabot.sim.skills.stand.StandPlace`, on the floor) says no.
+    needs_pairs = True
 
     def __init__(
         self,
@@ -231,7 +234,7 @@ class CarryPlace(Skill):
         lift: float = LIFT,
     ) -> None:
         super().__init__(robots)
-        if not pairs:
+        if not pairs and self.needs_pairs:
             raise SkillFailure(f"carry: no joined holes given for {part}")
         self.part, self.base_part = part, base_part
         self.target_in_base = np.asarray(target_in_base, float)
@@ -241,13 +244,30 @@ class CarryPlace(Skill):
         self.share = ShareLoad(tuple(robots), part, payload)
 
     def goal(self, world: World) -> np.ndarray:
-        return world.part_pose(self.base_part) @ self.target_in_base
+        return self.frame(world) @ self.target_in_base
 
-    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+    def frame(self, world: World) -> np.ndarray:
+        """The world pose of the frame the target is in: the base part's, where it is now."""
+        return world.part_pose(self.base_part)
+
+    def direction(self) -> np.ndarray:
+        """The direction (in `frame`) the part moves the last `stand_off` to its target:
+        its holes' common axis."""
         d_base = common_axis(self.pairs)
         if d_base is None:
             raise SkillFailure(f"carry: the holes {self.part} goes onto are not parallel")
-        T_base = world.part_pose(self.base_part)
+        return d_base
+
+    def set_down(self, world: World) -> None:
+        """What makes the part stay at its target once let go: it rests on its holes."""
+        engage_on_holes(world, self, "carry")
+
+    #: How far short of its target along `direction` the part is let go (m).
+    release_gap = 0.0
+
+    def plan(self, world: World) -> list[tuple[str, PhaseFactory]]:
+        d_base = self.direction()
+        T_base = self.frame(world)
         d = T_base[:3, :3] @ d_base  # world direction the panel moves to engage
         T_part = world.part_pose(self.part)
         level = float(d @ UP) > -math.cos(math.radians(5.0))
@@ -289,7 +309,7 @@ class CarryPlace(Skill):
         blocked = level and pads_blocked(
             world, self.part, T_goal, local, grasps, d, float(min(half)), EDGE_DEPTH
         )
-        home = CLEAR if blocked else 0.0
+        home = CLEAR if blocked else self.release_gap
 
         def grasp(k: int) -> PhaseFactory:
             r, g = robots[k], grasps[k]
@@ -364,7 +384,7 @@ class CarryPlace(Skill):
             base part is now (it may have moved since the carry began)."""
 
             def at(w: World) -> np.ndarray:
-                T_base_now = w.part_pose(self.base_part)
+                T_base_now = self.frame(w)
                 d_now = T_base_now[:3, :3] @ d_base
                 return trans(*(-d_now * up)) @ T_base_now @ self.target_in_base
 
@@ -388,7 +408,7 @@ class CarryPlace(Skill):
             return make
 
         def engage(w: World) -> Phase:
-            engage_on_holes(w, self, "carry")
+            self.set_down(w)
             return Together([JointMove(r, r.q_cmd.copy(), arm_mask(), name="hold") for r in robots])
 
         def back_off(w: World, r: SimRobot) -> Phase:
