@@ -8,7 +8,7 @@ the neighbours it sits between. `layout_jigs` sizes one for each part that hangs
 order and in a frame whose +z is up (the floor at `floor`), and refuses a jig where it would
 cut into any part of the assembly (it stays in place while the rest are placed) or where the
 part's underside is not level. The jig is a static box like the flip platform
-(`ikeabot.sim.scenario.add_jigs`). Not used by any kit's build yet: the cell lays the base
+(`ikeabot.sim.jigs.add_jigs`). Not used by any kit's build yet: the cell lays the base
 part first (see docs/demo.md, "Jigs").
 """
 

@@ -28,6 +28,7 @@ import numpy as np
 from ikeabot.blueprint.fasteners import fastener_kind
 from ikeabot.blueprint.upright import join_faces, work_frame
 from ikeabot.demo.blueprint import Blueprint
+from ikeabot.demo.build_frame import BuildFrame
 from ikeabot.demo.capability import PartModel, box_of, cannot_build, check_part, part_model
 from ikeabot.demo.carry_stage import stage_carried
 from ikeabot.demo.fence import assembly_box, fence, lying_platform
@@ -47,6 +48,7 @@ from ikeabot.kit.model import PartType
 from ikeabot.robot.youbot import YoubotDims
 from ikeabot.sim.bar import BarGeometry
 from ikeabot.sim.bodies import outline_y, shapes_in
+from ikeabot.sim.jigs import add_jigs
 from ikeabot.sim.robot import SimRobot, add_robot
 from ikeabot.sim.skills.flip import (
     FLIP_REACH,
@@ -124,6 +126,10 @@ class Layout:
     #: footprint through the turns, grown by the flip's grasp distance and a base: a robot
     #: that waits during a flip waits outside it.
     flip_zone: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    #: A floor build's fixed build frame (`ikeabot.demo.build_frame`): its jigs are laid
+    #: out in the cell and its parts' targets are world poses. None for a build on the base
+    #: part (every other kit).
+    build: BuildFrame | None = None
 
     def flip_wait_spot(self, at: Spot) -> Spot:
         """Where a robot at `at` with nothing to do waits while the others flip the assembly:
@@ -497,6 +503,13 @@ class Cell:
         part = self.bar_spots()[spot]
         return self.blueprint.parts[part][1] @ self.bar_in_part(part)
 
+    def target_in_world(self, part: str) -> np.ndarray:
+        """A floor build's part's sim frame (bar frame) in the world where it is built
+        (`Layout.build`); ValueError for a build on the base part (`target_in_root`)."""
+        if self.layout.build is None:
+            raise ValueError("the cell builds on the base part: its targets are in its frame")
+        return self.layout.build.target(part) @ self.bar_in_part(part)
+
     def bar_spots(self) -> dict[str, str]:
         """Every spot a bar is placed into, with the part the blueprint puts there: the base
         part's (`Blueprint.spots`) and those of parts placed before it (the stool's lower
@@ -614,6 +627,8 @@ def build_cell(world: World, bp: Blueprint, layout: Layout, seed: int = 0) -> Ce
     world.add_floor()
     for name, c, h in (*layout.platform, *layout.racks):
         world.add_static_box(name, c, h)
+    if layout.build is not None:
+        add_jigs(world, layout.build.jigs, layout.build.place)
     root_model = part_model(bp, bp.root)
     top_pose = layout.root_pose
     if jitter:

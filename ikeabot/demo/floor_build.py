@@ -11,8 +11,8 @@ after a part that goes between them), the jigs that hold the parts that would ha
 base_last=True)`: the parts joined to nothing before them stood on the floor, the base part
 carried on last), its actions no skill executes (`unskilled`) and the parts it places that
 the capability checks refuse in the floor build's frame (`refused`: the bench's stretcher,
-a bar placed through several holes). The cell does not build it yet: its targets are in the
-base part's live frame (docs/demo.md, "Jigs").
+a bar placed through several holes). Its fixed frame on the cell's floor is
+`ikeabot.demo.build_frame`; the cell does not build it yet (docs/demo.md, "Jigs").
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The bench stood on the floor in pybullet, its parts as their boxes at their blueprint poses
 (`ikeabot.blueprint.support.part_boxes`): each leg panel stands on its own edge, the stretcher
-stays on its jig (`ikeabot.sim.scenario.add_jigs`) and the seat on the leg panels' top edges;
+stays on its jig (`ikeabot.sim.jigs.add_jigs`) and the seat on the leg panels' top edges;
 without the jig the stretcher falls to the floor."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from ikeabot.blueprint.jig import layout_jigs
 from ikeabot.blueprint.support import part_boxes
 from ikeabot.kit import load_kit
 from ikeabot.preplan import preplan
-from ikeabot.sim.scenario import add_jigs
+from ikeabot.sim.jigs import add_jigs
 from ikeabot.sim.world import PartSpec, World
 from ikeabot.transforms import angle_between, rot4, trans
 
