@@ -25,6 +25,10 @@ and the world's observations build up. `choose` is the greedy rule of section VI
 8. with a route model, two or more steps given out in the same moment that each have one
    robot to choose get their robots jointly (least travel, no crossing routes:
    `ikeabot.dispatch.assign`), from the robots rules 1-7 gave them and those left idle.
+9. rule 5 made strict for episodes the robot could do itself: `r` takes an episode that
+   waits for unbound episodes of a type `r` fits only if another robot is free for each of
+   them now (at rest, or one step left of its only episode), so that `r` does not sit on a
+   tool waiting for a part it would have to place itself.
 """
 
 from __future__ import annotations
@@ -172,14 +176,26 @@ class Board:
             return True
         blocked = {q for q, eps in self.robot_eps.items() if any(self._waits(e) for e in eps)}
         blocked |= {r} | also
+        others = [q for q in self.plan.robots if q not in blocked]
+        # rule 9: one that `r` could do itself needs another robot free for it now, so that
+        # `r` does not sit on a tool waiting for a part it would have to place
+        free = [q for q in others if self._at_rest(q)]
         return all(
             any(
                 self.plan.type_fits(self.plan.episodes[e], q)
-                for q in self.plan.robots
-                if q not in blocked
+                for q in (free if self.plan.type_fits(self.plan.episodes[e], r) else others)
             )
             for e in pend
         )
+
+    def _at_rest(self, q: str) -> bool:
+        """At rest, or with one unfinished episode of which one step is left (running,
+        claimed or still to claim): free for a new episode once that step is done."""
+        eps = self.robot_eps[q]
+        if not eps:
+            return self.idle(q) and q not in self.robot_claim
+        left = [i for i in self.plan.episodes[eps[0]].steps if self.status[i] != DONE]
+        return len(eps) == 1 and len(left) <= 1
 
     def _kept_for_team(self, ep: Episode, r: str) -> bool:
         """Rule 7: `r` is named in a team step still pending that the plan puts before `ep`
