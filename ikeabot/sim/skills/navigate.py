@@ -421,6 +421,8 @@ class PathMove(Phase):
         self.yaw0 = float(self.q0[2])
         self.dyaw = wrap(self.yaw - self.yaw0)
         self.T = max(1.875 * max(self.L / self.speed, abs(self.dyaw) / self.yaw_speed), 0.1)
+        self._brake: tuple[float, float, float, float] | None = None
+        self._d = 0.0
 
     def _at(self, d: float) -> np.ndarray:
         d = min(max(d, 0.0), self.L)
@@ -430,12 +432,28 @@ class PathMove(Phase):
         u = 0.0 if seg < 1e-12 else (d - self.cum[k]) / seg
         return self.pts[k] + u * (self.pts[k + 1] - self.pts[k])
 
+    def brake(self, t: float, decel: float = 1.0) -> None:
+        """Stop on the path from time `t` on, slowing at `decel` m/s^2 (then `update` is
+        done once the base stands)."""
+        from ikeabot.sim.skills.base import min_jerk
+
+        s, sd = min_jerk(min(t / self.T, 1.0))
+        self._brake = (t, s * self.L, sd / self.T * self.L if t < self.T else 0.0, decel)
+
+    def _braking(self, t: float) -> tuple[float, float, bool]:
+        """Arc length, speed along it, and whether stopped, `t` s into a braked drive."""
+        tb, db, vb, a = self._brake
+        tau = min(t - tb, vb / a)
+        return db + vb * tau - 0.5 * a * tau * tau, vb - a * tau, t - tb >= vb / a
+
     def update(self, world: World, t: float) -> bool:
         from ikeabot.sim.skills.base import min_jerk
 
         r = self.robot
+        if self._brake is not None:
+            return self._update_braking(t)
         s, sd = min_jerk(t / self.T)
-        d = s * self.L
+        d = self._d = s * self.L
         xy = self._at(d)
         ahead = self._at(d + 1e-3)
         direction = (ahead - xy) / max(np.linalg.norm(ahead - xy), 1e-9)
@@ -452,6 +470,32 @@ class PathMove(Phase):
             return False
         err = np.abs(r.q()[:3] - q[:3])
         return bool(np.all(err < self.tol)) or t > self.T + self.settle
+
+    def _update_braking(self, t: float) -> bool:
+        r = self.robot
+        d, v, stopped = self._braking(t)
+        self._d = d
+        xy = self._at(d)
+        ahead = self._at(d + 1e-3)
+        direction = (ahead - xy) / max(np.linalg.norm(ahead - xy), 1e-9)
+        q = r.q_cmd.copy()
+        qd = np.zeros_like(q)
+        q[0], q[1] = xy
+        q[2] = self.yaw0 + d / max(self.L, 1e-9) * self.dyaw
+        qd[0], qd[1] = direction * v
+        qd[2] = v / max(self.L, 1e-9) * self.dyaw
+        r.command(q, qd)
+        if not stopped:
+            return False
+        err = np.abs(r.q()[:3] - q[:3])
+        return bool(np.all(err < self.tol)) or t - self._brake[0] > self.settle
+
+    def ahead(self, d: float, step: float = 0.05) -> list[tuple[float, float, float]]:
+        """Base poses every `step` m over the next `d` m of the path from where it has got
+        to (at the heading the drive turns to)."""
+        d0 = getattr(self, "_d", 0.0)
+        n = max(1, int(math.ceil(d / step)))
+        return [(*(float(v) for v in self._at(d0 + d * i / n)), self.yaw) for i in range(n + 1)]
 
 
 #: How a navigation that gave up on robots in its way says so (`robots_blocking` reads it).
@@ -543,6 +587,10 @@ class _Coarse(Phase):
     patience: float = 40.0
     #: The straight segment the precise stage will drive after this one (checked for robots).
     final: tuple[float, float] | None = None
+    #: How far ahead (m) a drive looks for a robot that has come into its path since it was
+    #: planned, and how far (m) a robot must have moved for that.
+    lookahead: float = 0.6
+    moved: float = 0.05
 
     def enter(self, world: World) -> None:
         self.legs: list[BaseMove] = []
@@ -551,6 +599,11 @@ class _Coarse(Phase):
         self.blocked = ""
         self._tried = 0.0
         self._goal0 = self.goal
+        self._seen: dict[str, np.ndarray] = {}
+        self._looked = -1.0
+        self._turning = False
+        self._turned_for: list[str] = []
+        self._braked = 0.0
         # Never drive with the hand at a part it does not hold: draw it back first.
         near = hand_near(world, self.robot)
         self.retract: Retract | None = None if near is None else Retract(self.robot, near)
@@ -593,10 +646,53 @@ class _Coarse(Phase):
                 return False
             goal = (float(g[0]), float(g[1]), goal[2])
         self.goal = goal
-        self.legs.append(PathMove(r, [np.asarray(q, float) for q in path], goal[2], self.speed))
+        self._drive(world, path)
+        return True
+
+    def _drive(self, world: World, path: list[np.ndarray]) -> None:
+        """Drive along `path` to the stand-off, noting where the other robots stood."""
+        r = self.robot
+        self.legs = [PathMove(r, [np.asarray(q, float) for q in path], self.goal[2], self.speed)]
+        self.k = 0
         self.legs[0].enter(world)
         self.blocked = ""
-        return True
+        self._seen = {n: np.asarray(o.base_pose()[:2], float) for n, o in world.robots.items()}
+        self._looked = -1.0
+        self._turning = False
+
+    def _came_in(self, world: World, leg: PathMove) -> list[str]:
+        """Robots that moved since the path was planned and now stand on its next stretch."""
+        r = self.robot
+        moved = [
+            n
+            for n, o in world.robots.items()
+            if o is not r
+            and n not in self.team
+            and n in self._seen
+            and np.linalg.norm(np.asarray(o.base_pose()[:2]) - self._seen[n]) > self.moved
+        ]
+        if not moved:
+            return []
+        poses = leg.ahead(self.lookahead)
+        return [n for n in robots_in_the_way(world, r, poses, margin=0.02) if n in moved]
+
+    def _round(self, world: World) -> bool:
+        """A path from where the base stopped to the same stand-off, round the robots where
+        they stand now; False while there is none (`blocked` names them)."""
+        r = self.robot
+        x, y = (float(v) for v in r.q_cmd[:2])
+        grids = [oriented_occupancy(world, r, self.goal[2], ignore=self.ignore)]
+        if abs(wrap(self.goal[2] - float(r.q_cmd[2]))) >= 0.3:
+            grids.insert(0, occupancy(world, r, ignore=self.ignore))
+        for grid in grids:
+            try:
+                path = astar(grid, np.array([x, y]), np.array(self.goal[:2]))
+            except SkillFailure:
+                continue
+            self._drive(world, path)
+            return True
+        self.blocked = f"{', '.join(self._turned_for)} {IN_THE_WAY}"
+        return False
 
     def update(self, world: World, t: float) -> bool:
         if self.retract is not None:
@@ -604,6 +700,17 @@ class _Coarse(Phase):
                 return False
             self.retract = None
             self._tried = t - 1.0  # plan now
+        if self._turning:  # braked for a robot that came into the path: round it
+            if t - self._tried < 1.0:
+                return False
+            self._tried = t
+            if not self._round(world):
+                if t - self._braked > self.patience:
+                    raise SkillFailure(
+                        f"navigate: {self.blocked} (waited {t - self._braked:.0f} s)"
+                    )
+                return False
+            self.t0 = t
         if not self.legs:
             if t - self._tried < 1.0:
                 return False
@@ -616,8 +723,18 @@ class _Coarse(Phase):
         if self.k >= len(self.legs):  # done (updated again after it said so)
             return True
         leg = self.legs[self.k]
+        if isinstance(leg, PathMove) and leg._brake is None and t - self._looked >= 0.1:
+            self._looked = t
+            who = self._came_in(world, leg)
+            if who:
+                leg.brake(t - self.t0)
+                self._turned_for = who
         if not leg.update(world, t - self.t0):
             return False
+        if leg._brake is not None:
+            self._turning, self._braked, self._tried = True, t, t - 1.0
+            self.legs = []
+            return self.update(world, t)
         self.k += 1
         if self.k >= len(self.legs):
             return True
