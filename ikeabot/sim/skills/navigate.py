@@ -124,6 +124,24 @@ def robots_in_the_way(world: World, robot: SimRobot, poses, margin: float = 0.04
     return out
 
 
+def bases_in_the_way(world: World, robot: SimRobot, poses, margin: float = 0.02) -> list[str]:
+    """Other robots whose base comes within `margin` of this robot's base at any of `poses`
+    (what one base would shove; an arm or a load may pass above the other's base)."""
+    base = np.array([[sx * BASE_HALF[0], sy * BASE_HALF[1]] for sx, sy in CORNERS])
+    out = []
+    for name, other in world.robots.items():
+        if other is robot:
+            continue
+        theirs = place_outline(base, other.base_pose())  # type: ignore[arg-type]
+        if any(not outlines_clear(place_outline(base, q), theirs, margin) for q in poses):
+            out.append(name)
+    return out
+
+
+#: A base rectangle's corners, counter-clockwise.
+CORNERS = ((-1, -1), (1, -1), (1, 1), (-1, 1))
+
+
 @dataclass(frozen=True)
 class Grid:
     origin: np.ndarray
@@ -490,6 +508,11 @@ class PathMove(Phase):
         err = np.abs(r.q()[:3] - q[:3])
         return bool(np.all(err < self.tol)) or t - self._brake[0] > self.settle
 
+    def rest(self) -> list[np.ndarray]:
+        """The path still to drive, from where it has got to."""
+        d0 = getattr(self, "_d", 0.0)
+        return [self._at(d0), *(q for q, c in zip(self.pts, self.cum) if c > d0 + 1e-6)]
+
     def ahead(self, d: float, step: float = 0.05) -> list[tuple[float, float, float]]:
         """Base poses every `step` m over the next `d` m of the path from where it has got
         to (at the heading the drive turns to)."""
@@ -604,6 +627,8 @@ class _Coarse(Phase):
         self._turning = False
         self._turned_for: list[str] = []
         self._braked = 0.0
+        self._last: dict[str, np.ndarray] = {}
+        self._rest: list[np.ndarray] = []
         # Never drive with the hand at a part it does not hold: draw it back first.
         near = hand_near(world, self.robot)
         self.retract: Retract | None = None if near is None else Retract(self.robot, near)
@@ -658,29 +683,47 @@ class _Coarse(Phase):
         self.blocked = ""
         self._seen = {n: np.asarray(o.base_pose()[:2], float) for n, o in world.robots.items()}
         self._looked = -1.0
+        self._looked_at: dict[str, np.ndarray] = {}
         self._turning = False
 
     def _came_in(self, world: World, leg: PathMove) -> list[str]:
-        """Robots that moved since the path was planned and now stand on its next stretch."""
+        """Robots that moved since the path was planned and now stand (still since the last
+        look: one driving by is gone when this robot gets there) on its next stretch."""
         r = self.robot
+        now = {n: np.asarray(o.base_pose()[:2], float) for n, o in world.robots.items()}
+        before, self._looked_at = self._looked_at, now
         moved = [
             n
-            for n, o in world.robots.items()
-            if o is not r
+            for n in now
+            if n != r.name
             and n not in self.team
             and n in self._seen
-            and np.linalg.norm(np.asarray(o.base_pose()[:2]) - self._seen[n]) > self.moved
+            and n in before
+            and np.linalg.norm(now[n] - self._seen[n]) > self.moved
+            and np.linalg.norm(now[n] - before[n]) < 0.005
         ]
         if not moved:
             return []
         poses = leg.ahead(self.lookahead)
-        return [n for n in robots_in_the_way(world, r, poses, margin=0.02) if n in moved]
+        return [n for n in bases_in_the_way(world, r, poses) if n in moved]
+
+    def _still_moving(self, world: World) -> bool:
+        """Whether a robot braked for has moved since the last look (a robot passing by is
+        let by; one that stops is driven round where it stands)."""
+        now = {n: np.asarray(world.robots[n].base_pose()[:2], float) for n in self._turned_for}
+        last, self._last = self._last, now
+        return any(n not in last or np.linalg.norm(now[n] - last[n]) > 0.01 for n in now)
 
     def _round(self, world: World) -> bool:
         """A path from where the base stopped to the same stand-off, round the robots where
         they stand now; False while there is none (`blocked` names them)."""
         r = self.robot
         x, y = (float(v) for v in r.q_cmd[:2])
+        rest = [np.array([x, y]), *self._rest[1:]]
+        poses = _along(rest, self.goal[2], 0.05)
+        if not [n for n in bases_in_the_way(world, r, poses) if n not in self.team]:
+            self._drive(world, rest)  # the robot has gone by: drive on as planned
+            return True
         grids = [oriented_occupancy(world, r, self.goal[2], ignore=self.ignore)]
         if abs(wrap(self.goal[2] - float(r.q_cmd[2]))) >= 0.3:
             grids.insert(0, occupancy(world, r, ignore=self.ignore))
@@ -701,10 +744,10 @@ class _Coarse(Phase):
             self.retract = None
             self._tried = t - 1.0  # plan now
         if self._turning:  # braked for a robot that came into the path: round it
-            if t - self._tried < 1.0:
+            if t - self._tried < 0.25:
                 return False
             self._tried = t
-            if not self._round(world):
+            if self._still_moving(world) or not self._round(world):
                 if t - self._braked > self.patience:
                     raise SkillFailure(
                         f"navigate: {self.blocked} (waited {t - self._braked:.0f} s)"
@@ -723,7 +766,12 @@ class _Coarse(Phase):
         if self.k >= len(self.legs):  # done (updated again after it said so)
             return True
         leg = self.legs[self.k]
-        if isinstance(leg, PathMove) and leg._brake is None and t - self._looked >= 0.1:
+        if (
+            isinstance(leg, PathMove)
+            and leg._brake is None
+            and t - self.t0 < leg.T  # still on the way (not settling at the stand-off)
+            and t - self._looked >= 0.1
+        ):
             self._looked = t
             who = self._came_in(world, leg)
             if who:
@@ -732,7 +780,8 @@ class _Coarse(Phase):
         if not leg.update(world, t - self.t0):
             return False
         if leg._brake is not None:
-            self._turning, self._braked, self._tried = True, t, t - 1.0
+            self._turning, self._braked, self._tried = True, t, t
+            self._last, self._rest = {}, leg.rest()
             self.legs = []
             return self.update(world, t)
         self.k += 1

@@ -23,15 +23,15 @@ def _drive_past(w: World, cross: bool) -> tuple[_Coarse, float, float, bool]:
     the two bases ever touched."""
     w.add_floor()
     a = add_robot(w, "a", (0.0, 0.0, 0.0))
-    b = add_robot(w, "b", (1.6, 1.4, math.pi / 2))
+    b = add_robot(w, "b", (1.6, 0.9, math.pi / 2))
     w.step(2)
-    drive = _Coarse(a, GOAL, 0.7)
+    drive = _Coarse(a, GOAL, 0.4)
     drive.enter(w)
     assert drive.legs  # planned while b was away: straight on
     enter = BaseMove(b, (1.6, 0.0, math.pi / 2), speed=0.5)
     enter.enter(w)
     t, strayed, touched, done = 0.0, 0.0, False, False
-    while t < 40.0 and not done:
+    while t < 60.0 and not done:
         done = drive.update(w, t)
         if cross:
             enter.update(w, t)
